@@ -1,0 +1,92 @@
+cmake_minimum_required(VERSION 3.18)
+project(headneck VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_STANDARD 14)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(HN_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+set(HN_WARNINGS -Wall -Wextra -Werror)
+if(HN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Simbody REQUIRED)
+find_package(SUNDIALS REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png)
+pkg_check_modules(PANGO REQUIRED IMPORTED_TARGET pangocairo)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+# The library: every C and C++ file directly in src/ (one file per concern).
+file(GLOB HN_LIB_SOURCES CONFIGURE_DEPENDS src/*.c src/*.cpp)
+add_library(headneck SHARED ${HN_LIB_SOURCES})
+target_include_directories(headneck PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(headneck SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(headneck PRIVATE ${Simbody_LIBRARIES}
+  SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
+  PkgConfig::YAML m)
+target_compile_options(headneck PRIVATE ${HN_WARNINGS})
+target_compile_definitions(headneck PRIVATE HN_VERSION="${PROJECT_VERSION}")
+
+# The reporting module (Cairo + Pango), kept apart from the physics.
+file(GLOB HN_REPORT_SOURCES CONFIGURE_DEPENDS reports/*.c)
+if(HN_REPORT_SOURCES)
+  add_library(headneck_reports STATIC ${HN_REPORT_SOURCES})
+  target_include_directories(headneck_reports PUBLIC ${CMAKE_SOURCE_DIR}/reports)
+  target_link_libraries(headneck_reports PUBLIC headneck PkgConfig::CAIRO PkgConfig::PANGO m)
+  target_compile_options(headneck_reports PRIVATE ${HN_WARNINGS})
+  target_compile_definitions(headneck_reports PRIVATE HN_VERSION="${PROJECT_VERSION}")
+  set(HN_REPORTS_LIB headneck_reports)
+endif()
+
+# The command-line program.
+file(GLOB HN_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.c)
+add_executable(headneck_cli ${HN_CLI_SOURCES})
+set_target_properties(headneck_cli PROPERTIES OUTPUT_NAME headneck)
+target_link_libraries(headneck_cli PRIVATE headneck ${HN_REPORTS_LIB} m)
+target_compile_options(headneck_cli PRIVATE ${HN_WARNINGS})
+target_compile_definitions(headneck_cli PRIVATE HN_VERSION="${PROJECT_VERSION}")
+
+# The embeddable plugin.
+file(GLOB HN_PLUGIN_SOURCES CONFIGURE_DEPENDS plugin/*.c)
+if(HN_PLUGIN_SOURCES)
+  add_library(headneck_plugin SHARED ${HN_PLUGIN_SOURCES})
+  target_link_libraries(headneck_plugin PRIVATE headneck m)
+  target_compile_options(headneck_plugin PRIVATE ${HN_WARNINGS})
+endif()
+
+# Benchmarks: built, never run by the tests.
+file(GLOB HN_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.c)
+foreach(src ${HN_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE headneck m)
+  target_compile_options(${name} PRIVATE ${HN_WARNINGS})
+endforeach()
+
+# Tests: every tests/test_*.c is one cmocka program, run by ctest from the
+# source tree. HN_CLI names the built command-line program for CLI tests.
+enable_testing()
+file(GLOB HN_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.c)
+foreach(src ${HN_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} tests/testutil.c)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE headneck ${HN_REPORTS_LIB} PkgConfig::CMOCKA m)
+  target_compile_options(${name} PRIVATE ${HN_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    HN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HN_CLI="$<TARGET_FILE:headneck_cli>")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=STDOUT")
+  add_dependencies(${name} headneck_cli)
+endforeach()

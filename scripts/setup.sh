@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs every Debian package that headneck's build, tests and reports need,
+# then configures and builds the project with CMake into ./build.
+# Idempotent: packages already present are not reinstalled; an existing build
+# directory is reused. Run as root (CI and the developer machines are root).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+
+# Why each package is here:
+#   cmake, g++, pkg-config          build
+#   libsimbody-dev                  multibody dynamics (SPEC §2-§4)
+#   libsundials-dev                 CVODE, the implicit BDF integrator (SPEC §13)
+#   libyaml-dev                     model and load-case files (YAML)
+#   libcmocka-dev                   unit tests
+#   libcairo2-dev, libpango1.0-dev  reports (PDF/PNG), text layout
+#   fonts-dejavu-core               a font with the glyphs the reports use (°, ε, ²)
+#   poppler-utils                   pdfinfo/pdftoppm: report tests check the PDF
+packages=(cmake g++ make pkg-config libsimbody-dev libsundials-dev libyaml-dev
+          libcmocka-dev libcairo2-dev libpango1.0-dev fonts-dejavu-core poppler-utils)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup: must run as root to install packages (apt-get)" >&2
+    exit 1
+  fi
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+build_type=${HN_BUILD_TYPE:-RelWithDebInfo}
+cmake -S "$here" -B "$here/build" -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
+cmake --build "$here/build" -j "$(nproc)"

@@ -1,0 +1,17 @@
+/* cli.h - the headneck program's subcommands. Each takes (argc, argv) with
+ * argv[0] = the command name and returns the process exit code:
+ * 0 success, 1 a failed run (bad input, solver failure), 2 bad usage. */
+#ifndef HN_CLI_H
+#define HN_CLI_H
+
+typedef struct hn_cli_command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+} hn_cli_command;
+
+/* The table of commands (commands.c), terminated by a NULL name. */
+extern const hn_cli_command hn_cli_commands[];
+
+int hn_cli_simulate(int argc, char **argv);
+
+#endif

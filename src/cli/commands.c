@@ -1,0 +1,9 @@
+/* commands.c - the table of subcommands (one line per command). */
+#include "cli.h"
+
+#include <stddef.h>
+
+const hn_cli_command hn_cli_commands[] = {
+    {"simulate", hn_cli_simulate},
+    {NULL, NULL},
+};

@@ -1,0 +1,41 @@
+/* main.c - the headneck command-line program: dispatches to subcommands. */
+#include "headneck.h"
+#include "cli.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: headneck COMMAND [options]\n"
+            "\n"
+            "commands:\n"
+            "  simulate MODEL.yaml --case N [--out FILE.csv]   run one case (see 'headneck simulate --help')\n"
+            "  version                                         print the version\n"
+            "\n"
+            "'headneck COMMAND --help' describes each command's options.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+        usage(stdout);
+        return 0;
+    }
+    if (!strcmp(cmd, "version") || !strcmp(cmd, "--version")) {
+        printf("headneck %s\n", hn_version());
+        return 0;
+    }
+    for (const hn_cli_command *c = hn_cli_commands; c->name; c++)
+        if (!strcmp(cmd, c->name))
+            return c->run(argc - 1, argv + 1);
+    fprintf(stderr, "headneck: unknown command '%s'\n", cmd);
+    usage(stderr);
+    return 2;
+}

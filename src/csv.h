@@ -1,0 +1,56 @@
+/*
+ * csv.h - numeric CSV tables with a header row (internal).
+ *
+ * The format every headneck CSV file uses: optional comment lines starting
+ * with '#' (kept, e.g. for "synthetic" labels), one header row of column
+ * names, then rows of numbers. The separator is ',' or ';' (detected from the
+ * header). Errors name the file, line and column.
+ */
+#ifndef HN_CSV_H
+#define HN_CSV_H
+
+#include "headneck.h"
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct hn_table {
+    char path[4096];
+    int ncol;
+    size_t nrow;
+    char **names;     /* ncol column names */
+    double **col;     /* ncol columns of nrow values each */
+    char *comments;   /* the '#' lines, joined by '\n' (without '#'), or "" */
+} hn_table;
+
+/* Read a whole table. Every cell must be a finite number: NaN, Inf, empty
+ * cells and ragged rows are errors naming file:line:column. */
+hn_status hn_table_read(const char *path, hn_table *t);
+void hn_table_free(hn_table *t);
+/* Index of a column by name, or -1. */
+int hn_table_find(const hn_table *t, const char *name);
+/* Column by name; on absence sets an error naming the file and the column
+ * and returns NULL. */
+const double *hn_table_require(const hn_table *t, const char *name);
+/* Check that column `name` (usually time) strictly increases; error names the line. */
+hn_status hn_table_check_increasing(const hn_table *t, const char *name);
+
+/* Writing: open path.tmp, write, then hn_csv_commit renames it to path. */
+typedef struct hn_csv_writer {
+    char path[4096];
+    char tmp[4200];
+    void *fp;
+} hn_csv_writer;
+hn_status hn_csv_open(hn_csv_writer *w, const char *path);
+/* Returns HN_OK, or HN_ERR_IO (and removes the temporary file) on a write error. */
+hn_status hn_csv_commit(hn_csv_writer *w);
+void hn_csv_abort(hn_csv_writer *w);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HN_CSV_H */

@@ -1,0 +1,32 @@
+/* error.c - the per-thread last-error message behind hn_last_error(). */
+#include "internal.h"
+
+#include <stdio.h>
+#include <string.h>
+
+static _Thread_local char last_error[2048];
+
+hn_status hn_error(hn_status status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(last_error, sizeof last_error, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+void hn_error_clear(void) { last_error[0] = '\0'; }
+
+const char *hn_last_error(void) { return last_error; }
+
+const char *hn_version(void) { return HN_VERSION; }
+
+void hn_path_resolve(char *out, size_t outlen, const char *base, const char *rel)
+{
+    if (rel[0] == '/' || !base || !strchr(base, '/')) {
+        snprintf(out, outlen, "%s", rel);
+        return;
+    }
+    int dirlen = (int)(strrchr(base, '/') - base);
+    snprintf(out, outlen, "%.*s/%s", dirlen, base, rel);
+}

@@ -1,0 +1,167 @@
+/*
+ * headneck.h - the public C API of headneck, a multi-body head-neck model for
+ * rear-impact (whiplash) simulation (SPEC.md).
+ *
+ * The API follows two patterns (STYLE.md):
+ *  - MuJoCo's model/data split: an hn_model is loaded and validated once
+ *    from a model file and never changes afterwards; one model may serve many
+ *    simulations, also from several threads at once. Everything that changes
+ *    during a run lives in an hn_sim.
+ *  - SUNDIALS' opaque handles: create, configure with small setters, run,
+ *    read results, free. Every function returns an hn_status (HN_OK = 0,
+ *    negative on error); hn_last_error() then says what went wrong and where
+ *    (file:line: field: what was expected).
+ *
+ * Units: SI inside the library. Channel names of outputs carry their unit
+ * (head_x_mm). Signs: see SPEC.md section 1. Outputs use the sled frame S
+ * (x forward, z down, rotation about y positive = rearward/extension).
+ */
+#ifndef HEADNECK_H
+#define HEADNECK_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Status codes. HN_OK is 0; every error is negative. */
+typedef enum hn_status {
+    HN_OK = 0,
+    HN_ERR_IO = -1,      /* a file could not be read or written */
+    HN_ERR_PARSE = -2,   /* a file is not well-formed (YAML/CSV syntax) */
+    HN_ERR_INVALID = -3, /* a value is missing, unknown, out of range or inconsistent */
+    HN_ERR_ARG = -4,     /* a bad argument to an API function */
+    HN_ERR_SOLVER = -5,  /* the integrator failed */
+    HN_ERR_POSTURE = -6, /* the settling run could not reach the initial posture */
+    HN_ERR_NOMEM = -7    /* out of memory */
+} hn_status;
+
+/* The message of the last error on the calling thread ("" if none). */
+const char *hn_last_error(void);
+
+/* The library's version, "MAJOR.MINOR.PATCH". */
+const char *hn_version(void);
+
+/* ---------------------------------------------------------------------------
+ * Model: immutable after hn_model_load.
+ * ------------------------------------------------------------------------- */
+typedef struct hn_model hn_model;
+
+/* Load and validate a model file (YAML, e.g. models/female35.yaml). */
+hn_status hn_model_load(const char *path, hn_model **out);
+void hn_model_free(hn_model *model);
+
+const char *hn_model_name(const hn_model *model);     /* e.g. "female35" */
+const char *hn_model_path(const hn_model *model);     /* the file it came from */
+int hn_model_body_count(const hn_model *model);       /* moving bodies: C7..C1, head */
+int hn_model_joint_count(const hn_model *model);      /* = body count */
+const char *hn_model_joint_name(const hn_model *model, int joint); /* "c7t1" .. "c0c1" */
+int hn_model_case_count(const hn_model *model);
+/* Case numbers as written in the model file (1..5 for female35). */
+int hn_model_case_number(const hn_model *model, int index);
+/* The default load case file named by the model (resolved path), or NULL. */
+const char *hn_model_default_loadcase(const hn_model *model);
+
+/* Spring torque of a joint, N·m, at angle_rad from the neutral posture, in the
+ * model frame's sign (flexion positive), for a stiffness scale (SPEC §4):
+ * s·M_male(θ) plus the range-of-motion stop. */
+double hn_model_spring_torque(const hn_model *model, double stiffness_scale, double angle_rad);
+/* Damping coefficient c(t), N·m·s/rad, of a case at time t_s (SPEC §4). */
+hn_status hn_model_damping(const hn_model *model, int case_number, double t_s, double *c);
+
+/* ---------------------------------------------------------------------------
+ * Load case: input motion, initial velocity, rails, posture rule, damping rule.
+ * ------------------------------------------------------------------------- */
+typedef struct hn_loadcase hn_loadcase;
+
+hn_status hn_loadcase_load(const char *path, hn_loadcase **out);
+void hn_loadcase_free(hn_loadcase *lc);
+const char *hn_loadcase_name(const hn_loadcase *lc);
+const char *hn_loadcase_input_path(const hn_loadcase *lc);     /* resolved path */
+const char *hn_loadcase_corridors_path(const hn_loadcase *lc); /* resolved, or NULL */
+/* Non-zero when the load case's input or corridors are synthetic. */
+int hn_loadcase_is_synthetic(const hn_loadcase *lc);
+
+/* ---------------------------------------------------------------------------
+ * Input: measured T1 motion and sled pulse (SPEC §7), from a CSV file.
+ * ------------------------------------------------------------------------- */
+typedef struct hn_input hn_input;
+
+hn_status hn_input_load(const char *path, hn_input **out);
+void hn_input_free(hn_input *input);
+double hn_input_duration_s(const hn_input *input); /* last sample time */
+const char *hn_input_path(const hn_input *input);
+int hn_input_is_synthetic(const hn_input *input);   /* the file says "synthetic" */
+
+/* ---------------------------------------------------------------------------
+ * Simulation: state, options and outputs of one run of one case.
+ * ------------------------------------------------------------------------- */
+typedef struct hn_sim hn_sim;
+
+typedef enum hn_integrator {
+    HN_INTEGRATOR_CVODE = 0, /* SUNDIALS CVODE, BDF + dense direct solver (production) */
+    HN_INTEGRATOR_RKM = 1    /* Simbody RungeKuttaMerson (explicit; cross-check) */
+} hn_integrator;
+
+/* Create a simulation of case_number of the model (the model must outlive
+ * the sim). The load case defaults to the model's default load case. */
+hn_status hn_sim_create(const hn_model *model, int case_number, hn_sim **out);
+void hn_sim_free(hn_sim *sim);
+
+/* Setters (each returns HN_ERR_ARG on an out-of-range value). */
+hn_status hn_sim_set_loadcase(hn_sim *sim, const hn_loadcase *lc); /* not owned */
+hn_status hn_sim_set_input(hn_sim *sim, const hn_input *input);    /* overrides the load case's */
+hn_status hn_sim_set_duration(hn_sim *sim, double duration_s);     /* default 0.250 s */
+hn_status hn_sim_set_output_interval(hn_sim *sim, double dt_s);    /* default 0.001 s */
+hn_status hn_sim_set_integrator(hn_sim *sim, hn_integrator integrator);
+hn_status hn_sim_set_tolerances(hn_sim *sim, double rtol, double atol); /* default 1e-8, 1e-10 */
+hn_status hn_sim_set_gravity(hn_sim *sim, double g_mps2);          /* default: the model's */
+/* Multiply every damping coefficient by factor (0 switches damping off). */
+hn_status hn_sim_set_damping_factor(hn_sim *sim, double factor);
+/* Replace the case's damping function by the constant c (N·m·s/rad); a
+ * negative value restores the case's function. */
+hn_status hn_sim_set_damping_constant(hn_sim *sim, double c);
+/* Replace the case's stiffness scale (SPEC §4 s). */
+hn_status hn_sim_set_stiffness_scale(hn_sim *sim, double scale);
+/* Replace the initial posture: joint angles (rad, flexion positive, from the
+ * neutral posture) and joint rates (rad/s), bottom joint first; the settling
+ * run is skipped. NULL rates mean zero. */
+hn_status hn_sim_set_initial_joints(hn_sim *sim, const double *angle_rad, const double *rate_rad_s);
+/* Progress: called every output row with the simulated time; return non-zero to abort. */
+typedef int (*hn_progress_fn)(double t_s, double duration_s, void *user_data);
+hn_status hn_sim_set_progress(hn_sim *sim, hn_progress_fn fn, void *user_data);
+
+/* Settle (if the load case asks) and integrate over [0, duration]. */
+hn_status hn_sim_run(hn_sim *sim);
+
+/* Results (valid after a successful hn_sim_run). */
+size_t hn_sim_row_count(const hn_sim *sim);
+int hn_sim_channel_count(const hn_sim *sim);
+const char *hn_sim_channel_name(const hn_sim *sim, int channel);
+/* A column of outputs (row_count values) by name, or NULL if no such channel. */
+const double *hn_sim_channel(const hn_sim *sim, const char *name);
+/* Initial joint angles that the settling run found (rad, flexion positive). */
+hn_status hn_sim_initial_joints(const hn_sim *sim, double *angle_rad, int n);
+/* Write every channel as CSV (via a temporary file, renamed on success). */
+hn_status hn_sim_write_csv(const hn_sim *sim, const char *path);
+
+typedef struct hn_sim_stats {
+    long steps;          /* integrator steps over [0, duration] */
+    long rhs_evals;      /* right-hand side (state derivative) evaluations */
+    long jac_evals;      /* Jacobian evaluations (CVODE only) */
+    long settle_steps;   /* integrator steps of the settling run */
+    double settle_time_s;/* simulated time the settling run took to reach the posture */
+    double wall_s;       /* wall-clock time of hn_sim_run */
+} hn_sim_stats;
+hn_status hn_sim_stats_get(const hn_sim *sim, hn_sim_stats *stats);
+
+/* Total mechanical energy (kinetic + spring potential + gravity potential), J,
+ * of the state at output row i. Used by the conservation tests. */
+hn_status hn_sim_energy(const hn_sim *sim, size_t row, double *energy_J);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HEADNECK_H */

@@ -1,0 +1,108 @@
+/* test_csv.c - the CSV table reader: good tables and each kind of bad one. */
+#include "testutil.h"
+#include "csv.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static char dir[256];
+
+static void path_of(char *p, size_t n, const char *name) { snprintf(p, n, "%s/%s", dir, name); }
+
+static void test_reads_table_with_comments(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "good.csv");
+    hn_test_write(p, "# synthetic: made by hand\n# second line\ntime_ms, a_mps2\n0,1.5\n1, -2e-3\n\n2,3\n");
+    hn_table t;
+    assert_int_equal(hn_table_read(p, &t), HN_OK);
+    assert_int_equal(t.ncol, 2);
+    assert_int_equal(t.nrow, 3);
+    assert_string_equal(t.names[1], "a_mps2");
+    assert_near(t.col[1][1], -2e-3, 1e-15);
+    assert_non_null(strstr(t.comments, "synthetic"));
+    assert_int_equal(hn_table_check_increasing(&t, "time_ms"), HN_OK);
+    assert_null(hn_table_require(&t, "nope"));
+    assert_non_null(strstr(hn_last_error(), "nope"));
+    hn_table_free(&t);
+}
+
+static void expect_error(const char *name, const char *text, const char *needle)
+{
+    char p[512];
+    path_of(p, sizeof p, name);
+    hn_test_write(p, text);
+    hn_table t;
+    assert_int_not_equal(hn_table_read(p, &t), HN_OK);
+    const char *msg = hn_last_error();
+    if (!strstr(msg, needle) || !strstr(msg, name))
+        fail_msg("message for %s was '%s', expected it to contain '%s'", name, msg, needle);
+}
+
+static void test_rejects_bad_tables(void **state)
+{
+    (void)state;
+    expect_error("nan.csv", "time_ms,a\n0,1\n1,nan\n", ":3:");
+    expect_error("empty_cell.csv", "time_ms,a\n0,\n", "not a finite number");
+    expect_error("ragged.csv", "time_ms,a\n0,1,2\n", "3 fields, expected 2");
+    expect_error("noheader.csv", "# only a comment\n", "no header");
+    expect_error("nodata.csv", "time_ms,a\n", "no data rows");
+    expect_error("dup.csv", "a,a\n1,2\n", "appears twice");
+    expect_error("text.csv", "time_ms,a\n0,abc\n", "'abc'");
+}
+
+static void test_rejects_nonincreasing_time(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "time.csv");
+    hn_test_write(p, "time_ms,a\n0,1\n1,1\n1,2\n");
+    hn_table t;
+    assert_int_equal(hn_table_read(p, &t), HN_OK);
+    assert_int_equal(hn_table_check_increasing(&t, "time_ms"), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "row 3"));
+    hn_table_free(&t);
+}
+
+static void test_writer_is_atomic(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "out.csv");
+    hn_csv_writer w;
+    assert_int_equal(hn_csv_open(&w, p), HN_OK);
+    fprintf(w.fp, "a\n1\n");
+    assert_false(hn_test_exists(p)); /* not visible until committed */
+    assert_int_equal(hn_csv_commit(&w), HN_OK);
+    assert_true(hn_test_exists(p));
+    assert_int_not_equal(hn_csv_open(&w, "/nonexistent-dir/x.csv"), HN_OK);
+    assert_non_null(strstr(hn_last_error(), "/nonexistent-dir/x.csv"));
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    hn_test_mkdtemp(dir, sizeof dir);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    hn_test_rmdir(dir);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_reads_table_with_comments),
+        cmocka_unit_test(test_rejects_bad_tables),
+        cmocka_unit_test(test_rejects_nonincreasing_time),
+        cmocka_unit_test(test_writer_is_atomic),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
