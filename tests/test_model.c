@@ -1,0 +1,416 @@
+/* test_model.c - loading models/female35.yaml and load case files, and
+ * rejecting each kind of bad file with file:line: field (model.c, loadcase.c). */
+#include "testutil.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define FEMALE35 HN_SOURCE_DIR "/models/female35.yaml"
+#define JARI HN_SOURCE_DIR "/models/loadcases/jari_synthetic.yaml"
+
+static char dir[256];
+static char *female35_text; /* the real model file: the base of every bad variant */
+
+static char *slurp(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    long n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    if (s && fread(s, 1, (size_t)n, fp) != (size_t)n) {
+        free(s);
+        s = NULL;
+    }
+    if (s)
+        s[n] = '\0';
+    fclose(fp);
+    return s;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    hn_test_mkdtemp(dir, sizeof dir);
+    female35_text = slurp(FEMALE35);
+    return female35_text ? 0 : -1;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    hn_test_rmdir(dir);
+    free(female35_text);
+    return 0;
+}
+
+static const hn_param *param(const hn_model *m, const char *name)
+{
+    for (int i = 0; i < m->nparam; i++)
+        if (strcmp(m->params[i].name, name) == 0)
+            return &m->params[i];
+    return NULL;
+}
+
+static void test_female35_loads_in_si(void **state)
+{
+    (void)state;
+    hn_model *m = NULL;
+    if (hn_model_load(FEMALE35, &m) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_string_equal(hn_model_name(m), "female35");
+    assert_int_equal(hn_model_body_count(m), 8);
+    assert_int_equal(hn_model_joint_count(m), 8);
+    assert_string_equal(hn_model_joint_name(m, 0), "c7t1");
+    assert_string_equal(hn_model_joint_name(m, 7), "c0c1");
+    assert_null(hn_model_joint_name(m, 8));
+    assert_string_equal(m->body[6].name, "C1");
+
+    /* head 3.47 kg (P); C1 mass 0.663 · 14.5/101.0 = 0.0951832 kg (D);
+     * C3..C7 0.663 · 14.4/101.0 = 0.0945267 kg */
+    assert_near(m->body[7].mass_kg, 3.47, 1e-12);
+    assert_near(m->body[6].mass_kg, 0.09518, 1e-5);
+    assert_near(m->body[0].mass_kg, 0.0945267, 1e-7);
+    double total = 0.0;
+    for (int k = 0; k < 7; k++)
+        total += m->body[k].mass_kg;
+    assert_near(total, 0.663, 1e-12);
+    /* C1 inertia m(3r² + h²)/12 = 0.0951832 · (3 · 0.0492² + 0.0145²)/12
+     * = 0.0951832 · 0.00747217/12 = 5.9269e-5 kg·m² */
+    assert_near(m->body[6].pitch_inertia_kgm2, 5.9269e-5, 1e-9);
+    assert_near(m->body[6].radius_m, 0.0492, 1e-15);
+    assert_near(m->body[7].pitch_inertia_kgm2, 0.0157, 1e-15);
+    assert_near(m->body[7].com_m[0], 0.012, 1e-15);
+    assert_near(m->body[7].com_m[1], 0.033, 1e-15);
+    /* OC at z = 20 + sqrt(100.1816² - 25²) = 117.012 mm (see test_geometry) */
+    assert_near(m->oc_in_t1_m[1], 0.117012, 1e-6);
+    assert_near(m->t1_accelerometer_m[0], -0.060, 1e-15);
+    assert_near(m->gravity_mps2, 9.81, 1e-15);
+    assert_near(m->rom_flexion_rad, 7.0 * HN_PI / 180.0, 1e-15);
+    assert_near(m->rom_extension_rad, -7.5 * HN_PI / 180.0, 1e-15);
+    assert_near(m->stop_stiffness_Nm_rad, 50.0 * 180.0 / HN_PI, 1e-9); /* 2864.79 */
+
+    /* cases (SPEC §5) */
+    assert_int_equal(hn_model_case_count(m), 5);
+    for (int i = 0; i < 5; i++)
+        assert_int_equal(hn_model_case_number(m, i), i + 1);
+    assert_near(hn_model_find_case(m, 5)->stiffness_scale, 0.40, 1e-15);
+    assert_near(hn_model_find_case(m, 1)->stiffness_scale, 0.65, 1e-15);
+    assert_near(hn_model_find_case(m, 3)->initial_flexion_rad, 8.0 * HN_PI / 180.0, 1e-15);
+    assert_near(hn_model_find_case(m, 4)->initial_flexion_rad, 0.2792527, 1e-7); /* 16° */
+    assert_null(hn_model_find_case(m, 6));
+
+    /* damping of case 3 (c0 0.3, c_max 2.0, c_late 1.0): flat c0 to 80 ms,
+     * the monotone cubic from (80, 0.3) to (120, 2.0) has zero end slopes, so
+     * at 100 ms (midway) it is exactly (0.3 + 2.0)/2 = 1.15 */
+    double c;
+    assert_int_equal(hn_model_damping(m, 3, 0.0, &c), HN_OK);
+    assert_near(c, 0.3, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 0.060, &c), HN_OK);
+    assert_near(c, 0.3, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 0.100, &c), HN_OK);
+    assert_true(c > 0.3 && c < 2.0);
+    assert_near(c, 1.15, 1e-12);
+    assert_int_equal(hn_model_damping(m, 3, 0.135, &c), HN_OK);
+    assert_near(c, 2.0, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 0.180, &c), HN_OK);
+    assert_near(c, 1.0, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 0.250, &c), HN_OK); /* held afterwards */
+    assert_near(c, 1.0, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 1.0, &c), HN_OK);
+    assert_near(c, 1.0, 1e-15);
+    assert_int_equal(hn_model_damping(m, 9, 0.1, &c), HN_ERR_ARG);
+    /* the five functions differ (SPEC §5): their values at 130 ms are c_max */
+    double seen[5];
+    for (int i = 0; i < 5; i++) {
+        assert_int_equal(hn_model_damping(m, i + 1, 0.130, &seen[i]), HN_OK);
+        for (int j = 0; j < i; j++)
+            assert_true(fabs(seen[i] - seen[j]) > 1e-3);
+        assert_true(hn_model_find_case(m, i + 1)->damping_estimated);
+    }
+
+    /* spring: table point 3.9° → 0.5 N·m, × s = 0.65 → 0.325 N·m; 8° adds
+     * the stop 50 N·m (unscaled) */
+    assert_near(hn_model_spring_torque(m, 0.65, 3.9 * HN_DEG), 0.325, 1e-12);
+    assert_near(hn_model_spring_torque(m, 0.65, -8.0 * HN_DEG), -0.65 * 3.0 - 25.0, 1e-9);
+    assert_near(hn_model_spring_torque(m, 0.65, 0.0), 0.0, 1e-15);
+
+    /* provenance */
+    const hn_param *p = param(m, "head.mass_kg");
+    assert_non_null(p);
+    assert_int_equal(p->tag, 'P');
+    assert_string_equal(p->value, "3.47");
+    assert_non_null(strstr(p->source, "3.47"));
+    assert_int_equal(param(m, "head.pitch_inertia_kgm2")->tag, 'E');
+    assert_int_equal(param(m, "stiffness.table_deg_Nm")->tag, 'E');
+    assert_int_equal(param(m, "cases[4].stiffness_scale")->tag, 'P');
+    assert_int_equal(param(m, "damping_functions[2].c_max_Nms_per_rad")->tag, 'E');
+    assert_string_equal(param(m, "t1.c7t1_joint_mm")->value, "[-25, 20]");
+
+    const char *lc = hn_model_default_loadcase(m);
+    assert_non_null(lc);
+    const char *want = "/models/loadcases/jari_synthetic.yaml";
+    assert_true(strlen(lc) > strlen(want) && strcmp(lc + strlen(lc) - strlen(want), want) == 0);
+    hn_model_free(m);
+}
+
+/* Replace the single occurrence of find in the model text by repl; writes the
+ * variant to dir/name; returns the 1-based line where the edit starts. */
+static int write_variant(const char *base, const char *name, const char *find, const char *repl,
+                         char *path, size_t pathlen)
+{
+    const char *at = strstr(base, find);
+    if (!at)
+        fail_msg("%s: '%s' not found in the base file", name, find);
+    if (strstr(at + 1, find))
+        fail_msg("%s: '%s' occurs more than once in the base file", name, find);
+    size_t n = strlen(base) + strlen(repl) + 1;
+    char *text = malloc(n);
+    assert_non_null(text);
+    snprintf(text, n, "%.*s%s%s", (int)(at - base), base, repl, at + strlen(find));
+    snprintf(path, pathlen, "%s/%s", dir, name);
+    hn_test_write(path, text);
+    free(text);
+    int line = 1;
+    for (const char *p = base; p < at; p++)
+        line += *p == '\n';
+    return line;
+}
+
+typedef struct bad_file {
+    const char *name;   /* file name written */
+    const char *find;   /* text of the good file to replace (must be unique) */
+    const char *repl;   /* replacement */
+    const char *needle; /* must appear in the message (field or reason) */
+    int at_edit;        /* 1: the message must give the line of the edit */
+} bad_file;
+
+static void check_message(const char *name, const char *needle, int line)
+{
+    const char *msg = hn_last_error();
+    const char *f = strstr(msg, name);
+    if (!f || f[strlen(name)] != ':' || !(f[strlen(name) + 1] >= '0' && f[strlen(name) + 1] <= '9'))
+        fail_msg("%s: message '%s' does not start with the file name and a line", name, msg);
+    if (!strstr(msg, needle))
+        fail_msg("%s: message '%s' does not contain '%s'", name, msg, needle);
+    if (line > 0) {
+        char tag[300];
+        snprintf(tag, sizeof tag, "%s:%d:", name, line);
+        if (!strstr(msg, tag))
+            fail_msg("%s: message '%s' does not name line %d", name, msg, line);
+    }
+}
+
+static void test_rejects_bad_models(void **state)
+{
+    (void)state;
+    static const bad_file bad[] = {
+        {"missing_field.yaml", "  mass_kg: 3.47            # P paper: head mass 3.47 kg\n", "",
+         "head.mass_kg: missing", 0},
+        {"typo_key.yaml", "  mass_kg: 3.47 ", "  mas_kg: 3.47 ", "unknown key 'mas_kg'", 1},
+        {"unknown_section.yaml", "gravity_mps2: 9.81 ", "gravity: 9.81 ", "unknown key 'gravity'", 1},
+        {"duplicate_key.yaml", "gravity_mps2: 9.81         # E standard gravity, rounded\n",
+         "gravity_mps2: 9.81         # E standard gravity, rounded\n"
+         "gravity_mps2: 9.80         # E standard gravity, rounded\n",
+         "duplicate key 'gravity_mps2'", 0},
+        {"quoted_number.yaml", "mass_kg: 3.47 ", "mass_kg: \"3.47\" ", "head.mass_kg", 1},
+        {"list_for_number.yaml", "mass_kg: 0.663 ", "mass_kg: [0.663] ", "expected a number", 1},
+        {"nan_number.yaml", "density_g_cm3: 0.91 ", "density_g_cm3: .nan ", "finite number", 1},
+        {"negative_mass.yaml", "mass_kg: 0.663 ", "mass_kg: -0.663 ", "neck.mass_kg", 1},
+        {"zero_height.yaml", "{name: C6, height_mm: 14.4}", "{name: C6, height_mm: 0}",
+         "neck.segments[1].height_mm", 1},
+        {"segment_order.yaml", "{name: C7,", "{name: C1,", "expected 'C7'", 1},
+        {"torque_not_increasing.yaml", "- [5.6, 1.0]", "- [5.6, 0.4]",
+         "stiffness.table_deg_Nm[9]: torque 0.4 N·m does not increase (previous 0.5)", 1},
+        {"angle_not_increasing.yaml", "- [-4.5, -1.0]", "- [-6.0, -1.0]",
+         "stiffness.table_deg_Nm[5]: angle -6 deg does not increase", 1},
+        {"torque_not_through_zero.yaml", "- [0.0, 0.0]", "- [0.0, 0.1]", "(0, 0)", 0},
+        {"table_row_width.yaml", "- [3.9, 0.5]", "- [3.9, 0.5, 1]",
+         "stiffness.table_deg_Nm[8]: expected 2 items", 1},
+        {"rom_sign.yaml", "rom_extension_deg: -7.5 ", "rom_extension_deg: 7.5 ",
+         "stiffness.rom_extension_deg", 1},
+        {"damping_negative.yaml", "c_max_Nms_per_rad: 1.8 ", "c_max_Nms_per_rad: -1.8 ",
+         "damping_functions[0].c_max_Nms_per_rad", 1},
+        {"damping_times.yaml", "peak_ms: 120             # P paper: maximum at 120 ms",
+         "peak_ms: 70             # P paper: maximum at 120 ms", "damping_functions[0].peak_ms", 1},
+        {"damping_missing_param.yaml", "    late_ms: 180             # P paper: falls until 180 ms\n",
+         "", "damping_functions[0].late_ms: missing", 0},
+        {"damping_table_time.yaml",
+         "    c0_Nms_per_rad: 0.3      # E placeholder baseline (SPEC §4)\n"
+         "    c_max_Nms_per_rad: 2.0   # E placeholder (SPEC §4)\n"
+         "    c_late_Nms_per_rad: 1.0  # E placeholder (SPEC §4)\n"
+         "    onset_ms: 80             # P\n    peak_ms: 120             # P\n"
+         "    hold_end_ms: 150         # P\n    late_ms: 180             # P\n",
+         "    table_ms_Nms_per_rad:  # E\n      - [0, 0.3]\n      - [120, 2.0]\n      - [120, 1.0]\n",
+         "damping_functions[2].table_ms_Nms_per_rad[2]: time 120 ms does not increase", 0},
+        {"damping_both_forms.yaml", "    late_ms: 180             # P paper: falls until 180 ms\n",
+         "    late_ms: 180             # P paper: falls until 180 ms\n"
+         "    table_ms_Nms_per_rad: [[0, 0.3], [100, 1.0]]  # E\n",
+         "not both", 0},
+        {"unknown_damping.yaml", "damping_function: 5}", "damping_function: 9}",
+         "no damping function with id 9", 1},
+        {"duplicate_case.yaml", "{number: 4,", "{number: 3,", "case 3 is defined twice", 1},
+        {"scale_range.yaml", "stiffness_scale: 0.40", "stiffness_scale: 7", "cases[4].stiffness_scale", 1},
+        {"flexion_range.yaml", "initial_flexion_deg: 8, stiffness_scale: 0.40",
+         "initial_flexion_deg: 0, stiffness_scale: 0.40", "cases[4].initial_flexion_deg", 1},
+        {"missing_tag.yaml", "  stature_cm: 160          # P paper: 160 cm stature", "  stature_cm: 160",
+         "anthropometry.stature_cm: expected a '# P', '# D' or '# E' provenance comment", 1},
+        {"word_not_tag.yaml", "  stature_cm: 160          # P paper", "  stature_cm: 160          # Paper",
+         "provenance", 1},
+        {"table_without_tag.yaml",
+         "  table_deg_Nm:  # E Nightingale et al. 2007, C4-C5 osteoligamentous average, male; (0, 0) P: M(0) = 0, monotone\n",
+         "  table_deg_Nm:\n", "stiffness.table_deg_Nm[0]: expected a '# P'", 0},
+        {"yaml_syntax.yaml", "cg_from_oc_mm: [12, 33]", "cg_from_oc_mm: [12, 33", "YAML syntax error", 0},
+        {"tab_indent.yaml", "  mass_kg: 3.47 ", "\tmass_kg: 3.47 ", "YAML syntax error", 0},
+        {"short_chord.yaml", "c7t1_joint_mm: [-25, 20]", "c7t1_joint_mm: [-125, 20]", "chord", 0},
+        {"sector_typo.yaml", "arc_sector_deg: 25.96 ", "arc_sector_deg: 259.6 ", "neck.arc_sector_deg", 1},
+        {"string_for_section.yaml", "anthropometry:\n  stature_cm: 160          # P paper: 160 cm stature\n"
+         "  body_mass_kg: 50         # P paper: 50 kg body mass (BMI 20)\n"
+         "  density_g_cm3: 0.91      # P paper: uniform density 0.91 g/cm3\n",
+         "anthropometry: tall\n", "anthropometry: expected a mapping", 1},
+    };
+    const int nbad = (int)(sizeof bad / sizeof bad[0]);
+    assert_true(nbad >= 12);
+    for (int i = 0; i < nbad; i++) {
+        char path[512];
+        int line = write_variant(female35_text, bad[i].name, bad[i].find, bad[i].repl, path,
+                                 sizeof path);
+        hn_model *m = (hn_model *)0x1;
+        hn_status st = hn_model_load(path, &m);
+        if (st == HN_OK)
+            fail_msg("%s: loaded, expected an error", bad[i].name);
+        assert_null(m);
+        check_message(bad[i].name, bad[i].needle, bad[i].at_edit ? line : 0);
+    }
+    /* an unreadable file is an I/O error naming it */
+    hn_model *m;
+    assert_int_equal(hn_model_load("/nonexistent/model.yaml", &m), HN_ERR_IO);
+    assert_non_null(strstr(hn_last_error(), "/nonexistent/model.yaml"));
+    char empty[512];
+    snprintf(empty, sizeof empty, "%s/empty.yaml", dir);
+    hn_test_write(empty, "# nothing here\n");
+    assert_int_equal(hn_model_load(empty, &m), HN_ERR_PARSE);
+}
+
+static void test_damping_table_form(void **state)
+{
+    (void)state;
+    char path[512];
+    write_variant(female35_text, "table_form.yaml",
+                  "    c0_Nms_per_rad: 0.3      # E placeholder baseline (SPEC §4)\n"
+                  "    c_max_Nms_per_rad: 2.0   # E placeholder (SPEC §4)\n"
+                  "    c_late_Nms_per_rad: 1.0  # E placeholder (SPEC §4)\n"
+                  "    onset_ms: 80             # P\n    peak_ms: 120             # P\n"
+                  "    hold_end_ms: 150         # P\n    late_ms: 180             # P\n",
+                  "    table_ms_Nms_per_rad:  # E test table\n      - [0, 0.5]\n"
+                  "      - [100, 1.5]\n      - [200, 1.0]\n",
+                  path, sizeof path);
+    hn_model *m;
+    if (hn_model_load(path, &m) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    double c;
+    /* knots in ms become seconds; after 200 ms c is held at 1.0 */
+    assert_int_equal(hn_model_damping(m, 3, 0.0, &c), HN_OK);
+    assert_near(c, 0.5, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 0.100, &c), HN_OK);
+    assert_near(c, 1.5, 1e-15);
+    assert_int_equal(hn_model_damping(m, 3, 0.150, &c), HN_OK);
+    assert_true(c > 1.0 && c < 1.5);
+    assert_int_equal(hn_model_damping(m, 3, 0.400, &c), HN_OK);
+    assert_near(c, 1.0, 1e-15);
+    assert_true(hn_model_find_case(m, 3)->damping_estimated);
+    assert_int_equal(param(m, "damping_functions[2].table_ms_Nms_per_rad")->tag, 'E');
+    hn_model_free(m);
+}
+
+/* ---- load cases ---------------------------------------------------------- */
+
+static const char *const loadcase_text =
+    "name: test\n"
+    "description: \"a test case\"\n"
+    "input: inputs/t1.csv\n"
+    "sled_initial_velocity_kmh: 7.9\n"
+    "rail_angle_deg: 10\n"
+    "posture: settle\n"
+    "damping: case\n"
+    "corridors: corridors/c.csv\n"
+    "synthetic: true\n";
+
+static void test_jari_loadcase_loads(void **state)
+{
+    (void)state;
+    hn_loadcase *lc;
+    if (hn_loadcase_load(JARI, &lc) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_string_equal(hn_loadcase_name(lc), "jari_synthetic");
+    const char *want = "/models/loadcases/../inputs/jari_synthetic_t1.csv";
+    const char *in = hn_loadcase_input_path(lc);
+    assert_true(strlen(in) > strlen(want) && strcmp(in + strlen(in) - strlen(want), want) == 0);
+    assert_near(lc->initial_speed_mps, 7.9 / 3.6, 1e-15); /* 2.1944 m/s */
+    assert_near(lc->rail_angle_rad, 0.17453293, 1e-8);    /* 10° */
+    assert_int_equal(lc->posture, HN_POSTURE_SETTLE);
+    assert_int_equal(lc->damping, HN_DAMPING_CASE);
+    assert_true(hn_loadcase_is_synthetic(lc));
+    assert_null(hn_loadcase_corridors_path(lc));
+    hn_loadcase_free(lc);
+
+    char path[512];
+    write_variant(loadcase_text, "good_lc.yaml", "posture: settle", "posture: neutral", path,
+                  sizeof path);
+    assert_int_equal(hn_loadcase_load(path, &lc), HN_OK);
+    assert_int_equal(lc->posture, HN_POSTURE_NEUTRAL);
+    char expect[600];
+    snprintf(expect, sizeof expect, "%s/corridors/c.csv", dir);
+    assert_string_equal(hn_loadcase_corridors_path(lc), expect);
+    snprintf(expect, sizeof expect, "%s/inputs/t1.csv", dir);
+    assert_string_equal(hn_loadcase_input_path(lc), expect);
+    hn_loadcase_free(lc);
+}
+
+static void test_rejects_bad_loadcases(void **state)
+{
+    (void)state;
+    static const bad_file bad[] = {
+        {"lc_typo.yaml", "synthetic: true", "synthetc: true", "unknown key 'synthetc'", 1},
+        {"lc_missing_input.yaml", "input: inputs/t1.csv\n", "", "input: missing", 0},
+        {"lc_negative_speed.yaml", "kmh: 7.9", "kmh: -7.9", "sled_initial_velocity_kmh", 1},
+        {"lc_speed_type.yaml", "kmh: 7.9", "kmh: fast", "sled_initial_velocity_kmh: expected a finite number", 1},
+        {"lc_rail_angle.yaml", "rail_angle_deg: 10", "rail_angle_deg: 50", "rail_angle_deg", 1},
+        {"lc_posture.yaml", "posture: settle", "posture: sit", "expected 'settle' or 'neutral', got 'sit'", 1},
+        {"lc_damping.yaml", "damping: case", "damping: none", "expected 'case' or 'passive'", 1},
+        {"lc_synthetic.yaml", "synthetic: true", "synthetic: yes", "true or false", 1},
+        {"lc_duplicate.yaml", "rail_angle_deg: 10\n", "rail_angle_deg: 10\nrail_angle_deg: 12\n",
+         "duplicate key 'rail_angle_deg'", 0},
+        {"lc_syntax.yaml", "name: test\n", "name: [test\n", "YAML syntax error", 0},
+        {"lc_input_list.yaml", "input: inputs/t1.csv", "input: [a, b]", "input: expected a string", 1},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char path[512];
+        int line = write_variant(loadcase_text, bad[i].name, bad[i].find, bad[i].repl, path,
+                                 sizeof path);
+        hn_loadcase *lc = (hn_loadcase *)0x1;
+        if (hn_loadcase_load(path, &lc) == HN_OK)
+            fail_msg("%s: loaded, expected an error", bad[i].name);
+        assert_null(lc);
+        check_message(bad[i].name, bad[i].needle, bad[i].at_edit ? line : 0);
+    }
+    hn_loadcase *lc;
+    assert_int_equal(hn_loadcase_load("/nonexistent/lc.yaml", &lc), HN_ERR_IO);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_female35_loads_in_si),
+        cmocka_unit_test(test_rejects_bad_models),
+        cmocka_unit_test(test_damping_table_form),
+        cmocka_unit_test(test_jari_loadcase_loads),
+        cmocka_unit_test(test_rejects_bad_loadcases),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
