@@ -40,7 +40,7 @@ void hn_curve_free(hn_curve *c)
 
 static void fritsch_carlson_slopes(int n, const double *x, const double *y, double *d)
 {
-    /* delta_k kept in d temporarily would alias; recompute secants on the fly. */
+    /* secants are recomputed where needed rather than stored */
 #define SECANT(k) ((y[(k) + 1] - y[(k)]) / (x[(k) + 1] - x[(k)]))
     d[0] = SECANT(0);
     d[n - 1] = SECANT(n - 2);

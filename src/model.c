@@ -104,7 +104,7 @@ static hn_status range_error(loader *L, const yaml_node_t *map, const char *pref
                     hn_yaml_line(n ? n : map), field, expected, v);
 }
 
-/* A physical number that must lie in (lo, hi] or [lo, hi] etc.: checked on the raw value. */
+/* A physical number that must be > 0 (message quotes the value as written). */
 static hn_status phys_positive(loader *L, const yaml_node_t *map, const char *prefix,
                                const char *key, double unit, double *v)
 {
