@@ -1,9 +1,89 @@
-/* cmd_simulate.c - `headneck simulate` (work in progress: being written). */
+/* cmd_simulate.c - `headneck simulate`: run one case and write its CSV. */
+#include "args.h"
 #include "cli.h"
+#include "runopts.h"
+
 #include <stdio.h>
+#include <string.h>
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: headneck simulate MODEL.yaml --case N [--out FILE.csv] [options]\n"
+            "\n"
+            "Runs one validation case of the model (settling to the case's initial\n"
+            "posture first, if the load case asks) and writes one row per output\n"
+            "interval (SPEC §8) to FILE.csv (default: case<N>.csv).\n"
+            "\n"
+            "options:\n"
+            "  --case N               the case number (1..5 for female35)\n"
+            "  --out FILE.csv         output file (written via a temporary file)\n" HN_RUN_OPTIONS_HELP
+            "  --help                 this text\n"
+            "\n"
+            "example: headneck simulate models/female35.yaml --case 3 --out case3.csv\n");
+}
+
 int hn_cli_simulate(int argc, char **argv)
 {
-    (void)argc; (void)argv;
-    fprintf(stderr, "headneck simulate: not implemented yet\n");
-    return 1;
+    const char *model_path = NULL, *out = NULL;
+    int case_number = 0, have_case = 0;
+    hn_run_options o;
+    hn_run_options_default(&o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v;
+        int r = hn_run_options_parse(&o, "simulate", argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "--case")) {
+            if (!(v = hn_arg_value("simulate", argc, argv, &i)) ||
+                !hn_arg_int("simulate", a, v, &case_number))
+                return 2;
+            have_case = 1;
+        } else if (!strcmp(a, "--out")) {
+            if (!(out = hn_arg_value("simulate", argc, argv, &i)))
+                return 2;
+        } else if (a[0] == '-') {
+            fprintf(stderr, "headneck simulate: unknown option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        } else if (!model_path) {
+            model_path = a;
+        } else {
+            fprintf(stderr, "headneck simulate: unexpected argument '%s'\n", a);
+            return 2;
+        }
+    }
+    if (!model_path || !have_case) {
+        fprintf(stderr, "headneck simulate: %s\n", !model_path ? "no model file given" : "no --case given");
+        usage(stderr);
+        return 2;
+    }
+    char default_out[64];
+    if (!out) {
+        snprintf(default_out, sizeof default_out, "case%d.csv", case_number);
+        out = default_out;
+    }
+    hn_run_context ctx;
+    if (!hn_run_context_open(&ctx, "simulate", model_path, &o))
+        return 1;
+    hn_sim *sim = hn_run_case(&ctx, case_number, &o, "simulate");
+    int rc = 1;
+    if (sim) {
+        if (hn_sim_write_csv(sim, out) != HN_OK)
+            fprintf(stderr, "headneck simulate: %s\n", hn_last_error());
+        else {
+            rc = 0;
+            if (!o.quiet)
+                fprintf(stderr, "  wrote %s (%zu rows, %d channels)\n", out, hn_sim_row_count(sim),
+                        hn_sim_channel_count(sim));
+        }
+    }
+    hn_sim_free(sim);
+    hn_run_context_close(&ctx);
+    return rc;
 }

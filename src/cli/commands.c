@@ -5,5 +5,6 @@
 
 const hn_cli_command hn_cli_commands[] = {
     {"simulate", hn_cli_simulate},
+    {"synth-input", hn_cli_synth_input},
     {NULL, NULL},
 };

@@ -12,6 +12,7 @@ static void usage(FILE *fp)
             "\n"
             "commands:\n"
             "  simulate MODEL.yaml --case N [--out FILE.csv]   run one case (see 'headneck simulate --help')\n"
+            "  synth-input MODEL.yaml --out FILE.csv           write the synthetic JARI-like input\n"
             "  version                                         print the version\n"
             "\n"
             "'headneck COMMAND --help' describes each command's options.\n");

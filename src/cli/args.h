@@ -1,0 +1,12 @@
+/* args.h - option parsing helpers shared by the subcommands. */
+#ifndef HN_CLI_ARGS_H
+#define HN_CLI_ARGS_H
+
+/* Parse a number for option `opt`; on failure print "headneck CMD: --opt:
+ * 'val' is not a number" and return 0. */
+int hn_arg_double(const char *cmd, const char *opt, const char *val, double *out);
+int hn_arg_int(const char *cmd, const char *opt, const char *val, int *out);
+/* The value after option argv[*i] (advancing *i), or NULL with a message. */
+const char *hn_arg_value(const char *cmd, int argc, char **argv, int *i);
+
+#endif

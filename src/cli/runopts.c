@@ -1,0 +1,135 @@
+/* runopts.c - shared run options and running one case (see runopts.h). */
+#include "runopts.h"
+#include "args.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+void hn_run_options_default(hn_run_options *o)
+{
+    memset(o, 0, sizeof *o);
+    o->duration_ms = 250.0;
+    o->dt_ms = 1.0;
+    o->integrator = HN_INTEGRATOR_CVODE;
+    o->rtol = 1e-8;
+    o->atol = 1e-10;
+}
+
+int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **argv, int *i)
+{
+    const char *a = argv[*i], *v;
+    if (!strcmp(a, "--quiet")) {
+        o->quiet = 1;
+        return 1;
+    }
+    static const char *const with_value[] = {"--loadcase", "--input", "--duration-ms", "--dt-ms",
+                                             "--integrator", "--rtol", "--atol"};
+    int known = 0;
+    for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
+        known |= !strcmp(a, with_value[k]);
+    if (!known)
+        return 0;
+    if (!(v = hn_arg_value(cmd, argc, argv, i)))
+        return -1;
+    if (!strcmp(a, "--loadcase"))
+        o->loadcase_path = v;
+    else if (!strcmp(a, "--input"))
+        o->input_path = v;
+    else if (!strcmp(a, "--duration-ms"))
+        return hn_arg_double(cmd, a, v, &o->duration_ms) ? 1 : -1;
+    else if (!strcmp(a, "--dt-ms"))
+        return hn_arg_double(cmd, a, v, &o->dt_ms) ? 1 : -1;
+    else if (!strcmp(a, "--rtol"))
+        return hn_arg_double(cmd, a, v, &o->rtol) ? 1 : -1;
+    else if (!strcmp(a, "--atol"))
+        return hn_arg_double(cmd, a, v, &o->atol) ? 1 : -1;
+    else if (!strcmp(v, "cvode"))
+        o->integrator = HN_INTEGRATOR_CVODE;
+    else if (!strcmp(v, "rkm"))
+        o->integrator = HN_INTEGRATOR_RKM;
+    else {
+        fprintf(stderr, "headneck %s: --integrator: '%s' (expected cvode or rkm)\n", cmd, v);
+        return -1;
+    }
+    return 1;
+}
+
+int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
+                        const hn_run_options *o)
+{
+    memset(ctx, 0, sizeof *ctx);
+    if (hn_model_load(model_path, &ctx->model) != HN_OK ||
+        (o->loadcase_path && hn_loadcase_load(o->loadcase_path, &ctx->loadcase) != HN_OK) ||
+        (o->input_path && hn_input_load(o->input_path, &ctx->input) != HN_OK)) {
+        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+        hn_run_context_close(ctx);
+        return 0;
+    }
+    return 1;
+}
+
+void hn_run_context_close(hn_run_context *ctx)
+{
+    hn_input_free(ctx->input);
+    hn_loadcase_free(ctx->loadcase);
+    hn_model_free(ctx->model);
+    memset(ctx, 0, sizeof *ctx);
+}
+
+typedef struct progress {
+    int tty, last_decile, case_number;
+} progress;
+
+static int show_progress(double t, double duration, void *data)
+{
+    progress *p = data;
+    int decile = (int)floor(10.0 * t / duration + 1e-9);
+    if (decile != p->last_decile) {
+        p->last_decile = decile;
+        fprintf(stderr, p->tty ? "\r  case %d: %5.1f / %.0f ms" : "  case %d: %.1f / %.0f ms\n",
+                p->case_number, t * 1e3, duration * 1e3);
+        if (p->tty && decile >= 10)
+            fputc('\n', stderr);
+    }
+    return 0;
+}
+
+hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_options *o,
+                    const char *cmd)
+{
+    hn_sim *sim = NULL;
+    progress pr = {isatty(2), -1, case_number};
+    if (hn_sim_create(ctx->model, case_number, &sim) != HN_OK ||
+        (ctx->loadcase && hn_sim_set_loadcase(sim, ctx->loadcase) != HN_OK) ||
+        (ctx->input && hn_sim_set_input(sim, ctx->input) != HN_OK) ||
+        hn_sim_set_duration(sim, o->duration_ms * 1e-3) != HN_OK ||
+        hn_sim_set_output_interval(sim, o->dt_ms * 1e-3) != HN_OK ||
+        hn_sim_set_integrator(sim, o->integrator) != HN_OK ||
+        hn_sim_set_tolerances(sim, o->rtol, o->atol) != HN_OK ||
+        (!o->quiet && hn_sim_set_progress(sim, show_progress, &pr) != HN_OK) ||
+        hn_sim_run(sim) != HN_OK) {
+        if (pr.tty && pr.last_decile >= 0 && pr.last_decile < 10)
+            fputc('\n', stderr);
+        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+        hn_sim_free(sim);
+        return NULL;
+    }
+    hn_sim_stats st;
+    hn_sim_stats_get(sim, &st);
+    const double *rel = hn_sim_channel(sim, "head_rel_t1_deg");
+    const double *t = hn_sim_channel(sim, "time_ms");
+    size_t n = hn_sim_row_count(sim), imax = 0;
+    for (size_t i = 1; i < n; i++)
+        if (fabs(rel[i]) > fabs(rel[imax]))
+            imax = i;
+    if (!o->quiet)
+        fprintf(stderr,
+                "  case %d: %.0f ms simulated in %.3f s wall, %ld %s steps (settling: %ld steps, "
+                "%.1f ms); peak head angle rel. T1 %.2f deg at %.0f ms\n",
+                case_number, o->duration_ms, st.wall_s, st.steps,
+                o->integrator == HN_INTEGRATOR_CVODE ? "CVODE" : "RKM", st.settle_steps,
+                st.settle_time_s * 1e3, rel[imax], t[imax]);
+    return sim;
+}

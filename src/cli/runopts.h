@@ -1,0 +1,50 @@
+/* runopts.h - the options every command that runs the model shares
+ * (simulate, validate, report), and running one case with them. */
+#ifndef HN_CLI_RUNOPTS_H
+#define HN_CLI_RUNOPTS_H
+
+#include "headneck.h"
+
+typedef struct hn_run_options {
+    const char *loadcase_path; /* NULL: the model's default load case */
+    const char *input_path;    /* NULL: the load case's input */
+    double duration_ms;        /* 250 */
+    double dt_ms;              /* 1 */
+    hn_integrator integrator;  /* CVODE */
+    double rtol, atol;         /* 1e-8, 1e-10 */
+    int quiet;                 /* no progress output */
+} hn_run_options;
+
+#define HN_RUN_OPTIONS_HELP                                                              \
+    "  --loadcase FILE        load case (input, initial velocity, rails, posture, damping);\n" \
+    "                         default: the model's default_loadcase\n"                     \
+    "  --input FILE           T1 input CSV, overriding the load case's\n"                 \
+    "  --duration-ms MS       simulated time (default 250)\n"                             \
+    "  --dt-ms MS             output interval (default 1)\n"                              \
+    "  --integrator NAME      cvode (BDF, default) or rkm (Simbody RungeKuttaMerson)\n"  \
+    "  --rtol R, --atol A     integrator tolerances (default 1e-8, 1e-10)\n"              \
+    "  --quiet                no progress output\n"
+
+void hn_run_options_default(hn_run_options *o);
+/* If argv[*i] is one of the shared options, parse it (advancing *i) and
+ * return 1; return 0 if it is not one; -1 on a bad value (message printed). */
+int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **argv, int *i);
+
+/* Everything a run needs, loaded once (the model is shared by the cases). */
+typedef struct hn_run_context {
+    hn_model *model;
+    hn_loadcase *loadcase; /* NULL: the model's default */
+    hn_input *input;       /* NULL: the load case's */
+} hn_run_context;
+
+/* Load the model and the options' load case and input; prints errors. */
+int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
+                        const hn_run_options *o);
+void hn_run_context_close(hn_run_context *ctx);
+
+/* Run one case with progress on stderr and a one-line summary; returns the
+ * finished simulation or NULL (message printed). */
+hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_options *o,
+                    const char *cmd);
+
+#endif

@@ -1,0 +1,59 @@
+/*
+ * ode.h - the implicit integrator behind a narrow interface (internal).
+ *
+ * SUNDIALS CVODE (BDF, Newton iteration, dense direct linear solver with
+ * a difference-quotient Jacobian) over y' = f(t, y). SPEC §13: the neck is
+ * stiff (light vertebrae, high damping), so explicit methods are
+ * stability-limited; BDF is the production choice.
+ */
+#ifndef HN_ODE_H
+#define HN_ODE_H
+
+#include "headneck.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* y' = f(t, y); return 0 ok, > 0 recoverable (CVODE retries with a smaller
+ * step), < 0 fatal (the SUNDIALS convention). */
+typedef int (*hn_rhs_fn)(double t, const double *y, double *ydot, void *user_data);
+/* Root function g(t, y): the integration stops where it changes sign. */
+typedef double (*hn_root_fn)(double t, const double *y, void *user_data);
+/* Called at every output time; return HN_OK to go on. */
+typedef hn_status (*hn_output_fn)(double t, const double *y, void *user_data);
+
+typedef struct hn_ode {
+    int n;              /* state size */
+    hn_rhs_fn rhs;
+    void *user_data;    /* passed to rhs, root and output */
+    double rtol, atol;  /* CVODE's scalar tolerances */
+    double max_step;    /* s; 0 = none */
+} hn_ode;
+
+typedef struct hn_ode_stats {
+    long steps, rhs_evals, jac_evals, restarts;
+} hn_ode_stats;
+
+/* Integrate from (t0, y) and call out() at t0 + k·dt for k = 0..nout-1.
+ * The integrator is stopped and restarted at every breakpoint inside the
+ * interval (times where a derivative of f jumps: SPEC §13). y ends at the
+ * last output. */
+hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long nout,
+                     const double *breakpoints, int nbreak, hn_output_fn out,
+                     hn_ode_stats *stats);
+
+/* Integrate from (t0, y) until g changes sign (found by CVODE's root
+ * finding, to round-off) or t_max. On return y and *t_end hold the state
+ * there; *found is 1 if the root was reached. Also stops early, with
+ * *found = 0, when every |y[k]| for k in [rest_from, n) stays below
+ * rest_tol for rest_time s (the system has come to rest). */
+hn_status hn_ode_until_root(const hn_ode *ode, double t0, double *y, hn_root_fn g,
+                            double t_max, int rest_from, double rest_tol, double rest_time,
+                            double *t_end, int *found, hn_ode_stats *stats);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

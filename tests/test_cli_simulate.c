@@ -1,0 +1,152 @@
+/*
+ * test_cli_simulate.c - `headneck simulate` from the outside: every case of
+ * female35 runs and writes the SPEC §8 columns; bad inputs and bad options
+ * give a non-zero exit, a message naming the file and line or field, and
+ * leave no output file behind.
+ */
+#include "testutil.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char dir[256];
+static char out[64 * 1024];
+
+static const char *HEADER_START =
+    "time_ms,t1_x_mm,t1_z_mm,t1_theta_deg,head_x_mm,head_z_mm,head_theta_deg,head_rel_t1_deg,";
+
+static void test_every_case_runs_and_writes_the_csv(void **state)
+{
+    (void)state;
+    for (int c = 1; c <= 5; c++) {
+        char csv[512];
+        snprintf(csv, sizeof csv, "%s/case%d.csv", dir, c);
+        int rc = hn_test_run(out, sizeof out, "%s simulate models/female35.yaml --case %d --out %s",
+                             HN_CLI, c, csv);
+        if (rc != 0)
+            fail_msg("case %d: exit %d: %s", c, rc, out);
+        assert_non_null(strstr(out, "peak head angle rel. T1")); /* the summary line */
+        FILE *fp = fopen(csv, "r");
+        assert_non_null(fp);
+        char line[8192];
+        assert_non_null(fgets(line, sizeof line, fp));
+        assert_int_equal(strncmp(line, HEADER_START, strlen(HEADER_START)), 0);
+        for (const char *col = "c0c1_deg"; col; col = NULL)
+            assert_non_null(strstr(line, col));
+        assert_non_null(strstr(line, "c7t1_deg"));
+        assert_non_null(strstr(line, "oc_fx_N"));
+        int rows = 0;
+        while (fgets(line, sizeof line, fp))
+            rows++;
+        fclose(fp);
+        assert_int_equal(rows, 251); /* 0..250 ms every 1 ms */
+    }
+}
+
+typedef struct bad_input {
+    const char *name;
+    const char *text;
+    const char *expect; /* in the message */
+} bad_input;
+
+#define HDR "time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2\n"
+
+static const bad_input BAD[] = {
+    {"missing_column.csv", "time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2\n0,0,0,0\n300,0,0,0\n",
+     "missing column 't1_alpha_radps2'"},
+    {"nan.csv", HDR "0,0,0,0,0\n1,nan,0,0,0\n300,0,0,0,0\n", ":3: column 'sled_ax_mps2'"},
+    {"time_back.csv", HDR "0,0,0,0,0\n2,0,0,0,0\n1,0,0,0,0\n300,0,0,0,0\n", "does not increase"},
+    {"too_short.csv", HDR "0,0,0,0,0\n100,0,0,0,0\n", "shorter than the requested duration"},
+    {"late_start.csv", HDR "5,0,0,0,0\n300,0,0,0,0\n", "expected 0"},
+    {"one_row.csv", HDR "0,0,0,0,0\n", "at least two"},
+    {"ragged.csv", HDR "0,0,0,0,0\n1,0,0\n300,0,0,0,0\n", ":3: 3 fields, expected 5"},
+    {"text.csv", HDR "0,0,0,0,0\n1,0,fast,0,0\n", "'fast' is not a finite number"},
+    {"empty.csv", "", "no header"},
+    {"inf.csv", HDR "0,0,0,0,0\n1,0,0,inf,0\n300,0,0,0,0\n", "column 't1_az_mps2'"},
+};
+
+static void test_bad_inputs_are_clear_errors(void **state)
+{
+    (void)state;
+    char sub[512], csv[600];
+    for (size_t i = 0; i < sizeof BAD / sizeof *BAD; i++) {
+        snprintf(sub, sizeof sub, "%s/bad%zu", dir, i);
+        char in[700];
+        int rc = hn_test_run(NULL, 0, "mkdir -p %s", sub);
+        assert_int_equal(rc, 0);
+        snprintf(in, sizeof in, "%s/%s", sub, BAD[i].name);
+        hn_test_write(in, BAD[i].text);
+        snprintf(csv, sizeof csv, "%s/out.csv", sub);
+        rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35.yaml --case 3 --input %s --out %s --quiet",
+                         HN_CLI, in, csv);
+        if (rc == 0 || !strstr(out, BAD[i].expect) || !strstr(out, BAD[i].name))
+            fail_msg("%s: exit %d, message '%s' (expected it to name the file and say '%s')",
+                     BAD[i].name, rc, out, BAD[i].expect);
+        assert_int_equal(hn_test_dir_count(sub), 1); /* only the input: no output, no .tmp */
+    }
+}
+
+typedef struct bad_call {
+    const char *args;
+    int exit_code;
+    const char *expect;
+} bad_call;
+
+static void test_bad_calls(void **state)
+{
+    (void)state;
+    char csv[512];
+    snprintf(csv, sizeof csv, "%s/call.csv", dir);
+    const bad_call calls[] = {
+        {"simulate models/female35.yaml --case 9 --out %s", 1, "no case 9"},
+        {"simulate models/nope.yaml --case 1 --out %s", 1, "models/nope.yaml"},
+        {"simulate models/female35.yaml --case 1 --integrator euler --out %s", 2, "expected cvode or rkm"},
+        {"simulate models/female35.yaml --case x --out %s", 2, "not a whole number"},
+        {"simulate models/female35.yaml --out %s", 2, "no --case"},
+        {"simulate models/female35.yaml --case 1 --rtol 0 --out %s", 1, "rtol"},
+        {"simulate models/female35.yaml --case 1 --bogus --out %s", 2, "unknown option '--bogus'"},
+        {"simulate models/female35.yaml --case 1 --duration-ms 400 --out %s", 1, "shorter than the requested"},
+    };
+    for (size_t i = 0; i < sizeof calls / sizeof *calls; i++) {
+        char args[1024], cmd[1200];
+        snprintf(args, sizeof args, calls[i].args, csv);
+        snprintf(cmd, sizeof cmd, "%s %s --quiet", HN_CLI, args);
+        int rc = hn_test_run(out, sizeof out, "%s", cmd);
+        if (rc != calls[i].exit_code || !strstr(out, calls[i].expect))
+            fail_msg("'%s': exit %d (expected %d), message '%s' (expected '%s')", args, rc,
+                     calls[i].exit_code, out, calls[i].expect);
+        assert_false(hn_test_exists(csv));
+    }
+    /* an unwritable output path: the run happens, the file cannot be written */
+    int rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35.yaml --case 3 --duration-ms 5 --quiet "
+                         "--out /nonexistent-dir/x.csv", HN_CLI);
+    assert_int_equal(rc, 1);
+    assert_non_null(strstr(out, "/nonexistent-dir/x.csv"));
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    hn_test_mkdtemp(dir, sizeof dir);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    hn_test_rmdir(dir);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_every_case_runs_and_writes_the_csv),
+        cmocka_unit_test(test_bad_inputs_are_clear_errors),
+        cmocka_unit_test(test_bad_calls),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}

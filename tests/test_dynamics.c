@@ -1,0 +1,261 @@
+/*
+ * test_dynamics.c - the Simbody system and both integrators against
+ * analytic solutions: a rigid pendulum on one revolute joint (small-angle
+ * period, large-angle period from the complete elliptic integral, energy),
+ * a linear spring-damper joint (closed-form decay), and energy conservation
+ * of the whole female35 neck with gravity and damping off.
+ */
+#include "testutil.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static char dir[256];
+static char rest_input[512]; /* T1 at rest for 3 s */
+
+/* One body hanging from a pin at T1's origin: CG at distance L below it. */
+static void one_body_model(hn_model *m, double mass, double L, double Icg, double k_lin,
+                           double c_const)
+{
+    memset(m, 0, sizeof *m);
+    snprintf(m->path, sizeof m->path, "hand-built");
+    snprintf(m->name, sizeof m->name, "pendulum");
+    m->nbody = 1;
+    hn_body *b = &m->body[0];
+    snprintf(b->name, sizeof b->name, "head");
+    snprintf(b->joint_name, sizeof b->joint_name, "c0c1");
+    b->mass_kg = mass;
+    b->pitch_inertia_kgm2 = Icg;
+    b->com_m[0] = 0.0;
+    b->com_m[1] = -L;
+    /* A linear spring: torque k θ (Fritsch-Carlson reproduces collinear data exactly). */
+    double x[3] = {-1, 0, 1}, y[3] = {-k_lin, 0, k_lin};
+    assert_int_equal(hn_curve_init(&m->spring, x, y, 3), HN_OK);
+    m->rom_flexion_rad = 100.0; /* no stop */
+    m->rom_extension_rad = -100.0;
+    m->gravity_mps2 = 9.81;
+    m->ncase = 1;
+    hn_case *c = &m->cases[0];
+    c->number = 1;
+    c->initial_flexion_rad = 0.1;
+    c->stiffness_scale = 1.0;
+    double tx[2] = {0, 1}, cy[2] = {c_const, c_const};
+    assert_int_equal(hn_curve_init(&c->damping, tx, cy, 2), HN_OK);
+}
+
+static void free_model(hn_model *m)
+{
+    hn_curve_free(&m->spring);
+    for (int i = 0; i < m->ncase; i++)
+        hn_curve_free(&m->cases[i].damping);
+}
+
+static void rest_loadcase(hn_loadcase *lc)
+{
+    memset(lc, 0, sizeof *lc);
+    snprintf(lc->name, sizeof lc->name, "rest");
+    snprintf(lc->input_path, sizeof lc->input_path, "%s", rest_input);
+    lc->posture = HN_POSTURE_NEUTRAL;
+    lc->damping = HN_DAMPING_CASE;
+}
+
+static hn_sim *run(const hn_model *m, const hn_loadcase *lc, hn_integrator integ, double dur,
+                   double dt, double rtol, const double *q0, const double *u0, double g)
+{
+    hn_sim *s;
+    assert_int_equal(hn_sim_create(m, 1, &s), HN_OK);
+    assert_int_equal(hn_sim_set_loadcase(s, lc), HN_OK);
+    assert_int_equal(hn_sim_set_duration(s, dur), HN_OK);
+    assert_int_equal(hn_sim_set_output_interval(s, dt), HN_OK);
+    assert_int_equal(hn_sim_set_integrator(s, integ), HN_OK);
+    assert_int_equal(hn_sim_set_tolerances(s, rtol, rtol * 1e-2), HN_OK);
+    assert_int_equal(hn_sim_set_gravity(s, g), HN_OK);
+    assert_int_equal(hn_sim_set_initial_joints(s, q0, u0), HN_OK);
+    hn_status st = hn_sim_run(s);
+    if (st != HN_OK)
+        fail_msg("run failed: %s", hn_last_error());
+    return s;
+}
+
+/* Mean period from the upward zero crossings of theta (linear interpolation). */
+static double period(const double *t, const double *th, size_t n)
+{
+    double first = -1, last = -1;
+    int count = 0;
+    for (size_t i = 1; i < n; i++)
+        if (th[i - 1] < 0 && th[i] >= 0) {
+            double tc = t[i - 1] + (t[i] - t[i - 1]) * (-th[i - 1]) / (th[i] - th[i - 1]);
+            if (first < 0)
+                first = tc;
+            last = tc;
+            count++;
+        }
+    assert_true(count >= 2);
+    return (last - first) / (count - 1);
+}
+
+/* Complete elliptic integral of the first kind by the arithmetic-geometric mean. */
+static double ellipk(double k)
+{
+    double a = 1.0, b = sqrt(1.0 - k * k);
+    for (int i = 0; i < 30; i++) {
+        double an = 0.5 * (a + b);
+        b = sqrt(a * b);
+        a = an;
+    }
+    return HN_PI / (2.0 * a);
+}
+
+static void pendulum_case(hn_integrator integ)
+{
+    const double m = 2.0, L = 0.3, Icg = 0.01, g = 9.81;
+    const double J = Icg + m * L * L; /* about the pin: 0.19 kg·m² */
+    hn_model model;
+    one_body_model(&model, m, L, Icg, 0.0, 0.0);
+    hn_loadcase lc;
+    rest_loadcase(&lc);
+
+    /* Small angle: T0 = 2π sqrt(J / (m g L)) = 1.6519 s; at 0.01 rad the
+     * amplitude correction (1 + θ0²/16) is 6e-6, below the 1e-4 tolerance. */
+    double q0 = 0.01;
+    hn_sim *s = run(&model, &lc, integ, 2.5, 1e-4, 1e-10, &q0, NULL, g);
+    double T0 = 2 * HN_PI * sqrt(J / (m * g * L));
+    double T = period(hn_sim_channel(s, "time_ms"), hn_sim_channel(s, "c0c1_deg"),
+                      hn_sim_row_count(s)) * 1e-3;
+    assert_near(T / T0, 1.0, 1e-4);
+    hn_sim_free(s);
+
+    /* Large angle, 2.5 rad: T = 4 sqrt(J/(m g L)) K(sin(θ0/2)), and energy conserved. */
+    q0 = 2.5;
+    s = run(&model, &lc, integ, 3.0, 1e-4, 1e-10, &q0, NULL, g);
+    double Tl = 4.0 * sqrt(J / (m * g * L)) * ellipk(sin(q0 / 2));
+    T = period(hn_sim_channel(s, "time_ms"), hn_sim_channel(s, "c0c1_deg"), hn_sim_row_count(s)) *
+        1e-3;
+    assert_near(T / Tl, 1.0, 1e-4);
+    double e0, e, worst = 0;
+    assert_int_equal(hn_sim_energy(s, 0, &e0), HN_OK);
+    for (size_t i = 0; i < hn_sim_row_count(s); i++) {
+        assert_int_equal(hn_sim_energy(s, i, &e), HN_OK);
+        worst = fmax(worst, fabs(e - e0));
+    }
+    /* relative to the swing's energy m g L (1 - cos θ0) = 10.6 J */
+    assert_true(worst / (m * g * L * (1 - cos(q0))) < 1e-6);
+    hn_sim_free(s);
+    free_model(&model);
+}
+
+static void test_pendulum_cvode(void **state)
+{
+    (void)state;
+    pendulum_case(HN_INTEGRATOR_CVODE);
+}
+
+static void test_pendulum_rkm(void **state)
+{
+    (void)state;
+    pendulum_case(HN_INTEGRATOR_RKM);
+}
+
+/* J θ'' + c θ' + k θ = 0 from θ0 at rest: θ = θ0 e^{-ζωt}(cos ω_d t + ζω/ω_d sin ω_d t). */
+static void test_linear_spring_damper_decay(void **state)
+{
+    (void)state;
+    const double m = 1.0, L = 0.1, Icg = 0.001, k = 2.0, c = 0.05;
+    const double J = Icg + m * L * L; /* 0.011 kg·m² */
+    hn_model model;
+    one_body_model(&model, m, L, Icg, k, c);
+    hn_loadcase lc;
+    rest_loadcase(&lc);
+    double q0 = 0.05;
+    for (int integ = 0; integ < 2; integ++) {
+        hn_sim *s = run(&model, &lc, (hn_integrator)integ, 1.0, 1e-3, 1e-10, &q0, NULL, 0.0);
+        double w = sqrt(k / J), zeta = c / (2 * sqrt(k * J)), wd = w * sqrt(1 - zeta * zeta);
+        const double *t = hn_sim_channel(s, "time_ms"), *th = hn_sim_channel(s, "c0c1_deg");
+        for (size_t i = 0; i < hn_sim_row_count(s); i++) {
+            double tt = t[i] * 1e-3;
+            double exact = q0 * exp(-zeta * w * tt) * (cos(wd * tt) + zeta * w / wd * sin(wd * tt));
+            /* the channel is extension positive: -θ_M */
+            assert_near(-th[i] * HN_DEG, exact, 1e-7);
+        }
+        /* and the damper column is -c θ' in the same sign */
+        hn_sim_free(s);
+    }
+    free_model(&model);
+}
+
+/* The whole neck, no gravity, no damping, T1 at rest: kinetic + spring
+ * energy stays constant (to 1e-6 relative over 250 ms). */
+static void test_neck_energy_conserved(void **state)
+{
+    (void)state;
+    hn_model *m;
+    if (hn_model_load("models/female35.yaml", &m) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    hn_loadcase lc;
+    rest_loadcase(&lc);
+    double q0[HN_MAX_BODIES], u0[HN_MAX_BODIES];
+    for (int j = 0; j < m->nbody; j++) {
+        q0[j] = (j % 2 ? -3.0 : 4.0) * HN_DEG;
+        u0[j] = (j % 3 - 1) * 0.5;
+    }
+    for (int integ = 0; integ < 2; integ++) {
+        hn_sim *s;
+        assert_int_equal(hn_sim_create(m, 3, &s), HN_OK);
+        hn_sim_set_loadcase(s, &lc);
+        hn_sim_set_gravity(s, 0.0);
+        hn_sim_set_damping_factor(s, 0.0);
+        hn_sim_set_tolerances(s, 1e-11, 1e-13);
+        hn_sim_set_integrator(s, (hn_integrator)integ);
+        hn_sim_set_initial_joints(s, q0, u0);
+        if (hn_sim_run(s) != HN_OK)
+            fail_msg("%s", hn_last_error());
+        double e0, e, worst = 0;
+        hn_sim_energy(s, 0, &e0);
+        assert_true(e0 > 1e-4);
+        for (size_t i = 0; i < hn_sim_row_count(s); i++) {
+            hn_sim_energy(s, i, &e);
+            worst = fmax(worst, fabs(e - e0) / e0);
+        }
+        print_message("  %s: energy %.6g J, worst relative drift %.2e\n", integ ? "rkm" : "cvode",
+                      e0, worst);
+        assert_true(worst < 1e-6);
+        /* the motion is not trivial: the joints moved */
+        const double *c4 = hn_sim_channel(s, "c4c5_deg");
+        double span = 0;
+        for (size_t i = 0; i < hn_sim_row_count(s); i++)
+            span = fmax(span, fabs(c4[i] - c4[0]));
+        assert_true(span > 0.5);
+        hn_sim_free(s);
+    }
+    hn_model_free(m);
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    hn_test_mkdtemp(dir, sizeof dir);
+    snprintf(rest_input, sizeof rest_input, "%s/rest.csv", dir);
+    hn_test_write(rest_input, "# T1 at rest\ntime_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2\n"
+                              "0,0,0,0,0\n3000,0,0,0,0\n");
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    hn_test_rmdir(dir);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_pendulum_cvode),
+        cmocka_unit_test(test_pendulum_rkm),
+        cmocka_unit_test(test_linear_spring_damper_decay),
+        cmocka_unit_test(test_neck_energy_conserved),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}

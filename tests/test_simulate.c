@@ -1,0 +1,163 @@
+/*
+ * test_simulate.c - female35 end to end: T1 follows the synthetic input
+ * exactly, CVODE and RungeKuttaMerson agree on every case, the settling run
+ * lands exactly on the case's flexion, and an unreachable posture is an error.
+ */
+#include "testutil.h"
+#include "internal.h"
+#include "synthetic.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static hn_model *model;
+
+static hn_sim *run_case(int number, hn_integrator integ, double rtol)
+{
+    hn_sim *s;
+    assert_int_equal(hn_sim_create(model, number, &s), HN_OK);
+    assert_int_equal(hn_sim_set_integrator(s, integ), HN_OK);
+    assert_int_equal(hn_sim_set_tolerances(s, rtol, rtol * 1e-2), HN_OK);
+    if (hn_sim_run(s) != HN_OK)
+        fail_msg("case %d: %s", number, hn_last_error());
+    return s;
+}
+
+/* SPEC §7: the simulator recovers the T1 centre's motion exactly from the
+ * recorded accelerations; compare with the closed form (sled frame S:
+ * z and angles change sign from the model frame). */
+static void test_t1_follows_the_analytic_input(void **state)
+{
+    (void)state;
+    hn_sim *s = run_case(3, HN_INTEGRATOR_CVODE, 1e-8);
+    const double *t = hn_sim_channel(s, "time_ms"), *x = hn_sim_channel(s, "t1_x_mm"),
+                 *z = hn_sim_channel(s, "t1_z_mm"), *th = hn_sim_channel(s, "t1_theta_deg");
+    assert_non_null(x);
+    double worst_mm = 0, worst_deg = 0;
+    for (size_t i = 0; i < hn_sim_row_count(s); i++) {
+        double pos[2], ang;
+        hn_synth_t1_relative(t[i] * 1e-3, pos, NULL, NULL, &ang, NULL, NULL);
+        worst_mm = fmax(worst_mm, fabs(x[i] - pos[0] * 1e3));
+        worst_mm = fmax(worst_mm, fabs(z[i] - (-pos[1] * 1e3)));
+        worst_deg = fmax(worst_deg, fabs(th[i] - (-ang / HN_DEG)));
+    }
+    print_message("  T1 vs analytic: %.2e mm, %.2e deg\n", worst_mm, worst_deg);
+    assert_true(worst_mm < 1e-3);
+    assert_true(worst_deg < 1e-4);
+    /* and the motion is the intended one: 25 mm back, 20 deg extension at the end */
+    size_t last = hn_sim_row_count(s) - 1;
+    assert_near(x[last], -25.0, 1e-3);
+    assert_near(th[last], 20.0, 1e-4);
+    hn_sim_free(s);
+}
+
+static const char *const KINEMATICS_MM[] = {"t1_x_mm", "t1_z_mm", "head_x_mm", "head_z_mm",
+                                            "head_x_rel_t1_mm"};
+
+/* Two different integrators on the same equations, tight tolerances. */
+static void test_cvode_and_rkm_agree_on_all_cases(void **state)
+{
+    (void)state;
+    for (int ci = 0; ci < hn_model_case_count(model); ci++) {
+        int number = hn_model_case_number(model, ci);
+        hn_sim *a = run_case(number, HN_INTEGRATOR_CVODE, 1e-10);
+        hn_sim *b = run_case(number, HN_INTEGRATOR_RKM, 1e-9);
+        double worst_mm = 0, worst_deg = 0;
+        for (int c = 0; c < hn_sim_channel_count(a); c++) {
+            const char *name = hn_sim_channel_name(a, c);
+            size_t len = strlen(name);
+            int is_mm = 0, is_deg = len > 4 && !strcmp(name + len - 4, "_deg");
+            for (size_t k = 0; k < sizeof KINEMATICS_MM / sizeof *KINEMATICS_MM; k++)
+                is_mm |= !strcmp(name, KINEMATICS_MM[k]);
+            if (!is_mm && !is_deg)
+                continue;
+            const double *va = hn_sim_channel(a, name), *vb = hn_sim_channel(b, name);
+            assert_non_null(vb);
+            for (size_t i = 0; i < hn_sim_row_count(a); i++) {
+                double d = fabs(va[i] - vb[i]);
+                if (is_mm)
+                    worst_mm = fmax(worst_mm, d);
+                else
+                    worst_deg = fmax(worst_deg, d);
+            }
+        }
+        print_message("  case %d: |CVODE - RKM| <= %.2e mm, %.2e deg\n", number, worst_mm, worst_deg);
+        assert_true(worst_mm < 0.01);
+        assert_true(worst_deg < 0.001);
+        hn_sim_free(a);
+        hn_sim_free(b);
+    }
+}
+
+/* SPEC §6: the posture is taken where the head's flexion relative to T1
+ * reaches the case's value, found by root finding. */
+static void test_settling_lands_on_the_target(void **state)
+{
+    (void)state;
+    const int cases[] = {3, 1}; /* 8 deg and 16 deg */
+    const double target[] = {8.0, 16.0};
+    for (int k = 0; k < 2; k++) {
+        hn_sim *s;
+        assert_int_equal(hn_sim_create(model, cases[k], &s), HN_OK);
+        hn_sim_set_duration(s, 0.005);
+        if (hn_sim_run(s) != HN_OK)
+            fail_msg("%s", hn_last_error());
+        double q[HN_MAX_BODIES], sum = 0;
+        assert_int_equal(hn_sim_initial_joints(s, q, HN_MAX_BODIES), HN_OK);
+        for (int j = 0; j < model->nbody; j++)
+            sum += q[j];
+        assert_true(q[0] > 1.0 * HN_DEG); /* the fall flexes the lowest joint (C7/T1) most */
+        print_message("  case %d: settled at %.9f deg\n", cases[k], sum / HN_DEG);
+        assert_near(sum / HN_DEG, target[k], 1e-6);
+        hn_sim_stats st;
+        hn_sim_stats_get(s, &st);
+        assert_true(st.settle_time_s > 0.0);
+        hn_sim_free(s);
+    }
+}
+
+/* A neck ten times stiffer comes to rest before 16 deg: a clear error. */
+static void test_unreachable_posture_is_an_error(void **state)
+{
+    (void)state;
+    hn_sim *s;
+    assert_int_equal(hn_sim_create(model, 1, &s), HN_OK);
+    hn_sim_set_stiffness_scale(s, 10.0);
+    hn_sim_set_duration(s, 0.005);
+    assert_int_equal(hn_sim_run(s), HN_ERR_POSTURE);
+    const char *msg = hn_last_error();
+    print_message("  %s\n", msg);
+    assert_non_null(strstr(msg, "came to rest at"));
+    assert_non_null(strstr(msg, "16.0000"));
+    assert_int_equal(hn_sim_row_count(s), 0);
+    hn_sim_free(s);
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    if (hn_model_load("models/female35.yaml", &model) != HN_OK) {
+        print_error("%s\n", hn_last_error());
+        return -1;
+    }
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    hn_model_free(model);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_t1_follows_the_analytic_input),
+        cmocka_unit_test(test_cvode_and_rkm_agree_on_all_cases),
+        cmocka_unit_test(test_settling_lands_on_the_target),
+        cmocka_unit_test(test_unreachable_posture_is_an_error),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
