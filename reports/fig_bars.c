@@ -27,6 +27,7 @@ hn_status hn_fig_bars(cairo_t *cr, double width, double height, const hn_fig_bar
     double range[2] = {fmin(0.0, vmin), fmax(0.0, vmax) * 1.18};
     if (vmax <= 0.0)
         range[0] = vmin * 1.18;
+    ax.y_margin = 0.0; /* bars stand on the axis */
     hn_axes_include_y(&ax, range, 2);
     hn_status st = hn_axes_layout(&ax, cr);
     if (st)

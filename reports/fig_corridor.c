@@ -34,8 +34,11 @@ hn_status hn_fig_corridor(cairo_t *cr, double width, double height,
     hn_axes_init(&ax[1], SIDE_MARGIN + left_w + PANEL_GAP, y0, right_w, y1 - y0);
     hn_axes_set_labels(&ax[0], "Corridor and model", "time (ms)", y_label);
     hn_axes_set_labels(&ax[1], "Error graph", "time (ms)", e_label);
+    double t0, t1; /* time axis: exactly the samples' span */
+    if (hn_data_range(d->time_ms, d->n, &t0, &t1) < 2 || !(t1 > t0))
+        return hn_error(HN_ERR_ARG, "corridor figure: the time samples span no interval");
     for (int k = 0; k < 2; k++)
-        hn_axes_include_x(&ax[k], d->time_ms, d->n);
+        hn_axes_fix_x(&ax[k], t0, t1);
     hn_axes_include_y(&ax[0], d->lo, d->n);
     hn_axes_include_y(&ax[0], d->hi, d->n);
     hn_axes_include_y(&ax[0], d->model, d->n);

@@ -235,6 +235,7 @@ void hn_axes_init(hn_axes *ax, double x, double y, double w, double h)
     ax->box_y = y;
     ax->box_w = w;
     ax->box_h = h;
+    ax->y_margin = 0.03;
 }
 
 void hn_axes_set_labels(hn_axes *ax, const char *title, const char *x_label, const char *y_label)
@@ -303,12 +304,17 @@ static int tick_inside(const hn_ticks *t, int i, double lo, double hi)
 }
 
 /* Ticks for one axis and the limits they imply. */
-static hn_status axis_ticks(int fixed, int seen, double dmin, double dmax, int max_count,
-                            hn_ticks *t, double *lo, double *hi)
+static hn_status axis_ticks(int fixed, int seen, double dmin, double dmax, double margin,
+                            int max_count, hn_ticks *t, double *lo, double *hi)
 {
     if (!fixed && !seen) {
         dmin = 0.0;
         dmax = 1.0;
+    }
+    if (!fixed && margin > 0) {
+        double pad = margin * (dmax / 2 - dmin / 2) * 2;
+        dmin -= pad;
+        dmax += pad;
     }
     hn_status st = hn_ticks_nice(dmin, dmax, max_count, t);
     if (st)
@@ -372,8 +378,8 @@ hn_status hn_axes_layout(hn_axes *ax, cairo_t *cr)
     /* y ticks: as many as fit at 2 label heights apart. */
     int ymax = (int)floor(ax->ph / (2.0 * th)) + 1;
     ymax = ymax > 8 ? 8 : ymax < 3 ? 3 : ymax;
-    hn_status st = axis_ticks(ax->y_fixed, ax->y_seen, ax->y_min, ax->y_max, ymax, &ax->yt,
-                              &ax->y_lo, &ax->y_hi);
+    hn_status st = axis_ticks(ax->y_fixed, ax->y_seen, ax->y_min, ax->y_max, ax->y_margin,
+                              ymax, &ax->yt, &ax->y_lo, &ax->y_hi);
     if (st)
         return st;
     label_with_exponent(ax->y_label_full, sizeof ax->y_label_full, ax->y_label, ax->yt.exponent);
@@ -392,8 +398,8 @@ hn_status hn_axes_layout(hn_axes *ax, cairo_t *cr)
         ax->pw = ax->box_w - left - right;
     } else {
         for (int xmax = 9; xmax >= 3; xmax--) {
-            st = axis_ticks(ax->x_fixed, ax->x_seen, ax->x_min, ax->x_max, xmax, &ax->xt,
-                            &ax->x_lo, &ax->x_hi);
+            st = axis_ticks(ax->x_fixed, ax->x_seen, ax->x_min, ax->x_max, ax->x_margin,
+                            xmax, &ax->xt, &ax->x_lo, &ax->x_hi);
             if (st)
                 return st;
             double xtw = widest_label(cr, &ax->xt, ax->x_lo, ax->x_hi);
@@ -824,7 +830,7 @@ void hn_figure_frame(cairo_t *cr, double w, double h, const char *title, const c
         double mw, mh;
         hn_text_size(cr, "SYNTHETIC DATA", f, &mw, &mh);
         double mark_h = hn_synthetic_mark(cr, w - FIGURE_MARGIN, FIGURE_MARGIN / 2);
-        right = w - FIGURE_MARGIN - mw - 6.0 - GAP;
+        right = w - FIGURE_MARGIN - mw - 6.0 - 4 * GAP; /* marker + clear space */
         top = fmax(top, FIGURE_MARGIN / 2 + mark_h + GAP);
     }
     if (title && *title) {
@@ -900,9 +906,9 @@ double hn_table_draw(cairo_t *cr, double x, double y, double max_w, const char *
         double cx = x, cy = y + r * rowh;
         for (int c = 0; c < ncol; c++) {
             const char *s = cell[r * ncol + c];
-            if (s && numeric[c] && r > 0)
-                hn_text_draw(cr, s, body, HN_COLOR_TEXT, cx + colw[c] - padx, cy + pady,
-                             HN_ANCHOR_TOP_RIGHT, 0.0);
+            if (s && numeric[c]) /* numbers and their header align right */
+                hn_text_draw(cr, s, r == 0 ? head : body, HN_COLOR_TEXT, cx + colw[c] - padx,
+                             cy + pady, HN_ANCHOR_TOP_RIGHT, 0.0);
             else if (s)
                 hn_text_draw(cr, s, r == 0 ? head : body, HN_COLOR_TEXT, cx + padx, cy + pady,
                              HN_ANCHOR_TOP_LEFT, 0.0);

@@ -117,6 +117,9 @@ typedef struct hn_axes {
     int x_fixed, y_fixed;              /* 1: range fixed by the caller */
     double x_min, x_max, y_min, y_max; /* data range (fixed or accumulated) */
     int x_seen, y_seen;                /* finite values accumulated */
+    double x_margin, y_margin;         /* fraction of the data span added on each side
+                                          of an automatic range before choosing ticks,
+                                          so curves clear the frame (default 0, 0.03) */
     int ncat;                          /* > 0: categorical x axis (bars) */
     const char *cat_label[HN_AXES_MAX_CATEGORIES];
     /* results of hn_axes_layout */
