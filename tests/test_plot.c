@@ -22,7 +22,7 @@ static void path_of(char *p, size_t n, const char *name)
     snprintf(p, n, "%s/%s", keep && *keep ? keep : dir, name);
 }
 
-/* ---- known data: band [-1, 1], model 0.5 on 100..200 ms ------------------ */
+/* ---- known data: band [-1, 1], model 0.5 on 100..130 and 170..200 ms ------ */
 static double t_ms[N], lo[N], hi[N], model[N], err[N];
 
 static void known_data(void)
@@ -32,7 +32,7 @@ static void known_data(void)
         int band = i < 230; /* no corridor after 230 ms: the band must break */
         lo[i] = band ? -1.0 : NAN;
         hi[i] = band ? 1.0 : NAN;
-        model[i] = (i >= 100 && i <= 200) ? 0.5 : NAN;
+        model[i] = ((i >= 100 && i <= 130) || (i >= 170 && i <= 200)) ? 0.5 : NAN;
         err[i] = isfinite(model[i]) ? 0.0 : NAN; /* inside: e = 0 */
     }
 }
@@ -149,10 +149,11 @@ static void test_corridor_png_pixels(void **state)
     assert_true(band->y_lo <= -1.0 && band->y_hi >= 1.0);
 
     expect_data_color(&im, band, 150, -0.3, HN_COLOR_CORRIDOR_FILL, "inside the band");
-    expect_data_color(&im, band, 150, 0.5, HN_COLOR_MODEL, "on the model curve");
-    expect_data_color(&im, band, 120, 0.5, HN_COLOR_MODEL, "on the model curve");
-    /* where the model is NaN no line is drawn: the band shows */
-    expect_data_color(&im, band, 50, 0.5, HN_COLOR_CORRIDOR_FILL, "model NaN gap");
+    expect_data_color(&im, band, 115, 0.5, HN_COLOR_MODEL, "on the model curve");
+    expect_data_color(&im, band, 185, 0.5, HN_COLOR_MODEL, "on the model curve");
+    /* where the model is NaN no line is drawn (the gap breaks it): the band shows */
+    expect_data_color(&im, band, 150, 0.5, HN_COLOR_CORRIDOR_FILL, "model NaN gap");
+    expect_data_color(&im, band, 50, 0.5, HN_COLOR_CORRIDOR_FILL, "before the model");
     /* where the corridor is NaN the band stops: plot background */
     expect_data_color(&im, band, 240, -0.3, HN_COLOR_BACKGROUND, "corridor NaN gap");
     /* outside the plot area: below the frame, between two x tick labels */
@@ -161,7 +162,7 @@ static void test_corridor_png_pixels(void **state)
     expect_color(&im, error->px + error->pw + 4.0, error->py + error->ph / 2,
                  HN_COLOR_BACKGROUND, "right of the error panel");
     /* error panel: e(t) = 0 drawn over the zero line while the model exists */
-    expect_data_color(&im, error, 150, 0.0, HN_COLOR_ERROR, "on the error curve");
+    expect_data_color(&im, error, 115, 0.0, HN_COLOR_ERROR, "on the error curve");
     double off = hn_ticks_value(&error->yt, 0) + error->yt.step / 2; /* between grid lines */
     expect_data_color(&im, error, 175, off, HN_COLOR_BACKGROUND, "error panel, off the curve");
     /* the two panels do not overlap, and both lie inside the figure */
@@ -193,7 +194,7 @@ static void test_png_size_follows_dpi(void **state)
     image im = load_png(p, 150.0);
     assert_int_equal(im.w, 900);
     assert_int_equal(im.h, 525);
-    expect_data_color(&im, &drawn[0], 150, 0.5, HN_COLOR_MODEL, "model at 150 dpi");
+    expect_data_color(&im, &drawn[0], 185, 0.5, HN_COLOR_MODEL, "model at 150 dpi");
     expect_data_color(&im, &drawn[0], 150, -0.3, HN_COLOR_CORRIDOR_FILL, "band at 150 dpi");
     cairo_surface_destroy(im.s);
     assert_int_equal(hn_png_render(p, 0.0, 3.0, 100.0, hn_fig_corridor_fn, &d), HN_ERR_ARG);
