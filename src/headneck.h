@@ -115,7 +115,7 @@ hn_status hn_sim_set_input(hn_sim *sim, const hn_input *input);    /* overrides 
 hn_status hn_sim_set_duration(hn_sim *sim, double duration_s);     /* default 0.250 s */
 hn_status hn_sim_set_output_interval(hn_sim *sim, double dt_s);    /* default 0.001 s */
 hn_status hn_sim_set_integrator(hn_sim *sim, hn_integrator integrator);
-hn_status hn_sim_set_tolerances(hn_sim *sim, double rtol, double atol); /* default 1e-8, 1e-10 */
+hn_status hn_sim_set_tolerances(hn_sim *sim, double rtol, double atol); /* default 1e-6, 1e-8 */
 hn_status hn_sim_set_gravity(hn_sim *sim, double g_mps2);          /* default: the model's */
 /* Multiply every damping coefficient by factor (0 switches damping off). */
 hn_status hn_sim_set_damping_factor(hn_sim *sim, double factor);

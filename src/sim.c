@@ -74,8 +74,8 @@ hn_status hn_sim_create(const hn_model *model, int case_number, hn_sim **out)
     s->kase = c;
     s->duration_s = 0.250;
     s->dt_s = 0.001;
-    s->rtol = 1e-8;
-    s->atol = 1e-10;
+    s->rtol = 1e-6;
+    s->atol = 1e-8;
     s->gravity_mps2 = model->gravity_mps2;
     s->damping_factor = 1.0;
     s->damping_const = -1.0;

@@ -22,7 +22,7 @@ typedef struct hn_run_options {
     "  --duration-ms MS       simulated time (default 250)\n"                             \
     "  --dt-ms MS             output interval (default 1)\n"                              \
     "  --integrator NAME      cvode (BDF, default) or rkm (Simbody RungeKuttaMerson)\n"  \
-    "  --rtol R, --atol A     integrator tolerances (default 1e-8, 1e-10)\n"              \
+    "  --rtol R, --atol A     integrator tolerances (default 1e-6, 1e-8)\n"              \
     "  --quiet                no progress output\n"
 
 void hn_run_options_default(hn_run_options *o);

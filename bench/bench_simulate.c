@@ -1,0 +1,70 @@
+/*
+ * bench_simulate.c - speed of one 250 ms simulation of each female35 case.
+ *
+ * Prints, per case and integrator, the median and minimum wall time over
+ * repeated runs (settling included), the integrator's steps and right-hand
+ * side evaluations, and the peak head angle relative to T1. The paper's
+ * commercial implementation needs ~35 s per 250 ms run (paper §6).
+ *
+ * usage: bench_simulate [MODEL.yaml] [REPEATS]   (run from the source tree)
+ */
+#include "headneck.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+static int cmp(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
+    int repeats = argc > 2 ? atoi(argv[2]) : 5;
+    if (repeats < 1 || repeats > 1000)
+        repeats = 5;
+    hn_model *m;
+    if (hn_model_load(path, &m) != HN_OK) {
+        fprintf(stderr, "bench_simulate: %s\n", hn_last_error());
+        return 1;
+    }
+    printf("model %s, %d repeats per row, 250 ms at 1 ms output, rtol 1e-6, atol 1e-8 (defaults)\n", path,
+           repeats);
+    printf("%-4s %-6s %10s %10s %8s %9s %12s %14s\n", "case", "integ", "median_s", "min_s",
+           "steps", "rhs", "speedup_35s", "peak_rel_t1");
+    for (int ci = 0; ci < hn_model_case_count(m); ci++) {
+        int number = hn_model_case_number(m, ci);
+        for (int integ = 0; integ < 2; integ++) {
+            double *wall = calloc((size_t)repeats, sizeof *wall), peak = 0;
+            hn_sim_stats st = {0};
+            for (int r = 0; r < repeats; r++) {
+                hn_sim *s;
+                if (hn_sim_create(m, number, &s) != HN_OK ||
+                    hn_sim_set_integrator(s, (hn_integrator)integ) != HN_OK ||
+                    hn_sim_run(s) != HN_OK) {
+                    fprintf(stderr, "bench_simulate: %s\n", hn_last_error());
+                    return 1;
+                }
+                hn_sim_stats_get(s, &st);
+                wall[r] = st.wall_s;
+                const double *rel = hn_sim_channel(s, "head_rel_t1_deg");
+                for (size_t i = 0; i < hn_sim_row_count(s); i++)
+                    peak = fmax(peak, fabs(rel[i]));
+                hn_sim_free(s);
+            }
+            qsort(wall, (size_t)repeats, sizeof *wall, cmp);
+            double med = wall[repeats / 2];
+            char rhs[32] = "-"; /* Simbody's integrator does not count them here */
+            if (!integ)
+                snprintf(rhs, sizeof rhs, "%ld", st.rhs_evals);
+            printf("%-4d %-6s %10.4f %10.4f %8ld %9s %12.0f %13.2f°\n", number,
+                   integ ? "rkm" : "cvode", med, wall[0], st.steps, rhs, 35.0 / med, peak);
+            free(wall);
+        }
+    }
+    hn_model_free(m);
+    return 0;
+}
