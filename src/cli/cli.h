@@ -13,5 +13,8 @@ typedef struct hn_cli_command {
 extern const hn_cli_command hn_cli_commands[];
 
 int hn_cli_simulate(int argc, char **argv);
+int hn_cli_filter(int argc, char **argv);    /* cmd_filter.c */
+int hn_cli_digitised(int argc, char **argv); /* cmd_digitised.c */
+int hn_cli_score(int argc, char **argv);     /* cmd_score.c */
 
 #endif

@@ -5,5 +5,8 @@
 
 const hn_cli_command hn_cli_commands[] = {
     {"simulate", hn_cli_simulate},
+    {"filter", hn_cli_filter},
+    {"digitised", hn_cli_digitised},
+    {"score", hn_cli_score},
     {NULL, NULL},
 };

@@ -1,0 +1,128 @@
+/* cmd_score.c - `headneck score`: corridor errors, scores and injury
+ * criteria of an existing simulation output. */
+#include "cli.h"
+#include "csv.h"
+#include "score.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void score_usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: headneck score --sim SIM.csv --corridors FILE [--json OUT.json]\n"
+            "                      [--source NAME] [--T-ms T]\n"
+            "  Scores a simulation output against corridors (lo/hi or mean/sd CSV, or\n"
+            "  outline polygons such as data/stemper2004-2.6ms/corridors.csv; --source\n"
+            "  picks the polygon file's source, e.g. Humm). T defaults to the shorter of\n"
+            "  the simulation and the corridors' common coverage.\n");
+}
+
+static const double *table_channel(void *ud, const char *name)
+{
+    const hn_table *t = ud;
+    int j = hn_table_find(t, name);
+    return j < 0 ? NULL : t->col[j];
+}
+
+static void print_num(double v, const char *fmt)
+{
+    if (isfinite(v))
+        printf(fmt, v);
+    else
+        printf("%10s", "n/a");
+}
+
+int hn_cli_score(int argc, char **argv)
+{
+    const char *sim = NULL, *corr = NULL, *json = NULL, *source = NULL;
+    double T = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            score_usage(stdout);
+            return 0;
+        } else if (!strcmp(argv[i], "--sim") && i + 1 < argc) {
+            sim = argv[++i];
+        } else if (!strcmp(argv[i], "--corridors") && i + 1 < argc) {
+            corr = argv[++i];
+        } else if (!strcmp(argv[i], "--json") && i + 1 < argc) {
+            json = argv[++i];
+        } else if (!strcmp(argv[i], "--source") && i + 1 < argc) {
+            source = argv[++i];
+        } else if (!strcmp(argv[i], "--T-ms") && i + 1 < argc) {
+            char *end;
+            T = strtod(argv[++i], &end);
+            if (*end || !(T > 0)) {
+                fprintf(stderr, "headneck score: --T-ms '%s' must be a positive number\n", argv[i]);
+                return 2;
+            }
+        } else {
+            fprintf(stderr, "headneck score: unknown argument '%s'\n", argv[i]);
+            score_usage(stderr);
+            return 2;
+        }
+    }
+    if (!sim || !corr) {
+        score_usage(stderr);
+        return 2;
+    }
+    hn_table t;
+    if (hn_table_read(sim, &t)) {
+        fprintf(stderr, "headneck score: %s\n", hn_last_error());
+        return 1;
+    }
+    int rc = 1;
+    hn_corridor_set cs;
+    memset(&cs, 0, sizeof cs);
+    hn_case_result *r = calloc(1, sizeof *r);
+    const double *time = hn_table_require(&t, "time_ms");
+    if (!r || !time) {
+        fprintf(stderr, "headneck score: %s\n", r ? hn_last_error() : "out of memory");
+        goto done;
+    }
+    for (size_t i = 0; i < t.nrow; i++)
+        if (fabs(time[i] - (double)i) > 1e-6) {
+            fprintf(stderr, "headneck score: %s: rows must be every 1 ms from 0 (row %zu has "
+                            "time_ms %g)\n", sim, i + 1, time[i]);
+            goto done;
+        }
+    if (hn_corridor_set_load(corr, source, &cs) ||
+        hn_case_score(table_channel, &t, t.nrow, &cs, T, r)) {
+        fprintf(stderr, "headneck score: %s\n", hn_last_error());
+        goto done;
+    }
+    printf("score of %s against %s%s%s, 0 .. %g ms\n\n", sim, corr, cs.source[0] ? " source " : "",
+           cs.source, r->T_ms);
+    printf("%-18s %10s %6s %6s %6s %6s %6s  %s\n", "channel", "max|e|", "Z", "EP", "EM", "ES", "R",
+           "ISO 18571 grade");
+    for (int k = 0; k < r->nchan; k++) {
+        const hn_iso18571 *q = &r->iso[k];
+        printf("%-18s %10.4g %6.3f %6.3f %6.3f %6.3f %6.3f  %s\n", r->channel[k],
+               r->max_abs_error[k], q->Z, q->EP, q->EM, q->ES, q->R, q->grade);
+    }
+    printf("\n eps_T (mm/ms) "); print_num(r->scores.eps_T, "%10.4g");
+    printf("\n eps_R (deg/ms)"); print_num(r->scores.eps_R, "%10.4g");
+    printf("\n S_T           "); print_num(r->scores.S_T, "%10.4g");
+    printf("\n S_R           "); print_num(r->scores.S_R, "%10.4g");
+    printf("\n S             "); print_num(r->scores.S, "%10.4g");
+    printf("\n NIC_max (m^2/s^2, 0-150 ms; thresholds 15, female 12) ");
+    print_num(r->nic_max_m2ps2, "%.4g");
+    printf("\n Nkm_max       "); print_num(r->nkm_max, "%10.4g");
+    if (r->nkm_quadrant >= 0)
+        printf("  (%s at %g ms)", hn_nkm_quadrant_name(r->nkm_quadrant), r->nkm_t_ms);
+    printf("\n");
+    if (r->note[0])
+        printf("\nnote: %s\n", r->note);
+    if (json && hn_json_write_case_file(json, r)) {
+        fprintf(stderr, "headneck score: %s\n", hn_last_error());
+        goto done;
+    }
+    rc = 0;
+done:
+    free(r);
+    hn_corridor_set_free(&cs);
+    hn_table_free(&t);
+    return rc;
+}
