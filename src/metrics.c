@@ -50,7 +50,7 @@ hn_status hn_validation_scores(const double *const m[HN_SCORE_N], const double *
             out->missing |= 1u << k;
             out->max_abs_error[k] = out->mean_abs_mu[k] = NAN;
             char w[96];
-            snprintf(w, sizeof w, "%s missing", hn_score_channels[k]);
+            snprintf(w, sizeof w, "%s: no model curve or corridor", hn_score_channels[k]);
             add_note(out, w);
             continue;
         }
