@@ -1,0 +1,197 @@
+/* test_corridor.c - corridor files: the three forms, the Stemper data, bad files. */
+#include "testutil.h"
+#include "corridor.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* The Stemper et al. 2004 corridors: in the repository's data/ if copied
+ * there, else in the shared data folder; the test is skipped without them. */
+static const char *stemper_path(void)
+{
+    static char p[1024];
+    snprintf(p, sizeof p, "%s/data/stemper2004-2.6ms/corridors.csv", HN_SOURCE_DIR);
+    if (hn_test_exists(p))
+        return p;
+    snprintf(p, sizeof p, "/work/shared/data/stemper2004-2.6ms/corridors.csv");
+    return hn_test_exists(p) ? p : NULL;
+}
+#define STEMPER stemper_path()
+
+static char dir[256];
+
+static void path_of(char *p, size_t n, const char *name) { snprintf(p, n, "%s/%s", dir, name); }
+
+/* A hand-made outline: out along the top (0,0.5) (10,5) (20,5), back along
+ * the bottom (20,-1) (10,-1) (0,-0.5); the closing edge is x = 0 from -0.5
+ * to 0.5 (gap 1 of a value span 6: 17 % <= 25 %). By hand, the vertical at
+ * t = 0 meets the closing edge: [-0.5, 0.5]; at t = 5 the top is
+ * 0.5 + 4.5·0.5 = 2.75 and the bottom -0.5 - 0.5·0.5 = -0.75; at 10..20:
+ * [-1, 5]. */
+static const char *outline =
+    "test;test\nhead_x_mm;head_x_mm\ncorr;corr\nX;Y\n0;0.5\n10;5\n20;5\n20;-1\n10;-1\n0;-0.5\n";
+
+static void test_outline_resamples_to_hand_values(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "outline.csv");
+    hn_test_write(p, outline);
+    hn_corridor_set s;
+    assert_int_equal(hn_corridor_set_load(p, NULL, &s), HN_OK);
+    assert_int_equal(s.n, 1);
+    const hn_corridor *c = hn_corridor_find(&s, "head_x_mm");
+    assert_non_null(c);
+    double lo[21], hi[21];
+    assert_int_equal(hn_corridor_resample(&s, c, 1.0, 21, lo, hi), HN_OK);
+    assert_near(lo[0], -0.5, 1e-12);
+    assert_near(hi[0], 0.5, 1e-12);
+    assert_near(lo[5], -0.75, 1e-12);
+    assert_near(hi[5], 2.75, 1e-12);
+    for (int t = 10; t <= 20; t++) {
+        assert_near(lo[t], -1.0, 1e-12);
+        assert_near(hi[t], 5.0, 1e-12);
+    }
+    /* T = 25 ms is not covered: the error names the file, channel and range */
+    double l2[26], h2[26];
+    assert_int_not_equal(hn_corridor_resample(&s, c, 1.0, 26, l2, h2), HN_OK);
+    const char *m = hn_last_error();
+    assert_non_null(strstr(m, "outline.csv"));
+    assert_non_null(strstr(m, "head_x_mm"));
+    assert_non_null(strstr(m, "0.000 to 20.000"));
+    hn_corridor_set_free(&s);
+}
+
+static void test_series_forms(void **state)
+{
+    (void)state;
+    char p[512];
+    /* (a) lo/hi and (b) mean/sd; by hand at t = 1.5: lo/hi interpolate to
+     * (-0.5, 1.5); mean 10 + 1.5·2 = 13, sd 1 -> [12, 14]. The series
+     * starting at 0.5 ms (within the 1 ms lead-in) holds its first value. */
+    path_of(p, sizeof p, "series.csv");
+    hn_test_write(p, "# synthetic\ntime_ms,head_z_mm_lo,head_z_mm_hi,head_theta_deg_mean,head_theta_deg_sd\n"
+                     "0.5,-1,1,11,1\n1,-1,1,12,1\n2,0,2,14,1\n3,0,2,16,1\n");
+    hn_corridor_set s;
+    assert_int_equal(hn_corridor_set_load(p, NULL, &s), HN_OK);
+    assert_int_equal(s.n, 2);
+    double lo[4], hi[4];
+    assert_int_equal(hn_corridor_resample(&s, hn_corridor_find(&s, "head_theta_deg"), 0.5, 4, lo, hi), HN_OK);
+    assert_near(lo[0], 10, 1e-12); /* t = 0 held at t = 0.5: 11 - 1 */
+    assert_near(lo[3], 12, 1e-12);
+    assert_near(hi[3], 14, 1e-12);
+    assert_int_equal(hn_corridor_resample(&s, hn_corridor_find(&s, "head_z_mm"), 0.5, 4, lo, hi), HN_OK);
+    assert_near(lo[3], -0.5, 1e-12);
+    assert_near(hi[3], 1.5, 1e-12);
+    hn_corridor_set_free(&s);
+}
+
+static void test_stemper_file(void **state)
+{
+    (void)state;
+    if (!STEMPER)
+        skip();
+    hn_corridor_set s;
+    assert_int_equal(hn_corridor_set_load(STEMPER, NULL, &s), HN_OK);
+    assert_string_equal(s.source, "Stemper");
+    assert_int_equal(s.n, 7);
+    const char *want[7] = {"head_rel_t1_deg", "head_x_rel_t1_mm", "c2c3_deg", "c3c4_deg",
+                           "c4c5_deg", "c5c6_deg", "c6c7_deg"};
+    for (int i = 0; i < 7; i++)
+        assert_non_null(hn_corridor_find(&s, want[i]));
+    /* HT1 angle at 100 ms, read off the file: the top bound runs from
+     * (97.782, 37.177) to (101.060, 40.464) (lines 24-25), the bottom from
+     * (99.920, 9.933) to (105.015, 12.221) (lines 44-43); linear
+     * interpolation gives hi = 39.401, lo = 9.969. */
+    const hn_corridor *c = hn_corridor_find(&s, "head_rel_t1_deg");
+    assert_near(c->t0_ms, 0.178, 1e-3);
+    assert_near(c->t1_ms, 126.512, 1e-3);
+    double lo[127], hi[127];
+    assert_int_equal(hn_corridor_resample(&s, c, 1.0, 127, lo, hi), HN_OK);
+    assert_true(hi[100] > 37.177 && hi[100] < 40.464);
+    assert_true(lo[100] > 9.933 && lo[100] < 12.221);
+    assert_near(hi[100], 39.401, 0.01);
+    assert_near(lo[100], 9.969, 0.01);
+    /* retraction: rearward negative in Stemper and in our S frame; at
+     * 100 ms both bounds are rearward */
+    c = hn_corridor_find(&s, "head_x_rel_t1_mm");
+    assert_int_equal(hn_corridor_resample(&s, c, 1.0, 127, lo, hi), HN_OK);
+    assert_true(hi[100] < 0 && lo[100] < hi[100]);
+    assert_near(hn_corridor_set_common_end_ms(&s), 126.342, 1e-3);
+    /* not covering 130 ms */
+    double l2[131], h2[131];
+    assert_int_not_equal(hn_corridor_resample(&s, c, 1.0, 131, l2, h2), HN_OK);
+    assert_non_null(strstr(hn_last_error(), "head_x_rel_t1_mm"));
+    hn_corridor_set_free(&s);
+    /* the second set */
+    assert_int_equal(hn_corridor_set_load(STEMPER, "Humm", &s), HN_OK);
+    assert_int_equal(s.n, 5);
+    assert_null(hn_corridor_find(&s, "head_rel_t1_deg"));
+    hn_corridor_set_free(&s);
+}
+
+static void expect_bad(const char *name, const char *text, const char *needle)
+{
+    char p[512];
+    path_of(p, sizeof p, name);
+    hn_test_write(p, text);
+    hn_corridor_set s;
+    assert_int_not_equal(hn_corridor_set_load(p, NULL, &s), HN_OK);
+    const char *msg = hn_last_error();
+    if (!strstr(msg, name) || !strstr(msg, needle))
+        fail_msg("message for %s: '%s' (expected '%s')", name, msg, needle);
+}
+
+static void test_bad_files(void **state)
+{
+    (void)state;
+    expect_bad("unsorted.csv", "time_ms,head_x_mm_lo,head_x_mm_hi\n0,0,1\n2,0,1\n1,0,1\n", "time_ms");
+    expect_bad("nan.csv", "time_ms,head_x_mm_lo,head_x_mm_hi\n0,0,1\n1,nan,1\n", ":3:");
+    expect_bad("units.csv", "time_ms,head_x_cm_lo,head_x_cm_hi\n0,0,1\n1,0,1\n", "expected head_x_mm");
+    expect_bad("unknown.csv", "time_ms,neck_x_mm_lo,neck_x_mm_hi\n0,0,1\n1,0,1\n", "unknown channel");
+    expect_bad("nopartner.csv", "time_ms,head_x_mm_lo\n0,0\n1,0\n", "head_x_mm_hi");
+    expect_bad("lohi.csv", "time_ms,head_x_mm_lo,head_x_mm_hi\n0,2,1\n1,0,1\n", "lo 2 > hi 1");
+    expect_bad("notime.csv", "time_s,head_x_mm_lo,head_x_mm_hi\n0,0,1\n", "time_ms");
+    expect_bad("open.csv", "t;t\nhead_x_mm;head_x_mm\ncorr;corr\nX;Y\n0;0.5\n10;5\n20;5\n",
+               "does not close");
+    expect_bad("bowtie.csv",
+               "t;t\nhead_x_mm;head_x_mm\ncorr;corr\nX;Y\n0;0.5\n10;5\n20;-1\n20;5\n10;-1\n0;-0.5\n",
+               "intersects itself");
+    expect_bad("polynan.csv", "t;t\nhead_x_mm;head_x_mm\ncorr;corr\nX;Y\n0;0.5\n10;nan\n20;5\n",
+               ":6:2");
+    expect_bad("polyunits.csv", "t;t\nhead_x_cm;head_x_cm\ncorr;corr\nX;Y\n0;0.5\n10;5\n20;5\n",
+               "expected head_x_mm");
+    expect_bad("header.csv", "t;t\nhead_x_mm;head_x_mm\ncorr;corr\nX;Z\n0;0.5\n", "expected 'Y'");
+}
+
+static void test_missing_channel_and_late_start(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "late.csv");
+    /* starts at 3 ms: beyond the 1 ms lead-in, so [0, T] is not covered */
+    hn_test_write(p, "time_ms,head_x_mm_lo,head_x_mm_hi\n3,0,1\n10,0,1\n");
+    hn_corridor_set s;
+    assert_int_equal(hn_corridor_set_load(p, NULL, &s), HN_OK);
+    assert_null(hn_corridor_find(&s, "head_z_mm"));
+    double lo[6], hi[6];
+    assert_int_not_equal(hn_corridor_resample(&s, &s.c[0], 1.0, 6, lo, hi), HN_OK);
+    assert_non_null(strstr(hn_last_error(), "3.000 to 10.000"));
+    hn_corridor_set_free(&s);
+}
+
+static int setup(void **state) { (void)state; hn_test_mkdtemp(dir, sizeof dir); return 0; }
+static int teardown(void **state) { (void)state; hn_test_rmdir(dir); return 0; }
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_outline_resamples_to_hand_values),
+        cmocka_unit_test(test_series_forms),
+        cmocka_unit_test(test_stemper_file),
+        cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_missing_channel_and_late_start),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
