@@ -73,9 +73,14 @@ hn_status hn_case_score(hn_channel_fn get, void *ud, size_t nrow, const hn_corri
     const double *t1 = get(ud, "t1_ax_mps2"), *oc = get(ud, "oc_ax_mps2");
     out->nic_max_m2ps2 = out->nic_t_ms = NAN;
     if (t1 && oc) {
-        if ((st = hn_nic(t1, oc, nrow, 1e-3, 60, HN_NIC_WINDOW_MS, NULL, &out->nic_max_m2ps2,
-                         &out->nic_t_ms)))
-            return st;
+        /* a failure here (e.g. too short for the CFC 60 filter) leaves NaN and a note */
+        if (hn_nic(t1, oc, nrow, 1e-3, 60, HN_NIC_WINDOW_MS, NULL, &out->nic_max_m2ps2,
+                   &out->nic_t_ms)) {
+            char w[300];
+            snprintf(w, sizeof w, "NIC not computed: %s", hn_last_error());
+            note(out, w);
+            out->nic_max_m2ps2 = out->nic_t_ms = NAN;
+        }
     } else {
         note(out, "NIC needs t1_ax_mps2 and oc_ax_mps2");
     }
