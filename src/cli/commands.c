@@ -6,5 +6,8 @@
 const hn_cli_command hn_cli_commands[] = {
     {"simulate", hn_cli_simulate},
     {"synth-input", hn_cli_synth_input},
+    {"filter", hn_cli_filter},
+    {"digitised", hn_cli_digitised},
+    {"score", hn_cli_score},
     {NULL, NULL},
 };

@@ -13,6 +13,9 @@ static void usage(FILE *fp)
             "commands:\n"
             "  simulate MODEL.yaml --case N [--out FILE.csv]   run one case (see 'headneck simulate --help')\n"
             "  synth-input MODEL.yaml --out FILE.csv           write the synthetic JARI-like input\n"
+            "  filter --cfc 60 IN.csv OUT.csv                 SAE J211 CFC filter of every column\n"
+            "  digitised X.csv Z.csv ANGLE.csv --sled S.csv --out IN.csv  digitised T1 curves -> input\n"
+            "  score --sim SIM.csv --corridors FILE            score a simulation against corridors\n"
             "  version                                         print the version\n"
             "\n"
             "'headneck COMMAND --help' describes each command's options.\n");
