@@ -229,3 +229,35 @@ hn_status hn_json_write_validation(const char *path, const hn_case_result *cases
     fputs("\n  }\n}\n", fp);
     return hn_csv_commit(&w);
 }
+
+static void print_num(FILE *fp, double v, const char *fmt)
+{
+    if (isfinite(v))
+        fprintf(fp, fmt, v);
+    else
+        fprintf(fp, "%10s", "n/a");
+}
+
+void hn_case_result_print(FILE *fp, const hn_case_result *r)
+{
+    fprintf(fp, "%-18s %10s %6s %6s %6s %6s %6s  %s\n", "channel", "max|e|", "Z", "EP", "EM", "ES", "R",
+           "ISO 18571 grade");
+    for (int k = 0; k < r->nchan; k++) {
+        const hn_iso18571 *q = &r->iso[k];
+        fprintf(fp, "%-18s %10.4g %6.3f %6.3f %6.3f %6.3f %6.3f  %s\n", r->channel[k],
+               r->max_abs_error[k], q->Z, q->EP, q->EM, q->ES, q->R, q->grade);
+    }
+    fprintf(fp, "\n eps_T (mm/ms) "); print_num(fp, r->scores.eps_T, "%10.4g");
+    fprintf(fp, "\n eps_R (deg/ms)"); print_num(fp, r->scores.eps_R, "%10.4g");
+    fprintf(fp, "\n S_T           "); print_num(fp, r->scores.S_T, "%10.4g");
+    fprintf(fp, "\n S_R           "); print_num(fp, r->scores.S_R, "%10.4g");
+    fprintf(fp, "\n S             "); print_num(fp, r->scores.S, "%10.4g");
+    fprintf(fp, "\n NIC_max (m^2/s^2, 0-150 ms; thresholds 15, female 12) ");
+    print_num(fp, r->nic_max_m2ps2, "%.4g");
+    fprintf(fp, "\n Nkm_max       "); print_num(fp, r->nkm_max, "%10.4g");
+    if (r->nkm_quadrant >= 0)
+        fprintf(fp, "  (%s at %g ms)", hn_nkm_quadrant_name(r->nkm_quadrant), r->nkm_t_ms);
+    fprintf(fp, "\n");
+    if (r->note[0])
+        fprintf(fp, "\nnote: %s\n", r->note);
+}

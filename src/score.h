@@ -55,6 +55,9 @@ hn_status hn_json_write_case_file(const char *path, const hn_case_result *c);
 hn_status hn_json_write_validation(const char *path, const hn_case_result *cases,
                                    const int *case_number, int ncase, int best_case);
 
+/* A readable table of one case's scores (channels, ISO 18571, ε, S, NIC, Nkm). */
+void hn_case_result_print(FILE *fp, const hn_case_result *r);
+
 #ifdef __cplusplus
 }
 #endif

@@ -5,6 +5,7 @@
  */
 #include "csv.h"
 #include "dynamics.h"
+#include "injury.h"
 #include "input.h"
 #include "internal.h"
 #include "ode.h"
@@ -331,8 +332,9 @@ static hn_status alloc_results(hn_sim *s)
         ok &= add_channel(s, "%s_spring_Nm", s->model->body[j].joint_name);
     for (int j = n - 1; j >= 0; j--)
         ok &= add_channel(s, "%s_damper_Nm", s->model->body[j].joint_name);
-    static const char *const loads[] = {"oc_fx_N", "oc_fz_N", "oc_my_Nm",
-                                        "head_ax_mps2", "oc_ax_mps2", "t1_ax_mps2"};
+    static const char *const loads[] = {"oc_fx_N",      "oc_fz_N",    "oc_my_Nm",
+                                        "head_ax_mps2", "oc_ax_mps2", "t1_ax_mps2",
+                                        "nic_m2ps2",    "nkm"};
     for (size_t i = 0; i < sizeof loads / sizeof *loads; i++)
         ok &= add_channel(s, "%s", loads[i]);
     s->energy = calloc(s->nrow, sizeof(double));
@@ -390,6 +392,8 @@ static hn_status record(double t, const double *y, void *data)
     v[c++] = o.head_cg_acc[0];
     v[c++] = o.oc_acc[0];
     v[c++] = o.t1_origin_acc[0];
+    v[c++] = NAN; /* NIC and Nkm need the whole record: see injury_channels() */
+    v[c++] = NAN;
     for (int i = 0; i < s->nchan; i++)
         s->col[i][s->row] = v[i];
     s->energy[s->row] = o.energy_J;
@@ -397,6 +401,26 @@ static hn_status record(double t, const double *y, void *data)
     if (s->progress && s->progress(t, s->duration_s, s->progress_data))
         return hn_error(HN_ERR_SOLVER, "run aborted at t = %.1f ms", t * 1e3);
     return HN_OK;
+}
+
+/* NIC(t) (SPEC §10: T1 minus OC-level head x acceleration, CFC 60) and
+ * Nkm(t) from the upper-neck load, once the record is complete. A record
+ * too short for the filter keeps NaN. */
+static void injury_channels(hn_sim *s)
+{
+    const double *t1 = hn_sim_channel(s, "t1_ax_mps2"), *oc = hn_sim_channel(s, "oc_ax_mps2");
+    double *nic = (double *)hn_sim_channel(s, "nic_m2ps2"), *nkm = (double *)hn_sim_channel(s, "nkm");
+    double mx, tmax;
+    int q;
+    size_t imax;
+    if (hn_nic(t1, oc, s->nrow, s->dt_s, 60, HN_NIC_WINDOW_MS, nic, &mx, &tmax) != HN_OK)
+        for (size_t i = 0; i < s->nrow; i++)
+            nic[i] = NAN;
+    if (hn_nkm(hn_sim_channel(s, "oc_fx_N"), hn_sim_channel(s, "oc_my_Nm"), s->nrow, nkm, &mx, &q,
+               &imax) != HN_OK)
+        for (size_t i = 0; i < s->nrow; i++)
+            nkm[i] = NAN;
+    hn_error_clear();
 }
 
 /* ---- the run ------------------------------------------------------------- */
@@ -503,6 +527,7 @@ hn_status hn_sim_run(hn_sim *s)
         st = hn_error(HN_ERR_SOLVER, "internal: %zu output rows, expected %zu", s->row, s->nrow);
         goto fail;
     }
+    injury_channels(s);
     s->stats.wall_s = now_s() - wall0;
     return HN_OK;
 fail:

@@ -17,5 +17,6 @@ int hn_cli_synth_input(int argc, char **argv);
 int hn_cli_filter(int argc, char **argv);    /* cmd_filter.c */
 int hn_cli_digitised(int argc, char **argv); /* cmd_digitised.c */
 int hn_cli_score(int argc, char **argv);     /* cmd_score.c */
+int hn_cli_validate(int argc, char **argv);  /* cmd_validate.c */
 
 #endif

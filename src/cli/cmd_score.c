@@ -27,13 +27,6 @@ static const double *table_channel(void *ud, const char *name)
     return j < 0 ? NULL : t->col[j];
 }
 
-static void print_num(double v, const char *fmt)
-{
-    if (isfinite(v))
-        printf(fmt, v);
-    else
-        printf("%10s", "n/a");
-}
 
 int hn_cli_score(int argc, char **argv)
 {
@@ -95,26 +88,7 @@ int hn_cli_score(int argc, char **argv)
     }
     printf("score of %s against %s%s%s, 0 .. %g ms\n\n", sim, corr, cs.source[0] ? " source " : "",
            cs.source, r->T_ms);
-    printf("%-18s %10s %6s %6s %6s %6s %6s  %s\n", "channel", "max|e|", "Z", "EP", "EM", "ES", "R",
-           "ISO 18571 grade");
-    for (int k = 0; k < r->nchan; k++) {
-        const hn_iso18571 *q = &r->iso[k];
-        printf("%-18s %10.4g %6.3f %6.3f %6.3f %6.3f %6.3f  %s\n", r->channel[k],
-               r->max_abs_error[k], q->Z, q->EP, q->EM, q->ES, q->R, q->grade);
-    }
-    printf("\n eps_T (mm/ms) "); print_num(r->scores.eps_T, "%10.4g");
-    printf("\n eps_R (deg/ms)"); print_num(r->scores.eps_R, "%10.4g");
-    printf("\n S_T           "); print_num(r->scores.S_T, "%10.4g");
-    printf("\n S_R           "); print_num(r->scores.S_R, "%10.4g");
-    printf("\n S             "); print_num(r->scores.S, "%10.4g");
-    printf("\n NIC_max (m^2/s^2, 0-150 ms; thresholds 15, female 12) ");
-    print_num(r->nic_max_m2ps2, "%.4g");
-    printf("\n Nkm_max       "); print_num(r->nkm_max, "%10.4g");
-    if (r->nkm_quadrant >= 0)
-        printf("  (%s at %g ms)", hn_nkm_quadrant_name(r->nkm_quadrant), r->nkm_t_ms);
-    printf("\n");
-    if (r->note[0])
-        printf("\nnote: %s\n", r->note);
+    hn_case_result_print(stdout, r);
     if (json && hn_json_write_case_file(json, r)) {
         fprintf(stderr, "headneck score: %s\n", hn_last_error());
         goto done;

@@ -9,5 +9,6 @@ const hn_cli_command hn_cli_commands[] = {
     {"filter", hn_cli_filter},
     {"digitised", hn_cli_digitised},
     {"score", hn_cli_score},
+    {"validate", hn_cli_validate},
     {NULL, NULL},
 };

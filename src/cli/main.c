@@ -15,6 +15,7 @@ static void usage(FILE *fp)
             "  synth-input MODEL.yaml --out FILE.csv           write the synthetic JARI-like input\n"
             "  filter --cfc 60 IN.csv OUT.csv                 SAE J211 CFC filter of every column\n"
             "  digitised X.csv Z.csv ANGLE.csv --sled S.csv --out IN.csv  digitised T1 curves -> input\n"
+            "  validate MODEL.yaml --corridors FILE --all --out DIR   run and score cases\n"
             "  score --sim SIM.csv --corridors FILE            score a simulation against corridors\n"
             "  version                                         print the version\n"
             "\n"

@@ -1,0 +1,244 @@
+/*
+ * cmd_validate.c - `headneck validate`: run cases, score them against a
+ * corridor set (SPEC §9-§10), write each simulation, its error signals and
+ * DIR/scores.json.
+ */
+#include "args.h"
+#include "cli.h"
+#include "csv.h"
+#include "runopts.h"
+#include "score.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: headneck validate MODEL.yaml [--corridors FILE] [--case N | --all] --out DIR [options]\n"
+            "\n"
+            "Runs the case(s), scores each against the corridors (the paper's error\n"
+            "signals, max |e|, eps_T, eps_R, S_T, S_R, S; ISO/TS 18571; NIC, Nkm) and writes\n"
+            "  DIR/case<N>.csv          the simulation\n"
+            "  DIR/case<N>_errors.csv   per corridor channel: model, lo, hi and error e(t)\n"
+            "  DIR/scores.json          {\"units\", \"best_case\", \"cases\": {\"N\": …}}\n"
+            "and prints a table of the scores.\n"
+            "\n"
+            "options:\n"
+            "  --corridors FILE       corridor set (lo/hi CSV, mean/SD CSV or outline polygons);\n"
+            "                         default: the load case's corridors\n"
+            "  --source NAME          which source of a polygon file (default: its first)\n"
+            "  --case N               one case (repeatable); --all (default) every case\n"
+            "  --T-ms T               evaluation interval [0, T] (default: what the corridors cover)\n"
+            "  --out DIR              output folder (created if missing)\n" HN_RUN_OPTIONS_HELP
+            "\n"
+            "examples:\n"
+            "  headneck validate models/female35.yaml --all --out out/jari\n"
+            "  headneck validate models/female35.yaml --case 3 --loadcase models/loadcases/stemper2004_passive.yaml --out out/stemper\n");
+}
+
+typedef struct sim_channels {
+    const hn_sim *sim;
+} sim_channels;
+
+static const double *sim_channel(void *ud, const char *name)
+{
+    return hn_sim_channel(((sim_channels *)ud)->sim, name);
+}
+
+/* DIR/case<N>_errors.csv: time, and per scored channel model, lo, hi, e. */
+static hn_status write_errors(const char *path, const hn_sim *sim, const hn_corridor_set *cs,
+                              const hn_case_result *r)
+{
+    size_t n = (size_t)lround(r->T_ms) + 1;
+    double *lo = calloc(n * (size_t)r->nchan, sizeof *lo);
+    double *hi = calloc(n * (size_t)r->nchan, sizeof *hi);
+    hn_status st = lo && hi ? HN_OK : hn_error(HN_ERR_NOMEM, "out of memory");
+    for (int k = 0; st == HN_OK && k < r->nchan; k++)
+        st = hn_corridor_resample(cs, hn_corridor_find(cs, r->channel[k]), 1.0, n, lo + k * n,
+                                  hi + k * n);
+    hn_csv_writer w;
+    if (st == HN_OK && (st = hn_csv_open(&w, path)) == HN_OK) {
+        FILE *fp = w.fp;
+        fprintf(fp, "# error signals e = m - clamp(m, lo, hi) against %s (SPEC §9)\ntime_ms", cs->path);
+        for (int k = 0; k < r->nchan; k++)
+            fprintf(fp, ",%s,%s_lo,%s_hi,%s_error", r->channel[k], r->channel[k], r->channel[k],
+                    r->channel[k]);
+        fputc('\n', fp);
+        for (size_t i = 0; i < n; i++) {
+            fprintf(fp, "%zu", i);
+            for (int k = 0; k < r->nchan; k++) {
+                double m = hn_sim_channel(sim, r->channel[k])[i], e;
+                hn_corridor_error(&m, lo + k * n + i, hi + k * n + i, 1, &e);
+                fprintf(fp, ",%.9g,%.9g,%.9g,%.9g", m, lo[k * n + i], hi[k * n + i], e);
+            }
+            fputc('\n', fp);
+        }
+        st = hn_csv_commit(&w);
+    }
+    free(lo);
+    free(hi);
+    return st;
+}
+
+static int make_dir(const char *dir)
+{
+    if (mkdir(dir, 0777) == 0 || errno == EEXIST) {
+        struct stat sb;
+        if (stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode))
+            return 1;
+    }
+    fprintf(stderr, "headneck validate: --out %s: cannot create the folder: %s\n", dir,
+            strerror(errno == EEXIST ? ENOTDIR : errno));
+    return 0;
+}
+
+int hn_cli_validate(int argc, char **argv)
+{
+    const char *model_path = NULL, *corridors = NULL, *source = NULL, *dir = NULL, *v;
+    int cases[64], ncase = 0;
+    double T_ms = 0.0;
+    hn_run_options o;
+    hn_run_options_default(&o);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int r = hn_run_options_parse(&o, "validate", argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "--all")) {
+            ncase = 0;
+        } else if (!strcmp(a, "--case")) {
+            if (!(v = hn_arg_value("validate", argc, argv, &i)) ||
+                !hn_arg_int("validate", a, v, &cases[ncase < 63 ? ncase : 63]))
+                return 2;
+            ncase += ncase < 63;
+        } else if (!strcmp(a, "--corridors") || !strcmp(a, "--source") || !strcmp(a, "--out")) {
+            if (!(v = hn_arg_value("validate", argc, argv, &i)))
+                return 2;
+            *(!strcmp(a, "--corridors") ? &corridors : !strcmp(a, "--source") ? &source : &dir) = v;
+        } else if (!strcmp(a, "--T-ms")) {
+            if (!(v = hn_arg_value("validate", argc, argv, &i)) || !hn_arg_double("validate", a, v, &T_ms))
+                return 2;
+            if (!(T_ms > 0)) {
+                fprintf(stderr, "headneck validate: --T-ms %g: expected a positive time\n", T_ms);
+                return 2;
+            }
+        } else if (a[0] == '-') {
+            fprintf(stderr, "headneck validate: unknown option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        } else if (!model_path) {
+            model_path = a;
+        } else {
+            fprintf(stderr, "headneck validate: unexpected argument '%s'\n", a);
+            return 2;
+        }
+    }
+    if (!model_path || !dir) {
+        fprintf(stderr, "headneck validate: %s\n", !model_path ? "no model file given" : "no --out DIR given");
+        usage(stderr);
+        return 2;
+    }
+    if (o.dt_ms != 1.0) {
+        fprintf(stderr, "headneck validate: the metrics are defined on a 1 ms grid (SPEC §9); "
+                        "--dt-ms must be 1\n");
+        return 2;
+    }
+    hn_run_context ctx;
+    if (!hn_run_context_open(&ctx, "validate", model_path, &o))
+        return 1;
+    int rc = 1;
+    hn_corridor_set cs;
+    memset(&cs, 0, sizeof cs);
+    hn_case_result *res = NULL;
+    /* The corridors: the option, else the load case's. */
+    hn_loadcase *default_lc = NULL;
+    const hn_loadcase *lc = ctx.loadcase;
+    if (!lc && hn_model_default_loadcase(ctx.model) &&
+        hn_loadcase_load(hn_model_default_loadcase(ctx.model), &default_lc) == HN_OK)
+        lc = default_lc;
+    if (!corridors && lc)
+        corridors = hn_loadcase_corridors_path(lc);
+    if (!corridors) {
+        fprintf(stderr, "headneck validate: no --corridors given and the load case names none\n");
+        goto done;
+    }
+    if (hn_corridor_set_load(corridors, source, &cs) != HN_OK) {
+        fprintf(stderr, "headneck validate: %s\n", hn_last_error());
+        goto done;
+    }
+    if (ncase == 0)
+        for (int i = 0; i < hn_model_case_count(ctx.model) && i < 64; i++)
+            cases[ncase++] = hn_model_case_number(ctx.model, i);
+    if (!make_dir(dir))
+        goto done;
+    res = calloc((size_t)ncase, sizeof *res);
+    double S[64];
+    if (!res)
+        goto done;
+    fprintf(stderr, "validate: %s, %d case(s), corridors %s%s%s\n", hn_model_name(ctx.model), ncase,
+            corridors, lc && hn_loadcase_is_synthetic(lc) ? " (SYNTHETIC load case)" : "",
+            "");
+    for (int k = 0; k < ncase; k++) {
+        hn_sim *sim = hn_run_case(&ctx, cases[k], &o, "validate");
+        if (!sim)
+            goto done;
+        char path[4200];
+        sim_channels sc = {sim};
+        snprintf(path, sizeof path, "%s/case%d.csv", dir, cases[k]);
+        hn_status st = hn_sim_write_csv(sim, path);
+        if (st == HN_OK)
+            st = hn_case_score(sim_channel, &sc, hn_sim_row_count(sim), &cs, T_ms, &res[k]);
+        snprintf(path, sizeof path, "%s/case%d_errors.csv", dir, cases[k]);
+        if (st == HN_OK)
+            st = write_errors(path, sim, &cs, &res[k]);
+        hn_sim_free(sim);
+        if (st != HN_OK) {
+            fprintf(stderr, "headneck validate: case %d: %s\n", cases[k], hn_last_error());
+            goto done;
+        }
+        S[k] = res[k].scores.S;
+    }
+    int best = hn_best_case(S, ncase);
+    char json[4200];
+    snprintf(json, sizeof json, "%s/scores.json", dir);
+    if (hn_json_write_validation(json, res, cases, ncase, best >= 0 ? cases[best] : -1) != HN_OK) {
+        fprintf(stderr, "headneck validate: %s\n", hn_last_error());
+        goto done;
+    }
+    for (int k = 0; k < ncase; k++) {
+        printf("\n=== case %d ===\n", cases[k]);
+        hn_case_result_print(stdout, &res[k]);
+    }
+    printf("\n%-5s %10s %10s %8s %8s %8s %10s %8s %10s\n", "case", "eps_T", "eps_R", "S_T", "S_R",
+           "S", "NIC_max", "Nkm_max", "R(h/T1)");
+    printf("%-5s %10s %10s %8s %8s %8s %10s %8s %10s\n", "", "mm/ms", "deg/ms", "-", "-", "-",
+           "m2/s2", "-", "ISO18571");
+    for (int k = 0; k < ncase; k++) {
+        const hn_case_result *r = &res[k];
+        double R = NAN;
+        for (int c = 0; c < r->nchan; c++)
+            if (!strcmp(r->channel[c], "head_rel_t1_deg"))
+                R = r->iso[c].R;
+        printf("%-5d %10.4g %10.4g %8.4g %8.4g %8.4g %10.4g %8.4g %10.3f%s\n", cases[k],
+               r->scores.eps_T, r->scores.eps_R, r->scores.S_T, r->scores.S_R, r->scores.S,
+               r->nic_max_m2ps2, r->nkm_max, R, k == best ? "  <- best (lowest S)" : "");
+    }
+    printf("\nwrote %s\n", json);
+    rc = 0;
+done:
+    free(res);
+    hn_corridor_set_free(&cs);
+    hn_loadcase_free(default_lc);
+    hn_run_context_close(&ctx);
+    return rc;
+}
