@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The main job: the female model's validation on the bundled data.
+#  1. the five cases against the SYNTHETIC JARI-like corridors (virtual population),
+#  2. the passive neck (no reflex) against the real Stemper et al. (2004) PMHS corridors,
+#  3. the validation report (PDF + PNGs) of both.
+# Installs what it needs and builds first (scripts/setup.sh). Output: ./out/
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+bash "$here/scripts/setup.sh"
+cd "$here"
+hn=build/headneck
+out=${HN_OUT:-out}
+mkdir -p "$out"
+start=$(date +%s.%N)
+set -o pipefail
+
+echo "== 1/3: five cases vs the SYNTHETIC JARI-like corridors" >&2
+$hn validate models/female35.yaml --all --out "$out/jari_synthetic" | tee "$out/jari_synthetic_scores.txt"
+
+echo "== 2/3: passive neck vs the Stemper et al. (2004) corridors" >&2
+$hn validate models/female35.yaml --case 3 --loadcase models/loadcases/stemper2004_passive.yaml \
+    --out "$out/stemper2004_passive" | tee "$out/stemper2004_passive.txt"
+
+echo "== 3/3: report" >&2
+$hn report models/female35.yaml --from "$out/jari_synthetic" --from-passive "$out/stemper2004_passive" \
+    --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png"
+
+end=$(date +%s.%N)
+printf '\nmain job done in %.1f s; results in %s/ (report: %s/report/headneck_validation.pdf)\n' \
+    "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$out" "$out" >&2
