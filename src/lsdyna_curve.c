@@ -168,8 +168,7 @@ static hn_status parse_card(reader *r, const char *line, int width, int nf,
         for (int i = 0; i < nf && st == HN_OK; i++)
             st = i < n ? field_value(r, fields[i], names[i], dflt[i], &v[i])
                        : (v[i] = dflt[i], HN_OK);
-        if (st == HN_OK)
-            return HN_OK;
+        return st; /* the blank-separated reading's message is the more precise one */
     }
     return hn_error(st_fixed, "%s", msg);
 }
