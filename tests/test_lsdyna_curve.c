@@ -254,6 +254,33 @@ static void test_cli_errors(void **state)
     hn_table_free(&t);
 }
 
+/* The passive Stemper load case: real data, resolves its files, and T1
+ * follows the horizontal pulse without rising or rotating. */
+static void test_stemper_loadcase_runs(void **state)
+{
+    (void)state;
+    hn_loadcase *lc;
+    assert_int_equal(hn_loadcase_load("models/loadcases/stemper2004_passive.yaml", &lc), HN_OK);
+    assert_int_equal(hn_loadcase_is_synthetic(lc), 0);
+    assert_non_null(strstr(hn_loadcase_input_path(lc), "inputs/stemper2004_t1.csv"));
+    assert_int_equal(hn_test_exists(hn_loadcase_corridors_path(lc)), 1);
+    hn_model *m;
+    assert_int_equal(hn_model_load("models/female35.yaml", &m), HN_OK);
+    hn_sim *sim;
+    assert_int_equal(hn_sim_create(m, 3, &sim), HN_OK);
+    assert_int_equal(hn_sim_set_loadcase(sim, lc), HN_OK);
+    assert_int_equal(hn_sim_set_duration(sim, 0.100), HN_OK);
+    assert_int_equal(hn_sim_run(sim), HN_OK);
+    const double *z = hn_sim_channel(sim, "t1_z_mm"), *th = hn_sim_channel(sim, "t1_theta_deg");
+    for (size_t i = 0; i < hn_sim_row_count(sim); i++) {
+        assert_near(z[i], 0.0, 1e-9);
+        assert_near(th[i], 0.0, 1e-9);
+    }
+    hn_sim_free(sim);
+    hn_model_free(m);
+    hn_loadcase_free(lc);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -277,6 +304,7 @@ int main(void)
         cmocka_unit_test(test_card_formats),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_cli_errors),
+        cmocka_unit_test(test_stemper_loadcase_runs),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
