@@ -18,5 +18,6 @@ int hn_cli_filter(int argc, char **argv);    /* cmd_filter.c */
 int hn_cli_digitised(int argc, char **argv); /* cmd_digitised.c */
 int hn_cli_score(int argc, char **argv);     /* cmd_score.c */
 int hn_cli_validate(int argc, char **argv);  /* cmd_validate.c */
+int hn_cli_import_curve(int argc, char **argv);
 
 #endif

@@ -10,5 +10,6 @@ const hn_cli_command hn_cli_commands[] = {
     {"digitised", hn_cli_digitised},
     {"score", hn_cli_score},
     {"validate", hn_cli_validate},
+    {"import-curve", hn_cli_import_curve},
     {NULL, NULL},
 };
