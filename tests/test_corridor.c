@@ -6,16 +6,13 @@
 #include <stdio.h>
 #include <string.h>
 
-/* The Stemper et al. 2004 corridors: in the repository's data/ if copied
- * there, else in the shared data folder; the test is skipped without them. */
+/* The Stemper et al. 2004 corridors, as bundled in models/stemper2004/
+ * (real data; Apache-2.0, see its LICENSE). */
 static const char *stemper_path(void)
 {
     static char p[1024];
-    snprintf(p, sizeof p, "%s/data/stemper2004-2.6ms/corridors.csv", HN_SOURCE_DIR);
-    if (hn_test_exists(p))
-        return p;
-    snprintf(p, sizeof p, "/work/shared/data/stemper2004-2.6ms/corridors.csv");
-    return hn_test_exists(p) ? p : NULL;
+    snprintf(p, sizeof p, "%s/models/stemper2004/corridors.csv", HN_SOURCE_DIR);
+    return p;
 }
 #define STEMPER stemper_path()
 
@@ -90,8 +87,6 @@ static void test_series_forms(void **state)
 static void test_stemper_file(void **state)
 {
     (void)state;
-    if (!STEMPER)
-        skip();
     hn_corridor_set s;
     assert_int_equal(hn_corridor_set_load(STEMPER, NULL, &s), HN_OK);
     assert_string_equal(s.source, "Stemper");
