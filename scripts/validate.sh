@@ -22,8 +22,13 @@ $hn validate models/female35.yaml --case 3 --loadcase models/loadcases/stemper20
     --out "$out/stemper2004_passive" | tee "$out/stemper2004_passive.txt"
 
 echo "== 3/3: report" >&2
-$hn report models/female35.yaml --from "$out/jari_synthetic" --from-passive "$out/stemper2004_passive" \
-    --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png"
+if $hn report --help >/dev/null 2>&1; then
+  $hn report models/female35.yaml --from "$out/jari_synthetic" --from-passive "$out/stemper2004_passive" \
+      --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png"
+else
+  echo "   the report command is not built yet (issue 4 is open): no PDF this time;" >&2
+  echo "   the simulations, error signals and scores.json above are complete." >&2
+fi
 
 end=$(date +%s.%N)
 printf '\nmain job done in %.1f s; results in %s/ (report: %s/report/headneck_validation.pdf)\n' \
