@@ -20,6 +20,7 @@ endif()
 find_package(Simbody REQUIRED)
 find_package(SUNDIALS REQUIRED)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png)
 pkg_check_modules(PANGO REQUIRED IMPORTED_TARGET pangocairo)
@@ -33,7 +34,7 @@ target_include_directories(headneck SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(headneck PRIVATE ${Simbody_LIBRARIES}
   SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared
-  PkgConfig::YAML m)
+  PkgConfig::YAML Threads::Threads m)
 target_compile_options(headneck PRIVATE ${HN_WARNINGS})
 target_compile_definitions(headneck PRIVATE HN_VERSION="${PROJECT_VERSION}")
 

@@ -356,7 +356,10 @@ static void test_jari_loadcase_loads(void **state)
     assert_int_equal(lc->posture, HN_POSTURE_SETTLE);
     assert_int_equal(lc->damping, HN_DAMPING_CASE);
     assert_true(hn_loadcase_is_synthetic(lc));
-    assert_null(hn_loadcase_corridors_path(lc));
+    const char *cwant = "/models/loadcases/../corridors/jari_synthetic_corridors.csv";
+    const char *cor = hn_loadcase_corridors_path(lc);
+    assert_non_null(cor);
+    assert_true(strlen(cor) > strlen(cwant) && strcmp(cor + strlen(cor) - strlen(cwant), cwant) == 0);
     hn_loadcase_free(lc);
 
     char path[512];

@@ -11,4 +11,7 @@ sled_initial_velocity_kmh: 7.9           # P paper: impact velocity 7.9 km/h
 rail_angle_deg: 10                       # P paper: rails 10 deg from horizontal
 posture: settle                          # P paper: posture captured during a fall (SPEC §6)
 damping: case                            # the case's reflex damping function
+# SYNTHETIC corridors: mean +- SD of a virtual population of female35 (SPEC
+# section 12), made by the command in the file's header; not volunteer data.
+corridors: ../corridors/jari_synthetic_corridors.csv
 synthetic: true

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 int hn_arg_double(const char *cmd, const char *opt, const char *val, double *out)
 {
@@ -39,4 +40,35 @@ const char *hn_arg_value(const char *cmd, int argc, char **argv, int *i)
         return NULL;
     }
     return argv[++*i];
+}
+
+char *hn_arg_command_line(int argc, char **argv)
+{
+    size_t len = 16;
+    for (int i = 0; i < argc; i++)
+        len += 2 * strlen(argv[i]) + 4;
+    char *s = malloc(len), *p = s;
+    if (!s)
+        return NULL;
+    p += sprintf(p, "headneck");
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        int quote = !*a || strpbrk(a, " \t'\"$`\\;&|<>()*?") != NULL;
+        *p++ = ' ';
+        if (!quote) {
+            p += sprintf(p, "%s", a);
+            continue;
+        }
+        *p++ = '\'';
+        for (; *a; a++) {
+            if (*a == '\'') {
+                memcpy(p, "'\\''", 4);
+                p += 4;
+            } else
+                *p++ = *a;
+        }
+        *p++ = '\'';
+        *p = '\0';
+    }
+    return s;
 }

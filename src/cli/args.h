@@ -9,4 +9,8 @@ int hn_arg_int(const char *cmd, const char *opt, const char *val, int *out);
 /* The value after option argv[*i] (advancing *i), or NULL with a message. */
 const char *hn_arg_value(const char *cmd, int argc, char **argv, int *i);
 
+/* "headneck <argv...>" as one line, arguments with blanks or shell
+ * characters single-quoted, for file headers; malloc'd (NULL: no memory). */
+char *hn_arg_command_line(int argc, char **argv);
+
 #endif

@@ -15,5 +15,6 @@ extern const hn_cli_command hn_cli_commands[];
 int hn_cli_simulate(int argc, char **argv);
 int hn_cli_synth_input(int argc, char **argv);
 int hn_cli_import_curve(int argc, char **argv);
+int hn_cli_synth_corridors(int argc, char **argv);
 
 #endif

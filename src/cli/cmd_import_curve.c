@@ -33,38 +33,6 @@ static void usage(FILE *fp)
             "example: headneck import-curve models/stemper2004/t1_pulse.key --out t1.csv\n");
 }
 
-/* The command line as one string, arguments with blanks or quotes quoted. */
-static char *command_line(int argc, char **argv)
-{
-    size_t len = 16;
-    for (int i = 0; i < argc; i++)
-        len += 2 * strlen(argv[i]) + 4;
-    char *s = malloc(len), *p = s;
-    if (!s)
-        return NULL;
-    p += sprintf(p, "headneck");
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        int quote = !*a || strpbrk(a, " \t'\"$`\\;&|<>()*?") != NULL;
-        *p++ = ' ';
-        if (!quote) {
-            p += sprintf(p, "%s", a);
-            continue;
-        }
-        *p++ = '\'';
-        for (; *a; a++) {
-            if (*a == '\'') {
-                memcpy(p, "'\\''", 4);
-                p += 4;
-            } else
-                *p++ = *a;
-        }
-        *p++ = '\'';
-        *p = '\0';
-    }
-    return s;
-}
-
 int hn_cli_import_curve(int argc, char **argv)
 {
     const char *key = NULL, *out = NULL, *v;
@@ -141,7 +109,7 @@ int hn_cli_import_curve(int argc, char **argv)
         fprintf(stderr, "headneck import-curve: %s\n", hn_last_error());
         goto done;
     }
-    char *made_by = command_line(argc, argv);
+    char *made_by = hn_arg_command_line(argc, argv);
     if (hn_lsdyna_curve_write_input(&c, out, (hn_curve_channel)channel, scale, comments,
                                     made_by) != HN_OK) {
         fprintf(stderr, "headneck import-curve: %s\n", hn_last_error());
