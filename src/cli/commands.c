@@ -11,5 +11,6 @@ const hn_cli_command hn_cli_commands[] = {
     {"score", hn_cli_score},
     {"validate", hn_cli_validate},
     {"import-curve", hn_cli_import_curve},
+    {"synth-corridors", hn_cli_synth_corridors},
     {NULL, NULL},
 };
