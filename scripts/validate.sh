@@ -25,11 +25,13 @@ echo "== 3/3: report" >&2
 if $hn report --help >/dev/null 2>&1; then
   $hn report models/female35.yaml --from "$out/jari_synthetic" --from-passive "$out/stemper2004_passive" \
       --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png"
+  report="report: $out/report/headneck_validation.pdf"
 else
+  report="no report yet"
   echo "   the report command is not built yet (issue 4 is open): no PDF this time;" >&2
   echo "   the simulations, error signals and scores.json above are complete." >&2
 fi
 
 end=$(date +%s.%N)
-printf '\nmain job done in %.1f s; results in %s/ (report: %s/report/headneck_validation.pdf)\n' \
-    "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$out" "$out" >&2
+printf '\nmain job done in %.1f s; results in %s/ (%s)\n' \
+    "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$out" "$report" >&2
