@@ -54,6 +54,111 @@ typedef struct hn_fig_bars_data {
 hn_status hn_fig_bars(cairo_t *cr, double width, double height, const hn_fig_bars_data *d);
 hn_status hn_fig_bars_fn(cairo_t *cr, double width, double height, void *user_data);
 
+
+/* ---- the model's functions and inputs (fig_model.c) ----------------------- */
+
+/* Torque-angle curves of a joint spring (paper Fig. 5): hn_model_spring_torque
+ * for each stiffness scale, the unscaled male curve dashed, the range-of-
+ * motion stops marked. The y axis spans the curves within the RoM; the
+ * stops' rise leaves the plot. */
+typedef struct hn_fig_torque_data {
+    const hn_model *model;
+    const double *scales;        /* stiffness scales s, or NULL with nscales 0: {0.40, 0.65} */
+    int nscales;                 /* 0 for the default; at most HN_SERIES_COLORS */
+    double angle_min_deg, angle_max_deg; /* x range; equal (0, 0): −10° … +10° */
+    int show_male;               /* 1: the unscaled (s = 1) curve, dashed */
+    const char *footer;          /* footer line, or NULL */
+    int synthetic;               /* 1: the "SYNTHETIC DATA" marker */
+    int estimated;               /* 1: the "ESTIMATED (E)" note (the curve is E in female35) */
+    hn_axes *axes_out;           /* if not NULL, receives the panel as drawn */
+} hn_fig_torque_data;
+hn_status hn_fig_torque(cairo_t *cr, double width, double height, const hn_fig_torque_data *d);
+hn_status hn_fig_torque_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* Damping functions c(t) of the cases (Figs. 6, 9), one colour per case,
+ * with the pattern's onset / peak / hold-end / late times marked. */
+typedef struct hn_fig_damping_data {
+    const hn_model *model;
+    const int *case_numbers;     /* cases to draw, or NULL with ncases 0: all the model's */
+    int ncases;
+    double t_max_ms;             /* x range 0 .. t_max_ms; 0: 250 ms */
+    const char *footer;
+    int synthetic;
+    int estimated;               /* 1: the "ESTIMATED (E)" note */
+    hn_axes *axes_out;
+} hn_fig_damping_data;
+hn_status hn_fig_damping(cairo_t *cr, double width, double height, const hn_fig_damping_data *d);
+hn_status hn_fig_damping_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* The input (Figs. 2, 7): sled pulse, T1 a_x and a_z (m/s²) in one panel and
+ * T1's angular acceleration (rad/s²) in a second, all in sled-frame signs
+ * (z down, rearward rotation positive). Marked SYNTHETIC if the input is. */
+typedef struct hn_fig_input_data {
+    const hn_input *input;
+    double t_max_ms;             /* x range end; 0: the input's last sample */
+    const char *footer;
+    int synthetic;               /* forces the marker on; hn_input_is_synthetic also sets it */
+    hn_axes *axes_out;           /* if not NULL, 2 panels: [0] linear, [1] angular */
+} hn_fig_input_data;
+hn_status hn_fig_input(cairo_t *cr, double width, double height, const hn_fig_input_data *d);
+hn_status hn_fig_input_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* Stiffness-scale sensitivity (Fig. A1): one channel for several scales s
+ * (e.g. 0.40, 0.55, 0.65, 0.75, 0.90), one colour each, optional corridor. */
+typedef struct hn_fig_sensitivity_data {
+    const double *time_ms;       /* n sample times, ms */
+    size_t n;
+    int ncurve;                  /* 1..HN_SERIES_COLORS */
+    const double *scale;         /* ncurve scales */
+    const double *const *value;  /* ncurve arrays of n values */
+    const double *lo, *hi;       /* corridor, or NULL */
+    const char *corridor_label;
+    const char *channel, *unit;  /* e.g. "Head angle rel. T1", "°" */
+    const char *case_label;      /* or NULL */
+    const char *footer;
+    int synthetic, estimated;
+    hn_axes *axes_out;
+} hn_fig_sensitivity_data;
+hn_status hn_fig_sensitivity(cairo_t *cr, double width, double height,
+                             const hn_fig_sensitivity_data *d);
+hn_status hn_fig_sensitivity_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* ---- motion sequence (fig_motion.c) ---------------------------------------- */
+/* One run's output channels, as in a simulation CSV (sled frame S, SPEC §8). */
+typedef struct hn_motion_run {
+    const char *label;                       /* e.g. "case 4" */
+    size_t n;                                /* rows */
+    const double *time_ms;
+    const double *t1_x_mm, *t1_z_mm, *t1_theta_deg; /* T1 rel. the sled and t = 0 */
+    int njoint;                              /* = the model's joint count */
+    const double *joint_deg[16];             /* joint j (bottom, c7t1, first): "<joint>_deg" */
+} hn_motion_run;
+
+/* Fill a run from a finished simulation's channels (pointers into the sim). */
+hn_status hn_motion_run_from_sim(const hn_model *m, const hn_sim *sim, const char *label,
+                                 hn_motion_run *out);
+
+/* The head-neck drawn as bodies at fixed intervals (Figs. 18-19): discs as
+ * height × diameter rectangles along the arc tangent, the head as an egg
+ * outline about its CG with its Frankfort line, T1 as a block; in the sled
+ * frame (x_S right, −z_S up, equal scales); runs[1], if given, in grey. */
+typedef struct hn_fig_motion_data {
+    const hn_model *model;
+    const hn_motion_run *runs;   /* 1 or 2 runs; runs[1] is superimposed in grey */
+    int nrun;
+    double interval_ms;          /* 0: 25 ms */
+    double t_end_ms;             /* 0: 250 ms (snapshots 0, interval, ..., t_end) */
+    int overlaid;                /* 0: snapshots side by side; 1: all at their place */
+    double head_length_m;        /* 0: 0.1848 m (P, 35th-percentile female head length) */
+    double head_height_m;        /* 0: 0.215 m (E, vertex to chin) */
+    const char *footer;
+    int synthetic, estimated;
+    hn_axes *axes_out;           /* if not NULL, receives the panel (mm, equal scales) */
+    double *offset_mm_out;       /* if not NULL, receives each snapshot's x shift, mm */
+} hn_fig_motion_data;
+hn_status hn_fig_motion(cairo_t *cr, double width, double height, const hn_fig_motion_data *d);
+hn_status hn_fig_motion_fn(cairo_t *cr, double width, double height, void *user_data);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,99 @@
+/* fig_common.c - page frame with markers, marker lines, escaping (fig_common.h). */
+#include "fig_common.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+const hn_rgb HN_COLOR_ESTIMATE = {0.72, 0.42, 0.00};
+const hn_rgb HN_COLOR_GRADE[4] = {
+    {0.98, 0.85, 0.85}, /* poor      < 0.58 */
+    {0.99, 0.92, 0.80}, /* fair      0.58 .. 0.80 */
+    {0.95, 0.97, 0.80}, /* good      0.80 .. 0.94 */
+    {0.84, 0.94, 0.84}, /* excellent >= 0.94 */
+};
+
+#define NOTE_MARGIN 8.0
+
+void hn_fig_frame(cairo_t *cr, double w, double h, const char *title, const char *footer,
+                  int synthetic, const char *estimate_note, double *y0, double *y1)
+{
+    hn_figure_frame(cr, w, h, title, footer, synthetic, y0, y1);
+    if (estimate_note) {
+        char text[600];
+        snprintf(text, sizeof text, "<b>ESTIMATED (E):</b> %s", estimate_note);
+        const hn_font f = {HN_FONT_LEGEND, 0};
+        double bh = hn_text_block(cr, text, f, HN_COLOR_ESTIMATE, NOTE_MARGIN, *y0,
+                                  w - 2 * NOTE_MARGIN);
+        *y0 += bh + 4.0;
+    }
+}
+
+void hn_fig_vline(const hn_axes *ax, cairo_t *cr, double x, const hn_line_style *style,
+                  const char *label, int row)
+{
+    if (!(x >= ax->x_lo && x <= ax->x_hi))
+        return;
+    double dx, dy;
+    hn_axes_to_device(ax, x, ax->y_lo, &dx, &dy);
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, style->color.r, style->color.g, style->color.b);
+    cairo_set_line_width(cr, style->width);
+    if (style->dash)
+        cairo_set_dash(cr, style->dash, style->ndash, 0.0);
+    cairo_move_to(cr, dx, ax->py);
+    cairo_line_to(cr, dx, ax->py + ax->ph);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+    if (label) {
+        const hn_font f = {HN_FONT_TICK, 0};
+        double tw, th;
+        hn_text_size(cr, label, f, &tw, &th);
+        /* just right of the line (left of it near the right edge), rows
+         * stacked down from the top */
+        int left = dx + 2.0 + tw > ax->px + ax->pw;
+        hn_text_draw(cr, label, f, style->color, left ? dx - 2.0 : dx + 2.0,
+                     ax->py + 2.0 + row * (th + 1.0), left ? HN_ANCHOR_TOP_RIGHT : HN_ANCHOR_TOP_LEFT,
+                     0.0);
+    }
+}
+
+void hn_fig_escape(const char *text, char *out, size_t len, int max_chars)
+{
+    size_t o = 0;
+    int chars = 0;
+    if (!len)
+        return;
+    for (const char *p = text ? text : ""; *p; p++) {
+        const char *rep = NULL;
+        char one[2] = {*p, 0};
+        if ((*p & 0xC0) != 0x80) { /* the first byte of a character */
+            if (max_chars > 0 && chars == max_chars) {
+                rep = "…";
+                if (o + strlen(rep) < len)
+                    memcpy(out + o, rep, strlen(rep)), o += strlen(rep);
+                break;
+            }
+            chars++;
+        }
+        rep = *p == '&' ? "&amp;" : *p == '<' ? "&lt;" : *p == '>' ? "&gt;" : one;
+        size_t k = strlen(rep);
+        if (o + k >= len)
+            break;
+        memcpy(out + o, rep, k);
+        o += k;
+    }
+    out[o] = '\0';
+}
+
+void hn_fig_dot(const hn_axes *ax, cairo_t *cr, double x, double y, double r, hn_rgb c)
+{
+    double dx, dy;
+    hn_axes_to_device(ax, x, y, &dx, &dy);
+    cairo_save(cr);
+    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_arc(cr, dx, dy, r, 0, 2 * HN_PI);
+    cairo_fill(cr);
+    cairo_restore(cr);
+}

@@ -1,0 +1,37 @@
+/*
+ * fig_common.h - small pieces the report's figures share (internal to
+ * reports/): the page frame with the SPEC's markers for synthetic data and
+ * estimated (E-tagged) parameters, vertical marker lines, markup escaping.
+ */
+#ifndef HN_FIG_COMMON_H
+#define HN_FIG_COMMON_H
+
+#include "plot.h"
+
+#include <stddef.h>
+
+/* The colour of the "ESTIMATED" note (amber, distinct from the red synthetic marker). */
+extern const hn_rgb HN_COLOR_ESTIMATE;
+/* Light fills of the ISO/TS 18571 grade bands: poor, fair, good, excellent. */
+extern const hn_rgb HN_COLOR_GRADE[4];
+
+/* hn_figure_frame, and if estimate_note is not NULL a line under the title
+ * that says the page shows estimated values (it always contains the word
+ * "estimate"): "ESTIMATED (E): <note>". */
+void hn_fig_frame(cairo_t *cr, double w, double h, const char *title, const char *footer,
+                  int synthetic, const char *estimate_note, double *y0, double *y1);
+
+/* A vertical line at data x across the plot, with an optional label
+ * (markup) right of its top, inside the plot area; row > 0 moves the label
+ * down by that many text lines (to keep neighbours' labels apart). */
+void hn_fig_vline(const hn_axes *ax, cairo_t *cr, double x, const hn_line_style *style,
+                  const char *label, int row);
+
+/* Escape &, <, > for Pango markup into out (truncated to len, ending in
+ * "…" if max_chars > 0 and the text is longer than max_chars characters). */
+void hn_fig_escape(const char *text, char *out, size_t len, int max_chars);
+
+/* A filled dot of radius r pt at data (x, y). */
+void hn_fig_dot(const hn_axes *ax, cairo_t *cr, double x, double y, double r, hn_rgb c);
+
+#endif /* HN_FIG_COMMON_H */

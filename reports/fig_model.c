@@ -1,0 +1,355 @@
+/*
+ * fig_model.c - figures of the model's own functions and inputs: the
+ * torque-angle curves (paper Fig. 5), the damping functions (Figs. 6, 9),
+ * the T1 input accelerations and sled pulse (Figs. 2, 7), and the
+ * stiffness-scale sensitivity (Fig. A1).
+ */
+#include "fig_common.h"
+#include "figures.h"
+#include "input.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SIDE_MARGIN 8.0
+#define NCURVE_PTS 801
+
+static const double DASH_MALE[2] = {5.0, 3.0};
+static const double DASH_MARK[2] = {2.0, 2.0};
+
+/* ---- torque-angle curves (Fig. 5) ----------------------------------------- */
+
+hn_status hn_fig_torque(cairo_t *cr, double width, double height, const hn_fig_torque_data *d)
+{
+    if (!d || !d->model)
+        return hn_error(HN_ERR_ARG, "torque figure: needs a model");
+    static const double default_scales[2] = {0.40, 0.65};
+    const double *scales = d->nscales > 0 ? d->scales : default_scales;
+    int nscales = d->nscales > 0 ? d->nscales : 2;
+    if (!scales || nscales > HN_SERIES_COLORS)
+        return hn_error(HN_ERR_ARG, "torque figure: 1..%d stiffness scales", HN_SERIES_COLORS);
+    double a0 = d->angle_min_deg, a1 = d->angle_max_deg;
+    if (!(a1 > a0)) {
+        a0 = -10.0;
+        a1 = 10.0;
+    }
+    const hn_model *m = d->model;
+    char title[256];
+    snprintf(title, sizeof title, "Intervertebral torque–angle curves · %s", m->name);
+    double y0, y1;
+    hn_fig_frame(cr, width, height, title, d->footer, d->synthetic,
+                 d->estimated ? "the torque–angle curve (Nightingale et al. 2007 male C4–C5, "
+                                "scaled by s), the ranges of motion and the end-of-range stops "
+                                "are literature estimates; the paper shows them only in its Fig. 5."
+                              : NULL,
+                 &y0, &y1);
+
+    double ang[NCURVE_PTS], tq[HN_SERIES_COLORS + 1][NCURVE_PTS];
+    for (int i = 0; i < NCURVE_PTS; i++) {
+        ang[i] = a0 + (a1 - a0) * i / (NCURVE_PTS - 1);
+        for (int k = 0; k < nscales; k++)
+            tq[k][i] = hn_model_spring_torque(m, scales[k], ang[i] * HN_DEG);
+        tq[nscales][i] = hn_model_spring_torque(m, 1.0, ang[i] * HN_DEG);
+    }
+    /* The stops rise by tens of N·m per degree: scale the axis to the curves
+     * inside the range of motion (the male one included) so that the stop
+     * shows as a steep rise leaving the plot. */
+    double lim = 0.0;
+    for (int i = 0; i < NCURVE_PTS; i++)
+        if (ang[i] * HN_DEG <= m->rom_flexion_rad && ang[i] * HN_DEG >= m->rom_extension_rad)
+            for (int k = 0; k <= nscales; k++)
+                if (k < nscales || d->show_male)
+                    lim = fmax(lim, fabs(tq[k][i]));
+    lim = lim > 0 ? 1.35 * lim : 1.0;
+
+    hn_axes ax;
+    hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);
+    hn_axes_set_labels(&ax, NULL, "joint angle θ (°, flexion +, from the neutral posture)",
+                       "spring torque M(θ) (N·m)");
+    hn_axes_fix_x(&ax, a0, a1);
+    hn_axes_fix_y(&ax, -lim, lim);
+    hn_status st = hn_axes_layout(&ax, cr);
+    if (st)
+        return st;
+    hn_axes_draw_frame(&ax, cr);
+
+    hn_line_style zl = {HN_COLOR_GRID, 0.8, NULL, 0};
+    hn_axes_hline(&ax, cr, 0.0, &zl, NULL);
+    hn_line_style mark = {HN_COLOR_THRESHOLD, 0.8, DASH_MARK, 2};
+    char lab[128];
+    snprintf(lab, sizeof lab, "flexion RoM %+.1f°", m->rom_flexion_rad / HN_DEG);
+    hn_fig_vline(&ax, cr, m->rom_flexion_rad / HN_DEG, &mark, lab, 0);
+    snprintf(lab, sizeof lab, "extension RoM %.1f°", m->rom_extension_rad / HN_DEG);
+    hn_fig_vline(&ax, cr, m->rom_extension_rad / HN_DEG, &mark, lab, 0);
+
+    hn_legend_entry le[HN_SERIES_COLORS + 2];
+    char labels[HN_SERIES_COLORS + 1][96];
+    int nle = 0;
+    if (d->show_male) {
+        hn_line_style male = {HN_COLOR_TEXT, 1.0, DASH_MALE, 2};
+        hn_axes_line(&ax, cr, ang, tq[nscales], NCURVE_PTS, &male);
+        le[nle++] = (hn_legend_entry){"male curve (s = 1, E)", HN_LEGEND_LINE, male};
+    }
+    for (int k = 0; k < nscales; k++) {
+        hn_line_style ls = {HN_COLOR_SERIES[k], 1.8, NULL, 0};
+        hn_axes_line(&ax, cr, ang, tq[k], NCURVE_PTS, &ls);
+        snprintf(labels[k], sizeof labels[k], "s = %.2f", scales[k]);
+        le[nle++] = (hn_legend_entry){labels[k], HN_LEGEND_LINE, ls};
+    }
+    le[nle++] = (hn_legend_entry){"range-of-motion stop", HN_LEGEND_LINE, mark};
+    hn_legend_draw(&ax, cr, le, nle, HN_CORNER_BOTTOM_RIGHT); /* M is odd: that quadrant is empty */
+    if (d->axes_out)
+        *d->axes_out = ax;
+    return HN_OK;
+}
+
+hn_status hn_fig_torque_fn(cairo_t *cr, double width, double height, void *user_data)
+{
+    return hn_fig_torque(cr, width, height, user_data);
+}
+
+/* ---- damping functions (Figs. 6, 9) ---------------------------------------- */
+
+hn_status hn_fig_damping(cairo_t *cr, double width, double height, const hn_fig_damping_data *d)
+{
+    if (!d || !d->model)
+        return hn_error(HN_ERR_ARG, "damping figure: needs a model");
+    const hn_model *m = d->model;
+    int ncase = d->ncases > 0 ? d->ncases : m->ncase;
+    if (ncase > HN_SERIES_COLORS || ncase < 1)
+        return hn_error(HN_ERR_ARG, "damping figure: 1..%d cases", HN_SERIES_COLORS);
+    int numbers[HN_MAX_CASES];
+    for (int k = 0; k < ncase; k++) {
+        numbers[k] = d->ncases > 0 ? d->case_numbers[k] : m->cases[k].number;
+        if (!hn_model_find_case(m, numbers[k]))
+            return hn_error(HN_ERR_ARG, "damping figure: %s has no case %d", m->path, numbers[k]);
+    }
+    double t_end = d->t_max_ms > 0 ? d->t_max_ms : 250.0;
+    char title[256];
+    snprintf(title, sizeof title, "Damping functions c(t) of the cases · %s", m->name);
+    double y0, y1;
+    hn_fig_frame(cr, width, height, title, d->footer, d->synthetic,
+                 d->estimated ? "the damping levels c₀, c<sub>max</sub>, c<sub>late</sub> are "
+                                "placeholders to be calibrated (the paper gives them only in its "
+                                "Fig. 9); the times 80/120/150/180 ms are the paper's."
+                              : NULL,
+                 &y0, &y1);
+
+    double t[NCURVE_PTS], c[HN_SERIES_COLORS][NCURVE_PTS];
+    for (int i = 0; i < NCURVE_PTS; i++) {
+        t[i] = t_end * i / (NCURVE_PTS - 1);
+        for (int k = 0; k < ncase; k++) {
+            hn_status st = hn_model_damping(m, numbers[k], t[i] * 1e-3, &c[k][i]);
+            if (st)
+                return st;
+        }
+    }
+    hn_axes ax;
+    hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);
+    hn_axes_set_labels(&ax, NULL, "time (ms)", "damping coefficient c(t) (N·m·s/rad)");
+    hn_axes_fix_x(&ax, 0.0, t_end);
+    const double zero = 0.0;
+    hn_axes_include_y(&ax, &zero, 1);
+    for (int k = 0; k < ncase; k++)
+        hn_axes_include_y(&ax, c[k], NCURVE_PTS);
+    double cmax = ax.y_max;
+    double top = cmax * 1.25; /* room for the time labels */
+    hn_axes_include_y(&ax, &top, 1);
+    hn_status st = hn_axes_layout(&ax, cr);
+    if (st)
+        return st;
+    hn_axes_draw_frame(&ax, cr);
+
+    /* The times of the EMG-shaped pattern: the interior knots of the first
+     * case's table (onset, peak, hold end, late for the parametric form). */
+    const hn_case *c0 = hn_model_find_case(m, numbers[0]);
+    static const char *const names[4] = {"onset", "peak", "hold end", "late"};
+    int interior = 0;
+    for (int i = 0; i < c0->damping.n; i++)
+        interior += c0->damping.x[i] > 0.0 && c0->damping.x[i] * 1e3 < t_end;
+    hn_line_style mark = {HN_COLOR_TEXT, 0.6, DASH_MARK, 2};
+    for (int i = 0, k = 0; i < c0->damping.n; i++) {
+        double tm = c0->damping.x[i] * 1e3;
+        if (!(c0->damping.x[i] > 0.0 && tm < t_end))
+            continue;
+        char lab[64];
+        if (interior == 4)
+            snprintf(lab, sizeof lab, "%s %.0f ms", names[k], tm);
+        else
+            snprintf(lab, sizeof lab, "%.0f ms", tm);
+        hn_fig_vline(&ax, cr, tm, &mark, lab, k % 2);
+        k++;
+    }
+    hn_legend_entry le[HN_SERIES_COLORS];
+    char labels[HN_SERIES_COLORS][64];
+    for (int k = 0; k < ncase; k++) {
+        hn_line_style ls = {HN_COLOR_SERIES[k], 1.6, NULL, 0};
+        hn_axes_line(&ax, cr, t, c[k], NCURVE_PTS, &ls);
+        const hn_case *cs = hn_model_find_case(m, numbers[k]);
+        snprintf(labels[k], sizeof labels[k], "case %d (function %d%s)", numbers[k],
+                 cs->damping_id, cs->damping_estimated ? ", E" : "");
+        le[k] = (hn_legend_entry){labels[k], HN_LEGEND_LINE, ls};
+    }
+    const double *xs[HN_SERIES_COLORS], *ys[HN_SERIES_COLORS];
+    size_t lens[HN_SERIES_COLORS];
+    for (int k = 0; k < ncase; k++)
+        xs[k] = t, ys[k] = c[k], lens[k] = NCURVE_PTS;
+    hn_legend_draw(&ax, cr, le, ncase, hn_legend_best_corner(&ax, cr, le, ncase, xs, ys, lens, ncase));
+    if (d->axes_out)
+        *d->axes_out = ax;
+    return HN_OK;
+}
+
+hn_status hn_fig_damping_fn(cairo_t *cr, double width, double height, void *user_data)
+{
+    return hn_fig_damping(cr, width, height, user_data);
+}
+
+/* ---- input accelerations (Figs. 2, 7) -------------------------------------- */
+
+hn_status hn_fig_input(cairo_t *cr, double width, double height, const hn_fig_input_data *d)
+{
+    if (!d || !d->input || d->input->n < 2)
+        return hn_error(HN_ERR_ARG, "input figure: needs an input of at least 2 samples");
+    const hn_input *in = d->input;
+    const size_t n = in->n;
+    int synthetic = d->synthetic || hn_input_is_synthetic(in);
+    double *t = calloc(n, sizeof *t), *az = calloc(n, sizeof *az), *al = calloc(n, sizeof *al);
+    if (!t || !az || !al) {
+        free(t), free(az), free(al);
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    }
+    /* The input stores model-frame signs (input.h): S has z down and
+     * rearward (extension) rotation positive, so both change sign. */
+    for (size_t i = 0; i < n; i++) {
+        t[i] = in->t[i] * 1e3;
+        az[i] = -in->t1_az.a[i];
+        al[i] = -in->t1_alpha.a[i];
+    }
+    char title[256];
+    snprintf(title, sizeof title, "T1 input accelerations and sled pulse%s",
+             synthetic ? " (SYNTHETIC)" : "");
+    double y0, y1;
+    hn_fig_frame(cr, width, height, title, d->footer, synthetic, NULL, &y0, &y1);
+    const double gap = 14.0;
+    double h0 = (y1 - y0 - gap) * 0.55;
+    hn_axes ax[2];
+    hn_axes_init(&ax[0], SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, h0);
+    hn_axes_init(&ax[1], SIDE_MARGIN, y0 + h0 + gap, width - 2 * SIDE_MARGIN, y1 - y0 - h0 - gap);
+    hn_axes_set_labels(&ax[0], "Linear accelerations (sled frame S: x forward, z down)", NULL,
+                       "acceleration (m/s²)");
+    hn_axes_set_labels(&ax[1], "T1 angular acceleration (S: rearward/extension +)", "time (ms)",
+                       "α (rad/s²)");
+    double t0 = t[0], t1 = d->t_max_ms > 0 ? fmin(d->t_max_ms, t[n - 1]) : t[n - 1];
+    for (int k = 0; k < 2; k++)
+        hn_axes_fix_x(&ax[k], t0, t1);
+    hn_axes_include_y(&ax[0], in->sled.a, n);
+    hn_axes_include_y(&ax[0], in->t1_ax.a, n);
+    hn_axes_include_y(&ax[0], az, n);
+    hn_axes_include_y(&ax[1], al, n);
+    hn_status st = HN_OK;
+    for (int k = 0; k < 2 && !st; k++)
+        if (!(st = hn_axes_layout(&ax[k], cr)))
+            hn_axes_draw_frame(&ax[k], cr);
+    if (!st) {
+        hn_line_style sled = {HN_COLOR_TEXT, 1.2, DASH_MALE, 2};
+        hn_line_style ax_s = {HN_COLOR_SERIES[0], 1.5, NULL, 0};
+        hn_line_style az_s = {HN_COLOR_SERIES[1], 1.5, NULL, 0};
+        hn_line_style al_s = {HN_COLOR_SERIES[2], 1.5, NULL, 0};
+        hn_line_style zl = {HN_COLOR_TEXT, 0.5, NULL, 0};
+        hn_axes_hline(&ax[0], cr, 0.0, &zl, NULL);
+        hn_axes_hline(&ax[1], cr, 0.0, &zl, NULL);
+        hn_axes_line(&ax[0], cr, t, in->sled.a, n, &sled);
+        hn_axes_line(&ax[0], cr, t, in->t1_ax.a, n, &ax_s);
+        hn_axes_line(&ax[0], cr, t, az, n, &az_s);
+        hn_axes_line(&ax[1], cr, t, al, n, &al_s);
+        hn_legend_entry le[3] = {
+            {"sled, along the rails (+ forward)", HN_LEGEND_LINE, sled},
+            {"T1 a<sub>x</sub>", HN_LEGEND_LINE, ax_s},
+            {"T1 a<sub>z</sub> (+ down)", HN_LEGEND_LINE, az_s},
+        };
+        const double *xs[3] = {t, t, t}, *ys[3] = {in->sled.a, in->t1_ax.a, az};
+        size_t lens[3] = {n, n, n};
+        hn_legend_draw(&ax[0], cr, le, 3, hn_legend_best_corner(&ax[0], cr, le, 3, xs, ys, lens, 3));
+        hn_legend_entry la[1] = {{"T1 α", HN_LEGEND_LINE, al_s}};
+        const double *xa[1] = {t}, *ya[1] = {al};
+        hn_legend_draw(&ax[1], cr, la, 1, hn_legend_best_corner(&ax[1], cr, la, 1, xa, ya, lens, 1));
+        if (d->axes_out)
+            d->axes_out[0] = ax[0], d->axes_out[1] = ax[1];
+    }
+    free(t), free(az), free(al);
+    return st;
+}
+
+hn_status hn_fig_input_fn(cairo_t *cr, double width, double height, void *user_data)
+{
+    return hn_fig_input(cr, width, height, user_data);
+}
+
+/* ---- stiffness-scale sensitivity (Fig. A1) --------------------------------- */
+
+hn_status hn_fig_sensitivity(cairo_t *cr, double width, double height,
+                             const hn_fig_sensitivity_data *d)
+{
+    if (!d || !d->time_ms || !d->value || !d->scale || d->n < 2 || d->ncurve < 1 ||
+        d->ncurve > HN_SERIES_COLORS)
+        return hn_error(HN_ERR_ARG, "sensitivity figure: needs time, 1..%d curves and their "
+                                    "scales, of at least 2 samples", HN_SERIES_COLORS);
+    const char *channel = d->channel ? d->channel : "response";
+    char title[256], ylab[256];
+    snprintf(title, sizeof title, "Stiffness-scale sensitivity: %s%s%s", channel,
+             d->case_label ? " · " : "", d->case_label ? d->case_label : "");
+    snprintf(ylab, sizeof ylab, "%s (%s)", channel, d->unit ? d->unit : "");
+    double y0, y1;
+    hn_fig_frame(cr, width, height, title, d->footer, d->synthetic,
+                 d->estimated ? "the torque–angle curve scaled here is a literature estimate "
+                                "(male C4–C5); damping levels are placeholders." : NULL,
+                 &y0, &y1);
+    hn_axes ax;
+    hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);
+    hn_axes_set_labels(&ax, NULL, "time (ms)", ylab);
+    double t0, t1;
+    hn_data_range(d->time_ms, d->n, &t0, &t1);
+    hn_axes_fix_x(&ax, t0, t1);
+    for (int k = 0; k < d->ncurve; k++)
+        hn_axes_include_y(&ax, d->value[k], d->n);
+    if (d->lo && d->hi) {
+        hn_axes_include_y(&ax, d->lo, d->n);
+        hn_axes_include_y(&ax, d->hi, d->n);
+    }
+    hn_status st = hn_axes_layout(&ax, cr);
+    if (st)
+        return st;
+    hn_axes_draw_frame(&ax, cr);
+    hn_legend_entry le[HN_SERIES_COLORS + 1];
+    char labels[HN_SERIES_COLORS][48];
+    int nle = 0;
+    if (d->lo && d->hi) {
+        hn_axes_band(&ax, cr, d->time_ms, d->lo, d->hi, d->n, HN_COLOR_CORRIDOR_FILL);
+        le[nle++] = (hn_legend_entry){d->corridor_label ? d->corridor_label : "corridor",
+                                      HN_LEGEND_BAND, {HN_COLOR_CORRIDOR_FILL, 0, NULL, 0}};
+    }
+    for (int k = 0; k < d->ncurve; k++) {
+        hn_line_style ls = {HN_COLOR_SERIES[k], 1.5, NULL, 0};
+        hn_axes_line(&ax, cr, d->time_ms, d->value[k], d->n, &ls);
+        snprintf(labels[k], sizeof labels[k], "s = %.2f", d->scale[k]);
+        le[nle++] = (hn_legend_entry){labels[k], HN_LEGEND_LINE, ls};
+    }
+    const double *xs[HN_SERIES_COLORS], *ys[HN_SERIES_COLORS];
+    size_t lens[HN_SERIES_COLORS];
+    for (int k = 0; k < d->ncurve; k++)
+        xs[k] = d->time_ms, ys[k] = d->value[k], lens[k] = d->n;
+    hn_legend_draw(&ax, cr, le, nle,
+                   hn_legend_best_corner(&ax, cr, le, nle, xs, ys, lens, d->ncurve));
+    if (d->axes_out)
+        *d->axes_out = ax;
+    return HN_OK;
+}
+
+hn_status hn_fig_sensitivity_fn(cairo_t *cr, double width, double height, void *user_data)
+{
+    return hn_fig_sensitivity(cr, width, height, user_data);
+}
