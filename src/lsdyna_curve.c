@@ -205,7 +205,11 @@ static hn_status parameter_card(reader *r, const char *line)
         if (r->nparam == MAX_PARAMS)
             return hn_error(HN_ERR_INVALID, "%s:%d: more than %d parameters", r->path, r->lineno,
                             MAX_PARAMS);
-        snprintf(r->params[r->nparam].name, HN_NAME_LEN, "%s", name);
+        size_t len = strlen(name);
+        if (len == 0 || len >= HN_NAME_LEN)
+            return hn_error(HN_ERR_PARSE, "%s:%d: *PARAMETER: a name of 1 to %d characters expected",
+                            r->path, r->lineno, HN_NAME_LEN - 1);
+        memcpy(r->params[r->nparam].name, name, len + 1);
         r->params[r->nparam++].value = v;
     }
     return HN_OK;
