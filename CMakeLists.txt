@@ -77,12 +77,16 @@ endforeach()
 # Tests: every tests/test_*.c is one cmocka program, run by ctest from the
 # source tree. HN_CLI names the built command-line program for CLI tests.
 enable_testing()
+# Helpers shared by the test programs, built once.
+add_library(hn_testsupport STATIC tests/testutil.c tests/testimage.c)
+target_include_directories(hn_testsupport PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(hn_testsupport PUBLIC headneck ${HN_REPORTS_LIB} PkgConfig::CMOCKA m)
+target_compile_options(hn_testsupport PRIVATE ${HN_WARNINGS})
 file(GLOB HN_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.c)
 foreach(src ${HN_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} tests/testutil.c)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-  target_link_libraries(${name} PRIVATE headneck ${HN_REPORTS_LIB} PkgConfig::CMOCKA m)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE hn_testsupport)
   target_compile_options(${name} PRIVATE ${HN_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     HN_SOURCE_DIR="${CMAKE_SOURCE_DIR}" HN_CLI="$<TARGET_FILE:headneck_cli>")

@@ -8,6 +8,7 @@
  * Set HN_PLOT_OUT=dir to keep the PNGs and the PDF for viewing.
  */
 #include "testutil.h"
+#include "testimage.h"
 #include "figures.h"
 #include "fig_common.h"
 #include "input.h"
@@ -36,12 +37,7 @@ static void path_of(char *p, size_t n, const char *name)
 }
 
 /* ---- pixels --------------------------------------------------------------- */
-typedef struct image {
-    cairo_surface_t *s;
-    int w, h, stride;
-    unsigned char *data;
-    double px_per_pt;
-} image;
+typedef hn_test_image image;
 
 static image render(const char *name, double w_in, double h_in, hn_figure_fn fn, void *data)
 {
@@ -49,37 +45,14 @@ static image render(const char *name, double w_in, double h_in, hn_figure_fn fn,
     path_of(p, sizeof p, name);
     if (hn_png_render(p, w_in, h_in, DPI, fn, data) != HN_OK)
         fail_msg("%s: %s", name, hn_last_error());
-    image im;
-    im.s = cairo_image_surface_create_from_png(p);
-    assert_int_equal(cairo_surface_status(im.s), CAIRO_STATUS_SUCCESS);
-    cairo_surface_flush(im.s);
-    im.w = cairo_image_surface_get_width(im.s);
-    im.h = cairo_image_surface_get_height(im.s);
-    im.stride = cairo_image_surface_get_stride(im.s);
-    im.data = cairo_image_surface_get_data(im.s);
-    im.px_per_pt = DPI / 72.0;
+    image im = hn_test_image_load(p, DPI);
     /* the stated size */
     assert_int_equal(im.w, (int)lround(w_in * DPI));
     assert_int_equal(im.h, (int)lround(h_in * DPI));
     return im;
 }
 
-static void pixel_at(const image *im, double x_pt, double y_pt, int *r, int *g, int *b)
-{
-    int x = (int)floor(x_pt * im->px_per_pt), y = (int)floor(y_pt * im->px_per_pt);
-    assert_in_range(x, 0, im->w - 1);
-    assert_in_range(y, 0, im->h - 1);
-    uint32_t v = *(const uint32_t *)(im->data + (size_t)y * im->stride + 4 * (size_t)x);
-    *r = (v >> 16) & 255;
-    *g = (v >> 8) & 255;
-    *b = v & 255;
-}
 
-static int close_to(int r, int g, int b, hn_rgb c, int tol)
-{
-    return abs(r - (int)lround(c.r * 255)) <= tol && abs(g - (int)lround(c.g * 255)) <= tol &&
-           abs(b - (int)lround(c.b * 255)) <= tol;
-}
 
 /* The colour c within 1 px of the point (lines are antialiased). */
 static void expect_near_color(const image *im, double x_pt, double y_pt, hn_rgb c, const char *what)
@@ -88,12 +61,12 @@ static void expect_near_color(const image *im, double x_pt, double y_pt, hn_rgb 
     for (int dy = -1; dy <= 1; dy++)
         for (int dx = -1; dx <= 1; dx++) {
             int r, g, b;
-            pixel_at(im, x_pt + dx * d, y_pt + dy * d, &r, &g, &b);
-            if (close_to(r, g, b, c, 12))
+            hn_test_pixel(im, x_pt + dx * d, y_pt + dy * d, &r, &g, &b);
+            if (hn_test_color_close(r, g, b, c, 12))
                 return;
         }
     int r, g, b;
-    pixel_at(im, x_pt, y_pt, &r, &g, &b);
+    hn_test_pixel(im, x_pt, y_pt, &r, &g, &b);
     fail_msg("%s at (%.1f, %.1f) pt: pixel (%d, %d, %d), expected (%ld, %ld, %ld)", what, x_pt,
              y_pt, r, g, b, lround(c.r * 255), lround(c.g * 255), lround(c.b * 255));
 }
@@ -112,8 +85,8 @@ static void expect_not_color(const image *im, const hn_axes *ax, double x, doubl
     double dx, dy;
     int r, g, b;
     hn_axes_to_device(ax, x, y, &dx, &dy);
-    pixel_at(im, dx, dy, &r, &g, &b);
-    if (close_to(r, g, b, c, 12))
+    hn_test_pixel(im, dx, dy, &r, &g, &b);
+    if (hn_test_color_close(r, g, b, c, 12))
         fail_msg("%s at (%.1f, %.1f) pt: unexpected colour (%d, %d, %d)", what, dx, dy, r, g, b);
 }
 
@@ -123,8 +96,8 @@ static int count_color(const image *im, double x0, double y0, double x1, double 
     for (double y = y0; y < y1; y += 1.0 / im->px_per_pt)
         for (double x = x0; x < x1; x += 1.0 / im->px_per_pt) {
             int r, g, b;
-            pixel_at(im, x, y, &r, &g, &b);
-            n += close_to(r, g, b, c, 10);
+            hn_test_pixel(im, x, y, &r, &g, &b);
+            n += hn_test_color_close(r, g, b, c, 10);
         }
     return n;
 }

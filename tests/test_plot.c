@@ -3,6 +3,7 @@
  * with poppler, and failures that must leave no file behind.
  * Set HN_PLOT_OUT=dir to keep the sample PNGs and PDF for viewing. */
 #include "testutil.h"
+#include "testimage.h"
 #include "figures.h"
 #include "surface.h"
 #include "internal.h"
@@ -53,50 +54,16 @@ static hn_fig_corridor_data known_figure(int synthetic)
 }
 
 /* ---- pixels --------------------------------------------------------------- */
-typedef struct image {
-    cairo_surface_t *s;
-    int w, h, stride;
-    unsigned char *data;
-    double px_per_pt;
-} image;
+typedef hn_test_image image;
 
-static image load_png(const char *path, double dpi)
-{
-    image im;
-    im.s = cairo_image_surface_create_from_png(path);
-    assert_int_equal(cairo_surface_status(im.s), CAIRO_STATUS_SUCCESS);
-    cairo_surface_flush(im.s);
-    im.w = cairo_image_surface_get_width(im.s);
-    im.h = cairo_image_surface_get_height(im.s);
-    im.stride = cairo_image_surface_get_stride(im.s);
-    im.data = cairo_image_surface_get_data(im.s);
-    im.px_per_pt = dpi / 72.0;
-    return im;
-}
 
-/* The pixel under a point in figure units (pt). */
-static void pixel_at(const image *im, double x_pt, double y_pt, int *r, int *g, int *b)
-{
-    int x = (int)floor(x_pt * im->px_per_pt), y = (int)floor(y_pt * im->px_per_pt);
-    assert_in_range(x, 0, im->w - 1);
-    assert_in_range(y, 0, im->h - 1);
-    uint32_t v = *(const uint32_t *)(im->data + (size_t)y * im->stride + 4 * (size_t)x);
-    *r = (v >> 16) & 255;
-    *g = (v >> 8) & 255;
-    *b = v & 255;
-}
 
-static int close_to(int r, int g, int b, hn_rgb c, int tol)
-{
-    return abs(r - (int)lround(c.r * 255)) <= tol && abs(g - (int)lround(c.g * 255)) <= tol &&
-           abs(b - (int)lround(c.b * 255)) <= tol;
-}
 
 static void expect_color(const image *im, double x_pt, double y_pt, hn_rgb c, const char *what)
 {
     int r, g, b;
-    pixel_at(im, x_pt, y_pt, &r, &g, &b);
-    if (!close_to(r, g, b, c, 3))
+    hn_test_pixel(im, x_pt, y_pt, &r, &g, &b);
+    if (!hn_test_color_close(r, g, b, c, 3))
         fail_msg("%s at (%.1f, %.1f) pt: pixel (%d, %d, %d), expected (%ld, %ld, %ld)", what,
                  x_pt, y_pt, r, g, b, lround(c.r * 255), lround(c.g * 255), lround(c.b * 255));
 }
@@ -116,8 +83,8 @@ static int count_color(const image *im, double x0, double y0, double x1, double 
     for (double y = y0; y < y1; y += 1.0 / im->px_per_pt)
         for (double x = x0; x < x1; x += 1.0 / im->px_per_pt) {
             int r, g, b;
-            pixel_at(im, x, y, &r, &g, &b);
-            n += close_to(r, g, b, c, 10);
+            hn_test_pixel(im, x, y, &r, &g, &b);
+            n += hn_test_color_close(r, g, b, c, 10);
         }
     return n;
 }
@@ -133,7 +100,7 @@ static void test_corridor_png_pixels(void **state)
     hn_status st = hn_png_render(p, 8.0, 4.0, dpi, hn_fig_corridor_fn, &d);
     if (st)
         fail_msg("render: %s", hn_last_error());
-    image im = load_png(p, dpi);
+    image im = hn_test_image_load(p, dpi);
     assert_int_equal(im.w, 800);
     assert_int_equal(im.h, 400);
 
@@ -178,7 +145,7 @@ static void test_corridor_png_pixels(void **state)
     d = known_figure(0);
     path_of(p, sizeof p, "corridor_known_real.png");
     assert_int_equal(hn_png_render(p, 8.0, 4.0, dpi, hn_fig_corridor_fn, &d), HN_OK);
-    im = load_png(p, dpi);
+    im = hn_test_image_load(p, dpi);
     assert_int_equal(count_color(&im, 8.0 * 72 - 150, 0, 8.0 * 72, 30, HN_COLOR_SYNTHETIC), 0);
     cairo_surface_destroy(im.s);
 }
@@ -191,7 +158,7 @@ static void test_png_size_follows_dpi(void **state)
     char p[512];
     path_of(p, sizeof p, "corridor_150dpi.png");
     assert_int_equal(hn_png_render(p, 6.0, 3.5, 150.0, hn_fig_corridor_fn, &d), HN_OK);
-    image im = load_png(p, 150.0);
+    image im = hn_test_image_load(p, 150.0);
     assert_int_equal(im.w, 900);
     assert_int_equal(im.h, 525);
     expect_data_color(&im, &drawn[0], 185, 0.5, HN_COLOR_MODEL, "model at 150 dpi");

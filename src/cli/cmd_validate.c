@@ -161,11 +161,7 @@ int hn_cli_validate(int argc, char **argv)
     memset(&cs, 0, sizeof cs);
     hn_case_result *res = NULL;
     /* The corridors: the option, else the load case's. */
-    hn_loadcase *default_lc = NULL;
     const hn_loadcase *lc = ctx.loadcase;
-    if (!lc && hn_model_default_loadcase(ctx.model) &&
-        hn_loadcase_load(hn_model_default_loadcase(ctx.model), &default_lc) == HN_OK)
-        lc = default_lc;
     if (!corridors && lc)
         corridors = hn_loadcase_corridors_path(lc);
     if (!corridors) {
@@ -185,9 +181,8 @@ int hn_cli_validate(int argc, char **argv)
     double S[64];
     if (!res)
         goto done;
-    fprintf(stderr, "validate: %s, %d case(s), corridors %s%s%s\n", hn_model_name(ctx.model), ncase,
-            corridors, lc && hn_loadcase_is_synthetic(lc) ? " (SYNTHETIC load case)" : "",
-            "");
+    fprintf(stderr, "validate: %s, %d case(s), corridors %s%s\n", hn_model_name(ctx.model), ncase,
+            corridors, lc && hn_loadcase_is_synthetic(lc) ? " (SYNTHETIC load case)" : "");
     for (int k = 0; k < ncase; k++) {
         hn_sim *sim = hn_run_case(&ctx, cases[k], &o, "validate");
         if (!sim)
@@ -238,7 +233,6 @@ int hn_cli_validate(int argc, char **argv)
 done:
     free(res);
     hn_corridor_set_free(&cs);
-    hn_loadcase_free(default_lc);
     hn_run_context_close(&ctx);
     return rc;
 }

@@ -60,14 +60,21 @@ int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_
                         const hn_run_options *o)
 {
     memset(ctx, 0, sizeof *ctx);
-    if (hn_model_load(model_path, &ctx->model) != HN_OK ||
-        (o->loadcase_path && hn_loadcase_load(o->loadcase_path, &ctx->loadcase) != HN_OK) ||
-        (o->input_path && hn_input_load(o->input_path, &ctx->input) != HN_OK)) {
+    /* Load case and input are read once here and shared by every case run. */
+    const char *lc_path = NULL, *in_path = NULL;
+    int ok = hn_model_load(model_path, &ctx->model) == HN_OK;
+    if (ok)
+        lc_path = o->loadcase_path ? o->loadcase_path : hn_model_default_loadcase(ctx->model);
+    ok = ok && (!lc_path || hn_loadcase_load(lc_path, &ctx->loadcase) == HN_OK);
+    if (ok)
+        in_path = o->input_path ? o->input_path
+                  : ctx->loadcase ? hn_loadcase_input_path(ctx->loadcase) : NULL;
+    ok = ok && (!in_path || hn_input_load(in_path, &ctx->input) == HN_OK);
+    if (!ok) {
         fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         hn_run_context_close(ctx);
-        return 0;
     }
-    return 1;
+    return ok;
 }
 
 void hn_run_context_close(hn_run_context *ctx)

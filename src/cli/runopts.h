@@ -33,11 +33,12 @@ int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **ar
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {
     hn_model *model;
-    hn_loadcase *loadcase; /* NULL: the model's default */
-    hn_input *input;       /* NULL: the load case's */
+    hn_loadcase *loadcase; /* --loadcase, else the model's default (NULL if none) */
+    hn_input *input;       /* --input, else the load case's */
 } hn_run_context;
 
-/* Load the model and the options' load case and input; prints errors. */
+/* Load the model, the load case (the option's or the model's default) and
+ * the input (the option's or the load case's) once; prints errors. */
 int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
                         const hn_run_options *o);
 void hn_run_context_close(hn_run_context *ctx);
