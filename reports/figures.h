@@ -159,6 +159,106 @@ typedef struct hn_fig_motion_data {
 hn_status hn_fig_motion(cairo_t *cr, double width, double height, const hn_fig_motion_data *d);
 hn_status hn_fig_motion_fn(cairo_t *cr, double width, double height, void *user_data);
 
+/* ---- result pages (fig_results.c) ------------------------------------------ */
+/* Injury-criteria traces (SPEC §10), computed elsewhere: NIC(t) with the
+ * 15 and 12 m²/s² (female, ADSEAT) thresholds, upper-neck Fx and Fz, My,
+ * and Nkm(t); four panels. A NULL array shows "not available". */
+typedef struct hn_fig_injury_data {
+    const double *time_ms;       /* n times, ms */
+    size_t n;
+    const double *nic;           /* m²/s² */
+    const double *fx, *fz;       /* upper-neck shear and axial force, head frame, N */
+    const double *my;            /* upper-neck moment, N·m */
+    const double *nkm;           /* dimensionless */
+    double nic_threshold;        /* 0: 15 m²/s² */
+    double nic_threshold_female; /* 0: 12 m²/s² (ADSEAT, 20% below) */
+    double nic_window_ms;        /* > 0: the end of NIC's evaluation window marked */
+    const char *case_label;
+    const char *footer;
+    int synthetic, estimated;
+    hn_axes *axes_out;           /* if not NULL, 4 panels: NIC, forces, moment, Nkm */
+} hn_fig_injury_data;
+hn_status hn_fig_injury(cairo_t *cr, double width, double height, const hn_fig_injury_data *d);
+hn_status hn_fig_injury_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* ISO/TS 18571 ratings per channel (groups) and case (bars) over the grade
+ * bands poor < 0.58 ≤ fair < 0.80 ≤ good < 0.94 ≤ excellent. */
+typedef struct hn_fig_iso_data {
+    const char *title;                /* or NULL */
+    int nchannel, ncase;              /* ≤ HN_AXES_MAX_CATEGORIES, ≤ HN_SERIES_COLORS */
+    const char *const *channel_label; /* nchannel */
+    const char *const *case_label;    /* ncase, or NULL (no legend) */
+    const double *score;              /* score[c * ncase + k] in [0, 1]; non-finite: no bar */
+    const char *footer;
+    int synthetic;
+    hn_axes *axes_out;
+} hn_fig_iso_data;
+hn_status hn_fig_iso(cairo_t *cr, double width, double height, const hn_fig_iso_data *d);
+hn_status hn_fig_iso_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* Maximum absolute errors per case (Fig. 16): head x, z (mm), head angle
+ * and head angle rel. T1 (°). */
+typedef struct hn_fig_max_errors_data {
+    int ncases;
+    const char *const *case_label;
+    const double *head_x_mm, *head_z_mm, *head_theta_deg, *head_rel_t1_deg; /* ncases each */
+    int best_case;               /* marked "best", or -1 */
+    const char *footer;
+    int synthetic;
+    hn_axes *axes_out;
+} hn_fig_max_errors_data;
+hn_status hn_fig_max_errors(cairo_t *cr, double width, double height,
+                            const hn_fig_max_errors_data *d);
+hn_status hn_fig_max_errors_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* The paper's Eq. (1)-(6) per case (Fig. 17): hn_fig_eps draws ε_T (mm/ms)
+ * and ε_R (°/ms), hn_fig_norm_scores S_T, S_R and S (dimensionless). */
+typedef struct hn_fig_scores_data {
+    int ncases;
+    const char *const *case_label;
+    const double *eps_t, *eps_r;     /* ncases each (hn_fig_eps) */
+    const double *s_t, *s_r, *s;     /* ncases each (hn_fig_norm_scores; s also picks the best) */
+    int best_case;                   /* -1: the lowest S if s is given, else none */
+    const char *footer;
+    int synthetic;
+    hn_axes *axes_out;
+} hn_fig_scores_data;
+hn_status hn_fig_eps(cairo_t *cr, double width, double height, const hn_fig_scores_data *d);
+hn_status hn_fig_eps_fn(cairo_t *cr, double width, double height, void *user_data);
+hn_status hn_fig_norm_scores(cairo_t *cr, double width, double height,
+                             const hn_fig_scores_data *d);
+hn_status hn_fig_norm_scores_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* A page with one table of plain string cells (markup), e.g. cases × scores. */
+typedef struct hn_fig_table_data {
+    const char *title;
+    const char *const *cell;     /* cell[r * ncol + c]; row 0 the header */
+    int nrow, ncol;
+    double font_size;            /* 0: 9 pt (shrinks to fit the width) */
+    const char *note;            /* a paragraph under the table, or NULL */
+    const char *footer;
+    int synthetic;
+    const char *estimate_note;   /* not NULL: the "ESTIMATED (E)" note with this text */
+} hn_fig_table_data;
+hn_status hn_fig_table(cairo_t *cr, double width, double height, const hn_fig_table_data *d);
+hn_status hn_fig_table_fn(cairo_t *cr, double width, double height, void *user_data);
+
+/* ---- title page (fig_title.c) ---------------------------------------------- */
+/* Model name and description, every parameter of the model file with its
+ * value, P/D/E tag and source (two tables side by side), the load case,
+ * input and corridor sources, hn_version() and the date, and the tags' legend. */
+typedef struct hn_fig_title_data {
+    const hn_model *model;
+    const char *loadcase;        /* plain text (escaped here), or NULL */
+    const char *input_source;    /* e.g. the input file and "SYNTHETIC JARI-like" */
+    const char *corridor_source;
+    const char *date;            /* NULL: now, UTC */
+    const char *footer;
+    int synthetic;
+} hn_fig_title_data;
+hn_status hn_fig_title(cairo_t *cr, double width, double height, const hn_fig_title_data *d);
+hn_status hn_fig_title_fn(cairo_t *cr, double width, double height, void *user_data);
+
 #ifdef __cplusplus
 }
 #endif

@@ -129,6 +129,19 @@ static int count_color(const image *im, double x0, double y0, double x1, double 
     return n;
 }
 
+/* Pixels clearly red (threshold lines, antialiased to any shade). */
+static int count_reddish(const image *im, double x0, double y0, double x1, double y1)
+{
+    int n = 0;
+    for (double y = y0; y < y1; y += 1.0 / im->px_per_pt)
+        for (double x = x0; x < x1; x += 1.0 / im->px_per_pt) {
+            int r, g, b;
+            pixel_at(im, x, y, &r, &g, &b);
+            n += r > g + 50 && r > b + 50;
+        }
+    return n;
+}
+
 static int synthetic_marker_shown(const image *im)
 {
     return count_color(im, im->w / im->px_per_pt - 150, 0, im->w / im->px_per_pt, 30,
@@ -305,6 +318,298 @@ static void test_motion_png(void **state)
     cairo_surface_destroy(im.s);
 }
 
+
+/* ---- result pages --------------------------------------------------------- */
+#define NT 251
+static double t_ms[NT], nic[NT], fx[NT], fz[NT], my[NT], nkm[NT];
+static const char *const CASES[5] = {"case 1", "case 2", "case 3", "case 4", "case 5"};
+
+static hn_fig_injury_data injury_data(void)
+{
+    /* simple known traces: NIC a bump to 10 m²/s² at 100 ms */
+    for (int i = 0; i < NT; i++) {
+        t_ms[i] = i;
+        double b = exp(-pow((i - 100) / 25.0, 2));
+        nic[i] = 10.0 * b;
+        fx[i] = -150.0 * b;
+        fz[i] = 300.0 * b;
+        my[i] = -8.0 * b;
+        nkm[i] = 0.4 * b;
+    }
+    return (hn_fig_injury_data){.time_ms = t_ms, .n = NT, .nic = nic, .fx = fx, .fz = fz,
+                                .my = my, .nkm = nkm, .nic_window_ms = 150, .case_label = "case 3",
+                                .footer = FOOTER, .synthetic = 1, .estimated = 1,
+                                .axes_out = drawn};
+}
+
+static void test_injury_png(void **state)
+{
+    (void)state;
+    hn_fig_injury_data d = injury_data();
+    image im = render("injury.png", 10.0, 6.5, hn_fig_injury_fn, &d);
+    /* thresholds 15 and 12 on the NIC panel, away from the curve and labels */
+    for (int k = 0; k < 2; k++) { /* dashed: look along a stretch */
+        double px, py;
+        hn_axes_to_device(&drawn[0], 30.0, k ? 12.0 : 15.0, &px, &py);
+        assert_true(count_reddish(&im, px - 8, py - 1.5, px + 8, py + 1.5) > 4);
+        hn_axes_to_device(&drawn[0], 30.0, k ? 13.5 : 17.0, &px, &py);
+        assert_int_equal(count_reddish(&im, px - 8, py - 1.5, px + 8, py + 1.5), 0);
+    }
+    expect_data_color(&im, &drawn[0], 100.0, 10.0, HN_COLOR_SERIES[0], "NIC peak");
+    expect_data_color(&im, &drawn[1], 100.0, -150.0, HN_COLOR_SERIES[0], "Fx peak");
+    expect_data_color(&im, &drawn[1], 100.0, 300.0, HN_COLOR_SERIES[1], "Fz peak");
+    expect_data_color(&im, &drawn[2], 100.0, -8.0, HN_COLOR_SERIES[0], "My peak");
+    expect_data_color(&im, &drawn[3], 100.0, 0.4, HN_COLOR_SERIES[0], "Nkm peak");
+    assert_true(drawn[0].y_hi >= 15.0); /* the threshold is always in view */
+    for (int k = 1; k < 4; k++) /* four separate panels */
+        assert_true(drawn[k].px > drawn[k - 1].px + drawn[k - 1].pw ||
+                    drawn[k].py > drawn[k - 1].py + drawn[k - 1].ph);
+    assert_true(synthetic_marker_shown(&im) && estimate_note_shown(&im));
+    cairo_surface_destroy(im.s);
+    /* a missing array is drawn as "not available", not an error */
+    d.nkm = NULL;
+    im = render("injury_no_nkm.png", 10.0, 6.5, hn_fig_injury_fn, &d);
+    expect_not_color(&im, &drawn[3], 100.0, 0.4, HN_COLOR_SERIES[0], "no Nkm");
+    cairo_surface_destroy(im.s);
+}
+
+static const char *const CHANNELS[4] = {"head x", "head z", "head angle", "head angle rel. T1"};
+static const double ISO[20] = {0.95, 0.70, 0.85, 0.50, 0.62, /* head x: cases 1..5 */
+                               0.81, 0.60, 0.97, 0.40, 0.75, 0.90, 0.88, 0.86, 0.30, 0.57,
+                               0.66, 0.70, 0.99, 0.59, 0.93};
+
+static hn_fig_iso_data iso_data(void)
+{
+    return (hn_fig_iso_data){.nchannel = 4, .ncase = 5, .channel_label = CHANNELS,
+                             .case_label = CASES, .score = ISO, .footer = FOOTER,
+                             .synthetic = 1, .axes_out = drawn};
+}
+
+static void test_iso_png(void **state)
+{
+    (void)state;
+    hn_fig_iso_data d = iso_data();
+    image im = render("iso.png", 9.0, 5.0, hn_fig_iso_fn, &d);
+    const hn_axes *ax = &drawn[0];
+    assert_near(ax->y_lo, 0.0, 0);
+    assert_near(ax->y_hi, 1.0, 0);
+    /* bands between the groups (x = g + 0.05 has no bar); the top-left
+     * corner is taken by the legend, so look at group 3 */
+    expect_data_color(&im, ax, 3.05, 0.30, HN_COLOR_GRADE[0], "poor band");
+    expect_data_color(&im, ax, 3.05, 0.70, HN_COLOR_GRADE[1], "fair band");
+    expect_data_color(&im, ax, 3.05, 0.87, HN_COLOR_GRADE[2], "good band");
+    expect_data_color(&im, ax, 3.05, 0.97, HN_COLOR_GRADE[3], "excellent band");
+    /* bars: channel c, case k at x = c + 0.5 - 0.375 + (k + 0.5) * 0.75 / 5 */
+    for (int c = 0; c < 4; c++)
+        for (int k = 0; k < 5; k++) {
+            double x = c + 0.5 - 0.375 + (k + 0.5) * 0.75 / 5;
+            expect_data_color(&im, ax, x, ISO[c * 5 + k] / 2, HN_COLOR_SERIES[k], "ISO bar");
+        }
+    cairo_surface_destroy(im.s);
+}
+
+static const double EPS_T[5] = {0.42, 0.37, 0.19, 0.52, 0.28}, EPS_R[5] = {0.12, 0.40, 0.31, 0.44, 0.35};
+static const double S_T[5] = {1.0, 1.2, 0.5, 1.6, 0.8}, S_R[5] = {0.9, 1.1, 0.6, 1.4, 0.9};
+static double S_SUM[5];
+static const double MX[5] = {8.1, 9.3, 5.2, 11.7, 6.0}, MZ[5] = {4.2, 5.5, 3.1, 6.8, 3.0},
+                    MTH[5] = {3.0, 4.3, 2.1, 4.2, 2.8}, MREL[5] = {2.5, 3.8, 1.9, 4.0, 2.2};
+
+static hn_fig_scores_data scores_data(void)
+{
+    for (int k = 0; k < 5; k++)
+        S_SUM[k] = S_T[k] + S_R[k];
+    return (hn_fig_scores_data){.ncases = 5, .case_label = CASES, .eps_t = EPS_T, .eps_r = EPS_R,
+                                .s_t = S_T, .s_r = S_R, .s = S_SUM, .best_case = -1,
+                                .footer = FOOTER, .synthetic = 1, .axes_out = drawn};
+}
+
+static hn_fig_max_errors_data max_errors_data(void)
+{
+    return (hn_fig_max_errors_data){.ncases = 5, .case_label = CASES, .head_x_mm = MX,
+                                    .head_z_mm = MZ, .head_theta_deg = MTH, .head_rel_t1_deg = MREL,
+                                    .best_case = 2, .footer = FOOTER, .synthetic = 1,
+                                    .axes_out = drawn};
+}
+
+static void test_bar_wrappers_png(void **state)
+{
+    (void)state;
+    hn_fig_scores_data d = scores_data();
+    image im = render("eps.png", 7.0, 4.0, hn_fig_eps_fn, &d);
+    for (int k = 0; k < 5; k++) {
+        expect_data_color(&im, &drawn[0], k + 0.5 - 0.375 + 0.5 * 0.75 / 2, EPS_T[k] / 2,
+                          HN_COLOR_SERIES[0], "ε_T bar");
+        expect_data_color(&im, &drawn[0], k + 0.5 - 0.375 + 1.5 * 0.75 / 2, EPS_R[k] / 2,
+                          HN_COLOR_SERIES[1], "ε_R bar");
+    }
+    /* the best case (lowest S: case 3) carries the marker */
+    double px, py;
+    hn_axes_to_device(&drawn[0], 2.5, EPS_R[2], &px, &py);
+    assert_true(count_color(&im, px - 30, py - 40, px + 30, py, HN_COLOR_BEST) > 5);
+    hn_axes_to_device(&drawn[0], 3.5, EPS_T[3], &px, &py);
+    assert_int_equal(count_color(&im, px - 30, py - 40, px + 30, py, HN_COLOR_BEST), 0);
+    cairo_surface_destroy(im.s);
+
+    im = render("scores.png", 7.0, 4.0, hn_fig_norm_scores_fn, &d);
+    for (int k = 0; k < 5; k++)
+        expect_data_color(&im, &drawn[0], k + 0.5 - 0.375 + 2.5 * 0.75 / 3, S_SUM[k] / 2,
+                          HN_COLOR_SERIES[2], "S bar");
+    cairo_surface_destroy(im.s);
+
+    hn_fig_max_errors_data m = max_errors_data();
+    im = render("max_errors.png", 7.0, 4.0, hn_fig_max_errors_fn, &m);
+    for (int k = 0; k < 5; k++)
+        expect_data_color(&im, &drawn[0], k + 0.5 - 0.375 + 0.5 * 0.75 / 4, MX[k] / 2,
+                          HN_COLOR_SERIES[0], "max |e| head x bar");
+    cairo_surface_destroy(im.s);
+    d.s = NULL;
+    d.s_t = NULL;
+    assert_int_equal(hn_png_render("/tmp/never.png", 4, 3, 72, hn_fig_norm_scores_fn, &d), HN_ERR_ARG);
+}
+
+static const char *const SUMMARY[] = {
+    "case", "ε<sub>T</sub> (mm/ms)", "ε<sub>R</sub> (°/ms)", "S", "NIC<sub>max</sub> (m²/s²)",
+    "1", "0.42", "0.12", "1.90", "9.8",
+    "2", "0.37", "0.40", "2.30", "10.4",
+    "3", "0.19", "0.31", "1.10", "8.7",
+    "4", "0.52", "0.44", "3.00", "11.9",
+    "5", "0.28", "0.35", "1.70", "12.6",
+};
+
+static hn_fig_table_data table_data(void)
+{
+    return (hn_fig_table_data){.title = "Summary: scores per case", .cell = SUMMARY, .nrow = 6,
+                               .ncol = 5, .note = "Best case: 3 (lowest S).", .footer = FOOTER,
+                               .synthetic = 1};
+}
+
+static hn_fig_title_data title_data(void)
+{
+    return (hn_fig_title_data){.model = model, .loadcase = "jari_synthetic (SYNTHETIC)",
+                               .input_source = "models/inputs/jari_synthetic_t1.csv — SYNTHETIC "
+                                               "JARI-like input <not measured>",
+                               .corridor_source = "synthetic virtual population (SYNTHETIC)",
+                               .date = "2024-01-01", .footer = FOOTER, .synthetic = 1};
+}
+
+static double sens_v[5][NT];
+static const double SENS_S[5] = {0.40, 0.55, 0.65, 0.75, 0.90};
+static const double *sens_p[5] = {sens_v[0], sens_v[1], sens_v[2], sens_v[3], sens_v[4]};
+
+static hn_fig_sensitivity_data sensitivity_data(void)
+{
+    for (int k = 0; k < 5; k++)
+        for (int i = 0; i < NT; i++)
+            sens_v[k][i] = (80.0 - 40.0 * SENS_S[k]) * (1 - cos(HN_PI * i / 250.0)) / 2;
+    for (int i = 0; i < NT; i++)
+        t_ms[i] = i;
+    return (hn_fig_sensitivity_data){.time_ms = t_ms, .n = NT, .ncurve = 5, .scale = SENS_S,
+                                     .value = sens_p, .channel = "Head angle rel. T1", .unit = "°",
+                                     .case_label = "case 3", .footer = FOOTER, .synthetic = 1,
+                                     .estimated = 1, .axes_out = drawn};
+}
+
+static void test_pages_png(void **state)
+{
+    (void)state;
+    hn_fig_sensitivity_data sd = sensitivity_data();
+    image im = render("sensitivity.png", 8.0, 5.0, hn_fig_sensitivity_fn, &sd);
+    for (int k = 0; k < 5; k++)
+        expect_data_color(&im, &drawn[0], 200.0, sens_v[k][200], HN_COLOR_SERIES[k], "s curve");
+    cairo_surface_destroy(im.s);
+
+    hn_fig_table_data td = table_data();
+    im = render("summary.png", 8.0, 4.0, hn_fig_table_fn, &td);
+    assert_true(count_color(&im, 0, 40, 8.0 * 72, 200, HN_COLOR_TEXT) > 200); /* text drawn */
+    cairo_surface_destroy(im.s);
+
+    hn_fig_title_data ti = title_data();
+    im = render("title.png", HN_A4_LANDSCAPE_W_PT / 72, HN_A4_LANDSCAPE_H_PT / 72, hn_fig_title_fn, &ti);
+    assert_true(synthetic_marker_shown(&im) && estimate_note_shown(&im));
+    cairo_surface_destroy(im.s);
+}
+
+/* ---- every figure in one PDF ---------------------------------------------- */
+static void test_pdf_all_figures(void **state)
+{
+    (void)state;
+    hn_fig_title_data ti = title_data();
+    hn_fig_torque_data tq = torque_data();
+    hn_fig_damping_data dm = damping_data();
+    hn_fig_input_data in = input_data();
+    hn_fig_motion_data mo = motion_data(0), mo2 = motion_data(1);
+    hn_fig_injury_data ij = injury_data();
+    hn_fig_iso_data iso = iso_data();
+    hn_fig_scores_data sc = scores_data();
+    hn_fig_max_errors_data me = max_errors_data();
+    hn_fig_table_data tb = table_data();
+    hn_fig_sensitivity_data se = sensitivity_data();
+    struct {
+        hn_figure_fn fn;
+        void *data;
+    } pages[] = {
+        {hn_fig_title_fn, &ti},      {hn_fig_torque_fn, &tq},      {hn_fig_damping_fn, &dm},
+        {hn_fig_input_fn, &in},      {hn_fig_motion_fn, &mo},      {hn_fig_motion_fn, &mo2},
+        {hn_fig_injury_fn, &ij},     {hn_fig_iso_fn, &iso},        {hn_fig_max_errors_fn, &me},
+        {hn_fig_eps_fn, &sc},        {hn_fig_norm_scores_fn, &sc}, {hn_fig_table_fn, &tb},
+        {hn_fig_sensitivity_fn, &se},
+    };
+    const int npages = (int)(sizeof pages / sizeof pages[0]);
+    char p[512], out[16384];
+    path_of(p, sizeof p, "figures.pdf");
+    hn_pdf *pdf;
+    assert_int_equal(hn_pdf_begin(p, &pdf), HN_OK);
+    for (int i = 0; i < npages; i++)
+        if (hn_pdf_figure(pdf, pages[i].fn, pages[i].data) != HN_OK)
+            fail_msg("page %d: %s", i + 1, hn_last_error());
+    if (hn_pdf_end(pdf) != HN_OK)
+        fail_msg("end: %s", hn_last_error());
+
+    assert_int_equal(hn_test_run(out, sizeof out, "pdfinfo '%s'", p), 0);
+    int n = 0;
+    assert_non_null(strstr(out, "Pages:"));
+    assert_int_equal(sscanf(strstr(out, "Pages:"), "Pages: %d", &n), 1);
+    assert_int_equal(n, npages);
+    char prefix[600];
+    snprintf(prefix, sizeof prefix, "%s/allpage", dir);
+    assert_int_equal(hn_test_run(out, sizeof out, "pdftoppm -png -r 20 '%s' '%s'", p, prefix), 0);
+    for (int i = 1; i <= npages; i++) {
+        char png[700];
+        snprintf(png, sizeof png, "%s-%02d.png", prefix, i);
+        if (!hn_test_exists(png))
+            fail_msg("pdftoppm did not render page %d (%s)", i, png);
+    }
+    /* text markers: the input page says SYNTHETIC, the torque page "estimate" */
+    assert_int_equal(hn_test_run(out, sizeof out, "pdftotext -f 4 -l 4 '%s' -", p), 0);
+    assert_non_null(strstr(out, "SYNTHETIC"));
+    assert_int_equal(hn_test_run(out, sizeof out, "pdftotext -f 2 -l 2 '%s' -", p), 0);
+    assert_non_null(strstr(out, "estimate"));
+    assert_non_null(strstr(out, "RoM"));
+    /* the title page lists every parameter with its tag, the version and the date */
+    assert_int_equal(hn_test_run(out, sizeof out, "pdftotext -raw -f 1 -l 1 '%s' -", p), 0);
+    assert_non_null(strstr(out, hn_version()));
+    assert_non_null(strstr(out, "2024-01-01"));
+    assert_non_null(strstr(out, "<not measured>")); /* escaped, shown literally */
+    const char *names[] = {"anthropometry.stature_cm", "head.mass_kg", "neck.arc_radius_mm",
+                           "stiffness.stop_stiffness_Nm_per_deg", "cases[4].stiffness_scale"};
+    for (size_t i = 0; i < sizeof names / sizeof *names; i++)
+        if (!strstr(out, names[i]))
+            fail_msg("title page lacks %s", names[i]);
+    /* every parameter: its name, then its value (the first characters; long
+     * tables are cut) on the same row */
+    int rows = 0;
+    for (int i = 0; i < model->nparam; i++) {
+        char needle[200];
+        snprintf(needle, sizeof needle, "%s %.10s", model->params[i].name, model->params[i].value);
+        if (strstr(out, needle))
+            rows++;
+        else
+            print_message("  title page: no row '%s'\n", needle);
+    }
+    assert_int_equal(rows, model->nparam);
+    assert_int_equal(model->nparam, 69);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -340,6 +645,11 @@ int main(void)
         cmocka_unit_test(test_damping_png),
         cmocka_unit_test(test_input_png),
         cmocka_unit_test(test_motion_png),
+        cmocka_unit_test(test_injury_png),
+        cmocka_unit_test(test_iso_png),
+        cmocka_unit_test(test_bar_wrappers_png),
+        cmocka_unit_test(test_pages_png),
+        cmocka_unit_test(test_pdf_all_figures),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -1,0 +1,130 @@
+/*
+ * fig_title.c - the report's title page: the model, every number of its
+ * file with its provenance tag (P paper, D derived, E estimate) and source,
+ * the input and corridor sources, the software version and the date.
+ */
+#include "fig_common.h"
+#include "figures.h"
+#include "internal.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define MARGIN 24.0
+#define NCOL 4
+#define CELL 200 /* bytes of one escaped cell */
+#define SOURCE_CHARS 42 /* a source longer than this is cut with "…" (the model file has it all) */
+
+static void info_line(cairo_t *cr, double x, double *y, double w, const char *key,
+                      const char *value)
+{
+    char esc[700], line[900];
+    hn_fig_escape(value ? value : "—", esc, sizeof esc, 0);
+    snprintf(line, sizeof line, "<b>%s</b>  %s", key, esc);
+    *y += hn_text_block(cr, line, (hn_font){HN_FONT_LABEL, 0}, HN_COLOR_TEXT, x, *y, w) + 1.5;
+}
+
+/* One parameter table: header + rows [r0, r1). Cells live in buf. */
+static double param_table(cairo_t *cr, const hn_model *m, int r0, int r1, double x, double y,
+                          double w, double font, int source_chars)
+{
+    int nrow = r1 - r0 + 1;
+    char *buf = calloc((size_t)nrow * NCOL, CELL);
+    const char **cell = calloc((size_t)nrow * NCOL, sizeof *cell);
+    if (!buf || !cell) {
+        free(buf), free(cell);
+        return -1.0;
+    }
+    static const char *const head[NCOL] = {"parameter", "value", "tag", "source"};
+    for (int c = 0; c < NCOL; c++)
+        cell[c] = head[c];
+    for (int r = r0; r < r1; r++) {
+        const hn_param *p = &m->params[r];
+        char *row = buf + (size_t)(r - r0 + 1) * NCOL * CELL;
+        hn_fig_escape(p->name, row, CELL, 44);
+        hn_fig_escape(p->value, row + CELL, CELL, 18);
+        snprintf(row + 2 * CELL, CELL, "%c", p->tag);
+        hn_fig_escape(p->source[0] ? p->source : "—", row + 3 * CELL, CELL, source_chars);
+        for (int c = 0; c < NCOL; c++)
+            cell[(r - r0 + 1) * NCOL + c] = row + c * CELL;
+    }
+    double h = hn_table_draw(cr, x, y, w, cell, nrow, NCOL, font);
+    free(buf);
+    free(cell);
+    return h;
+}
+
+hn_status hn_fig_title(cairo_t *cr, double width, double height, const hn_fig_title_data *d)
+{
+    if (!d || !d->model)
+        return hn_error(HN_ERR_ARG, "title page: needs a model");
+    const hn_model *m = d->model;
+    char title[400], esc[300];
+    hn_fig_escape(m->name, esc, sizeof esc, 0);
+    snprintf(title, sizeof title, "headneck validation report · model %s", esc);
+    int nest = 0;
+    for (int i = 0; i < m->nparam; i++)
+        nest += m->params[i].tag == 'E';
+    char note[300];
+    snprintf(note, sizeof note,
+             "%d of the model's %d numbers are tagged E: literature estimates or placeholders "
+             "(the paper shows them only in figures or tables not available). Pages that "
+             "depend on them say so.", nest, m->nparam);
+    double y0, y1;
+    hn_fig_frame(cr, width, height, title, d->footer, d->synthetic, nest ? note : NULL, &y0, &y1);
+
+    char date[64];
+    if (d->date) {
+        snprintf(date, sizeof date, "%s", d->date);
+    } else {
+        time_t now = time(NULL);
+        struct tm tmv;
+        gmtime_r(&now, &tmv);
+        strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", &tmv);
+    }
+    double x = MARGIN, y = y0 + 2.0, w = width - 2 * MARGIN;
+    info_line(cr, x, &y, w, "Model", m->description);
+    info_line(cr, x, &y, w, "Model file", m->path);
+    info_line(cr, x, &y, w, "Load case", d->loadcase);
+    info_line(cr, x, &y, w, "Input", d->input_source);
+    info_line(cr, x, &y, w, "Corridors", d->corridor_source);
+    char ver[128];
+    snprintf(ver, sizeof ver, "headneck %s · generated %s", hn_version(), date);
+    info_line(cr, x, &y, w, "Software", ver);
+    y += hn_text_block(cr,
+                       "<b>Tags:</b> <b>P</b> stated in the paper's text · <b>D</b> derived from "
+                       "P values · <b>E</b> estimate (literature value or placeholder; not "
+                       "from the paper). Units as in the parameter names; frames: SPEC §1.",
+                       (hn_font){HN_FONT_LABEL, 0}, HN_COLOR_ESTIMATE, x, y, w) + 6.0;
+
+    /* The parameters in two side-by-side tables, shrinking the font until
+     * they fit in the height left. */
+    const double gap = 14.0, colw = (w - gap) / 2;
+    int half = (m->nparam + 1) / 2;
+    for (double font = 7.0; font >= 4.0; font -= 0.5) {
+        cairo_push_group(cr);
+        double h0 = param_table(cr, m, 0, half, x, y, colw, font, SOURCE_CHARS);
+        double h1 = param_table(cr, m, half, m->nparam, x + colw + gap, y, colw, font, SOURCE_CHARS);
+        if (h0 < 0 || h1 < 0) {
+            cairo_pattern_destroy(cairo_pop_group(cr));
+            return hn_error(HN_ERR_NOMEM, "out of memory");
+        }
+        if (y + (h0 > h1 ? h0 : h1) <= y1 || font <= 4.0) {
+            cairo_pop_group_to_source(cr);
+            cairo_paint(cr);
+            if (y + (h0 > h1 ? h0 : h1) > y1)
+                return hn_error(HN_ERR_ARG, "title page: %d parameters do not fit on the page",
+                                m->nparam);
+            return HN_OK;
+        }
+        cairo_pattern_destroy(cairo_pop_group(cr));
+    }
+    return HN_OK;
+}
+
+hn_status hn_fig_title_fn(cairo_t *cr, double width, double height, void *user_data)
+{
+    return hn_fig_title(cr, width, height, user_data);
+}
