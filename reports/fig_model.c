@@ -151,13 +151,11 @@ hn_status hn_fig_damping(cairo_t *cr, double width, double height, const hn_fig_
     hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);
     hn_axes_set_labels(&ax, NULL, "time (ms)", "damping coefficient c(t) (N·m·s/rad)");
     hn_axes_fix_x(&ax, 0.0, t_end);
-    const double zero = 0.0;
-    hn_axes_include_y(&ax, &zero, 1);
+    double cmax = 0.0;
     for (int k = 0; k < ncase; k++)
-        hn_axes_include_y(&ax, c[k], NCURVE_PTS);
-    double cmax = ax.y_max;
-    double top = cmax * 1.25; /* room for the time labels */
-    hn_axes_include_y(&ax, &top, 1);
+        for (int i = 0; i < NCURVE_PTS; i++)
+            cmax = fmax(cmax, c[k][i]);
+    hn_axes_fix_y(&ax, 0.0, cmax > 0 ? cmax * 1.3 : 1.0); /* room for the time labels */
     hn_status st = hn_axes_layout(&ax, cr);
     if (st)
         return st;
@@ -193,11 +191,8 @@ hn_status hn_fig_damping(cairo_t *cr, double width, double height, const hn_fig_
                  cs->damping_id, cs->damping_estimated ? ", E" : "");
         le[k] = (hn_legend_entry){labels[k], HN_LEGEND_LINE, ls};
     }
-    const double *xs[HN_SERIES_COLORS], *ys[HN_SERIES_COLORS];
-    size_t lens[HN_SERIES_COLORS];
-    for (int k = 0; k < ncase; k++)
-        xs[k] = t, ys[k] = c[k], lens[k] = NCURVE_PTS;
-    hn_legend_draw(&ax, cr, le, ncase, hn_legend_best_corner(&ax, cr, le, ncase, xs, ys, lens, ncase));
+    /* before the onset, above c0, nothing is drawn: the legend goes there */
+    hn_legend_draw(&ax, cr, le, ncase, HN_CORNER_TOP_LEFT);
     if (d->axes_out)
         *d->axes_out = ax;
     return HN_OK;

@@ -148,8 +148,26 @@ hn_status hn_fig_iso(cairo_t *cr, double width, double height, const hn_fig_iso_
     hn_fig_frame(cr, width, height, d->title ? d->title : "ISO/TS 18571 objective rating per "
                                                           "channel and case",
                  d->footer, d->synthetic, NULL, &y0, &y1);
+    /* A column right of the plot for the grade names and the legend: the
+     * bars fill the plot area, so nothing there may sit on them. */
+    const hn_font gf = {HN_FONT_TICK, 1};
+    hn_legend_entry e[HN_SERIES_COLORS];
+    for (int k = 0; k < d->ncase && d->case_label; k++)
+        e[k] = (hn_legend_entry){d->case_label[k], HN_LEGEND_BOX,
+                                 {HN_COLOR_SERIES[k % HN_SERIES_COLORS], 0, NULL, 0}};
+    double col_w = 0.0, lw = 0.0, lh = 0.0;
+    for (int g = 0; g < 4; g++) {
+        double tw, th;
+        hn_text_size(cr, GRADE_NAME[g], gf, &tw, &th);
+        col_w = fmax(col_w, tw);
+    }
+    if (d->case_label) {
+        hn_legend_size(cr, e, d->ncase, &lw, &lh);
+        col_w = fmax(col_w, lw);
+    }
+    col_w += 8.0;
     hn_axes ax;
-    hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);
+    hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN - col_w, y1 - y0);
     hn_axes_set_labels(&ax, NULL, NULL, "ISO/TS 18571 rating R (–)");
     hn_axes_set_categories(&ax, d->channel_label, d->nchannel);
     hn_axes_fix_y(&ax, 0.0, 1.0);
@@ -157,15 +175,15 @@ hn_status hn_fig_iso(cairo_t *cr, double width, double height, const hn_fig_iso_
     if (st)
         return st;
     hn_axes_draw_frame(&ax, cr);
-    /* the grade bands behind the bars */
+    /* the grade bands behind the bars, named in the column */
     const double bx[2] = {0.0, (double)d->nchannel};
     for (int g = 0; g < 4; g++) {
-        const double lo[2] = {GRADE_LIMIT[g], GRADE_LIMIT[g]}, hi[2] = {GRADE_LIMIT[g + 1], GRADE_LIMIT[g + 1]};
+        const double lo[2] = {GRADE_LIMIT[g], GRADE_LIMIT[g]},
+                     hi[2] = {GRADE_LIMIT[g + 1], GRADE_LIMIT[g + 1]};
         hn_axes_band(&ax, cr, bx, lo, hi, 2, HN_COLOR_GRADE[g]);
-        double px, py;
-        hn_axes_to_device(&ax, bx[1], 0.5 * (GRADE_LIMIT[g] + GRADE_LIMIT[g + 1]), &px, &py);
-        hn_text_draw(cr, GRADE_NAME[g], (hn_font){HN_FONT_TICK, 1}, HN_COLOR_TEXT, px - 3.0, py,
-                     HN_ANCHOR_RIGHT, 0.0);
+        double px, py, at = g == 0 ? 0.45 : 0.5 * (GRADE_LIMIT[g] + GRADE_LIMIT[g + 1]);
+        hn_axes_to_device(&ax, bx[1], at, &px, &py);
+        hn_text_draw(cr, GRADE_NAME[g], gf, HN_COLOR_TEXT, px + 4.0, py, HN_ANCHOR_LEFT, 0.0);
     }
     /* the plot layer's grid is under the bands: redraw the limits */
     hn_line_style gl = {HN_COLOR_GRID, 0.6, NULL, 0};
@@ -178,11 +196,11 @@ hn_status hn_fig_iso(cairo_t *cr, double width, double height, const hn_fig_iso_
     hn_bars bars = {d->nchannel, d->ncase, v, NULL, -1};
     hn_axes_bars(&ax, cr, &bars);
     if (d->case_label) {
-        hn_legend_entry e[HN_SERIES_COLORS];
-        for (int k = 0; k < d->ncase; k++)
-            e[k] = (hn_legend_entry){d->case_label[k], HN_LEGEND_BOX,
-                                     {HN_COLOR_SERIES[k % HN_SERIES_COLORS], 0, NULL, 0}};
-        hn_legend_draw(&ax, cr, e, d->ncase, HN_CORNER_TOP_LEFT);
+        /* the legend at the bottom of the column: a panel of its own */
+        hn_axes col;
+        hn_axes_init(&col, ax.px + ax.pw, ax.py, col_w, ax.ph);
+        col.px = ax.px + ax.pw + 2.0, col.py = ax.py, col.pw = col_w, col.ph = ax.ph;
+        hn_legend_draw(&col, cr, e, d->ncase, HN_CORNER_BOTTOM_LEFT);
     }
     if (d->axes_out)
         *d->axes_out = ax;
