@@ -109,7 +109,7 @@ static int count_reddish(const image *im, double x0, double y0, double x1, doubl
     for (double y = y0; y < y1; y += 1.0 / im->px_per_pt)
         for (double x = x0; x < x1; x += 1.0 / im->px_per_pt) {
             int r, g, b;
-            pixel_at(im, x, y, &r, &g, &b);
+            hn_test_pixel(im, x, y, &r, &g, &b);
             n += r > g + 50 && r > b + 50;
         }
     return n;
