@@ -1,4 +1,5 @@
 /* fig_bars.c - grouped bar charts: errors and scores per case (paper Figs. 16-17). */
+#include "fig_common.h"
 #include "figures.h"
 #include "internal.h"
 
@@ -14,7 +15,8 @@ hn_status hn_fig_bars(cairo_t *cr, double width, double height, const hn_fig_bar
         return hn_error(HN_ERR_ARG, "bar figure: %d groups × %d series is more than %d × 16",
                         d->ngroups, d->nseries, HN_AXES_MAX_CATEGORIES);
     double y0, y1;
-    hn_figure_frame(cr, width, height, d->title, d->footer, d->synthetic, &y0, &y1);
+    hn_fig_frame(cr, width, height, d->title, d->footer, d->synthetic,
+                 d->estimated ? HN_NOTE_MODEL_ESTIMATES : NULL, &y0, &y1);
 
     hn_axes ax;
     hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);

@@ -14,6 +14,11 @@ const hn_rgb HN_COLOR_GRADE[4] = {
     {0.84, 0.94, 0.84}, /* excellent >= 0.94 */
 };
 
+const char HN_NOTE_MODEL_ESTIMATES[] =
+    "the model's response depends on parameters that are literature estimates (E-tagged: "
+    "damping levels, stiffness curve, ranges of motion and more; the title page lists every "
+    "parameter with its tag).";
+
 #define NOTE_MARGIN 8.0
 
 void hn_fig_frame(cairo_t *cr, double w, double h, const char *title, const char *footer,

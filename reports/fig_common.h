@@ -15,6 +15,11 @@ extern const hn_rgb HN_COLOR_ESTIMATE;
 /* Light fills of the ISO/TS 18571 grade bands: poor, fair, good, excellent. */
 extern const hn_rgb HN_COLOR_GRADE[4];
 
+/* The note on pages that show the model's results: its parameters include
+ * E-tagged literature estimates (SPEC: "documented as estimates wherever a
+ * report shows them"). */
+extern const char HN_NOTE_MODEL_ESTIMATES[];
+
 /* hn_figure_frame, and if estimate_note is not NULL a line under the title
  * that says the page shows estimated values (it always contains the word
  * "estimate"): "ESTIMATED (E): <note>". */

@@ -1,4 +1,5 @@
 /* fig_corridor.c - a corridor plot beside its error graph (paper Figs. 10-15). */
+#include "fig_common.h"
 #include "figures.h"
 #include "internal.h"
 
@@ -24,7 +25,8 @@ hn_status hn_fig_corridor(cairo_t *cr, double width, double height,
     snprintf(e_label, sizeof e_label, "error e(t) (%s)", unit);
 
     double y0, y1;
-    hn_figure_frame(cr, width, height, title, d->footer, d->synthetic, &y0, &y1);
+    hn_fig_frame(cr, width, height, title, d->footer, d->synthetic,
+                 d->estimated ? HN_NOTE_MODEL_ESTIMATES : NULL, &y0, &y1);
 
     /* Left panel: the corridor is the main content, so it gets more width. */
     double inner = width - 2 * SIDE_MARGIN - PANEL_GAP;

@@ -147,7 +147,7 @@ hn_status hn_fig_iso(cairo_t *cr, double width, double height, const hn_fig_iso_
     double y0, y1;
     hn_fig_frame(cr, width, height, d->title ? d->title : "ISO/TS 18571 objective rating per "
                                                           "channel and case",
-                 d->footer, d->synthetic, NULL, &y0, &y1);
+                 d->footer, d->synthetic, d->estimated ? HN_NOTE_MODEL_ESTIMATES : NULL, &y0, &y1);
     /* A column right of the plot for the grade names and the legend: the
      * bars fill the plot area, so nothing there may sit on them. */
     const hn_font gf = {HN_FONT_TICK, 1};
@@ -246,7 +246,8 @@ hn_status hn_fig_max_errors(cairo_t *cr, double width, double height,
         .y_label = "max |e(t)| (mm for displacements, ° for angles)",
         .ngroups = d->ncases, .nseries = 4, .group_label = d->case_label,
         .series_label = series, .value = v, .best_group = d->best_case,
-        .footer = d->footer, .synthetic = d->synthetic, .axes_out = d->axes_out,
+        .footer = d->footer, .synthetic = d->synthetic, .estimated = d->estimated,
+        .axes_out = d->axes_out,
     };
     return hn_fig_bars(cr, width, height, &b);
 }
@@ -276,7 +277,8 @@ hn_status hn_fig_eps(cairo_t *cr, double width, double height, const hn_fig_scor
         .y_label = "ε (mm/ms for translation, °/ms for rotation)",
         .ngroups = d->ncases, .nseries = 2, .group_label = d->case_label,
         .series_label = series, .value = v, .best_group = best_of(d),
-        .footer = d->footer, .synthetic = d->synthetic, .axes_out = d->axes_out,
+        .footer = d->footer, .synthetic = d->synthetic, .estimated = d->estimated,
+        .axes_out = d->axes_out,
     };
     return hn_fig_bars(cr, width, height, &b);
 }
@@ -302,7 +304,8 @@ hn_status hn_fig_norm_scores(cairo_t *cr, double width, double height,
         .y_label = "normalised score (dimensionless)",
         .ngroups = d->ncases, .nseries = 3, .group_label = d->case_label,
         .series_label = series, .value = v, .best_group = best_of(d),
-        .footer = d->footer, .synthetic = d->synthetic, .axes_out = d->axes_out,
+        .footer = d->footer, .synthetic = d->synthetic, .estimated = d->estimated,
+        .axes_out = d->axes_out,
     };
     return hn_fig_bars(cr, width, height, &b);
 }

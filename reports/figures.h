@@ -28,6 +28,8 @@ typedef struct hn_fig_corridor_data {
     const char *corridor_label; /* legend text for the band, or NULL for "corridor" */
     const char *footer;         /* the page's footer line, or NULL */
     int synthetic;              /* 1: draw the "SYNTHETIC DATA" marker */
+    int estimated;              /* 1: the "ESTIMATED (E)" note: the model curve
+                                   comes from parameters that include estimates */
     hn_axes *axes_out;          /* if not NULL, receives the two panels as drawn:
                                    [0] corridor, [1] error (for tests, overlays) */
 } hn_fig_corridor_data;
@@ -48,6 +50,7 @@ typedef struct hn_fig_bars_data {
     int best_group;                   /* marked "best", or -1 */
     const char *footer;               /* footer line, or NULL */
     int synthetic;                    /* 1: draw the "SYNTHETIC DATA" marker */
+    int estimated;                    /* 1: the "ESTIMATED (E)" note (model results) */
     hn_axes *axes_out;                /* if not NULL, receives the panel as drawn */
 } hn_fig_bars_data;
 
@@ -190,7 +193,7 @@ typedef struct hn_fig_iso_data {
     const char *const *case_label;    /* ncase, or NULL (no legend) */
     const double *score;              /* score[c * ncase + k] in [0, 1]; non-finite: no bar */
     const char *footer;
-    int synthetic;
+    int synthetic, estimated;         /* markers, as in hn_fig_bars_data */
     hn_axes *axes_out;
 } hn_fig_iso_data;
 hn_status hn_fig_iso(cairo_t *cr, double width, double height, const hn_fig_iso_data *d);
@@ -204,7 +207,7 @@ typedef struct hn_fig_max_errors_data {
     const double *head_x_mm, *head_z_mm, *head_theta_deg, *head_rel_t1_deg; /* ncases each */
     int best_case;               /* marked "best", or -1 */
     const char *footer;
-    int synthetic;
+    int synthetic, estimated;    /* markers, as in hn_fig_bars_data */
     hn_axes *axes_out;
 } hn_fig_max_errors_data;
 hn_status hn_fig_max_errors(cairo_t *cr, double width, double height,
@@ -220,7 +223,7 @@ typedef struct hn_fig_scores_data {
     const double *s_t, *s_r, *s;     /* ncases each (hn_fig_norm_scores; s also picks the best) */
     int best_case;                   /* -1: the lowest S if s is given, else none */
     const char *footer;
-    int synthetic;
+    int synthetic, estimated;        /* markers, as in hn_fig_bars_data */
     hn_axes *axes_out;
 } hn_fig_scores_data;
 hn_status hn_fig_eps(cairo_t *cr, double width, double height, const hn_fig_scores_data *d);

@@ -785,10 +785,17 @@ double hn_footer_draw(cairo_t *cr, const char *markup, double w, double h)
 {
     const hn_font f = {HN_FONT_FOOTER, 0};
     const hn_rgb grey = {0.35, 0.35, 0.35};
-    double fh = hn_footer_height(cr);
     PangoLayout *layout = make_layout(cr, markup, f);
+    /* Word-wrapped to at most two lines (the provenance must not be cut off
+     * on a page that names model, case, input and corridors); a third line's
+     * worth is ellipsized. */
     pango_layout_set_width(layout, (int)((w - 2 * FOOTER_MARGIN) * PANGO_SCALE));
+    pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_height(layout, -2);
     pango_layout_set_ellipsize(layout, PANGO_ELLIPSIZE_END);
+    double lx, ly, lw, lh;
+    layout_size(layout, &lx, &ly, &lw, &lh);
+    double fh = fmax(hn_footer_height(cr), lh + 2 * GAP);
     show_layout(cr, layout, grey, FOOTER_MARGIN, h - GAP, HN_ANCHOR_BOTTOM_LEFT, 0.0);
     g_object_unref(layout);
     cairo_save(cr);

@@ -204,10 +204,11 @@ hn_corner hn_legend_best_corner(const hn_axes *ax, cairo_t *cr, const hn_legend_
 /* ---- page furniture ------------------------------------------------------- */
 /* A figure title centred at the top of a w-wide figure; returns its height. */
 double hn_title_draw(cairo_t *cr, const char *markup, double w);
-/* A footer line (small text) at the bottom of a w × h figure, ellipsized to
- * fit; returns the height it takes from the bottom. */
+/* A footer (small text) at the bottom of a w × h figure, word-wrapped to at
+ * most two lines (ellipsized beyond); returns the height it takes from the
+ * bottom. */
 double hn_footer_draw(cairo_t *cr, const char *markup, double w, double h);
-/* Height the footer will take (for layout before drawing). */
+/* Height a one-line footer takes (the least hn_footer_draw returns). */
 double hn_footer_height(cairo_t *cr);
 /* A boxed "SYNTHETIC DATA" marker with its top-right corner at (x, y);
  * returns its height. */

@@ -28,5 +28,24 @@ void hn_path_resolve(char *out, size_t outlen, const char *base, const char *rel
         return;
     }
     int dirlen = (int)(strrchr(base, '/') - base);
+    /* Drop the base's trailing directories for each leading "../" of rel,
+     * where that is lexically safe (the directory is not itself ".." or "."),
+     * so that messages and provenance show "models/inputs/x.csv" rather
+     * than "models/loadcases/../inputs/x.csv". */
+    while (!strncmp(rel, "../", 3) && dirlen > 0) {
+        int start = dirlen;
+        while (start > 0 && base[start - 1] != '/')
+            start--;
+        int seglen = dirlen - start;
+        if ((seglen == 2 && !strncmp(base + start, "..", 2)) ||
+            (seglen == 1 && base[start] == '.'))
+            break;
+        rel += 3;
+        dirlen = start > 0 ? start - 1 : 0;
+        if (start == 0) {
+            snprintf(out, outlen, "%s", *rel ? rel : ".");
+            return;
+        }
+    }
     snprintf(out, outlen, "%.*s/%s", dirlen, base, rel);
 }

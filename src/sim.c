@@ -585,6 +585,17 @@ hn_status hn_sim_write_csv(const hn_sim *s, const char *path)
     if (st != HN_OK)
         return st;
     FILE *fp = w.fp;
+    /* Provenance, one "key: value" per comment line (readers skip '#'
+     * lines; `headneck report --from` checks them against its model). */
+    const hn_loadcase *lc = s->loadcase;
+    int synthetic = (lc && lc->synthetic) || hn_input_is_synthetic(s->input);
+    fprintf(fp, "# headneck %s simulation\n", hn_version());
+    fprintf(fp, "# model: %s\n# model_file: %s\n# case: %d\n", s->model->name, s->model->path,
+            s->kase->number);
+    fprintf(fp, "# loadcase: %s\n# input: %s\n# synthetic: %s\n", lc ? lc->path : "",
+            hn_input_path(s->input), synthetic ? "yes" : "no");
+    fprintf(fp, "# integrator: %s rtol %g atol %g\n",
+            s->integrator == HN_INTEGRATOR_RKM ? "rkm" : "cvode", s->rtol, s->atol);
     for (int i = 0; i < s->nchan; i++)
         fprintf(fp, "%s%s", i ? "," : "", s->names[i]);
     fputc('\n', fp);

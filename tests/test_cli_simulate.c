@@ -29,9 +29,17 @@ static void test_every_case_runs_and_writes_the_csv(void **state)
         assert_non_null(strstr(out, "peak head angle rel. T1")); /* the summary line */
         FILE *fp = fopen(csv, "r");
         assert_non_null(fp);
-        char line[8192];
-        assert_non_null(fgets(line, sizeof line, fp));
+        char line[8192], prov[2048] = "";
+        /* provenance comment lines, then the header */
+        while (fgets(line, sizeof line, fp) && line[0] == '#')
+            strncat(prov, line, sizeof prov - strlen(prov) - 1);
         assert_int_equal(strncmp(line, HEADER_START, strlen(HEADER_START)), 0);
+        char want[64];
+        snprintf(want, sizeof want, "# case: %d\n", c);
+        assert_non_null(strstr(prov, want));
+        assert_non_null(strstr(prov, "# model: female35\n"));
+        assert_non_null(strstr(prov, "# input: "));
+        assert_non_null(strstr(prov, "jari_synthetic_t1.csv\n# synthetic: yes\n"));
         for (const char *col = "c0c1_deg"; col; col = NULL)
             assert_non_null(strstr(line, col));
         assert_non_null(strstr(line, "c7t1_deg"));

@@ -348,7 +348,7 @@ static void test_jari_loadcase_loads(void **state)
     if (hn_loadcase_load(JARI, &lc) != HN_OK)
         fail_msg("%s", hn_last_error());
     assert_string_equal(hn_loadcase_name(lc), "jari_synthetic");
-    const char *want = "/models/loadcases/../inputs/jari_synthetic_t1.csv";
+    const char *want = "/models/inputs/jari_synthetic_t1.csv";
     const char *in = hn_loadcase_input_path(lc);
     assert_true(strlen(in) > strlen(want) && strcmp(in + strlen(in) - strlen(want), want) == 0);
     assert_near(lc->initial_speed_mps, 7.9 / 3.6, 1e-15); /* 2.1944 m/s */
@@ -356,7 +356,7 @@ static void test_jari_loadcase_loads(void **state)
     assert_int_equal(lc->posture, HN_POSTURE_SETTLE);
     assert_int_equal(lc->damping, HN_DAMPING_CASE);
     assert_true(hn_loadcase_is_synthetic(lc));
-    const char *cwant = "/models/loadcases/../corridors/jari_synthetic_corridors.csv";
+    const char *cwant = "/models/corridors/jari_synthetic_corridors.csv";
     const char *cor = hn_loadcase_corridors_path(lc);
     assert_non_null(cor);
     assert_true(strlen(cor) > strlen(cwant) && strcmp(cor + strlen(cor) - strlen(cwant), cwant) == 0);
@@ -406,10 +406,36 @@ static void test_rejects_bad_loadcases(void **state)
     assert_int_equal(hn_loadcase_load("/nonexistent/lc.yaml", &lc), HN_ERR_IO);
 }
 
+/* Paths in a file resolve against the file's folder, with leading "../"
+ * collapsed where that is lexically safe. */
+static void test_path_resolve(void **state)
+{
+    (void)state;
+    static const char *const cases[][3] = {
+        {"models/loadcases/jari.yaml", "../inputs/t1.csv", "models/inputs/t1.csv"},
+        {"models/loadcases/jari.yaml", "../../x.csv", "x.csv"},
+        {"models/loadcases/jari.yaml", "../../../x.csv", "../x.csv"},
+        {"models/loadcases/jari.yaml", "t1.csv", "models/loadcases/t1.csv"},
+        {"/abs/lc/jari.yaml", "../in/t1.csv", "/abs/in/t1.csv"},
+        {"/lc/jari.yaml", "../t1.csv", "/t1.csv"},
+        {"../lc/jari.yaml", "../../t1.csv", "../../t1.csv"},
+        {"./jari.yaml", "../t1.csv", "./../t1.csv"},
+        {"jari.yaml", "../t1.csv", "../t1.csv"},
+        {"models/jari.yaml", "/etc/t1.csv", "/etc/t1.csv"},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        char out[256];
+        hn_path_resolve(out, sizeof out, cases[k][0], cases[k][1]);
+        if (strcmp(out, cases[k][2]))
+            fail_msg("%s + %s: got %s, expected %s", cases[k][0], cases[k][1], out, cases[k][2]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_female35_loads_in_si),
+        cmocka_unit_test(test_path_resolve),
         cmocka_unit_test(test_rejects_bad_models),
         cmocka_unit_test(test_damping_table_form),
         cmocka_unit_test(test_jari_loadcase_loads),
