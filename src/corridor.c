@@ -123,6 +123,7 @@ static hn_status load_series(const char *path, hn_corridor_set *set)
     hn_status st = hn_table_read(path, &t);
     if (st)
         return st;
+    set->synthetic = hn_text_says_synthetic(t.comments);
     const double *time = hn_table_require(&t, "time_ms");
     if (!time) {
         hn_table_free(&t);

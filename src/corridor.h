@@ -50,6 +50,7 @@ typedef struct hn_corridor {
 typedef struct hn_corridor_set {
     char path[PATH_MAX];
     char source[HN_NAME_LEN];   /* polygon files: the source column read ("Stemper"); else "" */
+    int synthetic;              /* the file's comments say "synthetic" (any case) */
     int n;
     hn_corridor c[HN_CORRIDOR_MAX];
 } hn_corridor_set;

@@ -1,6 +1,7 @@
 /* error.c - the per-thread last-error message behind hn_last_error(). */
 #include "internal.h"
 
+#include <ctype.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -48,4 +49,17 @@ void hn_path_resolve(char *out, size_t outlen, const char *base, const char *rel
         }
     }
     snprintf(out, outlen, "%.*s/%s", dirlen, base, rel);
+}
+
+int hn_text_says_synthetic(const char *comments)
+{
+    static const char word[] = "synthetic";
+    for (const char *p = comments ? comments : ""; *p; p++) {
+        size_t k = 0;
+        while (word[k] && tolower((unsigned char)p[k]) == word[k])
+            k++;
+        if (!word[k])
+            return 1;
+    }
+    return 0;
 }

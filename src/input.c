@@ -134,7 +134,7 @@ hn_status hn_input_load(const char *path, hn_input **out)
         goto fail;
     }
     in->description = strdup(tab.comments ? tab.comments : "");
-    in->synthetic = tab.comments && (strstr(tab.comments, "synthetic") || strstr(tab.comments, "SYNTHETIC"));
+    in->synthetic = hn_text_says_synthetic(tab.comments);
     hn_table_free(&tab);
     *out = in;
     return HN_OK;

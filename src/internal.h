@@ -168,6 +168,10 @@ struct hn_loadcase {
     int synthetic;                  /* input or corridors are synthetic */
 };
 
+/* 1 if a file's comment text contains the word "synthetic" in any case:
+ * how inputs and corridor files declare generated data (SPEC §12). */
+int hn_text_says_synthetic(const char *comments);
+
 /* ---- paths --------------------------------------------------------------- */
 /* Resolve rel against the folder of the file `base` (absolute rel unchanged). */
 void hn_path_resolve(char *out, size_t outlen, const char *base, const char *rel);

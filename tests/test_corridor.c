@@ -38,6 +38,7 @@ static void test_outline_resamples_to_hand_values(void **state)
     hn_corridor_set s;
     assert_int_equal(hn_corridor_set_load(p, NULL, &s), HN_OK);
     assert_int_equal(s.n, 1);
+    assert_int_equal(s.synthetic, 0);
     const hn_corridor *c = hn_corridor_find(&s, "head_x_mm");
     assert_non_null(c);
     double lo[21], hi[21];
@@ -73,6 +74,7 @@ static void test_series_forms(void **state)
     hn_corridor_set s;
     assert_int_equal(hn_corridor_set_load(p, NULL, &s), HN_OK);
     assert_int_equal(s.n, 2);
+    assert_int_equal(s.synthetic, 1); /* "# synthetic" */
     double lo[4], hi[4];
     assert_int_equal(hn_corridor_resample(&s, hn_corridor_find(&s, "head_theta_deg"), 0.5, 4, lo, hi), HN_OK);
     assert_near(lo[0], 10, 1e-12); /* t = 0 held at t = 0.5: 11 - 1 */
@@ -90,6 +92,7 @@ static void test_stemper_file(void **state)
     hn_corridor_set s;
     assert_int_equal(hn_corridor_set_load(STEMPER, NULL, &s), HN_OK);
     assert_string_equal(s.source, "Stemper");
+    assert_int_equal(s.synthetic, 0); /* real PMHS data */
     assert_int_equal(s.n, 7);
     const char *want[7] = {"head_rel_t1_deg", "head_x_rel_t1_mm", "c2c3_deg", "c3c4_deg",
                            "c4c5_deg", "c5c6_deg", "c6c7_deg"};
@@ -179,12 +182,32 @@ static void test_missing_channel_and_late_start(void **state)
 static int setup(void **state) { (void)state; hn_test_mkdtemp(dir, sizeof dir); return 0; }
 static int teardown(void **state) { (void)state; hn_test_rmdir(dir); return 0; }
 
+/* The word "synthetic" in any case marks generated data; nothing else does. */
+static void test_synthetic_word(void **state)
+{
+    (void)state;
+    assert_int_equal(hn_text_says_synthetic("SYNTHETIC corridors - virtual population"), 1);
+    assert_int_equal(hn_text_says_synthetic("a Synthetic pulse"), 1);
+    assert_int_equal(hn_text_says_synthetic("x\nsynthetic"), 1);
+    assert_int_equal(hn_text_says_synthetic("synthetiC"), 1);
+    assert_int_equal(hn_text_says_synthetic("synthesis of PMHS data"), 0);
+    assert_int_equal(hn_text_says_synthetic("synthe"), 0);
+    assert_int_equal(hn_text_says_synthetic(""), 0);
+    assert_int_equal(hn_text_says_synthetic(NULL), 0);
+    hn_corridor_set s;
+    assert_int_equal(hn_corridor_set_load(HN_SOURCE_DIR "/models/corridors/jari_synthetic_corridors.csv",
+                                          NULL, &s), HN_OK);
+    assert_int_equal(s.synthetic, 1);
+    hn_corridor_set_free(&s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_outline_resamples_to_hand_values),
         cmocka_unit_test(test_series_forms),
         cmocka_unit_test(test_stemper_file),
+        cmocka_unit_test(test_synthetic_word),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_missing_channel_and_late_start),
     };
