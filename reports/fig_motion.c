@@ -31,26 +31,42 @@
 /* T1 drawn as a block under the C7/T1 joint, in T1's frame (E, for drawing only). */
 static const double T1_BLOCK_M[2][2] = {{-0.055, 0.000}, {0.005, 0.020}};
 
-hn_status hn_motion_run_from_sim(const hn_model *m, const hn_sim *sim, const char *label,
-                                 hn_motion_run *out)
+hn_status hn_motion_run_from_channels(const hn_model *m,
+                                      const double *(*get)(void *user_data, const char *name),
+                                      void *user_data, size_t nrow, const char *label,
+                                      hn_motion_run *out)
 {
     memset(out, 0, sizeof *out);
     out->label = label;
-    out->n = hn_sim_row_count(sim);
-    out->time_ms = hn_sim_channel(sim, "time_ms");
-    out->t1_x_mm = hn_sim_channel(sim, "t1_x_mm");
-    out->t1_z_mm = hn_sim_channel(sim, "t1_z_mm");
-    out->t1_theta_deg = hn_sim_channel(sim, "t1_theta_deg");
+    out->n = nrow;
+    out->time_ms = get(user_data, "time_ms");
+    out->t1_x_mm = get(user_data, "t1_x_mm");
+    out->t1_z_mm = get(user_data, "t1_z_mm");
+    out->t1_theta_deg = get(user_data, "t1_theta_deg");
     if (!out->time_ms || !out->t1_x_mm || !out->t1_z_mm || !out->t1_theta_deg)
-        return hn_error(HN_ERR_ARG, "motion run: the simulation has no T1 channels");
+        return hn_error(HN_ERR_ARG, "motion run%s%s: no T1 channels (time_ms, t1_x_mm, t1_z_mm, "
+                        "t1_theta_deg)", label ? " " : "", label ? label : "");
     out->njoint = m->nbody;
     for (int j = 0; j < m->nbody; j++) {
         char name[HN_NAME_LEN + 8];
         snprintf(name, sizeof name, "%s_deg", hn_model_joint_name(m, j));
-        if (!(out->joint_deg[j] = hn_sim_channel(sim, name)))
-            return hn_error(HN_ERR_ARG, "motion run: the simulation has no channel %s", name);
+        if (!(out->joint_deg[j] = get(user_data, name)))
+            return hn_error(HN_ERR_ARG, "motion run%s%s: no channel %s", label ? " " : "",
+                            label ? label : "", name);
     }
     return HN_OK;
+}
+
+static const double *sim_channel(void *user_data, const char *name)
+{
+    return hn_sim_channel(user_data, name);
+}
+
+hn_status hn_motion_run_from_sim(const hn_model *m, const hn_sim *sim, const char *label,
+                                 hn_motion_run *out)
+{
+    return hn_motion_run_from_channels(m, sim_channel, (void *)sim, hn_sim_row_count(sim), label,
+                                       out);
 }
 
 /* The row nearest to t_ms (times increase). */

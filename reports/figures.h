@@ -137,7 +137,13 @@ typedef struct hn_motion_run {
     const double *joint_deg[16];             /* joint j (bottom, c7t1, first): "<joint>_deg" */
 } hn_motion_run;
 
-/* Fill a run from a finished simulation's channels (pointers into the sim). */
+/* Fill a run from output channels by name (get(user_data, "t1_x_mm"), ...),
+ * nrow rows: pointers into wherever the channels live. */
+hn_status hn_motion_run_from_channels(const hn_model *m,
+                                      const double *(*get)(void *user_data, const char *name),
+                                      void *user_data, size_t nrow, const char *label,
+                                      hn_motion_run *out);
+/* The same from a finished simulation's channels (pointers into the sim). */
 hn_status hn_motion_run_from_sim(const hn_model *m, const hn_sim *sim, const char *label,
                                  hn_motion_run *out);
 

@@ -129,6 +129,44 @@ size_t hn_data_range(const double *v, size_t n, double *min, double *max)
 }
 
 /* ---- text ----------------------------------------------------------------- */
+/* <sub>…</sub> and <sup>…</sup> as explicit spans (70 % size, raised or
+ * lowered by a fraction of the font size). Pango 1.50 draws its own
+ * <sub>/<sup> (font_scale) at the wrong size under a scaled cairo matrix,
+ * e.g. in the PNGs: a subscript came out larger than the text. Returns a
+ * malloc'd string, or NULL if there is nothing to rewrite (or no memory). */
+static char *rewrite_scripts(const char *markup, double size_pt)
+{
+    if (!strstr(markup, "<sub>") && !strstr(markup, "<sup>"))
+        return NULL;
+    char sub[80], sup[80];
+    snprintf(sub, sizeof sub, "<span size=\"70%%\" rise=\"%ld\">", -lround(0.18 * size_pt * 1024));
+    snprintf(sup, sizeof sup, "<span size=\"70%%\" rise=\"%ld\">", lround(0.38 * size_pt * 1024));
+    size_t n = strlen(markup), cap = n * 8 + 1;
+    char *out = malloc(cap), *o = out;
+    if (!out)
+        return NULL;
+    for (const char *p = markup; *p;) {
+        const char *rep = NULL;
+        size_t skip = 0;
+        if (!strncmp(p, "<sub>", 5))
+            rep = sub, skip = 5;
+        else if (!strncmp(p, "<sup>", 5))
+            rep = sup, skip = 5;
+        else if (!strncmp(p, "</sub>", 6) || !strncmp(p, "</sup>", 6))
+            rep = "</span>", skip = 6;
+        if (rep) {
+            size_t k = strlen(rep);
+            memcpy(o, rep, k);
+            o += k;
+            p += skip;
+        } else {
+            *o++ = *p++;
+        }
+    }
+    *o = '\0';
+    return out;
+}
+
 static PangoLayout *make_layout(cairo_t *cr, const char *markup, hn_font font)
 {
     PangoLayout *layout = pango_cairo_create_layout(cr);
@@ -138,11 +176,15 @@ static PangoLayout *make_layout(cairo_t *cr, const char *markup, hn_font font)
     cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
     pango_cairo_context_set_font_options(pango_layout_get_context(layout), fo);
     cairo_font_options_destroy(fo);
+    /* 72 dpi: a point is one user unit. (An absolute size would do for
+     * plain text, but Pango scales <sub>/<sup> and size="smaller" from the
+     * point size at the context's resolution, 96 dpi by default, which drew
+     * subscripts a third larger than the text around them.) */
+    pango_cairo_context_set_resolution(pango_layout_get_context(layout), 72.0);
     pango_layout_context_changed(layout);
 
     PangoFontDescription *fd = pango_font_description_from_string(HN_FONT_FAMILY);
-    /* Absolute size: in user units (pt), whatever the context resolution. */
-    pango_font_description_set_absolute_size(fd, font.size * PANGO_SCALE);
+    pango_font_description_set_size(fd, (int)lround(font.size * PANGO_SCALE));
     if (font.bold)
         pango_font_description_set_weight(fd, PANGO_WEIGHT_BOLD);
     pango_layout_set_font_description(layout, fd);
@@ -150,10 +192,13 @@ static PangoLayout *make_layout(cairo_t *cr, const char *markup, hn_font font)
 
     if (!markup)
         markup = "";
-    if (pango_parse_markup(markup, -1, 0, NULL, NULL, NULL, NULL))
-        pango_layout_set_markup(layout, markup, -1);
+    char *fixed = rewrite_scripts(markup, font.size);
+    const char *mk = fixed ? fixed : markup;
+    if (pango_parse_markup(mk, -1, 0, NULL, NULL, NULL, NULL))
+        pango_layout_set_markup(layout, mk, -1);
     else
         pango_layout_set_text(layout, markup, -1);
+    free(fixed);
     return layout;
 }
 

@@ -78,6 +78,7 @@ typedef struct hn_loadcase hn_loadcase;
 hn_status hn_loadcase_load(const char *path, hn_loadcase **out);
 void hn_loadcase_free(hn_loadcase *lc);
 const char *hn_loadcase_name(const hn_loadcase *lc);
+const char *hn_loadcase_path(const hn_loadcase *lc);          /* the file it came from */
 const char *hn_loadcase_input_path(const hn_loadcase *lc);     /* resolved path */
 const char *hn_loadcase_corridors_path(const hn_loadcase *lc); /* resolved, or NULL */
 /* Non-zero when the load case's input or corridors are synthetic. */

@@ -135,4 +135,5 @@ const char *hn_loadcase_corridors_path(const hn_loadcase *lc)
     return lc && lc->corridors_path[0] ? lc->corridors_path : NULL;
 }
 
+const char *hn_loadcase_path(const hn_loadcase *lc) { return lc ? lc->path : NULL; }
 int hn_loadcase_is_synthetic(const hn_loadcase *lc) { return lc ? lc->synthetic : 0; }

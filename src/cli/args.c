@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 int hn_arg_double(const char *cmd, const char *opt, const char *val, double *out)
 {
@@ -71,4 +72,39 @@ char *hn_arg_command_line(int argc, char **argv)
         *p = '\0';
     }
     return s;
+}
+
+static int is_dir(const char *p)
+{
+    struct stat sb;
+    return stat(p, &sb) == 0 && S_ISDIR(sb.st_mode);
+}
+
+int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir)
+{
+    char p[4096];
+    if (snprintf(p, sizeof p, "%s", dir) >= (int)sizeof p) {
+        fprintf(stderr, "headneck %s: %s %.60s...: the path is too long\n", cmd, opt, dir);
+        return 0;
+    }
+    int err = 0;
+    for (char *s = p + 1; ; s++) {
+        if (*s != '/' && *s != '\0')
+            continue;
+        char c = *s;
+        *s = '\0';
+        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+            err = errno;
+        else if (!is_dir(p))
+            err = ENOTDIR;
+        *s = c;
+        if (err || c == '\0')
+            break;
+    }
+    if (err) {
+        fprintf(stderr, "headneck %s: %s %s: cannot create the folder: %s\n", cmd, opt, dir,
+                strerror(err));
+        return 0;
+    }
+    return 1;
 }

@@ -13,4 +13,9 @@ const char *hn_arg_value(const char *cmd, int argc, char **argv, int *i);
  * characters single-quoted, for file headers; malloc'd (NULL: no memory). */
 char *hn_arg_command_line(int argc, char **argv);
 
+/* Create folder dir and its missing parents (like mkdir -p); on failure
+ * print "headneck CMD: OPT DIR: cannot create the folder: <reason>" and
+ * return 0. */
+int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir);
+
 #endif

@@ -9,12 +9,10 @@
 #include "runopts.h"
 #include "score.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 static void usage(FILE *fp)
 {
@@ -83,18 +81,6 @@ static hn_status write_errors(const char *path, const hn_sim *sim, const hn_corr
     free(lo);
     free(hi);
     return st;
-}
-
-static int make_dir(const char *dir)
-{
-    if (mkdir(dir, 0777) == 0 || errno == EEXIST) {
-        struct stat sb;
-        if (stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode))
-            return 1;
-    }
-    fprintf(stderr, "headneck validate: --out %s: cannot create the folder: %s\n", dir,
-            strerror(errno == EEXIST ? ENOTDIR : errno));
-    return 0;
 }
 
 int hn_cli_validate(int argc, char **argv)
@@ -175,7 +161,7 @@ int hn_cli_validate(int argc, char **argv)
     if (ncase == 0)
         for (int i = 0; i < hn_model_case_count(ctx.model) && i < 64; i++)
             cases[ncase++] = hn_model_case_number(ctx.model, i);
-    if (!make_dir(dir))
+    if (!hn_arg_make_dirs("validate", "--out", dir))
         goto done;
     res = calloc((size_t)ncase, sizeof *res);
     double S[64];

@@ -12,5 +12,6 @@ const hn_cli_command hn_cli_commands[] = {
     {"validate", hn_cli_validate},
     {"import-curve", hn_cli_import_curve},
     {"synth-corridors", hn_cli_synth_corridors},
+    {"report", hn_cli_report},
     {NULL, NULL},
 };

@@ -17,7 +17,9 @@ static void usage(FILE *fp)
             "  digitised X.csv Z.csv ANGLE.csv --sled S.csv --out IN.csv  digitised T1 curves -> input\n"
             "  validate MODEL.yaml --corridors FILE --all --out DIR   run and score cases\n"
             "  score --sim SIM.csv --corridors FILE            score a simulation against corridors\n"
+            "  report MODEL.yaml --all --out REPORT.pdf [--png-dir DIR]  the validation report\n"
             "  import-curve FILE.key --out INPUT.csv           LS-DYNA *DEFINE_CURVE -> input CSV\n"
+            "  synth-corridors MODEL.yaml --out FILE.csv       SYNTHETIC corridors from a virtual population\n"
             "  version                                         print the version\n"
             "\n"
             "'headneck COMMAND --help' describes each command's options.\n");

@@ -56,16 +56,14 @@ int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **ar
     return 1;
 }
 
-int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
-                        const hn_run_options *o)
+/* Load case (the option's or the model's default) and input (the option's
+ * or the load case's), read once and shared by every case run. */
+static int open_rest(hn_run_context *ctx, const char *cmd, const hn_run_options *o)
 {
-    memset(ctx, 0, sizeof *ctx);
-    /* Load case and input are read once here and shared by every case run. */
-    const char *lc_path = NULL, *in_path = NULL;
-    int ok = hn_model_load(model_path, &ctx->model) == HN_OK;
-    if (ok)
-        lc_path = o->loadcase_path ? o->loadcase_path : hn_model_default_loadcase(ctx->model);
-    ok = ok && (!lc_path || hn_loadcase_load(lc_path, &ctx->loadcase) == HN_OK);
+    const char *lc_path = o->loadcase_path ? o->loadcase_path
+                                           : hn_model_default_loadcase(ctx->model);
+    int ok = !lc_path || hn_loadcase_load(lc_path, &ctx->loadcase) == HN_OK;
+    const char *in_path = NULL;
     if (ok)
         in_path = o->input_path ? o->input_path
                   : ctx->loadcase ? hn_loadcase_input_path(ctx->loadcase) : NULL;
@@ -77,11 +75,32 @@ int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_
     return ok;
 }
 
+int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
+                        const hn_run_options *o)
+{
+    memset(ctx, 0, sizeof *ctx);
+    if (hn_model_load(model_path, &ctx->model) != HN_OK) {
+        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+        return 0;
+    }
+    return open_rest(ctx, cmd, o);
+}
+
+int hn_run_context_borrow(hn_run_context *ctx, const char *cmd, const hn_model *model,
+                          const hn_run_options *o)
+{
+    memset(ctx, 0, sizeof *ctx);
+    ctx->model = (hn_model *)model;
+    ctx->borrowed = 1;
+    return open_rest(ctx, cmd, o);
+}
+
 void hn_run_context_close(hn_run_context *ctx)
 {
     hn_input_free(ctx->input);
     hn_loadcase_free(ctx->loadcase);
-    hn_model_free(ctx->model);
+    if (!ctx->borrowed)
+        hn_model_free(ctx->model);
     memset(ctx, 0, sizeof *ctx);
 }
 
@@ -115,6 +134,7 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
         hn_sim_set_output_interval(sim, o->dt_ms * 1e-3) != HN_OK ||
         hn_sim_set_integrator(sim, o->integrator) != HN_OK ||
         hn_sim_set_tolerances(sim, o->rtol, o->atol) != HN_OK ||
+        (o->stiffness_scale > 0 && hn_sim_set_stiffness_scale(sim, o->stiffness_scale) != HN_OK) ||
         (!o->quiet && hn_sim_set_progress(sim, show_progress, &pr) != HN_OK) ||
         hn_sim_run(sim) != HN_OK) {
         if (pr.tty && pr.last_decile >= 0 && pr.last_decile < 10)

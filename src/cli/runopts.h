@@ -11,7 +11,8 @@ typedef struct hn_run_options {
     double duration_ms;        /* 250 */
     double dt_ms;              /* 1 */
     hn_integrator integrator;  /* CVODE */
-    double rtol, atol;         /* 1e-8, 1e-10 */
+    double rtol, atol;         /* 1e-6, 1e-8 */
+    double stiffness_scale;    /* > 0: replaces the case's s (SPEC §4); 0: the case's */
     int quiet;                 /* no progress output */
 } hn_run_options;
 
@@ -32,7 +33,8 @@ int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **ar
 
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {
-    hn_model *model;
+    hn_model *model;       /* owned, or borrowed (hn_run_context_borrow) */
+    int borrowed;
     hn_loadcase *loadcase; /* --loadcase, else the model's default (NULL if none) */
     hn_input *input;       /* --input, else the load case's */
 } hn_run_context;
@@ -41,6 +43,10 @@ typedef struct hn_run_context {
  * the input (the option's or the load case's) once; prints errors. */
 int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
                         const hn_run_options *o);
+/* The same with a model already loaded (not freed by close): for a second
+ * set of runs under another load case. */
+int hn_run_context_borrow(hn_run_context *ctx, const char *cmd, const hn_model *model,
+                          const hn_run_options *o);
 void hn_run_context_close(hn_run_context *ctx);
 
 /* Run one case with progress on stderr and a one-line summary; returns the

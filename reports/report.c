@@ -1,0 +1,806 @@
+/*
+ * report.c - the validation report (report.h): plan the pages, then draw
+ * each onto a PDF page and, if asked, into its PNG.
+ *
+ * The page order follows the paper: title and summary; the model's
+ * functions (Figs. 5, 6/9); then per set of cases the input (Figs. 2/7),
+ * the corridor and error pages (Figs. 10-15), the error and score charts
+ * (Figs. 16-17), the ISO/TS 18571 ratings, the motion sequence (Figs.
+ * 18-19), the injury traces and the stiffness sensitivity (Fig. A1).
+ */
+#include "report.h"
+
+#include "csv.h"
+#include "fig_common.h"
+#include "figures.h"
+#include "internal.h"
+#include "surface.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#define MAX_PAGES 256
+#define FOOTER_LEN 1600
+
+/* ---- channel names ---------------------------------------------------------- */
+
+static const struct {
+    const char *suffix, *unit;
+} UNITS[] = {{"_mps2", "m/s²"}, {"_Nm", "N·m"}, {"_deg", "°"}, {"_mm", "mm"}, {"_N", "N"}};
+
+static const char *unit_suffix(const char *channel, const char **unit)
+{
+    size_t n = strlen(channel);
+    for (size_t k = 0; k < sizeof UNITS / sizeof UNITS[0]; k++) {
+        size_t m = strlen(UNITS[k].suffix);
+        if (n > m && !strcmp(channel + n - m, UNITS[k].suffix)) {
+            if (unit)
+                *unit = UNITS[k].unit;
+            return channel + n - m;
+        }
+    }
+    if (unit)
+        *unit = "";
+    return channel + n;
+}
+
+void hn_report_channel_stem(const char *channel, char *out, size_t len)
+{
+    const char *end = unit_suffix(channel, NULL);
+    snprintf(out, len, "%.*s", (int)(end - channel), channel);
+}
+
+void hn_report_channel_label(const char *channel, char *name, size_t name_len, char *unit,
+                             size_t unit_len)
+{
+    static const struct {
+        const char *stem, *label;
+    } KNOWN[] = {
+        {"head_x", "Head CG x displacement"},     {"head_z", "Head CG z displacement"},
+        {"head_theta", "Head angle"},             {"head_rel_t1", "Head angle rel. T1"},
+        {"head_x_rel_t1", "Head retraction rel. T1 (x)"},
+        {"t1_x", "T1 x displacement"},            {"t1_z", "T1 z displacement"},
+        {"t1_theta", "T1 angle"},
+    };
+    const char *u;
+    unit_suffix(channel, &u);
+    snprintf(unit, unit_len, "%s", u);
+    char stem[HN_NAME_LEN];
+    hn_report_channel_stem(channel, stem, sizeof stem);
+    for (size_t k = 0; k < sizeof KNOWN / sizeof KNOWN[0]; k++)
+        if (!strcmp(stem, KNOWN[k].stem)) {
+            snprintf(name, name_len, "%s", KNOWN[k].label);
+            return;
+        }
+    /* a joint "c2c3": "C2–C3 segmental angle" */
+    if (strlen(stem) == 4 && stem[0] == 'c' && stem[2] == 'c') {
+        snprintf(name, name_len, "C%c–C%c segmental angle", stem[1], stem[3]);
+        return;
+    }
+    if (!strcmp(stem, "c7t1")) {
+        snprintf(name, name_len, "C7–T1 segmental angle");
+        return;
+    }
+    hn_fig_escape(stem, name, name_len, 0);
+}
+
+/* ---- the page machinery ----------------------------------------------------- */
+
+typedef struct pager {
+    const hn_report *r;
+    hn_pdf *pdf;
+    int counting;         /* 1: plan only (count pages) */
+    int page, npages;
+    double w_in, h_in, dpi;
+    char (*names)[96];    /* each page's PNG stem */
+    char (*titles)[160];  /* and a short title, for index.txt */
+    int estimated;        /* the model has E-tagged numbers */
+    int tty;
+} pager;
+
+/* The next page: draw it (unless counting) to the PDF and its PNG. */
+static hn_status emit(pager *p, const char *name, const char *title, hn_figure_fn fn, void *data)
+{
+    if (p->page >= MAX_PAGES)
+        return hn_error(HN_ERR_ARG, "report: more than %d pages", MAX_PAGES);
+    int k = p->page++;
+    snprintf(p->names[k], sizeof p->names[k], "%s", name);
+    snprintf(p->titles[k], sizeof p->titles[k], "%s", title);
+    if (p->counting)
+        return HN_OK;
+    if (!p->r->quiet) {
+        if (p->tty)
+            fprintf(stderr, "\rreport: page %d/%d %-40s", k + 1, p->npages, name);
+        else
+            fprintf(stderr, "report: page %d/%d %s\n", k + 1, p->npages, name);
+    }
+    hn_status st = hn_pdf_figure(p->pdf, fn, data);
+    if (st != HN_OK)
+        return hn_error(st, "report: page %d (%s): %s", k + 1, name, hn_last_error());
+    if (p->r->png_dir) {
+        char path[PATH_MAX + 128];
+        snprintf(path, sizeof path, "%s/%s.png", p->r->png_dir, name);
+        st = hn_png_render(path, p->w_in, p->h_in, p->dpi, fn, data);
+        if (st != HN_OK)
+            return st;
+    }
+    return HN_OK;
+}
+
+/* Append printf-style to buf (len bytes; o is the length so far), cutting
+ * at the end of the buffer. */
+static void append(char *buf, size_t len, size_t *o, const char *fmt, ...)
+{
+    if (*o >= len)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    int k = vsnprintf(buf + *o, len - *o, fmt, ap);
+    va_end(ap);
+    *o = k < 0 ? len : *o + (size_t)k;
+}
+
+/* The footer of the next page: model, case(s), load case, input, corridors,
+ * software and the page number. Markup (paths escaped). */
+static void footer(const pager *p, const hn_report_set *set, const char *cases, char *out,
+                   size_t len)
+{
+    const hn_model *m = p->r->model;
+    char esc[PATH_MAX + 64];
+    size_t o = 0;
+    hn_fig_escape(m->path, esc, sizeof esc, 0);
+    append(out, len, &o, "model %s (%s) · %s", m->name, esc, cases);
+    if (set) {
+        hn_fig_escape(set->loadcase_path ? set->loadcase_path : "—", esc, sizeof esc, 0);
+        append(out, len, &o, " · load case %s (%s)",
+               set->loadcase_name ? set->loadcase_name : "—", esc);
+        hn_fig_escape(set->input ? hn_input_path(set->input) : "—", esc, sizeof esc, 0);
+        append(out, len, &o, " · input %s%s", esc,
+               set->input && hn_input_is_synthetic(set->input) ? " [SYNTHETIC]" : "");
+        hn_fig_escape(set->corridors ? set->corridors->path : "—", esc, sizeof esc, 0);
+        append(out, len, &o, " · corridors %s%s", esc,
+               set->corridors && set->corridors->synthetic ? " [SYNTHETIC]" : "");
+    } else {
+        append(out, len, &o, " · input: none (model functions only) · corridors: none");
+    }
+    append(out, len, &o, " · headneck %s · page %d of %d", hn_version(), p->page + 1, p->npages);
+}
+
+/* "case 3" */
+static const char *case_text(int number, char *buf, size_t len)
+{
+    snprintf(buf, len, "case %d", number);
+    return buf;
+}
+
+/* "cases 1, 2, 3, 4, 5" */
+static const char *cases_text(const hn_report_set *set, char *buf, size_t len)
+{
+    size_t o = (size_t)snprintf(buf, len, set->ncase == 1 ? "case" : "cases");
+    for (int k = 0; k < set->ncase && o < len; k++)
+        o += (size_t)snprintf(buf + o, len - o, "%s %d", k ? "," : "", set->cases[k].number);
+    return buf;
+}
+
+static int model_has_estimates(const hn_model *m)
+{
+    for (int i = 0; i < m->nparam; i++)
+        if (m->params[i].tag == 'E')
+            return 1;
+    return 0;
+}
+
+static void fmt_value(char *out, size_t len, double v, const char *fmt)
+{
+    if (isfinite(v))
+        snprintf(out, len, fmt, v);
+    else
+        snprintf(out, len, "n/a");
+}
+
+/* ---- pages ------------------------------------------------------------------ */
+
+static hn_status page_title(pager *p)
+{
+    const hn_report *r = p->r;
+    char lc[2048] = "", in[2048] = "", cor[2048] = "", foot[FOOTER_LEN];
+    size_t a = 0, b = 0, c = 0;
+    for (int s = 0; s < r->nset; s++) {
+        const hn_report_set *set = &r->sets[s];
+        const char *sep = s ? "; " : "";
+        append(lc, sizeof lc, &a, "%s%s (%s)", sep, set->loadcase_name ? set->loadcase_name : "—",
+               set->loadcase_path ? set->loadcase_path : "—");
+        append(in, sizeof in, &b, "%s%s: %s%s", sep, set->name,
+               set->input ? hn_input_path(set->input) : "—",
+               set->input && hn_input_is_synthetic(set->input) ? " (SYNTHETIC)" : "");
+        append(cor, sizeof cor, &c, "%s%s: %s%s", sep, set->name,
+               set->corridors ? set->corridors->path : "—",
+               set->corridors && set->corridors->synthetic
+                   ? " (SYNTHETIC: a virtual population of the model, not volunteers)" : "");
+    }
+    int synthetic = 0;
+    for (int s = 0; s < r->nset; s++)
+        synthetic |= r->sets[s].synthetic;
+    footer(p, r->nset ? &r->sets[0] : NULL, "all cases", foot, sizeof foot);
+    if (r->nset > 1) { /* several sets: the page itself lists their sources */
+        char esc[PATH_MAX + 64];
+        size_t o = 0;
+        hn_fig_escape(r->model->path, esc, sizeof esc, 0);
+        append(foot, sizeof foot, &o, "model %s (%s) · all cases · load cases, inputs and "
+               "corridors as listed above · headneck %s · page %d of %d", r->model->name, esc,
+               hn_version(), p->page + 1, p->npages);
+    }
+    hn_fig_title_data d = {
+        .model = r->model, .loadcase = lc, .input_source = in, .corridor_source = cor,
+        .date = r->date, .footer = foot, .synthetic = synthetic,
+    };
+    return emit(p, "title", "Title page: model, parameters and their tags, sources", hn_fig_title_fn,
+                &d);
+}
+
+#define SUMMARY_COLS 11
+
+static hn_status page_summary(pager *p)
+{
+    const hn_report *r = p->r;
+    static const char *const head[SUMMARY_COLS] = {
+        "set", "case", "ε<sub>T</sub> (mm/ms)", "ε<sub>R</sub> (°/ms)", "S<sub>T</sub>",
+        "S<sub>R</sub>", "S", "ISO R, head rel. T1", "NIC<sub>max</sub> (m²/s²)",
+        "Nkm<sub>max</sub>", "best (lowest S)"};
+    int nrow = 1;
+    for (int s = 0; s < r->nset; s++)
+        nrow += r->sets[s].ncase;
+    char(*buf)[160] = calloc((size_t)nrow * SUMMARY_COLS, sizeof *buf);
+    const char **cell = calloc((size_t)nrow * SUMMARY_COLS, sizeof *cell);
+    if (!buf || !cell) {
+        free(buf), free(cell);
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    }
+    for (int c = 0; c < SUMMARY_COLS; c++)
+        cell[c] = head[c];
+    int row = 1, synthetic = 0;
+    for (int s = 0; s < r->nset; s++) {
+        const hn_report_set *set = &r->sets[s];
+        synthetic |= set->synthetic;
+        double S[HN_REPORT_MAX_CASES];
+        for (int k = 0; k < set->ncase; k++)
+            S[k] = set->cases[k].result.scores.S;
+        int best = hn_best_case(S, set->ncase);
+        for (int k = 0; k < set->ncase; k++, row++) {
+            const hn_case_result *cr = &set->cases[k].result;
+            char(*rc)[160] = buf + (size_t)row * SUMMARY_COLS;
+            hn_fig_escape(set->name, rc[0], sizeof rc[0], 34);
+            snprintf(rc[1], sizeof rc[1], "%d", set->cases[k].number);
+            fmt_value(rc[2], sizeof rc[2], cr->scores.eps_T, "%.4g");
+            fmt_value(rc[3], sizeof rc[3], cr->scores.eps_R, "%.4g");
+            fmt_value(rc[4], sizeof rc[4], cr->scores.S_T, "%.4g");
+            fmt_value(rc[5], sizeof rc[5], cr->scores.S_R, "%.4g");
+            fmt_value(rc[6], sizeof rc[6], cr->scores.S, "%.4g");
+            snprintf(rc[7], sizeof rc[7], "n/a");
+            for (int c = 0; c < cr->nchan; c++)
+                if (!strcmp(cr->channel[c], "head_rel_t1_deg"))
+                    snprintf(rc[7], sizeof rc[7], "%.3f %s", cr->iso[c].R, cr->iso[c].grade);
+            fmt_value(rc[8], sizeof rc[8], cr->nic_max_m2ps2, "%.4g");
+            if (isfinite(cr->nkm_max))
+                snprintf(rc[9], sizeof rc[9], "%.3g (%s)", cr->nkm_max,
+                         hn_nkm_quadrant_name(cr->nkm_quadrant));
+            else
+                snprintf(rc[9], sizeof rc[9], "n/a");
+            snprintf(rc[10], sizeof rc[10], "%s", k == best ? "◀ best" : "");
+            for (int c = 0; c < SUMMARY_COLS; c++)
+                cell[row * SUMMARY_COLS + c] = rc[c];
+        }
+    }
+    char note[1200], foot[FOOTER_LEN];
+    snprintf(note, sizeof note,
+             "ε<sub>T</sub>, ε<sub>R</sub> (Eq. 1–2) and S<sub>T</sub>, S<sub>R</sub>, S (Eq. 3–6) "
+             "use head CG x, z, head angle and head angle rel. T1 over [0, T]; n/a where a corridor "
+             "set lacks one of them. ISO/TS 18571 R of the model against the corridor mean. NIC "
+             "over 0–150 ms (threshold 15 m²/s², proposed female 12 m²/s²); Nkm with the Schmitt "
+             "et al. (2002) intercepts and its quadrant. %s",
+             synthetic ? "<b>Rows against SYNTHETIC corridors compare the model with a virtual "
+                         "population of itself: they test the pipeline, not the model.</b>"
+                       : "");
+    footer(p, r->nset ? &r->sets[0] : NULL, "all cases", foot, sizeof foot);
+    if (r->nset > 1)
+        snprintf(foot + strlen(foot), sizeof foot - strlen(foot), " · other sets: see the title page");
+    hn_fig_table_data d = {
+        .title = "Summary: scores per case", .cell = cell, .nrow = nrow, .ncol = SUMMARY_COLS,
+        .note = note, .footer = foot, .synthetic = synthetic,
+        .estimate_note = p->estimated ? HN_NOTE_MODEL_ESTIMATES : NULL,
+    };
+    hn_status st = emit(p, "summary", "Summary table: scores per case", hn_fig_table_fn, &d);
+    free(buf);
+    free(cell);
+    return st;
+}
+
+static hn_status pages_model(pager *p)
+{
+    const hn_model *m = p->r->model;
+    char foot[FOOTER_LEN];
+    /* Fig. 5: the stiffness scales the cases use (distinct, in case order). */
+    double scales[HN_SERIES_COLORS];
+    int ns = 0;
+    for (int i = 0; i < m->ncase && ns < HN_SERIES_COLORS; i++) {
+        int seen = 0;
+        for (int k = 0; k < ns; k++)
+            seen |= fabs(scales[k] - m->cases[i].stiffness_scale) < 1e-12;
+        if (!seen)
+            scales[ns++] = m->cases[i].stiffness_scale;
+    }
+    footer(p, NULL, "all cases", foot, sizeof foot);
+    hn_fig_torque_data t = {
+        .model = m, .scales = ns ? scales : NULL, .nscales = ns, .show_male = 1, .footer = foot,
+        .estimated = p->estimated,
+    };
+    hn_status st = emit(p, "torque_angle", "Torque–angle curves (Fig. 5)", hn_fig_torque_fn, &t);
+    if (st)
+        return st;
+    footer(p, NULL, "all cases", foot, sizeof foot);
+    hn_fig_damping_data d = {.model = m, .t_max_ms = 250.0, .footer = foot,
+                             .estimated = p->estimated};
+    return emit(p, "damping", "Damping functions (Figs. 6, 9)", hn_fig_damping_fn, &d);
+}
+
+static hn_status page_input(pager *p, const hn_report_set *set)
+{
+    if (!set->input)
+        return HN_OK;
+    char foot[FOOTER_LEN], cases[256], name[128];
+    footer(p, set, cases_text(set, cases, sizeof cases), foot, sizeof foot);
+    hn_fig_input_data d = {.input = set->input, .footer = foot};
+    snprintf(name, sizeof name, "%sinput", set->png_prefix);
+    return emit(p, name, "T1 input (Figs. 2, 7)", hn_fig_input_fn, &d);
+}
+
+/* A channel with at least n samples, or NULL (error set). */
+static const double *channel(const hn_report_case *c, const char *name, size_t n)
+{
+    const double *v = c->get(c->user_data, name);
+    if (!v) {
+        hn_error(HN_ERR_INVALID, "case %d has no channel %s", c->number, name);
+        return NULL;
+    }
+    if (c->nrow < n) {
+        hn_error(HN_ERR_INVALID, "case %d: %zu rows of %s, %zu needed", c->number, c->nrow, name,
+                 n);
+        return NULL;
+    }
+    return v;
+}
+
+static hn_status page_corridor(pager *p, const hn_report_set *set, const hn_report_case *c, int k)
+{
+    const hn_case_result *res = &c->result;
+    const char *ch = res->channel[k];
+    size_t n = (size_t)lround(res->T_ms) + 1;
+    const double *model = channel(c, ch, n);
+    if (!model)
+        return HN_ERR_INVALID;
+    double *buf = calloc(5 * n, sizeof *buf);
+    if (!buf)
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    double *t = buf, *lo = buf + n, *hi = buf + 2 * n, *mean = buf + 3 * n, *e = buf + 4 * n;
+    hn_status st = hn_corridor_resample(set->corridors, hn_corridor_find(set->corridors, ch), 1.0,
+                                        n, lo, hi);
+    if (st == HN_OK) {
+        for (size_t i = 0; i < n; i++)
+            t[i] = (double)i, mean[i] = 0.5 * (lo[i] + hi[i]);
+        hn_corridor_error(model, lo, hi, n, e);
+        char label[128], unit[32], stem[HN_NAME_LEN], cl[256], foot[FOOTER_LEN], cs[32],
+            name[160], title[160];
+        hn_report_channel_label(ch, label, sizeof label, unit, sizeof unit);
+        hn_report_channel_stem(ch, stem, sizeof stem);
+        snprintf(cl, sizeof cl, "case %d · %s", c->number, set->name);
+        footer(p, set, case_text(c->number, cs, sizeof cs), foot, sizeof foot);
+        hn_fig_corridor_data d = {
+            .time_ms = t, .lo = lo, .hi = hi, .mean = mean, .model = model, .error = e, .n = n,
+            .channel = label, .unit = unit, .case_label = cl, .corridor_label = set->corridor_label,
+            .footer = foot, .synthetic = set->synthetic, .estimated = p->estimated,
+        };
+        snprintf(name, sizeof name, "%scase%d_%s", set->png_prefix, c->number, stem);
+        snprintf(title, sizeof title, "%s, case %d (Figs. 10–15)", label, c->number);
+        st = emit(p, name, title, hn_fig_corridor_fn, &d);
+    }
+    free(buf);
+    return st;
+}
+
+/* 1 if every case has the paper's four channels (head x, z, angle, angle rel. T1). */
+static int has_paper_channels(const hn_report_set *set)
+{
+    for (int k = 0; k < set->ncase; k++)
+        if (set->cases[k].result.scores.missing)
+            return 0;
+    return 1;
+}
+
+static hn_status pages_scores(pager *p, const hn_report_set *set)
+{
+    char foot[FOOTER_LEN], cases[256], name[128];
+    const char *labels[HN_REPORT_MAX_CASES];
+    char lab[HN_REPORT_MAX_CASES][32];
+    double v[6][HN_REPORT_MAX_CASES], S[HN_REPORT_MAX_CASES];
+    for (int k = 0; k < set->ncase; k++) {
+        const hn_scores *s = &set->cases[k].result.scores;
+        labels[k] = case_text(set->cases[k].number, lab[k], sizeof lab[k]);
+        v[0][k] = s->eps_T, v[1][k] = s->eps_R, v[2][k] = s->S_T, v[3][k] = s->S_R;
+        v[4][k] = s->S;
+        S[k] = s->S;
+    }
+    int best = hn_best_case(S, set->ncase);
+    hn_status st = HN_OK;
+    if (has_paper_channels(set)) {
+        double mx[4][HN_REPORT_MAX_CASES];
+        for (int k = 0; k < set->ncase; k++)
+            for (int j = 0; j < 4; j++)
+                mx[j][k] = set->cases[k].result.scores.max_abs_error[j];
+        footer(p, set, cases_text(set, cases, sizeof cases), foot, sizeof foot);
+        hn_fig_max_errors_data me = {
+            .ncases = set->ncase, .case_label = labels, .head_x_mm = mx[0], .head_z_mm = mx[1],
+            .head_theta_deg = mx[2], .head_rel_t1_deg = mx[3], .best_case = best, .footer = foot,
+            .synthetic = set->synthetic, .estimated = p->estimated,
+        };
+        snprintf(name, sizeof name, "%smax_errors", set->png_prefix);
+        if ((st = emit(p, name, "Maximum absolute errors per case (Fig. 16)", hn_fig_max_errors_fn,
+                       &me)))
+            return st;
+        hn_fig_scores_data sd = {
+            .ncases = set->ncase, .case_label = labels, .eps_t = v[0], .eps_r = v[1],
+            .s_t = v[2], .s_r = v[3], .s = v[4], .best_case = best, .synthetic = set->synthetic,
+            .estimated = p->estimated,
+        };
+        footer(p, set, cases, foot, sizeof foot);
+        sd.footer = foot;
+        snprintf(name, sizeof name, "%seps", set->png_prefix);
+        if ((st = emit(p, name, "ε_T and ε_R per case (Fig. 17)", hn_fig_eps_fn, &sd)))
+            return st;
+        footer(p, set, cases, foot, sizeof foot);
+        snprintf(name, sizeof name, "%snorm_scores", set->png_prefix);
+        return emit(p, name, "S_T, S_R and S per case (Fig. 17)", hn_fig_norm_scores_fn, &sd);
+    }
+    /* Without the paper's four channels (e.g. Stemper): max |e| per channel. */
+    const hn_case_result *r0 = &set->cases[0].result;
+    int nch = r0->nchan < 16 ? r0->nchan : 16;
+    char slab[16][160];
+    const char *series[16];
+    double *val = calloc((size_t)set->ncase * (size_t)nch, sizeof *val);
+    if (!val)
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    for (int j = 0; j < nch; j++) {
+        char label[100], unit[32];
+        hn_report_channel_label(r0->channel[j], label, sizeof label, unit, sizeof unit);
+        snprintf(slab[j], sizeof slab[j], "%s (%s)", label, unit);
+        series[j] = slab[j];
+    }
+    for (int k = 0; k < set->ncase; k++)
+        for (int j = 0; j < nch; j++)
+            val[k * nch + j] = j < set->cases[k].result.nchan
+                                   ? set->cases[k].result.max_abs_error[j] : NAN;
+    char title[300];
+    snprintf(title, sizeof title, "Maximum absolute error per channel · %s", set->name);
+    footer(p, set, cases_text(set, cases, sizeof cases), foot, sizeof foot);
+    hn_fig_bars_data b = {
+        .title = title, .y_label = "max |e(t)| (mm or °, as the channel)", .ngroups = set->ncase,
+        .nseries = nch, .group_label = labels, .series_label = series, .value = val,
+        .best_group = -1, .footer = foot, .synthetic = set->synthetic, .estimated = p->estimated,
+    };
+    snprintf(name, sizeof name, "%smax_errors", set->png_prefix);
+    st = emit(p, name, "Maximum absolute error per channel", hn_fig_bars_fn, &b);
+    free(val);
+    return st;
+}
+
+static hn_status page_iso(pager *p, const hn_report_set *set)
+{
+    const hn_case_result *r0 = &set->cases[0].result;
+    int nch = r0->nchan < HN_AXES_MAX_CATEGORIES ? r0->nchan : HN_AXES_MAX_CATEGORIES;
+    if (nch < 1)
+        return HN_OK;
+    char chl[HN_AXES_MAX_CATEGORIES][128], cl[HN_REPORT_MAX_CASES][32];
+    const char *channels[HN_AXES_MAX_CATEGORIES], *cases[HN_REPORT_MAX_CASES];
+    double *score = calloc((size_t)nch * (size_t)set->ncase, sizeof *score);
+    if (!score)
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    for (int j = 0; j < nch; j++) {
+        char unit[32];
+        hn_report_channel_label(r0->channel[j], chl[j], sizeof chl[j], unit, sizeof unit);
+        channels[j] = chl[j];
+        for (int k = 0; k < set->ncase; k++) {
+            const hn_case_result *r = &set->cases[k].result;
+            score[j * set->ncase + k] = NAN;
+            for (int c = 0; c < r->nchan; c++)
+                if (!strcmp(r->channel[c], r0->channel[j]))
+                    score[j * set->ncase + k] = r->iso[c].R;
+        }
+    }
+    for (int k = 0; k < set->ncase; k++)
+        cases[k] = case_text(set->cases[k].number, cl[k], sizeof cl[k]);
+    char title[300], foot[FOOTER_LEN], cs[256], name[128];
+    snprintf(title, sizeof title, "ISO/TS 18571 rating per channel and case · %s", set->name);
+    footer(p, set, cases_text(set, cs, sizeof cs), foot, sizeof foot);
+    hn_fig_iso_data d = {
+        .title = title, .nchannel = nch, .ncase = set->ncase, .channel_label = channels,
+        .case_label = cases, .score = score, .footer = foot, .synthetic = set->synthetic,
+        .estimated = p->estimated,
+    };
+    snprintf(name, sizeof name, "%siso18571", set->png_prefix);
+    hn_status st = emit(p, name, "ISO/TS 18571 ratings", hn_fig_iso_fn, &d);
+    free(score);
+    return st;
+}
+
+static const hn_report_case *find_case(const hn_report_set *set, int number)
+{
+    for (int k = 0; k < set->ncase; k++)
+        if (set->cases[k].number == number)
+            return &set->cases[k];
+    return NULL;
+}
+
+static hn_status page_motion(pager *p, const hn_report_set *set)
+{
+    const hn_report_case *c[2] = {find_case(set, set->motion_case[0]),
+                                  set->motion_case[1] ? find_case(set, set->motion_case[1]) : NULL};
+    if (!c[0])
+        return HN_OK;
+    hn_motion_run runs[2];
+    char label[2][32], foot[FOOTER_LEN], cs[64], name[128], title[160];
+    int nrun = c[1] ? 2 : 1;
+    for (int k = 0; k < nrun; k++) {
+        hn_status st = hn_motion_run_from_channels(p->r->model, c[k]->get, c[k]->user_data,
+                                                   c[k]->nrow,
+                                                   case_text(c[k]->number, label[k], sizeof label[k]),
+                                                   &runs[k]);
+        if (st)
+            return st;
+    }
+    if (nrun == 2)
+        snprintf(cs, sizeof cs, "cases %d and %d (grey)", c[0]->number, c[1]->number);
+    else
+        snprintf(cs, sizeof cs, "case %d", c[0]->number);
+    footer(p, set, cs, foot, sizeof foot);
+    hn_fig_motion_data d = {
+        .model = p->r->model, .runs = runs, .nrun = nrun, .interval_ms = 25.0, .t_end_ms = 0.0,
+        .footer = foot, .synthetic = set->synthetic, .estimated = p->estimated,
+    };
+    if (runs[0].n && runs[0].time_ms[runs[0].n - 1] < 250.0)
+        d.t_end_ms = floor(runs[0].time_ms[runs[0].n - 1] / 25.0) * 25.0;
+    if (nrun == 2)
+        snprintf(name, sizeof name, "%smotion_case%d_case%d", set->png_prefix, c[0]->number,
+                 c[1]->number);
+    else
+        snprintf(name, sizeof name, "%smotion_case%d", set->png_prefix, c[0]->number);
+    snprintf(title, sizeof title, "Motion sequence, %s (Figs. 18–19)", cs);
+    return emit(p, name, title, hn_fig_motion_fn, &d);
+}
+
+static hn_status page_injury(pager *p, const hn_report_set *set, const hn_report_case *c)
+{
+    size_t n = c->nrow;
+    const double *t = c->get(c->user_data, "time_ms");
+    if (!t)
+        return hn_error(HN_ERR_INVALID, "case %d has no channel time_ms", c->number);
+    char foot[FOOTER_LEN], cs[32], cl[256], name[128], title[160];
+    snprintf(cl, sizeof cl, "case %d · %s", c->number, set->name);
+    footer(p, set, case_text(c->number, cs, sizeof cs), foot, sizeof foot);
+    hn_fig_injury_data d = {
+        .time_ms = t, .n = n, .nic = c->get(c->user_data, "nic_m2ps2"),
+        .fx = c->get(c->user_data, "oc_fx_N"), .fz = c->get(c->user_data, "oc_fz_N"),
+        .my = c->get(c->user_data, "oc_my_Nm"), .nkm = c->get(c->user_data, "nkm"),
+        .nic_window_ms = HN_NIC_WINDOW_MS, .case_label = cl, .footer = foot,
+        .synthetic = set->input && hn_input_is_synthetic(set->input), .estimated = p->estimated,
+    };
+    snprintf(name, sizeof name, "%scase%d_injury", set->png_prefix, c->number);
+    snprintf(title, sizeof title, "Injury criteria, case %d (NIC, upper-neck loads, Nkm)",
+             c->number);
+    return emit(p, name, title, hn_fig_injury_fn, &d);
+}
+
+static hn_status pages_sensitivity(pager *p, const hn_report_set *set)
+{
+    const hn_report_sensitivity *sv = &set->sensitivity;
+    if (sv->nscale < 1)
+        return HN_OK;
+    static const char *const CH[4] = {"head_x_mm", "head_z_mm", "head_theta_deg",
+                                      "head_rel_t1_deg"};
+    for (int j = 0; j < 4; j++) {
+        const double *value[HN_REPORT_MAX_SCALES];
+        int ok = 1;
+        for (int i = 0; i < sv->nscale; i++)
+            ok &= (value[i] = sv->get(sv->user_data[i], CH[j])) != NULL;
+        const double *t = sv->get(sv->user_data[0], "time_ms");
+        if (!ok || !t)
+            continue; /* a channel the runs lack: no page */
+        size_t n = sv->nrow;
+        const hn_corridor *cor = set->corridors ? hn_corridor_find(set->corridors, CH[j]) : NULL;
+        double *lo = NULL, *hi = NULL;
+        if (cor) {
+            size_t nc = (size_t)floor(fmin(cor->t1_ms, t[n - 1])) + 1;
+            n = nc < n ? nc : n;
+            lo = calloc(n, sizeof *lo), hi = calloc(n, sizeof *hi);
+            if (!lo || !hi || hn_corridor_resample(set->corridors, cor, 1.0, n, lo, hi) != HN_OK) {
+                free(lo), free(hi);
+                lo = hi = NULL; /* the curves without the band */
+                n = sv->nrow;
+            }
+        }
+        char label[128], unit[32], stem[HN_NAME_LEN], cl[256], foot[FOOTER_LEN], cs[64],
+            name[160], title[200];
+        hn_report_channel_label(CH[j], label, sizeof label, unit, sizeof unit);
+        hn_report_channel_stem(CH[j], stem, sizeof stem);
+        snprintf(cl, sizeof cl, "case %d · %s", sv->case_number, set->name);
+        snprintf(cs, sizeof cs, "case %d, stiffness scales varied", sv->case_number);
+        footer(p, set, cs, foot, sizeof foot);
+        hn_fig_sensitivity_data d = {
+            .time_ms = t, .n = n, .ncurve = sv->nscale, .scale = sv->scale, .value = value,
+            .lo = lo, .hi = hi, .corridor_label = set->corridor_label, .channel = label,
+            .unit = unit, .case_label = cl, .footer = foot, .synthetic = set->synthetic,
+            .estimated = p->estimated,
+        };
+        snprintf(name, sizeof name, "%ssensitivity_case%d_%s", set->png_prefix, sv->case_number,
+                 stem);
+        snprintf(title, sizeof title, "Stiffness-scale sensitivity, %s (Fig. A1)", label);
+        hn_status st = emit(p, name, title, hn_fig_sensitivity_fn, &d);
+        free(lo);
+        free(hi);
+        if (st)
+            return st;
+    }
+    return HN_OK;
+}
+
+int hn_report_wants_channel(const hn_report_set *set, const char *channel)
+{
+    if (!set->channels)
+        return strncmp(channel, "t1_", 3) != 0;
+    if (!strcmp(set->channels, "all"))
+        return 1;
+    size_t n = strlen(channel);
+    for (const char *p = set->channels; *p;) {
+        const char *end = strchr(p, ',');
+        size_t k = end ? (size_t)(end - p) : strlen(p);
+        if (k == n && !strncmp(p, channel, n))
+            return 1;
+        p += k + (end != NULL);
+    }
+    return 0;
+}
+
+static hn_status pages_set(pager *p, const hn_report_set *set)
+{
+    hn_status st = page_input(p, set);
+    for (int k = 0; st == HN_OK && k < set->ncase; k++)
+        for (int j = 0; st == HN_OK && j < set->cases[k].result.nchan; j++)
+            if (hn_report_wants_channel(set, set->cases[k].result.channel[j]))
+                st = page_corridor(p, set, &set->cases[k], j);
+    if (st == HN_OK)
+        st = pages_scores(p, set);
+    if (st == HN_OK)
+        st = page_iso(p, set);
+    if (st == HN_OK)
+        st = page_motion(p, set);
+    for (int k = 0; st == HN_OK && k < set->ncase; k++)
+        st = page_injury(p, set, &set->cases[k]);
+    if (st == HN_OK)
+        st = pages_sensitivity(p, set);
+    return st;
+}
+
+static hn_status all_pages(pager *p)
+{
+    hn_status st = page_title(p);
+    if (st == HN_OK)
+        st = page_summary(p);
+    if (st == HN_OK)
+        st = pages_model(p);
+    for (int s = 0; st == HN_OK && s < p->r->nset; s++)
+        st = pages_set(p, &p->r->sets[s]);
+    return st;
+}
+
+/* ---- the report --------------------------------------------------------------- */
+
+static hn_status check(const hn_report *r)
+{
+    if (!r || !r->model || !r->pdf_path || !*r->pdf_path)
+        return hn_error(HN_ERR_ARG, "report: needs a model and an output path");
+    if (r->nset < 1 || r->nset > 4 || !r->sets)
+        return hn_error(HN_ERR_ARG, "report: needs 1 to 4 sets of cases, not %d", r->nset);
+    for (int s = 0; s < r->nset; s++) {
+        const hn_report_set *set = &r->sets[s];
+        if (set->ncase < 1 || set->ncase > HN_REPORT_MAX_CASES || !set->cases)
+            return hn_error(HN_ERR_ARG, "report: set '%s' has %d cases (1 to %d)",
+                            set->name ? set->name : "?", set->ncase, HN_REPORT_MAX_CASES);
+        if (!set->corridors || !set->name || !set->png_prefix)
+            return hn_error(HN_ERR_ARG, "report: set %d needs a name, a PNG prefix and corridors", s);
+        if (set->sensitivity.nscale < 0 || set->sensitivity.nscale > HN_REPORT_MAX_SCALES ||
+            (set->sensitivity.nscale && !set->sensitivity.get))
+            return hn_error(HN_ERR_ARG, "report: set '%s': 0 to %d sensitivity runs",
+                            set->name, HN_REPORT_MAX_SCALES);
+        for (int k = 0; k < set->ncase; k++)
+            if (!set->cases[k].get || set->cases[k].nrow < 2)
+                return hn_error(HN_ERR_ARG, "report: set '%s', case %d has no channels",
+                                set->name, set->cases[k].number);
+    }
+    if (r->png_dir && access(r->png_dir, W_OK) != 0)
+        return hn_error(HN_ERR_IO, "%s: cannot write PNGs there: %s", r->png_dir, strerror(errno));
+    return HN_OK;
+}
+
+/* DIR/index.txt: page, PNG file and title, tab-separated. */
+static hn_status write_index(const pager *p)
+{
+    char path[PATH_MAX + 32];
+    snprintf(path, sizeof path, "%s/index.txt", p->r->png_dir);
+    hn_csv_writer w;
+    hn_status st = hn_csv_open(&w, path);
+    if (st)
+        return st;
+    FILE *fp = w.fp;
+    fprintf(fp, "# headneck %s report %s: one PNG per page (%.0f dpi, %.2f × %.2f in)\n",
+            hn_version(), p->r->pdf_path, p->dpi, p->w_in, p->h_in);
+    fprintf(fp, "page\tfile\ttitle\n");
+    for (int k = 0; k < p->page; k++)
+        fprintf(fp, "%d\t%s.png\t%s\n", k + 1, p->names[k], p->titles[k]);
+    return hn_csv_commit(&w);
+}
+
+hn_status hn_report_write(const hn_report *r, int *npages)
+{
+    hn_status st = check(r);
+    if (st)
+        return st;
+    pager p = {
+        .r = r, .counting = 1, .w_in = HN_A4_LANDSCAPE_W_PT / 72.0,
+        .h_in = HN_A4_LANDSCAPE_H_PT / 72.0, .dpi = r->png_dpi > 0 ? r->png_dpi : 150.0,
+        .estimated = model_has_estimates(r->model), .tty = isatty(fileno(stderr)),
+    };
+    p.names = calloc(MAX_PAGES, sizeof *p.names);
+    p.titles = calloc(MAX_PAGES, sizeof *p.titles);
+    if (!p.names || !p.titles) {
+        free(p.names), free(p.titles);
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    }
+    /* A stale page list would describe another run's PNGs. */
+    if (r->png_dir) {
+        char idx[PATH_MAX + 32];
+        snprintf(idx, sizeof idx, "%s/index.txt", r->png_dir);
+        unlink(idx);
+    }
+    st = all_pages(&p); /* plan */
+    if (st == HN_OK) {
+        p.npages = p.page;
+        p.page = 0;
+        p.counting = 0;
+        st = hn_pdf_begin(r->pdf_path, &p.pdf);
+    }
+    if (st == HN_OK) {
+        st = all_pages(&p);
+        if (p.tty && !r->quiet)
+            fputc('\n', stderr);
+        if (st == HN_OK && p.page != p.npages)
+            st = hn_error(HN_ERR_ARG, "report: planned %d pages, drew %d", p.npages, p.page);
+        if (st == HN_OK) {
+            st = hn_pdf_end(p.pdf);
+        } else {
+            char msg[2048];
+            snprintf(msg, sizeof msg, "%s", hn_last_error());
+            hn_pdf_abort(p.pdf);
+            hn_error(st, "%s", msg);
+        }
+    }
+    if (st == HN_OK && r->png_dir)
+        st = write_index(&p);
+    if (st == HN_OK && npages)
+        *npages = p.npages;
+    free(p.names);
+    free(p.titles);
+    return st;
+}

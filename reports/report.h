@@ -1,0 +1,94 @@
+/*
+ * report.h - the validation report: every figure of SPEC §11 for one or
+ * more sets of scored cases, as pages of one PDF and, optionally, one PNG
+ * per page with a stable, descriptive name (case3_head_rel_t1.png).
+ *
+ * The report does not run or score anything: the caller (`headneck report`)
+ * hands it each case's output channels and its hn_case_result. Pages are
+ * planned first (so footers can say "page k of N"), then drawn; the PDF is
+ * written to a temporary file and renamed only when every page and every
+ * PNG succeeded.
+ */
+#ifndef HN_REPORT_H
+#define HN_REPORT_H
+
+#include "score.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define HN_REPORT_MAX_CASES 6 /* = HN_SERIES_COLORS: one colour per case */
+#define HN_REPORT_MAX_SCALES 6
+
+/* One case of a set: its channels (1 ms rows from t = 0) and its scores. */
+typedef struct hn_report_case {
+    int number;              /* the model's case number */
+    hn_channel_fn get;       /* the case's output channels by name (SPEC §8) */
+    void *user_data;
+    size_t nrow;
+    hn_case_result result;   /* scored against the set's corridors */
+} hn_report_case;
+
+/* A stiffness-scale study of one case (Fig. A1): the same case run with
+ * stiffness scales s[i]. */
+typedef struct hn_report_sensitivity {
+    int case_number;
+    int nscale;              /* 0: no sensitivity pages */
+    double scale[HN_REPORT_MAX_SCALES];
+    void *user_data[HN_REPORT_MAX_SCALES]; /* channels of each run, read with get */
+    hn_channel_fn get;
+    size_t nrow;
+} hn_report_sensitivity;
+
+/* Cases run under one load case and scored against one corridor set. */
+typedef struct hn_report_set {
+    const char *name;            /* shown in titles, e.g. "JARI-like, SYNTHETIC corridors" */
+    const char *png_prefix;      /* PNG names start with it: "" or "passive_" */
+    const char *loadcase_name;   /* e.g. "jari_synthetic" (or NULL) */
+    const char *loadcase_path;   /* file, or NULL */
+    const hn_input *input;       /* the T1 input the cases ran with (its figure and source) */
+    const hn_corridor_set *corridors;
+    const char *corridor_label;  /* the band's legend, e.g. "SYNTHETIC corridor (mean ± SD)" */
+    int synthetic;               /* the load case, input or corridors are synthetic */
+    const hn_report_case *cases; /* ncase, in the order shown */
+    int ncase;                   /* 1 .. HN_REPORT_MAX_CASES */
+    const char *channels;        /* corridor pages for these channels (comma-separated), "all",
+                                    or NULL: every scored channel but T1's own (t1_*: the
+                                    prescribed input, shown on the input page) */
+    int motion_case[2];          /* motion sequence: case numbers, [1] in grey; 0: none */
+    hn_report_sensitivity sensitivity; /* nscale 0: none */
+} hn_report_set;
+
+typedef struct hn_report {
+    const hn_model *model;
+    const hn_report_set *sets;
+    int nset;                    /* 1 or 2 */
+    const char *pdf_path;        /* the report */
+    const char *png_dir;         /* one PNG per page here, or NULL */
+    double png_dpi;              /* 0: 150 */
+    const char *date;            /* title page date, or NULL for now (UTC) */
+    int quiet;                   /* no progress on stderr */
+} hn_report;
+
+/* Plan and draw the report. On success *npages (if not NULL) receives the
+ * page count. On failure nothing is left at pdf_path (PNGs already written
+ * stay; DIR/index.txt, the page list, is written only on success). */
+hn_status hn_report_write(const hn_report *r, int *npages);
+
+/* 1 if set's corridor pages include channel (see hn_report_set.channels). */
+int hn_report_wants_channel(const hn_report_set *set, const char *channel);
+
+/* The file stem for a channel: its name without the unit suffix
+ * ("head_rel_t1_deg" -> "head_rel_t1"). */
+void hn_report_channel_stem(const char *channel, char *out, size_t len);
+/* A readable name and unit (Pango markup) for a channel:
+ * "head_rel_t1_deg" -> "Head angle rel. T1", "°". */
+void hn_report_channel_label(const char *channel, char *name, size_t name_len, char *unit,
+                             size_t unit_len);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* HN_REPORT_H */

@@ -1,0 +1,598 @@
+/*
+ * cmd_report.c - `headneck report`: run (or read back from a `validate`
+ * folder) the cases, score them and draw the validation report (SPEC §11):
+ * one multi-page PDF and, with --png-dir, one PNG per page.
+ */
+#include "args.h"
+#include "cli.h"
+#include "csv.h"
+#include "report.h"
+#include "runopts.h"
+#include "score.h"
+#include "surface.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#define CMD "report"
+
+static void usage(FILE *fp)
+{
+    fprintf(fp,
+            "usage: headneck report MODEL.yaml [--corridors FILE] [--case N | --all] --out REPORT.pdf\n"
+            "                       [--png-dir DIR] [--passive LOADCASE] [options]\n"
+            "\n"
+            "Runs the cases (or reads them back from a `headneck validate` folder with --from),\n"
+            "scores them against the corridors and draws the validation report: title page\n"
+            "with every parameter's P/D/E tag, summary table, torque-angle curves (Fig. 5),\n"
+            "damping functions (Figs. 6, 9), the T1 input (Figs. 2, 7), per case and channel\n"
+            "the corridor with the model curve beside its error graph (Figs. 10-15), maximum\n"
+            "errors (Fig. 16), eps and S bars (Fig. 17), ISO/TS 18571 ratings, the motion\n"
+            "sequence (Figs. 18-19), injury-criteria traces and the stiffness-scale\n"
+            "sensitivity (Fig. A1). Every page's footer names the model, case(s), load case,\n"
+            "input and corridors; synthetic data and estimated parameters are marked.\n"
+            "\n"
+            "options:\n"
+            "  --out FILE.pdf         the report (its folder is created if missing); written to\n"
+            "                         FILE.pdf.tmp and renamed only when every page succeeded\n"
+            "  --png-dir DIR          also one PNG per page, named after its content\n"
+            "                         (case3_head_rel_t1.png, ...), and DIR/index.txt listing them\n"
+            "  --dpi N                PNG resolution (default 150: A4 landscape, 1754 x 1240 px)\n"
+            "  --corridors FILE       corridor set (default: the load case's corridors)\n"
+            "  --source NAME          which source of a polygon corridor file (default: its first)\n"
+            "  --case N               one case (repeatable); --all (default) every case\n"
+            "  --T-ms T               evaluation interval [0, T] (default: what the corridors cover)\n"
+            "  --from DIR             read DIR/case<N>.csv written by `headneck validate` instead of\n"
+            "                         running the cases (their provenance lines must match)\n"
+            "  --channels LIST        corridor pages for these channels only (comma-separated), or\n"
+            "                         'all'; default: every scored channel except T1's own (t1_*,\n"
+            "                         the prescribed input, drawn on the input page)\n"
+            "  --motion A[,B]         motion sequence of case A with case B in grey\n"
+            "                         (default 4,3 as in the paper's Figs. 18-19, if those cases run)\n"
+            "  --sensitivity-case N   the stiffness-scale study's case (default 3)\n"
+            "  --scales LIST          its scales (default 0.40,0.55,0.65,0.75,0.90; at most %d)\n"
+            "  --no-sensitivity       no sensitivity pages\n"
+            "  --passive LOADCASE     add a second set: --passive-case run under this load case,\n"
+            "                         scored against its corridors (e.g. the passive neck vs the\n"
+            "                         Stemper et al. 2004 PMHS corridors)\n"
+            "  --passive-case N       (default 3)\n"
+            "  --passive-corridors F  corridors of the passive set (default: its load case's)\n"
+            "  --from-passive DIR     read the passive case from a `validate` folder\n"
+            "  --date TEXT            the title page's date (default: now, UTC)\n"
+            HN_RUN_OPTIONS_HELP
+            "\n"
+            "examples:\n"
+            "  headneck report models/female35.yaml --all --out report.pdf --png-dir png\n"
+            "  headneck report models/female35.yaml --from out/jari_synthetic \\\n"
+            "      --passive models/loadcases/stemper2004_passive.yaml --from-passive out/stemper2004_passive \\\n"
+            "      --out out/report/headneck_validation.pdf --png-dir out/report/png\n",
+            HN_REPORT_MAX_SCALES);
+}
+
+/* ---- channels of a CSV table or a simulation -------------------------------- */
+
+static const double *table_channel(void *ud, const char *name)
+{
+    const hn_table *t = ud;
+    int j = hn_table_find(t, name);
+    return j < 0 ? NULL : t->col[j];
+}
+
+static const double *sim_channel(void *ud, const char *name)
+{
+    return hn_sim_channel(ud, name);
+}
+
+/* The value of a "# key: value" provenance line in a table's comments, or "". */
+static void provenance(const hn_table *t, const char *key, char *out, size_t len)
+{
+    out[0] = '\0';
+    size_t k = strlen(key);
+    for (const char *line = t->comments; line && *line;) {
+        const char *end = strchr(line, '\n');
+        size_t n = end ? (size_t)(end - line) : strlen(line);
+        const char *p = line;
+        while (p < line + n && *p == ' ')
+            p++;
+        if ((size_t)(line + n - p) > k + 1 && !strncmp(p, key, k) && p[k] == ':') {
+            p += k + 1;
+            while (*p == ' ')
+                p++;
+            snprintf(out, len, "%.*s", (int)(line + n - p), p);
+            return;
+        }
+        line = end ? end + 1 : line + n;
+    }
+}
+
+/* Same file? (by identity when both exist, else by name) */
+static int same_file(const char *a, const char *b)
+{
+    char ra[PATH_MAX], rb[PATH_MAX];
+    if (realpath(a, ra) && realpath(b, rb))
+        return !strcmp(ra, rb);
+    return !strcmp(a, b);
+}
+
+/* ---- one set of cases --------------------------------------------------------- */
+
+typedef struct set_job {
+    const char *what;            /* "cases" or "passive case" (messages) */
+    const char *from;            /* --from DIR, or NULL: run */
+    const char *corridors_path;  /* NULL: the load case's */
+    const char *source;
+    double T_ms;
+    hn_run_options o;            /* load case and input: the options' (or the CSVs') */
+    int cases[HN_REPORT_MAX_CASES], ncase;
+
+    hn_run_context ctx;
+    hn_corridor_set cs;
+    hn_table tables[HN_REPORT_MAX_CASES];
+    hn_sim *sims[HN_REPORT_MAX_CASES];
+    hn_sim *sens[HN_REPORT_MAX_SCALES];
+    hn_report_case rc[HN_REPORT_MAX_CASES];
+    char name[HN_NAME_LEN + 16], corridor_label[160];
+    char lc_from[PATH_MAX], in_from[PATH_MAX]; /* the CSVs' provenance */
+} set_job;
+
+static void set_job_free(set_job *j)
+{
+    for (int k = 0; k < HN_REPORT_MAX_CASES; k++) {
+        hn_table_free(&j->tables[k]);
+        hn_sim_free(j->sims[k]);
+    }
+    for (int k = 0; k < HN_REPORT_MAX_SCALES; k++)
+        hn_sim_free(j->sens[k]);
+    hn_corridor_set_free(&j->cs);
+    hn_run_context_close(&j->ctx);
+}
+
+/* Read DIR/case<N>.csv for every case; check their provenance against the
+ * model and each other, and take the load case and input from them. */
+static int read_tables(set_job *j, const hn_model *m)
+{
+    for (int k = 0; k < j->ncase; k++) {
+        char path[PATH_MAX + 32], v[PATH_MAX];
+        snprintf(path, sizeof path, "%s/case%d.csv", j->from, j->cases[k]);
+        if (access(path, R_OK) != 0) {
+            fprintf(stderr, "headneck " CMD ": %s: %s (expected the output of `headneck validate "
+                            "... --out %s`)\n", path, strerror(errno), j->from);
+            return 0;
+        }
+        hn_table *t = &j->tables[k];
+        if (hn_table_read(path, t) != HN_OK) {
+            fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
+            return 0;
+        }
+        const double *time = hn_table_require(t, "time_ms");
+        if (!time) {
+            fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
+            return 0;
+        }
+        for (size_t i = 0; i < t->nrow; i++)
+            if (fabs(time[i] - (double)i) > 1e-6) {
+                fprintf(stderr, "headneck " CMD ": %s: time_ms row %zu is %g; expected 1 ms rows "
+                                "from 0 (as `validate` writes)\n", path, i + 1, time[i]);
+                return 0;
+            }
+        provenance(t, "model", v, sizeof v);
+        if (!*v) {
+            fprintf(stderr, "headneck " CMD ": %s: no provenance lines ('# model: ...', '# case: "
+                            "...'); re-run `headneck validate` to write them\n", path);
+            return 0;
+        }
+        if (strcmp(v, hn_model_name(m))) {
+            fprintf(stderr, "headneck " CMD ": %s: made with model '%s', not '%s' (%s)\n", path, v,
+                    hn_model_name(m), hn_model_path(m));
+            return 0;
+        }
+        provenance(t, "case", v, sizeof v);
+        if (atoi(v) != j->cases[k]) {
+            fprintf(stderr, "headneck " CMD ": %s: its provenance says case '%s', expected %d\n",
+                    path, v, j->cases[k]);
+            return 0;
+        }
+        char lc[PATH_MAX], in[PATH_MAX];
+        provenance(t, "loadcase", lc, sizeof lc);
+        provenance(t, "input", in, sizeof in);
+        if (k == 0) {
+            snprintf(j->lc_from, sizeof j->lc_from, "%s", lc);
+            snprintf(j->in_from, sizeof j->in_from, "%s", in);
+        } else if (strcmp(lc, j->lc_from) || strcmp(in, j->in_from)) {
+            fprintf(stderr, "headneck " CMD ": %s: run with load case '%s' and input '%s', but "
+                            "case%d.csv with '%s' and '%s'\n", path, lc, in, j->cases[0],
+                    j->lc_from, j->in_from);
+            return 0;
+        }
+    }
+    /* The options may name the load case and input only if they agree. */
+    if (j->o.loadcase_path && !same_file(j->o.loadcase_path, j->lc_from)) {
+        fprintf(stderr, "headneck " CMD ": %s/case%d.csv was run with load case '%s', not '%s'\n",
+                j->from, j->cases[0], j->lc_from, j->o.loadcase_path);
+        return 0;
+    }
+    if (j->o.input_path && !same_file(j->o.input_path, j->in_from)) {
+        fprintf(stderr, "headneck " CMD ": %s/case%d.csv was run with input '%s', not '%s'\n",
+                j->from, j->cases[0], j->in_from, j->o.input_path);
+        return 0;
+    }
+    j->o.loadcase_path = *j->lc_from ? j->lc_from : NULL;
+    j->o.input_path = *j->in_from ? j->in_from : NULL;
+    return 1;
+}
+
+/* Load (or read), score and describe one set. */
+static int prepare_set(set_job *j, const hn_model *m)
+{
+    if (j->from && !read_tables(j, m))
+        return 0;
+    if (!hn_run_context_borrow(&j->ctx, CMD, m, &j->o))
+        return 0;
+    const hn_loadcase *lc = j->ctx.loadcase;
+    const char *cor = j->corridors_path ? j->corridors_path
+                      : lc ? hn_loadcase_corridors_path(lc) : NULL;
+    if (!cor) {
+        fprintf(stderr, "headneck " CMD ": %s: no corridors given and the load case names none\n",
+                j->what);
+        return 0;
+    }
+    if (hn_corridor_set_load(cor, j->source, &j->cs) != HN_OK) {
+        fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
+        return 0;
+    }
+    snprintf(j->name, sizeof j->name, "%s", lc ? hn_loadcase_name(lc) : "no load case");
+    if (j->cs.synthetic)
+        snprintf(j->corridor_label, sizeof j->corridor_label,
+                 "SYNTHETIC corridor (virtual population)");
+    else if (j->cs.source[0])
+        snprintf(j->corridor_label, sizeof j->corridor_label, "%s corridor", j->cs.source);
+    else
+        snprintf(j->corridor_label, sizeof j->corridor_label, "corridor");
+    for (int k = 0; k < j->ncase; k++) {
+        hn_report_case *c = &j->rc[k];
+        c->number = j->cases[k];
+        if (j->from) {
+            c->get = table_channel;
+            c->user_data = &j->tables[k];
+            c->nrow = j->tables[k].nrow;
+        } else {
+            if (!(j->sims[k] = hn_run_case(&j->ctx, j->cases[k], &j->o, CMD)))
+                return 0;
+            c->get = sim_channel;
+            c->user_data = j->sims[k];
+            c->nrow = hn_sim_row_count(j->sims[k]);
+        }
+        if (hn_case_score(c->get, c->user_data, c->nrow, &j->cs, j->T_ms, &c->result) != HN_OK) {
+            fprintf(stderr, "headneck " CMD ": case %d: %s\n", c->number, hn_last_error());
+            return 0;
+        }
+        if (c->result.nchan == 0) {
+            fprintf(stderr, "headneck " CMD ": case %d: the model has none of the channels of %s\n",
+                    c->number, j->cs.path);
+            return 0;
+        }
+    }
+    return 1;
+}
+
+static int parse_list(const char *opt, const char *v, double *out, int max, int *n)
+{
+    *n = 0;
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", v);
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        if (*n == max) {
+            fprintf(stderr, "headneck " CMD ": %s: at most %d values\n", opt, max);
+            return 0;
+        }
+        if (!hn_arg_double(CMD, opt, tok, &out[*n]))
+            return 0;
+        (*n)++;
+    }
+    if (*n == 0) {
+        fprintf(stderr, "headneck " CMD ": %s: no values in '%s'\n", opt, v);
+        return 0;
+    }
+    return 1;
+}
+
+static int has_case(const hn_model *m, int n)
+{
+    for (int i = 0; i < hn_model_case_count(m); i++)
+        if (hn_model_case_number(m, i) == n)
+            return 1;
+    return 0;
+}
+
+static int in_set(const set_job *j, int n)
+{
+    for (int k = 0; k < j->ncase; k++)
+        if (j->cases[k] == n)
+            return 1;
+    return 0;
+}
+
+int hn_cli_report(int argc, char **argv)
+{
+    const char *model_path = NULL, *out = NULL, *png_dir = NULL, *passive_lc = NULL,
+               *date = NULL, *channels = NULL, *v;
+    static set_job job[2]; /* large: not on the stack */
+    memset(job, 0, sizeof job);
+    set_job *J = &job[0], *P = &job[1];
+    J->what = "cases";
+    P->what = "passive case";
+    hn_run_options_default(&J->o);
+    int passive_case = 3, sens_case = 3, nscale = 5, motion_n = 0, no_sens = 0;
+    double scales[HN_REPORT_MAX_SCALES] = {0.40, 0.55, 0.65, 0.75, 0.90}, dpi = 150.0,
+           motion[2] = {0, 0};
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int r = hn_run_options_parse(&J->o, CMD, argc, argv, &i);
+        if (r < 0)
+            return 2;
+        if (r > 0)
+            continue;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            usage(stdout);
+            return 0;
+        } else if (!strcmp(a, "--all")) {
+            J->ncase = 0;
+        } else if (!strcmp(a, "--no-sensitivity")) {
+            no_sens = 1;
+        } else if (!strcmp(a, "--case") || !strcmp(a, "--passive-case") ||
+                   !strcmp(a, "--sensitivity-case")) {
+            int n;
+            if (!(v = hn_arg_value(CMD, argc, argv, &i)) || !hn_arg_int(CMD, a, v, &n))
+                return 2;
+            if (!strcmp(a, "--case")) {
+                if (J->ncase == HN_REPORT_MAX_CASES) {
+                    fprintf(stderr, "headneck " CMD ": at most %d cases\n", HN_REPORT_MAX_CASES);
+                    return 2;
+                }
+                J->cases[J->ncase++] = n;
+            } else {
+                *(!strcmp(a, "--passive-case") ? &passive_case : &sens_case) = n;
+            }
+        } else if (!strcmp(a, "--T-ms") || !strcmp(a, "--dpi")) {
+            double x;
+            if (!(v = hn_arg_value(CMD, argc, argv, &i)) || !hn_arg_double(CMD, a, v, &x))
+                return 2;
+            int t = !strcmp(a, "--T-ms");
+            if (!(x > 0) || (!t && (x < 10 || x > 1200))) {
+                fprintf(stderr, "headneck " CMD ": %s %g: expected %s\n", a, x,
+                        t ? "a positive time" : "a resolution of 10 to 1200 dpi");
+                return 2;
+            }
+            *(t ? &J->T_ms : &dpi) = x;
+        } else if (!strcmp(a, "--scales") || !strcmp(a, "--motion")) {
+            if (!(v = hn_arg_value(CMD, argc, argv, &i)))
+                return 2;
+            if (!strcmp(a, "--scales")) {
+                if (!parse_list(a, v, scales, HN_REPORT_MAX_SCALES, &nscale))
+                    return 2;
+                for (int k = 0; k < nscale; k++)
+                    if (!(scales[k] > 0 && scales[k] <= 10)) {
+                        fprintf(stderr, "headneck " CMD ": --scales: %g is not a stiffness scale "
+                                        "(0 < s <= 10)\n", scales[k]);
+                        return 2;
+                    }
+            } else if (!parse_list(a, v, motion, 2, &motion_n)) {
+                return 2;
+            }
+        } else if (!strcmp(a, "--out") || !strcmp(a, "--png-dir") || !strcmp(a, "--corridors") ||
+                   !strcmp(a, "--source") || !strcmp(a, "--from") || !strcmp(a, "--passive") ||
+                   !strcmp(a, "--passive-corridors") || !strcmp(a, "--from-passive") ||
+                   !strcmp(a, "--date") || !strcmp(a, "--channels")) {
+            if (!(v = hn_arg_value(CMD, argc, argv, &i)))
+                return 2;
+            const char **dst = !strcmp(a, "--out")               ? &out
+                               : !strcmp(a, "--png-dir")         ? &png_dir
+                               : !strcmp(a, "--corridors")       ? &J->corridors_path
+                               : !strcmp(a, "--source")          ? &J->source
+                               : !strcmp(a, "--from")            ? &J->from
+                               : !strcmp(a, "--passive")         ? &passive_lc
+                               : !strcmp(a, "--passive-corridors") ? &P->corridors_path
+                               : !strcmp(a, "--from-passive")    ? &P->from
+                               : !strcmp(a, "--channels")        ? &channels
+                                                                 : &date;
+            *dst = v;
+        } else if (a[0] == '-') {
+            fprintf(stderr, "headneck " CMD ": unknown option '%s'\n", a);
+            usage(stderr);
+            return 2;
+        } else if (!model_path) {
+            model_path = a;
+        } else {
+            fprintf(stderr, "headneck " CMD ": unexpected argument '%s'\n", a);
+            return 2;
+        }
+    }
+    if (!model_path || !out) {
+        fprintf(stderr, "headneck " CMD ": %s\n", !model_path ? "no model file given"
+                                                             : "no --out REPORT.pdf given");
+        usage(stderr);
+        return 2;
+    }
+    if (J->o.dt_ms != 1.0) {
+        fprintf(stderr, "headneck " CMD ": the metrics are defined on a 1 ms grid (SPEC §9); "
+                        "--dt-ms must be 1\n");
+        return 2;
+    }
+    if ((P->from || P->corridors_path) && !passive_lc) {
+        fprintf(stderr, "headneck " CMD ": %s needs --passive LOADCASE\n",
+                P->from ? "--from-passive" : "--passive-corridors");
+        return 2;
+    }
+    size_t ol = strlen(out);
+    if (ol < 5 || strcmp(out + ol - 4, ".pdf")) {
+        fprintf(stderr, "headneck " CMD ": --out %s: expected a file name ending in .pdf\n", out);
+        return 2;
+    }
+
+    struct timespec w0, w1; /* the wall clock: what users wait for */
+    clock_gettime(CLOCK_MONOTONIC, &w0);
+
+    /* Output folders first: fail before minutes of work, not after. */
+    char outdir[PATH_MAX];
+    snprintf(outdir, sizeof outdir, "%s", out);
+    char *slash = strrchr(outdir, '/');
+    if (slash && slash != outdir) {
+        *slash = '\0';
+        if (!hn_arg_make_dirs(CMD, "--out", outdir))
+            return 1;
+    } else {
+        snprintf(outdir, sizeof outdir, "%s", slash ? "/" : ".");
+    }
+    if (access(outdir, W_OK) != 0) {
+        fprintf(stderr, "headneck " CMD ": --out %s: cannot write in %s: %s\n", out, outdir,
+                strerror(errno));
+        return 1;
+    }
+    if (png_dir && !hn_arg_make_dirs(CMD, "--png-dir", png_dir))
+        return 1;
+    if (png_dir && access(png_dir, W_OK) != 0) {
+        fprintf(stderr, "headneck " CMD ": --png-dir %s: cannot write there: %s\n", png_dir,
+                strerror(errno));
+        return 1;
+    }
+
+    hn_model *model = NULL;
+    if (hn_model_load(model_path, &model) != HN_OK) {
+        fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
+        return 1;
+    }
+    int rc = 1;
+    if (J->ncase == 0)
+        for (int i = 0; i < hn_model_case_count(model) && J->ncase < HN_REPORT_MAX_CASES; i++)
+            J->cases[J->ncase++] = hn_model_case_number(model, i);
+    for (int k = 0; k < J->ncase; k++)
+        if (!has_case(model, J->cases[k])) {
+            fprintf(stderr, "headneck " CMD ": --case %d: %s has no such case\n", J->cases[k],
+                    model_path);
+            goto done;
+        }
+    if (passive_lc) {
+        P->o = J->o;
+        P->o.loadcase_path = passive_lc;
+        P->o.input_path = NULL; /* the passive load case's own input */
+        P->cases[0] = passive_case;
+        P->ncase = 1;
+        if (!has_case(model, passive_case)) {
+            fprintf(stderr, "headneck " CMD ": --passive-case %d: %s has no such case\n",
+                    passive_case, model_path);
+            goto done;
+        }
+    }
+    if (!no_sens && !has_case(model, sens_case)) {
+        fprintf(stderr, "headneck " CMD ": --sensitivity-case %d: %s has no such case\n", sens_case,
+                model_path);
+        goto done;
+    }
+
+    int nset = passive_lc ? 2 : 1;
+    fprintf(stderr, "report: %s, %d case(s)%s%s\n", hn_model_name(model), J->ncase,
+            J->from ? " read from " : "", J->from ? J->from : "");
+    for (int s = 0; s < nset; s++)
+        if (!prepare_set(&job[s], model))
+            goto done;
+
+    /* the sensitivity study: the case again with each stiffness scale */
+    hn_report_sensitivity sens = {0};
+    if (!no_sens) {
+        sens.case_number = sens_case;
+        sens.nscale = nscale;
+        sens.get = sim_channel;
+        fprintf(stderr, "report: stiffness sensitivity, case %d at %d scales\n", sens_case, nscale);
+        for (int k = 0; k < nscale; k++) {
+            hn_run_options o = J->o;
+            o.stiffness_scale = scales[k];
+            o.quiet = 1;
+            if (!(J->sens[k] = hn_run_case(&J->ctx, sens_case, &o, CMD)))
+                goto done;
+            sens.scale[k] = scales[k];
+            sens.user_data[k] = J->sens[k];
+            sens.nrow = hn_sim_row_count(J->sens[k]);
+        }
+    }
+
+    hn_report_set sets[2];
+    memset(sets, 0, sizeof sets);
+    for (int s = 0; s < nset; s++) {
+        set_job *j = &job[s];
+        const hn_loadcase *lc = j->ctx.loadcase;
+        hn_report_set *set = &sets[s];
+        set->name = j->name;
+        set->png_prefix = s == 0 ? "" : "passive_";
+        set->loadcase_name = lc ? hn_loadcase_name(lc) : NULL;
+        set->loadcase_path = lc ? hn_loadcase_path(lc) : NULL;
+        set->input = j->ctx.input;
+        set->corridors = &j->cs;
+        set->corridor_label = j->corridor_label;
+        set->synthetic = (lc && hn_loadcase_is_synthetic(lc)) ||
+                         (j->ctx.input && hn_input_is_synthetic(j->ctx.input)) || j->cs.synthetic;
+        set->cases = j->rc;
+        set->ncase = j->ncase;
+        set->channels = s == 0 ? channels : NULL; /* the passive set has its own channels */
+        /* every channel asked for must be one of the set's */
+        for (const char *q = s == 0 && channels && strcmp(channels, "all") ? channels : ""; *q;) {
+            const char *end = strchr(q, ',');
+            int k = end ? (int)(end - q) : (int)strlen(q), found = 0;
+            for (int c = 0; c < j->rc[0].result.nchan; c++)
+                found |= (int)strlen(j->rc[0].result.channel[c]) == k &&
+                         !strncmp(j->rc[0].result.channel[c], q, (size_t)k);
+            if (!found) {
+                fprintf(stderr, "headneck " CMD ": --channels: '%.*s' is not a scored channel of "
+                                "%s\n", k, q, j->cs.path);
+                goto done;
+            }
+            q += k + (end != NULL);
+        }
+        if (s == 0) {
+            /* Figs. 18-19: case 4 with case 3 in grey; else what was asked / what ran */
+            int a = motion_n ? (int)motion[0] : 4, b = motion_n ? (motion_n > 1 ? (int)motion[1] : 0)
+                                                                 : 3;
+            if (motion_n && (!in_set(j, a) || (b && !in_set(j, b)))) {
+                fprintf(stderr, "headneck " CMD ": --motion: cases %d%s%.0d must be among the "
+                                "report's cases\n", a, b ? "," : "", b);
+                goto done;
+            }
+            if (!motion_n && !(in_set(j, a) && in_set(j, b))) {
+                a = j->cases[0];
+                b = j->ncase > 1 ? j->cases[1] : 0;
+            }
+            set->motion_case[0] = a;
+            set->motion_case[1] = b;
+            set->sensitivity = sens;
+        } else {
+            set->motion_case[0] = j->cases[0];
+        }
+    }
+    hn_report rep = {
+        .model = model, .sets = sets, .nset = nset, .pdf_path = out, .png_dir = png_dir,
+        .png_dpi = dpi, .date = date, .quiet = J->o.quiet,
+    };
+    int npages = 0;
+    if (hn_report_write(&rep, &npages) != HN_OK) {
+        fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
+        goto done;
+    }
+    clock_gettime(CLOCK_MONOTONIC, &w1);
+    double wall = (double)(w1.tv_sec - w0.tv_sec) + 1e-9 * (double)(w1.tv_nsec - w0.tv_nsec);
+    printf("wrote %s (%d pages)", out, npages);
+    if (png_dir)
+        printf(" and %d PNGs in %s/ (%ld x %ld px, %.0f dpi; index.txt lists them)", npages,
+               png_dir, lround(HN_A4_LANDSCAPE_W_PT / 72.0 * dpi),
+               lround(HN_A4_LANDSCAPE_H_PT / 72.0 * dpi), dpi);
+    printf(" in %.1f s\n", wall);
+    rc = 0;
+done:
+    set_job_free(P);
+    set_job_free(J);
+    hn_model_free(model);
+    return rc;
+}
