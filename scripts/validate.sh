@@ -21,17 +21,16 @@ echo "== 2/3: passive neck vs the Stemper et al. (2004) corridors" >&2
 $hn validate models/female35.yaml --case 3 --loadcase models/loadcases/stemper2004_passive.yaml \
     --out "$out/stemper2004_passive" | tee "$out/stemper2004_passive.txt"
 
-echo "== 3/3: report" >&2
-if $hn report --help >/dev/null 2>&1; then
-  $hn report models/female35.yaml --from "$out/jari_synthetic" --from-passive "$out/stemper2004_passive" \
-      --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png"
-  report="report: $out/report/headneck_validation.pdf"
-else
-  report="no report yet"
-  echo "   the report command is not built yet (issue 4 is open): no PDF this time;" >&2
-  echo "   the simulations, error signals and scores.json above are complete." >&2
-fi
+echo "== 3/3: the validation report (PDF + one PNG per page)" >&2
+$hn report models/female35.yaml --from "$out/jari_synthetic" \
+    --passive models/loadcases/stemper2004_passive.yaml --from-passive "$out/stemper2004_passive" \
+    --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png" \
+    | tee "$out/report.txt"
 
 end=$(date +%s.%N)
-printf '\nmain job done in %.1f s; results in %s/ (%s)\n' \
-    "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$out" "$report" >&2
+printf '\nmain job done in %.1f s; results in %s/:\n' \
+    "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$out" >&2
+printf '  %s\n' "report   $out/report/headneck_validation.pdf" \
+    "PNGs     $out/report/png/ (index.txt lists page, file and title)" \
+    "runs     $out/jari_synthetic/ and $out/stemper2004_passive/ (case<N>.csv, case<N>_errors.csv, scores.json)" \
+    "tables   $out/jari_synthetic_scores.txt, $out/stemper2004_passive.txt" >&2

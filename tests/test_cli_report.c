@@ -1,0 +1,468 @@
+/*
+ * test_cli_report.c - `headneck report` end to end: the PDF opens with the
+ * planned page count and every page renders (poppler), the PNGs have the
+ * stated size and stable names, every page's footer names model, case(s),
+ * input and corridors, synthetic and estimated data are marked; --from
+ * reuses a `validate` folder (with its provenance checked) and scores the
+ * same; bad calls and failed runs exit non-zero and leave no PDF.
+ */
+#include "testutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static char dir[256];
+static char out[64 * 1024];
+
+#define DPI 40
+#define PASSIVE "models/loadcases/stemper2004_passive.yaml"
+
+static char *slurp(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        fail_msg("cannot read %s", path);
+    fseek(fp, 0, SEEK_END);
+    long n = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    char *buf = malloc((size_t)n + 1);
+    assert_non_null(buf);
+    assert_int_equal(fread(buf, 1, (size_t)n, fp), (size_t)n);
+    buf[n] = '\0';
+    fclose(fp);
+    return buf;
+}
+
+static int pdf_pages(const char *pdf)
+{
+    char o[8192];
+    if (hn_test_run(o, sizeof o, "pdfinfo '%s'", pdf) != 0)
+        fail_msg("pdfinfo %s: %s", pdf, o);
+    const char *p = strstr(o, "Pages:");
+    assert_non_null(p);
+    return atoi(p + 6);
+}
+
+/* The pages' text (pdftotext), whitespace runs collapsed to one blank. */
+static char **pdf_page_texts(const char *pdf, int *n)
+{
+    char txt[600];
+    snprintf(txt, sizeof txt, "%s.txt", pdf);
+    char o[4096];
+    if (hn_test_run(o, sizeof o, "pdftotext '%s' '%s'", pdf, txt) != 0)
+        fail_msg("pdftotext: %s", o);
+    char *all = slurp(txt);
+    char **page = calloc(512, sizeof *page);
+    *n = 0;
+    for (char *p = all, *ff; *p && *n < 512; p = ff + 1) {
+        ff = strchr(p, '\f');
+        if (ff)
+            *ff = '\0';
+        char *w = malloc(strlen(p) + 1), *q = w;
+        for (const char *s = p; *s; s++)
+            if (*s == '\n' || *s == ' ' || *s == '\t') {
+                if (q > w && q[-1] != ' ')
+                    *q++ = ' ';
+            } else {
+                *q++ = *s;
+            }
+        *q = '\0';
+        page[(*n)++] = w;
+        if (!ff)
+            break;
+    }
+    while (*n > 0 && !page[*n - 1][0]) /* pdftotext ends with a form feed */
+        free(page[--*n]);
+    free(all);
+    return page;
+}
+
+static void free_texts(char **page, int n)
+{
+    for (int i = 0; i < n; i++)
+        free(page[i]);
+    free(page);
+}
+
+/* Width and height from a PNG's IHDR chunk. */
+static void png_size(const char *path, int *w, int *h)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        fail_msg("missing PNG %s", path);
+    unsigned char b[24];
+    assert_int_equal(fread(b, 1, 24, fp), 24);
+    fclose(fp);
+    assert_memory_equal(b, "\x89PNG\r\n\x1a\n", 8);
+    assert_memory_equal(b + 12, "IHDR", 4);
+    *w = (b[16] << 24) | (b[17] << 16) | (b[18] << 8) | b[19];
+    *h = (b[20] << 24) | (b[21] << 16) | (b[22] << 8) | b[23];
+}
+
+/* The page number of a PNG name in DIR/index.txt, or 0. */
+static int page_of(const char *index, const char *name)
+{
+    char key[128];
+    snprintf(key, sizeof key, "\t%s.png\t", name);
+    const char *p = strstr(index, key);
+    if (!p)
+        return 0;
+    while (p > index && p[-1] != '\n')
+        p--;
+    return atoi(p);
+}
+
+/*
+ * Cases 3 and 4 against the synthetic corridors plus the passive case 3
+ * against Stemper's. The page plan (reports/report.c), counted by hand:
+ *   title, summary, torque-angle, damping                              4
+ *   synthetic set: input 1; corridor pages 2 cases × 13 channels (the
+ *     file's 16 less T1's own x, z, angle) 26; Fig. 16 and both Fig. 17
+ *     charts 3; ISO 1; motion 1; injury 2; sensitivity, 4 channels 4   38
+ *   passive set: input 1; 7 Stemper channels 7; max |e| bars 1; ISO 1;
+ *     motion 1; injury 1                                               12
+ *                                                                    = 54
+ */
+#define FULL_PAGES 54
+
+static void test_report_in_process(void **state)
+{
+    (void)state;
+    char pdf[512], png[512];
+    snprintf(pdf, sizeof pdf, "%s/sub/dir/r.pdf", dir); /* folders created */
+    snprintf(png, sizeof png, "%s/png", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s report models/female35.yaml --case 3 --case 4 --passive " PASSIVE
+                         " --out %s --png-dir %s --dpi %d --date 2026-01-01",
+                         HN_CLI, pdf, png, DPI);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    /* progress, then the summary line with what was written */
+    assert_non_null(strstr(out, "report: page 1/54 title"));
+    assert_non_null(strstr(out, "report: page 54/54"));
+    assert_non_null(strstr(out, "(54 pages)"));
+
+    /* the PDF: page count, and poppler renders every page */
+    assert_int_equal(pdf_pages(pdf), FULL_PAGES);
+    char prefix[600], o[4096];
+    snprintf(prefix, sizeof prefix, "%s/render/p", dir);
+    hn_test_run(o, sizeof o, "mkdir -p '%s/render'", dir);
+    if (hn_test_run(o, sizeof o, "pdftoppm -png -r 12 '%s' '%s'", pdf, prefix) != 0)
+        fail_msg("pdftoppm: %s", o);
+    char rd[600];
+    snprintf(rd, sizeof rd, "%s/render", dir);
+    assert_int_equal(hn_test_dir_count(rd), FULL_PAGES);
+
+    /* the PNGs: one per page, listed in index.txt, all of the stated size */
+    char ip[600];
+    snprintf(ip, sizeof ip, "%s/index.txt", png);
+    char *index = slurp(ip);
+    assert_int_equal(hn_test_dir_count(png), FULL_PAGES + 1); /* + index.txt */
+    int w_want = (int)lround(297.0 / 25.4 * DPI), h_want = (int)lround(210.0 / 25.4 * DPI);
+    int listed = 0;
+    for (char *line = strchr(index, '\n'); line && line[1]; line = strchr(line + 1, '\n')) {
+        if (line[1] == '#' || !strncmp(line + 1, "page\t", 5))
+            continue;
+        char name[200];
+        int page;
+        assert_int_equal(sscanf(line + 1, "%d\t%199[^\t]", &page, name), 2);
+        assert_int_equal(page, ++listed);
+        char p[800];
+        snprintf(p, sizeof p, "%s/%s", png, name);
+        int w, h;
+        png_size(p, &w, &h);
+        if (w != w_want || h != h_want)
+            fail_msg("%s: %d x %d px, expected %d x %d", name, w, h, w_want, h_want);
+    }
+    assert_int_equal(listed, FULL_PAGES);
+    /* stable, descriptive names */
+    static const char *const names[] = {
+        "title", "summary", "torque_angle", "damping", "input", "case3_head_rel_t1",
+        "case4_head_x", "case4_c2c3", "max_errors", "eps", "norm_scores", "iso18571",
+        "motion_case4_case3", "case3_injury", "sensitivity_case3_head_rel_t1", "passive_input",
+        "passive_case3_head_rel_t1", "passive_case3_head_x_rel_t1", "passive_max_errors",
+        "passive_iso18571", "passive_motion_case3", "passive_case3_injury"};
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++)
+        if (!page_of(index, names[k]))
+            fail_msg("no page %s.png in index.txt", names[k]);
+    assert_int_equal(page_of(index, "case3_t1_x"), 0); /* T1 is the input, not a response */
+    assert_true(page_of(index, "case3_head_rel_t1") < page_of(index, "case4_head_x"));
+
+    /* every page: model, case(s), input, corridors and the page number */
+    int n;
+    char **text = pdf_page_texts(pdf, &n);
+    assert_int_equal(n, FULL_PAGES);
+    for (int i = 0; i < n; i++) {
+        char pg[64];
+        snprintf(pg, sizeof pg, "page %d of %d", i + 1, FULL_PAGES);
+        const char *t = text[i];
+        if (!strstr(t, "model female35 (models/female35.yaml)") || !strstr(t, pg) ||
+            !(strstr(t, "input") && strstr(t, "corridors")) || !(strstr(t, "case")))
+            fail_msg("page %d's footer lacks model, case, input, corridors or its number:\n%s",
+                     i + 1, t);
+    }
+    /* the synthetic set's pages are marked, the passive set's are not */
+    const char *t = text[page_of(index, "case3_head_rel_t1") - 1];
+    assert_non_null(strstr(t, "SYNTHETIC DATA"));
+    assert_non_null(strstr(t, "jari_synthetic_corridors.csv [SYNTHETIC]"));
+    assert_non_null(strstr(t, "input models/inputs/jari_synthetic_t1.csv [SYNTHETIC]"));
+    assert_non_null(strstr(t, "ESTIMATED (E)"));
+    assert_non_null(strstr(t, "case 3 "));
+    t = text[page_of(index, "passive_case3_head_rel_t1") - 1];
+    assert_null(strstr(t, "SYNTHETIC"));
+    assert_non_null(strstr(t, "corridors models/stemper2004/corridors.csv"));
+    assert_non_null(strstr(t, "input models/inputs/stemper2004_t1.csv"));
+    assert_non_null(strstr(t, "Stemper corridor"));
+    assert_non_null(strstr(t, "ESTIMATED (E)"));
+    /* the input page of real data is not marked; the model-only pages
+     * name no input but mark the estimates */
+    assert_null(strstr(text[page_of(index, "passive_input") - 1], "SYNTHETIC DATA"));
+    assert_non_null(strstr(text[page_of(index, "input") - 1], "SYNTHETIC DATA"));
+    t = text[page_of(index, "torque_angle") - 1];
+    assert_non_null(strstr(t, "input: none (model functions only)"));
+    assert_non_null(strstr(t, "ESTIMATED (E)"));
+    /* the title page: tags, sources, the given date */
+    t = text[0];
+    assert_non_null(strstr(t, "2026-01-01"));
+    assert_non_null(strstr(t, "head.mass_kg"));
+    assert_non_null(strstr(t, "stemper2004_passive (models/loadcases/stemper2004_passive.yaml)"));
+    assert_non_null(strstr(t, "SYNTHETIC: a virtual population of the model"));
+    /* the summary: both sets, the synthetic best case marked */
+    t = text[1];
+    assert_non_null(strstr(t, "stemper2004_passive"));
+    assert_non_null(strstr(t, "◀ best"));
+    free_texts(text, n);
+    free(index);
+}
+
+/* validate, then report --from its folder: the same scores as a run in
+ * process (the CSV keeps 9 digits; the summary shows 4). */
+static void test_report_from_validate(void **state)
+{
+    (void)state;
+    char vd[512], pdf_a[512], pdf_b[512];
+    snprintf(vd, sizeof vd, "%s/val", dir);
+    snprintf(pdf_a, sizeof pdf_a, "%s/from.pdf", dir);
+    snprintf(pdf_b, sizeof pdf_b, "%s/run.pdf", dir);
+    int rc = hn_test_run(out, sizeof out, "%s validate models/female35.yaml --case 3 --case 5 --out %s --quiet",
+                         HN_CLI, vd);
+    if (rc != 0)
+        fail_msg("validate: exit %d: %s", rc, out);
+    const char *common = "--case 3 --case 5 --no-sensitivity --date D --quiet";
+    rc = hn_test_run(out, sizeof out, "%s report models/female35.yaml --from %s %s --out %s", HN_CLI,
+                     vd, common, pdf_a);
+    if (rc != 0)
+        fail_msg("report --from: exit %d: %s", rc, out);
+    rc = hn_test_run(out, sizeof out, "%s report models/female35.yaml %s --out %s", HN_CLI, common,
+                     pdf_b);
+    if (rc != 0)
+        fail_msg("report: exit %d: %s", rc, out);
+    /* 4 + input 1 + 2 × 13 corridor pages + 3 score charts + ISO + motion
+     * (cases 3 and 5: the first two, as case 4 is not in) + 2 injury = 38 */
+    assert_int_equal(pdf_pages(pdf_a), 38);
+    assert_int_equal(pdf_pages(pdf_b), 38);
+    int na, nb;
+    char **a = pdf_page_texts(pdf_a, &na), **b = pdf_page_texts(pdf_b, &nb);
+    assert_int_equal(na, nb);
+    assert_string_equal(a[1], b[1]); /* the summary table, digit for digit */
+    /* and it shows validate's numbers: case 3's S from scores.json */
+    char sj[600];
+    snprintf(sj, sizeof sj, "%s/scores.json", vd);
+    char *json = slurp(sj);
+    const char *c3 = strstr(json, "\"3\"");
+    assert_non_null(c3);
+    const char *s = strstr(c3, "\"S\":");
+    assert_non_null(s);
+    char want[32];
+    snprintf(want, sizeof want, "%.4g", strtod(s + 4, NULL));
+    if (!strstr(a[1], want))
+        fail_msg("summary lacks case 3's S = %s:\n%s", want, a[1]);
+    free(json);
+    free_texts(a, na);
+    free_texts(b, nb);
+}
+
+/* --from checks the CSVs' provenance against the model and the options. */
+static void test_from_provenance(void **state)
+{
+    (void)state;
+    char vd[512], bad[512], pdf[512], o[4096];
+    snprintf(vd, sizeof vd, "%s/val", dir); /* from test_report_from_validate */
+    snprintf(bad, sizeof bad, "%s/bad", dir);
+    snprintf(pdf, sizeof pdf, "%s/bad.pdf", dir);
+    hn_test_run(o, sizeof o, "rm -rf '%s' && mkdir -p '%s'", bad, bad);
+    static const struct {
+        const char *edit; /* shell command making bad/case3.csv from val/case3.csv */
+        const char *opts;
+        const char *msg;
+    } cases[] = {
+        {"cp '%s/case3.csv' '%s/case4.csv'", "--case 4", "provenance says case '3', expected 4"},
+        {"sed 's/^# model: female35$/# model: male50/' '%s/case3.csv' > '%s/case3.csv'", "--case 3",
+         "made with model 'male50', not 'female35'"},
+        {"grep -v '^#' '%s/case3.csv' > '%s/case3.csv'", "--case 3", "no provenance lines"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --loadcase " PASSIVE,
+         "was run with load case"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --input models/inputs/stemper2004_t1.csv",
+         "was run with input"},
+        {"sed '12d' '%s/case3.csv' > '%s/case3.csv'", "--case 3", "expected 1 ms rows from 0"},
+        {"true '%s' '%s'", "--case 3", "case3.csv: No such file"},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+        hn_test_run(o, sizeof o, "rm -f '%s'/*.csv", bad);
+        char cmd[2048];
+        snprintf(cmd, sizeof cmd, cases[k].edit, vd, bad);
+        if (hn_test_run(o, sizeof o, "%s", cmd) != 0)
+            fail_msg("%s: %s", cmd, o);
+        int rc = hn_test_run(out, sizeof out,
+                             "%s report models/female35.yaml --from %s %s --no-sensitivity --out %s --quiet",
+                             HN_CLI, bad, cases[k].opts, pdf);
+        if (rc == 0 || !strstr(out, cases[k].msg))
+            fail_msg("case %zu (%s): exit %d, expected '%s' in:\n%s", k, cases[k].opts, rc,
+                     cases[k].msg, out);
+        assert_false(hn_test_exists(pdf));
+    }
+}
+
+/* Failed runs leave neither the PDF nor its temporary, nor a page list:
+ * one whose CSV lacks a joint channel the motion page needs (found while
+ * planning), and one that fails half-way through drawing. */
+static void test_failed_run_leaves_no_pdf(void **state)
+{
+    (void)state;
+    char vd[512], bad[512], pdf[512], tmp[600], png[512], idx[600], o[4096];
+    snprintf(vd, sizeof vd, "%s/val", dir);
+    snprintf(bad, sizeof bad, "%s/nojoint", dir);
+    snprintf(pdf, sizeof pdf, "%s/half.pdf", dir);
+    snprintf(tmp, sizeof tmp, "%s.tmp", pdf);
+    snprintf(png, sizeof png, "%s/halfpng", dir);
+    snprintf(idx, sizeof idx, "%s/index.txt", png);
+    /* drop the c0c1_deg column (the 10th) */
+    if (hn_test_run(o, sizeof o, "mkdir -p '%s' && awk -F, 'BEGIN{OFS=\",\"} /^#/{print; next} "
+                                 "{$10=\"\"; sub(/,,/, \",\"); print}' '%s/case3.csv' > '%s/case3.csv'",
+                    bad, vd, bad) != 0)
+        fail_msg("%s", o);
+    char csv[600];
+    snprintf(csv, sizeof csv, "%s/case3.csv", bad);
+    char *text = slurp(csv);
+    assert_null(strstr(text, "c0c1_deg"));
+    assert_non_null(strstr(text, "c1c2_deg"));
+    free(text);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s report models/female35.yaml --from %s --case 3 --no-sensitivity --out %s "
+                         "--png-dir %s --dpi 20 --quiet", HN_CLI, bad, pdf, png);
+    if (rc == 0 || !strstr(out, "c0c1_deg"))
+        fail_msg("exit %d, expected an error naming c0c1_deg:\n%s", rc, out);
+    assert_false(hn_test_exists(pdf));
+    assert_false(hn_test_exists(tmp));
+    assert_false(hn_test_exists(idx));
+
+    /* A failure while the PDF is half drawn: a folder where page 7's PNG
+     * goes makes its rename fail after six pages are in the PDF. */
+    char blocker[700];
+    snprintf(blocker, sizeof blocker, "%s/case3_head_z.png", png);
+    hn_test_run(o, sizeof o, "mkdir -p '%s'", blocker);
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35.yaml --from %s --case 3 --no-sensitivity --out %s "
+                     "--png-dir %s --dpi 20", HN_CLI, vd, pdf, png);
+    if (rc == 0 || !strstr(out, "case3_head_z.png") || !strstr(out, "report: page 6/"))
+        fail_msg("exit %d, expected a failure at page 7 naming its PNG:\n%s", rc, out);
+    assert_false(hn_test_exists(pdf));
+    assert_false(hn_test_exists(tmp));
+    assert_false(hn_test_exists(idx));
+    /* pages drawn before the failure keep their (whole) PNGs; the list is absent */
+    snprintf(blocker, sizeof blocker, "%s/case3_head_x.png", png);
+    assert_true(hn_test_exists(blocker));
+}
+
+static void test_bad_calls(void **state)
+{
+    (void)state;
+    char file[512], pdf[512], o[256];
+    snprintf(file, sizeof file, "%s/plain_file", dir);
+    hn_test_write(file, "not a folder\n");
+    snprintf(pdf, sizeof pdf, "%s/x.pdf", dir);
+    static const struct {
+        const char *args; /* %s: the plain file (some), then nothing */
+        int rc;
+        const char *msg;
+    } cases[] = {
+        {"models/female35.yaml --all", 2, "no --out REPORT.pdf given"},
+        {"--out X.pdf", 2, "no model file given"},
+        {"models/female35.yaml --out report.png", 2, "expected a file name ending in .pdf"},
+        {"models/female35.yaml --out X.pdf --bogus", 2, "unknown option '--bogus'"},
+        {"models/female35.yaml --out X.pdf --dpi 5", 2, "a resolution of 10 to 1200 dpi"},
+        {"models/female35.yaml --out X.pdf --scales 0.4,zero", 2, "'zero' is not a number"},
+        {"models/female35.yaml --out X.pdf --scales 0.4,-1", 2, "is not a stiffness scale"},
+        {"models/female35.yaml --out X.pdf --scales 1,2,3,4,5,6,7", 2, "at most 6 values"},
+        {"models/female35.yaml --out X.pdf --from-passive d", 2, "needs --passive LOADCASE"},
+        {"models/female35.yaml --out X.pdf --dt-ms 2", 2, "--dt-ms must be 1"},
+        {"models/female35.yaml --out X.pdf --case 9", 1, "--case 9: models/female35.yaml has no such case"},
+        {"models/female35.yaml --out X.pdf --sensitivity-case 7", 1, "has no such case"},
+        {"models/female35.yaml --out X.pdf --case 3 --motion 4 --no-sensitivity", 1,
+         "--motion: cases 4 must be among the report's cases"},
+        {"models/female35.yaml --out X.pdf --case 3 --channels head_x_mm,nope --no-sensitivity", 1,
+         "'nope' is not a scored channel"},
+        {"models/nope.yaml --out X.pdf", 1, "models/nope.yaml"},
+        {"models/female35.yaml --out X.pdf --passive models/loadcases/nope.yaml", 1,
+         "models/loadcases/nope.yaml"},
+        {"models/female35.yaml --out X.pdf --corridors models/nope.csv", 1, "models/nope.csv"},
+    };
+    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+        char args[1024];
+        snprintf(args, sizeof args, "%s", cases[k].args);
+        char *x = strstr(args, "X.pdf");
+        if (x) { /* the scratch PDF path */
+            char rest[1024];
+            snprintf(rest, sizeof rest, "%s", x + 5);
+            snprintf(x, sizeof args - (size_t)(x - args), "%s%s", pdf, rest);
+        }
+        int rc = hn_test_run(out, sizeof out, "%s report %s --quiet", HN_CLI, args);
+        if (rc != cases[k].rc || !strstr(out, cases[k].msg))
+            fail_msg("'%s': exit %d (expected %d), expected '%s' in:\n%s", cases[k].args, rc,
+                     cases[k].rc, cases[k].msg, out);
+        assert_false(hn_test_exists(pdf));
+    }
+    /* output folders that cannot be made: a plain file in the way */
+    int rc = hn_test_run(out, sizeof out, "%s report models/female35.yaml --out %s/r.pdf --quiet",
+                         HN_CLI, file);
+    if (rc != 1 || !strstr(out, "cannot create the folder: Not a directory"))
+        fail_msg("--out under a file: exit %d:\n%s", rc, out);
+    rc = hn_test_run(out, sizeof out, "%s report models/female35.yaml --out %s --png-dir %s --quiet",
+                     HN_CLI, pdf, file);
+    if (rc != 1 || !strstr(out, "--png-dir") || !strstr(out, "Not a directory"))
+        fail_msg("--png-dir a file: exit %d:\n%s", rc, out);
+    assert_false(hn_test_exists(pdf));
+    /* --help works and documents the options */
+    assert_int_equal(hn_test_run(out, sizeof out, "%s report --help", HN_CLI), 0);
+    assert_non_null(strstr(out, "--png-dir DIR"));
+    assert_non_null(strstr(out, "--from DIR"));
+    (void)o;
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    hn_test_mkdtemp(dir, sizeof dir);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    hn_test_rmdir(dir);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_report_in_process),
+        cmocka_unit_test(test_report_from_validate),
+        cmocka_unit_test(test_from_provenance),
+        cmocka_unit_test(test_failed_run_leaves_no_pdf),
+        cmocka_unit_test(test_bad_calls),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
