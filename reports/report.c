@@ -616,8 +616,8 @@ static hn_status pages_sensitivity(pager *p, const hn_report_set *set)
         for (int i = 0; i < sv->nscale; i++)
             ok &= (value[i] = sv->get(sv->user_data[i], CH[j])) != NULL;
         const double *t = sv->get(sv->user_data[0], "time_ms");
-        if (!ok || !t)
-            continue; /* a channel the runs lack: no page */
+        if (!ok || !t || !hn_report_wants_channel(set, CH[j]))
+            continue; /* a channel the runs lack, or not asked for: no page */
         size_t n = sv->nrow;
         const hn_corridor *cor = set->corridors ? hn_corridor_find(set->corridors, CH[j]) : NULL;
         double *lo = NULL, *hi = NULL;

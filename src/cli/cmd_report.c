@@ -495,8 +495,9 @@ int hn_cli_report(int argc, char **argv)
     }
 
     int nset = passive_lc ? 2 : 1;
-    fprintf(stderr, "report: %s, %d case(s)%s%s\n", hn_model_name(model), J->ncase,
-            J->from ? " read from " : "", J->from ? J->from : "");
+    if (!J->o.quiet)
+        fprintf(stderr, "report: %s, %d case(s)%s%s\n", hn_model_name(model), J->ncase,
+                J->from ? " read from " : "", J->from ? J->from : "");
     for (int s = 0; s < nset; s++)
         if (!prepare_set(&job[s], model))
             goto done;
@@ -507,7 +508,9 @@ int hn_cli_report(int argc, char **argv)
         sens.case_number = sens_case;
         sens.nscale = nscale;
         sens.get = sim_channel;
-        fprintf(stderr, "report: stiffness sensitivity, case %d at %d scales\n", sens_case, nscale);
+        if (!J->o.quiet)
+            fprintf(stderr, "report: stiffness sensitivity, case %d at %d scales\n", sens_case,
+                    nscale);
         for (int k = 0; k < nscale; k++) {
             hn_run_options o = J->o;
             o.stiffness_scale = scales[k];
