@@ -381,8 +381,15 @@ int hn_cli_report(int argc, char **argv)
                                         "(0 < s <= 10)\n", scales[k]);
                         return 2;
                     }
-            } else if (!parse_list(a, v, motion, 2, &motion_n)) {
-                return 2;
+            } else {
+                if (!parse_list(a, v, motion, 2, &motion_n))
+                    return 2;
+                for (int k = 0; k < motion_n; k++)
+                    if (motion[k] != floor(motion[k])) {
+                        fprintf(stderr, "headneck " CMD ": --motion: %g is not a case number\n",
+                                motion[k]);
+                        return 2;
+                    }
             }
         } else if (!strcmp(a, "--out") || !strcmp(a, "--png-dir") || !strcmp(a, "--corridors") ||
                    !strcmp(a, "--source") || !strcmp(a, "--from") || !strcmp(a, "--passive") ||
@@ -557,12 +564,16 @@ int hn_cli_report(int argc, char **argv)
         }
         if (s == 0) {
             /* Figs. 18-19: case 4 with case 3 in grey; else what was asked / what ran */
-            int a = motion_n ? (int)motion[0] : 4, b = motion_n ? (motion_n > 1 ? (int)motion[1] : 0)
-                                                                 : 3;
-            if (motion_n && (!in_set(j, a) || (b && !in_set(j, b)))) {
-                fprintf(stderr, "headneck " CMD ": --motion: cases %d%s%.0d must be among the "
-                                "report's cases\n", a, b ? "," : "", b);
-                goto done;
+            int a = 4, b = 3;
+            if (motion_n) {
+                a = (int)motion[0];
+                b = motion_n > 1 ? (int)motion[1] : 0;
+                int missing = !in_set(j, a) ? a : b && !in_set(j, b) ? b : 0;
+                if (missing) {
+                    fprintf(stderr, "headneck " CMD ": --motion: case %d is not among the "
+                                    "report's cases\n", missing);
+                    goto done;
+                }
             }
             if (!motion_n && !(in_set(j, a) && in_set(j, b))) {
                 a = j->cases[0];
