@@ -398,10 +398,50 @@ static double widest_label(cairo_t *cr, const hn_ticks *t, double lo, double hi)
     return wmax;
 }
 
+static hn_status layout_pass(hn_axes *ax, cairo_t *cr, double tw, double th);
+
+/* A category label wrapped to width (word boundaries), centred. */
+static PangoLayout *category_layout(cairo_t *cr, const char *markup, double width)
+{
+    PangoLayout *layout = make_layout(cr, markup, FONT_TICK);
+    pango_layout_set_width(layout, (int)(width * PANGO_SCALE));
+    pango_layout_set_wrap(layout, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_alignment(layout, PANGO_ALIGN_CENTER);
+    return layout;
+}
+
 hn_status hn_axes_layout(hn_axes *ax, cairo_t *cr)
 {
     double tw, th; /* a tick label's height */
     hn_text_size(cr, "0", FONT_TICK, &tw, &th);
+    ax->cat_label_h = th;
+    ax->cat_wrap_w = 0.0;
+    for (int pass = 0; pass < 2; pass++) {
+        hn_status st = layout_pass(ax, cr, tw, th);
+        if (st || ax->ncat <= 0 || pass == 1)
+            return st;
+        /* Categories: wrap each label to its slot; if one takes more than a
+         * line, lay out again with the room it needs below the axis. */
+        ax->cat_wrap_w = fmax(ax->pw / ax->ncat - 4.0, 10.0);
+        double hmax = th;
+        for (int i = 0; i < ax->ncat; i++) {
+            if (!ax->cat_label[i])
+                continue;
+            PangoLayout *l = category_layout(cr, ax->cat_label[i], ax->cat_wrap_w);
+            double h;
+            layout_size(l, NULL, NULL, NULL, &h);
+            g_object_unref(l);
+            hmax = fmax(hmax, h);
+        }
+        if (hmax <= th + 0.5)
+            return HN_OK;
+        ax->cat_label_h = hmax;
+    }
+    return HN_OK;
+}
+
+static hn_status layout_pass(hn_axes *ax, cairo_t *cr, double tw, double th)
+{
     double title_h = 0.0, xl_h = 0.0, yl_h = 0.0, w;
     if (ax->title && *ax->title) {
         hn_text_size(cr, ax->title, FONT_PANEL_TITLE, &w, &title_h);
@@ -413,7 +453,8 @@ hn_status hn_axes_layout(hn_axes *ax, cairo_t *cr)
     label_with_exponent(ax->x_label_full, sizeof ax->x_label_full, ax->x_label, 0);
     if (ax->x_label_full[0])
         hn_text_size(cr, ax->x_label_full, FONT_LABEL, &w, &xl_h);
-    double bottom = TICK_LEN + GAP + th + (xl_h > 0 ? GAP + xl_h : 0);
+    double bottom = TICK_LEN + GAP + (ax->ncat > 0 ? ax->cat_label_h : th) +
+                    (xl_h > 0 ? GAP + xl_h : 0);
     ax->ph = ax->box_h - top - bottom;
     if (ax->ph < 3 * th)
         return hn_error(HN_ERR_ARG, "plot: panel '%s' is too small (%.0f pt high) for its labels",
@@ -523,12 +564,16 @@ void hn_axes_draw_frame(const hn_axes *ax, cairo_t *cr)
     double xt_h = 0.0, w;
     hn_text_size(cr, "0", FONT_TICK, &w, &xt_h);
     if (ax->ncat > 0) {
+        double cw = ax->cat_wrap_w > 0 ? ax->cat_wrap_w : ax->pw / ax->ncat - 4.0;
         for (int i = 0; i < ax->ncat; i++) {
             hn_axes_to_device(ax, i + 0.5, ax->y_lo, &dx, &dy);
-            if (ax->cat_label[i])
-                hn_text_draw(cr, ax->cat_label[i], FONT_TICK, HN_COLOR_TEXT, dx,
-                             bottom + TICK_LEN + GAP, HN_ANCHOR_TOP, 0.0);
+            if (!ax->cat_label[i])
+                continue;
+            PangoLayout *l = category_layout(cr, ax->cat_label[i], cw);
+            show_layout(cr, l, HN_COLOR_TEXT, dx, bottom + TICK_LEN + GAP, HN_ANCHOR_TOP, 0.0);
+            g_object_unref(l);
         }
+        xt_h = ax->cat_label_h;
     } else {
         for (int i = 0; i < ax->xt.count; i++) {
             if (!tick_inside(&ax->xt, i, ax->x_lo, ax->x_hi))

@@ -123,6 +123,8 @@ typedef struct hn_axes {
     int ncat;                          /* > 0: categorical x axis (bars) */
     const char *cat_label[HN_AXES_MAX_CATEGORIES];
     /* results of hn_axes_layout */
+    double cat_wrap_w, cat_label_h;    /* category labels: wrapped to this width (centred
+                                          under their slot), the tallest one's height */
     hn_ticks xt, yt;                   /* ticks (xt unused when categorical) */
     double x_lo, x_hi, y_lo, y_hi;     /* the axis limits, data units */
     double px, py, pw, ph;             /* plot area, figure units (py is its top) */

@@ -89,6 +89,33 @@ void hn_report_channel_label(const char *channel, char *name, size_t name_len, c
     hn_fig_escape(stem, name, name_len, 0);
 }
 
+void hn_report_channel_short(const char *channel, char *out, size_t len)
+{
+    static const struct {
+        const char *stem, *label;
+    } KNOWN[] = {
+        {"head_x", "head x"},         {"head_z", "head z"},   {"head_theta", "head angle"},
+        {"head_rel_t1", "head rel. T1"}, {"head_x_rel_t1", "retraction"}, {"t1_x", "T1 x"},
+        {"t1_z", "T1 z"},             {"t1_theta", "T1 angle"},
+    };
+    char stem[HN_NAME_LEN], name[128], unit[32];
+    hn_report_channel_stem(channel, stem, sizeof stem);
+    hn_report_channel_label(channel, name, sizeof name, unit, sizeof unit);
+    const char *shortname = NULL;
+    for (size_t k = 0; k < sizeof KNOWN / sizeof KNOWN[0]; k++)
+        if (!strcmp(stem, KNOWN[k].stem))
+            shortname = KNOWN[k].label;
+    char *seg = strstr(name, " segmental angle");
+    if (!shortname && seg)
+        *seg = '\0', shortname = name; /* "C2–C3" */
+    if (!shortname)
+        shortname = name;
+    if (unit[0])
+        snprintf(out, len, "%s (%s)", shortname, unit);
+    else
+        snprintf(out, len, "%s", shortname);
+}
+
 /* ---- the page machinery ----------------------------------------------------- */
 
 typedef struct pager {
@@ -465,30 +492,32 @@ static hn_status pages_scores(pager *p, const hn_report_set *set)
         snprintf(name, sizeof name, "%snorm_scores", set->png_prefix);
         return emit(p, name, "S_T, S_R and S per case (Fig. 17)", hn_fig_norm_scores_fn, &sd);
     }
-    /* Without the paper's four channels (e.g. Stemper): max |e| per channel. */
+    /* Without the paper's four channels (e.g. Stemper): max |e| per channel,
+     * the channels as groups and the cases as bars. */
     const hn_case_result *r0 = &set->cases[0].result;
-    int nch = r0->nchan < 16 ? r0->nchan : 16;
-    char slab[16][160];
-    const char *series[16];
+    int nch = r0->nchan < HN_AXES_MAX_CATEGORIES ? r0->nchan : HN_AXES_MAX_CATEGORIES;
+    char glab[HN_AXES_MAX_CATEGORIES][128];
+    const char *groups[HN_AXES_MAX_CATEGORIES];
     double *val = calloc((size_t)set->ncase * (size_t)nch, sizeof *val);
     if (!val)
         return hn_error(HN_ERR_NOMEM, "out of memory");
-    for (int j = 0; j < nch; j++) {
-        char label[100], unit[32];
-        hn_report_channel_label(r0->channel[j], label, sizeof label, unit, sizeof unit);
-        snprintf(slab[j], sizeof slab[j], "%s (%s)", label, unit);
-        series[j] = slab[j];
+    for (int g = 0; g < nch; g++) {
+        hn_report_channel_short(r0->channel[g], glab[g], sizeof glab[g]);
+        groups[g] = glab[g];
+        for (int k = 0; k < set->ncase; k++) {
+            const hn_case_result *r = &set->cases[k].result;
+            val[g * set->ncase + k] = NAN;
+            for (int c = 0; c < r->nchan; c++)
+                if (!strcmp(r->channel[c], r0->channel[g]))
+                    val[g * set->ncase + k] = r->max_abs_error[c];
+        }
     }
-    for (int k = 0; k < set->ncase; k++)
-        for (int j = 0; j < nch; j++)
-            val[k * nch + j] = j < set->cases[k].result.nchan
-                                   ? set->cases[k].result.max_abs_error[j] : NAN;
     char title[300];
     snprintf(title, sizeof title, "Maximum absolute error per channel · %s", set->name);
     footer(p, set, cases_text(set, cases, sizeof cases), foot, sizeof foot);
     hn_fig_bars_data b = {
-        .title = title, .y_label = "max |e(t)| (mm or °, as the channel)", .ngroups = set->ncase,
-        .nseries = nch, .group_label = labels, .series_label = series, .value = val,
+        .title = title, .y_label = "max |e(t)| (the channel's unit)", .ngroups = nch,
+        .nseries = set->ncase, .group_label = groups, .series_label = labels, .value = val,
         .best_group = -1, .footer = foot, .synthetic = set->synthetic, .estimated = p->estimated,
     };
     snprintf(name, sizeof name, "%smax_errors", set->png_prefix);
@@ -499,8 +528,13 @@ static hn_status pages_scores(pager *p, const hn_report_set *set)
 
 static hn_status page_iso(pager *p, const hn_report_set *set)
 {
+    /* the channels of the corridor pages (T1's own rate 1 trivially: it is the input) */
     const hn_case_result *r0 = &set->cases[0].result;
-    int nch = r0->nchan < HN_AXES_MAX_CATEGORIES ? r0->nchan : HN_AXES_MAX_CATEGORIES;
+    const char *pick[HN_AXES_MAX_CATEGORIES];
+    int nch = 0;
+    for (int c = 0; c < r0->nchan && nch < HN_AXES_MAX_CATEGORIES; c++)
+        if (hn_report_wants_channel(set, r0->channel[c]))
+            pick[nch++] = r0->channel[c];
     if (nch < 1)
         return HN_OK;
     char chl[HN_AXES_MAX_CATEGORIES][128], cl[HN_REPORT_MAX_CASES][32];
@@ -509,14 +543,13 @@ static hn_status page_iso(pager *p, const hn_report_set *set)
     if (!score)
         return hn_error(HN_ERR_NOMEM, "out of memory");
     for (int j = 0; j < nch; j++) {
-        char unit[32];
-        hn_report_channel_label(r0->channel[j], chl[j], sizeof chl[j], unit, sizeof unit);
+        hn_report_channel_short(pick[j], chl[j], sizeof chl[j]);
         channels[j] = chl[j];
         for (int k = 0; k < set->ncase; k++) {
             const hn_case_result *r = &set->cases[k].result;
             score[j * set->ncase + k] = NAN;
             for (int c = 0; c < r->nchan; c++)
-                if (!strcmp(r->channel[c], r0->channel[j]))
+                if (!strcmp(r->channel[c], pick[j]))
                     score[j * set->ncase + k] = r->iso[c].R;
         }
     }

@@ -76,6 +76,10 @@ typedef struct hn_report {
  * stay; DIR/index.txt, the page list, is written only on success). */
 hn_status hn_report_write(const hn_report *r, int *npages);
 
+/* A short name for category axes: "head_rel_t1_deg" -> "head rel. T1 (°)",
+ * "c2c3_deg" -> "C2–C3 (°)". */
+void hn_report_channel_short(const char *channel, char *out, size_t len);
+
 /* 1 if set's corridor pages include channel (see hn_report_set.channels). */
 int hn_report_wants_channel(const hn_report_set *set, const char *channel);
 
