@@ -332,15 +332,12 @@ int hn_cli_report(int argc, char **argv)
            motion[2] = {0, 0};
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
-        int r = hn_run_options_parse(&J->o, CMD, argc, argv, &i);
+        int r = hn_run_args(&J->o, CMD, argc, argv, &i, usage);
         if (r < 0)
-            return 2;
+            return r == HN_ARGS_HELP ? 0 : 2;
         if (r > 0)
             continue;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return 0;
-        } else if (!strcmp(a, "--all")) {
+        if (!strcmp(a, "--all")) {
             J->ncase = 0;
         } else if (!strcmp(a, "--no-sensitivity")) {
             no_sens = 1;

@@ -31,15 +31,12 @@ int hn_cli_simulate(int argc, char **argv)
     hn_run_options_default(&o);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v;
-        int r = hn_run_options_parse(&o, "simulate", argc, argv, &i);
+        int r = hn_run_args(&o, "simulate", argc, argv, &i, usage);
         if (r < 0)
-            return 2;
+            return r == HN_ARGS_HELP ? 0 : 2;
         if (r > 0)
             continue;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            usage(stdout);
-            return 0;
-        } else if (!strcmp(a, "--case")) {
+        if (!strcmp(a, "--case")) {
             if (!(v = hn_arg_value("simulate", argc, argv, &i)) ||
                 !hn_arg_int("simulate", a, v, &case_number))
                 return 2;

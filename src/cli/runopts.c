@@ -56,6 +56,17 @@ int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **ar
     return 1;
 }
 
+int hn_run_args(hn_run_options *o, const char *cmd, int argc, char **argv, int *i,
+                void (*usage)(FILE *fp))
+{
+    if (!strcmp(argv[*i], "--help") || !strcmp(argv[*i], "-h")) {
+        usage(stdout);
+        return HN_ARGS_HELP;
+    }
+    int r = hn_run_options_parse(o, cmd, argc, argv, i);
+    return r < 0 ? HN_ARGS_BAD : r;
+}
+
 /* Load case (the option's or the model's default) and input (the option's
  * or the load case's), read once and shared by every case run. */
 static int open_rest(hn_run_context *ctx, const char *cmd, const hn_run_options *o)

@@ -5,6 +5,8 @@
 
 #include "headneck.h"
 
+#include <stdio.h>
+
 typedef struct hn_run_options {
     const char *loadcase_path; /* NULL: the model's default load case */
     const char *input_path;    /* NULL: the load case's input */
@@ -30,6 +32,14 @@ void hn_run_options_default(hn_run_options *o);
 /* If argv[*i] is one of the shared options, parse it (advancing *i) and
  * return 1; return 0 if it is not one; -1 on a bad value (message printed). */
 int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **argv, int *i);
+/* The shared head of a run command's argument loop: the run options, and
+ * --help / -h (usage(stdout) printed). Returns 1 if argv[*i] was handled,
+ * 0 if it is the command's own, HN_ARGS_HELP after --help (exit 0) and
+ * HN_ARGS_BAD on a bad value (message printed; exit 2). */
+#define HN_ARGS_HELP (-2)
+#define HN_ARGS_BAD (-1)
+int hn_run_args(hn_run_options *o, const char *cmd, int argc, char **argv, int *i,
+                void (*usage)(FILE *fp));
 
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {
