@@ -502,6 +502,76 @@ static void test_pages_png(void **state)
     cairo_surface_destroy(im.s);
 }
 
+/* ---- the ESTIMATED (E) note on the result figures ------------------------- */
+static double est_t[NT], est_lo[NT], est_hi[NT], est_m[NT], est_e[NT];
+static const char *const BAR_SERIES[2] = {"ε<sub>T</sub>", "ε<sub>R</sub>"};
+static const double BAR_VALUES[10] = {0.42, 0.12, 0.37, 0.40, 0.19, 0.31, 0.52, 0.44, 0.28, 0.35};
+
+typedef struct estimated_figure {
+    const char *name;
+    hn_figure_fn fn;
+    void *data;
+    int *estimated; /* the flag inside data */
+} estimated_figure;
+
+/* Each result figure drawn with estimated = 1 and 0: the amber note under
+ * the title appears only with the flag, and it pushes the panel down. */
+static void test_estimated_note_png(void **state)
+{
+    (void)state;
+    for (int i = 0; i < NT; i++) {
+        est_t[i] = i;
+        est_lo[i] = -10.0 + 0.1 * i;
+        est_hi[i] = 10.0 + 0.1 * i;
+        est_m[i] = 0.13 * i;
+        est_e[i] = est_m[i] - fmin(fmax(est_m[i], est_lo[i]), est_hi[i]);
+    }
+    hn_fig_corridor_data cor = {
+        .time_ms = est_t, .lo = est_lo, .hi = est_hi, .model = est_m, .error = est_e, .n = NT,
+        .channel = "Head angle rel. T1", .unit = "°", .case_label = "case 3", .footer = FOOTER,
+        .synthetic = 1, .axes_out = drawn,
+    };
+    hn_fig_bars_data bars = {
+        .title = "Corridor errors per case", .y_label = "error per unit time", .ngroups = 5,
+        .nseries = 2, .group_label = CASES, .series_label = BAR_SERIES, .value = BAR_VALUES,
+        .best_group = 2, .footer = FOOTER, .synthetic = 1, .axes_out = drawn,
+    };
+    hn_fig_iso_data iso = iso_data();
+    hn_fig_max_errors_data me = max_errors_data();
+    hn_fig_scores_data sc = scores_data();
+    estimated_figure figs[] = {
+        {"corridor", hn_fig_corridor_fn, &cor, &cor.estimated},
+        {"bars", hn_fig_bars_fn, &bars, &bars.estimated},
+        {"iso", hn_fig_iso_fn, &iso, &iso.estimated},
+        {"max_errors", hn_fig_max_errors_fn, &me, &me.estimated},
+        {"eps", hn_fig_eps_fn, &sc, &sc.estimated},
+        {"norm_scores", hn_fig_norm_scores_fn, &sc, &sc.estimated},
+    };
+    for (size_t f = 0; f < sizeof figs / sizeof figs[0]; f++) {
+        double py[2];
+        int amber[2];
+        for (int est = 1; est >= 0; est--) {
+            char name[64];
+            snprintf(name, sizeof name, "estimated_%s_%d.png", figs[f].name, est);
+            *figs[f].estimated = est;
+            memset(drawn, 0, sizeof drawn);
+            image im = render(name, 8.0, 5.0, figs[f].fn, figs[f].data);
+            amber[est] = count_color(&im, 0, 0, im.w / im.px_per_pt, 60, HN_COLOR_ESTIMATE);
+            if (estimate_note_shown(&im) != est)
+                fail_msg("%s, estimated = %d: the note is %s (%d amber pixels)", figs[f].name,
+                         est, est ? "missing" : "shown", amber[est]);
+            assert_true(synthetic_marker_shown(&im)); /* the other marker stays */
+            assert_true(drawn[0].laid_out);
+            py[est] = drawn[0].py;
+            cairo_surface_destroy(im.s);
+        }
+        print_message("  %-11s amber pixels: %d with the note, %d without; panel top %.1f vs "
+                      "%.1f pt\n", figs[f].name, amber[1], amber[0], py[1], py[0]);
+        assert_int_equal(amber[0], 0);
+        assert_true(py[1] > py[0] + HN_FONT_LEGEND); /* the note's line(s) come first */
+    }
+}
+
 /* ---- every figure in one PDF ---------------------------------------------- */
 static void test_pdf_all_figures(void **state)
 {
@@ -622,6 +692,7 @@ int main(void)
         cmocka_unit_test(test_iso_png),
         cmocka_unit_test(test_bar_wrappers_png),
         cmocka_unit_test(test_pages_png),
+        cmocka_unit_test(test_estimated_note_png),
         cmocka_unit_test(test_pdf_all_figures),
     };
     return cmocka_run_group_tests(tests, setup, teardown);

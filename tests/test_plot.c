@@ -230,6 +230,136 @@ static void test_axes_thin_ticks(void **state)
     cairo_surface_destroy(s);
 }
 
+/* ---- sub- and superscripts ------------------------------------------------ */
+/* "T" on the left half, "<sub>T</sub>" on the right half, same font. */
+#define SCRIPT_W_IN 1.5
+#define SCRIPT_H_IN 1.0
+static const hn_font SCRIPT_FONT = {24.0, 0};
+
+static hn_status script_figure(cairo_t *cr, double w, double h, void *user_data)
+{
+    (void)user_data;
+    hn_text_draw(cr, "T", SCRIPT_FONT, HN_COLOR_TEXT, w / 4, h / 2, HN_ANCHOR_CENTER, 0.0);
+    hn_text_draw(cr, "<sub>T</sub>", SCRIPT_FONT, HN_COLOR_TEXT, 3 * w / 4, h / 2,
+                 HN_ANCHOR_CENTER, 0.0);
+    return HN_OK;
+}
+
+/* Dark pixels (ink) in the columns [x0, x1) px, and their rows' extent. */
+static int ink(const image *im, int x0, int x1, int *rows)
+{
+    int n = 0, top = im->h, bottom = -1;
+    for (int y = 0; y < im->h; y++)
+        for (int x = x0; x < x1; x++) {
+            uint32_t v = *(const uint32_t *)(im->data + (size_t)y * im->stride + 4 * (size_t)x);
+            int r = (v >> 16) & 255, g = (v >> 8) & 255, b = v & 255;
+            if (r + g + b < 3 * 128) {
+                n++;
+                top = y < top ? y : top;
+                bottom = y > bottom ? y : bottom;
+            }
+        }
+    *rows = bottom >= top ? bottom - top + 1 : 0;
+    return n;
+}
+
+/* Pango 1.50 drew its own <sub> larger than the text under the scaled
+ * matrix of a PNG; plot.c rewrites it into a 70 % span. The subscript's
+ * ink must be about 0.7² of the plain letter's, and its box narrower. */
+static void test_subscript_smaller_in_png(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "subscript.png");
+    const double dpi = 300.0;
+    assert_int_equal(hn_png_render(p, SCRIPT_W_IN, SCRIPT_H_IN, dpi, script_figure, NULL), HN_OK);
+    image im = hn_test_image_load(p, dpi);
+    assert_int_equal(im.w, 450);
+    assert_int_equal(im.h, 300);
+    int rows_plain, rows_sub;
+    int plain = ink(&im, 0, im.w / 2, &rows_plain), sub = ink(&im, im.w / 2, im.w, &rows_sub);
+    double ratio = (double)sub / plain, hratio = (double)rows_sub / rows_plain;
+    print_message("  ink: T %d px (%d rows), <sub>T</sub> %d px (%d rows): ratio %.3f, "
+                  "height ratio %.3f\n", plain, rows_plain, sub, rows_sub, ratio, hratio);
+    /* a 24 pt T at 300 dpi is about 70 px tall: the letter was drawn */
+    assert_true(rows_plain > 50 && rows_plain < 100);
+    assert_true(sub > 0);
+    assert_true(ratio < 0.7);
+    assert_true(hratio < 0.8);
+    cairo_surface_destroy(im.s);
+
+    /* measured boxes agree: the subscript's is narrower (70 %) */
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 10, 10);
+    cairo_t *cr = cairo_create(s);
+    double wt, ht, ws, hs;
+    hn_text_size(cr, "T", SCRIPT_FONT, &wt, &ht);
+    hn_text_size(cr, "<sub>T</sub>", SCRIPT_FONT, &ws, &hs);
+    print_message("  widths: T %.2f pt, <sub>T</sub> %.2f pt (%.3f)\n", wt, ws, ws / wt);
+    assert_true(ws < 0.8 * wt);
+    assert_near(ws / wt, 0.7, 0.05);
+    /* and the same under a scaled matrix, as in a PNG */
+    cairo_scale(cr, dpi / 72.0, dpi / 72.0);
+    double wt2, ht2, ws2, hs2;
+    hn_text_size(cr, "T", SCRIPT_FONT, &wt2, &ht2);
+    hn_text_size(cr, "<sub>T</sub>", SCRIPT_FONT, &ws2, &hs2);
+    assert_near(wt2, wt, 0.05 * wt);
+    assert_near(ws2, ws, 0.05 * ws);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+}
+
+/* ---- footer --------------------------------------------------------------- */
+static const char *LONG_FOOTER =
+    "model female35 (/work/models/female35.yaml) · case 3 · load case jari_synthetic "
+    "(/work/models/loadcases/jari_synthetic.yaml) · input /work/models/inputs/"
+    "jari_synthetic_t1.csv [SYNTHETIC] · corridors /work/models/corridors/"
+    "jari_synthetic_corridors.csv [SYNTHETIC] · headneck 0.1.0 · page 12 of 20";
+
+typedef struct footer_probe {
+    const char *footer;
+    double footer_h, one_line_h, y0, y1;
+} footer_probe;
+
+static hn_status footer_figure(cairo_t *cr, double w, double h, void *user_data)
+{
+    footer_probe *f = user_data;
+    f->one_line_h = hn_footer_height(cr);
+    f->footer_h = hn_footer_draw(cr, f->footer, w, h);
+    hn_figure_frame(cr, w, h, "Title", f->footer, 0, &f->y0, &f->y1);
+    return HN_OK;
+}
+
+/* A footer wraps to a second line (not cut to one): it takes more height,
+ * and the frame leaves the panels less. */
+static void test_footer_wraps(void **state)
+{
+    (void)state;
+    assert_true(strlen(LONG_FOOTER) > 280 && strlen(LONG_FOOTER) < 330);
+    footer_probe lng = {.footer = LONG_FOOTER}, shrt = {.footer = "model female35 · case 3"};
+    char p[512];
+    path_of(p, sizeof p, "footer_long.png");
+    assert_int_equal(hn_png_render(p, 8.0, 4.0, 100.0, footer_figure, &lng), HN_OK);
+    path_of(p, sizeof p, "footer_short.png");
+    assert_int_equal(hn_png_render(p, 8.0, 4.0, 100.0, footer_figure, &shrt), HN_OK);
+    print_message("  footer: one line %.2f pt, short %.2f pt, long %.2f pt; panel bottom "
+                  "%.2f vs %.2f pt\n", shrt.one_line_h, shrt.footer_h, lng.footer_h, shrt.y1,
+                  lng.y1);
+    assert_near(shrt.footer_h, shrt.one_line_h, 1e-9);
+    assert_true(lng.footer_h > lng.one_line_h + 0.8 * HN_FONT_FOOTER); /* a second line */
+    assert_true(lng.footer_h < lng.one_line_h + 2.5 * HN_FONT_FOOTER); /* not a third */
+    assert_near(shrt.y0, lng.y0, 1e-9);                                /* same top */
+    assert_near(shrt.y1 - lng.y1, lng.footer_h - shrt.footer_h, 1e-9); /* less below */
+    assert_true(lng.y1 < shrt.y1);
+
+    /* three times as long: still two lines (the rest ellipsized) */
+    char huge[1200];
+    snprintf(huge, sizeof huge, "%s · %s · %s", LONG_FOOTER, LONG_FOOTER, LONG_FOOTER);
+    footer_probe hg = {.footer = huge};
+    path_of(p, sizeof p, "footer_huge.png");
+    assert_int_equal(hn_png_render(p, 8.0, 4.0, 100.0, footer_figure, &hg), HN_OK);
+    assert_near(hg.footer_h, lng.footer_h, 1e-9);
+}
+
 /* ---- PDF ------------------------------------------------------------------ */
 static const char *const cases[5] = {"case 1", "case 2", "case 3", "case 4", "case 5"};
 static const char *const metrics[2] = {"ε<sub>T</sub> (mm/ms)", "ε<sub>R</sub> (°/ms)"};
@@ -463,6 +593,8 @@ int main(void)
         cmocka_unit_test(test_corridor_png_pixels),
         cmocka_unit_test(test_png_size_follows_dpi),
         cmocka_unit_test(test_text_markup_measured),
+        cmocka_unit_test(test_subscript_smaller_in_png),
+        cmocka_unit_test(test_footer_wraps),
         cmocka_unit_test(test_axes_thin_ticks),
         cmocka_unit_test(test_pdf_three_pages),
         cmocka_unit_test(test_unwritable_path),
