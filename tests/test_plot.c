@@ -188,6 +188,41 @@ static void test_text_markup_measured(void **state)
     cairo_surface_destroy(s);
 }
 
+/* Category labels too long for their slot wrap onto more lines, and the
+ * plot gives up exactly the height they take; short ones stay on one line. */
+static void test_category_labels_wrap(void **state)
+{
+    (void)state;
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 10, 10);
+    cairo_t *cr = cairo_create(s);
+    static const char *const shortl[3] = {"a", "b", "c"};
+    static const char *const longl[3] = {"Head retraction rel. T1 (x)", "C5–C6 segmental angle",
+                                         "b"};
+    const double v[2] = {0.0, 1.0};
+    hn_axes a, b;
+    hn_axes_init(&a, 0, 0, 240, 200);
+    hn_axes_init(&b, 0, 0, 240, 200);
+    hn_axes_set_categories(&a, shortl, 3);
+    hn_axes_set_categories(&b, longl, 3);
+    hn_axes_include_y(&a, v, 2);
+    hn_axes_include_y(&b, v, 2);
+    assert_int_equal(hn_axes_layout(&a, cr), HN_OK);
+    assert_int_equal(hn_axes_layout(&b, cr), HN_OK);
+    double tw, th;
+    hn_text_size(cr, "0", (hn_font){HN_FONT_TICK, 0}, &tw, &th);
+    assert_near(a.cat_label_h, th, 1e-9); /* one line */
+    /* ~75 pt slots: "Head retraction rel. T1 (x)" needs at least two lines */
+    double lw, lh;
+    hn_text_size(cr, longl[0], (hn_font){HN_FONT_TICK, 0}, &lw, &lh);
+    assert_true(lw > b.cat_wrap_w);
+    assert_true(b.cat_wrap_w > 0 && b.cat_wrap_w <= b.pw / 3);
+    assert_true(b.cat_label_h >= 2 * th - 0.5);
+    assert_true(b.cat_label_h <= ceil(lw / b.cat_wrap_w + 1) * th + 0.5);
+    assert_near(a.ph - b.ph, b.cat_label_h - th, 1e-9);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+}
+
 /* Narrow panels thin their x ticks until the labels fit between them. */
 static void test_axes_thin_ticks(void **state)
 {
@@ -595,6 +630,7 @@ int main(void)
         cmocka_unit_test(test_text_markup_measured),
         cmocka_unit_test(test_subscript_smaller_in_png),
         cmocka_unit_test(test_footer_wraps),
+        cmocka_unit_test(test_category_labels_wrap),
         cmocka_unit_test(test_axes_thin_ticks),
         cmocka_unit_test(test_pdf_three_pages),
         cmocka_unit_test(test_unwritable_path),
