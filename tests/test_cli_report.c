@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char out[64 * 1024];
 
 #define DPI 40
@@ -443,20 +443,6 @@ static void test_bad_calls(void **state)
     (void)o;
 }
 
-static int setup(void **state)
-{
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
-    return 0;
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -466,5 +452,5 @@ int main(void)
         cmocka_unit_test(test_failed_run_leaves_no_pdf),
         cmocka_unit_test(test_bad_calls),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

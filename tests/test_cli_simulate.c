@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char out[64 * 1024];
 
 static const char *HEADER_START =
@@ -135,20 +135,6 @@ static void test_bad_calls(void **state)
     assert_non_null(strstr(out, "/nonexistent-dir/x.csv"));
 }
 
-static int setup(void **state)
-{
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
-    return 0;
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -156,5 +142,5 @@ int main(void)
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

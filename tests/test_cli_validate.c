@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char out[64 * 1024];
 static char corr[512];
 
@@ -76,8 +76,7 @@ static void test_validate_bad_calls(void **state)
 
 static int setup(void **state)
 {
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
+    hn_test_dir_setup(state);
     snprintf(corr, sizeof corr, "%s/corr.csv", dir);
     /* form (a): lo/hi series; constant bands away from zero (so mean |mu| > 0) */
     FILE *fp = fopen(corr, "w");
@@ -90,18 +89,11 @@ static int setup(void **state)
     return 0;
 }
 
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
-    return 0;
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_validate_two_cases),
         cmocka_unit_test(test_validate_bad_calls),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, hn_test_dir_teardown);
 }

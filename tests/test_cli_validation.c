@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char out[8192];
 
 static void path_of(char *p, size_t n, const char *name) { snprintf(p, n, "%s/%s", dir, name); }
@@ -171,15 +171,12 @@ static void test_digitised(void **state)
     assert_false(hn_test_exists(res2));
 }
 
-static int setup(void **state) { (void)state; hn_test_mkdtemp(dir, sizeof dir); return 0; }
-static int teardown(void **state) { (void)state; hn_test_rmdir(dir); return 0; }
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test_setup_teardown(test_filter, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_score, setup, teardown),
-        cmocka_unit_test_setup_teardown(test_digitised, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_filter, hn_test_dir_setup, hn_test_dir_teardown),
+        cmocka_unit_test_setup_teardown(test_score, hn_test_dir_setup, hn_test_dir_teardown),
+        cmocka_unit_test_setup_teardown(test_digitised, hn_test_dir_setup, hn_test_dir_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -16,7 +16,7 @@ static const char *stemper_path(void)
 }
 #define STEMPER stemper_path()
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 
 static void path_of(char *p, size_t n, const char *name) { snprintf(p, n, "%s/%s", dir, name); }
 
@@ -179,9 +179,6 @@ static void test_missing_channel_and_late_start(void **state)
     hn_corridor_set_free(&s);
 }
 
-static int setup(void **state) { (void)state; hn_test_mkdtemp(dir, sizeof dir); return 0; }
-static int teardown(void **state) { (void)state; hn_test_rmdir(dir); return 0; }
-
 /* The word "synthetic" in any case marks generated data; nothing else does. */
 static void test_synthetic_word(void **state)
 {
@@ -211,5 +208,5 @@ int main(void)
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_missing_channel_and_late_start),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 
 static void path_of(char *p, size_t n, const char *name) { snprintf(p, n, "%s/%s", dir, name); }
 
@@ -82,20 +82,6 @@ static void test_writer_is_atomic(void **state)
     assert_non_null(strstr(hn_last_error(), "/nonexistent-dir/x.csv"));
 }
 
-static int setup(void **state)
-{
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
-    return 0;
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -104,5 +90,5 @@ int main(void)
         cmocka_unit_test(test_rejects_nonincreasing_time),
         cmocka_unit_test(test_writer_is_atomic),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -12,7 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char rest_input[512]; /* T1 at rest for 3 s */
 
 /* One body hanging from a pin at T1's origin: CG at distance L below it. */
@@ -234,18 +234,10 @@ static void test_neck_energy_conserved(void **state)
 
 static int setup(void **state)
 {
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
+    hn_test_dir_setup(state);
     snprintf(rest_input, sizeof rest_input, "%s/rest.csv", dir);
     hn_test_write(rest_input, "# T1 at rest\ntime_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2\n"
                               "0,0,0,0,0\n3000,0,0,0,0\n");
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
     return 0;
 }
 
@@ -257,5 +249,5 @@ int main(void)
         cmocka_unit_test(test_linear_spring_damper_decay),
         cmocka_unit_test(test_neck_energy_conserved),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, hn_test_dir_teardown);
 }

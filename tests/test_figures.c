@@ -22,7 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static hn_model *model;
 static hn_input *input;
 static hn_sim *sim3, *sim4;
@@ -655,8 +655,7 @@ static void test_pdf_all_figures(void **state)
 
 static int setup(void **state)
 {
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
+    hn_test_dir_setup(state);
     if (hn_model_load("models/female35.yaml", &model) ||
         hn_input_load("models/inputs/jari_synthetic_t1.csv", &input)) {
         print_error("%s\n", hn_last_error());
@@ -677,7 +676,7 @@ static int teardown(void **state)
     hn_sim_free(sim4);
     hn_input_free(input);
     hn_model_free(model);
-    hn_test_rmdir(dir);
+    hn_test_dir_teardown(state);
     return 0;
 }
 

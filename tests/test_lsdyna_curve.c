@@ -16,7 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char out[64 * 1024];
 
 static const char *KEY = "models/stemper2004/t1_pulse.key";
@@ -281,20 +281,6 @@ static void test_stemper_loadcase_runs(void **state)
     hn_loadcase_free(lc);
 }
 
-static int setup(void **state)
-{
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
-    return 0;
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -306,5 +292,5 @@ int main(void)
         cmocka_unit_test(test_cli_errors),
         cmocka_unit_test(test_stemper_loadcase_runs),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -11,7 +11,7 @@
 #define FEMALE35 HN_SOURCE_DIR "/models/female35.yaml"
 #define JARI HN_SOURCE_DIR "/models/loadcases/jari_synthetic.yaml"
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char *female35_text; /* the real model file: the base of every bad variant */
 
 static char *slurp(const char *path)
@@ -35,8 +35,7 @@ static char *slurp(const char *path)
 
 static int setup(void **state)
 {
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
+    hn_test_dir_setup(state);
     female35_text = slurp(FEMALE35);
     return female35_text ? 0 : -1;
 }
@@ -44,7 +43,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
-    hn_test_rmdir(dir);
+    hn_test_dir_teardown(state);
     free(female35_text);
     return 0;
 }

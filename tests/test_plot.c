@@ -15,7 +15,7 @@
 #include <string.h>
 
 #define N 251 /* 0..250 ms at 1 ms */
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 
 static void path_of(char *p, size_t n, const char *name)
 {
@@ -608,20 +608,6 @@ static void test_sample_figures(void **state)
     assert_int_equal(hn_png_render(p, 6.0, 3.0, 100.0, table_page, NULL), HN_OK);
 }
 
-static int setup(void **state)
-{
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    hn_test_rmdir(dir);
-    return 0;
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -637,5 +623,5 @@ int main(void)
         cmocka_unit_test(test_failure_leaves_nothing),
         cmocka_unit_test(test_sample_figures),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

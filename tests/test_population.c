@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 static char out[64 * 1024];
 static hn_model *model;
 
@@ -257,8 +257,7 @@ static void test_cli(void **state)
 
 static int setup(void **state)
 {
-    (void)state;
-    hn_test_mkdtemp(dir, sizeof dir);
+    hn_test_dir_setup(state);
     return hn_model_load("models/female35.yaml", &model) == HN_OK ? 0 : -1;
 }
 
@@ -266,7 +265,7 @@ static int teardown(void **state)
 {
     (void)state;
     hn_model_free(model);
-    hn_test_rmdir(dir);
+    hn_test_dir_teardown(state);
     return 0;
 }
 

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char dir[256];
+static char *const dir = hn_test_dir; /* testutil.h */
 
 static void test_reproduces_cubic(void **state)
 {
@@ -126,9 +126,6 @@ static void test_bad_digitised_files(void **state)
     expect_bad("samex.csv", "1,1\n1,2\n", "share one x");
 }
 
-static int setup(void **state) { (void)state; hn_test_mkdtemp(dir, sizeof dir); return 0; }
-static int teardown(void **state) { (void)state; hn_test_rmdir(dir); return 0; }
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -137,5 +134,5 @@ int main(void)
         cmocka_unit_test(test_digitised_quintic_second_derivative),
         cmocka_unit_test(test_bad_digitised_files),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

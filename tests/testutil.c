@@ -81,3 +81,19 @@ int hn_test_dir_count(const char *dir)
     closedir(d);
     return n;
 }
+
+char hn_test_dir[256];
+
+int hn_test_dir_setup(void **state)
+{
+    (void)state;
+    hn_test_mkdtemp(hn_test_dir, sizeof hn_test_dir);
+    return 0;
+}
+
+int hn_test_dir_teardown(void **state)
+{
+    (void)state;
+    hn_test_rmdir(hn_test_dir);
+    return 0;
+}

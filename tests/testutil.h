@@ -17,6 +17,11 @@ void hn_test_mkdtemp(char *dir, size_t len);
 void hn_test_rmdir(const char *dir);
 /* Write text to a file; fails the test on error. */
 void hn_test_write(const char *path, const char *text);
+/* The scratch folder of a test program: made by hn_test_dir_setup and
+ * removed by hn_test_dir_teardown, the cmocka fixtures (group or per test). */
+extern char hn_test_dir[256];
+int hn_test_dir_setup(void **state);
+int hn_test_dir_teardown(void **state);
 /* 1 if the path exists. */
 int hn_test_exists(const char *path);
 /* Number of entries in a directory (0 if none or missing). */
