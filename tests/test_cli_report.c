@@ -35,16 +35,6 @@ static char *slurp(const char *path)
     return buf;
 }
 
-static int pdf_pages(const char *pdf)
-{
-    char o[8192];
-    if (hn_test_run(o, sizeof o, "pdfinfo '%s'", pdf) != 0)
-        fail_msg("pdfinfo %s: %s", pdf, o);
-    const char *p = strstr(o, "Pages:");
-    assert_non_null(p);
-    return atoi(p + 6);
-}
-
 /* The pages' text (pdftotext), whitespace runs collapsed to one blank. */
 static char **pdf_page_texts(const char *pdf, int *n)
 {
@@ -145,7 +135,7 @@ static void test_report_in_process(void **state)
     assert_non_null(strstr(out, "(54 pages)"));
 
     /* the PDF: page count, and poppler renders every page */
-    assert_int_equal(pdf_pages(pdf), FULL_PAGES);
+    assert_int_equal(hn_test_pdf_pages(pdf), FULL_PAGES);
     char prefix[600], o[4096];
     snprintf(prefix, sizeof prefix, "%s/render/p", dir);
     hn_test_run(o, sizeof o, "mkdir -p '%s/render'", dir);
@@ -261,8 +251,8 @@ static void test_report_from_validate(void **state)
         fail_msg("report: exit %d: %s", rc, out);
     /* 4 + input 1 + 2 × 13 corridor pages + 3 score charts + ISO + motion
      * (cases 3 and 5: the first two, as case 4 is not in) + 2 injury = 38 */
-    assert_int_equal(pdf_pages(pdf_a), 38);
-    assert_int_equal(pdf_pages(pdf_b), 38);
+    assert_int_equal(hn_test_pdf_pages(pdf_a), 38);
+    assert_int_equal(hn_test_pdf_pages(pdf_b), 38);
     int na, nb;
     char **a = pdf_page_texts(pdf_a, &na), **b = pdf_page_texts(pdf_b, &nb);
     assert_int_equal(na, nb);

@@ -608,11 +608,7 @@ static void test_pdf_all_figures(void **state)
     if (hn_pdf_end(pdf) != HN_OK)
         fail_msg("end: %s", hn_last_error());
 
-    assert_int_equal(hn_test_run(out, sizeof out, "pdfinfo '%s'", p), 0);
-    int n = 0;
-    assert_non_null(strstr(out, "Pages:"));
-    assert_int_equal(sscanf(strstr(out, "Pages:"), "Pages: %d", &n), 1);
-    assert_int_equal(n, npages);
+    assert_int_equal(hn_test_pdf_pages(p), npages);
     char prefix[600];
     snprintf(prefix, sizeof prefix, "%s/allpage", dir);
     assert_int_equal(hn_test_run(out, sizeof out, "pdftoppm -png -r 20 '%s' '%s'", p, prefix), 0);

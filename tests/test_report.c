@@ -214,18 +214,6 @@ static const char *const EXPECTED_NAMES[EXPECTED_PAGES] = {
     "case3_injury",
 };
 
-static int pdf_pages(const char *pdf)
-{
-    char out[8192];
-    if (hn_test_run(out, sizeof out, "pdfinfo '%s'", pdf) != 0)
-        fail_msg("pdfinfo %s: %s", pdf, out);
-    const char *p = strstr(out, "Pages:");
-    assert_non_null(p);
-    int n = -1;
-    assert_int_equal(sscanf(p, "Pages: %d", &n), 1);
-    return n;
-}
-
 /* pdftotext of one page, whitespace runs made single spaces. */
 static void page_text(const char *pdf, int page, char *out, size_t len)
 {
@@ -262,7 +250,7 @@ static void test_report_write(void **state)
     assert_int_equal(npages, EXPECTED_PAGES);
     assert_true(hn_test_exists(pdf));
     assert_false(hn_test_exists(tmp));
-    assert_int_equal(pdf_pages(pdf), EXPECTED_PAGES);
+    assert_int_equal(hn_test_pdf_pages(pdf), EXPECTED_PAGES);
 
     /* the footers number the pages against the same plan */
     char text[16384], want[64];
@@ -328,13 +316,13 @@ static void test_report_write(void **state)
     if (hn_report_write(&r, &npages) != HN_OK)
         fail_msg("report: %s", hn_last_error());
     assert_int_equal(npages, EXPECTED_PAGES + 1);
-    assert_int_equal(pdf_pages(pdf), EXPECTED_PAGES + 1);
+    assert_int_equal(hn_test_pdf_pages(pdf), EXPECTED_PAGES + 1);
     assert_true(hn_test_exists(t1));
     /* a list of one channel: 4 corridor pages fewer than the default */
     set3.channels = "head_rel_t1_deg";
     assert_int_equal(hn_report_write(&r, &npages), HN_OK);
     assert_int_equal(npages, EXPECTED_PAGES - 4);
-    assert_int_equal(pdf_pages(pdf), EXPECTED_PAGES - 4);
+    assert_int_equal(hn_test_pdf_pages(pdf), EXPECTED_PAGES - 4);
 }
 
 /* No PDF, no temporary file, no page list in png_dir (if given). */

@@ -97,3 +97,15 @@ int hn_test_dir_teardown(void **state)
     hn_test_rmdir(hn_test_dir);
     return 0;
 }
+
+int hn_test_pdf_pages(const char *pdf)
+{
+    char out[8192];
+    if (hn_test_run(out, sizeof out, "pdfinfo '%s'", pdf) != 0)
+        fail_msg("pdfinfo %s: %s", pdf, out);
+    const char *p = strstr(out, "Pages:");
+    int n = -1;
+    if (!p || sscanf(p, "Pages: %d", &n) != 1)
+        fail_msg("pdfinfo %s: no page count in:\n%s", pdf, out);
+    return n;
+}

@@ -22,6 +22,9 @@ void hn_test_write(const char *path, const char *text);
 extern char hn_test_dir[256];
 int hn_test_dir_setup(void **state);
 int hn_test_dir_teardown(void **state);
+/* The page count poppler's pdfinfo reports; fails the test if pdfinfo
+ * cannot read the file. */
+int hn_test_pdf_pages(const char *pdf);
 /* 1 if the path exists. */
 int hn_test_exists(const char *path);
 /* Number of entries in a directory (0 if none or missing). */
