@@ -19,6 +19,14 @@ const char HN_NOTE_MODEL_ESTIMATES[] =
     "damping levels, stiffness curve, ranges of motion and more; the title page lists every "
     "parameter with its tag).";
 
+int hn_fig_estimate_count(const hn_model *m)
+{
+    int n = 0;
+    for (int i = 0; i < m->nparam; i++)
+        n += m->params[i].tag == 'E';
+    return n;
+}
+
 #define NOTE_MARGIN 8.0
 
 void hn_fig_frame(cairo_t *cr, double w, double h, const char *title, const char *footer,

@@ -20,6 +20,9 @@ extern const hn_rgb HN_COLOR_GRADE[4];
  * report shows them"). */
 extern const char HN_NOTE_MODEL_ESTIMATES[];
 
+/* How many of the model file's numbers are tagged E (estimates). */
+int hn_fig_estimate_count(const hn_model *m);
+
 /* hn_figure_frame, and if estimate_note is not NULL a line under the title
  * that says the page shows estimated values (it always contains the word
  * "estimate"): "ESTIMATED (E): <note>". */

@@ -12,6 +12,7 @@
 #include "figures.h"
 #include "internal.h"
 #include "kinematics.h"
+#include "score.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -57,15 +58,10 @@ hn_status hn_motion_run_from_channels(const hn_model *m,
     return HN_OK;
 }
 
-static const double *sim_channel(void *user_data, const char *name)
-{
-    return hn_sim_channel(user_data, name);
-}
-
 hn_status hn_motion_run_from_sim(const hn_model *m, const hn_sim *sim, const char *label,
                                  hn_motion_run *out)
 {
-    return hn_motion_run_from_channels(m, sim_channel, (void *)sim, hn_sim_row_count(sim), label,
+    return hn_motion_run_from_channels(m, hn_channel_of_sim, (void *)sim, hn_sim_row_count(sim), label,
                                        out);
 }
 

@@ -64,9 +64,7 @@ hn_status hn_fig_title(cairo_t *cr, double width, double height, const hn_fig_ti
     char title[400], esc[300];
     hn_fig_escape(m->name, esc, sizeof esc, 0);
     snprintf(title, sizeof title, "headneck validation report · model %s", esc);
-    int nest = 0;
-    for (int i = 0; i < m->nparam; i++)
-        nest += m->params[i].tag == 'E';
+    int nest = hn_fig_estimate_count(m);
     char note[300];
     snprintf(note, sizeof note,
              "%d of the model's %d numbers are tagged E: literature estimates or placeholders "

@@ -55,65 +55,75 @@ void hn_report_channel_stem(const char *channel, char *out, size_t len)
     snprintf(out, len, "%.*s", (int)(end - channel), channel);
 }
 
+/* The channels with names of their own: long (titles) and short (category axes). */
+static const struct {
+    const char *stem, *label, *shortname;
+} KNOWN_CHANNELS[] = {
+    {"head_x", "Head CG x displacement", "head x"},
+    {"head_z", "Head CG z displacement", "head z"},
+    {"head_theta", "Head angle", "head angle"},
+    {"head_rel_t1", "Head angle rel. T1", "head rel. T1"},
+    {"head_x_rel_t1", "Head retraction rel. T1 (x)", "retraction"},
+    {"t1_x", "T1 x displacement", "T1 x"},
+    {"t1_z", "T1 z displacement", "T1 z"},
+    {"t1_theta", "T1 angle", "T1 angle"},
+};
+
+/* The stem's entry in KNOWN_CHANNELS, or -1. */
+static int known_channel(const char *stem)
+{
+    for (size_t k = 0; k < sizeof KNOWN_CHANNELS / sizeof KNOWN_CHANNELS[0]; k++)
+        if (!strcmp(stem, KNOWN_CHANNELS[k].stem))
+            return (int)k;
+    return -1;
+}
+
+/* A joint's name, "c2c3" -> "C2–C3", into out; 0 if stem is not a joint. */
+static int joint_name(const char *stem, char *out, size_t len)
+{
+    if (!strcmp(stem, "c7t1")) {
+        snprintf(out, len, "C7–T1");
+        return 1;
+    }
+    if (strlen(stem) == 4 && stem[0] == 'c' && stem[2] == 'c') {
+        snprintf(out, len, "C%c–C%c", stem[1], stem[3]);
+        return 1;
+    }
+    return 0;
+}
+
 void hn_report_channel_label(const char *channel, char *name, size_t name_len, char *unit,
                              size_t unit_len)
 {
-    static const struct {
-        const char *stem, *label;
-    } KNOWN[] = {
-        {"head_x", "Head CG x displacement"},     {"head_z", "Head CG z displacement"},
-        {"head_theta", "Head angle"},             {"head_rel_t1", "Head angle rel. T1"},
-        {"head_x_rel_t1", "Head retraction rel. T1 (x)"},
-        {"t1_x", "T1 x displacement"},            {"t1_z", "T1 z displacement"},
-        {"t1_theta", "T1 angle"},
-    };
     const char *u;
     unit_suffix(channel, &u);
     snprintf(unit, unit_len, "%s", u);
-    char stem[HN_NAME_LEN];
+    char stem[HN_NAME_LEN], joint[16];
     hn_report_channel_stem(channel, stem, sizeof stem);
-    for (size_t k = 0; k < sizeof KNOWN / sizeof KNOWN[0]; k++)
-        if (!strcmp(stem, KNOWN[k].stem)) {
-            snprintf(name, name_len, "%s", KNOWN[k].label);
-            return;
-        }
-    /* a joint "c2c3": "C2–C3 segmental angle" */
-    if (strlen(stem) == 4 && stem[0] == 'c' && stem[2] == 'c') {
-        snprintf(name, name_len, "C%c–C%c segmental angle", stem[1], stem[3]);
-        return;
-    }
-    if (!strcmp(stem, "c7t1")) {
-        snprintf(name, name_len, "C7–T1 segmental angle");
-        return;
-    }
-    hn_fig_escape(stem, name, name_len, 0);
+    int k = known_channel(stem);
+    if (k >= 0)
+        snprintf(name, name_len, "%s", KNOWN_CHANNELS[k].label);
+    else if (joint_name(stem, joint, sizeof joint))
+        snprintf(name, name_len, "%s segmental angle", joint);
+    else
+        hn_fig_escape(stem, name, name_len, 0);
 }
 
 void hn_report_channel_short(const char *channel, char *out, size_t len)
 {
-    static const struct {
-        const char *stem, *label;
-    } KNOWN[] = {
-        {"head_x", "head x"},         {"head_z", "head z"},   {"head_theta", "head angle"},
-        {"head_rel_t1", "head rel. T1"}, {"head_x_rel_t1", "retraction"}, {"t1_x", "T1 x"},
-        {"t1_z", "T1 z"},             {"t1_theta", "T1 angle"},
-    };
-    char stem[HN_NAME_LEN], name[128], unit[32];
+    char stem[HN_NAME_LEN], name[128];
+    const char *unit;
+    unit_suffix(channel, &unit);
     hn_report_channel_stem(channel, stem, sizeof stem);
-    hn_report_channel_label(channel, name, sizeof name, unit, sizeof unit);
-    const char *shortname = NULL;
-    for (size_t k = 0; k < sizeof KNOWN / sizeof KNOWN[0]; k++)
-        if (!strcmp(stem, KNOWN[k].stem))
-            shortname = KNOWN[k].label;
-    char *seg = strstr(name, " segmental angle");
-    if (!shortname && seg)
-        *seg = '\0', shortname = name; /* "C2–C3" */
-    if (!shortname)
-        shortname = name;
+    int k = known_channel(stem);
+    if (k >= 0)
+        snprintf(name, sizeof name, "%s", KNOWN_CHANNELS[k].shortname);
+    else if (!joint_name(stem, name, sizeof name))
+        hn_fig_escape(stem, name, sizeof name, 0);
     if (unit[0])
-        snprintf(out, len, "%s (%s)", shortname, unit);
+        snprintf(out, len, "%s (%s)", name, unit);
     else
-        snprintf(out, len, "%s", shortname);
+        snprintf(out, len, "%s", name);
 }
 
 /* ---- the page machinery ----------------------------------------------------- */
@@ -212,14 +222,6 @@ static const char *cases_text(const hn_report_set *set, char *buf, size_t len)
     for (int k = 0; k < set->ncase && o < len; k++)
         o += (size_t)snprintf(buf + o, len - o, "%s %d", k ? "," : "", set->cases[k].number);
     return buf;
-}
-
-static int model_has_estimates(const hn_model *m)
-{
-    for (int i = 0; i < m->nparam; i++)
-        if (m->params[i].tag == 'E')
-            return 1;
-    return 0;
 }
 
 static void fmt_value(char *out, size_t len, double v, const char *fmt)
@@ -793,7 +795,7 @@ hn_status hn_report_write(const hn_report *r, int *npages)
     pager p = {
         .r = r, .counting = 1, .w_in = HN_A4_LANDSCAPE_W_PT / 72.0,
         .h_in = HN_A4_LANDSCAPE_H_PT / 72.0, .dpi = r->png_dpi > 0 ? r->png_dpi : 150.0,
-        .estimated = model_has_estimates(r->model), .tty = isatty(fileno(stderr)),
+        .estimated = hn_fig_estimate_count(r->model) > 0, .tty = isatty(fileno(stderr)),
     };
     p.names = calloc(MAX_PAGES, sizeof *p.names);
     p.titles = calloc(MAX_PAGES, sizeof *p.titles);

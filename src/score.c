@@ -6,6 +6,18 @@
 #include <stdlib.h>
 #include <string.h>
 
+const double *hn_channel_of_sim(void *sim, const char *name)
+{
+    return hn_sim_channel(sim, name);
+}
+
+const double *hn_channel_of_table(void *table, const char *name)
+{
+    const hn_table *t = table;
+    int j = hn_table_find(t, name);
+    return j < 0 ? NULL : t->col[j];
+}
+
 static void note(hn_case_result *c, const char *what)
 {
     size_t len = strlen(c->note);

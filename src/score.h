@@ -19,6 +19,10 @@ extern "C" {
 /* A simulation's output channels by name (1 ms rows from t = 0), e.g.
  * hn_sim_channel or a CSV table; NULL if absent. */
 typedef const double *(*hn_channel_fn)(void *user_data, const char *name);
+/* The two sources of channels: a finished simulation (user_data: hn_sim *)
+ * and a CSV table (user_data: hn_table *, e.g. a simulation CSV read back). */
+const double *hn_channel_of_sim(void *sim, const char *name);
+const double *hn_channel_of_table(void *table, const char *name);
 
 typedef struct hn_case_result {
     double T_ms;                         /* evaluation interval [0, T] */

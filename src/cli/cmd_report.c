@@ -74,19 +74,7 @@ static void usage(FILE *fp)
             HN_REPORT_MAX_SCALES);
 }
 
-/* ---- channels of a CSV table or a simulation -------------------------------- */
-
-static const double *table_channel(void *ud, const char *name)
-{
-    const hn_table *t = ud;
-    int j = hn_table_find(t, name);
-    return j < 0 ? NULL : t->col[j];
-}
-
-static const double *sim_channel(void *ud, const char *name)
-{
-    return hn_sim_channel(ud, name);
-}
+/* ---- provenance of a CSV read back ------------------------------------------- */
 
 /* The value of a "# key: value" provenance line in a table's comments, or "". */
 static void provenance(const hn_table *t, const char *key, char *out, size_t len)
@@ -257,13 +245,13 @@ static int prepare_set(set_job *j, const hn_model *m)
         hn_report_case *c = &j->rc[k];
         c->number = j->cases[k];
         if (j->from) {
-            c->get = table_channel;
+            c->get = hn_channel_of_table;
             c->user_data = &j->tables[k];
             c->nrow = j->tables[k].nrow;
         } else {
             if (!(j->sims[k] = hn_run_case(&j->ctx, j->cases[k], &j->o, CMD)))
                 return 0;
-            c->get = sim_channel;
+            c->get = hn_channel_of_sim;
             c->user_data = j->sims[k];
             c->nrow = hn_sim_row_count(j->sims[k]);
         }
@@ -299,14 +287,6 @@ static int parse_list(const char *opt, const char *v, double *out, int max, int 
         return 0;
     }
     return 1;
-}
-
-static int has_case(const hn_model *m, int n)
-{
-    for (int i = 0; i < hn_model_case_count(m); i++)
-        if (hn_model_case_number(m, i) == n)
-            return 1;
-    return 0;
 }
 
 static int in_set(const set_job *j, int n)
@@ -475,7 +455,7 @@ int hn_cli_report(int argc, char **argv)
         for (int i = 0; i < hn_model_case_count(model) && J->ncase < HN_REPORT_MAX_CASES; i++)
             J->cases[J->ncase++] = hn_model_case_number(model, i);
     for (int k = 0; k < J->ncase; k++)
-        if (!has_case(model, J->cases[k])) {
+        if (!hn_model_find_case(model, J->cases[k])) {
             fprintf(stderr, "headneck " CMD ": --case %d: %s has no such case\n", J->cases[k],
                     model_path);
             goto done;
@@ -486,13 +466,13 @@ int hn_cli_report(int argc, char **argv)
         P->o.input_path = NULL; /* the passive load case's own input */
         P->cases[0] = passive_case;
         P->ncase = 1;
-        if (!has_case(model, passive_case)) {
+        if (!hn_model_find_case(model, passive_case)) {
             fprintf(stderr, "headneck " CMD ": --passive-case %d: %s has no such case\n",
                     passive_case, model_path);
             goto done;
         }
     }
-    if (!no_sens && !has_case(model, sens_case)) {
+    if (!no_sens && !hn_model_find_case(model, sens_case)) {
         fprintf(stderr, "headneck " CMD ": --sensitivity-case %d: %s has no such case\n", sens_case,
                 model_path);
         goto done;
@@ -511,7 +491,7 @@ int hn_cli_report(int argc, char **argv)
     if (!no_sens) {
         sens.case_number = sens_case;
         sens.nscale = nscale;
-        sens.get = sim_channel;
+        sens.get = hn_channel_of_sim;
         if (!J->o.quiet)
             fprintf(stderr, "report: stiffness sensitivity, case %d at %d scales\n", sens_case,
                     nscale);

@@ -20,13 +20,6 @@ static void score_usage(FILE *fp)
             "  the simulation and the corridors' common coverage.\n");
 }
 
-static const double *table_channel(void *ud, const char *name)
-{
-    const hn_table *t = ud;
-    int j = hn_table_find(t, name);
-    return j < 0 ? NULL : t->col[j];
-}
-
 
 int hn_cli_score(int argc, char **argv)
 {
@@ -82,7 +75,7 @@ int hn_cli_score(int argc, char **argv)
             goto done;
         }
     if (hn_corridor_set_load(corr, source, &cs) ||
-        hn_case_score(table_channel, &t, t.nrow, &cs, T, r)) {
+        hn_case_score(hn_channel_of_table, &t, t.nrow, &cs, T, r)) {
         fprintf(stderr, "headneck score: %s\n", hn_last_error());
         goto done;
     }

@@ -39,15 +39,6 @@ static void usage(FILE *fp)
             "  headneck validate models/female35.yaml --case 3 --loadcase models/loadcases/stemper2004_passive.yaml --out out/stemper\n");
 }
 
-typedef struct sim_channels {
-    const hn_sim *sim;
-} sim_channels;
-
-static const double *sim_channel(void *ud, const char *name)
-{
-    return hn_sim_channel(((sim_channels *)ud)->sim, name);
-}
-
 /* DIR/case<N>_errors.csv: time, and per scored channel model, lo, hi, e. */
 static hn_status write_errors(const char *path, const hn_sim *sim, const hn_corridor_set *cs,
                               const hn_case_result *r)
@@ -171,11 +162,10 @@ int hn_cli_validate(int argc, char **argv)
         if (!sim)
             goto done;
         char path[4200];
-        sim_channels sc = {sim};
         snprintf(path, sizeof path, "%s/case%d.csv", dir, cases[k]);
         hn_status st = hn_sim_write_csv(sim, path);
         if (st == HN_OK)
-            st = hn_case_score(sim_channel, &sc, hn_sim_row_count(sim), &cs, T_ms, &res[k]);
+            st = hn_case_score(hn_channel_of_sim, sim, hn_sim_row_count(sim), &cs, T_ms, &res[k]);
         snprintf(path, sizeof path, "%s/case%d_errors.csv", dir, cases[k]);
         if (st == HN_OK)
             st = write_errors(path, sim, &cs, &res[k]);
