@@ -2,8 +2,9 @@
  * bench_speed.c - what one 250 ms case costs, lever by lever (issue 12).
  *
  * For one case on the model's default load case (the bundled synthetic
- * input): a converged reference (CVODE at rtol 1e-11, checked against
- * Simbody's RungeKuttaMerson at accuracy 1e-10), then every configuration
+ * input): a converged reference (CVODE at rtol 1e-11 on Simbody's system,
+ * the model of record, checked against Simbody's RungeKuttaMerson at
+ * accuracy 1e-10, and the planar chain at the same tolerances), then every configuration
  * timed as the median of REPEATS runs in this process (the configurations
  * interleaved, so that a noisy machine slows them alike; model, load case
  * and input loaded once, before, and timed apart). Per line: wall time per
@@ -132,12 +133,13 @@ static double *copy_channel(const hn_sim *s, hn_channel_id id, size_t n)
 /* The converged reference, and how far RKM at a tight accuracy is from it. */
 static void reference(bench *b)
 {
-    config ref = {.name = "reference (CVODE rtol 1e-11, atol 1e-13)",
+    config ref = {.name = "reference (CVODE rtol 1e-11, atol 1e-13, Simbody's system)",
                   .integrator = HN_INTEGRATOR_CVODE,
                   .rtol = 1e-11,
                   .atol = 1e-13};
     hn_solver_production(&ref.solver);
-    ref.solver.settle_tolerance_factor = 1.0; /* the settling run as tight as the rest */
+    ref.solver.settle_tolerance_factor = 1.0;  /* the settling run as tight as the rest */
+    ref.solver.dynamics = HN_DYNAMICS_SIMBODY; /* the model of record */
     double w;
     hn_sim *s = run(b, &ref, &w, NULL);
     b->nrow = hn_sim_row_count(s);
@@ -159,8 +161,18 @@ static void reference(bench *b)
     counts(s, HN_INTEGRATOR_RKM, &steps, &rhs, &jacs);
     hn_sim_free(s);
     printf("check:     %s, %ld steps, %.2f s: differs from the reference by at most "
-           "%.1e deg (head angle rel. T1), %.1e mm (head x)\n\n",
+           "%.1e deg (head angle rel. T1), %.1e mm (head x)\n",
            rkm.name, steps, w, deg, mm);
+    config chain = ref;
+    chain.name = "the planar chain at the reference's tolerances";
+    chain.solver.dynamics = HN_DYNAMICS_CHAIN;
+    s = run(b, &chain, &w, NULL);
+    errors(b, s, &deg, &mm);
+    counts(s, HN_INTEGRATOR_CVODE, &steps, &rhs, &jacs);
+    hn_sim_free(s);
+    printf("check:     %s, %ld steps, %.2f s: differs from the reference by at most "
+           "%.1e deg, %.1e mm\n\n",
+           chain.name, steps, w, deg, mm);
 }
 
 static void print_header(void)
@@ -276,7 +288,7 @@ int main(int argc, char **argv)
     if (hn_sim_create(m, b.case_number, &probe) != HN_OK)
         die("hn_sim_create");
     hn_sim_free(probe);
-    enum { NSTEP = 6 };
+    enum { NSTEP = 7 };
     config step[NSTEP];
     hn_solver o = base;
     const char *names[NSTEP] = {"baseline (before; rtol 1e-6, atol 1e-8)",
@@ -284,7 +296,8 @@ int main(int argc, char **argv)
                                 "+ input evaluated once per rhs",
                                 "+ structured Jacobian (Simbody's M)",
                                 "+ Jacobian every 5 steps",
-                                "+ settling and impact tolerances"};
+                                "+ settling and impact tolerances",
+                                "+ planar chain (Simbody's equations in C)"};
     for (int k = 0; k < NSTEP; k++) {
         if (k == 1)
             o.one_system = 1;
@@ -296,6 +309,8 @@ int main(int argc, char **argv)
             o.jac_every = prod.jac_every;
         if (k == 5)
             o.settle_tolerance_factor = prod.settle_tolerance_factor;
+        if (k == 6)
+            o.dynamics = prod.dynamics;
         step[k] = (config){.name = names[k], .integrator = HN_INTEGRATOR_CVODE, .solver = o};
         if (k < 5) {
             step[k].rtol = 1e-6;
@@ -303,11 +318,12 @@ int main(int argc, char **argv)
         }
     }
     /* Each lever alone on the baseline. */
-    enum { NALONE = 4 };
+    enum { NALONE = 5 };
     config alone[NALONE];
     const char *alone_names[NALONE] = {
         "baseline + one Simbody system only", "baseline + input once only",
-        "baseline + structured Jacobian only", "baseline + production tolerances only"};
+        "baseline + structured Jacobian only", "baseline + production tolerances only",
+        "baseline + planar chain only"};
     for (int k = 0; k < NALONE; k++) {
         hn_solver a = base;
         if (k == 0)
@@ -316,8 +332,10 @@ int main(int argc, char **argv)
             a.input_once = 1;
         if (k == 2)
             a.structured_jacobian = 1;
+        if (k == 4)
+            a.dynamics = prod.dynamics;
         alone[k] = (config){.name = alone_names[k], .integrator = HN_INTEGRATOR_CVODE, .solver = a};
-        if (k < 3) {
+        if (k != 3) {
             alone[k].rtol = 1e-6;
             alone[k].atol = 1e-8;
         } else {

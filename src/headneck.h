@@ -202,6 +202,16 @@ typedef enum hn_integrator {
     HN_INTEGRATOR_RKM = 1    /* Simbody RungeKuttaMerson (explicit; cross-check) */
 } hn_integrator;
 
+/* Which equations of motion a run integrates. Both are the same system
+ * (T1 prescribed, the bodies on pins, the same force laws): Simbody's is
+ * the model of record; the chain is a planar recursion in C that computes
+ * Simbody's accelerations ~20x faster, checked against Simbody when a model
+ * is loaded (hn_model_load fails if they disagree) and in the tests. */
+typedef enum hn_dynamics {
+    HN_DYNAMICS_CHAIN = 0,  /* the planar recursion (production) */
+    HN_DYNAMICS_SIMBODY = 1 /* Simbody's multibody system, realized every right-hand side */
+} hn_dynamics;
+
 /* Create a simulation of case_number of the model (the model must outlive
  * the sim). The load case defaults to the model's default load case. */
 HN_API hn_status hn_sim_create(const hn_model *model, int case_number, hn_sim **out);
@@ -214,6 +224,9 @@ HN_API hn_status hn_sim_set_input(hn_sim *sim,
 HN_API hn_status hn_sim_set_duration(hn_sim *sim, double duration_s);  /* default 0.250 s */
 HN_API hn_status hn_sim_set_output_interval(hn_sim *sim, double dt_s); /* default 0.001 s */
 HN_API hn_status hn_sim_set_integrator(hn_sim *sim, hn_integrator integrator);
+/* The equations CVODE integrates (default HN_DYNAMICS_CHAIN); RKM always
+ * steps Simbody's system. */
+HN_API hn_status hn_sim_set_dynamics(hn_sim *sim, hn_dynamics dynamics);
 /* CVODE's relative and absolute tolerances (angles in rad, rates in rad/s;
  * RKM takes rtol as its accuracy). The defaults were chosen with
  * bench/bench_speed (--tolerances): on every female35 case the head angle

@@ -5,7 +5,8 @@
  * a linear spring-damper joint (closed-form decay), a bounce off an end stop
  * (elastic: energy conserved; dissipative: Hunt & Crossley's loss), and
  * energy conservation of the whole female35 neck, driven into its end
- * stops, with gravity and damping off.
+ * stops, with gravity and damping off, on the chain and on Simbody's
+ * system (CVODE and RKM).
  */
 #include "testutil.h"
 #include "model/internal.h"
@@ -252,7 +253,9 @@ static void test_neck_energy_conserved(void **state)
             q0[j] = (j % 2 ? -3.0 : 4.0) * HN_DEG * (into_stops ? 1.6 : 1.0);
             u0[j] = (j % 3 - 1) * (into_stops ? 4.0 : 0.5);
         }
-        for (int integ = 0; integ < 2; integ++) {
+        /* CVODE on the chain, CVODE on Simbody's system, RKM (Simbody's) */
+        for (int run = 0; run < 3; run++) {
+            int integ = run == 2;
             hn_sim *s;
             assert_int_equal(hn_sim_create(m, 3, &s), HN_OK);
             hn_sim_set_loadcase(s, &lc);
@@ -260,6 +263,7 @@ static void test_neck_energy_conserved(void **state)
             hn_sim_set_damping_factor(s, 0.0);
             hn_sim_set_tolerances(s, 1e-11, 1e-13);
             hn_sim_set_integrator(s, (hn_integrator)integ);
+            hn_sim_set_dynamics(s, run == 0 ? HN_DYNAMICS_CHAIN : HN_DYNAMICS_SIMBODY);
             hn_sim_set_initial_joints(s, q0, u0, hn_model_joint_count(m));
             if (into_stops)
                 hn_sim_set_duration(s, 0.1); /* the stops stiffen the system: keep it short */
@@ -284,7 +288,10 @@ static void test_neck_energy_conserved(void **state)
             }
             print_message("  %s: energy %.6g J, worst relative drift %.2e, deepest %.2f° past "
                           "the RoM\n",
-                          integ ? "rkm" : "cvode", e0, worst, deepest / HN_DEG);
+                          run == 2   ? "rkm (Simbody)"
+                          : run == 1 ? "cvode, Simbody's system"
+                                     : "cvode, the chain",
+                          e0, worst, deepest / HN_DEG);
             assert_true(worst < 1e-6);
             if (into_stops)
                 assert_true(deepest > 1.0 * HN_DEG);

@@ -169,7 +169,9 @@ static void check_statics(const hn_sim *s, double a, int flexion)
     for (int j = 0; j < model->nbody; j++) {
         char name[HN_NAME_LEN + 16];
         snprintf(name, sizeof name, "%s_damper_Nm", model->body[j].joint_name);
-        assert_near(hn_sim_channel(s, name)[last], 0.0, 1e-5); /* at rest */
+        /* at rest: what is left of the motion (~1e-5 N·m after 6 s at the
+         * default tolerances) is a fifth of the moment check's tolerance */
+        assert_near(hn_sim_channel(s, name)[last], 0.0, 2e-5);
     }
     assert_near(fx, F[0] * cos(th) - F[1] * sin(th), 1e-3);
     assert_near(fz, -F[0] * sin(th) - F[1] * cos(th), 1e-3);

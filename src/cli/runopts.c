@@ -25,8 +25,9 @@ int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **ar
         o->quiet = 1;
         return 1;
     }
-    static const char *const with_value[] = {"--loadcase",   "--input", "--duration-ms", "--dt-ms",
-                                             "--integrator", "--rtol",  "--atol"};
+    static const char *const with_value[] = {"--loadcase", "--input",      "--duration-ms",
+                                             "--dt-ms",    "--integrator", "--rtol",
+                                             "--atol",     "--dynamics"};
     int known = 0;
     for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
         known |= !strcmp(a, with_value[k]);
@@ -46,7 +47,14 @@ int hn_run_options_parse(hn_run_options *o, const char *cmd, int argc, char **ar
         return (o->tolerances_given = hn_arg_double(cmd, a, v, &o->rtol)) ? 1 : -1;
     else if (!strcmp(a, "--atol"))
         return (o->tolerances_given = hn_arg_double(cmd, a, v, &o->atol)) ? 1 : -1;
-    else if (!strcmp(v, "cvode"))
+    else if (!strcmp(a, "--dynamics")) {
+        if (!strcmp(v, "chain") || !strcmp(v, "simbody")) {
+            o->dynamics = !strcmp(v, "chain") ? HN_DYNAMICS_CHAIN : HN_DYNAMICS_SIMBODY;
+            return 1;
+        }
+        fprintf(stderr, "headneck %s: --dynamics: '%s' (expected chain or simbody)\n", cmd, v);
+        return -1;
+    } else if (!strcmp(v, "cvode"))
         o->integrator = HN_INTEGRATOR_CVODE;
     else if (!strcmp(v, "rkm"))
         o->integrator = HN_INTEGRATOR_RKM;
@@ -146,6 +154,7 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
         hn_sim_set_duration(sim, o->duration_ms * 1e-3) != HN_OK ||
         hn_sim_set_output_interval(sim, o->dt_ms * 1e-3) != HN_OK ||
         hn_sim_set_integrator(sim, o->integrator) != HN_OK ||
+        hn_sim_set_dynamics(sim, o->dynamics) != HN_OK ||
         hn_sim_set_tolerances(sim, o->rtol, o->atol) != HN_OK ||
         (o->stiffness_scale > 0 && hn_sim_set_stiffness_scale(sim, o->stiffness_scale) != HN_OK) ||
         (!o->quiet && hn_sim_set_progress(sim, show_progress, &pr) != HN_OK) ||

@@ -13,6 +13,7 @@ typedef struct hn_run_options {
     double duration_ms;        /* 250 */
     double dt_ms;              /* 1 */
     hn_integrator integrator;  /* CVODE */
+    hn_dynamics dynamics;      /* the chain */
     double rtol, atol;         /* HN_SIM_DEFAULT_RTOL, HN_SIM_DEFAULT_ATOL (headneck.h) */
     int tolerances_given;      /* --rtol or --atol was given */
     double stiffness_scale;    /* > 0: replaces the case's s (SPEC §4); 0: the case's */
@@ -26,6 +27,8 @@ typedef struct hn_run_options {
     "  --duration-ms MS       simulated time (default 250)\n"                                      \
     "  --dt-ms MS             output interval (default 1)\n"                                       \
     "  --integrator NAME      cvode (BDF, default) or rkm (Simbody RungeKuttaMerson)\n"            \
+    "  --dynamics NAME        chain (the planar recursion, default) or simbody (Simbody's\n"       \
+    "                         system every right-hand side; ~20x slower, same equations)\n"        \
     "  --rtol R, --atol A     integrator tolerances (default 1e-5, 1e-6)\n"                        \
     "  --quiet                no progress output\n"
 

@@ -9,11 +9,14 @@
  */
 #include "model/dynamics.h"
 
+#include "model/chain.h"
+
 #include "Simbody.h"
 
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <vector>
 
 using namespace SimTK;
@@ -188,9 +191,10 @@ Vec3 station(const double p[2]) { return Vec3(p[0], p[1], 0.0); }
 
 } // namespace
 
-struct hn_dyn {
-    const hn_model *model;
-    hn_dyn_params params;
+/* The Simbody system (the model of record), built when first needed: at
+ * creation for HN_DYNAMICS_SIMBODY, for the RungeKuttaMerson cross-check,
+ * or by hn_dyn_check_chain. */
+struct SimbodyRep {
     MultibodySystem system;
     SimbodyMatterSubsystem matter;
     GeneralForceSubsystem forces;
@@ -198,17 +202,14 @@ struct hn_dyn {
     std::vector<MobilizedBody::Pin> pins;
     JointSlots slots;
     const T1Motion *t1motion = nullptr;
-    const Springs *springs = nullptr;
-    const Dampers *dampers = nullptr;
     Force::Gravity gravity; /* params.gravity_settable only */
-    double g[2] = {0, 0};   /* gravity, (x, z) of M */
     State state;
     Matrix mass; /* scratch for the Jacobian */
     /* the (t, y) last loaded into the state */
     double loaded_t = 0.0;
     std::vector<double> loaded_y;
 
-    hn_dyn() : matter(system), forces(system) {}
+    SimbodyRep() : matter(system), forces(system) {}
 
     /* Load (t, y) into the state, T1's prescribed q and u included. The
      * writes go through the mobilizers (compiled into Simbody): State's
@@ -236,54 +237,94 @@ struct hn_dyn {
     }
 };
 
-/* Invert the n × n symmetric positive definite matrix A (row-major, n <=
- * HN_MAX_BODIES) into inv by Cholesky factorisation; false if A is not. */
-static bool spd_inverse(int n, const double *A, double *inv)
+struct hn_dyn {
+    const hn_model *model;
+    hn_dyn_params params;
+    int n = 0;
+    double g[2] = {0, 0}; /* gravity, (x, z) of M = (X, Y) of B */
+    /* the force laws for the chain and the Jacobian: the same classes, and
+     * the same numbers, as the Force::Custom elements of the Simbody system */
+    Springs springs;
+    Dampers dampers;
+    std::unique_ptr<SimbodyRep> sb;
+    /* the chain's last evaluation; its mass matrix, at the angles chain_q */
+    bool chain_M_valid = false;
+    double chain_q[HN_MAX_BODIES];
+    double chain_M[HN_MAX_BODIES * HN_MAX_BODIES];
+    double chain_udot[HN_MAX_BODIES];
+    hn_chain_point chain_p;
+
+    hn_dyn(const hn_model *m, const hn_dyn_params &p)
+        : model(m), params(p), n(m->nbody), springs(m, p.stiffness_scale, nullptr),
+          dampers(m, p.damping, p.damping_data, p.stop_damping_factor, nullptr)
+    {
+        g[1] = -p.gravity_mps2;
+    }
+    bool simbody_engine() const { return params.dynamics == HN_DYNAMICS_SIMBODY; }
+};
+
+static void build(hn_dyn *d);
+
+/* The Simbody system, built on first use. */
+static SimbodyRep &simbody(hn_dyn *d)
 {
-    double L[HN_MAX_BODIES * HN_MAX_BODIES] = {0};
+    if (!d->sb)
+        build(d);
+    return *d->sb;
+}
+
+/* The chain at (t, y): T1's motion, the joints' torques from the force
+ * laws, the accelerations and the loads, into d->chain_p. Evaluated afresh
+ * on every call: T1's motion, c(t) and gravity are the caller's and may
+ * change between calls at the same (t, y) (a host's new step, settling and
+ * impact); only the mass matrix, a function of the angles alone, is kept
+ * for the Jacobian. */
+static int chain_eval(hn_dyn *d, double t, const double *y)
+{
+    const int n = d->n;
+    hn_chain_t1 t1 = {};
+    double pm[3] = {0, 0, 0}, vm[3] = {0, 0, 0}, am[3] = {0, 0, 0};
+    if (d->params.t1_motion)
+        d->params.t1_motion(t, pm, vm, am, d->params.t1_data);
+    /* (x, z, θ_M) -> (θ_B = -θ_M, X = x, Y = z) */
+    t1.q[0] = -pm[2], t1.q[1] = pm[0], t1.q[2] = pm[1];
+    t1.v[0] = -vm[2], t1.v[1] = vm[0], t1.v[2] = vm[1];
+    t1.a[0] = -am[2], t1.a[1] = am[0], t1.a[2] = am[1];
+    double q[HN_MAX_BODIES], u[HN_MAX_BODIES], tau[HN_MAX_BODIES];
+    double c = d->dampers.coefficient(t);
     for (int j = 0; j < n; j++) {
-        double d = A[j * n + j];
-        for (int k = 0; k < j; k++)
-            d -= L[j * n + k] * L[j * n + k];
-        if (!(d > 0.0))
-            return false;
-        L[j * n + j] = std::sqrt(d);
-        for (int i = j + 1; i < n; i++) {
-            double v = A[i * n + j];
-            for (int k = 0; k < j; k++)
-                v -= L[i * n + k] * L[j * n + k];
-            L[i * n + j] = v / L[j * n + j];
-        }
+        q[j] = -y[j];
+        u[j] = -y[n + j];
+        /* the torques on the upper body in M's sign, then on Simbody's q */
+        tau[j] = -(-d->springs.torque(y[j]) + d->dampers.torque(c, y[j], y[n + j]));
     }
-    for (int c = 0; c < n; c++) { /* solve L Lᵀ x = e_c, column c of the inverse */
-        double z[HN_MAX_BODIES];
-        for (int i = 0; i < n; i++) {
-            double v = i == c ? 1.0 : 0.0;
-            for (int k = 0; k < i; k++)
-                v -= L[i * n + k] * z[k];
-            z[i] = v / L[i * n + i];
-        }
-        for (int i = n - 1; i >= 0; i--) {
-            double v = z[i];
-            for (int k = i + 1; k < n; k++)
-                v -= L[k * n + i] * inv[k * n + c];
-            inv[i * n + c] = v / L[i * n + i];
-        }
+    d->chain_M_valid = false;
+    if (hn_chain_forward(d->model, &t1, d->g, q, u, tau, d->chain_udot, d->chain_M, &d->chain_p) !=
+        0) {
+        hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
+                 t);
+        return -1;
     }
-    return true;
+    std::memcpy(d->chain_q, y, n * sizeof *y);
+    d->chain_M_valid = true;
+    return 0;
 }
 
 static void build(hn_dyn *d)
 {
     const hn_model *m = d->model;
+    std::unique_ptr<SimbodyRep> rep(new SimbodyRep());
+    SimbodyRep &r = *rep;
     /* T1: its mass is immaterial (motion prescribed, SPEC §2); a nominal one. */
-    Body::Rigid t1body(MassProperties(1.0, Vec3(0), UnitInertia(1e-3)));
-    d->t1 = MobilizedBody::Planar(d->matter.Ground(), Transform(), t1body, Transform());
+    Body::Rigid t1body(
+        MassProperties(HN_T1_NOMINAL_MASS_KG, Vec3(0),
+                       UnitInertia(HN_T1_NOMINAL_INERTIA_KGM2 / HN_T1_NOMINAL_MASS_KG)));
+    r.t1 = MobilizedBody::Planar(r.matter.Ground(), Transform(), t1body, Transform());
     T1Motion *motion = new T1Motion(d->params.t1_motion, d->params.t1_data);
-    d->t1motion = motion;
-    Motion::Custom(d->t1, motion);
+    r.t1motion = motion;
+    Motion::Custom(r.t1, motion);
 
-    MobilizedBody parent = d->t1;
+    MobilizedBody parent = r.t1;
     for (int k = 0; k < m->nbody; k++) {
         const hn_body &b = m->body[k];
         /* Inertia about the CG: pitch about Z_B; for a disc the axis along the
@@ -298,28 +339,24 @@ static void build(hn_dyn *d)
         MassProperties mp(b.mass_kg, com, Icg.shiftFromMassCenter(com, b.mass_kg));
         MobilizedBody::Pin pin(parent, Transform(station(b.joint_in_parent_m)), Body::Rigid(mp),
                                Transform());
-        d->pins.push_back(pin);
+        r.pins.push_back(pin);
         parent = pin;
     }
-    d->g[1] = -d->params.gravity_mps2;
     if (d->params.gravity_settable)
-        d->gravity = Force::Gravity(d->forces, d->matter, Vec3(d->g[0], d->g[1], 0));
+        r.gravity = Force::Gravity(r.forces, r.matter, Vec3(d->g[0], d->g[1], 0));
     else if (d->params.gravity_mps2 != 0.0)
-        Force::UniformGravity(d->forces, d->matter, Vec3(0, -d->params.gravity_mps2, 0));
-    Springs *sp = new Springs(m, d->params.stiffness_scale, &d->slots);
-    Dampers *dp = new Dampers(m, d->params.damping, d->params.damping_data,
-                              d->params.stop_damping_factor, &d->slots);
-    d->springs = sp;
-    d->dampers = dp;
-    Force::Custom(d->forces, sp);
-    Force::Custom(d->forces, dp);
-    d->system.realizeTopology();
-    d->state = d->system.getDefaultState();
-    d->system.realizeModel(d->state);
-    for (const MobilizedBody::Pin &pin : d->pins) {
-        d->slots.q.push_back(pin.getFirstQIndex(d->state));
-        d->slots.u.push_back(pin.getFirstUIndex(d->state));
+        Force::UniformGravity(r.forces, r.matter, Vec3(0, -d->params.gravity_mps2, 0));
+    Force::Custom(r.forces, new Springs(m, d->params.stiffness_scale, &r.slots));
+    Force::Custom(r.forces, new Dampers(m, d->params.damping, d->params.damping_data,
+                                        d->params.stop_damping_factor, &r.slots));
+    r.system.realizeTopology();
+    r.state = r.system.getDefaultState();
+    r.system.realizeModel(r.state);
+    for (const MobilizedBody::Pin &pin : r.pins) {
+        r.slots.q.push_back(pin.getFirstQIndex(r.state));
+        r.slots.u.push_back(pin.getFirstUIndex(r.state));
     }
+    d->sb = std::move(rep);
 }
 
 extern "C" {
@@ -330,12 +367,13 @@ hn_status hn_dyn_create(const hn_model *model, const hn_dyn_params *params, hn_d
     if (model->nbody < 1 || model->nbody > HN_MAX_BODIES)
         return hn_error(HN_ERR_ARG, "dynamics: %d bodies (expected 1..%d)", model->nbody,
                         HN_MAX_BODIES);
+    if (params->dynamics != HN_DYNAMICS_CHAIN && params->dynamics != HN_DYNAMICS_SIMBODY)
+        return hn_error(HN_ERR_ARG, "dynamics: unknown engine %d", (int)params->dynamics);
     hn_dyn *d = nullptr;
     try {
-        d = new hn_dyn();
-        d->model = model;
-        d->params = *params;
-        build(d);
+        d = new hn_dyn(model, *params);
+        if (d->simbody_engine())
+            build(d);
     } catch (const std::exception &e) {
         delete d;
         return hn_error(HN_ERR_SOLVER, "dynamics: building the Simbody system failed: %s",
@@ -347,19 +385,62 @@ hn_status hn_dyn_create(const hn_model *model, const hn_dyn_params *params, hn_d
 
 void hn_dyn_free(hn_dyn *d) { delete d; }
 
-int hn_dyn_size(const hn_dyn *d) { return 2 * (int)d->pins.size(); }
+int hn_dyn_size(const hn_dyn *d) { return 2 * d->n; }
 
 int hn_dyn_deriv(hn_dyn *d, double t, const double *y, double *ydot)
 {
-    try {
-        int n = (int)d->pins.size();
-        d->load(t, y);
-        d->system.realize(d->state, Stage::Acceleration);
-        const Vector &udot = d->state.getUDot();
+    const int n = d->n;
+    if (!d->simbody_engine()) {
+        if (chain_eval(d, t, y) != 0)
+            return -1;
         for (int j = 0; j < n; j++) {
             ydot[j] = y[n + j];
-            ydot[n + j] = -udot[d->slots.u[j]];
+            ydot[n + j] = -d->chain_udot[j];
         }
+        return 0;
+    }
+    try {
+        SimbodyRep &r = simbody(d);
+        r.load(t, y);
+        r.system.realize(r.state, Stage::Acceleration);
+        const Vector &udot = r.state.getUDot();
+        for (int j = 0; j < n; j++) {
+            ydot[j] = y[n + j];
+            ydot[n + j] = -udot[r.slots.u[j]];
+        }
+        return 0;
+    } catch (const std::exception &e) {
+        hn_error(HN_ERR_SOLVER, "dynamics: Simbody failed at t = %g s: %s", t, e.what());
+        return -1;
+    }
+}
+
+/* The pins' mass matrix at (t, y) into M (n × n, row-major): the chain's,
+ * or Simbody's calcM (an O(n²) operator at Position stage; T1's mobilities
+ * are prescribed, so the free motion sees the pin block alone). */
+static int mass_matrix(hn_dyn *d, double t, const double *y, double *M)
+{
+    const int n = d->n;
+    if (!d->simbody_engine()) {
+        if (d->chain_M_valid && std::memcmp(y, d->chain_q, n * sizeof *y) == 0) {
+            std::memcpy(M, d->chain_M, n * n * sizeof *M);
+        } else {
+            double q[HN_MAX_BODIES];
+            for (int j = 0; j < n; j++)
+                q[j] = -y[j];
+            hn_chain_mass_matrix(d->model, q, M);
+        }
+        return 0;
+    }
+    try {
+        SimbodyRep &r = simbody(d);
+        if (!r.holds(t, y))
+            r.load(t, y);
+        r.system.realize(r.state, Stage::Position);
+        r.matter.calcM(r.state, r.mass);
+        for (int i = 0; i < n; i++)
+            for (int j = 0; j < n; j++)
+                M[i * n + j] = r.mass(r.slots.u[i], r.slots.u[j]);
         return 0;
     } catch (const std::exception &e) {
         hn_error(HN_ERR_SOLVER, "dynamics: Simbody failed at t = %g s: %s", t, e.what());
@@ -369,86 +450,120 @@ int hn_dyn_deriv(hn_dyn *d, double t, const double *y, double *ydot)
 
 /* ∂ẏ/∂y, structured: the joint rows are M⁻¹ times the force elements'
  * slopes, which act joint by joint (diagonal in joint coordinates), with M
- * the mass matrix of the pin mobilities from Simbody (calcM, an O(n²)
- * operator at Position stage; T1's mobilities are prescribed, so the free
- * motion sees the pin block alone). θ = -q_B, so that θ̈ = M⁻¹ τ_M + …,
+ * the mass matrix of the pins. θ = -q_B, so that θ̈ = M⁻¹ τ_M + …,
  * ∂θ̈/∂θ = M⁻¹ diag(∂τ_M/∂θ) and ∂θ̈/∂θ̇ = M⁻¹ diag(∂τ_M/∂θ̇), with
  * τ_M = -k(θ) - (c(t) + c_stop(θ))·θ̇. Left out: how M, gravity and the
  * velocity and T1-motion terms change with the state (slower and smaller
  * than the springs and dampers of the light vertebrae; CVODE's Newton
  * iteration only needs an approximate Jacobian). An integrator asks at the
- * point of its last right-hand side, whose positions are still realized. */
+ * point of its last right-hand side, whose M is still at hand. */
 int hn_dyn_jacobian(hn_dyn *d, double t, const double *y, double *J)
 {
-    try {
-        const int n = (int)d->pins.size(), N = 2 * n;
-        if (!d->holds(t, y))
-            d->load(t, y);
-        d->system.realize(d->state, Stage::Position);
-        d->matter.calcM(d->state, d->mass);
-        double M[HN_MAX_BODIES * HN_MAX_BODIES], Minv[HN_MAX_BODIES * HN_MAX_BODIES];
-        for (int i = 0; i < n; i++)
-            for (int j = 0; j < n; j++)
-                M[i * n + j] = d->mass(d->slots.u[i], d->slots.u[j]);
-        if (!spd_inverse(n, M, Minv)) {
-            hn_error(HN_ERR_SOLVER,
-                     "dynamics: the mass matrix is not positive definite at t = %g s", t);
-            return -1;
-        }
-        double c = d->dampers->coefficient(t);
-        double dq[HN_MAX_BODIES], du[HN_MAX_BODIES];
-        for (int j = 0; j < n; j++) {
-            double th = y[j], rate = y[n + j];
-            dq[j] = -d->springs->stiffness(th) - d->dampers->slope(th) * rate;
-            du[j] = -d->dampers->total(c, th);
-        }
-        for (int k = 0; k < N * N; k++)
-            J[k] = 0.0;
-        for (int j = 0; j < n; j++) {
-            J[j + (n + j) * N] = 1.0; /* ∂θ̇_j/∂θ̇_j */
-            for (int i = 0; i < n; i++) {
-                J[(n + i) + j * N] = Minv[i * n + j] * dq[j];
-                J[(n + i) + (n + j) * N] = Minv[i * n + j] * du[j];
-            }
-        }
-        return 0;
-    } catch (const std::exception &e) {
-        hn_error(HN_ERR_SOLVER, "dynamics: Simbody failed at t = %g s: %s", t, e.what());
+    const int n = d->n, N = 2 * n;
+    double M[HN_MAX_BODIES * HN_MAX_BODIES], Minv[HN_MAX_BODIES * HN_MAX_BODIES];
+    if (mass_matrix(d, t, y, M) != 0)
+        return -1;
+    if (!hn_spd_inverse(n, M, Minv)) {
+        hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
+                 t);
         return -1;
     }
+    double c = d->dampers.coefficient(t);
+    double dq[HN_MAX_BODIES], du[HN_MAX_BODIES];
+    for (int j = 0; j < n; j++) {
+        double th = y[j], rate = y[n + j];
+        dq[j] = -d->springs.stiffness(th) - d->dampers.slope(th) * rate;
+        du[j] = -d->dampers.total(c, th);
+    }
+    for (int k = 0; k < N * N; k++)
+        J[k] = 0.0;
+    for (int j = 0; j < n; j++) {
+        J[j + (n + j) * N] = 1.0; /* ∂θ̇_j/∂θ̇_j */
+        for (int i = 0; i < n; i++) {
+            J[(n + i) + j * N] = Minv[i * n + j] * dq[j];
+            J[(n + i) + (n + j) * N] = Minv[i * n + j] * du[j];
+        }
+    }
+    return 0;
+}
+
+/* The observation from the chain's point at (t, y). */
+static hn_status observe_chain(hn_dyn *d, double t, const double *y, hn_observation *o)
+{
+    const hn_model *m = d->model;
+    const int n = d->n;
+    if (chain_eval(d, t, y) != 0)
+        return HN_ERR_SOLVER;
+    const hn_chain_point &p = d->chain_p;
+    for (int k = 0; k < 2; k++)
+        o->t1_pos[k] = p.origin[0][k];
+    o->t1_angle = -p.angle[0];
+    double r[2], c = std::cos(p.angle[0]), s = std::sin(p.angle[0]);
+    r[0] = c * m->t1_accelerometer_m[0] - s * m->t1_accelerometer_m[1];
+    r[1] = s * m->t1_accelerometer_m[0] + c * m->t1_accelerometer_m[1];
+    double w2 = p.omega[0] * p.omega[0];
+    o->t1_origin_acc[0] = p.origin_a[0][0] - p.alpha[0] * r[1] - w2 * r[0];
+    o->t1_origin_acc[1] = p.origin_a[0][1] + p.alpha[0] * r[0] - w2 * r[1];
+    double angle = o->t1_angle, coef = d->dampers.coefficient(t);
+    for (int j = 0; j < n; j++) {
+        angle += y[j];
+        o->body_angle[j] = angle;
+        o->joint_pos[j][0] = p.origin[j + 1][0];
+        o->joint_pos[j][1] = p.origin[j + 1][1];
+        o->spring_Nm[j] = -d->springs.torque(y[j]);
+        o->damper_Nm[j] = d->dampers.torque(coef, y[j], y[n + j]);
+    }
+    o->head_angle = o->body_angle[n - 1];
+    for (int k = 0; k < 2; k++) {
+        o->head_cg[k] = p.cg[n][k];
+        o->head_cg_acc[k] = p.cg_a[n][k];
+        o->oc_pos[k] = p.origin[n][k];
+        o->oc_acc[k] = p.origin_a[n][k];
+        o->neck_force_on_head[k] = p.force[n][k];
+    }
+    o->neck_moment_on_head = -p.moment[n]; /* about +y_M = -Z_B */
+    double spring_e = 0.0;
+    for (int j = 0; j < n; j++)
+        spring_e += hn_spring_energy(&m->spring, d->params.stiffness_scale, m->rom_flexion_rad,
+                                     m->rom_extension_rad, &m->stop, y[j]);
+    o->energy_J = hn_chain_energy(m, d->g, &p) + spring_e;
+    return HN_OK;
 }
 
 hn_status hn_dyn_observe(hn_dyn *d, double t, const double *y, hn_observation *o)
 {
+    std::memset(o, 0, sizeof *o);
+    if (!d->simbody_engine())
+        return observe_chain(d, t, y, o);
     try {
+        SimbodyRep &rep = simbody(d);
         const hn_model *m = d->model;
-        int n = (int)d->pins.size();
-        std::memset(o, 0, sizeof *o);
-        d->load(t, y);
-        d->system.realize(d->state, Stage::Acceleration);
-        const State &s = d->state;
+        int n = d->n;
+        rep.load(t, y);
+        rep.system.realize(rep.state, Stage::Acceleration);
+        const State &s = rep.state;
 
-        Vec3 p = d->t1.getBodyOriginLocation(s);
+        Vec3 p = rep.t1.getBodyOriginLocation(s);
         o->t1_pos[0] = p[0];
         o->t1_pos[1] = p[1];
-        o->t1_angle = -d->t1.getOneQ(s, 0);
-        Vec3 a = d->t1.findStationAccelerationInGround(s, station(m->t1_accelerometer_m));
+        o->t1_angle = -rep.t1.getOneQ(s, 0);
+        Vec3 a = rep.t1.findStationAccelerationInGround(s, station(m->t1_accelerometer_m));
         o->t1_origin_acc[0] = a[0];
         o->t1_origin_acc[1] = a[1];
 
-        double angle = o->t1_angle;
+        double angle = o->t1_angle, coef = d->dampers.coefficient(t);
         for (int j = 0; j < n; j++) {
-            const MobilizedBody::Pin &pin = d->pins[j];
+            const MobilizedBody::Pin &pin = rep.pins[j];
             angle += y[j];
             o->body_angle[j] = angle;
             Vec3 jp = pin.getBodyOriginLocation(s);
             o->joint_pos[j][0] = jp[0];
             o->joint_pos[j][1] = jp[1];
-            o->spring_Nm[j] = -d->springs->torque(y[j]);
-            o->damper_Nm[j] = d->dampers->torque(d->dampers->coefficient(t), y[j], y[n + j]);
+            o->spring_Nm[j] = -d->springs.torque(y[j]);
+            o->damper_Nm[j] = d->dampers.torque(coef, y[j], y[n + j]);
         }
         const hn_body &hb = m->body[n - 1];
-        const MobilizedBody::Pin &head = d->pins[n - 1];
+        const MobilizedBody::Pin &head = rep.pins[n - 1];
         o->head_angle = o->body_angle[n - 1];
         Vec3 cg = head.findStationLocationInGround(s, station(hb.com_m));
         Vec3 cga = head.findStationAccelerationInGround(s, station(hb.com_m));
@@ -469,7 +584,7 @@ hn_status hn_dyn_observe(hn_dyn *d, double t, const double *y, hn_observation *o
         o->neck_force_on_head[0] = F[0];
         o->neck_force_on_head[1] = F[1];
         o->neck_moment_on_head = -MzB; /* about +y_M = -Z_B */
-        o->energy_J = d->system.calcEnergy(s);
+        o->energy_J = rep.system.calcEnergy(s);
         return HN_OK;
     } catch (const std::exception &e) {
         return hn_error(HN_ERR_SOLVER, "dynamics: Simbody failed at t = %g s: %s", t, e.what());
@@ -481,7 +596,8 @@ hn_status hn_dyn_set_gravity(hn_dyn *d, const double g[2])
     if (!d->params.gravity_settable)
         return hn_error(HN_ERR_ARG, "dynamics: gravity is fixed (built without gravity_settable)");
     try {
-        d->gravity.setGravityVector(d->state, Vec3(g[0], g[1], 0));
+        if (d->sb)
+            d->sb->gravity.setGravityVector(d->sb->state, Vec3(g[0], g[1], 0));
         d->g[0] = g[0];
         d->g[1] = g[1];
         return HN_OK;
@@ -492,18 +608,31 @@ hn_status hn_dyn_set_gravity(hn_dyn *d, const double g[2])
 
 hn_status hn_dyn_t1_load(hn_dyn *d, double t, const double *y, double load[3])
 {
+    if (!d->simbody_engine()) {
+        /* the reaction on T1 at the C7/T1 joint, moved to T1's centre */
+        if (chain_eval(d, t, y) != 0)
+            return HN_ERR_SOLVER;
+        const hn_chain_point &p = d->chain_p;
+        double f[2] = {-p.force[1][0], -p.force[1][1]};
+        double r[2] = {p.origin[1][0] - p.origin[0][0], p.origin[1][1] - p.origin[0][1]};
+        load[0] = f[0];
+        load[1] = f[1];
+        load[2] = -(-p.moment[1] + (r[0] * f[1] - r[1] * f[0])); /* about +y_M = -Z_B */
+        return HN_OK;
+    }
     try {
-        d->load(t, y);
-        d->system.realize(d->state, Stage::Acceleration);
-        const State &s = d->state;
+        SimbodyRep &rep = simbody(d);
+        rep.load(t, y);
+        rep.system.realize(rep.state, Stage::Acceleration);
+        const State &s = rep.state;
         /* [moment, force] on T1 at the joint (C7's F frame), Ground axes;
          * Simbody's reactions include the mobility forces (our springs and
          * dampers), so this is everything the neck does to T1. */
-        const MobilizedBody::Pin &c7 = d->pins[0];
+        const MobilizedBody::Pin &c7 = rep.pins[0];
         SpatialVec r = c7.findMobilizerReactionOnParentAtFInGround(s);
         Vec3 joint =
-            d->t1.findStationLocationInGround(s, station(d->model->body[0].joint_in_parent_m));
-        Vec3 centre = d->t1.getBodyOriginLocation(s);
+            rep.t1.findStationLocationInGround(s, station(d->model->body[0].joint_in_parent_m));
+        Vec3 centre = rep.t1.getBodyOriginLocation(s);
         Vec3 moment = r[0] + (joint - centre) % r[1];
         load[0] = r[1][0];
         load[1] = r[1][1];
@@ -514,17 +643,135 @@ hn_status hn_dyn_t1_load(hn_dyn *d, double t, const double *y, double load[3])
     }
 }
 
+/* ---- the chain against Simbody ------------------------------------------ */
+
+/* A smooth T1 motion for the check: sums of sines with derivatives. */
+static void check_t1_motion(double t, double q[3], double v[3], double a[3], void *)
+{
+    static const double amp[3] = {0.03, 0.02, 0.4}, w[3] = {31.0, 23.0, 17.0};
+    for (int i = 0; i < 3; i++) {
+        q[i] = amp[i] * std::sin(w[i] * t + i);
+        v[i] = amp[i] * w[i] * std::cos(w[i] * t + i);
+        a[i] = -amp[i] * w[i] * w[i] * std::sin(w[i] * t + i);
+    }
+}
+
+static double check_damping(double, void *) { return 0.7; }
+
+/* the larger of |a - b| / max(1, |b|, scale) and worst */
+static double worse(double worst, double a, double b, double scale = 0.0)
+{
+    double d = std::fabs(a - b) / std::fmax(std::fmax(1.0, scale), std::fabs(b));
+    return std::isnan(d) ? INFINITY : std::fmax(worst, d);
+}
+
+hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
+                             const hn_dyn_params *params, int count, double *max_rel_diff)
+{
+    if (!simbody_model)
+        simbody_model = model;
+    if (simbody_model->nbody != model->nbody)
+        return hn_error(HN_ERR_ARG, "dynamics: %d bodies against %d", model->nbody,
+                        simbody_model->nbody);
+    hn_dyn_params p = *params;
+    p.gravity_mps2 = 9.81;
+    p.gravity_settable = 0;
+    p.damping = check_damping;
+    p.damping_data = nullptr;
+    p.t1_motion = check_t1_motion;
+    p.t1_data = nullptr;
+    hn_dyn *chain = nullptr, *sim = nullptr;
+    p.dynamics = HN_DYNAMICS_CHAIN;
+    hn_status st = hn_dyn_create(model, &p, &chain);
+    p.dynamics = HN_DYNAMICS_SIMBODY;
+    if (st == HN_OK)
+        st = hn_dyn_create(simbody_model, &p, &sim);
+    const int n = model->nbody;
+    double worst = 0.0;
+    unsigned long long seed = 0x9E3779B97F4A7C15ull;
+    auto uniform = [&seed](double lo, double hi) {
+        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * (double)(seed >> 11) / 9007199254740992.0;
+    };
+    for (int k = 0; k < count && st == HN_OK; k++) {
+        double y[2 * HN_MAX_BODIES], ya[2 * HN_MAX_BODIES], yb[2 * HN_MAX_BODIES];
+        double t = uniform(0.0, 0.3);
+        for (int j = 0; j < n; j++) {
+            y[j] = uniform(-0.25, 0.25);
+            y[n + j] = uniform(-10.0, 10.0);
+        }
+        hn_observation oa, ob;
+        double la[3], lb[3];
+        if (hn_dyn_deriv(chain, t, y, ya) != 0 || hn_dyn_deriv(sim, t, y, yb) != 0 ||
+            (st = hn_dyn_observe(chain, t, y, &oa)) != HN_OK ||
+            (st = hn_dyn_observe(sim, t, y, &ob)) != HN_OK ||
+            (st = hn_dyn_t1_load(chain, t, y, la)) != HN_OK ||
+            (st = hn_dyn_t1_load(sim, t, y, lb)) != HN_OK) {
+            if (st == HN_OK)
+                st = HN_ERR_SOLVER;
+            break;
+        }
+        /* the joint accelerations against the largest of them: the mass
+         * matrix couples the joints, so a small one can come out of large
+         * terms that cancel */
+        double scale = 0.0;
+        for (int j = n; j < 2 * n; j++)
+            scale = std::fmax(scale, std::fabs(yb[j]));
+        for (int j = 0; j < 2 * n; j++)
+            worst = worse(worst, ya[j], yb[j], j < n ? 0.0 : scale);
+        /* The point accelerations and the loads against the largest of
+         * them: they are sums of inertial terms of that size (m a, I α), so
+         * a small load can be what is left of large terms. */
+        const double *acc_a[] = {oa.head_cg_acc,         oa.oc_acc, oa.t1_origin_acc,
+                                 oa.neck_force_on_head,  la,        la + 2,
+                                 &oa.neck_moment_on_head};
+        const double *acc_b[] = {ob.head_cg_acc,         ob.oc_acc, ob.t1_origin_acc,
+                                 ob.neck_force_on_head,  lb,        lb + 2,
+                                 &ob.neck_moment_on_head};
+        const int acc_n[] = {2, 2, 2, 2, 2, 1, 1};
+        double load_scale = 0.0;
+        for (int g = 0; g < 7; g++)
+            for (int i = 0; i < acc_n[g]; i++)
+                load_scale = std::fmax(load_scale, std::fabs(acc_b[g][i]));
+        for (int g = 0; g < 7; g++)
+            for (int i = 0; i < acc_n[g]; i++)
+                worst = worse(worst, acc_a[g][i], acc_b[g][i], load_scale);
+        /* every field of the observation, as the doubles it is made of (the
+         * above again, now each against itself: positions, angles, the
+         * joints' torques and the energy) */
+        static_assert(sizeof(hn_observation) % sizeof(double) == 0, "hn_observation: doubles only");
+        const double *a = reinterpret_cast<const double *>(&oa);
+        const double *b = reinterpret_cast<const double *>(&ob);
+        const double *first = reinterpret_cast<const double *>(&ob.head_cg_acc);
+        for (size_t i = 0; i < sizeof oa / sizeof *a; i++) {
+            bool grouped = (b + i >= first && b + i < first + 2) ||
+                           (b + i >= ob.oc_acc && b + i < ob.oc_acc + 2) ||
+                           (b + i >= ob.t1_origin_acc && b + i < ob.t1_origin_acc + 2) ||
+                           (b + i >= ob.neck_force_on_head && b + i < ob.neck_force_on_head + 2) ||
+                           b + i == &ob.neck_moment_on_head;
+            if (!grouped)
+                worst = worse(worst, a[i], b[i]);
+        }
+    }
+    hn_dyn_free(chain);
+    hn_dyn_free(sim);
+    if (max_rel_diff)
+        *max_rel_diff = worst;
+    return st;
+}
+
 hn_status hn_dyn_integrate_rkm(hn_dyn *d, double t0, double *y, double dt_out, long nout,
                                double accuracy, hn_report_fn report, void *user, long *steps)
 {
     try {
-        int n = (int)d->pins.size();
-        d->load(t0, y);
-        RungeKuttaMersonIntegrator integ(d->system);
+        SimbodyRep &r = simbody(d);
+        int n = d->n;
+        r.load(t0, y);
+        RungeKuttaMersonIntegrator integ(r.system);
         integ.setAccuracy(accuracy);
         integ.setMaximumStepSize(dt_out);
-        TimeStepper ts(d->system, integ);
-        ts.initialize(d->state);
+        TimeStepper ts(r.system, integ);
+        ts.initialize(r.state);
         for (long k = 0; k < nout; k++) {
             double t = t0 + k * dt_out;
             if (k > 0) {
@@ -536,8 +783,8 @@ hn_status hn_dyn_integrate_rkm(hn_dyn *d, double t0, double *y, double dt_out, l
             }
             const State &s = integ.getState();
             for (int j = 0; j < n; j++) {
-                y[j] = -d->pins[j].getOneQ(s, 0);
-                y[n + j] = -d->pins[j].getOneU(s, 0);
+                y[j] = -r.pins[j].getOneQ(s, 0);
+                y[n + j] = -r.pins[j].getOneU(s, 0);
             }
             hn_status rs = report(t, y, user);
             if (rs != HN_OK)

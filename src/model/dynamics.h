@@ -13,6 +13,9 @@
  * angles from the neutral posture in the model frame's sign (flexion
  * positive), bottom joint (C7/T1) first.
  *
+ * The same system is also computed by the planar chain of chain.h (the
+ * default, params.dynamics); hn_dyn_check_chain compares the two.
+ *
  * Inside, Simbody works in the plane X-Y of its frame B: X = x_M, Y = z_M,
  * Z = -y_M, so Simbody's angles about Z are extension positive (-θ_M).
  */
@@ -44,6 +47,10 @@ typedef struct hn_dyn_params {
      * hn_dyn_set_gravity may change between integrations (the plugin's hosts
      * give theirs each step); it starts as (0, -gravity_mps2). */
     int gravity_settable;
+    /* the equations of motion: the chain (chain.h, default) or Simbody's
+     * system (built at creation); Simbody's is built on first use by the
+     * chain too where only it will do (hn_dyn_integrate_rkm) */
+    hn_dynamics dynamics;
 } hn_dyn_params;
 
 typedef struct hn_dyn hn_dyn;
@@ -89,6 +96,17 @@ hn_status hn_dyn_set_gravity(hn_dyn *dyn, const double g_mps2[2]);
  * (fx, fz) in M axes, N, and the moment about +y of M (flexion positive)
  * about T1's centre, N·m. */
 hn_status hn_dyn_t1_load(hn_dyn *dyn, double t, const double *y, double load[3]);
+
+/* Compare the chain for `model` with Simbody's system for simbody_model
+ * (NULL: the same model; another one only to show that the comparison can
+ * fail): ẏ, the observation and the load on T1 at `count` reproducible
+ * pseudo-random states (joint angles within ±0.25 rad, rates ±10 rad/s,
+ * T1 moving, gravity on, c(t) = 0.7 N·m·s/rad), with params' stiffness
+ * scale and stop damping. max_rel_diff receives the largest difference,
+ * relative to max(1, |Simbody's value|) (the joint accelerations: to the
+ * largest of them, since the mass matrix couples the joints). */
+hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
+                             const hn_dyn_params *params, int count, double *max_rel_diff);
 
 /* Integrate with Simbody's RungeKuttaMerson from (t0, y) and call `report`
  * at t0 + k·dt_out for k = 0..nout-1 (y updated in place). Returns the

@@ -11,6 +11,7 @@
  * name file:line: field.
  */
 #include "model/internal.h"
+#include "model/dynamics.h"
 #include "io/yamltree.h"
 
 #include <math.h>
@@ -660,6 +661,31 @@ static hn_status load_root(loader *L)
     return HN_OK;
 }
 
+/* Production runs integrate the planar chain (chain.h), so every model
+ * that a run can see is first checked against Simbody's system, the model
+ * of record: the same derivatives, observations and loads on T1 at
+ * HN_CHAIN_CHECK_STATES states, to HN_CHAIN_CHECK_TOL relative (what the two
+ * differ by is rounding: ~3e-12 on the bundled models). */
+#define HN_CHAIN_CHECK_STATES 16
+#define HN_CHAIN_CHECK_TOL 1e-9
+
+static hn_status check_chain(const hn_model *m)
+{
+    hn_dyn_params p = {.stiffness_scale = 1.0, .stop_damping_factor = 1.0};
+    double diff = 0.0;
+    hn_status st = hn_dyn_check_chain(m, NULL, &p, HN_CHAIN_CHECK_STATES, &diff);
+    if (st != HN_OK)
+        return st;
+    if (!(diff <= HN_CHAIN_CHECK_TOL))
+        return hn_error(HN_ERR_INVALID,
+                        "%s: the planar chain's equations of motion differ from Simbody's by "
+                        "%.3g (relative; expected <= %g) for this model's bodies: this is a "
+                        "defect of headneck, not of the file; --dynamics simbody runs on "
+                        "Simbody alone",
+                        m->path, diff, HN_CHAIN_CHECK_TOL);
+    return HN_OK;
+}
+
 hn_status hn_model_load(const char *path, hn_model **out)
 {
     if (!out)
@@ -685,6 +711,8 @@ hn_status hn_model_load(const char *path, hn_model **out)
     }
     free(L);
     m->source = source; /* kept for hn_model_derive; hn_model_free closes it */
+    if (st == HN_OK)
+        st = check_chain(m);
     if (st != HN_OK) {
         hn_model_free(m);
         return st;
@@ -737,6 +765,10 @@ hn_status hn_model_derive(const hn_model *base, int n, const char *const *paths,
         st = load_root(L);
         m->noverride = n;
     }
+    /* new masses or geometry: check the chain again */
+    if (st == HN_OK &&
+        (m->nbody != base->nbody || memcmp(m->body, base->body, sizeof m->body) != 0))
+        st = check_chain(m);
     free(L);
     free(ov);
     if (st != HN_OK) {

@@ -101,7 +101,8 @@ void hn_solver_production(hn_solver *o)
                      .input_once = 1,
                      .structured_jacobian = 1,
                      .jac_every = 5,
-                     .settle_tolerance_factor = 100.0};
+                     .settle_tolerance_factor = 100.0,
+                     .dynamics = HN_DYNAMICS_CHAIN};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -110,11 +111,14 @@ void hn_solver_baseline(hn_solver *o)
                      .input_once = 0,
                      .structured_jacobian = 0,
                      .jac_every = 0,
-                     .settle_tolerance_factor = 1.0};
+                     .settle_tolerance_factor = 1.0,
+                     .dynamics = HN_DYNAMICS_SIMBODY};
 }
 
 hn_status hn_sim_set_solver(hn_sim *s, const hn_solver *o)
 {
+    if (o->dynamics != HN_DYNAMICS_CHAIN && o->dynamics != HN_DYNAMICS_SIMBODY)
+        return hn_error(HN_ERR_ARG, "solver: unknown dynamics %d", (int)o->dynamics);
     if (o->jac_every < 0 || !(o->settle_tolerance_factor >= 1.0))
         return hn_error(HN_ERR_ARG,
                         "solver: jac_every %ld, settling tolerance factor %g: expected >= 0, >= 1",
@@ -174,6 +178,16 @@ hn_status hn_sim_set_output_interval(hn_sim *s, double dt)
     if (!(dt >= 1e-6 && dt <= 0.1))
         return hn_error(HN_ERR_ARG, "output interval %g s: expected 1e-6 .. 0.1 s", dt);
     s->dt_s = dt;
+    return HN_OK;
+}
+
+hn_status hn_sim_set_dynamics(hn_sim *s, hn_dynamics dynamics)
+{
+    NEED_SIM(s, "hn_sim_set_dynamics");
+    if (dynamics != HN_DYNAMICS_CHAIN && dynamics != HN_DYNAMICS_SIMBODY)
+        return hn_error(HN_ERR_ARG, "unknown dynamics %d (expected chain or simbody)",
+                        (int)dynamics);
+    s->solver.dynamics = dynamics;
     return HN_OK;
 }
 
@@ -344,7 +358,10 @@ static hn_status make_dynamics(hn_sim *s, hn_dyn **out)
                        .damping_data = s,
                        .stop_damping_factor = s->damping_factor,
                        .t1_motion = t1_motion,
-                       .t1_data = s};
+                       .t1_data = s,
+                       /* RKM steps Simbody's system: observe it too */
+                       .dynamics = s->integrator == HN_INTEGRATOR_RKM ? HN_DYNAMICS_SIMBODY
+                                                                      : s->solver.dynamics};
     return hn_dyn_create(s->model, &p, out);
 }
 
@@ -784,8 +801,11 @@ hn_status hn_sim_write_csv(const hn_sim *s, const char *path)
             s->kase->number);
     fprintf(fp, "# loadcase: %s\n# input: %s\n# synthetic: %s\n", lc ? lc->path : "",
             hn_input_path(s->input), synthetic ? "yes" : "no");
-    fprintf(fp, "# integrator: %s rtol %g atol %g\n",
-            s->integrator == HN_INTEGRATOR_RKM ? "rkm" : "cvode", s->rtol, s->atol);
+    fprintf(fp, "# integrator: %s rtol %g atol %g\n# dynamics: %s\n",
+            s->integrator == HN_INTEGRATOR_RKM ? "rkm" : "cvode", s->rtol, s->atol,
+            s->integrator == HN_INTEGRATOR_RKM || s->solver.dynamics == HN_DYNAMICS_SIMBODY
+                ? "simbody"
+                : "chain (the planar recursion, checked against Simbody)");
     hn_csv_write_columns(fp, s->names[0], sizeof s->names[0], s->col, s->nchan, s->nrow,
                          s->not_computed[0] ? s->not_computed : NULL);
     return hn_csv_commit(&w);

@@ -45,6 +45,11 @@ typedef struct hn_solver {
     /* CVODE's step limit between two outputs (0: 1,000,000): a bound on
      * one run's cost; the tests set it low to make a run fail. */
     long max_steps;
+    /* The equations of motion CVODE integrates: HN_DYNAMICS_CHAIN, the planar
+     * recursion of chain.h (Simbody's equations in ~1 µs instead of ~20 µs
+     * per right-hand side; one_system and input_once then concern the
+     * Simbody system only), or HN_DYNAMICS_SIMBODY (as before). */
+    hn_dynamics dynamics;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */

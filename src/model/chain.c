@@ -1,0 +1,241 @@
+/*
+ * chain.c - the planar chain's recursion (see chain.h for the equations,
+ * frames and signs).
+ */
+#include "model/chain.h"
+
+#include <math.h>
+#include <string.h>
+
+/* The 2-D helpers: rotation about Z by the angle of cosine c and sine s, ω × r, and a × b (the Z
+ * component). */
+static void rotate(double c, double s, const double r[2], double out[2])
+{
+    out[0] = c * r[0] - s * r[1];
+    out[1] = s * r[0] + c * r[1];
+}
+
+static double cross(const double a[2], const double b[2]) { return a[0] * b[1] - a[1] * b[0]; }
+
+/* The acceleration of a point at r from a frame's origin: a_o + α × r - ω² r. */
+static void point_acc(const double ao[2], double alpha, double omega, const double r[2],
+                      double out[2])
+{
+    out[0] = ao[0] - alpha * r[1] - omega * omega * r[0];
+    out[1] = ao[1] + alpha * r[0] - omega * omega * r[1];
+}
+
+static void point_vel(const double vo[2], double omega, const double r[2], double out[2])
+{
+    out[0] = vo[0] - omega * r[1];
+    out[1] = vo[1] + omega * r[0];
+}
+
+/* The configuration: every body's angle, the offsets of its joint from its
+ * parent's origin and of its CG from its own origin (ground axes), and the
+ * positions. The only trigonometry of an evaluation. */
+static void place(const hn_model *m, const double t1q[3], const double *q, hn_chain_point *p)
+{
+    const int n = m->nbody;
+    p->n = n;
+    p->angle[0] = t1q[0];
+    p->origin[0][0] = p->cg[0][0] = t1q[1];
+    p->origin[0][1] = p->cg[0][1] = t1q[2];
+    p->joint_offset[0][0] = p->joint_offset[0][1] = 0.0;
+    p->cg_offset[0][0] = p->cg_offset[0][1] = 0.0;
+    double cs = cos(p->angle[0]), sn = sin(p->angle[0]);
+    for (int k = 0; k < n; k++) {
+        const hn_body *b = &m->body[k];
+        int c = k + 1;
+        rotate(cs, sn, b->joint_in_parent_m, p->joint_offset[c]);
+        p->angle[c] = p->angle[k] + q[k];
+        cs = cos(p->angle[c]);
+        sn = sin(p->angle[c]);
+        rotate(cs, sn, b->com_m, p->cg_offset[c]);
+        for (int i = 0; i < 2; i++) {
+            p->origin[c][i] = p->origin[k][i] + p->joint_offset[c][i];
+            p->cg[c][i] = p->origin[c][i] + p->cg_offset[c][i];
+        }
+    }
+}
+
+/* The rates and accelerations at a placed configuration, from T1's (v, a)
+ * (angular first, then X, Y) and the joints' u and u̇. */
+static void move(const hn_model *m, const double t1v[3], const double t1a[3], const double *u,
+                 const double *udot, hn_chain_point *p)
+{
+    const int n = m->nbody;
+    p->omega[0] = t1v[0];
+    p->alpha[0] = t1a[0];
+    for (int i = 0; i < 2; i++) {
+        p->origin_v[0][i] = p->cg_v[0][i] = t1v[1 + i];
+        p->origin_a[0][i] = p->cg_a[0][i] = t1a[1 + i];
+    }
+    for (int k = 0; k < n; k++) {
+        int c = k + 1;
+        point_vel(p->origin_v[k], p->omega[k], p->joint_offset[c], p->origin_v[c]);
+        point_acc(p->origin_a[k], p->alpha[k], p->omega[k], p->joint_offset[c], p->origin_a[c]);
+        p->omega[c] = p->omega[k] + u[k];
+        p->alpha[c] = p->alpha[k] + udot[k];
+        point_vel(p->origin_v[c], p->omega[c], p->cg_offset[c], p->cg_v[c]);
+        point_acc(p->origin_a[c], p->alpha[c], p->omega[c], p->cg_offset[c], p->cg_a[c]);
+    }
+}
+
+/* The backward pass: the parent's force and moment on every moving body;
+ * T1's entry is what the ground's prescribed motion must supply to T1's
+ * nominal body on top of the neck's load. */
+static void loads(const hn_model *m, const double g[2], hn_chain_point *p)
+{
+    const int n = m->nbody;
+    double f_up[2] = {0, 0}, n_up = 0.0;
+    for (int c = n; c >= 0; c--) {
+        double mass = c > 0 ? m->body[c - 1].mass_kg : HN_T1_NOMINAL_MASS_KG;
+        double inertia = c > 0 ? m->body[c - 1].pitch_inertia_kgm2 : HN_T1_NOMINAL_INERTIA_KGM2;
+        double ma[2] = {mass * (p->cg_a[c][0] - g[0]), mass * (p->cg_a[c][1] - g[1])};
+        double moment = inertia * p->alpha[c] + cross(p->cg_offset[c], ma) + n_up;
+        if (c < n) /* the child's joint sits at its joint offset from this origin */
+            moment += cross(p->joint_offset[c + 1], f_up);
+        for (int i = 0; i < 2; i++)
+            f_up[i] = p->force[c][i] = ma[i] + f_up[i];
+        p->moment[c] = n_up = moment;
+    }
+}
+
+void hn_chain_solve_inverse(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
+                            const double *q, const double *u, const double *udot, hn_chain_point *p)
+{
+    place(m, t1->q, q, p);
+    move(m, t1->v, t1->a, u, udot, p);
+    loads(m, g, p);
+}
+
+/* The mass matrix at a placed configuration (work: a copy of it to run the
+ * passes on): column j is the joints' moments at u̇ = e_j with nothing else
+ * moving and no gravity. */
+static void mass_matrix(const hn_model *m, hn_chain_point *work, double *M)
+{
+    const int n = m->nbody;
+    static const double zero3[3] = {0, 0, 0}, g0[2] = {0, 0};
+    double u[HN_MAX_BODIES] = {0}, e[HN_MAX_BODIES] = {0};
+    for (int j = 0; j < n; j++) {
+        e[j] = 1.0;
+        move(m, zero3, zero3, u, e, work);
+        loads(m, g0, work);
+        for (int i = 0; i < n; i++)
+            M[i * n + j] = work->moment[i + 1];
+        e[j] = 0.0;
+    }
+    for (int i = 0; i < n; i++) /* symmetric; average away rounding */
+        for (int j = i + 1; j < n; j++)
+            M[i * n + j] = M[j * n + i] = 0.5 * (M[i * n + j] + M[j * n + i]);
+}
+
+void hn_chain_mass_matrix(const hn_model *m, const double *q, double *M)
+{
+    /* The inertia does not depend on T1's pose: T1 at the origin. */
+    static const double t1q[3] = {0, 0, 0};
+    hn_chain_point p;
+    place(m, t1q, q, &p);
+    mass_matrix(m, &p, M);
+}
+
+int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2], const double *q,
+                     const double *u, const double *tau, double *udot, double *M, hn_chain_point *p)
+{
+    const int n = m->nbody;
+    double Mbuf[HN_MAX_BODIES * HN_MAX_BODIES], rhs[HN_MAX_BODIES], zero[HN_MAX_BODIES] = {0};
+    double *mass = M ? M : Mbuf;
+    hn_chain_point bias;
+    place(m, t1->q, q, &bias);
+    hn_chain_point work = bias;
+    mass_matrix(m, &work, mass);
+    move(m, t1->v, t1->a, u, zero, &bias);
+    loads(m, g, &bias);
+    for (int i = 0; i < n; i++)
+        rhs[i] = tau[i] - bias.moment[i + 1];
+    if (!hn_spd_solve(n, mass, rhs, udot))
+        return -1;
+    if (p) {
+        *p = bias;
+        move(m, t1->v, t1->a, u, udot, p);
+        loads(m, g, p);
+    }
+    return 0;
+}
+
+double hn_chain_energy(const hn_model *m, const double g[2], const hn_chain_point *p)
+{
+    double e = 0.0;
+    for (int c = 0; c <= p->n; c++) {
+        double mass = c > 0 ? m->body[c - 1].mass_kg : HN_T1_NOMINAL_MASS_KG;
+        double inertia = c > 0 ? m->body[c - 1].pitch_inertia_kgm2 : HN_T1_NOMINAL_INERTIA_KGM2;
+        const double *v = p->cg_v[c];
+        e += 0.5 * mass * (v[0] * v[0] + v[1] * v[1]) + 0.5 * inertia * p->omega[c] * p->omega[c];
+        e -= mass * (g[0] * p->cg[c][0] + g[1] * p->cg[c][1]);
+    }
+    return e;
+}
+
+/* The lower-triangular Cholesky factor L of A (L Lᵀ = A); false if A is
+ * not positive definite. */
+static int cholesky(int n, const double *A, double *L)
+{
+    for (int j = 0; j < n; j++) {
+        double d = A[j * n + j];
+        for (int k = 0; k < j; k++)
+            d -= L[j * n + k] * L[j * n + k];
+        if (!(d > 0.0))
+            return 0;
+        L[j * n + j] = sqrt(d);
+        for (int i = j + 1; i < n; i++) {
+            double v = A[i * n + j];
+            for (int k = 0; k < j; k++)
+                v -= L[i * n + k] * L[j * n + k];
+            L[i * n + j] = v / L[j * n + j];
+        }
+    }
+    return 1;
+}
+
+/* x = (L Lᵀ)⁻¹ b */
+static void cholesky_solve(int n, const double *L, const double *b, double *x)
+{
+    double z[HN_MAX_BODIES];
+    for (int i = 0; i < n; i++) {
+        double v = b[i];
+        for (int k = 0; k < i; k++)
+            v -= L[i * n + k] * z[k];
+        z[i] = v / L[i * n + i];
+    }
+    for (int i = n - 1; i >= 0; i--) {
+        double v = z[i];
+        for (int k = i + 1; k < n; k++)
+            v -= L[k * n + i] * x[k];
+        x[i] = v / L[i * n + i];
+    }
+}
+
+int hn_spd_solve(int n, const double *A, const double *b, double *x)
+{
+    double L[HN_MAX_BODIES * HN_MAX_BODIES] = {0};
+    if (!cholesky(n, A, L))
+        return 0;
+    cholesky_solve(n, L, b, x);
+    return 1;
+}
+
+int hn_spd_inverse(int n, const double *A, double *inv)
+{
+    double L[HN_MAX_BODIES * HN_MAX_BODIES] = {0}, e[HN_MAX_BODIES] = {0}, col[HN_MAX_BODIES];
+    if (!cholesky(n, A, L))
+        return 0;
+    for (int c = 0; c < n; c++) {
+        e[c] = 1.0;
+        cholesky_solve(n, L, e, col);
+        for (int i = 0; i < n; i++)
+            inv[i * n + c] = col[i];
+        e[c] = 0.0;
+    }
+    return 1;
+}
