@@ -230,8 +230,9 @@ HN_API hn_status hn_sim_set_dynamics(hn_sim *sim, hn_dynamics dynamics);
 /* CVODE's relative and absolute tolerances (angles in rad, rates in rad/s;
  * RKM takes rtol as its accuracy). The defaults were chosen with
  * bench/bench_speed (--tolerances): on every female35 case the head angle
- * relative to T1 and head x stay within 0.001 deg and 0.001 mm of a
- * converged run, a tenth of what the speed work allowed (0.01 deg, 0.01 mm). */
+ * relative to T1 and head x stay within 0.0013 deg and 0.0011 mm of a
+ * converged run (case 5 and case 4 the largest), about a tenth of what the
+ * speed work allowed (0.01 deg, 0.01 mm). */
 #define HN_SIM_DEFAULT_RTOL 1e-5
 #define HN_SIM_DEFAULT_ATOL 1e-6
 HN_API hn_status hn_sim_set_tolerances(hn_sim *sim, double rtol, double atol);

@@ -6,6 +6,7 @@
  */
 #include "testutil.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -121,6 +122,8 @@ static void test_bad_calls(void **state)
         {"simulate models/nope.yaml --case 1 --out %s", 1, "models/nope.yaml"},
         {"simulate models/female35.yaml --case 1 --integrator euler --out %s", 2,
          "expected cvode or rkm"},
+        {"simulate models/female35.yaml --case 1 --dynamics fast --out %s", 2,
+         "--dynamics: 'fast' (expected chain or simbody)"},
         {"simulate models/female35.yaml --case x --out %s", 2, "not a whole number"},
         {"simulate models/female35.yaml --out %s", 2, "no --case"},
         {"simulate models/female35.yaml --case 1 --rtol 0 --out %s", 1, "rtol"},
@@ -145,6 +148,66 @@ static void test_bad_calls(void **state)
                          HN_CLI);
     assert_int_equal(rc, 1);
     assert_non_null(strstr(out, "/nonexistent-dir/x.csv"));
+}
+
+/* The column `name` of a simulate CSV (provenance lines into prov), up to
+ * max rows; returns the row count. */
+static int read_column(const char *csv, const char *name, double *v, int max, char *prov,
+                       size_t nprov)
+{
+    FILE *fp = fopen(csv, "r");
+    assert_non_null(fp);
+    char line[8192];
+    size_t used = 0;
+    prov[0] = '\0';
+    while (fgets(line, sizeof line, fp) && line[0] == '#')
+        if (used < nprov)
+            used += (size_t)snprintf(prov + used, nprov - used, "%s", line);
+    int col = -1, k = 0;
+    for (char *f = strtok(line, ",\n"); f; f = strtok(NULL, ",\n"), k++)
+        if (!strcmp(f, name))
+            col = k;
+    assert_true(col >= 0);
+    int rows = 0;
+    while (rows < max && fgets(line, sizeof line, fp)) {
+        k = 0;
+        for (char *f = strtok(line, ",\n"); f; f = strtok(NULL, ",\n"), k++)
+            if (k == col)
+                v[rows] = atof(f);
+        rows++;
+    }
+    fclose(fp);
+    return rows;
+}
+
+/* --dynamics simbody runs the same case on Simbody's system: the CSV says
+ * which equations it integrated, and the head angle agrees with the
+ * chain's (the default) to well within the 0.01° the speed work allows. */
+static void test_dynamics_option(void **state)
+{
+    (void)state;
+    static double v[2][400];
+    char prov[2][4096];
+    for (int k = 0; k < 2; k++) {
+        char csv[512];
+        snprintf(csv, sizeof csv, "%s/dyn%d.csv", dir, k);
+        int rc = hn_test_run(out, sizeof out,
+                             "%s simulate models/female35.yaml --case 3 --quiet %s --out %s",
+                             HN_CLI, k ? "--dynamics simbody" : "", csv);
+        if (rc != 0)
+            fail_msg("exit %d: %s", rc, out);
+        assert_int_equal(read_column(csv, "head_rel_t1_deg", v[k], 400, prov[k], sizeof prov[k]),
+                         251);
+    }
+    assert_non_null(strstr(prov[0], "# dynamics: chain"));
+    assert_non_null(strstr(prov[1], "# dynamics: simbody\n"));
+    double worst = 0.0;
+    for (int i = 0; i < 251; i++)
+        worst = fmax(worst, fabs(v[0][i] - v[1][i]));
+    print_message("  chain - Simbody: head rel. T1 up to %.2e deg (peak %.2f deg)\n", worst,
+                  v[0][250]);
+    assert_true(worst > 0.0 && worst < 0.005); /* two integrations, one system */
+    assert_true(fabs(v[0][250]) > 50.0);
 }
 
 /* A run too short for NIC's CFC 60 filter: the CSV leaves nic_m2ps2 out and
@@ -186,6 +249,7 @@ int main(void)
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_short_run_leaves_nic_out),
+        cmocka_unit_test(test_dynamics_option),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

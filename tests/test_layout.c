@@ -28,7 +28,7 @@ static const layer LAYERS[] = {
 #define NLAYER ((int)(sizeof LAYERS / sizeof LAYERS[0]))
 
 static const char *const PRIVATE[] = {"model/internal.h", "model/input.h", "model/dynamics.h",
-                                      "model/ode.h", "model/solver.h"};
+                                      "model/chain.h",    "model/ode.h",   "model/solver.h"};
 
 static const layer *layer_named(const char *name, size_t n)
 {

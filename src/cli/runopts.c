@@ -175,10 +175,13 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
             imax = i;
     if (!o->quiet)
         fprintf(stderr,
-                "  case %d: %.0f ms simulated in %.3f s wall, %ld %s steps (settling: %ld steps, "
-                "%.1f ms); peak head angle rel. T1 %.2f deg at %.0f ms\n",
+                "  case %d: %.0f ms simulated in %.3f s wall, %ld %s steps%s (settling: %ld "
+                "steps, %.1f ms); peak head angle rel. T1 %.2f deg at %.0f ms\n",
                 case_number, o->duration_ms, st.wall_s, st.steps,
-                o->integrator == HN_INTEGRATOR_CVODE ? "CVODE" : "RKM", st.settle_steps,
-                st.settle_time_s * 1e3, rel[imax], t[imax]);
+                o->integrator == HN_INTEGRATOR_CVODE ? "CVODE" : "RKM",
+                o->integrator == HN_INTEGRATOR_RKM || o->dynamics == HN_DYNAMICS_SIMBODY
+                    ? " on Simbody's system"
+                    : "",
+                st.settle_steps, st.settle_time_s * 1e3, rel[imax], t[imax]);
     return sim;
 }
