@@ -130,7 +130,22 @@ static double *copy_channel(const hn_sim *s, hn_channel_id id, size_t n)
     return c;
 }
 
-/* The converged reference, and how far RKM at a tight accuracy is from it. */
+/* Run c once and print how far it is from the reference. */
+static void check(const bench *b, const config *c)
+{
+    double w, deg, mm;
+    long steps, rhs, jacs;
+    hn_sim *s = run(b, c, &w, NULL);
+    errors(b, s, &deg, &mm);
+    counts(s, c->integrator, &steps, &rhs, &jacs);
+    hn_sim_free(s);
+    printf("check:     %s, %ld steps, %.2f s: differs from the reference by at most "
+           "%.1e deg (head angle rel. T1), %.1e mm (head x)\n",
+           c->name, steps, w, deg, mm);
+}
+
+/* The converged reference, and how far RKM at a tight accuracy and the
+ * chain at the same tolerances are from it. */
 static void reference(bench *b)
 {
     config ref = {.name = "reference (CVODE rtol 1e-11, atol 1e-13, Simbody's system)",
@@ -155,24 +170,12 @@ static void reference(bench *b)
                   .atol = 1e-12};
     hn_solver_production(&rkm.solver);
     rkm.solver.settle_tolerance_factor = 1.0;
-    s = run(b, &rkm, &w, NULL);
-    double deg, mm;
-    errors(b, s, &deg, &mm);
-    counts(s, HN_INTEGRATOR_RKM, &steps, &rhs, &jacs);
-    hn_sim_free(s);
-    printf("check:     %s, %ld steps, %.2f s: differs from the reference by at most "
-           "%.1e deg (head angle rel. T1), %.1e mm (head x)\n",
-           rkm.name, steps, w, deg, mm);
+    check(b, &rkm);
     config chain = ref;
     chain.name = "the planar chain at the reference's tolerances";
     chain.solver.dynamics = HN_DYNAMICS_CHAIN;
-    s = run(b, &chain, &w, NULL);
-    errors(b, s, &deg, &mm);
-    counts(s, HN_INTEGRATOR_CVODE, &steps, &rhs, &jacs);
-    hn_sim_free(s);
-    printf("check:     %s, %ld steps, %.2f s: differs from the reference by at most "
-           "%.1e deg, %.1e mm\n\n",
-           chain.name, steps, w, deg, mm);
+    check(b, &chain);
+    printf("\n");
 }
 
 static void print_header(void)

@@ -674,8 +674,12 @@ static hn_status check_chain(const hn_model *m)
     hn_dyn_params p = {.stiffness_scale = 1.0, .stop_damping_factor = 1.0};
     double diff = 0.0;
     hn_status st = hn_dyn_check_chain(m, NULL, &p, HN_CHAIN_CHECK_STATES, &diff);
-    if (st != HN_OK)
-        return st;
+    if (st != HN_OK) {
+        char why[512];
+        snprintf(why, sizeof why, "%s", hn_last_error());
+        return hn_error(st, "%s: checking the planar chain against Simbody's system: %s", m->path,
+                        why);
+    }
     if (!(diff <= HN_CHAIN_CHECK_TOL))
         return hn_error(HN_ERR_INVALID,
                         "%s: the planar chain's equations of motion differ from Simbody's by "
