@@ -25,6 +25,7 @@
  */
 #include "headneck.h"
 #include "model/channels.h"
+#include "model/dynamics.h"
 #include "model/solver.h"
 
 #include <math.h>
@@ -178,6 +179,69 @@ static void reference(bench *b)
     printf("\n");
 }
 
+/* What one evaluation costs on each engine, outside any integrator: the
+ * right-hand side, the structured Jacobian and an observation, at states
+ * that change every call (neither engine may reuse one). */
+static void t1_smooth(double t, double q[3], double v[3], double a[3], void *data)
+{
+    (void)data;
+    for (int i = 0; i < 3; i++) {
+        q[i] = 0.01 * sin(30.0 * t + i);
+        v[i] = 0.3 * cos(30.0 * t + i);
+        a[i] = -9.0 * sin(30.0 * t + i);
+    }
+}
+
+static double c_fixed(double t, void *data)
+{
+    (void)t;
+    (void)data;
+    return 0.7;
+}
+
+static void evaluation_cost(const hn_model *m)
+{
+    printf("one evaluation (mean over many, no integrator):\n");
+    for (int e = 0; e < 2; e++) {
+        hn_dyn_params p = {.gravity_mps2 = 9.81,
+                           .stiffness_scale = 0.65,
+                           .stop_damping_factor = 1.0,
+                           .damping = c_fixed,
+                           .t1_motion = t1_smooth,
+                           .dynamics = e ? HN_DYNAMICS_SIMBODY : HN_DYNAMICS_CHAIN};
+        hn_dyn *d;
+        if (hn_dyn_create(m, &p, &d) != HN_OK)
+            die("hn_dyn_create");
+        const int n = hn_dyn_size(d) / 2, N = e ? 20000 : 200000;
+        double y[2 * HN_MAX_BODIES], f[2 * HN_MAX_BODIES];
+        double J[4 * HN_MAX_BODIES * HN_MAX_BODIES];
+        hn_observation o;
+        for (int j = 0; j < 2 * n; j++)
+            y[j] = 0.01 * (j % 5);
+        double t0 = now_s();
+        for (int k = 0; k < N; k++) {
+            y[0] = 1e-9 * k;
+            hn_dyn_deriv(d, 1e-7 * k, y, f);
+        }
+        double t1 = now_s();
+        for (int k = 0; k < N / 4; k++) {
+            y[0] = 1e-9 * k;
+            hn_dyn_jacobian(d, 1e-7 * k, y, J);
+        }
+        double t2 = now_s();
+        for (int k = 0; k < N / 4; k++) {
+            y[0] = 1e-9 * k;
+            hn_dyn_observe(d, 1e-7 * k, y, &o);
+        }
+        double t3 = now_s();
+        printf("  %-16s right-hand side %6.2f us, Jacobian %6.2f us, observation %6.2f us\n",
+               e ? "Simbody's system" : "the planar chain", 1e6 * (t1 - t0) / N,
+               4e6 * (t2 - t1) / N, 4e6 * (t3 - t2) / N);
+        hn_dyn_free(d);
+    }
+    printf("\n");
+}
+
 static void print_header(void)
 {
     printf("%-44s %8s %8s %6s %6s %5s %11s %9s\n", "configuration", "wall_ms", "cpu_ms", "steps",
@@ -283,6 +347,7 @@ int main(int argc, char **argv)
         return 0;
     }
 
+    evaluation_cost(m);
     /* The levers, added one at a time (solver.h says what each does). */
     hn_solver base, prod;
     hn_solver_baseline(&base);

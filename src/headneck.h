@@ -205,7 +205,7 @@ typedef enum hn_integrator {
 /* Which equations of motion a run integrates. Both are the same system
  * (T1 prescribed, the bodies on pins, the same force laws): Simbody's is
  * the model of record; the chain is a planar recursion in C that computes
- * Simbody's accelerations ~20x faster, checked against Simbody when a model
+ * Simbody's accelerations ~13x faster, checked against Simbody when a model
  * is loaded (hn_model_load fails if they disagree) and in the tests. */
 typedef enum hn_dynamics {
     HN_DYNAMICS_CHAIN = 0,  /* the planar recursion (production) */

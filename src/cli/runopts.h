@@ -28,7 +28,7 @@ typedef struct hn_run_options {
     "  --dt-ms MS             output interval (default 1)\n"                                       \
     "  --integrator NAME      cvode (BDF, default) or rkm (Simbody RungeKuttaMerson)\n"            \
     "  --dynamics NAME        chain (the planar recursion, default) or simbody (Simbody's\n"       \
-    "                         system every right-hand side; ~20x slower, same equations)\n"        \
+    "                         system every right-hand side; ~5x slower, same equations)\n"         \
     "  --rtol R, --atol A     integrator tolerances (default 1e-5, 1e-6)\n"                        \
     "  --quiet                no progress output\n"
 

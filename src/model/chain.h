@@ -4,7 +4,7 @@
  * the bodies C7 .. head on pins, computed by recursion over the chain.
  *
  * Why: Simbody is the model of record, but one realization of its system
- * costs ~20 µs, almost all of it in generic machinery (state cache, spatial
+ * costs ~13 µs, almost all of it in generic machinery (state cache, spatial
  * algebra in 3-D) that a planar chain of 9 bodies does not need. The chain
  * computes the same equations of motion in ~1 µs. Every model is checked
  * against Simbody when it is loaded (hn_dyn_check_chain), the tests compare

@@ -46,7 +46,7 @@ typedef struct hn_solver {
      * one run's cost; the tests set it low to make a run fail. */
     long max_steps;
     /* The equations of motion CVODE integrates: HN_DYNAMICS_CHAIN, the planar
-     * recursion of chain.h (Simbody's equations in ~1 µs instead of ~20 µs
+     * recursion of chain.h (Simbody's equations in ~1 µs instead of ~13 µs
      * per right-hand side; one_system and input_once then concern the
      * Simbody system only), or HN_DYNAMICS_SIMBODY (as before). */
     hn_dynamics dynamics;
