@@ -102,14 +102,6 @@ static void loads(const hn_model *m, const double g[2], hn_chain_point *p)
     }
 }
 
-void hn_chain_solve_inverse(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
-                            const double *q, const double *u, const double *udot, hn_chain_point *p)
-{
-    place(m, t1->q, q, p);
-    move(m, t1->v, t1->a, u, udot, p);
-    loads(m, g, p);
-}
-
 /* The mass matrix at a placed configuration (work: a copy of it to run the
  * passes on): column j is the joints' moments at u̇ = e_j with nothing else
  * moving and no gravity. */

@@ -66,12 +66,6 @@ typedef struct hn_chain_point {
     double moment[HN_MAX_BODIES + 1];   /* from the parent, about its origin */
 } hn_chain_point;
 
-/* The forward and backward passes at joint angles q, rates u and
- * accelerations udot (Simbody signs) under gravity g (X, Y). Fills p. */
-void hn_chain_solve_inverse(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
-                            const double *q, const double *u, const double *udot,
-                            hn_chain_point *p);
-
 /* The joints' mass matrix at q (n × n, row-major): the inertia seen by the
  * pins with T1 held. */
 void hn_chain_mass_matrix(const hn_model *m, const double *q, double *M);
