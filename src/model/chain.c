@@ -7,8 +7,9 @@
 #include <math.h>
 #include <string.h>
 
-/* The 2-D helpers: rotation about Z by the angle of cosine c and sine s, ω × r, and a × b (the Z
- * component). */
+/* The 2-D helpers: a rotation about Z (by the angle whose cosine is c and
+ * sine s), a × b (its Z component), and a point's velocity and acceleration
+ * from its frame's origin (ω × r terms). */
 static void rotate(double c, double s, const double r[2], double out[2])
 {
     out[0] = c * r[0] - s * r[1];
