@@ -157,6 +157,13 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
     return 0;
 }
 
+void hn_chain_station_acc(const hn_chain_point *p, int c, const double r[2], double out[2])
+{
+    double rg[2];
+    rotate(cos(p->angle[c]), sin(p->angle[c]), r, rg);
+    point_acc(p->origin_a[c], p->alpha[c], p->omega[c], rg, out);
+}
+
 double hn_chain_energy(const hn_model *m, const double g[2], const hn_chain_point *p)
 {
     double e = 0.0;

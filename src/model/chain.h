@@ -78,6 +78,10 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
                      const double *u, const double *tau, double *udot, double *M,
                      hn_chain_point *p);
 
+/* The acceleration (X, Y) at p of the point fixed at r (the body's own
+ * frame) in body c (0: T1, k + 1: the model's body k). */
+void hn_chain_station_acc(const hn_chain_point *p, int c, const double r[2], double out[2]);
+
 /* Kinetic energy plus gravity's potential (-m g·p_cg, T1's nominal body
  * included) at p, as Simbody counts them; the springs' energy is the
  * caller's. */

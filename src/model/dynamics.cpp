@@ -24,6 +24,15 @@ using namespace SimTK;
 namespace
 {
 
+/* A pose, rate or acceleration of T1 from M to B: (x, z, θ_M) -> (θ_B = -θ_M,
+ * X = x, Y = z). */
+void m_to_b(const double m[3], double *b)
+{
+    b[0] = -m[2];
+    b[1] = m[0];
+    b[2] = m[1];
+}
+
 /* T1's motion: prescribed at position level so that T1 follows the input
  * exactly; Planar q = [angle about Z, X, Y] in B. Simbody asks for the
  * position, its rate and its second derivative at three stages of one
@@ -34,17 +43,17 @@ class T1Motion : public Motion::Custom::Implementation
   public:
     T1Motion(hn_t1_motion_fn fn, void *data) : fn_(fn), data_(data) {}
     Motion::Level getLevel(const State &) const override { return Motion::Position; }
-    void calcPrescribedPosition(const State &s, int nq, Real *q) const override
+    void calcPrescribedPosition(const State &s, int, Real *q) const override
     {
-        toB(eval(s.getTime())->p, q, nq);
+        m_to_b(eval(s.getTime())->p, q);
     }
-    void calcPrescribedPositionDot(const State &s, int nq, Real *qdot) const override
+    void calcPrescribedPositionDot(const State &s, int, Real *qdot) const override
     {
-        toB(eval(s.getTime())->v, qdot, nq);
+        m_to_b(eval(s.getTime())->v, qdot);
     }
-    void calcPrescribedPositionDotDot(const State &s, int nq, Real *qdotdot) const override
+    void calcPrescribedPositionDotDot(const State &s, int, Real *qdotdot) const override
     {
-        toB(eval(s.getTime())->a, qdotdot, nq);
+        m_to_b(eval(s.getTime())->a, qdotdot);
     }
     void forget() const { cached_ = false; }
     long evaluations() const { return evaluations_; }
@@ -68,14 +77,6 @@ class T1Motion : public Motion::Custom::Implementation
             evaluations_++;
         }
         return &cache_;
-    }
-    /* (x, z, θ_M) -> (θ_B = -θ_M, X = x, Y = z) */
-    static void toB(const double m[3], Real *q, int nq)
-    {
-        (void)nq;
-        q[0] = -m[2];
-        q[1] = m[0];
-        q[2] = m[1];
     }
     hn_t1_motion_fn fn_;
     void *data_;
@@ -274,22 +275,22 @@ static SimbodyRep &simbody(hn_dyn *d)
 }
 
 /* The chain at (t, y): T1's motion, the joints' torques from the force
- * laws, the accelerations and the loads, into d->chain_p. Evaluated afresh
+ * laws, the accelerations, and (with_point) the kinematics and loads at
+ * those accelerations into d->chain_p. Evaluated afresh
  * on every call: T1's motion, c(t) and gravity are the caller's and may
  * change between calls at the same (t, y) (a host's new step, settling and
  * impact); only the mass matrix, a function of the angles alone, is kept
  * for the Jacobian. */
-static int chain_eval(hn_dyn *d, double t, const double *y)
+static int chain_eval(hn_dyn *d, double t, const double *y, bool with_point)
 {
     const int n = d->n;
     hn_chain_t1 t1 = {};
     double pm[3] = {0, 0, 0}, vm[3] = {0, 0, 0}, am[3] = {0, 0, 0};
     if (d->params.t1_motion)
         d->params.t1_motion(t, pm, vm, am, d->params.t1_data);
-    /* (x, z, θ_M) -> (θ_B = -θ_M, X = x, Y = z) */
-    t1.q[0] = -pm[2], t1.q[1] = pm[0], t1.q[2] = pm[1];
-    t1.v[0] = -vm[2], t1.v[1] = vm[0], t1.v[2] = vm[1];
-    t1.a[0] = -am[2], t1.a[1] = am[0], t1.a[2] = am[1];
+    m_to_b(pm, t1.q);
+    m_to_b(vm, t1.v);
+    m_to_b(am, t1.a);
     double q[HN_MAX_BODIES], u[HN_MAX_BODIES], tau[HN_MAX_BODIES];
     double c = d->dampers.coefficient(t);
     for (int j = 0; j < n; j++) {
@@ -299,8 +300,8 @@ static int chain_eval(hn_dyn *d, double t, const double *y)
         tau[j] = -(-d->springs.torque(y[j]) + d->dampers.torque(c, y[j], y[n + j]));
     }
     d->chain_M_valid = false;
-    if (hn_chain_forward(d->model, &t1, d->g, q, u, tau, d->chain_udot, d->chain_M, &d->chain_p) !=
-        0) {
+    if (hn_chain_forward(d->model, &t1, d->g, q, u, tau, d->chain_udot, d->chain_M,
+                         with_point ? &d->chain_p : nullptr) != 0) {
         hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
                  t);
         return -1;
@@ -391,7 +392,7 @@ int hn_dyn_deriv(hn_dyn *d, double t, const double *y, double *ydot)
 {
     const int n = d->n;
     if (!d->simbody_engine()) {
-        if (chain_eval(d, t, y) != 0)
+        if (chain_eval(d, t, y, false) != 0)
             return -1;
         for (int j = 0; j < n; j++) {
             ydot[j] = y[n + j];
@@ -492,18 +493,13 @@ static hn_status observe_chain(hn_dyn *d, double t, const double *y, hn_observat
 {
     const hn_model *m = d->model;
     const int n = d->n;
-    if (chain_eval(d, t, y) != 0)
+    if (chain_eval(d, t, y, true) != 0)
         return HN_ERR_SOLVER;
     const hn_chain_point &p = d->chain_p;
     for (int k = 0; k < 2; k++)
         o->t1_pos[k] = p.origin[0][k];
     o->t1_angle = -p.angle[0];
-    double r[2], c = std::cos(p.angle[0]), s = std::sin(p.angle[0]);
-    r[0] = c * m->t1_accelerometer_m[0] - s * m->t1_accelerometer_m[1];
-    r[1] = s * m->t1_accelerometer_m[0] + c * m->t1_accelerometer_m[1];
-    double w2 = p.omega[0] * p.omega[0];
-    o->t1_origin_acc[0] = p.origin_a[0][0] - p.alpha[0] * r[1] - w2 * r[0];
-    o->t1_origin_acc[1] = p.origin_a[0][1] + p.alpha[0] * r[0] - w2 * r[1];
+    hn_chain_station_acc(&p, 0, m->t1_accelerometer_m, o->t1_origin_acc);
     double angle = o->t1_angle, coef = d->dampers.coefficient(t);
     for (int j = 0; j < n; j++) {
         angle += y[j];
@@ -610,7 +606,7 @@ hn_status hn_dyn_t1_load(hn_dyn *d, double t, const double *y, double load[3])
 {
     if (!d->simbody_engine()) {
         /* the reaction on T1 at the C7/T1 joint, moved to T1's centre */
-        if (chain_eval(d, t, y) != 0)
+        if (chain_eval(d, t, y, true) != 0)
             return HN_ERR_SOLVER;
         const hn_chain_point &p = d->chain_p;
         double f[2] = {-p.force[1][0], -p.force[1][1]};
@@ -722,36 +718,30 @@ hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_mode
         /* The point accelerations and the loads against the largest of
          * them: they are sums of inertial terms of that size (m a, I α), so
          * a small load can be what is left of large terms. */
-        const double *acc_a[] = {oa.head_cg_acc,         oa.oc_acc, oa.t1_origin_acc,
-                                 oa.neck_force_on_head,  la,        la + 2,
-                                 &oa.neck_moment_on_head};
-        const double *acc_b[] = {ob.head_cg_acc,         ob.oc_acc, ob.t1_origin_acc,
-                                 ob.neck_force_on_head,  lb,        lb + 2,
-                                 &ob.neck_moment_on_head};
+        double *acc_a[] = {oa.head_cg_acc,         oa.oc_acc, oa.t1_origin_acc,
+                           oa.neck_force_on_head,  la,        la + 2,
+                           &oa.neck_moment_on_head};
+        double *acc_b[] = {ob.head_cg_acc,         ob.oc_acc, ob.t1_origin_acc,
+                           ob.neck_force_on_head,  lb,        lb + 2,
+                           &ob.neck_moment_on_head};
         const int acc_n[] = {2, 2, 2, 2, 2, 1, 1};
         double load_scale = 0.0;
         for (int g = 0; g < 7; g++)
             for (int i = 0; i < acc_n[g]; i++)
                 load_scale = std::fmax(load_scale, std::fabs(acc_b[g][i]));
         for (int g = 0; g < 7; g++)
-            for (int i = 0; i < acc_n[g]; i++)
+            for (int i = 0; i < acc_n[g]; i++) {
                 worst = worse(worst, acc_a[g][i], acc_b[g][i], load_scale);
-        /* every field of the observation, as the doubles it is made of (the
-         * above again, now each against itself: positions, angles, the
-         * joints' torques and the energy) */
+                acc_a[g][i] = acc_b[g][i] = 0.0; /* compared: out of the loop below */
+            }
+        /* every other field of the observation, as the doubles it is made of,
+         * each against itself: positions, angles, the joints' torques and the
+         * energy */
         static_assert(sizeof(hn_observation) % sizeof(double) == 0, "hn_observation: doubles only");
         const double *a = reinterpret_cast<const double *>(&oa);
         const double *b = reinterpret_cast<const double *>(&ob);
-        const double *first = reinterpret_cast<const double *>(&ob.head_cg_acc);
-        for (size_t i = 0; i < sizeof oa / sizeof *a; i++) {
-            bool grouped = (b + i >= first && b + i < first + 2) ||
-                           (b + i >= ob.oc_acc && b + i < ob.oc_acc + 2) ||
-                           (b + i >= ob.t1_origin_acc && b + i < ob.t1_origin_acc + 2) ||
-                           (b + i >= ob.neck_force_on_head && b + i < ob.neck_force_on_head + 2) ||
-                           b + i == &ob.neck_moment_on_head;
-            if (!grouped)
-                worst = worse(worst, a[i], b[i]);
-        }
+        for (size_t i = 0; i < sizeof oa / sizeof *a; i++)
+            worst = worse(worst, a[i], b[i]);
     }
     hn_dyn_free(chain);
     hn_dyn_free(sim);

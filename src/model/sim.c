@@ -348,6 +348,13 @@ static int jacobian(double t, const double *y, const double *fy, double *J, void
     return hn_dyn_jacobian(s->dyn, t, y, J);
 }
 
+/* The equations this run integrates: RKM steps Simbody's system, so its
+ * outputs are observed on it too. */
+static hn_dynamics run_dynamics(const hn_sim *s)
+{
+    return s->integrator == HN_INTEGRATOR_RKM ? HN_DYNAMICS_SIMBODY : s->solver.dynamics;
+}
+
 /* The dynamics of this run (SPEC §4, §6, §7): T1 follows t1_motion, which
  * holds it at rest while settling; c(t) is the damping callback. */
 static hn_status make_dynamics(hn_sim *s, hn_dyn **out)
@@ -359,9 +366,7 @@ static hn_status make_dynamics(hn_sim *s, hn_dyn **out)
                        .stop_damping_factor = s->damping_factor,
                        .t1_motion = t1_motion,
                        .t1_data = s,
-                       /* RKM steps Simbody's system: observe it too */
-                       .dynamics = s->integrator == HN_INTEGRATOR_RKM ? HN_DYNAMICS_SIMBODY
-                                                                      : s->solver.dynamics};
+                       .dynamics = run_dynamics(s)};
     return hn_dyn_create(s->model, &p, out);
 }
 
@@ -803,7 +808,7 @@ hn_status hn_sim_write_csv(const hn_sim *s, const char *path)
             hn_input_path(s->input), synthetic ? "yes" : "no");
     fprintf(fp, "# integrator: %s rtol %g atol %g\n# dynamics: %s\n",
             s->integrator == HN_INTEGRATOR_RKM ? "rkm" : "cvode", s->rtol, s->atol,
-            s->integrator == HN_INTEGRATOR_RKM || s->solver.dynamics == HN_DYNAMICS_SIMBODY
+            run_dynamics(s) == HN_DYNAMICS_SIMBODY
                 ? "simbody"
                 : "chain (the planar recursion, checked against Simbody)");
     hn_csv_write_columns(fp, s->names[0], sizeof s->names[0], s->col, s->nchan, s->nrow,
