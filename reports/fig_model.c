@@ -8,6 +8,7 @@
 #include "figures.h"
 #include "base/base.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -110,6 +111,102 @@ hn_status hn_fig_torque(cairo_t *cr, double width, double height, const hn_fig_t
 hn_status hn_fig_torque_fn(cairo_t *cr, double width, double height, void *user_data)
 {
     return hn_fig_torque(cr, width, height, user_data);
+}
+
+/* ---- each joint's own torque-angle curve (a per-level model) ---------------- */
+
+#define LEVEL_DASH_FROM HN_SERIES_COLORS /* joints past the palette: dashed */
+
+/* "c7t1" -> "C7–T1" */
+static void joint_label(const char *joint, char *out, size_t len)
+{
+    size_t o = 0;
+    for (size_t i = 0; joint[i] && o + 4 < len; i++) {
+        if (i > 0 && isalpha((unsigned char)joint[i]))
+            o += (size_t)snprintf(out + o, len - o, "–");
+        out[o++] = (char)toupper((unsigned char)joint[i]);
+    }
+    out[o] = '\0';
+}
+
+/* The x range: every joint's range of motion and 3° beyond. */
+static void levels_range(const hn_model *m, int nj, double *a0, double *a1)
+{
+    *a0 = -10.0, *a1 = 10.0;
+    for (int j = 0; j < nj; j++) {
+        double f, e;
+        if (hn_model_joint_range_of_motion(m, j, &f, &e) == HN_OK) {
+            *a0 = fmin(*a0, e / HN_DEG - 3.0);
+            *a1 = fmax(*a1, f / HN_DEG + 3.0);
+        }
+    }
+}
+
+hn_status hn_fig_torque_levels(cairo_t *cr, double width, double height,
+                               const hn_fig_torque_levels_data *d)
+{
+    if (!d || !d->model || !hn_model_per_level(d->model))
+        return hn_error(HN_ERR_ARG, "per-level torque figure: needs a per-level model");
+    const hn_model *m = d->model;
+    const int nj = hn_model_joint_count(m);
+    if (nj < 1 || nj > HN_MAX_BODIES)
+        return hn_error(HN_ERR_ARG, "per-level torque figure: %d joints", nj);
+    double a0, a1, y0, y1, lim = 0.0;
+    levels_range(m, nj, &a0, &a1);
+    char title[256];
+    snprintf(title, sizeof title, "Each joint's torque–angle curve (s = %.2f) · %s", d->scale,
+             hn_model_name(m));
+    hn_fig_frame(cr, width, height, title, d->footer, d->synthetic,
+                 "every joint's curve and range of motion is a literature estimate (per-level "
+                 "male data scaled to the female, or calibrated from such estimates; the title "
+                 "page gives each tag and source).",
+                 &y0, &y1);
+    double ang[NCURVE_PTS], tq[HN_MAX_BODIES][NCURVE_PTS];
+    double rf[HN_MAX_BODIES], re[HN_MAX_BODIES];
+    for (int j = 0; j < nj; j++) {
+        HN_TRY(hn_model_joint_range_of_motion(m, j, &rf[j], &re[j]));
+        for (int i = 0; i < NCURVE_PTS; i++) {
+            ang[i] = a0 + (a1 - a0) * i / (NCURVE_PTS - 1);
+            tq[j][i] = -hn_force_joint_spring_torque(m, j, d->scale, ang[i] * HN_DEG);
+            if (ang[i] * HN_DEG <= rf[j] && ang[i] * HN_DEG >= re[j])
+                lim = fmax(lim, fabs(tq[j][i])); /* the curves inside their own RoM */
+        }
+    }
+    lim = lim > 0 ? 1.35 * lim : 1.0;
+    hn_axes ax;
+    hn_axes_init(&ax, SIDE_MARGIN, y0, width - 2 * SIDE_MARGIN, y1 - y0);
+    hn_axes_set_labels(&ax, NULL, "joint angle θ (°, flexion +, from the neutral posture)",
+                       "spring torque s·M<sub>j</sub>(θ) ± stop (N·m, flexion +)");
+    hn_axes_fix_x(&ax, a0, a1);
+    hn_axes_fix_y(&ax, -lim, lim);
+    HN_TRY(hn_axes_layout(&ax, cr));
+    hn_axes_draw_frame(&ax, cr);
+    hn_line_style zl = {HN_COLOR_GRID, 0.8, NULL, 0};
+    hn_axes_hline(&ax, cr, 0.0, &zl, NULL);
+    hn_legend_entry le[HN_MAX_BODIES + 1];
+    char labels[HN_MAX_BODIES][96];
+    for (int j = nj - 1, k = 0; j >= 0; j--, k++) { /* from the top: C0/C1 first */
+        hn_line_style ls = {HN_COLOR_SERIES[k % HN_SERIES_COLORS], 1.6,
+                            k >= LEVEL_DASH_FROM ? DASH_MALE : NULL, k >= LEVEL_DASH_FROM ? 2 : 0};
+        hn_axes_line(&ax, cr, ang, tq[j], NCURVE_PTS, &ls);
+        /* its range of motion: a dot where the stop begins */
+        hn_fig_dot(&ax, cr, rf[j] / HN_DEG, -hn_force_joint_spring_torque(m, j, d->scale, rf[j]),
+                   2.2, ls.color);
+        hn_fig_dot(&ax, cr, re[j] / HN_DEG, -hn_force_joint_spring_torque(m, j, d->scale, re[j]),
+                   2.2, ls.color);
+        char name[32];
+        joint_label(hn_model_joint_name(m, j), name, sizeof name);
+        snprintf(labels[k], sizeof labels[k], "%s: RoM %+.1f° / %+.1f°", name, rf[j] / HN_DEG,
+                 re[j] / HN_DEG);
+        le[k] = (hn_legend_entry){labels[k], HN_LEGEND_LINE, ls};
+    }
+    hn_legend_draw(&ax, cr, le, nj, HN_CORNER_BOTTOM_RIGHT); /* M is odd: that quadrant is empty */
+    return HN_OK;
+}
+
+hn_status hn_fig_torque_levels_fn(cairo_t *cr, double width, double height, void *user_data)
+{
+    return hn_fig_torque_levels(cr, width, height, user_data);
 }
 
 /* ---- damping functions (Figs. 6, 9) ---------------------------------------- */

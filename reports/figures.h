@@ -80,6 +80,21 @@ typedef struct hn_fig_torque_data {
 hn_status hn_fig_torque(cairo_t *cr, double width, double height, const hn_fig_torque_data *d);
 hn_status hn_fig_torque_fn(cairo_t *cr, double width, double height, void *user_data);
 
+/* Each joint's own torque-angle curve of a per-level model (docs/model.md
+ * §4.6): the moment s·M_j(θ) ± P_j(δ) (-hn_force_joint_spring_torque) at one
+ * stiffness scale, C0/C1 first, a dot at each end of the joint's range of
+ * motion (where its stop begins); the legend gives each range. The y axis
+ * spans the curves within their ranges of motion. */
+typedef struct hn_fig_torque_levels_data {
+    const hn_model *model; /* per-level (hn_model_per_level) */
+    double scale;          /* the stiffness scale s */
+    const char *footer;
+    int synthetic;
+} hn_fig_torque_levels_data;
+hn_status hn_fig_torque_levels(cairo_t *cr, double width, double height,
+                               const hn_fig_torque_levels_data *d);
+hn_status hn_fig_torque_levels_fn(cairo_t *cr, double width, double height, void *user_data);
+
 /* Damping functions c(t) of the cases (Figs. 6, 9), one colour per case,
  * with the pattern's onset / peak / hold-end / late times marked. */
 typedef struct hn_fig_damping_data {

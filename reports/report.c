@@ -318,6 +318,21 @@ static hn_status page_torque(pager *p)
     return draw(p, hn_fig_torque_fn, &t);
 }
 
+/* A per-level model's joints, each its own curve, at the default case's
+ * stiffness scale (else the first case's). */
+static hn_status page_torque_levels(pager *p)
+{
+    const hn_model *m = p->r->model;
+    hn_case_info c = {.stiffness_scale = 1.0};
+    if (hn_model_case_info(m, HN_DEFAULT_CASE, &c) != HN_OK && hn_model_case_count(m) > 0)
+        hn_model_case_info(m, hn_model_case_number(m, 0), &c);
+    char foot[FOOTER_LEN], cases[32];
+    snprintf(cases, sizeof cases, "case %d's stiffness scale", c.number);
+    footer(p, NULL, c.number ? cases : "all cases", foot, sizeof foot);
+    hn_fig_torque_levels_data t = {.model = m, .scale = c.stiffness_scale, .footer = foot};
+    return draw(p, hn_fig_torque_levels_fn, &t);
+}
+
 static hn_status page_damping(pager *p)
 {
     char foot[FOOTER_LEN];
@@ -698,6 +713,7 @@ static hn_status draw_page(pager *p, const hn_report_page *pg)
     case HN_PAGE_TITLE: return page_title(p);
     case HN_PAGE_SUMMARY: return page_summary(p);
     case HN_PAGE_TORQUE: return page_torque(p);
+    case HN_PAGE_TORQUE_LEVELS: return page_torque_levels(p);
     case HN_PAGE_DAMPING: return page_damping(p);
     case HN_PAGE_INPUT: return page_input(p, set);
     case HN_PAGE_CORRIDOR: return page_corridor(p, set, &set->cases[pg->case_index], pg->channel);

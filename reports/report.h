@@ -123,7 +123,8 @@ typedef enum hn_report_page_kind {
     HN_PAGE_MOTION,         /* motion sequence (Figs. 18-19) */
     HN_PAGE_INJURY,         /* one case's NIC, upper-neck loads, Nkm */
     HN_PAGE_SENSITIVITY,    /* one channel's stiffness-scale study (Fig. A1) */
-    HN_PAGE_EXTRA           /* an hn_report_extra_page (channel: its index) */
+    HN_PAGE_EXTRA,          /* an hn_report_extra_page (channel: its index) */
+    HN_PAGE_TORQUE_LEVELS   /* each joint's own torque-angle curve (a per-level model) */
 } hn_report_page_kind;
 
 typedef struct hn_report_page {

@@ -175,25 +175,45 @@ hn_status hn_report_motion_cases(const int *cases, int ncase, const int *asked, 
     return HN_OK;
 }
 
-hn_status hn_report_extra_pages(const hn_model *model, const hn_calib_pages_options *cal_opts,
-                                const char *hosts_dir, hn_calib_pages **cal,
-                                hn_report_hosts **hosts, hn_report_extra_page *extra, int *nextra)
+static void append(const hn_report_extra_page *pages, int n, hn_report_extra_page *extra,
+                   int *nextra)
 {
-    if (cal_opts) {
-        HN_TRY(hn_calib_pages_build(cal, model, cal_opts));
-        int ncal = 0;
-        const hn_report_extra_page *cp = hn_calib_pages_list(*cal, &ncal);
-        for (int k = 0; k < ncal && *nextra < HN_REPORT_MAX_EXTRA; k++)
-            extra[(*nextra)++] = cp[k];
+    for (int k = 0; k < n && *nextra < HN_REPORT_MAX_EXTRA; k++)
+        extra[(*nextra)++] = pages[k];
+}
+
+hn_status hn_report_extra_pages(const hn_model *model, const hn_report_extra_options *o,
+                                hn_report_extras *ex, hn_report_extra_page *extra, int *nextra)
+{
+    memset(ex, 0, sizeof *ex);
+    int n = 0;
+    if (o->at_rest_loadcase) {
+        HN_TRY(hn_at_rest_page_build(&ex->at_rest, model, o->at_rest_case, o->at_rest_loadcase,
+                                     o->quiet));
+        const hn_report_extra_page *ap = hn_at_rest_page_list(ex->at_rest, &n);
+        append(ap, n, extra, nextra);
     }
-    if (hosts_dir) {
-        hn_status st = hn_report_hosts_load(hosts_dir, hosts);
+    if (o->cal) {
+        HN_TRY(hn_calib_pages_build(&ex->cal, model, o->cal));
+        const hn_report_extra_page *cp = hn_calib_pages_list(ex->cal, &n);
+        append(cp, n, extra, nextra);
+    }
+    if (o->hosts_dir) {
+        hn_status st = hn_report_hosts_load(o->hosts_dir, &ex->hosts);
         if (st != HN_OK) {
             char why[1024];
             snprintf(why, sizeof why, "%s", hn_last_error());
             return hn_error(st, "--hosts: %s", why);
         }
-        *nextra += hn_report_hosts_pages(*hosts, extra + *nextra, HN_REPORT_MAX_EXTRA - *nextra);
+        *nextra += hn_report_hosts_pages(ex->hosts, extra + *nextra, HN_REPORT_MAX_EXTRA - *nextra);
     }
     return HN_OK;
+}
+
+void hn_report_extras_free(hn_report_extras *ex)
+{
+    hn_at_rest_page_free(ex->at_rest);
+    hn_calib_pages_free(ex->cal);
+    hn_report_hosts_free(ex->hosts);
+    memset(ex, 0, sizeof *ex);
 }

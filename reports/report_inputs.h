@@ -10,6 +10,7 @@
 #define HN_REPORTS_REPORT_INPUTS_H
 
 #include "io/csv.h"
+#include "reports/at_rest_page.h"
 #include "reports/calibration_pages.h"
 #include "reports/fig_hosts.h"
 #include "reports/report.h"
@@ -59,14 +60,32 @@ hn_status hn_report_check_channels(const char *channels, const hn_report_case *c
 hn_status hn_report_motion_cases(const int *cases, int ncase, const int *asked, int nasked,
                                  int motion[2]);
 
-/* The pages of other modules, after the report's own: a calibrated model's
- * (reports/calibration_pages.h; cal NULL: none) into *cal, then the embedding
- * hosts' from folder hosts_dir (reports/fig_hosts.h; NULL: none) into
- * *hosts; their pages are appended to extra (*nextra of at most
- * HN_REPORT_MAX_EXTRA). A hosts error is prefixed "--hosts: ". */
-hn_status hn_report_extra_pages(const hn_model *model, const hn_calib_pages_options *cal_opts,
-                                const char *hosts_dir, hn_calib_pages **cal,
-                                hn_report_hosts **hosts, hn_report_extra_page *extra, int *nextra);
+/* The pages of other modules, after the report's own, and what they hold. */
+typedef struct hn_report_extras {
+    hn_calib_pages *cal;      /* a calibrated model's (reports/calibration_pages.h), or NULL */
+    hn_report_hosts *hosts;   /* the embedding hosts' (reports/fig_hosts.h), or NULL */
+    hn_at_rest_page *at_rest; /* the at-rest page (reports/at_rest_page.h), or NULL */
+} hn_report_extras;
+
+/* What asks for them: cal NULL: no calibrated model; hosts_dir NULL: no
+ * hosts; at_rest_loadcase NULL: no at-rest page (else case at_rest_case of
+ * the model run at rest under it). */
+typedef struct hn_report_extra_options {
+    const hn_calib_pages_options *cal;
+    const char *hosts_dir;
+    const char *at_rest_loadcase;
+    int at_rest_case;
+    int quiet;
+} hn_report_extra_options;
+
+/* Build the pages into ex and append them to extra (*nextra of at most
+ * HN_REPORT_MAX_EXTRA): the at-rest page first, then the calibrated
+ * model's, then the hosts'. An error is prefixed with its option
+ * ("--hosts: ", "--at-rest ...: "); free ex with hn_report_extras_free
+ * either way. */
+hn_status hn_report_extra_pages(const hn_model *model, const hn_report_extra_options *o,
+                                hn_report_extras *ex, hn_report_extra_page *extra, int *nextra);
+void hn_report_extras_free(hn_report_extras *ex);
 
 #ifdef __cplusplus
 }

@@ -265,6 +265,10 @@ hn_status hn_report_plan_make(const hn_report *r, hn_report_plan *plan)
              add(plan, HN_PAGE_SUMMARY, -1, -1, -1, "Summary table: scores per case", "summary")) ||
         (st = add(plan, HN_PAGE_TORQUE, -1, -1, -1, "Torque–angle curves (Fig. 5)",
                   "torque_angle")) ||
+        (hn_model_per_level(r->model) &&
+         (st = add(plan, HN_PAGE_TORQUE_LEVELS, -1, -1, -1,
+                   "Each joint's own torque–angle curve (per-level model)",
+                   "torque_angle_levels"))) ||
         (st = add(plan, HN_PAGE_DAMPING, -1, -1, -1, "Damping functions (Figs. 6, 9)", "damping")))
         return st;
     for (int s = 0; s < r->nset; s++)

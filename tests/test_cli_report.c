@@ -110,6 +110,7 @@ static void test_report_in_process(void **state)
         if (!hn_test_page_of(index, names[k]))
             fail_msg("no page %s.png in index.txt", names[k]);
     assert_int_equal(hn_test_page_of(index, "case3_t1_x"), 0); /* T1 is the input, not a response */
+    assert_int_equal(hn_test_page_of(index, "torque_angle_levels"), 0); /* a uniform neck */
     assert_true(hn_test_page_of(index, "case3_head_rel_t1") <
                 hn_test_page_of(index, "case4_head_x"));
 
@@ -165,6 +166,71 @@ static void test_report_in_process(void **state)
     assert_non_null(strstr(t, "CFC 600"));
     assert_non_null(strstr(t, "intercepts 562 N, 47.8 / 25.8 N·m (D)"));
     assert_non_null(strstr(t, "window end"));
+    hn_test_free_texts(text, n);
+    free(index);
+}
+
+/*
+ * female35_active's own pages: case 3 against the synthetic corridors, the
+ * passive case 3 against Stemper's and against Humm's (control none from
+ * the load cases), the at-rest page. Counted by hand:
+ *   title, summary, torque-angle, each joint's torque-angle, damping    5
+ *   cases: input 1; 13 corridor pages; Fig. 16, both Fig. 17 charts 3;
+ *     ISO 1; motion 1; injury 1                                        20
+ *   Stemper: input 1; 7 channels; max |e| 1; ISO 1; motion 1; injury 1  12
+ *   Humm: input 1; 5 channels (C2-C3 .. C6-C7); the same 4 more         10
+ *   at rest                                                             1
+ *                                                                    = 48
+ */
+static void test_active_pages(void **state)
+{
+    (void)state;
+    char pdf[512], png[512];
+    snprintf(pdf, sizeof pdf, "%s/active.pdf", dir);
+    snprintf(png, sizeof png, "%s/active_png", dir);
+    int rc = hn_test_run(
+        out, sizeof out,
+        "%s report models/female35_active.yaml --case 3 --no-sensitivity --passive " PASSIVE
+        " --passive models/loadcases/humm2021_female_passive.yaml --at-rest "
+        "models/loadcases/at_rest.yaml --out %s --png-dir %s --dpi %d --quiet",
+        HN_CLI, pdf, png, DPI);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    assert_int_equal(hn_test_pdf_pages(pdf), 48);
+    char ip[600];
+    snprintf(ip, sizeof ip, "%s/index.txt", png);
+    char *index = hn_test_slurp(ip);
+    assert_non_null(index);
+    static const char *const names[] = {
+        "torque_angle_levels", "passive_case3_head_rel_t1", "passive2_input", "passive2_case3_c2c3",
+        "passive2_case3_c6c7", "passive2_iso18571",         "at_rest"};
+    for (size_t k = 0; k < sizeof names / sizeof *names; k++)
+        if (!hn_test_page_of(index, names[k]))
+            fail_msg("no page %s.png in index.txt:\n%s", names[k], index);
+    assert_true(hn_test_page_of(index, "torque_angle_levels") ==
+                hn_test_page_of(index, "torque_angle") + 1);
+    int n;
+    char **text = hn_test_pdf_page_texts(pdf, &n);
+    assert_int_equal(n, 48);
+    /* each joint's curve, its range of motion, marked as estimates */
+    const char *t = text[hn_test_page_of(index, "torque_angle_levels") - 1];
+    assert_non_null(strstr(t, "C0–C1: RoM +9.4° / -14.9°"));
+    assert_non_null(strstr(t, "C7–T1: RoM"));
+    assert_non_null(strstr(t, "ESTIMATED (E)"));
+    /* Humm's set: its corridors, estimates marked */
+    t = text[hn_test_page_of(index, "passive2_case3_c2c3") - 1];
+    assert_non_null(strstr(t, "humm2021_female_passive"));
+    assert_non_null(strstr(t, "Humm corridor"));
+    assert_non_null(strstr(t, "ESTIMATED (E)"));
+    /* the at-rest page: both figures met, the static value, synthetic and
+     * estimated marked, its load case in the footer */
+    t = text[hn_test_page_of(index, "at_rest") - 1];
+    assert_non_null(strstr(t, "below 1° (met)"));
+    assert_non_null(strstr(t, "within 1 %: met"));
+    assert_non_null(strstr(t, "4.1330 kg × 9.81 m/s² = 40.5447 N"));
+    assert_non_null(strstr(t, "SYNTHETIC DATA"));
+    assert_non_null(strstr(t, "ESTIMATED (E)"));
+    assert_non_null(strstr(t, "load case at_rest (models/loadcases/at_rest.yaml)"));
     hn_test_free_texts(text, n);
     free(index);
 }
@@ -396,6 +462,15 @@ static void test_bad_calls(void **state)
         {"models/female35.yaml --out X.pdf --passive models/loadcases/nope.yaml", 1,
          "models/loadcases/nope.yaml"},
         {"models/female35.yaml --out X.pdf --corridors models/nope.csv", 1, "models/nope.csv"},
+        {"models/female35.yaml --out X.pdf --passive a --passive b --passive c --passive d", 2,
+         "--passive at most 3 times"},
+        {"models/female35.yaml --out X.pdf --passive a --passive b --from-passive d", 2,
+         "--from-passive needs --passive LOADCASE, once (given 2 times)"},
+        {"models/female35.yaml --out X.pdf --case 3 --no-sensitivity --at-rest "
+         "models/loadcases/at_rest.yaml",
+         1, "has no control block"},
+        {"models/female35_active.yaml --out X.pdf --case 3 --no-sensitivity --at-rest " PASSIVE, 1,
+         "covers 1 s, the at-rest run 5 s"},
     };
     for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
         char args[1024];
@@ -434,6 +509,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_report_in_process),
+        cmocka_unit_test(test_active_pages),
         cmocka_unit_test(test_report_from_validate),
         cmocka_unit_test(test_from_provenance),
         cmocka_unit_test(test_failed_run_leaves_no_pdf),

@@ -30,11 +30,14 @@ static const hn_opt_command USAGE = {
              "sensitivity (Fig. A1). Every page's footer names the model, case(s), load case,\n"
              "input and corridors; synthetic data and estimated parameters are marked.\n"
              "\n"
-             "--passive LOADCASE adds a second set: --passive-case run under this load case,\n"
-             "scored against its corridors (e.g. the passive neck vs the Stemper et al. 2004\n"
-             "PMHS corridors). --calibrated FILE adds pages for a calibrated model (headneck\n"
-             "calibrate): per --compare-loadcase the corridors with MODEL before and FILE\n"
-             "after, and a table of ISO R before and after (beside --published ratings).\n"
+             "--passive LOADCASE (at most 3 times; PNGs passive_*, passive2_*, passive3_*) adds\n"
+             "a set: --passive-case under this load case, scored against its corridors (e.g.\n"
+             "the passive neck vs the Stemper et al. 2004 PMHS corridors). --at-rest LOADCASE\n"
+             "adds a page: case 3 with T1 still, gravity on, 5 s, control posture and none,\n"
+             "the head angle rel. T1 and the load on T1 against the weight of head and neck\n"
+             "(docs/model.md §17.6). --calibrated FILE adds pages for a calibrated model\n"
+             "(headneck calibrate): per --compare-loadcase the corridors with MODEL before and\n"
+             "FILE after, and a table of ISO R before and after (beside --published ratings).\n"
              "The metrics are defined on a 1 ms grid: --dt-ms must be 1.\n",
     .example =
         "examples:\n"
@@ -127,9 +130,13 @@ static int prepare_set(set_job *j, const hn_model *m)
 
 /* ---- parsing ------------------------------------------------------------------ */
 
-/* The command's options; the two sets' own ones go into their set_jobs. */
+#define MAX_PASSIVE 3 /* passive sets: with the cases, report.h's 4 */
+
+/* The command's options; the sets' own ones go into their set_jobs. */
 typedef struct report_opts {
-    const char *model_path, *out, *png_dir, *passive_lc, *date, *channels, *hosts;
+    const char *model_path, *out, *png_dir, *date, *channels, *hosts, *at_rest;
+    const char *passive_lc[MAX_PASSIVE];
+    int npassive;
     hn_calib_pages_options cal; /* --calibrated and its options (cal.calibrated NULL: none) */
     int passive_case, sens_case, nscale, motion_n, no_sens;
     int motion[2];
@@ -170,16 +177,19 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
         HN_OPT_DOUBLE_LIST("--scales", o->scales, &o->nscale, HN_REPORT_MAX_SCALES, "LIST", 0, 1,
                            10, "its stiffness scales"),
         HN_OPT_FLAG("--no-sensitivity", &o->no_sens, "no sensitivity pages"),
-        HN_OPT_GROUP("a second set: the passive neck"),
-        HN_OPT_STRING("--passive", &o->passive_lc, "LOADCASE",
-                      "add a second set: --passive-case run under this load case"),
+        HN_OPT_GROUP("more sets: the passive neck"),
+        HN_OPT_STRINGS("--passive", o->passive_lc, &o->npassive, MAX_PASSIVE, "LOADCASE",
+                       "add a set: --passive-case run under this load case"),
         HN_OPT_INT("--passive-case", &o->passive_case, "N", -INFINITY, INFINITY,
                    "the passive set's case"),
         HN_OPT_STRING("--passive-corridors", &P->corridors_path, "F",
-                      "corridors of the passive set", .default_text = "its load case's"),
+                      "corridors of the passive set (one --passive)",
+                      .default_text = "its load case's"),
         HN_OPT_STRING("--from-passive", &P->from, "DIR",
-                      "read the passive case from a `validate` folder"),
+                      "read the passive case from a `validate` folder (one --passive)"),
         HN_OPT_GROUP("pages of other modules"),
+        HN_OPT_STRING("--at-rest", &o->at_rest, "LOADCASE",
+                      "add the at-rest page (T1 still: e.g. models/loadcases/at_rest.yaml)"),
         HN_OPT_DATE(&o->date),
         HN_OPT_STRING("--calibrated", &o->cal.calibrated, "FILE",
                       "add pages for a calibrated model (see above)"),
@@ -214,13 +224,13 @@ static int check_args(const report_opts *o, const set_job *J, const set_job *P)
                         "need --calibrated FILE\n");
         return 0;
     }
-    if (o->cal.calibrated && !o->cal.nloadcase && !o->passive_lc) {
+    if (o->cal.calibrated && !o->cal.nloadcase && !o->npassive) {
         fprintf(stderr, "headneck " CMD ": --calibrated needs --compare-loadcase (or --passive)\n");
         return 0;
     }
-    if ((P->from || P->corridors_path) && !o->passive_lc) {
-        fprintf(stderr, "headneck " CMD ": %s needs --passive LOADCASE\n",
-                P->from ? "--from-passive" : "--passive-corridors");
+    if ((P->from || P->corridors_path) && o->npassive != 1) {
+        fprintf(stderr, "headneck " CMD ": %s needs --passive LOADCASE, once (given %d times)\n",
+                P->from ? "--from-passive" : "--passive-corridors", o->npassive);
         return 0;
     }
     size_t ol = strlen(o->out);
@@ -242,8 +252,8 @@ static int require_case(const hn_model *model, const char *opt, int n, const cha
     return 0;
 }
 
-/* Which cases each set runs (every case by default; the passive set one). */
-static int plan_cases(const report_opts *o, const hn_model *model, set_job *J, set_job *P)
+/* Which cases each set runs (every case by default; a passive set one). */
+static int plan_cases(const report_opts *o, const hn_model *model, set_job *J, set_job *Ps)
 {
     if (J->ncase == 0)
         for (int i = 0; i < hn_model_case_count(model) && J->ncase < HN_REPORT_MAX_CASES; i++)
@@ -251,15 +261,16 @@ static int plan_cases(const report_opts *o, const hn_model *model, set_job *J, s
     for (int k = 0; k < J->ncase; k++)
         if (!require_case(model, HN_OPT_NAME_CASE, J->cases[k], o->model_path))
             return 0;
-    if (o->passive_lc) {
-        P->o = J->o;
-        P->o.loadcase_path = o->passive_lc;
-        P->o.input_path = NULL; /* the passive load case's own input */
-        P->cases[0] = o->passive_case;
-        P->ncase = 1;
-        if (!require_case(model, "--passive-case", o->passive_case, o->model_path))
-            return 0;
+    for (int k = 0; k < o->npassive; k++) {
+        Ps[k].what = "passive case";
+        Ps[k].o = J->o;
+        Ps[k].o.loadcase_path = o->passive_lc[k];
+        Ps[k].o.input_path = NULL; /* the passive load case's own input */
+        Ps[k].cases[0] = o->passive_case;
+        Ps[k].ncase = 1;
     }
+    if (o->npassive && !require_case(model, "--passive-case", o->passive_case, o->model_path))
+        return 0;
     return o->no_sens || require_case(model, "--sensitivity-case", o->sens_case, o->model_path);
 }
 
@@ -295,14 +306,15 @@ static int run_sensitivity(const report_opts *o, set_job *J, hn_report_sensitivi
     return 1;
 }
 
-/* The report's view of set s (0: the cases, 1: the passive case). */
+/* The report's view of set s (0: the cases, 1..: the passive cases). */
 static int describe_set(const report_opts *o, set_job *j, int s, const hn_report_sensitivity *sens,
                         hn_report_set *set)
 {
+    static const char *const prefix[1 + MAX_PASSIVE] = {"", "passive_", "passive2_", "passive3_"};
     const hn_loadcase *lc = j->ctx.loadcase;
     memset(set, 0, sizeof *set);
     set->name = j->name;
-    set->png_prefix = s == 0 ? "" : "passive_";
+    set->png_prefix = prefix[s];
     set->loadcase_name = lc ? hn_loadcase_name(lc) : NULL;
     set->loadcase_path = lc ? hn_loadcase_path(lc) : NULL;
     set->input = j->ctx.input;
@@ -331,15 +343,17 @@ static int describe_set(const report_opts *o, set_job *j, int s, const hn_report
 }
 
 /* The pages of other modules, after the report's own (reports/report_inputs.h). */
-static int extra_pages(report_opts *o, const hn_model *model, int quiet, hn_calib_pages **cal,
-                       hn_report_hosts **hosts, hn_report_extra_page *extra, int *nextra)
+static int extra_pages(report_opts *o, const hn_model *model, int quiet, hn_report_extras *ex,
+                       hn_report_extra_page *extra, int *nextra)
 {
     if (o->cal.calibrated && !o->cal.nloadcase)
-        o->cal.loadcase[o->cal.nloadcase++] = o->passive_lc;
+        o->cal.loadcase[o->cal.nloadcase++] = o->passive_lc[0];
     o->cal.case_number = o->passive_case;
     o->cal.quiet = quiet;
-    if (hn_report_extra_pages(model, o->cal.calibrated ? &o->cal : NULL, o->hosts, cal, hosts,
-                              extra, nextra) != HN_OK) {
+    /* the calibrated model's, the hosts', the at-rest page (case 3) */
+    const hn_report_extra_options eo = {o->cal.calibrated ? &o->cal : NULL, o->hosts, o->at_rest,
+                                        HN_DEFAULT_CASE, quiet};
+    if (hn_report_extra_pages(model, &eo, ex, extra, nextra) != HN_OK) {
         fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
         return 0;
     }
@@ -358,11 +372,10 @@ static void print_summary(const report_opts *o, int npages, double wall_s)
 
 int hn_cli_report(int argc, char **argv)
 {
-    static set_job job[2]; /* large: not on the stack */
+    static set_job job[1 + MAX_PASSIVE]; /* large: not on the stack */
     memset(job, 0, sizeof job);
     set_job *J = &job[0], *P = &job[1];
     J->what = "cases";
-    P->what = "passive case";
     hn_run_options_default(&J->o);
     report_opts o = {.passive_case = 3,
                      .sens_case = 3,
@@ -384,11 +397,10 @@ int hn_cli_report(int argc, char **argv)
         hn_outset_abort(set);
         return 1;
     }
-    int rc = 1, nset = o.passive_lc ? 2 : 1, npages = 0;
-    hn_report_hosts *hosts = NULL;
+    int rc = 1, nset = 1 + o.npassive, npages = 0;
+    hn_report_extras ex = {0};
     hn_report_sensitivity sens;
-    hn_report_set sets[2];
-    hn_calib_pages *cal = NULL;
+    hn_report_set sets[1 + MAX_PASSIVE];
     if (!plan_cases(&o, model, J, P))
         goto done;
     if (!J->o.quiet)
@@ -404,7 +416,7 @@ int hn_cli_report(int argc, char **argv)
             goto done;
     hn_report_extra_page extra[HN_REPORT_MAX_EXTRA];
     int nextra = 0;
-    if (!extra_pages(&o, model, J->o.quiet, &cal, &hosts, extra, &nextra))
+    if (!extra_pages(&o, model, J->o.quiet, &ex, extra, &nextra))
         goto done;
     hn_report rep = {
         .model = model,
@@ -429,10 +441,9 @@ int hn_cli_report(int argc, char **argv)
     rc = 0;
 done:
     hn_outset_abort(set);
-    hn_report_hosts_free(hosts);
-    hn_calib_pages_free(cal);
-    set_job_free(P);
-    set_job_free(J);
+    hn_report_extras_free(&ex);
+    for (int s = 0; s < 1 + MAX_PASSIVE; s++)
+        set_job_free(&job[s]);
     hn_model_free(model);
     return rc;
 }
