@@ -172,8 +172,9 @@ $hn report models/female35.yaml --from "$out/jari_synthetic" \
     --out "$out/report/headneck_validation.pdf" --png-dir "$out/report/png" \
     | tee "$out/report.txt"
 
-echo "== 6b: the active neck's own report (female35_active: its five cases with the model's control, Stemper with control none)" >&2
-$hn report models/female35_active.yaml --passive $stemper \
+echo "== 6b: the active neck's own report (female35_active: at rest for 5 s, its five cases with the model's control, Stemper and Humm with control none, each joint's curve)" >&2
+$hn report models/female35_active.yaml --passive $stemper --passive $humm \
+    --at-rest models/loadcases/at_rest.yaml \
     --out "$out/report/headneck_active.pdf" --png-dir "$out/report/active_png" \
     | tee "$out/report_active.txt"
 
@@ -214,7 +215,7 @@ printf '\nmain job done in %.1f s; results in %s/:\n' \
     "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" "$out" >&2
 printf '  %s\n' "report   $out/report/headneck_validation.pdf" \
     "PNGs     $out/report/png/ (index.txt lists page, file and title)" \
-    "active   $out/report/headneck_active.pdf (female35_active: per-level neck, control), PNGs in $out/report/active_png/" \
+    "active   $out/report/headneck_active.pdf (female35_active: per-level neck, control; at rest, Stemper and Humm passive), PNGs in $out/report/active_png/" \
     "compare  $out/report/headneck_comparison.pdf, PNGs in $out/report/compare_png/, numbers in $out/compare/compare.json" \
     "sensitivity $out/report/headneck_sensitivity.pdf (tornado charts; $out/sensitivity_morris.csv)" \
     "runs     $out/jari_synthetic/, $out/stemper2004_passive/, $out/humm2021_female_passive/," \
