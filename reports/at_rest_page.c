@@ -88,6 +88,7 @@ static void describe(hn_at_rest_page *p)
         .footer = p->footer,
         .footer_len = sizeof p->footer,
         .sources = p->sources,
+        .early = 1, /* after the model's functions: the neck at rest before the runs */
     };
 }
 
@@ -174,6 +175,7 @@ static hn_status panel(cairo_t *cr, hn_axes *ax, const char *title, const char *
 static void figures_text(const hn_at_rest_page *p, char *out, size_t len)
 {
     const hn_at_rest_figures *a = &p->fig[0], *b = &p->fig[1];
+    const size_t i250 = (size_t)lround(0.25 / HN_AT_REST_STEP_S); /* the sample at 250 ms */
     double mass = NAN, g = NAN;
     hn_at_rest_static_parts(p->model, &mass, &g);
     size_t o = 0;
@@ -187,16 +189,17 @@ static void figures_text(const hn_at_rest_page *p, char *out, size_t len)
                a->final_load_N, a->final_load_pct, mass, g, a->static_N,
                a->load_ok ? "within 1 %: met" : "<b>not within 1 %: NOT met</b>",
                a->final_shear_pct);
-    hn_appendf(out, len, &o,
-               "<b>Control none</b> (no controller: the passive neck): the head falls forward, %.1f° "
-               "at 250 ms, %.1f° at the end (largest %.1f°); at the end the load is %.2f %% of "
-               "W. Conventions: head angle rel. T1 as the channel head_rel_t1_deg (extension "
-               "+, from t = 0: falling forward is negative); load on T1: the neck's load on "
-               "T1 at T1's anatomical centre, model frame M (x forward, z up; −F<sub>z</sub> "
-               "is the weight carried), as the stepped neck (the plugin's engine) reports it, "
-               "%.0f ms steps.",
-               p->tr[1].n > 25 ? p->tr[1].head_rel_t1_deg[25] : NAN, b->final_change_deg,
-               b->max_change_deg, b->final_load_pct, HN_AT_REST_STEP_S * 1e3);
+    hn_appendf(
+        out, len, &o,
+        "<b>Control none</b> (no controller: the passive neck): the head falls forward, %.1f° "
+        "at 250 ms, %.1f° at the end (largest %.1f°); at the end the load is %.2f %% of "
+        "W. Conventions: head angle rel. T1 as the channel head_rel_t1_deg (extension "
+        "+, from t = 0: falling forward is negative); load on T1: the neck's load on "
+        "T1 at T1's anatomical centre, model frame M (x forward, z up; −F<sub>z</sub> "
+        "is the weight carried), as the stepped neck (the plugin's engine) reports it, "
+        "%.0f ms steps.",
+        i250 < p->tr[1].n ? p->tr[1].head_rel_t1_deg[i250] : NAN, b->final_change_deg,
+        b->max_change_deg, b->final_load_pct, HN_AT_REST_STEP_S * 1e3);
 }
 
 static hn_status draw_fn(cairo_t *cr, double w, double h, void *data)

@@ -201,6 +201,8 @@ hn_status hn_fig_torque_levels(cairo_t *cr, double width, double height,
         le[k] = (hn_legend_entry){labels[k], HN_LEGEND_LINE, ls};
     }
     hn_legend_draw(&ax, cr, le, nj, HN_CORNER_BOTTOM_RIGHT); /* M is odd: that quadrant is empty */
+    if (d->axes_out)
+        *d->axes_out = ax;
     return HN_OK;
 }
 

@@ -90,6 +90,7 @@ typedef struct hn_fig_torque_levels_data {
     double scale;          /* the stiffness scale s */
     const char *footer;
     int synthetic;
+    hn_axes *axes_out; /* if not NULL, receives the panel as drawn */
 } hn_fig_torque_levels_data;
 hn_status hn_fig_torque_levels(cairo_t *cr, double width, double height,
                                const hn_fig_torque_levels_data *d);

@@ -83,6 +83,8 @@ typedef struct hn_report_extra_page {
     const char *sources; /* with set -1: the footer's sources (markup) in place of "input:
                             none ... corridors: none" (e.g. another model, load case and
                             corridors); NULL: as before */
+    int early; /* 1: right after the model's own pages (title .. damping), before the sets,
+                  in the order given; 0: after the sets */
 } hn_report_extra_page;
 
 /* At most this many extra pages per report (a calibrated model's five and

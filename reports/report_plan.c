@@ -7,7 +7,8 @@
  * per set of cases the input (Figs. 2/7), the corridor and error pages
  * (Figs. 10-15), the error and score charts (Figs. 16-17), the ISO/TS 18571
  * ratings, the motion sequence (Figs. 18-19), the injury traces and the
- * stiffness sensitivity (Fig. A1).
+ * stiffness sensitivity (Fig. A1). Other modules' pages come after the sets,
+ * or, marked early, after the model's functions (the at-rest page).
  */
 #include "report.h"
 
@@ -253,6 +254,25 @@ static hn_status plan_set(hn_report_plan *plan, const hn_report *r, int s)
     return plan_sensitivity(plan, set, s);
 }
 
+/* The extra pages placed early (early 1) or after the sets (0). */
+static hn_status plan_extra(hn_report_plan *plan, const hn_report *r, int early)
+{
+    for (int k = 0; k < r->nextra; k++) {
+        const hn_report_extra_page *e = &r->extra[k];
+        if (!e->name || !e->title || !e->fn || !e->footer || e->footer_len < 2 || e->set >= r->nset)
+            return hn_error(HN_ERR_ARG,
+                            "report: extra page %d needs a name, a title, a figure "
+                            "and a footer buffer (and a set index < %d or -1)",
+                            k, r->nset);
+        if (!e->early != !early)
+            continue;
+        hn_status st = add(plan, HN_PAGE_EXTRA, e->set, -1, k, e->title, "%s", e->name);
+        if (st)
+            return st;
+    }
+    return HN_OK;
+}
+
 hn_status hn_report_plan_make(const hn_report *r, hn_report_plan *plan)
 {
     if (!r || !plan)
@@ -271,18 +291,10 @@ hn_status hn_report_plan_make(const hn_report *r, hn_report_plan *plan)
                    "torque_angle_levels"))) ||
         (st = add(plan, HN_PAGE_DAMPING, -1, -1, -1, "Damping functions (Figs. 6, 9)", "damping")))
         return st;
+    if ((st = plan_extra(plan, r, 1)))
+        return st;
     for (int s = 0; s < r->nset; s++)
         if ((st = plan_set(plan, r, s)))
             return st;
-    for (int k = 0; k < r->nextra; k++) {
-        const hn_report_extra_page *e = &r->extra[k];
-        if (!e->name || !e->title || !e->fn || !e->footer || e->footer_len < 2 || e->set >= r->nset)
-            return hn_error(HN_ERR_ARG,
-                            "report: extra page %d needs a name, a title, a figure "
-                            "and a footer buffer (and a set index < %d or -1)",
-                            k, r->nset);
-        if ((st = add(plan, HN_PAGE_EXTRA, e->set, -1, k, e->title, "%s", e->name)))
-            return st;
-    }
-    return HN_OK;
+    return plan_extra(plan, r, 0);
 }

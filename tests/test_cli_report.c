@@ -175,11 +175,11 @@ static void test_report_in_process(void **state)
  * passive case 3 against Stemper's and against Humm's (control none from
  * the load cases), the at-rest page. Counted by hand:
  *   title, summary, torque-angle, each joint's torque-angle, damping    5
+ *   at rest (after the model's functions)                               1
  *   cases: input 1; 13 corridor pages; Fig. 16, both Fig. 17 charts 3;
  *     ISO 1; motion 1; injury 1                                        20
  *   Stemper: input 1; 7 channels; max |e| 1; ISO 1; motion 1; injury 1  12
  *   Humm: input 1; 5 channels (C2-C3 .. C6-C7); the same 4 more         10
- *   at rest                                                             1
  *                                                                    = 48
  */
 static void test_active_pages(void **state)
@@ -209,6 +209,8 @@ static void test_active_pages(void **state)
             fail_msg("no page %s.png in index.txt:\n%s", names[k], index);
     assert_true(hn_test_page_of(index, "torque_angle_levels") ==
                 hn_test_page_of(index, "torque_angle") + 1);
+    assert_true(hn_test_page_of(index, "at_rest") == hn_test_page_of(index, "damping") + 1);
+    assert_true(hn_test_page_of(index, "input") == hn_test_page_of(index, "at_rest") + 1);
     int n;
     char **text = hn_test_pdf_page_texts(pdf, &n);
     assert_int_equal(n, 48);

@@ -189,6 +189,42 @@ static void test_torque_png(void **state)
     cairo_surface_destroy(im.s);
 }
 
+/* A per-level model's page: each joint's own curve in its own colour (the
+ * six joints from C0/C1 down drawn solid), at 0.9 of its flexion and of its
+ * extension range of motion, where the curves lie apart; the uniform paper
+ * model is refused (its page is the one above). */
+static void test_torque_levels_png(void **state)
+{
+    (void)state;
+    hn_model *m = hn_test_load_model("models/female35_active.yaml");
+    assert_non_null(m);
+    hn_fig_torque_levels_data d = {.model = m, .scale = 0.65, .footer = FOOTER, .axes_out = drawn};
+    image im = render("torque_levels.png", 11.7, 8.3, hn_fig_torque_levels_fn, &d);
+    const hn_axes *ax = &drawn[0];
+    const int nj = hn_model_joint_count(m);
+    for (int k = 0; k < HN_SERIES_COLORS && k < nj; k++) {
+        int j = nj - 1 - k; /* C0/C1 first */
+        double f, e;
+        assert_int_equal(hn_model_joint_range_of_motion(m, j, &f, &e), HN_OK);
+        const double at[2] = {0.9 * f, 0.9 * e};
+        for (int i = 0; i < 2; i++) {
+            double y = -hn_force_joint_spring_torque(m, j, 0.65, at[i]);
+            if (y > ax->y_lo && y < ax->y_hi)
+                expect_data_color(&im, ax, at[i] / HN_DEG, y, HN_COLOR_SERIES[k],
+                                  hn_model_joint_name(m, j));
+        }
+    }
+    assert_true(estimate_note_shown(&im));
+    cairo_surface_destroy(im.s);
+    hn_fig_torque_levels_data u = {.model = model, .scale = 0.65};
+    cairo_surface_t *s = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, NULL);
+    cairo_t *cr = cairo_create(s);
+    assert_int_equal(hn_fig_torque_levels(cr, 100, 100, &u), HN_ERR_ARG);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    hn_model_free(m);
+}
+
 /* A corridor page over the whole simulation: the corridor ends with its
  * window (T = 126 ms), the model goes on to 250 ms, and the window's end is
  * marked on both panels. */
@@ -844,6 +880,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_torque_png),
+        cmocka_unit_test(test_torque_levels_png),
         cmocka_unit_test(test_damping_png),
         cmocka_unit_test(test_corridor_beyond_its_window_png),
         cmocka_unit_test(test_input_png),
