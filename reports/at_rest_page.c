@@ -134,6 +134,20 @@ const hn_at_rest_figures *hn_at_rest_page_figures(const hn_at_rest_page *p, int 
     return p && k >= 0 && k < 2 ? &p->fig[k] : NULL;
 }
 
+void hn_at_rest_page_print(FILE *fp, const hn_at_rest_page *p)
+{
+    if (!p)
+        return;
+    const hn_at_rest_figures *a = &p->fig[0], *b = &p->fig[1];
+    fprintf(fp,
+            "at rest (case %d, %.0f s, %s): control posture: head angle rel. T1 changes by at "
+            "most %.3g deg (%s); load on T1 -Fz = %.4f N = %.4f %% of W = sum m g = %.4f N (%s); "
+            "control none: the head falls %.1f deg (largest change)\n",
+            p->case_number, a->duration_s, hn_loadcase_path(p->lc), a->max_change_deg,
+            a->angle_ok ? "< 1 deg" : "NOT < 1 deg", a->final_load_N, a->final_load_pct,
+            a->static_N, a->load_ok ? "within 1 %" : "NOT within 1 %", b->max_change_deg);
+}
+
 void hn_at_rest_page_free(hn_at_rest_page *p)
 {
     if (!p)

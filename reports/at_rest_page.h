@@ -13,6 +13,8 @@
 #include "reports/report.h"
 #include "studies/at_rest.h"
 
+#include <stdio.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -30,6 +32,9 @@ hn_status hn_at_rest_page_build(hn_at_rest_page **out, const hn_model *model, in
 const hn_report_extra_page *hn_at_rest_page_list(const hn_at_rest_page *p, int *n);
 /* The figures of the run with control posture [0] and none [1]. */
 const hn_at_rest_figures *hn_at_rest_page_figures(const hn_at_rest_page *p, int k);
+/* The figures as one line on fp (nothing for NULL): what `headneck report`
+ * prints after the report's summary line. */
+void hn_at_rest_page_print(FILE *fp, const hn_at_rest_page *p);
 void hn_at_rest_page_free(hn_at_rest_page *p);
 
 #ifdef __cplusplus

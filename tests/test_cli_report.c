@@ -197,6 +197,11 @@ static void test_active_pages(void **state)
     if (rc != 0)
         fail_msg("exit %d: %s", rc, out);
     assert_int_equal(hn_test_pdf_pages(pdf), 48);
+    /* the at-rest figures on stdout, after the summary line */
+    assert_non_null(strstr(out, "at rest (case 3, 5 s, models/loadcases/at_rest.yaml): control "
+                                "posture: head angle rel. T1 changes by at most"));
+    assert_non_null(strstr(out, "(< 1 deg); load on T1 -Fz = 40.5447 N = 100.0000 % of W"));
+    assert_non_null(strstr(out, "(within 1 %)"));
     char ip[600];
     snprintf(ip, sizeof ip, "%s/index.txt", png);
     char *index = hn_test_slurp(ip);

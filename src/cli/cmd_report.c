@@ -131,7 +131,6 @@ static int prepare_set(set_job *j, const hn_model *m)
 /* ---- parsing ------------------------------------------------------------------ */
 
 #define MAX_PASSIVE 3 /* passive sets: with the cases, report.h's 4 */
-
 /* The command's options; the sets' own ones go into their set_jobs. */
 typedef struct report_opts {
     const char *model_path, *out, *png_dir, *date, *channels, *hosts, *at_rest;
@@ -360,7 +359,8 @@ static int extra_pages(report_opts *o, const hn_model *model, int quiet, hn_repo
     return 1;
 }
 
-static void print_summary(const report_opts *o, int npages, double wall_s)
+static void print_summary(const report_opts *o, int npages, double wall_s,
+                          const hn_report_extras *ex)
 {
     printf("wrote %s (%d pages)", o->out, npages);
     if (o->png_dir)
@@ -368,6 +368,7 @@ static void print_summary(const report_opts *o, int npages, double wall_s)
                o->png_dir, lround(HN_A4_LANDSCAPE_W_PT / 72.0 * o->dpi),
                lround(HN_A4_LANDSCAPE_H_PT / 72.0 * o->dpi), o->dpi);
     printf(" in %.1f s\n", wall_s);
+    hn_at_rest_page_print(stdout, ex->at_rest); /* the at-rest figures, if the page was asked for */
 }
 
 int hn_cli_report(int argc, char **argv)
@@ -437,7 +438,7 @@ int hn_cli_report(int argc, char **argv)
         fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
         goto done;
     }
-    print_summary(&o, npages, hn_now_s() - wall0);
+    print_summary(&o, npages, hn_now_s() - wall0, &ex);
     rc = 0;
 done:
     hn_outset_abort(set);
