@@ -3,10 +3,11 @@
  * against closed forms (a two-link mass matrix by hand, a pendulum on an
  * accelerating and rotating T1), against Simbody at random states for every
  * bundled model, and over whole runs; and the check hn_model_load makes can
- * fail.
+ * fail, its quick form as the full one does.
  */
 #include "testutil.h"
 #include "model/chain.h"
+#include "model/chain_check.h"
 #include "model/channels.h"
 #include "model/dynamics.h"
 #include "model/internal.h"
@@ -167,6 +168,74 @@ static void test_the_check_sees_a_different_body(void **state)
     hn_model_free(m);
 }
 
+/* The quick check (two states, the default of hn_model_load) sees every
+ * change the full one does, each far beyond the load check's 1e-9: a head
+ * 10 ppm heavier, C4's CG 1 µm forward, and a flipped sign in each of the
+ * numbers the chain and Simbody build the equations from (a CG's x, a
+ * joint's x and z, the head's CG height), on Simbody's side only. And on
+ * the bundled models it finds what the full one finds: rounding. */
+static void test_the_quick_check_sees_what_the_full_one_sees(void **state)
+{
+    (void)state;
+    hn_model *m;
+    if (hn_model_load_checked("models/female35_active.yaml", HN_CHAIN_CHECK_NONE, &m) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    hn_model *other = malloc(sizeof *other);
+    hn_dyn_params p = {.stiffness_scale = 0.65, .stop_damping_factor = 1.0};
+    const char *what[] = {"head 10 ppm heavier",   "C4's CG 1 µm forward",  "-x of C3's CG",
+                          "-x of the C5/C6 joint", "-z of the C1/C2 joint", "-z of the head's CG"};
+    for (int change = 0; change < 6; change++) {
+        memcpy(other, m, sizeof *other); /* shares m's curves: not freed */
+        hn_body *b = other->body;
+        const int head = other->nbody - 1;
+        if (change == 0)
+            b[head].mass_kg *= 1.0 + 1e-5;
+        else if (change == 1)
+            b[3].com_m[0] += 1e-6;
+        else if (change == 2)
+            b[4].com_m[0] = -b[4].com_m[0];
+        else if (change == 3)
+            b[2].joint_in_parent_m[0] = -b[2].joint_in_parent_m[0];
+        else if (change == 4)
+            b[6].joint_in_parent_m[1] = -b[6].joint_in_parent_m[1];
+        else
+            b[head].com_m[1] = -b[head].com_m[1];
+        double quick = 0.0, full = 0.0;
+        assert_int_equal(hn_dyn_check_chain_quick(m, other, &p, &quick), HN_OK);
+        assert_int_equal(hn_dyn_check_chain(m, other, &p, HN_CHAIN_CHECK_STATES_FULL, &full),
+                         HN_OK);
+        print_message("  %-22s quick %.3g, full %.3g\n", what[change], quick, full);
+        assert_true(quick > 1e-6);
+        assert_true(full > 1e-6);
+    }
+    free(other);
+    double quick = 1.0, full = 1.0;
+    assert_int_equal(hn_dyn_check_chain_quick(m, NULL, &p, &quick), HN_OK);
+    assert_int_equal(hn_dyn_check_chain(m, NULL, &p, HN_CHAIN_CHECK_STATES_FULL, &full), HN_OK);
+    print_message("  the model itself: quick %.3g, full %.3g\n", quick, full);
+    assert_true(quick <= HN_CHAIN_CHECK_TOL && full <= HN_CHAIN_CHECK_TOL);
+    /* the loads: quick by default, full when asked for, and a derived
+     * model at least as its base */
+    assert_int_equal(hn_model_chain_check(), HN_CHAIN_CHECK_QUICK);
+    assert_int_equal(hn_model_check_chain(m, HN_CHAIN_CHECK_QUICK), HN_OK);
+    assert_int_equal(hn_model_check_chain(m, HN_CHAIN_CHECK_FULL), HN_OK);
+    assert_int_equal(hn_model_check_chain(m, HN_CHAIN_CHECK_NONE), HN_ERR_ARG);
+    hn_model_set_chain_check(HN_CHAIN_CHECK_FULL);
+    assert_int_equal(hn_model_chain_check(), HN_CHAIN_CHECK_FULL);
+    hn_model *full_m = NULL;
+    assert_int_equal(hn_model_load("models/female35.yaml", &full_m), HN_OK);
+    assert_int_equal(full_m->chain_check, HN_CHAIN_CHECK_FULL);
+    hn_model_set_chain_check(HN_CHAIN_CHECK_QUICK);
+    const char *path = "head.mass_kg";
+    double mass = 4.0;
+    hn_model *derived = NULL;
+    assert_int_equal(hn_model_derive(full_m, 1, &path, &mass, &derived), HN_OK);
+    assert_int_equal(derived->chain_check, HN_CHAIN_CHECK_FULL);
+    hn_model_free(derived);
+    hn_model_free(full_m);
+    hn_model_free(m);
+}
+
 static hn_sim *run3(const hn_model *m, hn_dynamics dyn, double rtol, double atol)
 {
     hn_sim *s;
@@ -228,6 +297,7 @@ int main(void)
         cmocka_unit_test(test_pendulum_on_moving_t1_by_hand),
         cmocka_unit_test(test_chain_is_simbody_on_every_bundled_model),
         cmocka_unit_test(test_the_check_sees_a_different_body),
+        cmocka_unit_test(test_the_quick_check_sees_what_the_full_one_sees),
         cmocka_unit_test(test_whole_runs_agree),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -236,6 +236,11 @@ void hn_vappendf(char *buf, size_t len, size_t *used, const char *fmt, va_list a
  * blanks and line end (space, tab, CR, LF): a field or line of a text file. */
 char *hn_trim(char *s);
 
+/* strtod(s, end) for a whole string s, bit for bit and with its *end, but
+ * fast on the plain decimals of CSV tables (number.c): a number followed by
+ * anything but its terminating '\0' is strtod's alone. */
+double hn_strtod(const char *s, char **end);
+
 /* 1 if a file's comment text contains the word "synthetic" in any case:
  * how inputs and corridor files declare generated data (docs/model.md §12). */
 int hn_text_says_synthetic(const char *comments);

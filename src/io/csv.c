@@ -128,7 +128,7 @@ static hn_status read_row(hn_table *t, char *s, char sep, char **field, int line
     for (int i = 0; i < t->ncol; i++) {
         char *cell = hn_trim(field[i]), *end;
         errno = 0;
-        double v = strtod(cell, &end);
+        double v = hn_strtod(cell, &end);
         if (*cell == '\0' || *end != '\0' || errno == ERANGE || !isfinite(v))
             return hn_error(HN_ERR_PARSE, "%s:%d: column '%s': '%s' is not a finite number",
                             t->path, lineno, t->names[i], cell);

@@ -875,8 +875,98 @@ static hn_status check_engines(const hn_model *model, const hn_model *simbody_mo
     return hn_dyn_create(simbody_model, &p, sim);
 }
 
-hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
-                             const hn_dyn_params *params, int count, double *max_rel_diff)
+/* State k of the check's sequence: the joints' angles and rates, tone,
+ * posture and controller states drawn from seed (every state draws the
+ * same numbers, evaluated or not, so that a state is the same in every
+ * selection of them); load.on and the controller as the sequence has them. */
+static double check_state(const hn_model *model, int k, unsigned long long *seed, CheckLoad *load,
+                          hn_control *ctl, double *y)
+{
+    const int n = model->nbody;
+    auto uniform = [seed](double lo, double hi) {
+        *seed = *seed * 6364136223846793005ull + 1442695040888963407ull;
+        return lo + (hi - lo) * (double)(*seed >> 11) / 9007199254740992.0;
+    };
+    for (int i = 0; i < HN_MAX_STATE; i++)
+        y[i] = 0.0;
+    load->on = (k / 2) % 2; /* with the controller on the odd states: every combination */
+    double t = uniform(0.0, 0.3);
+    for (int j = 0; j < n; j++) {
+        y[j] = uniform(-0.25, 0.25);
+        y[n + j] = uniform(-10.0, 10.0);
+    }
+    /* even states: the controller idle (no tone, no activation: the
+     * passive system); odd: tone, posture and controller states drawn */
+    ctl->phi0_rad = uniform(-0.5, 0.5);
+    for (int j = 0; j < n; j++)
+        ctl->tone_Nm[j] = k % 2 ? uniform(-3.0, 3.0) : 0.0;
+    for (int i = 0; i < HN_CONTROL_STATES && k % 2; i++)
+        y[2 * n + i] = i < 2 ? uniform(-5.0, 5.0) : uniform(0.0, 1.0);
+    return t;
+}
+
+/* One state compared: the largest relative difference into *worst;
+ * *touched is 1 if the check's head restraint carried load. */
+static hn_status check_compare(hn_dyn *chain, hn_dyn *sim, int n, double t, const double *y,
+                               const CheckLoad &load, double *worst_io, int *touched)
+{
+    double ya[HN_MAX_STATE], yb[HN_MAX_STATE];
+    hn_observation oa, ob;
+    double la[3], lb[3];
+    hn_status st = HN_OK;
+    if (hn_dyn_deriv(chain, t, y, ya) != 0 || hn_dyn_deriv(sim, t, y, yb) != 0 ||
+        (st = hn_dyn_observe(chain, t, y, &oa)) != HN_OK ||
+        (st = hn_dyn_observe(sim, t, y, &ob)) != HN_OK ||
+        (st = hn_dyn_t1_load(chain, t, y, la)) != HN_OK ||
+        (st = hn_dyn_t1_load(sim, t, y, lb)) != HN_OK)
+        return st == HN_OK ? HN_ERR_SOLVER : st;
+    *touched = load.on && oa.head_load[0] != CHECK_HOST_LOAD[0];
+    double worst = *worst_io;
+    /* the joint accelerations against the largest of them: the mass
+     * matrix couples the joints, so a small one can come out of large
+     * terms that cancel */
+    double scale = 0.0;
+    for (int j = n; j < 2 * n; j++)
+        scale = std::fmax(scale, std::fabs(yb[j]));
+    for (int j = 0; j < 2 * n + HN_CONTROL_STATES; j++)
+        worst = worse(worst, ya[j], yb[j], j < n || j >= 2 * n ? 0.0 : scale);
+    /* The point accelerations and the loads against the largest of
+     * them: they are sums of inertial terms of that size (m a, I α), so
+     * a small load can be what is left of large terms. */
+    double *acc_a[] = {oa.head_cg_acc,         oa.oc_acc, oa.t1_origin_acc,
+                       oa.neck_force_on_head,  la,        la + 2,
+                       &oa.neck_moment_on_head};
+    double *acc_b[] = {ob.head_cg_acc,         ob.oc_acc, ob.t1_origin_acc,
+                       ob.neck_force_on_head,  lb,        lb + 2,
+                       &ob.neck_moment_on_head};
+    const int acc_n[] = {2, 2, 2, 2, 2, 1, 1};
+    double load_scale = 0.0;
+    for (int g = 0; g < 7; g++)
+        for (int i = 0; i < acc_n[g]; i++)
+            load_scale = std::fmax(load_scale, std::fabs(acc_b[g][i]));
+    for (int g = 0; g < 7; g++)
+        for (int i = 0; i < acc_n[g]; i++) {
+            worst = worse(worst, acc_a[g][i], acc_b[g][i], load_scale);
+            acc_a[g][i] = acc_b[g][i] = 0.0; /* compared: out of the loop below */
+        }
+    /* every other field of the observation, as the doubles it is made of,
+     * each against itself: positions, angles, the joints' torques and the
+     * energy */
+    static_assert(sizeof(hn_observation) % sizeof(double) == 0, "hn_observation: doubles only");
+    const double *a = reinterpret_cast<const double *>(&oa);
+    const double *b = reinterpret_cast<const double *>(&ob);
+    for (size_t i = 0; i < sizeof oa / sizeof *a; i++)
+        worst = worse(worst, a[i], b[i]);
+    *worst_io = worst;
+    return HN_OK;
+}
+
+/* States first..count-1 of the check's sequence compared (the ones before
+ * first drawn, not evaluated); *touched_out: how many pressed the
+ * restraint. */
+static hn_status check_states(const hn_model *model, const hn_model *simbody_model,
+                              const hn_dyn_params *params, int first, int count,
+                              double *max_rel_diff, int *touched_out)
 {
     if (!simbody_model)
         simbody_model = model;
@@ -888,87 +978,48 @@ hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_mode
     check_control(model, &ctl);
     hn_dyn *chain = nullptr, *sim = nullptr;
     hn_status st = check_engines(model, simbody_model, params, &load, &ctl, &chain, &sim);
-    const int n = model->nbody;
     double worst = 0.0;
-    int touched = 0; /* states with the restraint pressed */
+    int touched = 0, loaded = 0; /* states with the restraint pressed; with the load on */
     unsigned long long seed = 0x9E3779B97F4A7C15ull;
-    auto uniform = [&seed](double lo, double hi) {
-        seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-        return lo + (hi - lo) * (double)(seed >> 11) / 9007199254740992.0;
-    };
     for (int k = 0; k < count && st == HN_OK; k++) {
-        double y[HN_MAX_STATE] = {0}, ya[HN_MAX_STATE], yb[HN_MAX_STATE];
-        load.on = (k / 2) % 2; /* with the controller on the odd states: every combination */
-        double t = uniform(0.0, 0.3);
-        for (int j = 0; j < n; j++) {
-            y[j] = uniform(-0.25, 0.25);
-            y[n + j] = uniform(-10.0, 10.0);
-        }
-        /* even states: the controller idle (no tone, no activation: the
-         * passive system); odd: tone, posture and controller states drawn */
-        ctl.phi0_rad = uniform(-0.5, 0.5);
-        for (int j = 0; j < n; j++)
-            ctl.tone_Nm[j] = k % 2 ? uniform(-3.0, 3.0) : 0.0;
-        for (int i = 0; i < HN_CONTROL_STATES && k % 2; i++)
-            y[2 * n + i] = i < 2 ? uniform(-5.0, 5.0) : uniform(0.0, 1.0);
-        hn_observation oa, ob;
-        double la[3], lb[3];
-        if (hn_dyn_deriv(chain, t, y, ya) != 0 || hn_dyn_deriv(sim, t, y, yb) != 0 ||
-            (st = hn_dyn_observe(chain, t, y, &oa)) != HN_OK ||
-            (st = hn_dyn_observe(sim, t, y, &ob)) != HN_OK ||
-            (st = hn_dyn_t1_load(chain, t, y, la)) != HN_OK ||
-            (st = hn_dyn_t1_load(sim, t, y, lb)) != HN_OK) {
-            if (st == HN_OK)
-                st = HN_ERR_SOLVER;
-            break;
-        }
-        if (load.on && oa.head_load[0] != CHECK_HOST_LOAD[0])
-            touched++;
-        /* the joint accelerations against the largest of them: the mass
-         * matrix couples the joints, so a small one can come out of large
-         * terms that cancel */
-        double scale = 0.0;
-        for (int j = n; j < 2 * n; j++)
-            scale = std::fmax(scale, std::fabs(yb[j]));
-        for (int j = 0; j < 2 * n + HN_CONTROL_STATES; j++)
-            worst = worse(worst, ya[j], yb[j], j < n || j >= 2 * n ? 0.0 : scale);
-        /* The point accelerations and the loads against the largest of
-         * them: they are sums of inertial terms of that size (m a, I α), so
-         * a small load can be what is left of large terms. */
-        double *acc_a[] = {oa.head_cg_acc,         oa.oc_acc, oa.t1_origin_acc,
-                           oa.neck_force_on_head,  la,        la + 2,
-                           &oa.neck_moment_on_head};
-        double *acc_b[] = {ob.head_cg_acc,         ob.oc_acc, ob.t1_origin_acc,
-                           ob.neck_force_on_head,  lb,        lb + 2,
-                           &ob.neck_moment_on_head};
-        const int acc_n[] = {2, 2, 2, 2, 2, 1, 1};
-        double load_scale = 0.0;
-        for (int g = 0; g < 7; g++)
-            for (int i = 0; i < acc_n[g]; i++)
-                load_scale = std::fmax(load_scale, std::fabs(acc_b[g][i]));
-        for (int g = 0; g < 7; g++)
-            for (int i = 0; i < acc_n[g]; i++) {
-                worst = worse(worst, acc_a[g][i], acc_b[g][i], load_scale);
-                acc_a[g][i] = acc_b[g][i] = 0.0; /* compared: out of the loop below */
-            }
-        /* every other field of the observation, as the doubles it is made of,
-         * each against itself: positions, angles, the joints' torques and the
-         * energy */
-        static_assert(sizeof(hn_observation) % sizeof(double) == 0, "hn_observation: doubles only");
-        const double *a = reinterpret_cast<const double *>(&oa);
-        const double *b = reinterpret_cast<const double *>(&ob);
-        for (size_t i = 0; i < sizeof oa / sizeof *a; i++)
-            worst = worse(worst, a[i], b[i]);
+        double y[HN_MAX_STATE];
+        double t = check_state(model, k, &seed, &load, &ctl, y);
+        int pressed = 0;
+        if (k < first)
+            continue;
+        st = check_compare(chain, sim, model->nbody, t, y, load, &worst, &pressed);
+        touched += pressed;
+        loaded += load.on;
     }
     hn_dyn_free(chain);
     hn_dyn_free(sim);
-    if (st == HN_OK && count >= 8 && touched == 0)
+    if (st == HN_OK && first == 0 && count >= 8 && touched == 0)
         st = hn_error(HN_ERR_SOLVER,
                       "dynamics: the check's head restraint was touched in none "
-                      "of %d states (its placement is wrong)",
-                      count);
+                      "of %d states with it (its placement is wrong)",
+                      loaded);
     if (max_rel_diff)
         *max_rel_diff = worst;
+    if (touched_out)
+        *touched_out = touched;
+    return st;
+}
+
+hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
+                             const hn_dyn_params *params, int count, double *max_rel_diff)
+{
+    return check_states(model, simbody_model, params, 0, count, max_rel_diff, nullptr);
+}
+
+hn_status hn_dyn_check_chain_quick(const hn_model *model, const hn_model *simbody_model,
+                                   const hn_dyn_params *params, double *max_rel_diff)
+{
+    int touched = 0;
+    hn_status st =
+        check_states(model, simbody_model, params, HN_DYN_CHECK_QUICK_FIRST,
+                     HN_DYN_CHECK_QUICK_FIRST + HN_DYN_CHECK_QUICK_STATES, max_rel_diff, &touched);
+    if (st == HN_OK && touched == 0) /* a head the two states miss: the full sequence */
+        st = check_states(model, simbody_model, params, 0, 16, max_rel_diff, nullptr);
     return st;
 }
 

@@ -146,6 +146,17 @@ hn_status hn_dyn_hold_torques(hn_dyn *dyn, double t, const double *y, double *to
 hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
                              const hn_dyn_params *params, int count, double *max_rel_diff);
 
+/* The quick check (docs/model.md §19): states 10 and 11 of that sequence
+ * alone, both with the head load on and the restraint pressed (on every
+ * bundled model), the controller idle in one and on in the other: every
+ * term of the equations is non-zero in them, so a term that differs shows
+ * as in the full check. If neither presses the restraint (a head the
+ * check's pad misses there), the first 16 states are compared. */
+#define HN_DYN_CHECK_QUICK_FIRST 10
+#define HN_DYN_CHECK_QUICK_STATES 2
+hn_status hn_dyn_check_chain_quick(const hn_model *model, const hn_model *simbody_model,
+                                   const hn_dyn_params *params, double *max_rel_diff);
+
 /* Integrate with Simbody's RungeKuttaMerson from (t0, y) and call `report`
  * at t0 + k·dt_out for k = 0..nout-1 (y updated in place). Returns the
  * status; steps receives the integrator's step count. */

@@ -152,6 +152,7 @@ struct hn_model {
      * replaced. */
     struct hn_yaml *source;
     int noverride;
+    int chain_check; /* the hn_chain_check it was loaded with (chain_check.h) */
 };
 
 /* The case with this number, or NULL. */

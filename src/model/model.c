@@ -15,9 +15,11 @@
 #include "model/internal.h"
 #include "model/dynamics.h"
 #include "model/schema.h"
+#include "model/chain_check.h"
 #include "io/yamltree.h"
 
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -825,16 +827,43 @@ static hn_status load_root(loader *L)
 /* Production runs integrate the planar chain (chain.h), so every model
  * that a run can see is first checked against Simbody's system, the model
  * of record: the same derivatives, observations and loads on T1 at
- * HN_CHAIN_CHECK_STATES states, to HN_CHAIN_CHECK_TOL relative (what the two
- * differ by is rounding: ~3e-12 on the bundled models). */
-#define HN_CHAIN_CHECK_STATES 16
-#define HN_CHAIN_CHECK_TOL 1e-9
+ * reproducible random states, to HN_CHAIN_CHECK_TOL relative (what the two
+ * differ by is rounding: ~3e-12 on the bundled models). The quick check's
+ * two states make every term of the equations non-zero (chain_check.h,
+ * docs/model.md §19 on why they see what sixteen see); --check-simbody
+ * asks for the full sixteen. */
+static atomic_int chain_check_level = HN_CHAIN_CHECK_QUICK;
 
-static hn_status check_chain(const hn_model *m)
+void hn_model_set_chain_check(hn_chain_check level)
 {
+    atomic_store(&chain_check_level,
+                 level == HN_CHAIN_CHECK_FULL ? HN_CHAIN_CHECK_FULL : HN_CHAIN_CHECK_QUICK);
+}
+
+hn_chain_check hn_model_chain_check(void)
+{
+    return (hn_chain_check)atomic_load(&chain_check_level);
+}
+
+int hn_chain_check_states(hn_chain_check level)
+{
+    return level == HN_CHAIN_CHECK_FULL  ? HN_CHAIN_CHECK_STATES_FULL
+         : level == HN_CHAIN_CHECK_QUICK ? HN_CHAIN_CHECK_STATES_QUICK
+                                         : 0;
+}
+
+hn_status hn_model_check_chain(const hn_model *m, hn_chain_check level)
+{
+    if (!m)
+        return hn_error(HN_ERR_ARG, "hn_model_check_chain: no model (NULL)");
+    if (level != HN_CHAIN_CHECK_QUICK && level != HN_CHAIN_CHECK_FULL)
+        return hn_error(HN_ERR_ARG, "hn_model_check_chain: level %d: expected quick or full",
+                        (int)level);
     hn_dyn_params p = {.stiffness_scale = 1.0, .stop_damping_factor = 1.0};
     double diff = 0.0;
-    hn_status st = hn_dyn_check_chain(m, NULL, &p, HN_CHAIN_CHECK_STATES, &diff);
+    hn_status st = level == HN_CHAIN_CHECK_FULL
+                     ? hn_dyn_check_chain(m, NULL, &p, HN_CHAIN_CHECK_STATES_FULL, &diff)
+                     : hn_dyn_check_chain_quick(m, NULL, &p, &diff);
     if (st != HN_OK) {
         char why[512];
         snprintf(why, sizeof why, "%s", hn_last_error());
@@ -852,6 +881,11 @@ static hn_status check_chain(const hn_model *m)
 }
 
 hn_status hn_model_load(const char *path, hn_model **out)
+{
+    return hn_model_load_checked(path, hn_model_chain_check(), out);
+}
+
+hn_status hn_model_load_checked(const char *path, hn_chain_check level, hn_model **out)
 {
     if (!out)
         return hn_error(HN_ERR_ARG, "hn_model_load: out is NULL");
@@ -876,8 +910,9 @@ hn_status hn_model_load(const char *path, hn_model **out)
     }
     free(L);
     m->source = source; /* kept for hn_model_derive; hn_model_free closes it */
-    if (st == HN_OK)
-        st = check_chain(m);
+    m->chain_check = level;
+    if (st == HN_OK && level != HN_CHAIN_CHECK_NONE)
+        st = hn_model_check_chain(m, level);
     if (st != HN_OK) {
         hn_model_free(m);
         return st;
@@ -936,10 +971,15 @@ hn_status hn_model_derive(const hn_model *base, int n, const char *const *paths,
         st = load_root(L);
         m->noverride = n;
     }
-    /* new masses or geometry: check the chain again */
-    if (st == HN_OK &&
-        (m->nbody != base->nbody || memcmp(m->body, base->body, sizeof m->body) != 0))
-        st = check_chain(m);
+    /* new masses or geometry: check the chain again, at least as its base was */
+    hn_chain_check level = hn_model_chain_check();
+    if (base->chain_check > (int)level)
+        level = (hn_chain_check)base->chain_check;
+    if (st == HN_OK) {
+        m->chain_check = level;
+        if (m->nbody != base->nbody || memcmp(m->body, base->body, sizeof m->body) != 0)
+            st = hn_model_check_chain(m, level);
+    }
     free(L);
     free(ov);
     if (st != HN_OK) {

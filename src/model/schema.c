@@ -289,18 +289,32 @@ const hn_field *hn_schema_find(const char *path, int column)
 
 /* A field's mapping and key: its path without trailing "[]"s, split at the
  * last '.' ("neck.segments[].height_mm": "neck.segments[]", "height_mm"). */
+static void copy_cut(char *dst, size_t len, const char *src, size_t n)
+{
+    if (n >= len) /* cut as snprintf would */
+        n = len - 1;
+    memcpy(dst, src, n);
+    dst[n] = '\0';
+}
+
 static void split(const hn_field *f, char *parent, size_t plen, char *key, size_t klen)
 {
-    char p[2 * HN_NAME_LEN];
-    snprintf(p, sizeof p, "%s", f->path);
+    const char *p = f->path;
     size_t n = strlen(p);
-    while (n >= 2 && !strcmp(p + n - 2, "[]"))
-        p[n -= 2] = '\0';
-    char *dot = strrchr(p, '.');
-    snprintf(key, klen, "%s", dot ? dot + 1 : p);
-    if (dot)
-        *dot = '\0';
-    snprintf(parent, plen, "%s", dot ? p : "");
+    if (n >= 2 * HN_NAME_LEN) /* as the path was held before: cut to 2 HN_NAME_LEN - 1 */
+        n = 2 * HN_NAME_LEN - 1;
+    while (n >= 2 && p[n - 2] == '[' && p[n - 1] == ']')
+        n -= 2;
+    size_t dot = n;
+    while (dot > 0 && p[dot - 1] != '.')
+        dot--;
+    if (dot == 0) { /* no '.': the whole path is the key */
+        copy_cut(key, klen, p, n);
+        copy_cut(parent, plen, "", 0);
+    } else {
+        copy_cut(key, klen, p + dot, n - dot);
+        copy_cut(parent, plen, p, dot - 1);
+    }
 }
 
 int hn_schema_keys(const char *section, char (*keys)[HN_SCHEMA_KEY_LEN], int max)
