@@ -41,8 +41,7 @@
 extern char **environ;
 
 enum { PART_MODEL, PART_CHECK, PART_LOADCASE, PART_INPUT, NPART };
-static const char *const PART_NAME[NPART] = {"model file", "Simbody check", "load case",
-                                             "input"};
+static const char *const PART_NAME[NPART] = {"model file", "Simbody check", "load case", "input"};
 
 typedef enum { SEQ_PARTS_FULL, SEQ_PARTS_QUICK, SEQ_LOAD, SEQ_LOAD_FULL, NSEQ } sequence;
 static const char *const SEQ_NAME[NSEQ] = {"parts, full check (before)", "parts, quick check",
@@ -130,8 +129,8 @@ static int child(const char *path, sequence seq)
 
 /* Spawn this program as the child of one cold sample; its numbers into
  * wall, cpu and its whole life (wall, ms) into *life. */
-static void cold_sample(const char *self, const char *path, sequence seq, double *wall,
-                        double *cpu, double *life)
+static void cold_sample(const char *self, const char *path, sequence seq, double *wall, double *cpu,
+                        double *life)
 {
     int fd[2];
     if (pipe(fd) != 0)

@@ -7,7 +7,10 @@
  * run settles afresh) and (b) over the reflex's c_max (runs share the
  * settled posture), each with 1 and 2 threads: wall time, runs per second,
  * and CPU seconds per run (the process's user + system time: on a shared
- * machine the wall clock also counts other people's work).
+ * machine the wall clock also counts other people's work); each first with
+ * a new simulation per sample (hn_sweep_options.fresh_simulations, as
+ * before issue 25), then with the worker's simulation and its result
+ * buffers reused (the default).
  *
  * Memory, each in a child process of its own: peak resident memory
  * (getrusage ru_maxrss) of loading the model alone, of one case, and of a
@@ -78,13 +81,14 @@ static void options(hn_sweep_options *o, int threads)
     o->case_number = HN_DEFAULT_CASE;
 }
 
-static void throughput(const hn_model *m, const char *label, const char *spec)
+static void throughput(const hn_model *m, const char *label, const char *spec, int fresh)
 {
     hn_sweep *sw = plan(spec);
     long n = hn_sweep_count(sw);
     for (int threads = 1; threads <= 2; threads++) {
         hn_sweep_options o;
         options(&o, threads);
+        o.fresh_simulations = fresh;
         hn_sweep_table_options t = {.header = 1};
         FILE *null = fopen("/dev/null", "w");
         hn_sweep_failures failed;
@@ -93,8 +97,8 @@ static void throughput(const hn_model *m, const char *label, const char *spec)
             die(spec);
         double wall = hn_now_s() - w0, cpu = cpu_s() - c0;
         fclose(null);
-        printf("%-34s %7ld %7d %9.2f %9.1f %11.2f\n", label, n, threads, wall, n / wall,
-               1e3 * cpu / n);
+        printf("%-34s %-8s %7ld %7d %9.2f %9.1f %11.2f\n", label, fresh ? "fresh" : "reused", n,
+               threads, wall, n / wall, 1e3 * cpu / n);
     }
     hn_sweep_free(sw);
 }
@@ -216,13 +220,17 @@ int main(int argc, char **argv)
     printf("model %s, case 3, 250 ms runs, hn_sim's defaults; %ld processors online, load "
            "average %.2f (others' work shares them)\n",
            path, cpus, load[0]);
-    printf("%-34s %7s %7s %9s %9s %11s\n", "sweep", "runs", "threads", "wall_s", "runs/s",
-           "cpu_ms/run");
+    printf("%-34s %-8s %7s %7s %9s %9s %11s\n", "sweep", "sims", "runs", "threads", "wall_s",
+           "runs/s", "cpu_ms/run");
     char a[128], b[128];
     snprintf(a, sizeof a, "cases[2].stiffness_scale=0.45:0.85:%ld", runs);
     snprintf(b, sizeof b, "damping_functions[2].c_max_Nms_per_rad=1.0:3.0:%ld", runs);
-    throughput(m, "stiffness (each run settles)", a);
-    throughput(m, "reflex c_max (posture shared)", b);
+    /* before and after the lever: a new simulation per sample (fresh),
+     * or the worker's kept with its buffers (reused, the default) */
+    for (int fresh = 1; fresh >= 0; fresh--) {
+        throughput(m, "stiffness (each run settles)", a, fresh);
+        throughput(m, "reflex c_max (posture shared)", b, fresh);
+    }
     hn_model_free(m);
     printf("\nmemory (each in a child process):\n");
     in_child(mem_load, path, 0);

@@ -12,6 +12,7 @@
 #include "assess/score.h"
 #include "model/channels.h"
 #include "model/injury.h"
+#include "model/solver.h"
 #include "studies/sweep.h"
 
 #include <math.h>
@@ -88,7 +89,8 @@ static void test_sample_file(void **state)
     hn_sweep_free(sw);
 }
 
-/* A sweep's table in memory. */
+/* A sweep's table in memory (fresh_tables: every sample a new simulation). */
+static int fresh_tables;
 static char *table(const hn_sweep *sw, int threads, int shard, int nshard, int header,
                    hn_sweep_failures *failed)
 {
@@ -99,6 +101,7 @@ static char *table(const hn_sweep *sw, int threads, int shard, int nshard, int h
     o.nshard = nshard;
     o.case_number = 3;
     o.duration_s = DURATION;
+    o.fresh_simulations = fresh_tables;
     hn_sweep_table_options t = {.header = header};
     char *buf = NULL;
     size_t len = 0;
@@ -225,6 +228,66 @@ static void test_threads_and_shards_give_the_same_bytes(void **state)
     print_message("  %zu bytes alike for 1, 2 and 3 threads and three shards\n", strlen(one));
     free(cat);
     free(one);
+    hn_sweep_free(sw);
+}
+
+/* A simulation reused (hn_sim_reuse, as a sweep's worker does) gives the
+ * results of a fresh one bit for bit: after a run of another case, another
+ * length and a stiffer neck, its kept buffers (longer, not zero) serve a shorter run of case 3; every channel, the stats but
+ * the wall time and the initial joints against hn_sim_create's. And a
+ * sweep's table is the same bytes with fresh simulations. */
+static void test_reused_simulations_are_fresh_ones(void **state)
+{
+    (void)state;
+    hn_sim *fresh, *used;
+    assert_int_equal(hn_sim_create(model, 3, &fresh), HN_OK);
+    assert_int_equal(hn_sim_set_duration(fresh, DURATION), HN_OK);
+    assert_int_equal(hn_sim_run(fresh), HN_OK);
+    assert_int_equal(hn_sim_create(model, 1, &used), HN_OK);
+    assert_int_equal(hn_sim_set_duration(used, 2 * DURATION), HN_OK);
+    assert_int_equal(hn_sim_set_stiffness_scale(used, 0.9), HN_OK);
+    assert_int_equal(hn_sim_run(used), HN_OK);
+    for (int again = 0; again < 2; again++) {
+        assert_int_equal(hn_sim_reuse(used, model, 3), HN_OK);
+        assert_int_equal(hn_sim_set_duration(used, DURATION), HN_OK);
+        assert_int_equal(hn_sim_run(used), HN_OK);
+        size_t n = hn_sim_row_count(fresh);
+        assert_int_equal(hn_sim_row_count(used), n);
+        assert_int_equal(hn_sim_channel_count(used), hn_sim_channel_count(fresh));
+        for (int c = 0; c < hn_sim_channel_count(fresh); c++) {
+            const char *name = hn_sim_channel_name(fresh, c);
+            assert_string_equal(hn_sim_channel_name(used, c), name);
+            const double *a = hn_sim_channel(fresh, name), *b = hn_sim_channel(used, name);
+            if (memcmp(a, b, n * sizeof *a) != 0)
+                fail_msg("channel %s differs after hn_sim_reuse", name);
+        }
+        hn_sim_stats sa, sb;
+        assert_int_equal(hn_sim_stats_get(fresh, &sa), HN_OK);
+        assert_int_equal(hn_sim_stats_get(used, &sb), HN_OK);
+        sa.wall_s = sb.wall_s = 0.0;
+        assert_memory_equal(&sa, &sb, sizeof sa);
+        double qa[HN_MAX_BODIES] = {0}, qb[HN_MAX_BODIES] = {0};
+        assert_int_equal(hn_sim_initial_joints(fresh, qa, HN_MAX_BODIES), HN_OK);
+        assert_int_equal(hn_sim_initial_joints(used, qb, HN_MAX_BODIES), HN_OK);
+        assert_memory_equal(qa, qb, sizeof qa);
+    }
+    print_message("  %d channels x %zu rows bit-identical after hn_sim_reuse\n",
+                  hn_sim_channel_count(fresh), hn_sim_row_count(fresh));
+    hn_sim_free(used);
+    hn_sim_free(fresh);
+    assert_int_equal(hn_sim_reuse(NULL, model, 3), HN_ERR_ARG);
+
+    hn_sweep *sw;
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_int_equal(hn_sweep_add_grid(sw, "stiffness_scale=0.5:0.8:4"), HN_OK);
+    hn_sweep_failures failed;
+    char *reused = table(sw, 2, 0, 0, 1, &failed);
+    fresh_tables = 1;
+    char *made = table(sw, 2, 0, 0, 1, &failed);
+    fresh_tables = 0;
+    assert_string_equal(reused, made);
+    free(reused);
+    free(made);
     hn_sweep_free(sw);
 }
 
@@ -684,6 +747,7 @@ int main(void)
         cmocka_unit_test(test_sample_file),
         cmocka_unit_test(test_rows_are_single_runs),
         cmocka_unit_test(test_threads_and_shards_give_the_same_bytes),
+        cmocka_unit_test(test_reused_simulations_are_fresh_ones),
         cmocka_unit_test(test_failed_run_is_a_row),
         cmocka_unit_test(test_run_model_is_given_the_derived_model),
         cmocka_unit_test(test_command),

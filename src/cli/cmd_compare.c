@@ -186,6 +186,7 @@ static void job_free(compare_job *j)
 /* Load the models and check that each has the case. */
 static int load_models(const compare_opts *o, compare_job *j)
 {
+    hn_run_options_apply_check(&o->run);
     for (int k = 0; k < o->nmodel; k++) {
         if (hn_model_load(o->model_path[k], &j->model[k]) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());

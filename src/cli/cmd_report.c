@@ -379,6 +379,7 @@ int hn_cli_report(int argc, char **argv)
     if ((r = hn_arg_document_set(CMD, argc, argv, o.out, NULL, o.png_dir, &set, NULL, 0)) != 0)
         return r;
     hn_model *model = NULL;
+    hn_run_options_apply_check(&J->o);
     if (hn_model_load(o.model_path, &model) != HN_OK) {
         fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
         hn_outset_abort(set);

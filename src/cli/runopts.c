@@ -1,5 +1,6 @@
 /* runopts.c - shared run options and running one case (see runopts.h). */
 #include "runopts.h"
+#include "model/chain_check.h"
 #include "base/base.h"
 #include "model/channels.h"
 
@@ -102,12 +103,19 @@ static int check_output(const char *cmd, const hn_run_options *o)
     return 0;
 }
 
+void hn_run_options_apply_check(const hn_run_options *o)
+{
+    if (o->check_simbody)
+        hn_model_set_chain_check(HN_CHAIN_CHECK_FULL);
+}
+
 int hn_run_context_open(hn_run_context *ctx, const char *cmd, const char *model_path,
                         const hn_run_options *o)
 {
     memset(ctx, 0, sizeof *ctx);
     if (!check_output(cmd, o))
         return 0;
+    hn_run_options_apply_check(o);
     if (hn_model_load(model_path, &ctx->model) != HN_OK) {
         fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         return 0;

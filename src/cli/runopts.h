@@ -36,6 +36,7 @@ typedef struct hn_run_options {
     int tolerances_given;       /* --rtol or --atol was given */
     double stiffness_scale;     /* > 0: replaces the case's s (docs/model.md §4); 0: the case's */
     int quiet;                  /* no progress output */
+    int check_simbody;          /* --check-simbody: the full check of the chain at loading */
     hn_run_nkm nkm;             /* --nkm-intercepts; unset: the model file's */
     hn_run_load_cell load_cell; /* --load-cell-offset-mm; unset: the model file's, or none */
     /* the head restraint (simulate, validate): --seat, --backset-mm,
@@ -60,7 +61,8 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
         HN_OPT_DYNAMICS(&(o)->dynamics), HN_OPT_CONTROL(&(o)->control),                            \
         HN_OPT_RTOL(&(o)->rtol, &(o)->tolerances_given),                                           \
         HN_OPT_ATOL(&(o)->atol, &(o)->tolerances_given), HN_OPT_NKM_INTERCEPTS(&(o)->nkm),         \
-        HN_OPT_LOAD_CELL(&(o)->load_cell), HN_OPT_QUIET(&(o)->quiet)
+        HN_OPT_LOAD_CELL(&(o)->load_cell), HN_OPT_CHECK_SIMBODY(&(o)->check_simbody),              \
+        HN_OPT_QUIET(&(o)->quiet)
 
 /* The head restraint's options (simulate, validate). */
 #define HN_OPT_RESTRAINT(o)                                                                        \
@@ -69,6 +71,10 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
 
 /* The defaults above. */
 void hn_run_options_default(hn_run_options *o);
+
+/* --check-simbody: every later model load of the process checks the chain
+ * fully (model/chain_check.h); call before loading. */
+void hn_run_options_apply_check(const hn_run_options *o);
 
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {

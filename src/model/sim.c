@@ -78,6 +78,15 @@ struct hn_sim {
     char not_computed[512]; /* why the injury channels hold NaN, or "" */
     double t_rhs;           /* the time of the last right-hand side (a failure's time) */
     int aborted;            /* the progress callback stopped the run */
+
+    /* hn_sim_reuse: an earlier run's result buffers, kept for the next run
+     * (taken zeroed, as calloc gives them) */
+    int reuse;
+    int npool;
+    double *pool[MAX_CHANNELS + 5];
+    size_t pool_len[MAX_CHANNELS + 5];
+    size_t len[MAX_CHANNELS]; /* the length of col[i]'s buffer */
+    size_t energy_len, fine_len[3], fine_hr_len;
 };
 
 /* The public functions refuse a NULL simulation (headneck.h). */
@@ -89,6 +98,8 @@ struct hn_sim {
 
 /* ---- options ------------------------------------------------------------- */
 
+static void set_defaults(hn_sim *s, const hn_model *model, const hn_case *c);
+
 hn_status hn_sim_create(const hn_model *model, int case_number, hn_sim **out)
 {
     if (!out)
@@ -99,6 +110,14 @@ hn_status hn_sim_create(const hn_model *model, int case_number, hn_sim **out)
     hn_sim *s = calloc(1, sizeof *s);
     if (!s)
         return hn_error(HN_ERR_NOMEM, "out of memory");
+    set_defaults(s, model, c);
+    *out = s;
+    return HN_OK;
+}
+
+/* What hn_sim_create sets: every option at its default. */
+static void set_defaults(hn_sim *s, const hn_model *model, const hn_case *c)
+{
     s->model = model;
     s->kase = c;
     s->duration_s = 0.250;
@@ -113,8 +132,6 @@ hn_status hn_sim_create(const hn_model *model, int case_number, hn_sim **out)
     hn_solver_production(&s->solver);
     hn_model_injury_config(model, &s->injury);
     s->control_req = HN_CONTROL_DEFAULT;
-    *out = s;
-    return HN_OK;
 }
 
 void hn_solver_production(hn_solver *o)
@@ -151,20 +168,49 @@ hn_status hn_sim_set_solver(hn_sim *s, const hn_solver *o)
     return HN_OK;
 }
 
+/* Free a result buffer of len doubles, or keep it for the next run. */
+static void give_back(hn_sim *s, double **buf, size_t len)
+{
+    if (*buf && s->reuse && s->npool < (int)(sizeof s->pool / sizeof *s->pool)) {
+        s->pool[s->npool] = *buf;
+        s->pool_len[s->npool++] = len;
+    } else {
+        free(*buf);
+    }
+    *buf = NULL;
+}
+
+/* A zeroed buffer of n doubles: a kept one that is long enough, or calloc's. */
+static double *take(hn_sim *s, size_t n, size_t *len)
+{
+    for (int i = s->npool - 1; i >= 0; i--)
+        if (s->pool_len[i] >= n) {
+            double *b = s->pool[i];
+            *len = s->pool_len[i];
+            s->pool[i] = s->pool[--s->npool];
+            s->pool_len[i] = s->pool_len[s->npool];
+            memset(b, 0, n * sizeof *b);
+            return b;
+        }
+    *len = n;
+    return calloc(n ? n : 1, sizeof(double));
+}
+
+static void free_pool(hn_sim *s)
+{
+    for (int i = 0; i < s->npool; i++)
+        free(s->pool[i]);
+    s->npool = 0;
+}
+
 static void free_results(hn_sim *s)
 {
-    for (int i = 0; i < s->nchan; i++) {
-        free(s->col[i]);
-        s->col[i] = NULL;
-    }
-    free(s->energy);
-    s->energy = NULL;
-    for (int k = 0; k < 3; k++) {
-        free(s->fine_load[k]);
-        s->fine_load[k] = NULL;
-    }
-    free(s->fine_hr);
-    s->fine_hr = NULL;
+    for (int i = 0; i < s->nchan; i++)
+        give_back(s, &s->col[i], s->len[i]);
+    give_back(s, &s->energy, s->energy_len);
+    for (int k = 0; k < 3; k++)
+        give_back(s, &s->fine_load[k], s->fine_len[k]);
+    give_back(s, &s->fine_hr, s->fine_hr_len);
     s->nchan = 0;
     s->nrow = 0;
     hn_memory_give(s->held_bytes);
@@ -175,10 +221,36 @@ void hn_sim_free(hn_sim *s)
 {
     if (!s)
         return;
+    s->reuse = 0;
     free_results(s);
+    free_pool(s);
     hn_loadcase_free(s->own_loadcase);
     hn_input_free(s->own_input);
     free(s);
+}
+
+hn_status hn_sim_reuse(hn_sim *s, const hn_model *model, int case_number)
+{
+    NEED_SIM(s, "hn_sim_reuse");
+    const hn_case *c;
+    HN_TRY(hn_model_require_case(model, case_number, "hn_sim_reuse", &c));
+    s->reuse = 1;
+    free_results(s); /* into the pool */
+    hn_dyn_free(s->dyn);
+    hn_loadcase_free(s->own_loadcase);
+    hn_input_free(s->own_input);
+    int npool = s->npool;
+    double *pool[sizeof s->pool / sizeof *s->pool];
+    size_t pool_len[sizeof s->pool / sizeof *s->pool];
+    memcpy(pool, s->pool, sizeof pool);
+    memcpy(pool_len, s->pool_len, sizeof pool_len);
+    memset(s, 0, sizeof *s); /* as hn_sim_create's calloc */
+    set_defaults(s, model, c);
+    s->reuse = 1;
+    s->npool = npool;
+    memcpy(s->pool, pool, sizeof pool);
+    memcpy(s->pool_len, pool_len, sizeof pool_len);
+    return HN_OK;
 }
 
 hn_status hn_sim_set_loadcase(hn_sim *s, const hn_loadcase *lc)
@@ -824,16 +896,16 @@ static hn_status alloc_results(hn_sim *s)
         for (int k = 0; k < (per_joint ? n : 1); k++) {
             const char *joint = per_joint ? s->model->body[n - 1 - k].joint_name : NULL;
             hn_channel_name_of(c->id, joint, s->names[s->nchan], HN_NAME_LEN);
-            s->col[s->nchan] = calloc(s->nrow, sizeof(double));
+            s->col[s->nchan] = take(s, s->nrow, &s->len[s->nchan]);
             ok &= s->col[s->nchan++] != NULL;
         }
     }
-    s->energy = calloc(s->nrow, sizeof(double));
+    s->energy = take(s, s->nrow, &s->energy_len);
     s->nfine = (s->nrow - 1) * (size_t)s->per_row + 1;
     for (int k = 0; k < 3; k++)
-        ok &= (s->fine_load[k] = calloc(s->nfine, sizeof(double))) != NULL;
+        ok &= (s->fine_load[k] = take(s, s->nfine, &s->fine_len[k])) != NULL;
     if (s->has_hr)
-        ok &= (s->fine_hr = calloc(s->nfine, sizeof(double))) != NULL;
+        ok &= (s->fine_hr = take(s, s->nfine, &s->fine_hr_len)) != NULL;
     if (!ok || !s->energy)
         return hn_error(HN_ERR_NOMEM, "out of memory");
     return HN_OK;

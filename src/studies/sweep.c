@@ -15,6 +15,7 @@
 #include "io/csv.h"
 #include "model/channels.h"
 #include "model/injury.h"
+#include "model/solver.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -612,7 +613,8 @@ static void plan_sample(const engine *e, long k, sample_plan *sp)
 
 /* Set up and run the sample's simulation of model m (a settled posture
  * shared with the runs that settle alike). */
-static hn_status simulate_sample(engine *e, const sample_plan *sp, const hn_model *m, hn_sim **out)
+static hn_status simulate_sample(engine *e, const sample_plan *sp, const hn_model *m, hn_sim **out,
+                                 hn_sim **spare)
 {
     const hn_sweep *sw = e->sw;
     const hn_sweep_options *o = e->o;
@@ -621,8 +623,14 @@ static hn_status simulate_sample(engine *e, const sample_plan *sp, const hn_mode
         return hn_error(e->lc_status[sp->lci], "%s", e->lc_error[sp->lci]);
     double q0[HN_MAX_BODIES];
     int have_posture = cached_posture(e, sp->key, q0);
-    hn_sim *sim = NULL;
-    hn_status st = hn_sim_create(m, sp->case_number, &sim);
+    hn_sim *sim = *spare; /* the worker's last, if it kept one */
+    *spare = NULL;
+    hn_status st =
+        sim ? hn_sim_reuse(sim, m, sp->case_number) : hn_sim_create(m, sp->case_number, &sim);
+    if (st != HN_OK && sim) {
+        hn_sim_free(sim);
+        sim = NULL;
+    }
     *out = sim;
     if (st != HN_OK)
         return st;
@@ -661,7 +669,7 @@ static hn_status simulate_sample(engine *e, const sample_plan *sp, const hn_mode
 
 /* Run sample k; returns its output line (or NULL). A failed run leaves its
  * reason in error (else "") and returns its line all the same. */
-static char *run_sample(engine *e, long k, char *error, size_t errlen)
+static char *run_sample(engine *e, long k, char *error, size_t errlen, hn_sim **spare)
 {
     const hn_sweep_options *o = e->o;
     double t0 = hn_now_s();
@@ -674,7 +682,7 @@ static char *run_sample(engine *e, long k, char *error, size_t errlen)
         st = hn_model_derive(e->model, sp.nover, sp.paths, sp.values, &derived);
     const hn_model *m = derived ? derived : e->model;
     if (st == HN_OK && !o->run_model)
-        st = simulate_sample(e, &sp, m, &sim);
+        st = simulate_sample(e, &sp, m, &sim, spare);
     error[0] = '\0';
     if (st != HN_OK) {
         snprintf(error, errlen, "%s", hn_last_error());
@@ -697,7 +705,9 @@ static char *run_sample(engine *e, long k, char *error, size_t errlen)
         line = o->run_model(&run, e->user);
     else if (e->done)
         line = e->done(&run, sim, &keep, e->user);
-    if (!keep)
+    if (!keep && sim && !o->fresh_simulations)
+        *spare = sim; /* the next sample's, its buffers kept */
+    else if (!keep)
         hn_sim_free(sim);
     hn_model_free(derived);
     return line;
@@ -728,6 +738,7 @@ static void note_failure(engine *e, long k, const char *error)
 static void *worker(void *arg)
 {
     engine *e = arg;
+    hn_sim *spare = NULL; /* this worker's simulation between its samples */
     pthread_mutex_lock(&e->mu);
     for (;;) {
         if (e->fatal != HN_OK || e->next >= e->end)
@@ -739,7 +750,7 @@ static void *worker(void *arg)
         long k = e->next++;
         pthread_mutex_unlock(&e->mu);
         char error[sizeof e->failures.reason[0]];
-        char *line = run_sample(e, k, error, sizeof error);
+        char *line = run_sample(e, k, error, sizeof error, &spare);
         pthread_mutex_lock(&e->mu);
         if (error[0])
             note_failure(e, k, error);
@@ -763,6 +774,7 @@ static void *worker(void *arg)
     }
     pthread_cond_broadcast(&e->turn);
     pthread_mutex_unlock(&e->mu);
+    hn_sim_free(spare);
     return NULL;
 }
 

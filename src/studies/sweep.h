@@ -134,6 +134,10 @@ typedef struct hn_sweep_options {
      * calls no done function; the line returned goes to the ordered output
      * as done's does. user is hn_sweep_execute's. */
     char *(*run_model)(const hn_sweep_run *run, void *user);
+    /* 1: every sample a new simulation (hn_sim_create); 0, the default: a
+     * worker's simulation serves its next sample with its result buffers
+     * kept (hn_sim_reuse: the results bit for bit the same). */
+    int fresh_simulations;
 } hn_sweep_options;
 
 void hn_sweep_options_default(hn_sweep_options *o);
