@@ -12,7 +12,7 @@
 #include "assess/score.h"
 #include "model/channels.h"
 #include "model/injury.h"
-#include "model/solver.h"
+#include "model/sim_reuse.h"
 #include "studies/sweep.h"
 
 #include <math.h>

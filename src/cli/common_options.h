@@ -88,11 +88,11 @@
                   "acceleration onset); docs/model.md §17",                                        \
                   .default_text = "the load case's control, else the model file's, else none")
 /* the load-time check of the planar chain against Simbody's system
- * (docs/model.md §19; model/chain_check.h) */
+ * (docs/model.md §13.5; model/chain_check.h) */
 #define HN_OPT_CHECK_SIMBODY(p)                                                                    \
     HN_OPT_FLAG("--check-simbody", p,                                                              \
                 "check the planar chain against Simbody's system at all 16 check states when "     \
-                "a model is loaded, not the quick 2 (docs/model.md §19)",                          \
+                "a model is loaded, not the quick 2 (docs/model.md §13.5)",                        \
                 .default_text = "the quick check")
 #define HN_OPT_RTOL(p, g)                                                                          \
     HN_OPT_DOUBLE("--rtol", p, "R", "the integrator's relative tolerance", .given = (g))

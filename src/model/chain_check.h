@@ -1,6 +1,6 @@
 /*
  * chain_check.h - how thoroughly hn_model_load checks the planar chain
- * against Simbody's system (docs/model.md §19).
+ * against Simbody's system (docs/model.md §13.5).
  *
  * Every model a run can see is checked: hn_model_load and hn_model_derive
  * (for new bodies) compare the chain's derivatives, observation and load
@@ -15,9 +15,8 @@
 #define HN_MODEL_CHAIN_CHECK_H
 
 #include "headneck.h"
-#include "model/dynamics.h"
 
-#define HN_CHAIN_CHECK_STATES_QUICK HN_DYN_CHECK_QUICK_STATES
+#define HN_CHAIN_CHECK_STATES_QUICK 2 /* dynamics.h: HN_DYN_CHECK_QUICK_STATES */
 #define HN_CHAIN_CHECK_STATES_FULL 16
 #define HN_CHAIN_CHECK_TOL 1e-9
 

@@ -146,7 +146,7 @@ hn_status hn_dyn_hold_torques(hn_dyn *dyn, double t, const double *y, double *to
 hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
                              const hn_dyn_params *params, int count, double *max_rel_diff);
 
-/* The quick check (docs/model.md §19): states 10 and 11 of that sequence
+/* The quick check (docs/model.md §13.5): states 10 and 11 of that sequence
  * alone, both with the head load on and the restraint pressed (on every
  * bundled model), the controller idle in one and on in the other: every
  * term of the equations is non-zero in them, so a term that differs shows

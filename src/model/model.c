@@ -830,9 +830,11 @@ static hn_status load_root(loader *L)
  * reproducible random states, to HN_CHAIN_CHECK_TOL relative (what the two
  * differ by is rounding: ~3e-12 on the bundled models). The quick check's
  * two states make every term of the equations non-zero (chain_check.h,
- * docs/model.md §19 on why they see what sixteen see); --check-simbody
+ * docs/model.md §13.5 on why they see what sixteen see); --check-simbody
  * asks for the full sixteen. */
 static atomic_int chain_check_level = HN_CHAIN_CHECK_QUICK;
+_Static_assert(HN_CHAIN_CHECK_STATES_QUICK == HN_DYN_CHECK_QUICK_STATES,
+               "chain_check.h and dynamics.h count the quick check's states alike");
 
 void hn_model_set_chain_check(hn_chain_check level)
 {

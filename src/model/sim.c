@@ -13,6 +13,7 @@
 #include "model/internal.h"
 #include "model/ode.h"
 #include "model/restraint.h"
+#include "model/sim_reuse.h"
 #include "model/solver.h"
 
 #include <math.h>

@@ -64,14 +64,6 @@ void hn_solver_baseline(hn_solver *o);
 /* Replace a simulation's solver settings (before hn_sim_run). */
 hn_status hn_sim_set_solver(hn_sim *sim, const hn_solver *o);
 
-/* Make sim what hn_sim_create(model, case_number) makes (every option at
- * its default, no results), but keep its result buffers for the next run
- * (zeroed when taken, as hn_sim_create's are): for a worker that runs many
- * samples one after another (studies/sweep.c). The results are those of a
- * fresh simulation, bit for bit (test_sweep). The kept buffers are one
- * run's worth and not counted in HN_MEMORY_MAX_BYTES while kept. */
-hn_status hn_sim_reuse(hn_sim *sim, const hn_model *model, int case_number);
-
 #ifdef __cplusplus
 }
 #endif

@@ -15,7 +15,7 @@
 #include "io/csv.h"
 #include "model/channels.h"
 #include "model/injury.h"
-#include "model/solver.h"
+#include "model/sim_reuse.h"
 
 #include <ctype.h>
 #include <errno.h>
