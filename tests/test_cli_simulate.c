@@ -258,6 +258,26 @@ static void run_to_table(const char *name, const char *opts, hn_table *t)
         fail_msg("%s", hn_last_error());
 }
 
+/* --check-simbody (docs/model.md §13.5): the full check of the chain at
+ * loading is accepted and passes on female35, and it changes no result:
+ * every column of the CSV the same numbers as without it. */
+static void test_check_simbody_option(void **state)
+{
+    (void)state;
+    hn_table quick, full;
+    run_to_table("quick", "", &quick);
+    run_to_table("full", "--check-simbody", &full);
+    assert_int_equal(quick.ncol, full.ncol);
+    assert_int_equal(quick.nrow, full.nrow);
+    for (int c = 0; c < quick.ncol; c++) {
+        assert_string_equal(quick.names[c], full.names[c]);
+        assert_memory_equal(quick.col[c], full.col[c], quick.nrow * sizeof(double));
+    }
+    print_message("  %d columns x %zu rows alike with and without --check-simbody\n", quick.ncol,
+                  quick.nrow);
+    hn_table_free(&quick), hn_table_free(&full);
+}
+
 /* --nkm-intercepts and --load-cell-offset-mm (docs/model.md §10.3, §10.5): the
  * CSV names the intercepts it used, its Nkm is that of its filtered loads
  * with them, by hand at every row; the load-cell moment is My + dz·Fx +
@@ -327,6 +347,7 @@ int main(void)
         cmocka_unit_test(test_short_run_leaves_nic_out),
         cmocka_unit_test(test_dynamics_option),
         cmocka_unit_test(test_injury_options),
+        cmocka_unit_test(test_check_simbody_option),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }
