@@ -195,3 +195,31 @@ injury:
 head_contour:
   centre_mm: [-5.3, 16.0]  # E female35's (-5, 15) mm x 1.066 (the male head length 197 mm recalled, E)
   radius_mm: 96            # E female35's 90 mm x 1.066 (as above)
+
+# The active neck (docs/model.md §17, §17.6): female35_active.yaml's control
+# block scaled to this body by docs/model.md §15.1, as `headneck scale
+# models/female35_active.yaml --stature-cm 175 --mass-kg 78
+# --neck-circumference-cm 37.9` writes it: lambda_L = 175 / 160 = 1.09375,
+# lambda_M = 78 / 50 = 1.56, lambda_T = 1.194271; gains that are torques
+# per angle x lambda_K = lambda_L^3 = 1.308441, per angular rate x lambda_D
+# = lambda_L^3 lambda_T = 1.562635, muscle moments x lambda_r^3 = (60.32 /
+# 49.2)^3 = 1.842819 (the neck-circumference ratio, as Nkm's intercepts).
+# Delays and activation times are physiological (nerve conduction and
+# muscle chemistry, not body size): unchanged, as the scaling rules keep
+# reflex timing (x lambda_T would lengthen them by 19 %). mode none: runs
+# without --control (or a load case's control) stay the passive model of
+# this file; the seat test runs posture+reflex (scripts/validate.sh).
+control:
+  mode: none                             # what runs use unless the load case or --control says otherwise: the passive model (docs/model.md §17.6)
+  posture_kp_Nm_per_rad: 13.08441162     # D scaled from female35_active.yaml (10 N m/rad) by lambda_K = lambda_E lambda_L^3 = 1.308441162; source: E > 3.8 N m/rad needed for the female head (4.43 N m/rad of gravity); stable 6-12 on her chain with a 25 ms delay (docs/model.md 17.4); this head's gravity stiffness 4.42 kg x 9.81 x ~0.15 m = 6.5 N m/rad
+  posture_kd_Nms_per_rad: 0.6250538803   # D scaled from female35_active.yaml (0.4 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 1.562634701; source: E on the female chain with a 25 ms delay, K_p 10: stable and fastest decay for 0.2-0.5 (docs/model.md 17.4); held at rest here by tests/test_male_control.c
+  posture_delay_ms: 25                   # E as female35_active (not scaled: a neural latency); short-latency (vestibulocollic) loop: SCM response 22-25 ms to head free fall (Ito et al. 1995, J Physiol 489:911), measured in men and women
+  activation_time_ms: 10                 # E as female35_active (not scaled: muscle activation dynamics); OpenSim first-order activation default (after Thelen 2003, Winters 1995)
+  deactivation_time_ms: 40               # E as female35_active (not scaled); OpenSim first-order deactivation default (after Thelen 2003, Winters 1995)
+  extensor_capacity_Nm: 55.28457448      # D scaled from female35_active.yaml (30 N m) by lambda_r^3 (the neck-circumference ratio 60.32 / 49.2) = 1.842819149; source: E female extension strength 20-41 N m; cf. Fice et al. 2014 male 51 N m (E, not used: the block is scaled)
+  flexor_capacity_Nm: 33.17074469        # D scaled from female35_active.yaml (18 N m) by lambda_r^3 = 1.842819149 (as above); source: E female flexion strength 10-20 N m; cf. Fice et al. 2014 male 30 N m (E, not used)
+  onset_threshold_mps2: 2.0              # E as female35_active: the onset of T1's acceleration at 0.2 g, a definition, not a body property
+  reflex_delay_ms: 50                    # E as female35_active (not scaled: a neural latency); neck EMG onsets 65.6 ms (Magnusson et al. 1999) and 67-75 ms (Siegmund et al. 2003, men and women) after the sled's onset, less T1's ~20 ms lag
+  reflex_excitation: 0.3                 # E as female35_active (a level, not scaled); neck muscles up to 31 % MVC in volunteers' low-speed impacts (Kumar et al. 2005)
+  reflex_stiffness_Nm_per_rad: 39.25323486  # D scaled from female35_active.yaml (30 N m/rad) by lambda_K = lambda_E lambda_L^3 = 1.308441162; source: E the female extensors' capacity reached 1 rad from the initial posture at full activation; no source
+  reflex_c_max_Nms_per_rad: 3.125269401  # D scaled from female35_active.yaml (2.0 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 1.562634701; source: E docs/model.md 4's placeholder c_max; no per-joint literature value
