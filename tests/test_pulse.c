@@ -4,6 +4,7 @@
  * its Δv gate; its v and x against a's integrals; durations by hand; a
  * measured pulse from an input CSV; bad pulse files. */
 #include "testutil.h"
+#include "io/isomme.h"
 #include "model/pulse.h"
 
 #include <math.h>
@@ -94,6 +95,78 @@ static void test_pulse_from_csv(void **state)
     hn_test_rmdir(dir);
 }
 
+/* An ISO-MME test written here (io/isomme.h): a sled x acceleration in g
+ * with 10 ms of pre-trigger noise, a triangle 0 -> 10 g at 40 ms -> 0 at
+ * 100 ms sampled every 1 ms (exact at its knots), and a T1 channel the
+ * pulse must not take; dv = 10 g x 0.1 s / 2 = 4.903325 m/s. */
+static void write_mme(const char *dir, const char *sled_code, double t0_s)
+{
+    enum { N = 131 };
+    double sled[N], t1[N];
+    for (int i = 0; i < N; i++) {
+        double t = t0_s + i * 1e-3;
+        sled[i] = t < -1e-12 ? 0.3 * ((i % 2) ? 1 : -1) /* pre-trigger noise, dropped */
+                : t <= 0.04  ? 10.0 * t / 0.04
+                : t <= 0.1   ? 10.0 * (0.1 - t) / 0.06
+                             : 0.0;
+        t1[i] = 50.0;
+    }
+    hn_mme_test *t = NULL;
+    assert_int_equal(hn_mme_new("SLED1", &t), HN_OK);
+    assert_int_equal(
+        hn_mme_add_channel(t, "10THSP0100THACXA", "T1 x", "g", t0_s, 1e-3, N, t1, NULL), HN_OK);
+    assert_int_equal(hn_mme_add_channel(t, sled_code, "sled x", "g", t0_s, 1e-3, N, sled, NULL),
+                     HN_OK);
+    if (hn_mme_write(t, dir) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    hn_mme_free(t);
+}
+
+static void test_pulse_from_iso_mme(void **state)
+{
+    (void)state;
+    char dir[PATH_MAX], test[PATH_MAX + 16], mme[PATH_MAX + 32];
+    hn_test_mkdtemp(dir, sizeof dir);
+    snprintf(test, sizeof test, "%s/SLED1", dir);
+    write_mme(test, "S0SLED000000ACX0", -0.010);
+    hn_pulse p;
+    /* the folder, as --pulse takes it */
+    if (hn_pulse_open(test, HN_SOURCE_DIR "/models", &p) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    double a, v, x;
+    hn_pulse_eval(&p, 0.0, &a, &v, &x);
+    assert_true(a == 0.0 && v == 0.0 && x == 0.0); /* pre-trigger samples dropped */
+    hn_pulse_eval(&p, 0.02, &a, &v, &x);
+    assert_true(fabs(a - 5.0 * HN_G0) < 1e-9 && fabs(v - 0.5 * 5.0 * HN_G0 * 0.02) < 1e-9);
+    hn_pulse_eval(&p, 0.2, &a, &v, &x);
+    print_message("ISO-MME pulse: peak %.6f m/s2, dv %.9f m/s (expected %.9f), end %.1f ms\n",
+                  hn_pulse_peak(&p), v, 0.5 * 10.0 * HN_G0 * 0.1, hn_pulse_end(&p) * 1e3);
+    assert_true(a == 0.0 && fabs(v - 0.5 * 10.0 * HN_G0 * 0.1) < 1e-9);
+    assert_true(fabs(hn_pulse_peak(&p) - 10.0 * HN_G0) < 1e-9);
+    assert_non_null(strstr(p.protocol, "S0SLED000000ACX0"));
+    hn_pulse_free(&p);
+    /* the .mme file itself */
+    snprintf(mme, sizeof mme, "%s/SLED1.mme", test);
+    assert_int_equal(hn_pulse_open(mme, HN_SOURCE_DIR "/models", &p), HN_OK);
+    assert_true(fabs(p.delta_v_mps - 0.5 * 10.0 * HN_G0 * 0.1) < 1e-9);
+    hn_pulse_free(&p);
+    /* no sled channel: refused, naming the code looked for */
+    snprintf(test, sizeof test, "%s/NOSLED", dir);
+    write_mme(test, "10HEAD0000THACXA", -0.010);
+    assert_int_equal(hn_pulse_open(test, HN_SOURCE_DIR "/models", &p), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "no sled x acceleration channel"));
+    assert_non_null(strstr(hn_last_error(), HN_PULSE_MME_SLED_CODE));
+    /* a record that starts after the onset: refused */
+    snprintf(test, sizeof test, "%s/LATE", dir);
+    write_mme(test, "S0SLED000000ACX0", 0.005);
+    assert_int_equal(hn_pulse_open(test, HN_SOURCE_DIR "/models", &p), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "expected samples from the onset"));
+    /* a folder without a test */
+    assert_int_not_equal(hn_pulse_open(dir, HN_SOURCE_DIR "/models", &p), HN_OK);
+    assert_non_null(strstr(hn_last_error(), "expected one ISO-MME test file"));
+    hn_test_rmdir(dir);
+}
+
 static void test_bad_pulse_files(void **state)
 {
     (void)state;
@@ -125,6 +198,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bundled_pulses),
         cmocka_unit_test(test_pulse_from_csv),
+        cmocka_unit_test(test_pulse_from_iso_mme),
         cmocka_unit_test(test_bad_pulse_files),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -41,9 +41,10 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
 #define HN_SEAT_PLAN_OPTIONS(p)                                                                    \
     HN_OPT_STRING("--seat", &(p)->seat, "SEAT.yaml", "the seat file (models/seats/)",              \
                   .flags = HN_OPT_REQUIRED),                                                       \
-        HN_OPT_STRING("--pulse", &(p)->pulse, "NAME|FILE",                                         \
-                      "low, medium, high, volunteer2021 (models/pulses/) or a sled "               \
-                      "acceleration CSV",                                                          \
+        HN_OPT_STRING("--pulse", &(p)->pulse, "NAME|FILE|DIR",                                     \
+                      "low, medium, high, volunteer2021 (models/pulses/), a sled "                 \
+                      "acceleration CSV or an ISO-MME test (its folder or .mme file: the "         \
+                      "channel ??SLED??????ACX?)",                                                 \
                       .flags = HN_OPT_REQUIRED),                                                   \
         HN_OPT_STRING("--pulses", &(p)->pulses_dir, "DIR",                                         \
                       "the folder whose pulses/ holds the named pulses",                           \

@@ -933,6 +933,33 @@ int hn_mme_folder_holds_test(const char *dir, const char *number)
     return test_folder(dir, number, 1, 0);
 }
 
+hn_status hn_mme_find_test_file(const char *dir, char *out, size_t len)
+{
+    DIR *d = is_dir(dir) ? opendir(dir) : NULL;
+    if (!d)
+        return hn_error(HN_ERR_IO, "%s: not a folder", dir);
+    struct dirent *e;
+    int found = 0;
+    char first[256] = "";
+    while ((e = readdir(d))) {
+        size_t l = strlen(e->d_name);
+        if (l > 4 && strcasecmp(e->d_name + l - 4, ".mme") == 0) {
+            if (!found++)
+                snprintf(first, sizeof first, "%s", e->d_name);
+            else
+                break;
+        }
+    }
+    closedir(d);
+    if (found != 1)
+        return hn_error(HN_ERR_INVALID, "%s: expected one ISO-MME test file (TEST.mme), found %s",
+                        dir, found ? "more than one" : "none");
+    int n = snprintf(out, len, "%s/%s", dir, first);
+    if (n < 0 || (size_t)n >= len)
+        return hn_error(HN_ERR_ARG, "%s/%s: path too long", dir, first);
+    return HN_OK;
+}
+
 /* The channel file's header fields, in the order of a channel file of a
  * real test archive (pyisomme's data/tests/ascii/Channel/test.001, an NHTSA
  * channel; isomme.h, WRITTEN FORM). Values the channel does not give are

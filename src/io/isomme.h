@@ -239,6 +239,10 @@ hn_status hn_mme_write_set(const hn_mme_test *t, hn_outset *set, const char *pre
 /* 1 if folder dir (and dir/Channel) holds nothing but test NUMBER's files
  * (and an output set's manifest and lock). */
 int hn_mme_folder_holds_test(const char *dir, const char *number);
+/* The test file of a test folder: DIR/NAME.mme, the folder's one file
+ * ending in .mme (any case) into out; an error if dir is not a folder
+ * (HN_ERR_IO) or holds none or several (HN_ERR_INVALID). */
+hn_status hn_mme_find_test_file(const char *dir, char *out, size_t len);
 
 /* ---- a simulation CSV as a test (isomme_export.c) --------------------------- */
 

@@ -3,12 +3,15 @@
  */
 #include "model/pulse.h"
 #include "io/csv.h"
+#include "io/isomme.h"
 #include "io/yamltree.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
 
 #define KMH (1.0 / 3.6)
 
@@ -199,6 +202,118 @@ hn_status hn_pulse_from_csv(const char *path, hn_pulse *p)
     return st;
 }
 
+/* The table's arrays for n samples (p->n set). */
+static hn_status table_alloc(hn_pulse *p, size_t n, const char *path)
+{
+    if (!(p->t = malloc(n * sizeof *p->t)) || !(p->a = malloc(n * sizeof *p->a)) ||
+        !(p->v = malloc(n * sizeof *p->v)) || !(p->x = malloc(n * sizeof *p->x)))
+        return hn_error(HN_ERR_NOMEM, "%s: out of memory", path);
+    p->n = n;
+    return HN_OK;
+}
+
+/* The test's one sled x acceleration channel (HN_PULSE_MME_SLED_CODE). */
+static hn_status sled_channel(const hn_mme_test *t, const hn_mme_channel **out)
+{
+    *out = NULL;
+    int found = 0;
+    for (int i = 0; i < t->nchan; i++)
+        if (hn_mme_code_match(HN_PULSE_MME_SLED_CODE, t->chan[i].code)) {
+            if (found++)
+                return hn_error(HN_ERR_INVALID,
+                                "%s: two sled x acceleration channels (%s, %s): expected one "
+                                "matching %s",
+                                t->path, (*out)->code, t->chan[i].code, HN_PULSE_MME_SLED_CODE);
+            *out = &t->chan[i];
+        }
+    if (!found)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: no sled x acceleration channel (a code matching %s: test object "
+                        "any, main location SLED, acceleration, X) among its %d channels",
+                        t->path, HN_PULSE_MME_SLED_CODE, t->nchan);
+    if ((*out)->quantity != HN_MME_ACCELERATION)
+        return hn_error(HN_ERR_INVALID, "%s: channel %s: unit '%s' is not an acceleration",
+                        (*out)->path, (*out)->code, (*out)->unit);
+    return HN_OK;
+}
+
+/* The sled channel from t = 0 (pre-trigger samples dropped; a first sample
+ * after 0 refused), SI, on its own sampling. */
+static hn_status pulse_of_channel(const hn_mme_channel *c, hn_pulse *p)
+{
+    double i0 = -c->t0_s / c->dt_s;
+    long k0 = lround(ceil(i0 - 1e-6));
+    if (c->t0_s > 1e-9 || (size_t)k0 + 2 > c->n)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: channel %s: expected samples from the onset (time 0) on, at least "
+                        "two; its first is at %g s, %zu samples every %g s",
+                        c->path, c->code, c->t0_s, c->n, c->dt_s);
+    size_t n = c->n - (size_t)k0;
+    int at0 = fabs(i0 - (double)k0) < 1e-6; /* a sample at t = 0 */
+    HN_TRY(table_alloc(p, at0 ? n : n + 1, c->path));
+    size_t j = 0;
+    if (!at0) { /* a(0) between the samples around 0 */
+        double w = (double)k0 - i0, a1 = c->v[k0] * c->si_factor, a0 = c->v[k0 - 1] * c->si_factor;
+        p->t[j] = 0.0;
+        p->a[j++] = a1 + w * (a0 - a1);
+    }
+    for (size_t i = 0; i < n; i++, j++) {
+        p->t[j] = c->t0_s + (double)((size_t)k0 + i) * c->dt_s;
+        p->a[j] = c->v[(size_t)k0 + i] * c->si_factor;
+    }
+    p->t[0] = 0.0;
+    return HN_OK;
+}
+
+static void table_finish(hn_pulse *p)
+{
+    integrate_table(p);
+    p->shape = HN_PULSE_TABLE;
+    p->duration_s = p->t[p->n - 1];
+    p->peak_mps2 = hn_pulse_peak(p);
+    p->delta_v_mps = p->v[p->n - 1];
+    p->gate_dv_mps[0] = p->gate_dv_mps[1] = NAN;
+    p->gate_peak_mps2[0] = p->gate_peak_mps2[1] = NAN;
+    snprintf(p->name, sizeof p->name, "measured");
+}
+
+/* 1: spec names an ISO-MME test (a folder, or a file ending in .mme). */
+static int is_mme(const char *spec)
+{
+    size_t n = strlen(spec);
+    struct stat st;
+    return (n > 4 && strcasecmp(spec + n - 4, ".mme") == 0) ||
+           (stat(spec, &st) == 0 && S_ISDIR(st.st_mode));
+}
+
+hn_status hn_pulse_from_mme(const char *path, hn_pulse *p)
+{
+    memset(p, 0, sizeof *p);
+    char mme[PATH_MAX];
+    size_t n = strlen(path);
+    if (n > 4 && strcasecmp(path + n - 4, ".mme") == 0)
+        snprintf(mme, sizeof mme, "%s", path);
+    else
+        HN_TRY(hn_mme_find_test_file(path, mme, sizeof mme));
+    snprintf(p->path, sizeof p->path, "%s", mme);
+    hn_mme_test *t = NULL;
+    HN_TRY(hn_mme_read(mme, &t));
+    const hn_mme_channel *c = NULL;
+    hn_status st = sled_channel(t, &c);
+    if (st == HN_OK)
+        st = pulse_of_channel(c, p);
+    if (st == HN_OK) {
+        table_finish(p);
+        snprintf(p->protocol, sizeof p->protocol,
+                 "sled acceleration %s (%.80s, %.16s) of ISO-MME test %.300s", c->code,
+                 c->name ? c->name : "", c->unit ? c->unit : "", mme);
+    }
+    hn_mme_free(t);
+    if (st != HN_OK)
+        hn_pulse_free(p);
+    return st;
+}
+
 hn_status hn_pulse_open(const char *spec, const char *models_dir, hn_pulse *p)
 {
     static const char *const named[][2] = {{"low", "euroncap_low"},
@@ -214,6 +329,8 @@ hn_status hn_pulse_open(const char *spec, const char *models_dir, hn_pulse *p)
     size_t len = strlen(spec);
     if (len > 5 && strcmp(spec + len - 5, ".yaml") == 0)
         return hn_pulse_load(spec, p);
+    if (is_mme(spec))
+        return hn_pulse_from_mme(spec, p);
     return hn_pulse_from_csv(spec, p);
 }
 

@@ -48,8 +48,18 @@ hn_status hn_pulse_load(const char *path, hn_pulse *p);
 /* A sled acceleration from an input CSV (its time_s and sled_ax_mps2
  * columns); the pulse ends at the last sample. */
 hn_status hn_pulse_from_csv(const char *path, hn_pulse *p);
+/* A sled acceleration from an ISO-MME test (io/isomme.h): path a test
+ * folder (one .mme file and Channel/) or its .mme file; the test's one
+ * channel matching HN_PULSE_MME_SLED_CODE (main location SLED,
+ * acceleration, X: SAE J211 x forward, so a rear impact's pulse is
+ * positive), in SI by its unit, from t = 0 (pre-trigger samples dropped; a
+ * value at 0 interpolated if no sample falls there), linear between
+ * samples; the pulse ends at the last sample. */
+#define HN_PULSE_MME_SLED_CODE "??SLED??????ACX?"
+hn_status hn_pulse_from_mme(const char *path, hn_pulse *p);
 /* "low", "medium", "high", "volunteer2021": the bundled file under
- * models_dir/pulses/; anything else: a pulse file (.yaml) or an input CSV. */
+ * models_dir/pulses/; anything else: a pulse file (.yaml), an ISO-MME test
+ * (a folder holding a .mme file, or the .mme file) or an input CSV. */
 hn_status hn_pulse_open(const char *spec, const char *models_dir, hn_pulse *p);
 void hn_pulse_free(hn_pulse *p);
 
