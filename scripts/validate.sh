@@ -191,12 +191,12 @@ $hn compare models/female35.yaml "$out/compare/male50_to_160cm_50kg.yaml" models
 echo "== seat tests (docs/model.md §19): the medium pulse in the generic seat at three backsets, the volunteer scenario" >&2
 if [ -x build/headneck_seat_host ]; then
   : > "$out/seat_tests.txt"
-  # female35_active has postural control and reflex; the males have no control block yet
-  # (docs/model.md §17), so the passive female35 runs beside them like for like
+  # posture+reflex for every neck with a control block (female35_active and the males,
+  # docs/model.md §17.6); the paper's female35 has none and runs passive beside them
   for b in 20 60 100; do
     $hn seat-test models/female35_active.yaml --seat models/seats/generic.yaml --pulse medium \
         --backset-mm $b --compare models/female35.yaml --compare models/male50_to_female35.yaml \
-        --compare models/male50.yaml \
+        --compare models/male50.yaml --control posture+reflex \
         --out "$out/seat_test/medium_backset_${b}mm" >> "$out/seat_tests.txt"
   done
   # the volunteers were near the 50th-percentile female: female35_active (160 cm, 50 kg) is run as built

@@ -3,9 +3,12 @@
  * block dropped onto the cushion coming to rest at the penetration the foam
  * law predicts, and the female body settled in the generic seat with the
  * neck: at rest, the seat's and the belt's forces balancing the weight of
- * body, head and neck. */
+ * body, head and neck; the same with the neck live under postural control
+ * (the neck at rest too); the reflex's onset taken from the pulse, not from
+ * the settling. */
 #include "testutil.h"
 #include "seat_host.h"
+#include "io/csv.h"
 #include "plugin/headneck_plugin.h"
 
 #include <math.h>
@@ -174,6 +177,8 @@ typedef struct neck_ctx {
     double start_s;
     int started, failed;
     hnp_output out;
+    /* live: the head angle rel. T1 at -0.5 s and its largest change since */
+    double ref_rad, drift_rad;
 } neck_ctx;
 
 static void neck_fn(double t, const double pose[3], const double vel[3], const double acc[3],
@@ -192,23 +197,34 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
                         : hnp_neck_start(c->neck, t, &t1, gravity, &c->out);
         c->started = 1;
         memcpy(load, c->out.t1_load, sizeof c->out.t1_load);
+        if (t < -0.5)
+            c->ref_rad = c->out.head_rel_t1_flexion_rad;
+        else
+            c->drift_rad = fmax(c->drift_rad, fabs(c->out.head_rel_t1_flexion_rad - c->ref_rad));
     }
     if (st != HNP_OK)
         c->failed = 1;
 }
 
 /* Settle a body in a seat for 4 s (unbelted for 2 s, then buckled), the neck
- * rigid; the last exchange before t = 0. */
-static void settle(const char *body, const char *neck_model, const char *seat_path,
-                   hn_seathost_sample *o, double *W, double *pretension)
+ * rigid (control NULL) or live from the start with that control; the last
+ * exchange before t = 0 (and, live, the neck's output there and its head
+ * angle's largest change over the last 0.5 s). */
+static void settle_neck(const char *body, const char *neck_model, const char *seat_path,
+                        const char *control, hn_seathost_sample *o, double *W, double *pretension,
+                        hnp_output *neck, double *drift_deg)
 {
     hn_seat s;
     assert_int_equal(hn_seat_load(seat_path, &s), HN_OK);
     *pretension = s.belt_pretension_N;
     const double dt = 2e-4;
     hn_seathost *h = make(body, &s, dt);
-    neck_ctx nc = {.start_s = 0.0}; /* rigid while settling */
+    /* rigid while settling, or live for the last second (as the seat test's
+     * last third of its settling: dropped and buckled with the neck rigid) */
+    neck_ctx nc = {.start_s = control ? -1.0 : 0.0};
     assert_int_equal(hnp_neck_create(neck_model, 3, &nc.neck), HNP_OK);
+    if (control)
+        assert_int_equal(hnp_neck_set_control(nc.neck, control), HNP_OK);
     hn_seathost_set_neck(h, neck_fn, &nc);
     char err[500];
     hn_seathost_start(h, -4.0, 0.005, o); /* 5 mm above the cushion */
@@ -222,8 +238,18 @@ static void settle(const char *body, const char *neck_model, const char *seat_pa
         assert_false(nc.failed);
     }
     *W = hn_seathost_body_mass(h) * G;
+    if (neck)
+        *neck = nc.out;
+    if (drift_deg)
+        *drift_deg = nc.drift_rad / DEG;
     hnp_neck_free(nc.neck);
     hn_seathost_free(h);
+}
+
+static void settle(const char *body, const char *neck_model, const char *seat_path,
+                   hn_seathost_sample *o, double *W, double *pretension)
+{
+    settle_neck(body, neck_model, seat_path, NULL, o, W, pretension, NULL, NULL);
 }
 
 static void test_settled_bodies_are_at_rest_and_balanced(void **state)
@@ -271,10 +297,51 @@ static void test_settled_bodies_are_at_rest_and_balanced(void **state)
         /* T1 upright within a few degrees: the neck's neutral posture holds */
         assert_true(fabs(o.t1_pose[2]) < 5.0 * DEG);
     }
-    /* Not yet: the neck at rest. Without postural control (issue 23) the
-     * passive neck cannot hold the head up (it falls into flexion), so the
-     * neck is held rigid in its case's posture while the body settles and
-     * starts at t = 0, as in the humanoid host. */
+    /* The neck at rest: see the next test, with the neck live (a passive
+     * neck cannot hold the head up, so these are settled with it rigid). */
+}
+
+/* Settled with the neck live under postural control from the start (the
+ * seat test's settling neck, docs/model.md §19.4): the loads balance the
+ * weight as with the rigid neck, the neck's load on T1 is the weight of
+ * head and neck, and the neck is at rest (its head angle rel. T1 still over
+ * the last 0.5 s, its joints' rates small). */
+static void test_settled_with_the_neck_live_is_at_rest(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *body, *neck;
+        double neck_kg;
+    } runs[] = {
+        {"models/hosts/female35_seated.xml", "models/female35_active.yaml", NECK35_KG},
+        {"models/hosts/male50_seated.xml", "models/male50.yaml", 4.42 + 1.15},
+        {"models/hosts/male50_to_female35_seated.xml", "models/male50_to_female35.yaml",
+         (4.42 + 1.15) * 50.0 / 78.0},
+    };
+    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; k++) {
+        hn_seathost_sample o;
+        hnp_output q;
+        double W, pre, drift;
+        settle_neck(runs[k].body, runs[k].neck, "models/seats/generic.yaml", "posture", &o, &W,
+                    &pre, &q, &drift);
+        double fx = o.cushion_force[0] + o.back_force[0] + o.belt_force[0] + o.neck_load[0];
+        double fz = o.cushion_force[1] + o.back_force[1] + o.belt_force[1] + o.neck_load[1];
+        double rate = 0.0;
+        for (int j = 0; j < q.njoint; j++)
+            rate = fmax(rate, fabs(q.joint_rate_flexion_radps[j]));
+        print_message("%s with %s live (posture): sum - weight = (%.3f, %.3f) N of %.1f N; neck "
+                      "load (%.2f, %.2f) N against its weight %.2f N; head angle rel. T1 within "
+                      "%.2e deg over the last 0.5 s, joint rates %.2e rad/s; contacts %.2e m/s; "
+                      "T1 %.2f deg\n",
+                      runs[k].body, runs[k].neck, fx, fz - W, W, o.neck_load[0], o.neck_load[1],
+                      runs[k].neck_kg * G, drift, rate, o.max_body_speed_mps, o.t1_pose[2] / DEG);
+        assert_true(fabs(fx) < 1e-3 * W);
+        assert_true(fabs(fz - W) < 1e-3 * W);
+        assert_true(fabs(o.neck_load[1] + runs[k].neck_kg * G) < 0.01 * runs[k].neck_kg * G);
+        assert_true(o.max_body_speed_mps < 1e-3 && o.max_joint_rate_radps < 1e-2);
+        assert_true(drift < 0.05 && rate < 2e-3); /* the neck at rest */
+        assert_true(fabs(o.t1_pose[2]) < 5.0 * DEG);
+    }
 }
 
 /* ---- the whole seat test through headneck_seat_host --------------------- */
@@ -345,6 +412,57 @@ static void test_seat_test_with_and_without_the_restraint(void **state)
     hn_test_rmdir(dir);
 }
 
+/* The seat test with female35_active (posture+reflex) settled with its
+ * neck live: the reflex's activation is exactly 0 until the reflex delay
+ * (50 ms, the model file's) after the onset of T1's acceleration in the
+ * pulse (its magnitude reaching 2 m/s², linear between exchanges) and
+ * rises after it, although the body's settling shook T1 past that
+ * threshold long before t = 0. */
+static void test_reflex_onset_from_the_pulse(void **state)
+{
+    (void)state;
+    char dir[PATH_MAX], out[8192], path[PATH_MAX + 32];
+    hn_test_mkdtemp(dir, sizeof dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s --model models/female35_active.yaml --seat models/seats/generic.yaml "
+                         "--pulse medium --settle-ms 1500 --duration-ms 120 --dt-ms 0.1 "
+                         "--control posture+reflex --backset-mm 60 --out %s",
+                         HN_SEAT_HOST_CLI, dir);
+    if (rc != 0)
+        print_message("%s\n", out);
+    assert_int_equal(rc, 0);
+    assert_non_null(strstr(out, "the neck at rest (live, control posture, while settling)"));
+    snprintf(path, sizeof path, "%s/time_histories.csv", dir);
+    hn_table tab;
+    assert_int_equal(hn_table_read(path, &tab), HN_OK);
+    const double *t = hn_table_require(&tab, "time_ms"), *ax = hn_table_require(&tab, "t1_ax_mps2"),
+                 *az = hn_table_require(&tab, "t1_az_mps2"),
+                 *a = hn_table_require(&tab, "reflex_activation");
+    assert_non_null(t);
+    assert_non_null(a);
+    double t_on = NAN;
+    for (size_t i = 1; i < tab.nrow && isnan(t_on); i++) {
+        double m0 = hypot(ax[i - 1], az[i - 1]), m1 = hypot(ax[i], az[i]);
+        if (m1 >= 2.0)
+            t_on = m0 >= 2.0 ? t[i - 1] : t[i - 1] + (2.0 - m0) / (m1 - m0) * (t[i] - t[i - 1]);
+    }
+    double last_zero = NAN, first_up = NAN;
+    for (size_t i = 0; i < tab.nrow; i++) {
+        if (a[i] == 0.0)
+            last_zero = t[i];
+        else if (isnan(first_up))
+            first_up = t[i];
+    }
+    print_message("reflex: T1's onset %.3f ms after the pulse's start; activation 0 to %.1f ms, "
+                  "first above 0 at %.1f ms (onset + 50 ms = %.3f ms); %.3g at the end\n",
+                  t_on, last_zero, first_up, t_on + 50.0, a[tab.nrow - 1]);
+    assert_true(t_on > 0.0 && t_on < 40.0); /* T1 lags the sled */
+    assert_true(first_up > t_on + 50.0 - 1e-6 && first_up < t_on + 50.0 + 0.2 + 1e-6);
+    assert_true(last_zero < first_up && a[tab.nrow - 1] > 0.05);
+    hn_table_free(&tab);
+    hn_test_rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -353,6 +471,8 @@ int main(void)
         cmocka_unit_test(test_drop_comes_to_rest_at_the_law_s_penetration),
         cmocka_unit_test(test_recliner_turns_by_moment_over_stiffness),
         cmocka_unit_test(test_settled_bodies_are_at_rest_and_balanced),
+        cmocka_unit_test(test_settled_with_the_neck_live_is_at_rest),
+        cmocka_unit_test(test_reflex_onset_from_the_pulse),
         cmocka_unit_test(test_seat_test_with_and_without_the_restraint),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

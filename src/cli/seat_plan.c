@@ -135,6 +135,7 @@ static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     o.pulse = pulse;
     o.model = p->models[k];
     o.control = p->control;
+    o.control_where_given = 1;
     o.case_number = p->case_number;
     o.no_restraint = p->no_restraint;
     o.settle_ms = p->settle_ms;
@@ -223,12 +224,30 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
         r[k] = &t[k].r;
         names[k] = t[k].name;
     }
+    int active = 0;
+    for (int k = 0; k < p->nmodel; k++)
+        active += strncmp(t[k].r.control, "none (", 6) != 0;
+    if (p->control && strcmp(p->control, "none") != 0 && !active) {
+        fprintf(stderr, "headneck %s: --control %s: no model of the run has a control block\n", cmd,
+                p->control);
+        return 1;
+    }
     hn_seatrun_opts o;
     hn_seatrun_defaults(&o);
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
     printf("seat test: seat %s, pulse %s; %s; case %d\n", p->seat, p->pulse,
            hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number);
+    for (int k = 0; k < p->nmodel; k++) {
+        const hn_seatrun_result *q = &t[k].r;
+        printf("  %s: control %s; settling with the neck ", t[k].name, q->control);
+        if (q->neck_live_settle)
+            printf("live (control posture), at rest: head rel. T1 within %.2g deg over the last "
+                   "%.0f ms, joint rate %.2g rad/s at t = 0\n",
+                   q->neck_rest_drift_deg, HN_SEATRUN_REST_WINDOW_S * 1e3, q->neck_rest_rate_radps);
+        else
+            printf("held rigid\n");
+    }
     hn_seatrun_print_table(stdout, r, names, p->nmodel);
     return write_criteria(cmd, p, set, t, p->nmodel);
 }
@@ -284,9 +303,10 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
     hn_seatrun_defaults(&o);
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
-    snprintf(run, sizeof run, "%s; case %d, control %s; dt %g ms",
+    snprintf(run, sizeof run, "%s; case %d, control %s%s; dt %g ms",
              hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number,
-             p->control ? p->control : "the model's", p->dt_ms);
+             p->control ? p->control : "the model's",
+             p->control ? " (none for a model without a control block)" : "", p->dt_ms);
     rep.title = title;
     rep.run_text = run;
     static hn_seat_published pub;

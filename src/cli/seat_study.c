@@ -60,6 +60,7 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     o.pulse = s->pulse;
     o.model = p->models[m];
     o.control = p->control;
+    o.control_where_given = 1;
     o.case_number = p->case_number;
     o.no_restraint = p->no_restraint;
     o.settle_ms = p->settle_ms;

@@ -3,11 +3,12 @@
  * (seat_host.h, docs/model.md §19) carrying the plugin's neck; it settles,
  * then runs a sled pulse, and writes every exchange to a CSV and a summary.
  *
- * The neck is held rigid in its case's posture while the body settles (its
- * static load) and starts at t = 0 (the passive neck cannot hold the head up;
- * postural control, hnp_neck_set_control, is used when the plugin has it).
- * The head restraint is the neck's own (hnp_neck_set_head_restraint) when the
- * plugin has it; otherwise there is none and the summary says so.
+ * While the body settles the neck is live with postural control when its
+ * model file has a control block (seat_run.h; --rigid-settle holds it rigid
+ * instead), else held rigid in its case's posture (its static load: the
+ * passive neck cannot hold the head up); the pulse's neck starts at t = 0
+ * with --control's mode (default the model file's). The head restraint is
+ * the neck's own (hnp_neck_set_head_restraint).
  *
  * Exit status: 0 ok, 1 failed run, 2 bad usage.
  */
@@ -30,8 +31,8 @@
 
 typedef struct options {
     const char *body, *seat, *pulse, *model, *out, *control, *models_dir;
-    double settle_ms, duration_ms, dt_ms, backset_mm, hr_height_mm;
-    int case_number, no_restraint;
+    double settle_ms, duration_ms, dt_ms, backset_mm, hr_height_mm, live_from_ms;
+    int case_number, no_restraint, rigid_settle;
 } options;
 
 static void usage(FILE *fp)
@@ -45,7 +46,10 @@ static void usage(FILE *fp)
         "  --body FILE        the seated body (default models/hosts/female35_seated.xml)\n"
         "  --model FILE       the neck's model (default: the body's neck_model)\n"
         "  --case N           its case (default 3)\n"
-        "  --control MODE     the neck's control (needs hnp_neck_set_control)\n"
+        "  --control MODE     the neck's control from t = 0: none, posture, posture+reflex\n"
+        "                     (default the model file's; needs its control block)\n"
+        "  --rigid-settle     hold the neck rigid while settling (default: live with\n"
+        "                     postural control when the model has a control block)\n"
         "  --backset-mm B     the head restraint's backset (needs the head restraint)\n"
         "  --hr-height-mm H   its height (likewise)\n"
         "  --settle-ms MS     settling before the pulse (default 3000; belt buckled halfway)\n"
@@ -76,6 +80,7 @@ static int parse_args(int argc, char **argv, options *o)
     *o = (options){.body = "models/hosts/female35_seated.xml",
                    .models_dir = "models",
                    .settle_ms = 3000,
+                   .live_from_ms = NAN,
                    .duration_ms = 300,
                    .dt_ms = 0.1,
                    .backset_mm = NAN,
@@ -89,7 +94,8 @@ static int parse_args(int argc, char **argv, options *o)
                 {"--duration-ms", offsetof(options, duration_ms), 1, 1e5},
                 {"--dt-ms", offsetof(options, dt_ms), 0.01, 1},
                 {"--backset-mm", offsetof(options, backset_mm), -50, 300},
-                {"--hr-height-mm", offsetof(options, hr_height_mm), -200, 200}};
+                {"--hr-height-mm", offsetof(options, hr_height_mm), -200, 200},
+                {"--live-from-ms", offsetof(options, live_from_ms), -1e5, 0}};
     static const struct {
         const char *name;
         size_t off;
@@ -121,6 +127,8 @@ static int parse_args(int argc, char **argv, options *o)
         }
         if (!known && strcmp(a, "--no-restraint") == 0)
             known = o->no_restraint = 1;
+        if (!known && strcmp(a, "--rigid-settle") == 0)
+            known = o->rigid_settle = 1;
         if (!known && (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0))
             return 1;
         if (!known) {
@@ -160,6 +168,13 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
            s->cushion_force[0] + s->back_force[0] + s->belt_force[0] + s->neck_load[0],
            s->cushion_force[1] + s->back_force[1] + s->belt_force[1] + s->neck_load[1] - W,
            s->max_body_speed_mps, s->max_joint_rate_radps);
+    if (r->neck_live_settle)
+        printf("  the neck at rest (live, control posture, while settling): head angle rel. T1 "
+               "within %.2e deg over the last %.0f ms, joint rate %.2e rad/s at t = 0\n",
+               r->neck_rest_drift_deg, HN_SEATRUN_REST_WINDOW_S * 1e3, r->neck_rest_rate_radps);
+    else
+        printf("  the neck held rigid in its case's posture while settling (%s)\n",
+               o->rigid_settle ? "--rigid-settle" : "its model file has no control block");
     printf("pulse %s%s: sled dv %.3f m/s = %.2f km/h, peak %.2f g\n", p->name,
            p->reconstructed ? " (RECONSTRUCTED)" : "", pk->dv, pk->dv * 3.6,
            hn_pulse_peak(p) / HN_G0);
@@ -228,6 +243,8 @@ int main(int argc, char **argv)
     ro.pulse = &pulse;
     ro.model = o.model;
     ro.control = o.control;
+    ro.rigid_settle = o.rigid_settle;
+    ro.live_from_ms = o.live_from_ms;
     ro.case_number = o.case_number;
     ro.no_restraint = o.no_restraint;
     ro.settle_ms = o.settle_ms;

@@ -22,24 +22,39 @@ void hn_seatrun_defaults(hn_seatrun_opts *o)
                            .backset_mm = NAN,
                            .hr_height_mm = NAN,
                            .seatback_stiffness_scale = 1.0,
+                           .live_from_ms = NAN,
                            .case_number = 3};
 }
 
 double hn_seatrun_snap_time_ms(int k) { return 50.0 * k; }
 
-/* The neck as the host's callback: rigid (its static load) before t = 0. */
+/* The neck as the host's callback. Before t = 0, while the body settles:
+ * live with postural control (the settling neck, `posture`, no reflex, no
+ * restraint) when the model has a control block, else rigid (its static
+ * load). At t = 0 the pulse's neck starts from the settling neck's joint
+ * angles then (docs/model.md §19.4): its controller holds that posture, its
+ * reflex looks for T1's onset from t = 0 on and its restraint is placed on
+ * the head at t = 0. */
 typedef struct neck_ctx {
     hn_model *model;
     hnp_neck *neck;
-    hn_seathost *host;   /* for the seatback's motion (the head restraint's) */
-    int restraint;       /* 1: the neck has a head restraint */
-    double seatback0;    /* the recliner's angle at the neck's start */
-    hnp_contact contact; /* after the latest step */
+    hnp_neck *settle_neck; /* NULL: rigid while settling */
+    double live_from_s;    /* the settling neck runs from here (rigid before) */
+    int settle_started;
+    hnp_output settle_out;
+    double rest_ref_rad;    /* the settling head angle rel. T1 at rest_from_s */
+    double rest_drift_rad;  /* its largest change since */
+    double rest_rate_radps; /* the settling neck's largest joint rate at t = 0 */
+    hn_seathost *host;      /* for the seatback's motion (the head restraint's) */
+    int restraint;          /* 1: the neck has a head restraint */
+    double seatback0;       /* the recliner's angle at the neck's start */
+    hnp_contact contact;    /* after the latest step */
     int started, failed;
     char error[1200];
     hnp_output out;
     double rel0_rad;
-    double cpu_s; /* the neck's CPU time after the onset */
+    double cpu_s;          /* the neck's CPU time after the onset */
+    char control_text[64]; /* the pulse neck's control, as the run text says it */
 } neck_ctx;
 
 /* The restraint moves with the seatback: its frame at the recliner axis,
@@ -86,6 +101,49 @@ static hnp_status neck_pulse_step(neck_ctx *c, double t, const double pose[3], c
     return st;
 }
 
+/* The settling neck over the last HN_SEATRUN_REST_WINDOW_S before t = 0:
+ * its head angle's largest change and, at t = 0, its joint rates. */
+static void settle_track(neck_ctx *c, double t)
+{
+    const hnp_output *q = &c->settle_out;
+    if (t < -HN_SEATRUN_REST_WINDOW_S - 1e-9) {
+        c->rest_ref_rad = q->head_rel_t1_flexion_rad;
+        c->rest_drift_rad = 0.0;
+        return;
+    }
+    c->rest_drift_rad = fmax(c->rest_drift_rad, fabs(q->head_rel_t1_flexion_rad - c->rest_ref_rad));
+    c->rest_rate_radps = 0.0;
+    for (int j = 0; j < q->njoint; j++)
+        c->rest_rate_radps = fmax(c->rest_rate_radps, fabs(q->joint_rate_flexion_radps[j]));
+}
+
+static hnp_status neck_settle_step(neck_ctx *c, double t, const double pose[3], const double vel[3],
+                                   const double acc[3], const double gravity[2])
+{
+    hnp_t1 t1;
+    memcpy(t1.pose, pose, sizeof t1.pose);
+    memcpy(t1.vel, vel, sizeof t1.vel);
+    memcpy(t1.acc, acc, sizeof t1.acc);
+    hnp_status st = c->settle_started
+                      ? hnp_neck_step(c->settle_neck, t, &t1, gravity, &c->settle_out)
+                      : hnp_neck_start(c->settle_neck, t, &t1, gravity, &c->settle_out);
+    c->settle_started = c->settle_started || st == HNP_OK;
+    if (st == HNP_OK)
+        settle_track(c, t);
+    return st;
+}
+
+/* t = 0: the settling neck steps to 0 and hands its posture over. */
+static hnp_status hand_over(neck_ctx *c, double t, const double pose[3], const double vel[3],
+                            const double acc[3], const double gravity[2])
+{
+    hnp_status st = neck_settle_step(c, t, pose, vel, acc, gravity);
+    if (st == HNP_OK)
+        st = hnp_neck_set_initial_joints(c->neck, c->settle_out.joint_angle_flexion_rad,
+                                         c->settle_out.njoint);
+    return st;
+}
+
 static void neck_fn(double t, const double pose[3], const double vel[3], const double acc[3],
                     const double gravity[2], double load[3], void *user)
 {
@@ -93,15 +151,56 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
     load[0] = load[1] = load[2] = 0.0;
     if (c->failed)
         return;
-    hnp_status st = t < -1e-12 ? hnp_neck_static_load(c->neck, pose, gravity, load)
-                               : neck_pulse_step(c, t, pose, vel, acc, gravity);
-    if (st == HNP_OK && t >= -1e-12)
-        memcpy(load, c->out.t1_load, sizeof c->out.t1_load);
+    hnp_status st = HNP_OK;
+    hnp_neck *which = c->neck;
+    if (t < -1e-12 && c->settle_neck && t >= c->live_from_s - 1e-12) {
+        which = c->settle_neck;
+        st = neck_settle_step(c, t, pose, vel, acc, gravity);
+        if (st == HNP_OK)
+            memcpy(load, c->settle_out.t1_load, sizeof c->settle_out.t1_load);
+    } else if (t < -1e-12) {
+        st = hnp_neck_static_load(c->neck, pose, gravity, load);
+    } else {
+        if (!c->started && c->settle_neck) {
+            which = c->settle_neck;
+            st = hand_over(c, t, pose, vel, acc, gravity);
+            which = c->neck;
+        }
+        if (st == HNP_OK)
+            st = neck_pulse_step(c, t, pose, vel, acc, gravity);
+        if (st == HNP_OK)
+            memcpy(load, c->out.t1_load, sizeof c->out.t1_load);
+    }
     if (st != HNP_OK) {
         c->failed = 1;
-        snprintf(c->error, sizeof c->error, "the neck at t = %.4f s: %s", t,
-                 hnp_neck_error(c->neck));
+        snprintf(c->error, sizeof c->error, "the %sneck at t = %.4f s: %s",
+                 which == c->settle_neck ? "settling " : "", t, hnp_neck_error(which));
     }
+}
+
+/* 1: the model file has a control block (postural control can run). */
+static int has_control_block(const hn_model *m)
+{
+    for (int i = 0; i < hn_model_param_count(m); i++) {
+        hn_param_info p;
+        if (hn_model_param(m, i, &p) == HN_OK && !strncmp(p.name, "control.", 8))
+            return 1;
+    }
+    return 0;
+}
+
+/* The settling neck: posture control, no reflex, no restraint. */
+static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, size_t len)
+{
+    if (o->rigid_settle || !has_control_block(nc->model))
+        return 1;
+    if (hnp_neck_create_shared(nc->model, o->case_number, &nc->settle_neck) != HNP_OK ||
+        hnp_neck_set_control(nc->settle_neck, "posture") != HNP_OK) {
+        snprintf(err, len, "the settling neck: %s",
+                 nc->settle_neck ? hnp_neck_error(nc->settle_neck) : hnp_last_error());
+        return 0;
+    }
+    return 1;
 }
 
 /* The neck, its control and its head restraint. */
@@ -113,19 +212,20 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, neck_ctx *nc, 
         snprintf(err, len, "%s", nc->neck ? hnp_neck_error(nc->neck) : hnp_last_error());
         return 0;
     }
-#ifdef HN_HAVE_NECK_CONTROL
-    if (o->control && hnp_neck_set_control(nc->neck, o->control) != HNP_OK) {
+    int block = has_control_block(nc->model);
+    if (o->control && !block && o->control_where_given && strcmp(o->control, "none") != 0) {
+        snprintf(nc->control_text, sizeof nc->control_text, "none (no control block)");
+    } else if (o->control && hnp_neck_set_control(nc->neck, o->control) != HNP_OK) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
         return 0;
+    } else {
+        snprintf(nc->control_text, sizeof nc->control_text, "%s",
+                 o->control ? o->control
+                 : block    ? "the model file's"
+                            : "none (no control block)");
     }
-#else
-    if (o->control) {
-        snprintf(err, len,
-                 "--control: not yet: this plugin has no hnp_neck_set_control "
-                 "(postural control, issue 23)");
+    if (!open_settle_neck(o, nc, err, len))
         return 0;
-    }
-#endif
     if (o->no_restraint || !o->seat->has_head_restraint) {
         if (isfinite(o->backset_mm) || isfinite(o->hr_height_mm)) {
             snprintf(err, len, "--backset-mm, --hr-height-mm: %s has no head restraint%s",
@@ -164,7 +264,7 @@ static void write_header(FILE *fp, const hn_seatrun_opts *o, const char *model)
                 "back_fz_N,belt_N,neck_load_fx_N,neck_load_fz_N,neck_load_my_Nm,"
                 "head_rel_t1_deg,upper_neck_fx_N,upper_neck_fz_N,upper_neck_my_Nm,"
                 "head_x_rel_sled_mm,head_z_mm,head_ax_mps2,hr_contact,hr_fx_N,hr_fz_N,"
-                "hr_deflection_mm\n");
+                "hr_deflection_mm,reflex_activation\n");
 }
 
 static void write_row(FILE *fp, const hn_seathost_sample *s, const neck_ctx *n)
@@ -182,8 +282,11 @@ static void write_row(FILE *fp, const hn_seathost_sample *s, const neck_ctx *n)
             -(q->head_rel_t1_flexion_rad - n->rel0_rad) / DEG, q->upper_neck[0], q->upper_neck[1],
             q->upper_neck[2], (q->head_pose[0] - s->sled_x_m) * 1e3, q->head_pose[1] * 1e3,
             q->head_acc[0]);
-    fprintf(fp, ",%d,%.6g,%.6g,%.5g\n", n->contact.in_contact, n->contact.force_head[0],
-            n->contact.force_head[1], n->contact.deflection_m * 1e3);
+    double a = 0.0;
+    if (hnp_neck_activation(n->neck, &a) != HNP_OK)
+        a = NAN;
+    fprintf(fp, ",%d,%.6g,%.6g,%.5g,%.6g\n", n->contact.in_contact, n->contact.force_head[0],
+            n->contact.force_head[1], n->contact.deflection_m * 1e3, a);
 }
 
 static int records_alloc(hn_seatrun_result *r, size_t cap)
@@ -376,10 +479,13 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_res
     char rt[512];
     const hn_pulse *p = o->pulse;
     snprintf(r->run_text, sizeof r->run_text,
-             "%s in %s, pulse %s (%s%s), neck %s case %d; %s; dt %g ms", o->body, o->seat_path,
-             p->name, p->protocol,
+             "%s in %s, pulse %s (%s%s), neck %s case %d, control %s (settling: %s); %s; dt %g "
+             "ms",
+             o->body, o->seat_path, p->name, p->protocol,
              p->reconstructed ? "; RECONSTRUCTED, not the protocol's own curve" : "", r->model,
-             o->case_number, hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), o->dt_ms);
+             o->case_number, nc->control_text,
+             nc->settle_neck ? "live, control posture" : "neck held rigid",
+             hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), o->dt_ms);
     return 0;
 }
 
@@ -412,6 +518,7 @@ static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *
         if (o->csv_path)
             write_header(fp = out.fp, o, model);
         nc->host = h;
+        nc->live_from_s = (isnan(o->live_from_ms) ? -o->settle_ms / 3.0 : o->live_from_ms) * 1e-3;
         hn_seathost_set_neck(h, neck_fn, nc);
         hn_seathost_set_sled(h, sled_fn, (void *)o->pulse);
         run_ctx c = {o, h, nc, fp, r, (size_t)lround(o->duration_ms / o->dt_ms) + 2};
@@ -426,6 +533,10 @@ static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *
     r->restraint = nc->restraint;
     r->contact = nc->contact;
     r->cpu_neck_pulse_s = nc->cpu_s;
+    r->neck_live_settle = nc->settle_neck != NULL;
+    snprintf(r->control, sizeof r->control, "%s", nc->control_text);
+    r->neck_rest_drift_deg = nc->rest_drift_rad / DEG;
+    r->neck_rest_rate_radps = nc->rest_rate_radps;
     if (rc == 0)
         rc = criteria(o, nc, r, err, len);
     hn_seathost_free(h);
@@ -451,6 +562,7 @@ int hn_seatrun(const hn_seatrun_opts *o, hn_seatrun_result *r, char *err, size_t
     neck_ctx nc = {0};
     int rc = go(o, &seat, r, &nc, err, len);
     hnp_neck_free(nc.neck);
+    hnp_neck_free(nc.settle_neck);
     hnp_model_free(nc.model);
     return rc;
 }

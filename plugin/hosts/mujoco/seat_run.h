@@ -6,8 +6,13 @@
  * few snapshots for a side view and the time it took. Used by
  * headneck_seat_host, `headneck seat-test` / `seat-study` and the benchmark.
  *
- * The neck is held rigid in its case's posture while the body settles (its
- * static load) and starts at t = 0. The head restraint is the neck's own
+ * While the body settles the neck is live with postural control (a
+ * settling neck, control posture: no reflex, no restraint) when its model
+ * file has a control block, else held rigid in its case's posture (its
+ * static load). At t = 0 the pulse's neck starts from the settled joint
+ * angles (rates dropped: the settled neck is at rest, see
+ * neck_rest_rate_radps) with the run's control: its reflex looks for T1's
+ * onset from t = 0, the pulse's start, on. The head restraint is the neck's own
  * (hnp_neck_set_head_restraint), moved with the seatback; its reaction goes
  * onto the seatback.
  *
@@ -36,9 +41,15 @@ typedef struct hn_seatrun_opts {
     const hn_seat *seat;   /* loaded from seat_path */
     const hn_pulse *pulse;
     const char *model;   /* the neck's model file; NULL: the body's neck_model */
-    const char *control; /* NULL: the model's (none) */
+    const char *control; /* the pulse neck's control; NULL: the model's */
+    /* 1: `control` applies to a model with a control block and a model
+     * without one runs with none (the run text says so: a comparison of
+     * active and passive necks); 0: a model without one is refused */
+    int control_where_given;
     int case_number;
-    int no_restraint; /* 1: no head restraint even if the seat has one */
+    int no_restraint;    /* 1: no head restraint even if the seat has one */
+    int rigid_settle;    /* 1: the neck held rigid while settling even with a control block */
+    double live_from_ms; /* the settling neck runs from this time (< 0), rigid before */
     double settle_ms, duration_ms, dt_ms;
     double backset_mm, hr_height_mm; /* NaN: the seat file's */
     double seatback_stiffness_scale; /* the recliner's stiffness times this (1: as the file) */
@@ -47,6 +58,9 @@ typedef struct hn_seatrun_opts {
     void (*progress)(double fraction, void *user);
     void *progress_user;
 } hn_seatrun_opts;
+
+/* The window of the neck's at-rest check before t = 0, s. */
+#define HN_SEATRUN_REST_WINDOW_S 0.5
 
 /* The defaults of headneck_seat_host: settle 3000 ms, 300 ms of pulse, dt
  * 0.1 ms, case 3, the seat file's backset and height. */
@@ -86,6 +100,12 @@ typedef struct hn_seatrun_result {
     int restraint;          /* 1: the run had a head restraint */
     double body_mass_kg;
     hn_seathost_sample settled; /* the last exchange before the neck starts */
+    /* the neck at rest before t = 0 (live settling only; 0 otherwise): the
+     * largest change of its head angle rel. T1 over the last
+     * HN_SEATRUN_REST_WINDOW_S and its largest joint rate at t = 0 */
+    int neck_live_settle;
+    char control[64]; /* the pulse neck's control as run ("posture+reflex", "none (no ...)") */
+    double neck_rest_drift_deg, neck_rest_rate_radps;
     hn_seatrun_peaks peaks;
     hnp_contact contact; /* at the end */
     size_t n;
