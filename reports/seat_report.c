@@ -412,7 +412,7 @@ hn_status hn_seat_report_pages(struct hn_document *d, const hn_seat_report *r)
     return st;
 }
 
-/* ---- the study: criteria against backset ---- */
+/* ---- the study: criteria against one axis (backset by default) ---- */
 
 static hn_status study_panel(cairo_t *cr, hn_axes *ax, const hn_seat_study_plot *p, size_t off,
                              const char *title, const char *ylab)
@@ -423,7 +423,7 @@ static hn_status study_panel(cairo_t *cr, hn_axes *ax, const hn_seat_study_plot 
         free(y);
         return hn_error(HN_ERR_NOMEM, "seat study plot: out of memory");
     }
-    hn_axes_set_labels(ax, title, "backset (mm)", ylab);
+    hn_axes_set_labels(ax, title, p->x_label ? p->x_label : "backset (mm)", ylab);
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < p->n; i++) {
         const hn_seat_value *v = (const hn_seat_value *)((const char *)&p->criteria[i] + off);
@@ -502,5 +502,5 @@ hn_status hn_seat_study_page(struct hn_document *d, const hn_seat_study_plot *p)
     if (!p || p->nmodel < 1 || p->nmodel > HN_SEAT_REPORT_MAX_MODELS || p->n < 1)
         return hn_error(HN_ERR_ARG, "seat study plot: 1..%d models and a run",
                         HN_SEAT_REPORT_MAX_MODELS);
-    return hn_doc_page(d, "seat_study_backset", p->title, study_fn, (void *)p);
+    return hn_doc_page(d, p->page ? p->page : "seat_study_backset", p->title, study_fn, (void *)p);
 }

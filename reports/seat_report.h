@@ -77,16 +77,19 @@ struct hn_document;
 /* Draw r's pages into document d (reports/document.h). */
 hn_status hn_seat_report_pages(struct hn_document *d, const hn_seat_report *r);
 
-/* The seat study's page: criteria against the head restraint's backset,
- * one line per model (n runs: each one's model index, backset, criteria;
- * ok 0: a failed run, left out). */
+/* The seat study's page: criteria against the grid's one axis (the head
+ * restraint's backset unless x_label says otherwise), one line per model
+ * (n runs: each one's model index, axis value in backset_mm, criteria; ok
+ * 0: a failed run, left out). */
 typedef struct hn_seat_study_plot {
     const char *title, *run_text;
     int nmodel;
     const char *names[HN_SEAT_REPORT_MAX_MODELS];
     size_t n;
     const int *model, *ok;
-    const double *backset_mm;
+    const double *backset_mm; /* the axis's values (backset, mm, unless x_label) */
+    const char *x_label;      /* the axis's label; NULL: "backset (mm)" */
+    const char *page;         /* the page's name; NULL: "seat_study_backset" */
     const hn_seat_criteria *criteria;
 } hn_seat_study_plot;
 hn_status hn_seat_study_page(struct hn_document *d, const hn_seat_study_plot *p);

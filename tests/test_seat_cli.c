@@ -142,7 +142,15 @@ static void test_failed_run_leaves_folder(void **state)
 
 /* The study's column of head extension (column 20: the criteria start at
  * column 6, two per criterion, extension the eighth) for rows of model. */
+static int study_col(const char *csv, const char *model, int col, double *v, int max);
+
 static int study_ext(const char *csv, const char *model, double *ext, int max)
+{
+    return study_col(csv, model, 19, ext, max);
+}
+
+/* Column col (0: sample) of model's rows of a seat-study CSV. */
+static int study_col(const char *csv, const char *model, int col, double *v, int max)
 {
     int n = 0;
     const char *line = csv;
@@ -150,10 +158,10 @@ static int study_ext(const char *csv, const char *model, double *ext, int max)
         char name[64];
         if (line[0] != '#' && sscanf(line, "%*d,%63[^,],", name) == 1 && !strcmp(name, model)) {
             const char *c = line;
-            for (int k = 0; k < 19 && c; k++)
+            for (int k = 0; k < col && c; k++)
                 c = strchr(c, ',') ? strchr(c, ',') + 1 : NULL;
             assert_non_null(c);
-            ext[n++] = strtod(c, NULL);
+            v[n++] = strtod(c, NULL);
         }
         line = strchr(line, '\n');
         line = line ? line + 1 : NULL;
@@ -203,6 +211,55 @@ static void test_study_rows_and_shards(void **state)
     assert_int_equal(
         hn_test_run(out, sizeof out, HN_CLI "%s --grid head.mass_kg=3,4 --out %s", args, whole), 2);
     assert_non_null(strstr(out, "head.mass_kg"));
+}
+
+/* seat-study --plot over the restraint's height and the seatback's
+ * stiffness: a page against that axis; a softer recliner turns further. */
+static void test_study_plot_other_axes(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *grid, *png, *word;
+    } G[] = {{"seatback_stiffness_scale=0.5,2", "seat_study_seatback_stiffness.png",
+              "seatback (recliner) stiffness scale"},
+             {"hr_height_mm=-40,0", "seat_study_hr_height.png", "head restraint height (mm)"}};
+    for (int g = 0; g < 2; g++) {
+        char csv[400], pdf[400], png[400];
+        snprintf(csv, sizeof csv, "%s/axis%d.csv", hn_test_dir, g);
+        snprintf(pdf, sizeof pdf, "%s/axis%d.pdf", hn_test_dir, g);
+        snprintf(png, sizeof png, "%s/axis%d_png", hn_test_dir, g);
+        int rc = hn_test_run(out, sizeof out,
+                             HN_CLI " seat-study models/female35.yaml" SEAT " --pulse medium" SHORT
+                                    " --backset-mm 60 --grid %s --threads 2 --out %s --plot %s "
+                                    "--png-dir %s",
+                             G[g].grid, csv, pdf, png);
+        if (rc)
+            print_message("%s\n", out);
+        assert_int_equal(rc, 0);
+        assert_true(exists(png, G[g].png));
+        int n = 0;
+        char **pages = hn_test_pdf_page_texts(pdf, &n);
+        assert_int_equal(n, 1);
+        assert_non_null(strstr(pages[0], G[g].word));
+        hn_test_free_texts(pages, n);
+        if (g == 0) { /* seatback_deflection_deg, column 21 */
+            char *w = hn_test_slurp(csv);
+            double d[4];
+            assert_int_equal(study_col(w, "female35", 21, d, 4), 2);
+            print_message("seatback deflection peak %.2f deg at 0.5 x the recliner's stiffness, "
+                          "%.2f deg at 2 x\n",
+                          d[0], d[1]);
+            assert_true(d[0] > 1.5 * d[1]);
+            free(w);
+        }
+    }
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT
+                                        " --pulse medium --grid backset_mm=20,60 --grid "
+                                        "hr_height_mm=0,20 --out %s/x.csv --plot %s/x.pdf",
+                                 hn_test_dir, hn_test_dir),
+                     2);
+    assert_non_null(strstr(out, "--plot: not yet: it draws the criteria against one axis"));
 }
 
 /* The report: its pages in the PDF and as PNGs, the published page with
@@ -339,6 +396,7 @@ int main(void)
         cmocka_unit_test(test_compare_writes_one_set),
         cmocka_unit_test(test_failed_run_leaves_folder),
         cmocka_unit_test(test_study_rows_and_shards),
+        cmocka_unit_test(test_study_plot_other_axes),
         cmocka_unit_test(test_report_pages),
         cmocka_unit_test(test_same_run_as_the_host),
         cmocka_unit_test(test_coupling_step_converged),

@@ -63,8 +63,8 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p, hn_seat_study *s)
         HN_OPT_CALLBACK("--shard", s, shard_option, "K/N", "K/N with 1 <= K <= N",
                         "run only the K-th of N blocks of runs"),
         HN_OPT_STRING("--plot", &s->plot, "FILE.pdf",
-                      "the criteria against backset, one line per model (a --grid of "
-                      "backset_mm alone)"),
+                      "the criteria against the grid's axis, one line per model (one --grid "
+                      "of backset_mm, hr_height_mm or seatback_stiffness_scale)"),
         HN_OPT_STRING("--png-dir", &s->png_dir, "DIR", "the plot's PNG in DIR (with --plot)"),
         HN_OPT_OUT(&p->out, "STUDY.csv", "the study's CSV", .flags = HN_OPT_REQUIRED),
         HN_OPT_END(),

@@ -37,7 +37,8 @@ typedef struct study {
     long first;         /* the shard's first sample */
     /* per sample of the shard, for the plot (NULL: no plot) */
     hn_seat_criteria *crit;
-    double *backset;
+    double *backset; /* the plotted axis's value (backset, height or stiffness scale) */
+    int axis; /* the plotted axis: 1 backset_mm, 2 hr_height_mm, 3 seatback_stiffness_scale */
     int *model, *ok;
 } study;
 
@@ -75,7 +76,9 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     if (s->crit) { /* each sample its own slot: no lock */
         long i = run->sample - s->first;
         s->crit[i] = r.criteria;
-        s->backset[i] = o.backset_mm;
+        s->backset[i] = s->axis == 1 ? o.backset_mm
+                      : s->axis == 2 ? o.hr_height_mm
+                                     : o.seatback_stiffness_scale;
         s->model[i] = m;
         s->ok[i] = rc == 0;
     }
@@ -135,8 +138,9 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
         }
     if (st->plot && hn_sweep_param_count(sw) != 2) {
         fprintf(stderr,
-                "headneck %s: --plot: not yet: it draws the criteria against "
-                "backset_mm alone (give one --grid backset_mm=...)\n",
+                "headneck %s: --plot: not yet: it draws the criteria against one axis "
+                "(give one --grid of backset_mm, hr_height_mm or "
+                "seatback_stiffness_scale)\n",
                 s->cmd);
         return 2;
     }
@@ -146,10 +150,9 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
             if (!strcmp(hn_sweep_param_name(sw, k), EXTERNAL[e]))
                 s->col[e] = k;
     }
-    if (st->plot && s->col[1] < 0) {
-        fprintf(stderr, "headneck %s: --plot: needs --grid backset_mm=...\n", s->cmd);
-        return 2;
-    }
+    for (int e = 1; e < NEXTERNAL; e++)
+        if (s->col[e] >= 0)
+            s->axis = e;
     if (st->plot && st->nshard > 1) {
         fprintf(stderr,
                 "headneck %s: --plot: a shard has part of the study; plot the "
@@ -163,15 +166,23 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
 /* The criteria against backset, one line per model (--plot, --png-dir). */
 static int plot(const study *s, const hn_seat_study *st, long n)
 {
+    static const char *const LABEL[] = {"", "backset (mm)", "head restraint height (mm)",
+                                        "seatback (recliner) stiffness scale (1)"},
+                             *const WORD[] = {"", "backset", "head restraint height",
+                                              "seatback stiffness"},
+                             *const PAGE[] = {"", "seat_study_backset", "seat_study_hr_height",
+                                              "seat_study_seatback_stiffness"};
     hn_seat_study_plot p = {.nmodel = s->p->nmodel,
                             .n = (size_t)n,
                             .model = s->model,
                             .ok = s->ok,
                             .backset_mm = s->backset,
+                            .x_label = LABEL[s->axis],
+                            .page = PAGE[s->axis],
                             .criteria = s->crit};
     char title[300], run[600];
-    snprintf(title, sizeof title, "Seat study: %s seat, %s pulse: criteria against backset",
-             s->seat->name, s->p->pulse);
+    snprintf(title, sizeof title, "Seat study: %s seat, %s pulse: criteria against %s",
+             s->seat->name, s->p->pulse, WORD[s->axis]);
     snprintf(run, sizeof run, "case %d; control %s; dt %g ms; the grid: %s", s->p->case_number,
              s->p->control ? s->p->control : "the model's", s->p->dt_ms, hn_sweep_describe(s->sw));
     p.title = title;

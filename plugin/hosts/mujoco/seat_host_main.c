@@ -50,6 +50,8 @@ static void usage(FILE *fp)
         "                     (default the model file's; needs its control block)\n"
         "  --rigid-settle     hold the neck rigid while settling (default: live with\n"
         "                     postural control when the model has a control block)\n"
+        "  --live-from-ms T   the live neck's start (T < 0; default the settling's last\n"
+        "                     third; rigid before)\n"
         "  --backset-mm B     the head restraint's backset (needs the head restraint)\n"
         "  --hr-height-mm H   its height (likewise)\n"
         "  --settle-ms MS     settling before the pulse (default 3000; belt buckled halfway)\n"

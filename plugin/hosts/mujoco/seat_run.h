@@ -6,10 +6,11 @@
  * few snapshots for a side view and the time it took. Used by
  * headneck_seat_host, `headneck seat-test` / `seat-study` and the benchmark.
  *
- * While the body settles the neck is live with postural control (a
- * settling neck, control posture: no reflex, no restraint) when its model
- * file has a control block, else held rigid in its case's posture (its
- * static load). At t = 0 the pulse's neck starts from the settled joint
+ * While the body drops into the seat and is buckled the neck is held rigid
+ * in its case's posture (its static load); for the rest of the settling
+ * (from live_from_ms, default the last third) it is live with postural
+ * control (a settling neck, control posture: no reflex, no restraint) when
+ * its model file has a control block, else still rigid. At t = 0 the pulse's neck starts from the settled joint
  * angles (rates dropped: the settled neck is at rest, see
  * neck_rest_rate_radps) with the run's control: its reflex looks for T1's
  * onset from t = 0, the pulse's start, on. The head restraint is the neck's own
@@ -49,7 +50,8 @@ typedef struct hn_seatrun_opts {
     int case_number;
     int no_restraint;    /* 1: no head restraint even if the seat has one */
     int rigid_settle;    /* 1: the neck held rigid while settling even with a control block */
-    double live_from_ms; /* the settling neck runs from this time (< 0), rigid before */
+    double live_from_ms; /* the settling neck runs from this time (ms, < 0), rigid before;
+                            NaN (the default): the last third of the settling */
     double settle_ms, duration_ms, dt_ms;
     double backset_mm, hr_height_mm; /* NaN: the seat file's */
     double seatback_stiffness_scale; /* the recliner's stiffness times this (1: as the file) */
