@@ -41,6 +41,7 @@ int main(int argc, char **argv)
     o.model = model;
     o.backset_mm = 60;
     double best_wall = 1e300, settle = 0, pulse_s = 1e300, neck = 0;
+    int live = 0;
     for (int k = 0; k < (repeats > 0 ? repeats : 1); k++) {
         hn_seatrun_result r;
         char err[1600];
@@ -53,7 +54,8 @@ int main(int argc, char **argv)
             return 1;
         }
         if (r.cpu_pulse_s < pulse_s)
-            pulse_s = r.cpu_pulse_s, neck = r.cpu_neck_pulse_s, settle = r.cpu_settle_s;
+            pulse_s = r.cpu_pulse_s, neck = r.cpu_neck_pulse_s, settle = r.cpu_settle_s,
+            live = r.neck_live_settle;
         if (wall < best_wall)
             best_wall = wall;
         hn_seatrun_free(&r);
@@ -62,8 +64,10 @@ int main(int argc, char **argv)
     printf(
         "seat test: %s on %s, generic seat, medium pulse, backset 60 mm, dt %g ms (best of %d)\n",
         model, body, o.dt_ms, repeats);
-    printf("  settling  %6.0f ms (%ld steps, the neck rigid): %.3f s CPU\n", o.settle_ms,
-           settle_steps, settle);
+    printf("  settling  %6.0f ms (%ld steps, the neck %s): %.3f s CPU\n", o.settle_ms, settle_steps,
+           live ? "rigid for the first two thirds, live with control posture for the last"
+                : "rigid",
+           settle);
     printf("  pulse     %6.0f ms (%ld steps): %.3f s CPU (target <= 1 s): the neck %.3f s "
            "(%.0f %%, %.1f us/step), MuJoCo and the host's contacts %.3f s (%.1f us/step)\n",
            o.duration_ms, steps, pulse_s, neck, 100.0 * neck / pulse_s, 1e6 * neck / steps,
