@@ -59,6 +59,14 @@ static void test_model_without_body_refused(void **state)
                      1);
     assert_non_null(strstr(out, "seated_body"));
     assert_false(exists(hn_test_dir, "nobody/criteria.json"));
+    /* --control with no model that has a control block */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/female35.yaml" SEAT
+                                        " --pulse medium" SHORT " --control posture --out %s/noctl",
+                                 hn_test_dir),
+                     1);
+    assert_non_null(strstr(out, "--control posture: no model of the run has a control block"));
+    assert_false(exists(hn_test_dir, "noctl/criteria.json"));
 }
 
 /* --compare: both models, each on its own body, as one set; the criteria
@@ -71,11 +79,16 @@ static void test_compare_writes_one_set(void **state)
     int rc = hn_test_run(out, sizeof out,
                          HN_CLI " seat-test models/female35.yaml" SEAT " --pulse medium"
                                 " --backset-mm 60" SHORT
-                                " --compare models/male50.yaml --no-report --out %s",
+                                " --compare models/male50.yaml --control posture+reflex "
+                                "--no-report --out %s",
                          dir);
     if (rc)
         print_message("%s\n", out);
     assert_int_equal(rc, 0);
+    /* --control for the model with a control block; the other runs none and says so */
+    assert_non_null(strstr(out, "female35: control none (no control block); settling with the "
+                                "neck held rigid"));
+    assert_non_null(strstr(out, "male50: control posture+reflex; settling with the neck live"));
     assert_true(exists(dir, "female35.csv") && exists(dir, "male50.csv") &&
                 exists(dir, "manifest.json") && exists(dir, "criteria.json"));
     char p[512];
@@ -96,6 +109,16 @@ static void test_compare_writes_one_set(void **state)
     const char *second = strstr(j, "\"name\": \"male50\"");
     assert_non_null(strstr(j, "\"name\": \"female35\""));
     assert_non_null(second);
+    /* the at-rest check of each: the loads on the body, the neck rigid or live */
+    const char *rigid = strstr(j, "\"neck\": \"held rigid"),
+               *live = strstr(j, "\"neck\": \"live, control posture\", "
+                                 "\"neck_head_rel_t1_change_deg\": ");
+    assert_non_null(rigid);
+    assert_non_null(live);
+    assert_true(rigid < second && live > second);
+    assert_non_null(strstr(j, "\"control\": \"none (no control block)\""));
+    assert_non_null(strstr(second, "\"control\": \"posture+reflex\""));
+    assert_non_null(strstr(j, "\"sum_plus_weight\": ["));
     for (size_t k = 0; k < sizeof fields / sizeof fields[0]; k++) {
         char key[80];
         snprintf(key, sizeof key, "\"%s\": {\"value\": ", fields[k]);

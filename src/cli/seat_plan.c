@@ -181,6 +181,10 @@ static int write_criteria(const char *cmd, const hn_seat_plan *p, hn_outset *set
         hn_json_str(f.fp, p->models[k]);
         fputs(", \"body\": ", f.fp);
         hn_json_str(f.fp, t[k].body);
+        fputs(", \"control\": ", f.fp);
+        hn_json_str(f.fp, t[k].r.control);
+        fputs(",\n\"settled\": ", f.fp);
+        hn_seatrun_settled_json(f.fp, &t[k].r);
         fputs(", \"result\":\n", f.fp);
         hn_seatrun_criteria_json(f.fp, &t[k].r);
         fprintf(f.fp, "}%s\n", k + 1 < n ? "," : "");

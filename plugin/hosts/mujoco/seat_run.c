@@ -42,7 +42,8 @@ typedef struct neck_ctx {
     double live_from_s;    /* the settling neck runs from here (rigid before) */
     int settle_started;
     hnp_output settle_out;
-    double rest_ref_rad;    /* the settling head angle rel. T1 at rest_from_s */
+    int rest_ref_set;
+    double rest_ref_rad;    /* the settling head angle rel. T1 at the window's start */
     double rest_drift_rad;  /* its largest change since */
     double rest_rate_radps; /* the settling neck's largest joint rate at t = 0 */
     hn_seathost *host;      /* for the seatback's motion (the head restraint's) */
@@ -106,10 +107,13 @@ static hnp_status neck_pulse_step(neck_ctx *c, double t, const double pose[3], c
 static void settle_track(neck_ctx *c, double t)
 {
     const hnp_output *q = &c->settle_out;
-    if (t < -HN_SEATRUN_REST_WINDOW_S - 1e-9) {
+    if (t < -HN_SEATRUN_REST_WINDOW_S - 1e-9 || !c->rest_ref_set) {
+        /* before the window, or the window's start if the neck went live in it */
         c->rest_ref_rad = q->head_rel_t1_flexion_rad;
         c->rest_drift_rad = 0.0;
-        return;
+        c->rest_ref_set = 1;
+        if (t < -HN_SEATRUN_REST_WINDOW_S - 1e-9)
+            return;
     }
     c->rest_drift_rad = fmax(c->rest_drift_rad, fabs(q->head_rel_t1_flexion_rad - c->rest_ref_rad));
     c->rest_rate_radps = 0.0;
@@ -487,6 +491,41 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_res
              nc->settle_neck ? "live, control posture" : "neck held rigid",
              hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), o->dt_ms);
     return 0;
+}
+
+static void pair(FILE *fp, const char *key, const double v[2], const char *sep)
+{
+    fprintf(fp, "\"%s\": [%.6g, %.6g]%s", key, v[0], v[1], sep);
+}
+
+void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r)
+{
+    const hn_seathost_sample *s = &r->settled;
+    double W = r->body_mass_kg * 9.81;
+    double sum[2] = {s->cushion_force[0] + s->back_force[0] + s->belt_force[0] + s->neck_load[0],
+                     s->cushion_force[1] + s->back_force[1] + s->belt_force[1] + s->neck_load[1] -
+                         W};
+    fprintf(fp,
+            "{\"t_ms\": %.6g, \"frame\": \"world (docs/model.md §1 M), x forward, z up; N\", "
+            "\"body_weight_N\": %.6g, \"loads_on_body_N\": {",
+            s->t_s * 1e3, W);
+    pair(fp, "cushion", s->cushion_force, ", ");
+    pair(fp, "seatback", s->back_force, ", ");
+    pair(fp, "belt", s->belt_force, ", ");
+    pair(fp, "neck", s->neck_load, ", ");
+    pair(fp, "sum_plus_weight", sum, "}, ");
+    fprintf(fp, "\"max_contact_speed_mps\": %.6g, \"max_body_joint_rate_radps\": %.6g, ",
+            s->max_body_speed_mps, s->max_joint_rate_radps);
+    if (r->neck_live_settle)
+        fprintf(fp,
+                "\"neck\": \"live, control posture\", \"neck_head_rel_t1_change_deg\": %.6g, "
+                "\"neck_window_ms\": %.6g, \"neck_max_joint_rate_radps_at_0\": %.6g}",
+                r->neck_rest_drift_deg, HN_SEATRUN_REST_WINDOW_S * 1e3, r->neck_rest_rate_radps);
+    else
+        fputs("\"neck\": \"held rigid in its case's posture (its static load)\", "
+              "\"neck_head_rel_t1_change_deg\": null, \"neck_window_ms\": null, "
+              "\"neck_max_joint_rate_radps_at_0\": null}",
+              fp);
 }
 
 void hn_seatrun_criteria_json(FILE *fp, const hn_seatrun_result *r)

@@ -128,6 +128,11 @@ void hn_seatrun_free(hn_seatrun_result *r);
 /* The snapshot times (ms after the onset): 0, 50, ..., 250. */
 double hn_seatrun_snap_time_ms(int k);
 
+/* The at-rest check of the settled run as one JSON object (criteria.json's
+ * `settled`): the loads on the body at the last exchange before t = 0
+ * (world axes, N) and their sum plus the weight, the fastest contact and
+ * body joint, and the neck's rest (live settling) or that it was rigid. */
+void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r);
 /* r's criteria as hn_seat_criteria_json writes them. */
 void hn_seatrun_criteria_json(FILE *fp, const hn_seatrun_result *r);
 
