@@ -180,7 +180,7 @@ head_contour:
   centre_mm: [-5.693714286, 17.18857143]  # D scaled from male50.yaml (-5.3, 16.0 mm) by lambda_L = 1.074285714; source: E female35's (-5, 15) mm x 1.066 (the male head length 197 mm recalled, E)
   radius_mm: 103.1314286   # D scaled from male50.yaml (96 mm) by lambda_L = 1.074285714; source: E female35's 90 mm x 1.066 (as above)
 
-# The active neck (docs/model.md §17, §17.6): female35_active.yaml's control
+# The active neck (docs/model.md §17, §17.7): female35_active.yaml's control
 # block scaled to this body by docs/model.md §15.1, as `headneck scale
 # models/female35_active.yaml --stature-cm 175 --mass-kg 78
 # --neck-circumference-cm 37.9` writes it: lambda_L = 175 / 160 = 1.09375,
@@ -194,7 +194,7 @@ head_contour:
 # without --control (or a load case's control) stay the passive model of
 # this file; the seat test runs posture+reflex (scripts/validate.sh).
 control:
-  mode: none                             # what runs use unless the load case or --control says otherwise: the passive model (docs/model.md §17.6)
+  mode: none                             # what runs use unless the load case or --control says otherwise: the passive model (docs/model.md §17.7)
   posture_kp_Nm_per_rad: 16.22234375     # D scaled from male50.yaml (13.08441162 N m/rad) by lambda_K = lambda_E lambda_L^3 = 1.239822181; source: D scaled from female35_active.yaml (10 N m/rad) by lambda_K = lambda_E lambda_L^3 = 1.308441162; source: E > 3.8 N m/rad needed for the female head (4.43 N m/rad of gravity); stable 6-12 on her chain with a 25 ms delay (docs/model.md 17.4); this head's gravity stiffness 4.42 kg x 9.81 x ~0.15 m = 6.5 N m/rad
   posture_kd_Nms_per_rad: 0.8508056055   # D scaled from male50.yaml (0.6250538803 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 1.361171624; source: D scaled from female35_active.yaml (0.4 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 1.562634701; source: E on the female chain with a 25 ms delay, K_p 10: stable and fastest decay for 0.2-0.5 (docs/model.md 17.4); held at rest here by tests/test_male_control.c
   posture_delay_ms: 25                   # E as female35_active (not scaled: a neural latency); short-latency (vestibulocollic) loop: SCM response 22-25 ms to head free fall (Ito et al. 1995, J Physiol 489:911), measured in men and women

@@ -192,7 +192,7 @@ echo "== seat tests (docs/model.md §19): the medium pulse in the generic seat a
 if [ -x build/headneck_seat_host ]; then
   : > "$out/seat_tests.txt"
   # posture+reflex for every neck with a control block (female35_active and the males,
-  # docs/model.md §17.6); the paper's female35 has none and runs passive beside them
+  # docs/model.md §17.7); the paper's female35 has none and runs passive beside them
   for b in 20 60 100; do
     $hn seat-test models/female35_active.yaml --seat models/seats/generic.yaml --pulse medium \
         --backset-mm $b --compare models/female35.yaml --compare models/male50_to_female35.yaml \

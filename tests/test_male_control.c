@@ -1,5 +1,5 @@
 /* test_male_control.c - the male models' postural control (docs/model.md
- * §17.6): the control blocks of models/male50.yaml and
+ * §17.7): the control blocks of models/male50.yaml and
  * models/male50_to_female35.yaml are female35_active.yaml's scaled by the
  * rules of §15.1 (values against factors computed here by hand from the
  * statures, masses and neck circumferences), `headneck scale` scales a
