@@ -317,8 +317,9 @@ HN_API hn_status hn_sim_set_damping_constant(hn_sim *sim, double c);
 HN_API hn_status hn_sim_set_stiffness_scale(hn_sim *sim, double scale);
 /* The control mode of the run (docs/model.md §17; default HN_CONTROL_DEFAULT:
  * the load case's, else the model file's). A mode other than none needs the
- * model file's control block; --integrator rkm does not take it (not yet:
- * the controller's states are integrated by CVODE only). */
+ * model file's control block. Either integrator takes it: CVODE integrates
+ * the controller's states with the joints', and --integrator rkm has them
+ * in Simbody's system, integrated by RungeKuttaMerson. */
 HN_API hn_status hn_sim_set_control(hn_sim *sim, hn_control_mode mode);
 /* The mode a run used (after hn_sim_run), or would use. */
 HN_API hn_control_mode hn_sim_control(const hn_sim *sim);

@@ -324,6 +324,89 @@ static void test_chain_simbody_with_control(void **state)
     hn_sim_free(b);
 }
 
+/* Case 3 of the active model under load case lc_path (NULL: the model's)
+ * with mode, integrator integ at rtol (atol rtol/100), duration_s, output
+ * every dt_s. */
+static hn_sim *run_integ(const char *lc_path, hn_control_mode mode, hn_integrator integ,
+                         double rtol, double duration_s, double dt_s, hn_loadcase **lc)
+{
+    hn_sim *sim = NULL;
+    *lc = NULL;
+    assert_int_equal(hn_sim_create(active, 3, &sim), HN_OK);
+    if (lc_path) {
+        assert_int_equal(hn_loadcase_load(lc_path, lc), HN_OK);
+        assert_int_equal(hn_sim_set_loadcase(sim, *lc), HN_OK);
+    }
+    assert_int_equal(hn_sim_set_control(sim, mode), HN_OK);
+    assert_int_equal(hn_sim_set_integrator(sim, integ), HN_OK);
+    assert_int_equal(hn_sim_set_tolerances(sim, rtol, rtol * 1e-2), HN_OK);
+    assert_int_equal(hn_sim_set_duration(sim, duration_s), HN_OK);
+    assert_int_equal(hn_sim_set_output_interval(sim, dt_s), HN_OK);
+    if (hn_sim_run(sim) != HN_OK)
+        fail_msg("%s: %s", integ == HN_INTEGRATOR_RKM ? "rkm" : "cvode", hn_last_error());
+    return sim;
+}
+
+/* The largest difference of a channel between two runs. */
+static double channel_diff(const hn_sim *a, const hn_sim *b, const char *name)
+{
+    const double *x = hn_sim_channel(a, name), *y = hn_sim_channel(b, name);
+    assert_non_null(x);
+    assert_non_null(y);
+    assert_int_equal(hn_sim_row_count(a), hn_sim_row_count(b));
+    double d = 0.0;
+    for (size_t i = 0; i < hn_sim_row_count(a); i++)
+        d = fmax(d, fabs(x[i] - y[i]));
+    return d;
+}
+
+/* --integrator rkm with the controller: its states in Simbody's system,
+ * integrated by RungeKuttaMerson, against CVODE on the chain. Two
+ * integrators each at a local tolerance of 1e-9 (RKM) and 1e-10 (CVODE)
+ * leave a global error of order 1e-7 rad on angles of order 1 rad over
+ * 250 ms (6e-6 deg): the bound, 1e-4 deg, is about fifteen times that,
+ * and ten times tighter than the passive cross-check's (test_simulate:
+ * 1e-3 deg at the same tolerances); a wrong sign or a missing term of the
+ * controller moves the head by degrees. A controller that
+ * RKM did not integrate (its states held at 0) would leave the flexors'
+ * activation at 0 against CVODE's 0.6. */
+static void test_rkm_with_control(void **state)
+{
+    (void)state;
+    const hn_control_mode modes[] = {HN_CONTROL_POSTURE, HN_CONTROL_POSTURE_REFLEX};
+    for (int k = 0; k < 2; k++) {
+        hn_loadcase *la, *lb;
+        hn_sim *a = run_integ(NULL, modes[k], HN_INTEGRATOR_CVODE, 1e-10, 0.25, 0.001, &la);
+        hn_sim *b = run_integ(NULL, modes[k], HN_INTEGRATOR_RKM, 1e-9, 0.25, 0.001, &lb);
+        double d_deg = channel_diff(a, b, "head_rel_t1_deg");
+        double d_flex = channel_diff(a, b, "activation_flex");
+        double d_ref = channel_diff(a, b, "activation");
+        double peak_flex = max_abs(hn_sim_channel(a, "activation_flex"), hn_sim_row_count(a));
+        print_message("  case 3, %s: |CVODE - RKM| head rel. T1 %.3g deg, activations flexors "
+                      "%.3g (peak %.3g), reflex %.3g\n",
+                      hn_control_mode_name(modes[k]), d_deg, d_flex, peak_flex, d_ref);
+        assert_true(peak_flex > 0.1);
+        assert_true(d_deg < 1e-4);
+        assert_true(d_flex < 1e-5 && d_ref < 1e-5);
+        hn_sim_free(a);
+        hn_sim_free(b);
+    }
+    /* at rest, posture, 1 s at RKM's default accuracy: the head holds */
+    hn_loadcase *la, *lb;
+    hn_sim *a = run_integ(rest_lc, HN_CONTROL_POSTURE, HN_INTEGRATOR_CVODE, 1e-5, 1.0, 0.01, &la);
+    hn_sim *b = run_integ(rest_lc, HN_CONTROL_POSTURE, HN_INTEGRATOR_RKM, 1e-5, 1.0, 0.01, &lb);
+    double drift = max_abs(hn_sim_channel(b, "head_rel_t1_deg"), hn_sim_row_count(b));
+    double d_deg = channel_diff(a, b, "head_rel_t1_deg");
+    print_message("  at rest, posture, 1 s: RKM's head angle change %.3g deg, |CVODE - RKM| "
+                  "%.3g deg\n",
+                  drift, d_deg);
+    assert_true(drift < 1e-3 && d_deg < 1e-3);
+    hn_sim_free(a);
+    hn_sim_free(b);
+    hn_loadcase_free(la);
+    hn_loadcase_free(lb);
+}
+
 /* A neck of the active model on the default load case's T1 (prescribed),
  * posture+reflex, 1 ms steps from start for `steps` steps. */
 static void drive(hn_neck *neck, const hn_loadcase *lc, const hn_input *in, int k0, int steps,
@@ -456,9 +539,6 @@ static void test_files_and_precedence(void **state)
     assert_int_equal(hn_sim_control(sim), HN_CONTROL_NONE); /* the caller's */
     assert_int_equal(hn_sim_set_control(sim, (hn_control_mode)7), HN_ERR_ARG);
     assert_int_equal(hn_sim_set_control(sim, HN_CONTROL_POSTURE), HN_OK);
-    assert_int_equal(hn_sim_set_integrator(sim, HN_INTEGRATOR_RKM), HN_OK);
-    assert_int_equal(hn_sim_run(sim), HN_ERR_ARG); /* not yet */
-    assert_non_null(strstr(hn_last_error(), "not yet"));
     hn_sim_free(sim);
     /* a control mode on the paper's file, which has no block */
     assert_int_equal(hn_sim_create(paper, 3, &sim), HN_OK);
@@ -482,6 +562,7 @@ int main(void)
         cmocka_unit_test(test_none_is_the_paper),
         cmocka_unit_test(test_reflex_activation_analytic),
         cmocka_unit_test(test_chain_simbody_with_control),
+        cmocka_unit_test(test_rkm_with_control),
         cmocka_unit_test(test_saved_state_with_control),
         cmocka_unit_test(test_abi),
         cmocka_unit_test(test_files_and_precedence),

@@ -178,6 +178,10 @@ struct SimbodyRep {
             pins[j].setOneQ(state, 0, -y[j]);
             pins[j].setOneU(state, 0, -y[n + j]);
         }
+        if (neck->controlStates() > 0) {
+            neck->setControlStates(state, y + 2 * n);
+            neck->forgetControl(); /* the caller may have changed its controller */
+        }
         system.prescribe(state);
     }
     bool holds(double t, const double *y) const
@@ -359,15 +363,26 @@ static void build(hn_dyn *d)
     laws.model = d->model;
     laws.stiffness_scale = d->params.stiffness_scale;
     laws.stop_factor = d->params.stop_damping_factor;
-    if (d->params.control) {
-        /* c(t) with the reflex and the active torques, at the (t, y) that
-         * the caller computed the controller at (control_at) */
-        laws.damping = [d](double t) { return d->coefficient(t); };
-        laws.active = [d](int j) { return d->active_torque(j); };
-    } else if (d->params.damping) {
+    if (d->params.damping) {
         hn_damping_fn fn = d->params.damping;
         void *data = d->params.damping_data;
         laws.damping = [fn, data](double t) { return fn(t, data); };
+    }
+    if (d->params.control) {
+        /* the controller's states in the system, its torques and the
+         * reflex's c from control.c at the system's own state (so that
+         * Simbody's integrators integrate them too) */
+        laws.control.states = HN_CONTROL_STATES;
+        laws.control.initial.assign(HN_CONTROL_STATES, 0.0);
+        const int n = d->n;
+        laws.control.eval = [d, n](double t, const double *y, double c_base, double *torque,
+                                   double *zdot, double *c) {
+            hn_control_out o;
+            hn_control_eval(d->params.control, t, y, &o);
+            std::memcpy(torque, o.torque_Nm, n * sizeof *torque);
+            std::memcpy(zdot, o.xdot, HN_CONTROL_STATES * sizeof *zdot);
+            *c = hn_control_damping(d->params.control, y, c_base);
+        };
     }
     r.neck.reset(new headneck::NeckParts(r.forces, r.t1, Transform(), laws));
     r.pins = r.neck->pins();
@@ -975,10 +990,6 @@ hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_mode
 hn_status hn_dyn_integrate_rkm(hn_dyn *d, double t0, double *y, double dt_out, long nout,
                                double accuracy, hn_report_fn report, void *user, long *steps)
 {
-    if (d->params.control)
-        return hn_error(HN_ERR_ARG, "--integrator rkm with control: not yet (the controller's "
-                                    "states are integrated by CVODE only; use --integrator cvode, "
-                                    "with --dynamics simbody for Simbody's system)");
     try {
         SimbodyRep &r = simbody(d);
         int n = d->n;
@@ -1002,6 +1013,7 @@ hn_status hn_dyn_integrate_rkm(hn_dyn *d, double t0, double *y, double dt_out, l
                 y[j] = -r.pins[j].getOneQ(s, 0);
                 y[n + j] = -r.pins[j].getOneU(s, 0);
             }
+            r.neck->getControlStates(s, y + 2 * n); /* the controller's, if any */
             hn_status rs = report(t, y, user);
             if (rs != HN_OK)
                 return rs;

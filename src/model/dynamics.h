@@ -147,8 +147,9 @@ hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_mode
                              const hn_dyn_params *params, int count, double *max_rel_diff);
 
 /* Integrate with Simbody's RungeKuttaMerson from (t0, y) and call `report`
- * at t0 + k·dt_out for k = 0..nout-1 (y updated in place). Returns the
- * status; steps receives the integrator's step count. */
+ * at t0 + k·dt_out for k = 0..nout-1 (y updated in place, the controller's
+ * states too: with params.control they are continuous states of Simbody's
+ * system). Returns the status; steps receives the integrator's step count. */
 typedef hn_status (*hn_report_fn)(double t, const double *y, void *user_data);
 hn_status hn_dyn_integrate_rkm(hn_dyn *dyn, double t0, double *y, double dt_out, long nout,
                                double accuracy, hn_report_fn report, void *user_data, long *steps);

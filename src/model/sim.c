@@ -1149,12 +1149,6 @@ hn_status hn_sim_run(hn_sim *s)
     if (st != HN_OK)
         return st;
     s->control_on = control_mode(s) != HN_CONTROL_NONE;
-    if (s->control_on && s->integrator == HN_INTEGRATOR_RKM)
-        return hn_error(HN_ERR_ARG,
-                        "control %s with --integrator rkm: not yet (the controller's states are "
-                        "integrated by CVODE only; use --integrator cvode, with --dynamics "
-                        "simbody for Simbody's system)",
-                        hn_control_mode_name(control_mode(s)));
 
     double y[HN_MAX_STATE] = {0};
     if ((st = initial_state(s, y)) != HN_OK)

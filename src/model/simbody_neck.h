@@ -18,6 +18,14 @@
  * in M's sign (flexion positive), and a torque in M's sign acts on the
  * pin's q as its negative.
  *
+ * The active neck (docs/model.md §17), if NeckLaws::control has one: its
+ * states (z) are continuous states of a subsystem of their own in the
+ * system, so the system's integrator integrates them with the joints; the
+ * controller's function gives, at the system's state, their rates, the
+ * active torque at every joint (a third force element) and the dampers'
+ * coefficient (the reflex). z is written with State::updZ, which notifies
+ * the cache entries that depend on z (none in the neck's systems).
+ *
  * Bodies: mass, CG and pitch inertia from the model; for a disc the inertia
  * about the axis along the spine (≈ Y) is m r²/2 (capped at twice the pitch
  * inertia, the triangle inequality) and the other transverse one equals the
@@ -47,10 +55,20 @@ struct NeckLaws {
     double stop_factor = 1.0;        /* multiplies the end stops' damping (0: elastic stops) */
     /* c(t), N·m·s/rad, at the system's time t (s); empty: no damping */
     std::function<double(double t_s)> damping;
-    /* the active (controller) torque on joint j's upper body, N·m, M sign
-     * (docs/model.md §17), read when the system computes its forces; empty:
-     * none, and no force element for it */
-    std::function<double(int joint)> active;
+    /* The active neck (docs/model.md §17): a controller whose `states`
+     * continuous states (z) live in the system (a subsystem of their own,
+     * integrated by the system's integrator with the joints), and which at
+     * time t and y = [θ (n), θ̇ (n), z (states)] gives the active torque on
+     * every joint's upper body (N·m, M sign), z's rates and the dampers'
+     * coefficient from c_base = damping(t) (the reflex's c). states = 0:
+     * none, and no subsystem or force element for it. */
+    struct Control {
+        int states = 0;
+        std::vector<double> initial; /* z of the default state (size states) */
+        std::function<void(double t, const double *y, double c_base, double *torque, double *zdot,
+                           double *c)>
+            eval;
+    } control;
 };
 
 /* The bodies C7 .. C1 and the head on pins under a parent body, and the
@@ -81,10 +99,19 @@ class NeckParts
             pins_.push_back(pin);
             up = pin;
         }
+        if (laws_.control.states > 0) {
+            if ((int)laws_.control.initial.size() != laws_.control.states || !laws_.control.eval)
+                throw std::runtime_error("headneck::NeckParts: a controller without its "
+                                         "initial states or its function");
+            point_ = std::make_shared<ControlPoint>(laws_, pins_, slots_);
+            SimTK::Subsystem sub;
+            sub.adoptSubsystemGuts(new ControlStates(point_));
+            point_->subsystem = forces.updSystem().adoptSubsystem(sub);
+        }
         SimTK::Force::Custom(forces, new Springs(laws_, pins_, slots_));
-        SimTK::Force::Custom(forces, new Dampers(laws_, pins_, slots_));
-        if (laws_.active)
-            SimTK::Force::Custom(forces, new Actives(laws_, pins_, slots_));
+        SimTK::Force::Custom(forces, new Dampers(laws_, pins_, slots_, point_));
+        if (point_)
+            SimTK::Force::Custom(forces, new Actives(point_));
     }
 
     int count() const { return (int)pins_.size(); }
@@ -109,6 +136,34 @@ class NeckParts
     }
     /* Where joint j's u lives (after bind). */
     int uIndex(int j) const { return slots_->u.at(j); }
+
+    /* The controller's states in s (laws().control.states of them; none
+     * without a controller). Setting them invalidates s from Stage::Dynamics. */
+    int controlStates() const { return point_ ? laws_.control.states : 0; }
+    void setControlStates(SimTK::State &s, const double *z) const
+    {
+        if (!point_)
+            return;
+        SimTK::Vector &v = s.updZ(point_->subsystem);
+        for (int k = 0; k < laws_.control.states; k++)
+            v[k] = z[k];
+    }
+    /* Forget the controller's last evaluation: for a caller that changes
+     * what laws().control.eval computes (its posture, tone, reflex start)
+     * or c(t) between evaluations at the same state. */
+    void forgetControl() const
+    {
+        if (point_)
+            point_->forget();
+    }
+    void getControlStates(const SimTK::State &s, double *z) const
+    {
+        if (!point_)
+            return;
+        const SimTK::Vector &v = s.getZ(point_->subsystem);
+        for (int k = 0; k < laws_.control.states; k++)
+            z[k] = v[k];
+    }
 
   private:
     struct Slots {
@@ -159,6 +214,55 @@ class NeckParts
         std::shared_ptr<const Slots> slots_;
     };
 
+    /* The controller at a state: y gathered from the state (the joints and
+     * the controller's states), evaluated once per distinct (t, y) and kept
+     * for the force elements and the states' rates that ask at the same
+     * state (the controller is a function of (t, y) alone). */
+    struct ControlPoint {
+        struct Out {
+            std::vector<double> torque, zdot;
+            double c = 0.0;
+        };
+        NeckLaws laws;
+        Joints joints;
+        SimTK::SubsystemIndex subsystem;
+        ControlPoint(const NeckLaws &l, const Pins &pins, const std::shared_ptr<const Slots> &slots)
+            : laws(l), joints(pins, slots)
+        {
+        }
+        const Out &at(const SimTK::State &s) const
+        {
+            const int n = (int)joints.size(), nz = laws.control.states;
+            y_.resize(2 * n + nz);
+            for (int j = 0; j < n; j++) {
+                y_[j] = joints.angle(s, j);
+                y_[n + j] = joints.rate(s, j);
+            }
+            const SimTK::Vector &z = s.getZ(subsystem);
+            for (int k = 0; k < nz; k++)
+                y_[2 * n + k] = z[k];
+            double t = s.getTime();
+            if (valid_ && t == t_ && y_ == last_y_)
+                return out_;
+            out_.torque.assign(n, 0.0);
+            out_.zdot.assign(nz, 0.0);
+            double c_base = laws.damping ? laws.damping(t) : 0.0;
+            laws.control.eval(t, y_.data(), c_base, out_.torque.data(), out_.zdot.data(), &out_.c);
+            t_ = t;
+            last_y_ = y_;
+            valid_ = true;
+            return out_;
+        }
+        /* The next state evaluates afresh (the controller's function changed). */
+        void forget() const { valid_ = false; }
+
+      private:
+        mutable std::vector<double> y_, last_y_;
+        mutable double t_ = 0.0;
+        mutable bool valid_ = false;
+        mutable Out out_;
+    };
+
     /* The intervertebral spring at every joint (conservative: its potential
      * energy counts in the system's energy). */
     class Springs : public SimTK::Force::Custom::Implementation
@@ -197,14 +301,15 @@ class NeckParts
     class Dampers : public SimTK::Force::Custom::Implementation
     {
       public:
-        Dampers(const NeckLaws &laws, const Pins &pins, const std::shared_ptr<const Slots> &slots)
-            : laws_(laws), joints_(pins, slots)
+        Dampers(const NeckLaws &laws, const Pins &pins, const std::shared_ptr<const Slots> &slots,
+                const std::shared_ptr<ControlPoint> &point)
+            : laws_(laws), joints_(pins, slots), point_(point)
         {
         }
         void calcForce(const SimTK::State &s, SimTK::Vector_<SimTK::SpatialVec> &,
                        SimTK::Vector_<SimTK::Vec3> &, SimTK::Vector &mobility) const override
         {
-            double c = laws_.damping ? laws_.damping(s.getTime()) : 0.0;
+            double c = point_ ? point_->at(s).c : laws_.damping ? laws_.damping(s.getTime()) : 0.0;
             for (size_t j = 0; j < joints_.size(); j++)
                 joints_.apply(s, j,
                               hn_force_joint_damper_torque(laws_.model, (int)j, c,
@@ -217,6 +322,7 @@ class NeckParts
       private:
         NeckLaws laws_;
         Joints joints_;
+        std::shared_ptr<ControlPoint> point_;
     };
 
     /* The active torque at every joint (no potential energy: the
@@ -224,26 +330,57 @@ class NeckParts
     class Actives : public SimTK::Force::Custom::Implementation
     {
       public:
-        Actives(const NeckLaws &laws, const Pins &pins, const std::shared_ptr<const Slots> &slots)
-            : laws_(laws), joints_(pins, slots)
-        {
-        }
+        explicit Actives(const std::shared_ptr<ControlPoint> &point) : point_(point) {}
         void calcForce(const SimTK::State &s, SimTK::Vector_<SimTK::SpatialVec> &,
                        SimTK::Vector_<SimTK::Vec3> &, SimTK::Vector &mobility) const override
         {
-            for (size_t j = 0; j < joints_.size(); j++)
-                joints_.apply(s, j, laws_.active((int)j), mobility);
+            const ControlPoint::Out &o = point_->at(s);
+            for (size_t j = 0; j < point_->joints.size(); j++)
+                point_->joints.apply(s, j, o.torque[j], mobility);
         }
         SimTK::Real calcPotentialEnergy(const SimTK::State &) const override { return 0.0; }
 
       private:
-        NeckLaws laws_;
-        Joints joints_;
+        std::shared_ptr<ControlPoint> point_;
+    };
+
+    /* The controller's states as a subsystem of the system: allocated with
+     * the topology, their rates computed with the accelerations (from the
+     * state alone: time, joints and the states themselves). */
+    class ControlStates : public SimTK::Subsystem::Guts
+    {
+      public:
+        explicit ControlStates(const std::shared_ptr<ControlPoint> &point)
+            : SimTK::Subsystem::Guts("headneck control", "1"), point_(point)
+        {
+        }
+        SimTK::Subsystem::Guts *cloneImpl() const override { return new ControlStates(*this); }
+        int realizeSubsystemTopologyImpl(SimTK::State &s) const override
+        {
+            const std::vector<double> &z0 = point_->laws.control.initial;
+            SimTK::Vector z((int)z0.size());
+            for (int k = 0; k < (int)z0.size(); k++)
+                z[k] = z0[k];
+            s.allocateZ(getMySubsystemIndex(), z);
+            return 0;
+        }
+        int realizeSubsystemAccelerationImpl(const SimTK::State &s) const override
+        {
+            const ControlPoint::Out &o = point_->at(s);
+            SimTK::Vector &zdot = s.updZDot(getMySubsystemIndex());
+            for (int k = 0; k < (int)o.zdot.size(); k++)
+                zdot[k] = o.zdot[k];
+            return 0;
+        }
+
+      private:
+        std::shared_ptr<ControlPoint> point_;
     };
 
     NeckLaws laws_;
     Pins pins_;
     std::shared_ptr<Slots> slots_;
+    std::shared_ptr<ControlPoint> point_; /* the controller's, if any */
 };
 
 } // namespace headneck
