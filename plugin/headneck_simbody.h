@@ -29,6 +29,26 @@
  * it the damping is c(0). Restart the host's integrator at the knots of c(t)
  * (SimbodyNeck::dampingKnots) for full accuracy.
  *
+ * The active neck (docs/model.md §17). Options::control (default: the
+ * model file's control.mode, none for a file without a control block)
+ * puts the controller's five states into the host's system as continuous
+ * states of a subsystem of their own, so the host's integrator integrates
+ * them with the joints; the torques, the states' rates and the reflex's
+ * damping come from headneck.h's hn_controller_eval at the system's state
+ * (the function `simulate` and the plugin integrate). The host then
+ *  - calls holdPosture(s) on its initial state, at rest (every u zero),
+ *    after setJoints: the controller holds that posture, its tone the
+ *    torques that hold every joint there under the host's gravity with T1
+ *    where the state has it (Simbody's residual forces at zero
+ *    acceleration);
+ *  - tells the neck T1's acceleration as time goes on (noteT1Acceleration
+ *    at a state realized to Acceleration, e.g. after every output step, or
+ *    t1Acceleration with its own numbers): the reflex starts the model's
+ *    delay after the first time it reaches the model's threshold (linear
+ *    between the samples given), as the plugin finds it.
+ * With posture+reflex the dampers' base coefficient is c(0) (the reflex's
+ * activation drives c instead of the case's pattern, as in `simulate`).
+ *
  * Example:
  *     hn_model *m; hn_model_load("models/female35.yaml", &m);
  *     headneck::SimbodyNeck neck(matter, forces, torso, Transform(Vec3(0, 0.45, 0)), m, opts);
@@ -44,6 +64,8 @@
 
 #include "Simbody.h"
 
+#include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,6 +82,8 @@ class SimbodyNeck
         double damping_factor = 1.0;
         bool passive = false;     /* c = c(0) throughout */
         double impact_time_s = 0; /* the host's time of the impact's onset */
+        /* the active neck: HN_CONTROL_DEFAULT the model file's mode */
+        hn_control_mode control = HN_CONTROL_DEFAULT;
     };
 
     /* Add the neck to matter/forces under host body t1 at frame X_T1A
@@ -67,10 +91,65 @@ class SimbodyNeck
     SimbodyNeck(SimTK::SimbodyMatterSubsystem &matter, SimTK::GeneralForceSubsystem &forces,
                 const SimTK::MobilizedBody &t1, const SimTK::Transform &X_T1A,
                 const hn_model *model, const Options &opts)
-        : model_(model), opts_(opts), t1_(t1), X_T1A_(X_T1A), scale_(case_scale(model, opts)),
-          parts_(forces, t1, X_T1A, laws(model, opts, scale_))
+        : model_(model), opts_(opts), matter_(&matter), t1_(t1), X_T1A_(X_T1A),
+          scale_(case_scale(model, opts)), ctl_(controller(model, opts)),
+          parts_(forces, t1, X_T1A, laws(model, opts, scale_, ctl_))
     {
-        (void)matter;
+    }
+
+    /* The active neck's mode (none without a controller). */
+    hn_control_mode control() const
+    {
+        return ctl_ ? hn_controller_mode(ctl_.get()) : HN_CONTROL_NONE;
+    }
+    /* Hold the posture of s (after setJoints; s at rest): see the top. */
+    void holdPosture(SimTK::State &s) const
+    {
+        if (!ctl_)
+            return;
+        const int n = jointCount();
+        std::vector<double> q(n), tone(n, 0.0), z(HN_CONTROLLER_STATES, 0.0);
+        getJoints(s, q.data(), nullptr);
+        check(hn_controller_hold(ctl_.get(), q.data(), tone.data(), n)); /* no tone yet */
+        parts_.setControlStates(s, z.data());
+        parts_.forgetControl();
+        /* the matter subsystem's system is a MultibodySystem (its constructor's) */
+        const SimTK::MultibodySystem &sys =
+            static_cast<const SimTK::MultibodySystem &>(matter_->getSystem());
+        sys.realize(s, SimTK::Stage::Dynamics);
+        SimTK::Vector udot(s.getNU(), 0.0), residual;
+        matter_->calcResidualForceIgnoringConstraints(
+            s, sys.getMobilityForces(s, SimTK::Stage::Dynamics),
+            sys.getRigidBodyForces(s, SimTK::Stage::Dynamics), udot, residual);
+        /* the pin's q is minus the joint's angle: a torque τ (M sign) acts as -τ */
+        for (int j = 0; j < n; j++)
+            tone[j] = -residual[pins()[j].getFirstUIndex(s)];
+        check(hn_controller_hold(ctl_.get(), q.data(), tone.data(), n));
+        parts_.forgetControl();
+        s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+    }
+    /* T1's acceleration at A's origin (gravity excluded) at s (realized to
+     * Acceleration), for the reflex's onset; or the host's own numbers. */
+    void noteT1Acceleration(const SimTK::State &s) const
+    {
+        SimTK::Vec3 a = t1_.findStationAccelerationInGround(s, X_T1A_.p());
+        t1Acceleration(s.getTime(), std::hypot(a[0], a[1]));
+    }
+    void t1Acceleration(double t, double acc_mps2) const
+    {
+        if (!ctl_)
+            return;
+        check(hn_controller_t1_acceleration(ctl_.get(), t, acc_mps2));
+        parts_.forgetControl();
+    }
+    /* When the reflex's excitation starts (host's time; INFINITY: not yet). */
+    double reflexStart() const { return ctl_ ? hn_controller_reflex_start(ctl_.get()) : INFINITY; }
+    /* The controller's states at s: Padé states, a_e, a_f, a_r (control.h). */
+    std::vector<double> controlStates(const SimTK::State &s) const
+    {
+        std::vector<double> z(parts_.controlStates());
+        parts_.getControlStates(s, z.data());
+        return z;
     }
 
     int jointCount() const { return parts_.count(); }
@@ -152,23 +231,56 @@ class SimbodyNeck
         return hn_force_damping(model, opts.case_number, opts.passive ? 1 : 0, opts.damping_factor,
                                 t - opts.impact_time_s);
     }
+    static void check(hn_status st)
+    {
+        if (st != HN_OK)
+            throw std::runtime_error(std::string("headneck::SimbodyNeck: ") + hn_last_error());
+    }
+    typedef std::shared_ptr<hn_controller> Controller;
+    /* The options' controller, or none. */
+    static Controller controller(const hn_model *model, const Options &opts)
+    {
+        hn_control_mode mode = opts.control;
+        if (mode == HN_CONTROL_DEFAULT)
+            mode = hn_model_control_mode(model);
+        if (mode == HN_CONTROL_NONE)
+            return Controller();
+        hn_controller *c = nullptr;
+        check(hn_controller_create(model, mode, &c));
+        return Controller(c, hn_controller_free);
+    }
     /* What the force elements compute with: the options' damping factor on
-     * c(t) and on the end stops' damping alike. */
-    static NeckLaws laws(const hn_model *model, const Options &opts, double scale)
+     * c(t) and on the end stops' damping alike; the controller's states,
+     * torques and reflex damping (on c(0): the reflex drives c instead). */
+    static NeckLaws laws(const hn_model *model, const Options &opts, double scale,
+                         const Controller &ctl)
     {
         NeckLaws l;
         l.model = model;
         l.stiffness_scale = scale;
         l.stop_factor = opts.damping_factor;
-        l.damping = [model, opts](double t) { return damping_at(model, opts, t); };
+        Options o = opts;
+        if (ctl && hn_controller_mode(ctl.get()) == HN_CONTROL_POSTURE_REFLEX)
+            o.passive = true;
+        l.damping = [model, o](double t) { return damping_at(model, o, t); };
+        if (ctl) {
+            l.control.states = HN_CONTROLLER_STATES;
+            l.control.initial.assign(HN_CONTROLLER_STATES, 0.0);
+            l.control.eval = [ctl](double t, const double *y, double c_base, double *torque,
+                                   double *zdot, double *c) {
+                check(hn_controller_eval(ctl.get(), t, y, c_base, torque, zdot, c));
+            };
+        }
         return l;
     }
 
     const hn_model *model_;
     Options opts_;
+    const SimTK::SimbodyMatterSubsystem *matter_;
     SimTK::MobilizedBody t1_;
     SimTK::Transform X_T1A_;
     double scale_ = 0.0;
+    Controller ctl_;
     NeckParts parts_;
 };
 

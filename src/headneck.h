@@ -432,6 +432,41 @@ HN_API double hn_force_damping(const hn_model *model, int case_number, int passi
 HN_API int hn_force_damping_knots(const hn_model *model, int case_number, double t0_s, double t1_s,
                                   double *knot_s, int max);
 
+/* ---- the active neck in a host's own integrator -------------------------
+ * The controller of docs/model.md §17 as a function of the time and the
+ * state, for a host that integrates its states with the joints' (the
+ * Simbody attachment, plugin/headneck_simbody.h): the same function that
+ * `simulate` and the plugin integrate. y = [θ (n joints, rad, flexion +,
+ * C7/T1 first), θ̇ (n), z (HN_CONTROLLER_STATES)]; z starts at 0. */
+#define HN_CONTROLLER_STATES 5
+typedef struct hn_controller hn_controller;
+/* A controller of the model's control block in mode (HN_CONTROL_DEFAULT:
+ * the model file's control.mode); refused for a file without a control
+ * block or for mode none. No posture held yet, no reflex. */
+HN_API hn_status hn_controller_create(const hn_model *model, hn_control_mode mode,
+                                      hn_controller **out);
+HN_API void hn_controller_free(hn_controller *c);
+/* The model file's control mode (control.mode; none without a control block). */
+HN_API hn_control_mode hn_model_control_mode(const hn_model *model);
+HN_API hn_control_mode hn_controller_mode(const hn_controller *c);
+/* The posture to hold: the n joint angles (rad; the head angle rel. T1 is
+ * their sum) and the tone per joint (N·m on the upper body, flexion +)
+ * that holds them there at rest (the statics less the springs). */
+HN_API hn_status hn_controller_hold(hn_controller *c, const double *angle_rad,
+                                    const double *tone_Nm, int n);
+/* T1's acceleration magnitude (m/s², gravity excluded) at t_s, given in
+ * time order: the reflex starts the model's delay after the first time it
+ * reaches the model's threshold (linear between the samples given). */
+HN_API hn_status hn_controller_t1_acceleration(hn_controller *c, double t_s, double acc_mps2);
+/* When the reflex's excitation starts (s; INFINITY until the onset is seen). */
+HN_API double hn_controller_reflex_start(const hn_controller *c);
+/* At t_s and y: the active torque per joint (torque_Nm[n], N·m on the
+ * upper body, flexion +), z's rates (zdot[HN_CONTROLLER_STATES]) and the
+ * dampers' coefficient with the reflex from c_base (N·m·s/rad). */
+HN_API hn_status hn_controller_eval(const hn_controller *c, double t_s, const double *y,
+                                    double c_base, double *torque_Nm, double *zdot,
+                                    double *c_Nms_per_rad);
+
 #ifdef __cplusplus
 }
 #endif

@@ -205,6 +205,18 @@ static void test_null_arguments_are_refused(void **state)
     assert_true(isnan(hn_force_spring_torque(NULL, 1.0, 0.1)));
     assert_true(isnan(hn_force_spring_energy(NULL, 1.0, 0.1)));
     assert_true(isnan(hn_force_damper_torque(NULL, 1.0, 1.0, 0.1, 1.0)));
+    /* the controller for a host's own integrator */
+    hn_controller *ctl = NULL;
+    double y5[5] = {0}, z5[5], cc;
+    REFUSED(hn_controller_create(NULL, HN_CONTROL_DEFAULT, &ctl));
+    assert_null(ctl);
+    hn_controller_free(NULL);
+    assert_int_equal(hn_controller_mode(NULL), HN_CONTROL_NONE);
+    assert_int_equal(hn_model_control_mode(NULL), HN_CONTROL_NONE);
+    REFUSED(hn_controller_hold(NULL, y5, y5, 1));
+    REFUSED(hn_controller_t1_acceleration(NULL, 0.0, 0.0));
+    assert_true(isnan(hn_controller_reflex_start(NULL)));
+    REFUSED(hn_controller_eval(NULL, 0.0, y5, 0.3, y5, z5, &cc));
     /* load case and input accessors */
     assert_null(hn_loadcase_name(NULL));
     assert_null(hn_loadcase_path(NULL));

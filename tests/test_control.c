@@ -407,6 +407,64 @@ static void test_rkm_with_control(void **state)
     hn_loadcase_free(lb);
 }
 
+/* headneck.h's controller (for a host's own integrator) is control.c's:
+ * the same torques, rates and damping at a state; the onset rule linear
+ * between the samples given; refused without a control block. */
+static void test_public_controller(void **state)
+{
+    (void)state;
+    hn_controller *pc = NULL;
+    assert_int_equal(hn_controller_create(paper, HN_CONTROL_DEFAULT, &pc), HN_ERR_ARG);
+    assert_int_equal(hn_controller_create(paper, HN_CONTROL_POSTURE, &pc), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "control block"));
+    assert_int_equal(hn_model_control_mode(active), HN_CONTROL_POSTURE_REFLEX);
+    assert_int_equal(hn_controller_create(active, HN_CONTROL_DEFAULT, &pc), HN_OK);
+    assert_int_equal(hn_controller_mode(pc), HN_CONTROL_POSTURE_REFLEX);
+    const int n = hn_model_joint_count(active);
+    hn_control c;
+    assert_int_equal(hn_control_init(&c, active, HN_CONTROL_POSTURE_REFLEX, n), HN_OK);
+    double q[HN_MAX_BODIES], tone[HN_MAX_BODIES], y[HN_MAX_STATE];
+    for (int j = 0; j < n; j++) {
+        q[j] = 0.01 * (j + 1);
+        tone[j] = 0.3 * j - 1.0;
+        c.tone_Nm[j] = tone[j];
+        c.phi0_rad += q[j];
+    }
+    assert_int_equal(hn_controller_hold(pc, q, tone, n), HN_OK);
+    assert_int_equal(hn_controller_hold(pc, q, tone, n - 1), HN_ERR_ARG);
+    /* T1's acceleration 0 at 0 s, 4 m/s² at 10 ms: the threshold (2) at 5 ms */
+    assert_true(isinf(hn_controller_reflex_start(pc)));
+    assert_int_equal(hn_controller_t1_acceleration(pc, 0.0, 0.0), HN_OK);
+    assert_int_equal(hn_controller_t1_acceleration(pc, 0.010, 4.0), HN_OK);
+    assert_int_equal(hn_controller_t1_acceleration(pc, 0.005, 4.0), HN_ERR_ARG); /* back in time */
+    double on = hn_control_onset(&c.p, 0.0, 0.0, 0.010, 4.0);
+    c.reflex_start_s = on + c.p.reflex_delay_s;
+    assert_true(hn_controller_reflex_start(pc) == c.reflex_start_s);
+    print_message(
+        "  public controller: reflex from %.3f ms (threshold %.1f m/s^2, delay %.0f ms)\n",
+        hn_controller_reflex_start(pc) * 1e3, c.p.onset_threshold_mps2, c.p.reflex_delay_s * 1e3);
+    for (int i = 0; i < 2 * n + HN_CONTROL_STATES; i++)
+        y[i] = i < n ? 0.02 * i : i < 2 * n ? 0.5 - 0.1 * (i - n) : 0.1 * (i - 2 * n + 1);
+    y[2 * n + HN_CTL_ACT_REFLEX] = 0.1; /* below the reflex's excitation */
+    for (int k = 0; k < 2; k++) {
+        double t = k ? 0.2 : 0.01; /* before and after the reflex's start */
+        double torque[HN_MAX_BODIES], zdot[HN_CONTROLLER_STATES], cd;
+        assert_int_equal(hn_controller_eval(pc, t, y, 0.47, torque, zdot, &cd), HN_OK);
+        hn_control_out o;
+        hn_control_eval(&c, t, y, &o);
+        for (int j = 0; j < n; j++)
+            assert_true(torque[j] == o.torque_Nm[j]);
+        for (int i = 0; i < HN_CONTROL_STATES; i++)
+            assert_true(zdot[i] == o.xdot[i]);
+        assert_true(cd == hn_control_damping(&c, y, 0.47));
+        if (k)
+            assert_true(zdot[HN_CTL_ACT_REFLEX] > 0.0); /* the reflex excites */
+        else
+            assert_true(zdot[HN_CTL_ACT_REFLEX] < 0.0); /* not yet: a_r decays */
+    }
+    hn_controller_free(pc);
+}
+
 /* A neck of the active model on the default load case's T1 (prescribed),
  * posture+reflex, 1 ms steps from start for `steps` steps. */
 static void drive(hn_neck *neck, const hn_loadcase *lc, const hn_input *in, int k0, int steps,
@@ -563,6 +621,7 @@ int main(void)
         cmocka_unit_test(test_reflex_activation_analytic),
         cmocka_unit_test(test_chain_simbody_with_control),
         cmocka_unit_test(test_rkm_with_control),
+        cmocka_unit_test(test_public_controller),
         cmocka_unit_test(test_saved_state_with_control),
         cmocka_unit_test(test_abi),
         cmocka_unit_test(test_files_and_precedence),

@@ -8,6 +8,9 @@
  *    two integrators agree;
  *  - at t = 0 (before any integration) its load on T1 is the ABI's to the
  *    printed digits;
+ *  - the active neck (the host's default model): its controller's states
+ *    in the host's system follow `simulate` and the C ABI on case 3, and
+ *    with posture control the head holds on a T1 at rest for 5 s;
  *  - two-way, the co-simulation through the C ABI converges to the
  *    monolithic run at first order in the communication step (the load held
  *    over the host's step).
@@ -20,6 +23,7 @@
 #include <string.h>
 
 #define MODEL HN_SOURCE_DIR "/models/female35.yaml"
+#define ACTIVE HN_SOURCE_DIR "/models/female35_active.yaml"
 
 static char *const dir = hn_test_dir; /* testutil.h */
 
@@ -95,6 +99,93 @@ static void test_attached_neck_with_prescribed_t1_follows_simulate(void **state)
         assert_true(dl < 0.05);
         assert_true(fabs(a[0] - b[0]) <= 1e-8 * fmax(1.0, fabs(b[0]))); /* the same numbers */
     }
+}
+
+/* The active neck through the attachment (its states in the Simbody
+ * system, docs/model.md §17): the host's default model
+ * (female35_active.yaml, posture+reflex) with T1 prescribed on case 3
+ * against `simulate` and the C ABI. The bound is the passive attachment's
+ * above: the attachment and simulate take T1's motion by different paths
+ * (the plugin's prescription of the input against the simulation's), which
+ * leaves 7e-4 deg with or without the controller, while RKM against CVODE
+ * on one system with the controller differs by 2e-7 deg (test_control); a
+ * reflex started at another time, a tone of another posture or a
+ * controller left out moves the head by degrees. */
+static void test_attached_active_neck_follows_simulate(void **state)
+{
+    (void)state;
+    static char out[16384];
+    char pres[320], sim[320], co[320];
+    snprintf(pres, sizeof pres, "%s/prescribed_active.csv", dir);
+    snprintf(sim, sizeof sim, "%s/sim_active.csv", dir);
+    snprintf(co, sizeof co, "%s/cosim_active.csv", dir);
+    int rc = hn_test_run(out, sizeof out, "cd %s && %s --prescribed --out %s", HN_SOURCE_DIR,
+                         HN_SIMBODY_HOST, pres);
+    print_message("%s", out);
+    assert_int_equal(rc, 0);
+    assert_int_equal(hn_test_run(out, sizeof out, "%s simulate %s --case 3 --quiet --out %s",
+                                 HN_CLI, ACTIVE, sim),
+                     0);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s cosim %s --case 3 --step-ms 0.1 --quiet --out %s", HN_CLI,
+                                 ACTIVE, co),
+                     0);
+    static double a[300], b[300];
+    assert_int_equal(column(pres, "head_rel_t1_deg", a, 300), 251);
+    assert_int_equal(column(sim, "head_rel_t1_deg", b, 300), 251);
+    double d = max_diff(a, b, 251), peak = 0;
+    for (int i = 0; i < 251; i++)
+        peak = fmax(peak, fabs(b[i]));
+    print_message("  active, attached vs simulate: head rel. T1 %.2e deg (peak %.2f deg)\n", d,
+                  peak);
+    assert_true(d < 0.005);
+    assert_true(peak > 40 && peak < 55); /* posture+reflex: 47.7 deg; none 51.7 at 250 ms */
+    const char *loads[] = {"t1_load_fx_N", "t1_load_fz_N", "t1_load_my_Nm"};
+    for (int k = 0; k < 3; k++) {
+        column(pres, loads[k], a, 300);
+        column(co, loads[k], b, 300);
+        double dl = max_diff(a, b, 251);
+        print_message("  active, attached vs the C ABI: %s %.2e\n", loads[k], dl);
+        assert_true(dl < 0.05);
+    }
+}
+
+/* --control posture through the attachment, T1 upright and at rest for
+ * 5 s, gravity on: the head angle rel. T1 changes by less than 1° and the
+ * load on T1 is the weight of head and neck; control none falls. */
+static void test_attached_active_neck_holds_at_rest(void **state)
+{
+    (void)state;
+    static char out[16384];
+    char pres[320];
+    snprintf(pres, sizeof pres, "%s/rest_active.csv", dir);
+    const char *lc = HN_SOURCE_DIR "/models/loadcases/at_rest.yaml";
+    int rc = hn_test_run(out, sizeof out,
+                         "%s --prescribed --model %s --loadcase %s --control posture "
+                         "--duration-ms 5000 --accuracy 1e-6 --out %s",
+                         HN_SIMBODY_HOST, ACTIVE, lc, pres);
+    print_message("%s", out);
+    assert_int_equal(rc, 0);
+    static double v[5100];
+    assert_int_equal(column(pres, "head_rel_t1_deg", v, 5100), 5001);
+    double drift = 0;
+    for (int i = 0; i < 5001; i++)
+        drift = fmax(drift, fabs(v[i]));
+    column(pres, "t1_load_fz_N", v, 5100);
+    double weight = -(3.47 + 0.663) * 9.81;
+    print_message("  attached, posture, at rest 5 s: head angle change %.2e deg; T1 load fz "
+                  "%.5f N at 5 s (weight %.5f N)\n",
+                  drift, v[5000], weight);
+    assert_true(drift < 1.0);
+    assert_true(fabs(v[5000] - weight) < 0.01 * fabs(weight));
+    rc = hn_test_run(out, sizeof out,
+                     "%s --prescribed --model %s --loadcase %s --control none --duration-ms 250 "
+                     "--out %s",
+                     HN_SIMBODY_HOST, ACTIVE, lc, pres);
+    assert_int_equal(rc, 0);
+    assert_int_equal(column(pres, "head_rel_t1_deg", v, 5100), 251);
+    print_message("  attached, none, at rest: the head falls %.1f deg in 250 ms\n", fabs(v[250]));
+    assert_true(fabs(v[250]) > 30);
 }
 
 static void test_cosim_converges_to_monolithic_at_first_order(void **state)
@@ -181,6 +272,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_attached_neck_with_prescribed_t1_follows_simulate),
+        cmocka_unit_test(test_attached_active_neck_follows_simulate),
+        cmocka_unit_test(test_attached_active_neck_holds_at_rest),
         cmocka_unit_test(test_cosim_converges_to_monolithic_at_first_order),
         cmocka_unit_test(test_out_dir_is_one_output_set),
         cmocka_unit_test(test_usage),

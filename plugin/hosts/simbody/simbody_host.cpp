@@ -159,10 +159,11 @@ struct Row {
 };
 
 struct Options {
-    const char *model = "models/female35.yaml", *out_dir = nullptr, *out = nullptr;
+    const char *model = "models/female35_active.yaml", *out_dir = nullptr, *out = nullptr;
     const char *loadcase = nullptr;
     int case_number = HN_DEFAULT_CASE;
     bool prescribed = false, quiet = false;
+    hn_control_mode control = HN_CONTROL_DEFAULT; /* --control; the model file's */
     double duration_ms = 250, accuracy = 1e-7;
     std::vector<double> steps_ms{0.05, 0.1, 0.2, 0.5, 1.0, 2.0};
 };
@@ -180,7 +181,10 @@ void usage(FILE *fp)
         "  DIR/simbody_cosim_<H>ms.csv and DIR/simbody_steps.csv (the differences).\n"
         "  --prescribed: T1 follows the load case (as `headneck simulate`), the neck\n"
         "  attached; writes FILE.csv.\n"
-        "  --model FILE         the model (default models/female35.yaml)\n"
+        "  --model FILE         the model (default models/female35_active.yaml: the per-level\n"
+        "                       neck with its postural control and reflex; its control\n"
+        "                       block's mode runs in both couplings, docs/model.md §17)\n"
+        "  --control MODE       none, posture or posture+reflex (default: the model file's)\n"
         "  --case N             (default %d)\n"
         "  --loadcase FILE      for --prescribed (default: the model's)\n"
         "  --steps-ms LIST      communication steps (default 0.05,0.1,0.2,0.5,1,2)\n"
@@ -221,12 +225,18 @@ int parse(int argc, char **argv, Options &o)
             o.out = argv[++i];
         else if (a == "--loadcase" && v)
             o.loadcase = argv[++i];
+        else if (a == "--control" && v) {
+            if (hn_control_mode_parse(argv[++i], &o.control) != HN_OK) {
+                std::fprintf(stderr, "headneck_simbody_host: --control: %s\n", hn_last_error());
+                return 2;
+            }
+        }
         else if (a == "--case") {
             if (!num(1, 99, x))
                 return 2;
             o.case_number = (int)x;
         } else if (a == "--duration-ms") {
-            if (!num(1, 2000, o.duration_ms))
+            if (!num(1, 6000, o.duration_ms))
                 return 2;
         } else if (a == "--accuracy") {
             if (!num(1e-12, 1e-2, o.accuracy))
@@ -315,6 +325,7 @@ void build(Host &h, const hn_model *model, const Options &o, bool monolithic, do
     if (monolithic) {
         headneck::SimbodyNeck::Options no;
         no.case_number = o.case_number;
+        no.control = o.control;
         h.neck = new headneck::SimbodyNeck(h.matter, h.forces, h.torso, h.X_torso_T1, model, no);
     } else {
         h.held = new HeldLoad(h.torso, h.t1_station);
@@ -397,6 +408,7 @@ bool run_monolithic(const hn_model *model, const Options &o, const double q0[], 
     State s = h.system.getDefaultState();
     h.torso.setOneQ(s, 0, h.sc.recline_rad);
     h.neck->setJoints(s, q0, nullptr);
+    h.neck->holdPosture(s); /* the active neck holds it (a no-op without control) */
     double t0 = hn_now_s();
     RungeKuttaMersonIntegrator integ(h.system);
     integ.setAccuracy(o.accuracy);
@@ -405,6 +417,7 @@ bool run_monolithic(const hn_model *model, const Options &o, const double q0[], 
     const int nb = h.neck->jointCount();
     auto observe = [&](const State &st, hnp_t1 &t1, double &rel, double load[3]) {
         h.system.realize(st, Stage::Acceleration);
+        h.neck->noteT1Acceleration(st); /* the reflex's onset, as the plugin finds it */
         t1_state(h, st, t1);
         double q[HN_MAX_BODIES];
         h.neck->getJoints(st, q, nullptr);
@@ -427,6 +440,9 @@ bool run_monolithic(const hn_model *model, const Options &o, const double q0[], 
         if (std::fabs(t * 1e3 - std::round(t * 1e3)) < 1e-9) {
             observe(integ.getState(), t1, rel, load);
             rows.push_back(row_of(h, integ.getState(), t1, t1_0, rel, rel0, load));
+        } else {
+            h.system.realize(integ.getState(), Stage::Acceleration);
+            h.neck->noteT1Acceleration(integ.getState());
         }
     }
     wall = hn_now_s() - t0;
@@ -444,6 +460,12 @@ bool run_cosim(const hn_model *model, const Options &o, double H, double g,
     hnp_neck *neck = nullptr;
     if (hnp_neck_create_shared(model, o.case_number, &neck) != HNP_OK) {
         std::fprintf(stderr, "headneck_simbody_host: %s\n", hnp_last_error());
+        return false;
+    }
+    if (o.control != HN_CONTROL_DEFAULT &&
+        hnp_neck_set_control(neck, hn_control_mode_name(o.control)) != HNP_OK) {
+        std::fprintf(stderr, "headneck_simbody_host: %s\n", hnp_neck_error(neck));
+        hnp_neck_free(neck);
         return false;
     }
     State s = h.system.getDefaultState();
@@ -508,7 +530,32 @@ bool run_cosim(const hn_model *model, const Options &o, double H, double g,
     return ok;
 }
 
+/* The files' line naming the active neck's mode (none: no line, the files
+ * as before the controller). */
+std::string control_line(const hn_model *model, hn_control_mode m)
+{
+    if (m == HN_CONTROL_DEFAULT)
+        m = hn_model_control_mode(model);
+    return m == HN_CONTROL_NONE
+               ? std::string()
+               : std::string("# control: ") + hn_control_mode_name(m) +
+                     " (docs/model.md §17; the attachment and the C ABI alike)\n";
+}
+
 /* ---- T1 prescribed (the attachment's check) -------------------------------- */
+
+/* The reflex's onset from the input's T1 acceleration (its accelerometer
+ * origin's samples up to t_end), as simulate finds it. */
+void input_onset(const headneck::SimbodyNeck &neck, const hn_input *in, double t_end)
+{
+    for (size_t i = 0; i < hn_input_sample_count(in); i++) {
+        hn_input_sample v;
+        hn_input_sample_get(in, i, &v);
+        if (v.t_s > t_end)
+            break;
+        neck.t1Acceleration(v.t_s, std::hypot(v.t1_ax_mps2, v.t1_az_mps2));
+    }
+}
 
 int run_prescribed(const hn_model *model, const Options &o)
 {
@@ -546,10 +593,13 @@ int run_prescribed(const hn_model *model, const Options &o)
     Force::UniformGravity(forces, matter, Vec3(0, -hn_neck_model_gravity(model), 0));
     headneck::SimbodyNeck::Options no;
     no.case_number = o.case_number;
+    no.control = o.control;
     headneck::SimbodyNeck neck(matter, forces, t1, Transform(), model, no);
     system.realizeTopology();
     State s = system.getDefaultState();
     neck.setJoints(s, q0, nullptr);
+    neck.holdPosture(s); /* the active neck holds it (a no-op without control) */
+    input_onset(neck, in, o.duration_ms * 1e-3);
     RungeKuttaMersonIntegrator integ(system);
     integ.setAccuracy(o.accuracy);
     TimeStepper ts(system, integ);
@@ -596,7 +646,7 @@ int run_prescribed(const hn_model *model, const Options &o)
         std::string("# headneck_simbody_host --prescribed: the neck attached to a Simbody system "
                     "(plugin/headneck_simbody.h), T1 prescribed by ") +
         hn_loadcase_path(lc) + " (" + (hn_loadcase_is_synthetic(lc) ? "SYNTHETIC" : "measured") +
-        ")\n# model: " + hn_model_path(model) + tail;
+        ")\n# model: " + hn_model_path(model) + tail + control_line(model, o.control);
     bool ok = write_rows(o.out, rows, header);
     if (ok && !o.quiet)
         std::printf("prescribed T1: %.0f ms in %.2f s wall (%d RungeKuttaMerson steps); head rel. "
@@ -717,7 +767,8 @@ int run_hosts(const hn_model *model, const Options &o)
     const std::string header =
         std::string("# headneck_simbody_host: made-up seated upper body (ESTIMATED) on a sled, "
                     "SYNTHETIC pulse 37 m/s^2 sin^2, 150 ms\n# model: ") +
-        hn_model_path(model) + ", case " + std::to_string(o.case_number) + "\n";
+        hn_model_path(model) + ", case " + std::to_string(o.case_number) + "\n" +
+        control_line(model, o.control);
     std::string path = member(set, "simbody_monolithic.csv");
     if (path.empty() ||
         !write_rows(path.c_str(), mono, header + "# monolithic: the neck attached, RungeKuttaMerson\n")) {
