@@ -279,7 +279,7 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   target_link_libraries(headneck_mujoco_host PRIVATE hn_mujoco_host headneck_plugin headneck_internal)
   target_compile_options(headneck_mujoco_host PRIVATE ${HN_WARNINGS})
   target_compile_definitions(headneck_mujoco_host PRIVATE HN_MJHOST_SLED_XML="${HN_MJHOST_SLED_XML}"
-    HN_MJHOST_MODEL="${CMAKE_SOURCE_DIR}/models/female35.yaml")
+    HN_MJHOST_MODEL="${CMAKE_SOURCE_DIR}/models/female35_active.yaml")
 
   add_executable(test_mujoco_host tests/test_mujoco_host.c)
   target_link_libraries(test_mujoco_host PRIVATE hn_mujoco_host hn_testsupport)

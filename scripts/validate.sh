@@ -150,15 +150,22 @@ $hn sensitivity models/female35.yaml --loadcase $stemper "${estimates[@]}" --met
     | tee "$out/sensitivity_morris.txt"
 
 echo "== 5/7: the embedding hosts (plugin/hosts)" >&2
-mkdir -p "$out/hosts"
+# The report's host pages compare the hosts with the paper's model: female35.yaml
+# given explicitly (the hosts' default neck is female35_active.yaml); then one run
+# of each host with its default, the active neck, its summary in hosts_active/.
+mkdir -p "$out/hosts" "$out/hosts_active"
 if [ -x build/headneck_mujoco_host ] && [ -r /usr/share/mujoco/model/humanoid/humanoid.xml ]; then
-  build/headneck_mujoco_host --case 3 --out "$out/hosts/mujoco_host.csv" | tee "$out/hosts/mujoco_host.txt"
+  build/headneck_mujoco_host --model "$PWD/models/female35.yaml" --case 3 \
+      --out "$out/hosts/mujoco_host.csv" | tee "$out/hosts/mujoco_host.txt"
   $hn cosim models/female35.yaml --case 3 --step-ms 0.1 --quiet --out "$out/hosts/mujoco_prescribed.csv"
+  build/headneck_mujoco_host --case 3 | tee "$out/hosts_active/mujoco_host.txt"
 else
   echo "   the MuJoCo host is not built (Debian libmujoco-dev, libmujoco-samples): its page is left out" >&2
 fi
-build/headneck_simbody_host --case 3 --steps-ms 0.1,0.2,0.5,1,2 --out-dir "$out/hosts" \
-    | tee "$out/hosts/simbody_host.txt"
+build/headneck_simbody_host --model models/female35.yaml --case 3 --steps-ms 0.1,0.2,0.5,1,2 \
+    --out-dir "$out/hosts" | tee "$out/hosts/simbody_host.txt"
+build/headneck_simbody_host --case 3 --steps-ms 0.1,1 --out-dir "$out/hosts_active" \
+    | tee "$out/hosts_active/simbody_host.txt"
 
 echo "== 6/7: the validation report (PDF + one PNG per page)" >&2
 $hn report models/female35.yaml --from "$out/jari_synthetic" \

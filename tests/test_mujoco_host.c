@@ -459,6 +459,14 @@ static void test_program_writes_the_csv_and_summary(void **state)
     assert_non_null(strstr(out, "peak T1 x acceleration"));
     assert_non_null(strstr(out, "peak head angle rel. T1"));
     assert_non_null(strstr(out, "the plugin's neck through its C ABI"));
+    /* the default neck is the active one (issue 23); --model chooses */
+    assert_non_null(strstr(out, "neck (female35_active case 3, C ABI)"));
+    static char out2[8192];
+    assert_int_equal(hn_test_run(out2, sizeof out2,
+                                 "%s --duration-ms 5 --dt-ms 0.5 --settle-ms 10 --model %s",
+                                 HN_MJHOST_CLI, HN_SOURCE_DIR "/models/female35.yaml"),
+                     0);
+    assert_non_null(strstr(out2, "neck (female35 case 3, C ABI)"));
     char path[128];
     snprintf(path, sizeof path, "%s/run.csv", dir);
     FILE *fp = fopen(path, "r");

@@ -27,7 +27,7 @@
 #define HN_MJHOST_SLED_XML "plugin/hosts/mujoco/sled.xml"
 #endif
 #ifndef HN_MJHOST_MODEL
-#define HN_MJHOST_MODEL "models/female35.yaml"
+#define HN_MJHOST_MODEL "models/female35_active.yaml"
 #endif
 
 #define DEG (M_PI / 180.0)
@@ -340,9 +340,21 @@ static int run(hn_mjhost *h, const options *o, neck_ctx *nc, FILE *fp, run_peaks
     return 0;
 }
 
+/* The model file's name without its folder and ".yaml" (female35). */
+static const char *model_stem(const char *path, char *buf, size_t size)
+{
+    const char *base = strrchr(path, '/');
+    snprintf(buf, size, "%s", base ? base + 1 : path);
+    size_t n = strlen(buf);
+    if (n > 5 && strcmp(buf + n - 5, ".yaml") == 0)
+        buf[n - 5] = '\0';
+    return buf;
+}
+
 static void print_summary(const options *o, const hn_mjhost *h, const neck_ctx *nc,
                           const run_peaks *pk, double wall)
 {
+    char stem[256];
     long settle_steps = lround(o->settle_ms / o->dt_ms),
          run_steps = lround(o->duration_ms / o->dt_ms);
     double dv;
@@ -362,12 +374,13 @@ static void print_summary(const options *o, const hn_mjhost *h, const neck_ctx *
         long steps = 0, solver = 0, rhs = 0;
         const neck_peaks *np = &pk->np;
         hnp_neck_counts(nc->neck, &steps, &solver, &rhs);
-        printf("neck (female35 case %d, C ABI): peak head angle rel. T1 %+.2f deg at %.1f ms "
+        printf("neck (%s case %d, C ABI): peak head angle rel. T1 %+.2f deg at %.1f ms "
                "(positive = extension); peak load on T1 %.1f N at %.1f ms (fx %.1f N, fz "
                "%.1f N, my %.2f N.m); peak upper neck Fx %.1f N, Fz %.1f N, My %.2f N.m; %ld "
                "neck steps\n",
-               o->case_number, np->rel_deg, np->rel_t * 1e3, np->load_N, np->load_t * 1e3,
-               np->load[0], np->load[1], np->load[2], np->fx, np->fz, np->my, steps);
+               model_stem(o->model, stem, sizeof stem), o->case_number, np->rel_deg,
+               np->rel_t * 1e3, np->load_N, np->load_t * 1e3, np->load[0], np->load[1], np->load[2],
+               np->fx, np->fz, np->my, steps);
     }
     printf("%ld steps of %g ms (%g ms settling) in %.2f s CPU\n", settle_steps + run_steps,
            o->dt_ms, o->settle_ms, wall);
