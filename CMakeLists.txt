@@ -400,7 +400,9 @@ target_link_libraries(headneck_fmu PRIVATE headneck_internal m)
 file(WRITE ${CMAKE_BINARY_DIR}/headneck_fmu.map "{ global: fmi2*; local: *; };\n")
 target_link_options(headneck_fmu PRIVATE "LINKER:--version-script=${CMAKE_BINARY_DIR}/headneck_fmu.map")
 target_compile_options(headneck_fmu PRIVATE ${HN_WARNINGS})
-set(HN_FMU_RESOURCES models/female35.yaml models/female35_active.yaml
+set(HN_FMU_RESOURCES models/female35.yaml models/female35_perlevel.yaml
+  models/female35_passive_perlevel.yaml models/female35_passive_calibrated.yaml
+  models/female35_active.yaml models/male50.yaml
   models/loadcases/jari_synthetic.yaml
   models/inputs/jari_synthetic_t1.csv)
 set(HN_FMU_STAGED ${HN_FMU_STAGE}/modelDescription.xml)

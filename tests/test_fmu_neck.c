@@ -95,11 +95,15 @@ static int group_teardown(void **state)
     return 0;
 }
 
+/* The model whose T1 the inputs prescribe (NULL: female35). */
+static const hn_model *drive_model;
+
 /* The inputs at t: T1 as the load case prescribes it, gravity -z. */
 static void inputs_at(double t, double u[NIN])
 {
     hn_prescribed_t1 p;
-    assert_int_equal(hn_neck_prescribed_t1(model, loadcase, input, t, &p), HN_OK);
+    assert_int_equal(
+        hn_neck_prescribed_t1(drive_model ? drive_model : model, loadcase, input, t, &p), HN_OK);
     for (int k = 0; k < 3; k++) {
         u[k] = p.t1.pose[k];
         u[3 + k] = p.t1.vel[k];
@@ -773,6 +777,111 @@ static void test_control_parameter_at_rest(void **state)
     hn_fmi2_free_instance(in);
 }
 
+/* The largest |head_rel_t1_deg| of case 3 through the FMU with the
+ * parameters model and control (h = 0.1 ms, 250 ms, T1 as female35's load
+ * case prescribes it); NAN if the neck does not start (the message in
+ * why). */
+static double fmu_peak(int model_value, int control, char *why, size_t len)
+{
+    fmi2ValueReference vr_model = (fmi2ValueReference)hn_fmi2_value_reference(&fmu, "model");
+    fmi2ValueReference vr_control = (fmi2ValueReference)hn_fmi2_value_reference(&fmu, "control");
+    char err[1000];
+    hn_fmi2_instance *in = hn_fmi2_instantiate(&fmu, "model", 0, err, sizeof err);
+    assert_non_null(in);
+    double u[NIN];
+    inputs_at(0.0, u);
+    fmi2Integer c = 3, m = model_value, ctl = control;
+    assert_int_equal(fmu.SetupExperiment(in->c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(fmu.SetInteger(in->c, &vr_case, 1, &c), fmi2OK);
+    assert_int_equal(fmu.SetInteger(in->c, &vr_model, 1, &m), fmi2OK);
+    assert_int_equal(fmu.SetInteger(in->c, &vr_control, 1, &ctl), fmi2OK);
+    assert_int_equal(fmu.EnterInitializationMode(in->c), fmi2OK);
+    assert_int_equal(fmu.SetReal(in->c, vin, NIN, u), fmi2OK);
+    double peak = NAN;
+    if (fmu.ExitInitializationMode(in->c) != fmi2OK) {
+        snprintf(why, len, "%s", in->n_messages ? in->messages[in->n_messages - 1].text : "");
+    } else {
+        static double y[2500][NOUT];
+        steps(in, 0, 2500, 1e-4, y);
+        peak = 0.0;
+        for (int k = 0; k < 2500; k++)
+            peak = fmax(peak, fabs(y[k][6]));
+        fmu.Terminate(in->c);
+    }
+    hn_fmi2_free_instance(in);
+    return peak;
+}
+
+/* The parameter model (value reference 57) chooses the bundled model,
+ * independent of control: each choice gives that model file's answer
+ * (the peak head angle of case 3 against `headneck cosim` of the same file
+ * through the C ABI, as test_fmu_agrees_with_cosim's 0.01°), the models'
+ * answers differ from one another by far more, model 0 keeps the FMU's
+ * first behaviour, and control on a model without a control block is
+ * refused with its reason. */
+static void test_model_parameter(void **state)
+{
+    (void)state;
+    static const char *const names[] = {NULL,
+                                        "female35",
+                                        "female35_perlevel",
+                                        "female35_passive_perlevel",
+                                        "female35_passive_calibrated",
+                                        "female35_active",
+                                        "male50"};
+    assert_int_equal(hn_fmi2_value_reference(&fmu, "model"), 57);
+    assert_int_equal(hn_fmi2_value_reference(&fmu, "control"), 40); /* unchanged */
+    const char *md = variable(fmu.model_description, "model");
+    assert_non_null(strstr(md, "causality=\"parameter\""));
+    assert_non_null(strstr(md, "max=\"6\""));
+    double peaks[7];
+    char why[1000], csv[512], out[16384];
+    for (int k = 1; k <= 6; k++) {
+        /* T1 as the load case prescribes it for this model (its accelerometer origin) */
+        char path[512];
+        snprintf(path, sizeof path, "%s/resources/models/%s.yaml", fmu_dir, names[k]);
+        hn_model *m = hn_test_load_model(path);
+        assert_non_null(m);
+        drive_model = m;
+        peaks[k] = fmu_peak(k, 0, why, sizeof why);
+        drive_model = NULL;
+        hn_model_free(m);
+        assert_false(isnan(peaks[k]));
+        snprintf(csv, sizeof csv, "%s/cosim_%s.csv", fmu_dir, names[k]);
+        assert_int_equal(hn_test_run(out, sizeof out,
+                                     "%s cosim %s/resources/models/%s.yaml --case 3 --control none "
+                                     "--step-ms 0.1 --quiet --out %s",
+                                     HN_CLI, fmu_dir, names[k], csv),
+                         0);
+        hn_table t;
+        assert_int_equal(hn_table_read(csv, &t), HN_OK);
+        const double *ref = hn_table_require(&t, "head_rel_t1_deg");
+        assert_non_null(ref);
+        double peak = 0.0;
+        for (size_t r = 0; r < t.nrow; r++)
+            peak = fmax(peak, fabs(ref[r]));
+        hn_table_free(&t);
+        print_message("  model %d (%s), control 0: peak head rel. T1 %.4f deg; cosim %.4f\n", k,
+                      names[k], peaks[k], peak);
+        assert_true(fabs(peaks[k] - peak) < 0.01);
+    }
+    /* each answer is its file's: ignoring the parameter would give female35's six times */
+    for (int k = 2; k <= 6; k++)
+        assert_true(fabs(peaks[k] - peaks[1]) > 0.5);
+    assert_true(fabs(peaks[2] - peaks[3]) > 1.0); /* uncalibrated against calibrated */
+    /* model 0: control chooses, as before (female35 for 0, female35_active else) */
+    assert_true(fmu_peak(0, 0, why, sizeof why) == peaks[1]);
+    double active = fmu_peak(5, 2, why, sizeof why);
+    assert_true(fmu_peak(0, 2, why, sizeof why) == active);
+    assert_true(fabs(active - peaks[5]) > 1.0); /* control applies to the chosen model */
+    print_message("  model 5 with control 2: %.4f deg (model 0, control 2: the same)\n", active);
+    /* control on a model without a control block */
+    assert_true(isnan(fmu_peak(1, 1, why, sizeof why)));
+    print_message("  model 1 with control 1: %s\n", why);
+    assert_non_null(strstr(why, "control"));
+    assert_non_null(strstr(why, "female35.yaml"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -787,6 +896,7 @@ int main(void)
         cmocka_unit_test(test_instantiate_without_model_file),
         cmocka_unit_test(test_outputs_carry_the_conventions_their_names_say),
         cmocka_unit_test(test_control_parameter_at_rest),
+        cmocka_unit_test(test_model_parameter),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }

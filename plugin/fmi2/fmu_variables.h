@@ -40,6 +40,20 @@
 #define HN_FMU_CASE_MIN 1   /* female35's cases 1..5 */
 #define HN_FMU_CASE_MAX 5
 
+/* The bundled models the parameter `model` chooses (resources/models/NAME.yaml),
+ * by its value; 0 (the start value) lets `control` choose, as the FMU
+ * first did: female35 for control 0, female35_active for 1 and 2. */
+#define HN_FMU_MODELS(X)                                                                           \
+    X(1, "female35")                                                                               \
+    X(2, "female35_perlevel")                                                                      \
+    X(3, "female35_passive_perlevel")                                                              \
+    X(4, "female35_passive_calibrated")                                                            \
+    X(5, "female35_active")                                                                        \
+    X(6, "male50")
+#define HN_FMU_MODEL_MAX 6
+#define HN_FMU_MODEL_PAPER 1  /* model 0 with control 0 */
+#define HN_FMU_MODEL_ACTIVE 5 /* model 0 with control 1 or 2 */
+
 /* clang-format off */
 #define HN_FMU_VARIABLES(X) \
     X(CASE_NUMBER, 0, "case_number", Integer, "parameter", "fixed", "exact", "", HN_FMU_STR(HN_DEFAULT_CASE), \
@@ -131,6 +145,11 @@
       "the active neck (docs/model.md 17; ABI 3): 0 none, the paper's passive neck " \
       "(female35.yaml); 1 posture, 2 posture+reflex (female35_active.yaml: the per-level passive " \
       "neck and its control block)") \
+    X(MODEL, 57, "model", Integer, "parameter", "fixed", "exact", "", "0", 0, HN_FMU_MODEL_MAX, \
+      "the bundled model (resources/models/): 1 female35 (the paper's), 2 female35_perlevel, " \
+      "3 female35_passive_perlevel, 4 female35_passive_calibrated, 5 female35_active, 6 male50; " \
+      "0: chosen by control (female35 for 0, female35_active for 1 and 2). control applies to " \
+      "the chosen model (its control block; refused for a model without one)") \
     X(HEAD_RESTRAINT, 41, "head_restraint", Boolean, "parameter", "fixed", "exact", "", "false", \
       HN_FMU_NO_LIMIT, HN_FMU_NO_LIMIT, \
       "ABI 3: true: a head restraint with the seat file block's defaults (docs/formats.md), " \

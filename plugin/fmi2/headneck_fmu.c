@@ -45,9 +45,12 @@
 #ifndef HN_FMU_GUID
 #error "HN_FMU_GUID (modelDescription.xml's guid) must be defined by the build"
 #endif
-#define MODEL_RESOURCE "models/female35.yaml" /* in resources/ */
-/* the model of the control parameter's 1 and 2 (docs/model.md §17) */
-#define ACTIVE_RESOURCE "models/female35_active.yaml"
+/* the bundled models, resources/models/NAME.yaml, by the parameter model's value */
+static const char *const MODEL_NAMES[HN_FMU_MODEL_MAX + 1] = {
+#define HN_FMU_MODEL_NAME(k, name) [k] = name,
+    HN_FMU_MODELS(HN_FMU_MODEL_NAME)
+#undef HN_FMU_MODEL_NAME
+};
 static const char *const CONTROL_NAMES[3] = {"none", "posture", "posture+reflex"};
 
 typedef enum {
@@ -67,6 +70,7 @@ typedef struct fmu_core {
     double time_s;
     int case_number, passive;
     int control; /* 0 none, 1 posture, 2 posture+reflex (the parameter control) */
+    int model;   /* the parameter model: 1.. a bundled model, 0 control's choice */
     double stiffness_scale, damping_factor;
     double in[NIN];     /* inputs as set, at time_s */
     double prev_acc[3]; /* T1's acceleration at the previous communication point */
@@ -84,8 +88,8 @@ typedef struct fmu {
     const fmi2CallbackFunctions *cb;
     char *name;
     int log_calls;
-    char model_path[1400], active_path[1400]; /* female35 and female35_active */
-    uint64_t model_hash, active_hash;         /* FNV-1a 64 of the model files' bytes */
+    char path[HN_FMU_MODEL_MAX + 1][1400]; /* the bundled models' files, by model (1..) */
+    uint64_t hash[HN_FMU_MODEL_MAX + 1];   /* FNV-1a 64 of their bytes */
     hnp_neck *neck;
     hnp_output out;
     fmu_core c;
@@ -106,7 +110,8 @@ typedef struct saved {
     unsigned char neck[]; /* neck_size bytes, when c.started */
 } saved;
 static const char SAVED_MAGIC[8] = {'H', 'N', 'F', 'M', 'U', 'S', 'T', 'A'};
-#define SAVED_VERSION 4u      /* 2: guid, model hash, checksum; 3: control; 4: the head restraint */
+#define SAVED_VERSION                                                                              \
+    5u /* 2: guid, model hash, checksum; 3: control; 4: the head restraint; 5: model */
 #define MAX_NECK_STATE 65536u /* far above the neck's (hnp_neck_state_size) */
 _Static_assert(sizeof HN_FMU_GUID <= sizeof((saved *)0)->guid, "the guid fits the saved state");
 
@@ -344,21 +349,21 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
     f->cb = functions;
     f->name = copy;
     f->log_calls = loggingOn != fmi2False;
-    snprintf(f->model_path, sizeof f->model_path, "%s/%s", dir, MODEL_RESOURCE);
-    snprintf(f->active_path, sizeof f->active_path, "%s/%s", dir, ACTIVE_RESOURCE);
-    int bad = !hash_file(f->model_path, &f->model_hash)   ? 1
-            : !hash_file(f->active_path, &f->active_hash) ? 2
-                                                          : 0;
+    int bad = 0;
+    for (int k = 1; k <= HN_FMU_MODEL_MAX && !bad; k++) {
+        snprintf(f->path[k], sizeof f->path[k], "%s/models/%s.yaml", dir, MODEL_NAMES[k]);
+        bad = hash_file(f->path[k], &f->hash[k]) ? 0 : k;
+    }
     if (bad) {
-        char path[sizeof f->model_path]; /* the message outlives f */
-        memcpy(path, bad == 1 ? f->model_path : f->active_path, sizeof path);
+        char path[sizeof f->path[0]]; /* the message outlives f */
+        memcpy(path, f->path[bad], sizeof path);
         functions->freeMemory(copy);
         functions->freeMemory(f);
         INST_FAIL("fmi2Instantiate: cannot read the model file %s (the FMU's resources)", path);
     }
 #undef INST_FAIL
     set_start_values(f);
-    log_call(f, "fmi2Instantiate: model %s, headneck %s, ABI %d", f->model_path,
+    log_call(f, "fmi2Instantiate: model %s, headneck %s, ABI %d", f->path[HN_FMU_MODEL_PAPER],
              hnp_library_version(), hnp_abi_version());
     return f;
 }
@@ -398,6 +403,14 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
 
 /* ---- the neck ------------------------------------------------------- */
 
+/* The bundled model the core runs (1..HN_FMU_MODEL_MAX): the parameter
+ * model's, or for 0 control's choice (the paper's for none, the active
+ * neck's otherwise). */
+static int model_of(const fmu_core *c)
+{
+    return c->model ? c->model : c->control ? HN_FMU_MODEL_ACTIVE : HN_FMU_MODEL_PAPER;
+}
+
 static void inputs_t1(const fmu *f, hnp_t1 *t1, double g[2])
 {
     const double *v = f->c.in;
@@ -417,8 +430,7 @@ static fmi2Status start_neck(fmu *f, const char *fn)
     f->neck = NULL;
     f->c.started = 0;
     hnp_neck *n = NULL;
-    if (hnp_neck_create(f->c.control ? f->active_path : f->model_path, f->c.case_number, &n) !=
-        HNP_OK)
+    if (hnp_neck_create(f->path[model_of(&f->c)], f->c.case_number, &n) != HNP_OK)
         return fail(f, "%s: starting the neck: %s", fn, abi_why(hnp_last_error()));
     hnp_t1 t1;
     double g[2];
@@ -642,6 +654,15 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
     return fmi2OK;
 }
 
+/* The Integer variable with value reference vr, or NULL. */
+static int *integer_of(fmu *f, fmi2ValueReference vr)
+{
+    return vr == HN_FMU_CASE_NUMBER ? &f->c.case_number
+         : vr == HN_FMU_CONTROL     ? &f->c.control
+         : vr == HN_FMU_MODEL       ? &f->c.model
+                                    : NULL;
+}
+
 fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                           fmi2Integer value[])
 {
@@ -649,9 +670,10 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     if (!f)
         return fmi2Error;
     for (size_t i = 0; i < nvr; i++) {
-        if (vr[i] != HN_FMU_CASE_NUMBER && vr[i] != HN_FMU_CONTROL)
+        int *v = integer_of(f, vr[i]);
+        if (!v)
             return fail(f, "fmi2GetInteger: no Integer variable has value reference %u", vr[i]);
-        value[i] = vr[i] == HN_FMU_CONTROL ? f->c.control : f->c.case_number;
+        value[i] = *v;
     }
     return fmi2OK;
 }
@@ -663,8 +685,15 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     if (!allowed(f, "fmi2SetInteger", IN(MODE_INSTANTIATED) | IN(MODE_INITIALIZATION)))
         return fmi2Error;
     for (size_t i = 0; i < nvr; i++) {
-        if (vr[i] != HN_FMU_CASE_NUMBER && vr[i] != HN_FMU_CONTROL)
+        if (!integer_of(f, vr[i]))
             return fail(f, "fmi2SetInteger: no Integer parameter has value reference %u", vr[i]);
+        if (vr[i] == HN_FMU_MODEL && (value[i] < 0 || value[i] > HN_FMU_MODEL_MAX))
+            return fail(f,
+                        "fmi2SetInteger: model %d: expected 0 (chosen by control) or 1..%d "
+                        "(the bundled models: 1 female35, 2 female35_perlevel, 3 "
+                        "female35_passive_perlevel, 4 female35_passive_calibrated, 5 "
+                        "female35_active, 6 male50)",
+                        value[i], HN_FMU_MODEL_MAX);
         if (vr[i] == HN_FMU_CONTROL && (value[i] < 0 || value[i] > 2))
             return fail(f,
                         "fmi2SetInteger: control %d: expected 0 (none), 1 (posture) or 2 "
@@ -676,7 +705,7 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
                         HN_FMU_CASE_MIN, HN_FMU_CASE_MAX);
     }
     for (size_t i = 0; i < nvr; i++) {
-        *(vr[i] == HN_FMU_CONTROL ? &f->c.control : &f->c.case_number) = value[i];
+        *integer_of(f, vr[i]) = value[i];
         f->c.started = 0;
     }
     return fmi2OK;
@@ -817,7 +846,8 @@ static int core_ok(const fmu_core *c, char *why, size_t len)
     if (c->mode < MODE_INSTANTIATED || c->mode > MODE_TERMINATED ||
         (c->started != 0 && c->started != 1) ||
         (c->inputs_applied != 0 && c->inputs_applied != 1) ||
-        (c->passive != 0 && c->passive != 1) || c->control < 0 || c->control > 2)
+        (c->passive != 0 && c->passive != 1) || c->control < 0 || c->control > 2 || c->model < 0 ||
+        c->model > HN_FMU_MODEL_MAX)
         return snprintf(why, len, "its mode or flags are not an FMU's"), 0;
     if (c->case_number < HN_FMU_CASE_MIN || c->case_number > HN_FMU_CASE_MAX)
         return snprintf(why, len, "its case_number %d is not one of female35's", c->case_number), 0;
@@ -873,9 +903,12 @@ static fmi2Status check_saved(fmu *f, const char *fn, const void *bytes, size_t 
                     (unsigned long long)(sizeof head + head.neck_size));
     if (head.checksum != saved_checksum(bytes, head.neck_size))
         return fail(f, "%s: the state is corrupted: its checksum does not match its bytes", fn);
-    if (f && head.model_hash != (head.c.control ? f->active_hash : f->model_hash))
+    if (head.c.model < 0 || head.c.model > HN_FMU_MODEL_MAX)
+        return fail(f, "%s: not a state this FMU can be in: its model %d is not one of 0..%d", fn,
+                    head.c.model, HN_FMU_MODEL_MAX);
+    if (f && head.model_hash != f->hash[model_of(&head.c)])
         return fail(f, "%s: the state was saved with another model file than this FMU's %s", fn,
-                    head.c.control ? f->active_path : f->model_path);
+                    f->path[model_of(&head.c)]);
     char why[400];
     if (!core_ok(&head.c, why, sizeof why))
         return fail(f, "%s: not a state this FMU can be in: %s", fn, why);
@@ -904,7 +937,7 @@ fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
     s->version = SAVED_VERSION;
     s->header_size = (uint32_t)sizeof *s;
     memcpy(s->guid, HN_FMU_GUID, sizeof HN_FMU_GUID);
-    s->model_hash = f->c.control ? f->active_hash : f->model_hash;
+    s->model_hash = f->hash[model_of(&f->c)];
     s->c = f->c;
     s->neck_size = size - sizeof(saved);
     if (f->c.started && hnp_neck_save_state(f->neck, s->neck, (size_t)s->neck_size) != HNP_OK) {
@@ -923,12 +956,12 @@ static fmi2Status neck_for(fmu *f, const fmu_core *c)
 {
     if (f->neck && f->c.case_number == c->case_number &&
         f->c.stiffness_scale == c->stiffness_scale && f->c.damping_factor == c->damping_factor &&
-        f->c.passive == c->passive && f->c.control == c->control &&
+        f->c.passive == c->passive && f->c.control == c->control && f->c.model == c->model &&
         f->c.head_restraint == c->head_restraint && f->c.backset_mm == c->backset_mm &&
         f->c.hr_height_mm == c->hr_height_mm)
         return fmi2OK;
     hnp_neck *n = NULL;
-    if (hnp_neck_create(c->control ? f->active_path : f->model_path, c->case_number, &n) != HNP_OK)
+    if (hnp_neck_create(f->path[model_of(c)], c->case_number, &n) != HNP_OK)
         return fail(f, "fmi2SetFMUstate: %s", abi_why(hnp_last_error()));
     if ((c->stiffness_scale > 0 && hnp_neck_set_stiffness_scale(n, c->stiffness_scale) != HNP_OK) ||
         hnp_neck_set_damping_factor(n, c->damping_factor) != HNP_OK ||

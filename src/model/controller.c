@@ -13,7 +13,7 @@ _Static_assert(HN_CONTROLLER_STATES == HN_CONTROL_STATES, "the public and intern
 
 struct hn_controller {
     hn_control ctl;
-    int seen;            /* a sample of T1's acceleration given */
+    int seen;              /* a sample of T1's acceleration given */
     double last_t, last_a; /* the last one */
 };
 
