@@ -174,19 +174,30 @@ class SimbodyNeck
         }
     }
 
-    /* c(t) at the host's time t, N·m·s/rad. */
-    double damping(double t) const { return damping_at(model_, opts_, t); }
-    /* The knots of c(t) in the host's time within (t0, t1). */
+    /* c(t) at the host's time t, N·m·s/rad (without the reflex's part:
+     * with posture+reflex c(0), which the reflex's activation raises). */
+    double damping(double t) const
+    {
+        Options o = opts_;
+        o.passive = o.passive || control() == HN_CONTROL_POSTURE_REFLEX;
+        return damping_at(model_, o, t);
+    }
+    /* The knots of c(t) in the host's time within (t0, t1) (none with
+     * posture+reflex, whose base c is c(0)), and the reflex's start there
+     * once known (its excitation steps). */
     std::vector<double> dampingKnots(double t0, double t1) const
     {
         double k[64];
-        int n = opts_.passive
+        int n = opts_.passive || control() == HN_CONTROL_POSTURE_REFLEX
                   ? 0
                   : hn_force_damping_knots(model_, opts_.case_number, t0 - opts_.impact_time_s,
                                            t1 - opts_.impact_time_s, k, 64);
         std::vector<double> out;
         for (int i = 0; i < n; i++)
             out.push_back(k[i] + opts_.impact_time_s);
+        double r = reflexStart();
+        if (control() == HN_CONTROL_POSTURE_REFLEX && r > t0 && r < t1)
+            out.push_back(r);
         return out;
     }
 
