@@ -279,7 +279,7 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   target_link_libraries(headneck_mujoco_host PRIVATE hn_mujoco_host headneck_plugin headneck_internal)
   target_compile_options(headneck_mujoco_host PRIVATE ${HN_WARNINGS})
   target_compile_definitions(headneck_mujoco_host PRIVATE HN_MJHOST_SLED_XML="${HN_MJHOST_SLED_XML}"
-    HN_MJHOST_MODEL="${CMAKE_SOURCE_DIR}/models/female35.yaml")
+    HN_MJHOST_MODEL="${CMAKE_SOURCE_DIR}/models/female35_active.yaml")
 
   add_executable(test_mujoco_host tests/test_mujoco_host.c)
   target_link_libraries(test_mujoco_host PRIVATE hn_mujoco_host hn_testsupport)
@@ -394,7 +394,9 @@ target_link_libraries(headneck_fmu PRIVATE headneck_internal m)
 file(WRITE ${CMAKE_BINARY_DIR}/headneck_fmu.map "{ global: fmi2*; local: *; };\n")
 target_link_options(headneck_fmu PRIVATE "LINKER:--version-script=${CMAKE_BINARY_DIR}/headneck_fmu.map")
 target_compile_options(headneck_fmu PRIVATE ${HN_WARNINGS})
-set(HN_FMU_RESOURCES models/female35.yaml models/female35_active.yaml
+set(HN_FMU_RESOURCES models/female35.yaml models/female35_perlevel.yaml
+  models/female35_passive_perlevel.yaml models/female35_passive_calibrated.yaml
+  models/female35_active.yaml models/male50.yaml
   models/loadcases/jari_synthetic.yaml
   models/inputs/jari_synthetic_t1.csv)
 set(HN_FMU_STAGED ${HN_FMU_STAGE}/modelDescription.xml)
