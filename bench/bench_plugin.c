@@ -1,11 +1,17 @@
 /*
- * bench_plugin.c - what the embeddable neck costs a host: wall time per
- * communication step of the C ABI at 0.1 ms and 1 ms, and a whole 250 ms
- * case through the ABI (T1 prescribed, as `headneck cosim`) beside the same
- * case run by `simulate` (hn_sim_run). Prints its figures; never run by the
- * tests.
+ * bench_plugin.c - what the embeddable neck costs a host: time per
+ * communication step at 0.1 ms and 1 ms over a 250 ms case (T1 prescribed
+ * by the model's default load case, as `headneck cosim`), for each lever
+ * of the stepping (docs/model.md §14.3) alone and cumulatively, beside the
+ * same case run by `simulate` (hn_sim_run), and once more through the C ABI
+ * with its defaults. Wall time and the thread's CPU time
+ * (CLOCK_THREAD_CPUTIME_ID: on a shared machine the CPU time is the
+ * steadier figure), medians of the repeats; the coupling error is the
+ * largest |head angle rel. T1| difference against simulate's at the
+ * communication points that are simulate's output rows. Prints its
+ * figures; never run by the tests.
  *
- *   build/bench_plugin models/female35.yaml [CASE] [REPEATS]
+ *   build/bench_plugin MODEL.yaml [CASE] [REPEATS]
  */
 #include "headneck.h"
 #include "base/base.h"
@@ -16,6 +22,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+
+enum { MAX_REPEATS = 50 };
+
+static double cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 static int cmp(const void *a, const void *b)
 {
@@ -29,54 +45,210 @@ static double median(double *v, int n)
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-typedef struct abi_run {
-    double start_s, steps_s; /* the settling and start; the stepping */
-    long steps, solver_steps, rhs;
-    double peak_rel_deg;
-} abi_run;
+/* The case as simulate runs it: its head angle rel. T1 at its rows. */
+typedef struct reference {
+    const double *time_ms, *rel_deg;
+    size_t rows;
+    double wall_s, cpu_s;
+    hn_sim *sim;
+} reference;
 
-static int run_abi(const hn_model *m, const hn_loadcase *lc, const hn_input *in, int case_number,
-                   double h, abi_run *r)
+/* A lever set: how the neck steps (neck.h). */
+typedef struct lever {
+    const char *name;
+    hn_neck_stepping stepping;
+    int structured_jacobian;
+    double rtol, atol; /* 0: the neck's defaults */
+} lever;
+
+typedef struct run_figures {
+    double wall_s, cpu_s; /* the stepping alone (not the settling) */
+    long steps;
+    hn_neck_stats st;
+    double peak_rel_deg, err_deg; /* peak |rel. T1|; largest difference against simulate */
+} run_figures;
+
+typedef struct bench {
+    const hn_model *m;
+    const hn_loadcase *lc;
+    const hn_input *in;
+    int case_number;
+    double g[2];
+    const reference *ref;
+} bench;
+
+/* The coupling error at communication point t (s) with head angle rel. T1
+ * rel (flexion +, rad) against rel0 at t = 0, where t is one of simulate's rows. */
+static void compare(const bench *b, double t, double rel, double rel0, run_figures *r)
+{
+    double deg = -(rel - rel0) * 180.0 / M_PI; /* the channel's convention (docs/model.md §14.1) */
+    r->peak_rel_deg = fmax(r->peak_rel_deg, fabs(deg));
+    const reference *ref = b->ref;
+    if (ref->rows < 2)
+        return;
+    double dt_ms = ref->time_ms[1] - ref->time_ms[0];
+    double k = t * 1e3 / dt_ms;
+    long i = lround(k);
+    if (fabs(k - (double)i) < 1e-6 && i >= 0 && (size_t)i < ref->rows)
+        r->err_deg = fmax(r->err_deg, fabs(deg - ref->rel_deg[i]));
+}
+
+static int fail_neck(hn_neck *n)
+{
+    fprintf(stderr, "bench_plugin: %s\n", hn_last_error());
+    hn_neck_free(n);
+    return 0;
+}
+
+/* 250 ms in steps of h through the model layer's neck with the lever set. */
+static int run_neck(const bench *b, const lever *lv, double h, run_figures *r)
+{
+    hn_neck *n = NULL;
+    hn_prescribed_t1 p;
+    hn_neck_output o;
+    memset(r, 0, sizeof *r);
+    if (hn_neck_create(b->m, b->case_number, &n) != HN_OK ||
+        hn_neck_set_loadcase(n, b->lc) != HN_OK ||
+        hn_neck_set_stepping(n, lv->stepping, lv->structured_jacobian) != HN_OK ||
+        (lv->rtol > 0 && hn_neck_set_tolerances(n, lv->rtol, lv->atol) != HN_OK) ||
+        hn_neck_prescribed_t1(b->m, b->lc, b->in, 0.0, &p) != HN_OK ||
+        hn_neck_start(n, 0.0, &p.t1, b->g) != HN_OK || hn_neck_output_get(n, &o) != HN_OK)
+        return fail_neck(n);
+    const double rel0 = o.head_rel_t1_flexion_rad;
+    const long nstep = lround(0.250 / h);
+    double w0 = hn_now_s(), c0 = cpu_s();
+    for (long k = 1; k <= nstep; k++) {
+        double t = (double)k * h;
+        if (hn_neck_prescribed_t1(b->m, b->lc, b->in, t, &p) != HN_OK ||
+            hn_neck_step(n, t, &p.t1, b->g) != HN_OK || hn_neck_output_get(n, &o) != HN_OK)
+            return fail_neck(n);
+        compare(b, t, o.head_rel_t1_flexion_rad, rel0, r);
+    }
+    r->cpu_s = cpu_s() - c0;
+    r->wall_s = hn_now_s() - w0;
+    r->steps = nstep;
+    hn_neck_stats_get(n, &r->st);
+    hn_neck_free(n);
+    return 1;
+}
+
+/* The same through the C ABI with its defaults. */
+static int run_abi(const bench *b, double h, run_figures *r)
 {
     hnp_neck *n = NULL;
-    const double g[2] = {0, -hn_neck_model_gravity(m)};
     hn_prescribed_t1 p;
     hnp_t1 t1;
     hnp_output o, o0;
-    double t0 = hn_now_s();
-    if (hnp_neck_create_shared(m, case_number, &n) != HNP_OK ||
-        hnp_neck_set_loadcase(n, hn_loadcase_path(lc)) != HNP_OK) {
-        fprintf(stderr, "bench_plugin: %s\n", n ? hnp_neck_error(n) : hnp_last_error());
-        hnp_neck_free(n);
-        return 0;
-    }
-    hn_neck_prescribed_t1(m, lc, in, 0.0, &p);
+    memset(r, 0, sizeof *r);
+    if (hnp_neck_create_shared(b->m, b->case_number, &n) != HNP_OK ||
+        hnp_neck_set_loadcase(n, hn_loadcase_path(b->lc)) != HNP_OK ||
+        hn_neck_prescribed_t1(b->m, b->lc, b->in, 0.0, &p) != HN_OK)
+        goto fail;
     memcpy(&t1, &p.t1, sizeof t1);
-    if (hnp_neck_start(n, 0.0, &t1, g, &o0) != HNP_OK) {
-        fprintf(stderr, "bench_plugin: %s\n", hnp_neck_error(n));
-        hnp_neck_free(n);
-        return 0;
-    }
-    double t1s = hn_now_s();
-    long nstep = lround(0.250 / h);
-    r->peak_rel_deg = 0;
+    if (hnp_neck_start(n, 0.0, &t1, b->g, &o0) != HNP_OK)
+        goto fail;
+    const long nstep = lround(0.250 / h);
+    double w0 = hn_now_s(), c0 = cpu_s();
     for (long k = 1; k <= nstep; k++) {
-        hn_neck_prescribed_t1(m, lc, in, k * h, &p);
+        double t = (double)k * h;
+        hn_neck_prescribed_t1(b->m, b->lc, b->in, t, &p);
         memcpy(&t1, &p.t1, sizeof t1);
-        if (hnp_neck_step(n, k * h, &t1, g, &o) != HNP_OK) {
-            fprintf(stderr, "bench_plugin: %s\n", hnp_neck_error(n));
-            hnp_neck_free(n);
+        if (hnp_neck_step(n, t, &t1, b->g, &o) != HNP_OK)
+            goto fail;
+        compare(b, t, o.head_rel_t1_flexion_rad, o0.head_rel_t1_flexion_rad, r);
+    }
+    r->cpu_s = cpu_s() - c0;
+    r->wall_s = hn_now_s() - w0;
+    r->steps = nstep;
+    hnp_neck_counts(n, NULL, &r->st.ode_steps, &r->st.rhs_evals);
+    r->st.steps = nstep;
+    hnp_neck_free(n);
+    return 1;
+fail:
+    fprintf(stderr, "bench_plugin: %s\n", n ? hnp_neck_error(n) : hnp_last_error());
+    hnp_neck_free(n);
+    return 0;
+}
+
+static void print_row(const char *name, const run_figures *runs, int repeats)
+{
+    double wall[MAX_REPEATS], cpu[MAX_REPEATS];
+    for (int k = 0; k < repeats; k++) {
+        wall[k] = runs[k].wall_s / (double)runs[k].steps * 1e6;
+        cpu[k] = runs[k].cpu_s / (double)runs[k].steps * 1e6;
+    }
+    const run_figures *r = &runs[0];
+    double ns = (double)r->steps;
+    printf("  %-44s %9.1f %9.1f %9.2f %9.2f %9.3f %9.3f %9.4f %9.3f\n", name, median(wall, repeats),
+           median(cpu, repeats), (double)r->st.ode_steps / ns, (double)r->st.rhs_evals / ns,
+           (double)r->st.jac_evals / ns, (double)r->st.integrator_starts / ns, r->err_deg,
+           r->peak_rel_deg);
+}
+
+static int bench_levers(const bench *b, double h, int repeats, int active)
+{
+    /* before; each lever alone; cumulatively (the last: the default and more) */
+    static const lever levers[] = {
+        {"before: a new CVODE every step", HN_NECK_STEP_RESTART, 0, 0, 0},
+        {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, 0, 0, 0},
+        {"alone: structured Jacobian", HN_NECK_STEP_RESTART, 1, 0, 0},
+        {"cumul.: CVODE kept + history kept (default)", HN_NECK_STEP_PERSIST, 0, 0, 0},
+        {"cumul.: + structured Jacobian", HN_NECK_STEP_PERSIST, 1, 0, 0},
+        {"cumul.: + simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_PERSIST, 1, HN_SIM_DEFAULT_RTOL,
+         HN_SIM_DEFAULT_ATOL},
+        {"alone: simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_RESTART, 0, HN_SIM_DEFAULT_RTOL,
+         HN_SIM_DEFAULT_ATOL},
+        {"persist, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 0, 1e-7, 1e-9},
+        {"persist + structured, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 1, 1e-7, 1e-9},
+    };
+    printf("steps of %g ms:\n", h * 1e3);
+    printf("  %-44s %9s %9s %9s %9s %9s %9s %9s %9s\n", "lever", "wall_us", "cpu_us", "cvode/st",
+           "rhs/st", "jac/st", "starts/st", "err_deg", "peak_deg");
+    run_figures runs[MAX_REPEATS];
+    for (size_t i = 0; i < sizeof levers / sizeof *levers; i++) {
+        if (active && strstr(levers[i].name, "structured")) {
+            printf("  %-44s (the controller's Jacobian is CVODE's difference quotients)\n",
+                   levers[i].name);
+            continue;
+        }
+        for (int k = 0; k < repeats; k++)
+            if (!run_neck(b, &levers[i], h, &runs[k]))
+                return 0;
+        print_row(levers[i].name, runs, repeats);
+    }
+    for (int k = 0; k < repeats; k++)
+        if (!run_abi(b, h, &runs[k]))
+            return 0;
+    print_row("the C ABI, its defaults", runs, repeats);
+    return 1;
+}
+
+static int simulate(const bench *b, reference *ref, int repeats)
+{
+    double wall[MAX_REPEATS], cpu[MAX_REPEATS];
+    for (int r = 0; r < repeats; r++) {
+        hn_sim *s;
+        double c0 = cpu_s(), w0 = hn_now_s();
+        if (hn_sim_create(b->m, b->case_number, &s) != HN_OK ||
+            hn_sim_set_loadcase(s, b->lc) != HN_OK || hn_sim_run(s) != HN_OK) {
+            fprintf(stderr, "bench_plugin: %s\n", hn_last_error());
             return 0;
         }
-        r->peak_rel_deg =
-            fmax(r->peak_rel_deg, fabs(o.head_rel_t1_flexion_rad - o0.head_rel_t1_flexion_rad));
+        cpu[r] = cpu_s() - c0;
+        wall[r] = hn_now_s() - w0;
+        if (ref->sim)
+            hn_sim_free(ref->sim);
+        ref->sim = s;
     }
-    double t2 = hn_now_s();
-    r->start_s = t1s - t0;
-    r->steps_s = t2 - t1s;
-    r->peak_rel_deg /= M_PI / 180.0;
-    hnp_neck_counts(n, &r->steps, &r->solver_steps, &r->rhs);
-    hnp_neck_free(n);
+    ref->time_ms = hn_sim_channel(ref->sim, "time_ms");
+    ref->rel_deg = hn_sim_channel(ref->sim, "head_rel_t1_deg");
+    ref->rows = hn_sim_row_count(ref->sim);
+    ref->wall_s = median(wall, repeats);
+    ref->cpu_s = median(cpu, repeats);
+    if (!ref->time_ms || !ref->rel_deg) {
+        fprintf(stderr, "bench_plugin: simulate has no time_ms or head_rel_t1_deg channel\n");
+        return 0;
+    }
     return 1;
 }
 
@@ -87,7 +259,7 @@ int main(int argc, char **argv)
         return 2;
     }
     int case_number = argc > 2 ? atoi(argv[2]) : 3, repeats = argc > 3 ? atoi(argv[3]) : 3;
-    if (repeats < 1 || repeats > 50)
+    if (repeats < 1 || repeats > MAX_REPEATS)
         repeats = 3;
     hn_model *m;
     hn_loadcase *lc;
@@ -98,52 +270,41 @@ int main(int argc, char **argv)
         fprintf(stderr, "bench_plugin: %s\n", hn_last_error());
         return 1;
     }
-    printf("model %s, case %d, load case %s, 250 ms, %d repeats (medians); rtol 1e-6, atol 1e-8\n",
-           argv[1], case_number, hn_loadcase_name(lc), repeats);
-    double wall[50], settle[50];
-    hn_sim_stats st = {0};
-    double peak = 0;
-    for (int r = 0; r < repeats; r++) {
-        hn_sim *s;
-        if (hn_sim_create(m, case_number, &s) != HN_OK || hn_sim_set_loadcase(s, lc) != HN_OK ||
-            hn_sim_run(s) != HN_OK) {
+    reference ref = {0};
+    bench b = {.m = m,
+               .lc = lc,
+               .in = in,
+               .case_number = case_number,
+               .g = {0, -hn_neck_model_gravity(m)},
+               .ref = &ref};
+    int active = 0;
+    { /* the neck's control mode, as the load case and the model file select it */
+        hn_neck *n = NULL;
+        hn_prescribed_t1 p;
+        if (hn_neck_create(m, case_number, &n) != HN_OK || hn_neck_set_loadcase(n, lc) != HN_OK ||
+            hn_neck_prescribed_t1(m, lc, in, 0.0, &p) != HN_OK ||
+            hn_neck_start(n, 0.0, &p.t1, b.g) != HN_OK) {
             fprintf(stderr, "bench_plugin: %s\n", hn_last_error());
             return 1;
         }
-        hn_sim_stats_get(s, &st);
-        wall[r] = st.wall_s;
-        const double *rel = hn_sim_channel(s, "head_rel_t1_deg");
-        peak = 0;
-        for (size_t i = 0; i < hn_sim_row_count(s); i++)
-            peak = fmax(peak, fabs(rel[i]));
-        hn_sim_free(s);
+        active = hn_neck_control_mode(n) != HN_CONTROL_NONE;
+        hn_neck_free(n);
     }
-    printf("%-28s %10s %10s %12s %10s %10s %12s\n", "run", "total_s", "start_s", "us_per_step",
-           "steps", "cvode/step", "rhs/step");
-    printf("%-28s %10.4f %10s %12s %10ld %10s %12s   peak rel. T1 %.2f deg\n",
-           "simulate (hn_sim_run)", median(wall, repeats), "-", "-", st.steps, "-", "-", peak);
-    const double steps[] = {1e-4, 1e-3};
-    for (int i = 0; i < 2; i++) {
-        double per[50];
-        abi_run r = {0};
-        for (int k = 0; k < repeats; k++) {
-            if (!run_abi(m, lc, in, case_number, steps[i], &r))
-                return 1;
-            wall[k] = r.start_s + r.steps_s;
-            settle[k] = r.start_s;
-            per[k] = r.steps_s / (double)r.steps;
-        }
-        char name[64];
-        snprintf(name, sizeof name, "C ABI, steps of %g ms", steps[i] * 1e3);
-        printf("%-28s %10.4f %10.4f %12.1f %10ld %10.2f %12.1f   peak rel. T1 %.2f deg\n", name,
-               median(wall, repeats), median(settle, repeats), median(per, repeats) * 1e6, r.steps,
-               (double)r.solver_steps / (double)r.steps, (double)r.rhs / (double)r.steps,
-               r.peak_rel_deg);
-    }
-    printf("(start_s: the settling run that finds the case's posture, and the first output;\n"
-           " every communication step restarts CVODE, whose first step rebuilds the Jacobian)\n");
+    printf("model %s, case %d, load case %s, control %s, 250 ms, %d repeats (medians); rtol "
+           "1e-6, atol 1e-8;\n"
+           "us per communication step (wall, and the thread's CPU); per step: CVODE steps, "
+           "right-hand sides\n(Jacobians' included), Jacobians, integrator starts; err_deg: "
+           "largest |head rel. T1| difference\nagainst simulate at its rows; the machine may be "
+           "shared\n",
+           argv[1], case_number, hn_loadcase_name(lc), active ? "on" : "none", repeats);
+    if (!simulate(&b, &ref, repeats))
+        return 1;
+    printf("simulate (hn_sim_run, settling included): %.4f s wall, %.4f s CPU, %zu rows\n",
+           ref.wall_s, ref.cpu_s, ref.rows);
+    int ok = bench_levers(&b, 1e-4, repeats, active) && bench_levers(&b, 1e-3, repeats, active);
+    hn_sim_free(ref.sim);
     hn_input_free(in);
     hn_loadcase_free(lc);
     hn_model_free(m);
-    return 0;
+    return ok ? 0 : 1;
 }

@@ -467,3 +467,10 @@ hnp_status hnp_neck_counts(const hnp_neck *n, long *steps, long *solver_steps, l
         *rhs_evals = s.rhs_evals;
     return HNP_OK;
 }
+
+hnp_status hnp_neck_restart(hnp_neck *n)
+{
+    NEED_NECK(n, "hnp_neck_restart");
+    hn_neck_restart(n->neck);
+    return HNP_OK;
+}

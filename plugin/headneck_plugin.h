@@ -36,8 +36,19 @@
  * host's T1 body (the added-mass ratio). The hosts of plugin/hosts measure
  * both. Steps from 10 µs to 1 s are accepted (HNP_MIN_STEP_S,
  * HNP_MAX_STEP_S); the T1 pulse should be resolved (<= 1 ms for a 150 ms
- * sled pulse). Each step restarts CVODE, so its cost is nearly constant per
- * step (bench/bench_plugin).
+ * sled pulse). CVODE goes on from one step into the next with its history
+ * and Jacobian (T1's quintics join with continuous pose, velocity and
+ * acceleration), so a step costs about one CVODE step when the
+ * communication step is shorter than CVODE's own (bench/bench_plugin). It
+ * starts afresh from the neck's state only at a discontinuity or a
+ * restart point (docs/model.md §14.3): the start, a saved or restored
+ * state, a failed step,
+ * hnp_neck_restart (the host declares one: a contact, an event, a jump of
+ * its T1 motion), T1's state replaced by hnp_neck_set_t1 or the head load
+ * changed by more than the join tolerances (1 µm and 1 µrad in pose,
+ * 1e-4 m/s and rad/s in velocity, 0.1 m/s² and 1 rad/s² in acceleration;
+ * 0.1 N and 0.01 N·m in the head load), gravity changed, or a knot of the
+ * reflex damping at the communication point.
  *
  * Ownership. A neck created from a path owns its model; one created with
  * hnp_neck_create_shared borrows a model (hnp_model_load), which must
@@ -53,15 +64,19 @@
  * with a message (hnp_neck_error, or hnp_last_error when there is no neck)
  * that begins with the name of the function called ("hnp_neck_step: T1
  * velocity x = 1e+10 m/s: expected within ±50 m/s ..."). A failed call
- * leaves the neck exactly as it was before it (a failed step can be
- * retried, e.g. with a smaller step).
+ * leaves the neck's state exactly as it was before it (a failed step can
+ * be retried, e.g. with a smaller step; the integrator starts afresh).
  *
  * State. hnp_neck_save_state copies the neck's whole state (time, joint
  * angles and rates, T1's state and gravity at that time) into a buffer of
  * hnp_neck_state_size bytes; hnp_neck_restore_state puts it back (into the
- * same neck, or another of the same model, case and options): the steps
- * that follow repeat bit for bit. For iterative (implicit) coupling: save,
- * step, compare, restore, step again. The buffer is plain bytes (it can be
+ * same neck, or another of the same model, case and options). The saved
+ * state is the neck's state, not the integrator's history, so a restore
+ * starts the integrator afresh; so does the step after a save, so the steps
+ * that follow a restore repeat those that followed the save bit for bit
+ * (and a run with a save differs from one without by the integrator's
+ * tolerance). For iterative (implicit) coupling: save, step, compare,
+ * restore, step again. The buffer is plain bytes (it can be
  * written to a file and read on the same platform and library version); it
  * carries a marker, a format version, the model's fingerprint (a hash of
  * every number of the compiled model) and an FNV-1a 64 checksum, so a
@@ -354,6 +369,16 @@ HNP_API hnp_status hnp_neck_restore_state(hnp_neck *neck, const void *buf, size_
 /* Work done: communication steps, integrator steps, right-hand sides. */
 HNP_API hnp_status hnp_neck_counts(const hnp_neck *neck, long *steps, long *solver_steps,
                                    long *rhs_evals);
+
+/* ---- discontinuities (ABI 3, added) --------------------------------------- */
+
+/* The host declares a discontinuity at the neck's current time (its T1
+ * motion, gravity or the head load jumps there, beyond what the step's ends
+ * say: an impact, a contact, an event of its own): the next hnp_neck_step
+ * starts the integrator afresh from the neck's state instead of going on
+ * with its history. Changes no state and no output; any time (before
+ * start: nothing to do). */
+HNP_API hnp_status hnp_neck_restart(hnp_neck *neck);
 
 #ifdef __cplusplus
 }

@@ -94,6 +94,11 @@ struct hn_neck {
     double rA[6], rB[6]; /* pose, velocity */
     double r_next[6];    /* the host's for the next step's end (r_given) */
     hn_neck_contact contact;
+    /* the integrator across steps (docs/model.md §14.3) */
+    hn_neck_stepping stepping;
+    int structured_jacobian;
+    hn_ode_session *session; /* NULL until the first step */
+    int fresh;               /* the next step starts the integrator afresh */
 };
 
 /* ---- the model's fingerprint ------------------------------------------- */
@@ -184,6 +189,7 @@ void hn_neck_free(hn_neck *n)
 {
     if (!n)
         return;
+    hn_ode_session_free(n->session);
     hn_dyn_free(n->dyn);
     free(n);
 }
@@ -191,6 +197,7 @@ void hn_neck_free(hn_neck *n)
 const hn_model *hn_neck_model(const hn_neck *n) { return n->model; }
 double hn_neck_time(const hn_neck *n) { return n->s.t; }
 int hn_neck_started(const hn_neck *n) { return n->s.started; }
+int hn_neck_control_mode(const hn_neck *n) { return n->s.control; }
 
 static hn_status not_started(const hn_neck *n)
 {
@@ -271,6 +278,44 @@ hn_status hn_neck_set_tolerances(hn_neck *n, double rtol, double atol)
     n->atol = atol;
     n->tolerances_set = 1;
     return HN_OK;
+}
+
+hn_status hn_neck_set_stepping(hn_neck *n, hn_neck_stepping mode, int structured_jacobian)
+{
+    HN_TRY(not_started(n));
+    if (mode != HN_NECK_STEP_PERSIST && mode != HN_NECK_STEP_REINIT && mode != HN_NECK_STEP_RESTART)
+        return hn_error(HN_ERR_ARG,
+                        "stepping %d: expected %d (persist), %d (reinit) or %d "
+                        "(restart)",
+                        (int)mode, HN_NECK_STEP_PERSIST, HN_NECK_STEP_REINIT, HN_NECK_STEP_RESTART);
+    if (structured_jacobian != 0 && structured_jacobian != 1)
+        return hn_error(HN_ERR_ARG, "structured Jacobian %d: expected 0 or 1", structured_jacobian);
+    n->stepping = mode;
+    n->structured_jacobian = structured_jacobian;
+    return HN_OK;
+}
+
+void hn_neck_restart(hn_neck *n) { n->fresh = 1; }
+
+/* |a - b| <= tol for each of k components. */
+static int within(const double *a, const double *b, int k, const double *tol)
+{
+    for (int i = 0; i < k; i++)
+        if (!(fabs(a[i] - b[i]) <= tol[i]))
+            return 0;
+    return 1;
+}
+
+int hn_neck_t1_joins(const hn_neck_t1 *a, const hn_neck_t1 *b)
+{
+    static const double pose[3] = {HN_NECK_JOIN_POSE_M, HN_NECK_JOIN_POSE_M,
+                                   HN_NECK_JOIN_PITCH_RAD},
+                        vel[3] = {HN_NECK_JOIN_SPEED_MPS, HN_NECK_JOIN_SPEED_MPS,
+                                  HN_NECK_JOIN_RATE_RADPS},
+                        acc[3] = {HN_NECK_JOIN_ACCEL_MPS2, HN_NECK_JOIN_ACCEL_MPS2,
+                                  HN_NECK_JOIN_ALPHA_RADPS2};
+    return within(a->pose, b->pose, 3, pose) && within(a->vel, b->vel, 3, vel) &&
+           within(a->acc, b->acc, 3, acc);
 }
 
 hn_status hn_neck_set_loadcase(hn_neck *n, const hn_loadcase *lc)
@@ -384,6 +429,10 @@ hn_status hn_neck_set_head_load(hn_neck *n, const double load[3])
                                      : "my",
                             load[k], k < 2 ? "N" : "N·m", lim);
     }
+    static const double tol[3] = {HN_NECK_JOIN_HEAD_FORCE_N, HN_NECK_JOIN_HEAD_FORCE_N,
+                                  HN_NECK_JOIN_HEAD_MOMENT_NM};
+    if (!within(load, n->s.head_load, 3, tol))
+        n->fresh = 1; /* a jump of the held load (docs/model.md §14.3) */
     memcpy(n->s.head_load, load, sizeof n->s.head_load);
     return HN_OK;
 }
@@ -912,6 +961,9 @@ static hn_status start_at(hn_neck *n, const neck_state *s0, int fresh)
         return st;
     }
     hn_dyn_free(old);
+    hn_ode_session_free(n->session); /* its size may change with the control */
+    n->session = NULL;
+    n->fresh = 1;
     n->out = out;
     n->contact = ct;
     memset(&n->stats, 0, sizeof n->stats);
@@ -963,6 +1015,63 @@ static int add_knot(double *knots, int nk, double t, double ta, double tb)
     }
     knots[k] = t;
     return nk;
+}
+
+/* The breakpoints of the step from n->ta to t_end, strictly inside: the
+ * damping's knots and the reflex's start (its excitation steps there);
+ * *join is set when one of them falls on the step's start, within
+ * round-off (the integrator must start afresh there, docs/model.md §14.3). */
+static int step_knots(const hn_neck *n, double t_end, double *knots, int *join)
+{
+    const double eps = 1e-9 * (t_end - n->ta);
+    int nk = n->passive || n->s.control == HN_CONTROL_POSTURE_REFLEX
+               ? 0
+               : hn_force_damping_knots(n->model, n->kase->number, n->ta - eps, t_end, knots,
+                                        MAX_KNOTS);
+    if (nk > 0 && knots[0] <= n->ta + eps) { /* sorted: only the first can be at the start */
+        *join = 1;
+        memmove(knots, knots + 1, (size_t)(nk - 1) * sizeof *knots);
+        nk--;
+    }
+    if (n->s.control) {
+        double r = n->s.ctl.reflex_start_s;
+        if (fabs(r - n->ta) <= eps)
+            *join = 1;
+        nk = add_knot(knots, nk, r, n->ta + eps, t_end);
+    }
+    return nk;
+}
+
+static int jacobian(double t, const double *y, const double *fy, double *J, void *data)
+{
+    hn_neck *n = data;
+    (void)fy;
+    return hn_dyn_jacobian(n->dyn, t, y, J);
+}
+
+/* Integrate y across the step from n->ta to t_end (docs/model.md §14.3):
+ * on from the last step, or afresh (a new CVODE, or the session
+ * re-initialised) at a discontinuity (join) or as the stepping says. */
+static hn_status integrate(hn_neck *n, const hn_ode *ode, double t_end, const double *knots, int nk,
+                           int join, double *y, hn_ode_stats *os)
+{
+    if (n->stepping == HN_NECK_STEP_RESTART) {
+        n->stats.integrator_starts++;
+        return hn_ode_run(ode, n->ta, y, t_end - n->ta, 2, knots, nk, keep, os);
+    }
+    hn_status st = HN_OK;
+    if (!n->session) {
+        st = hn_ode_session_create(ode, n->ta, y, &n->session);
+        n->stats.integrator_starts++;
+    } else if (n->fresh || join || n->stepping == HN_NECK_STEP_REINIT ||
+               hn_ode_session_time(n->session) != n->ta) {
+        st = hn_ode_session_reinit(n->session, n->ta, y);
+        n->stats.integrator_starts++;
+    }
+    n->fresh = st != HN_OK;
+    if (st == HN_OK && (st = hn_ode_session_advance(n->session, t_end, knots, nk, y, os)) != HN_OK)
+        n->fresh = 1;
+    return st;
 }
 
 /* T-HRC after a step from before: the first instant in contact, and the
@@ -1020,21 +1129,20 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
         n->rB[3 + k] = n->r_given ? n->r_next[3 + k] : n->s.r_vel[k];
     }
     double knots[MAX_KNOTS];
-    int nk = n->passive || n->s.control == HN_CONTROL_POSTURE_REFLEX
-               ? 0
-               : hn_force_damping_knots(n->model, n->kase->number, n->ta, t_end, knots, MAX_KNOTS);
-    if (n->s.control) /* the reflex's excitation steps there */
-        nk = add_knot(knots, nk, n->s.ctl.reflex_start_s, n->ta, t_end);
+    int join = 0, nk = step_knots(n, t_end, knots, &join);
+    if (g[0] != n->s.g[0] || g[1] != n->s.g[1])
+        join = 1; /* gravity jumps */
     double y[HN_MAX_STATE];
     memcpy(y, n->s.y, sizeof y);
     hn_ode ode = {.n = 2 * nb + (n->s.control ? HN_CONTROL_STATES : 0),
                   .rhs = rhs,
                   .user_data = n,
                   .rtol = n->rtol,
-                  .atol = n->atol};
+                  .atol = n->atol,
+                  .jac = n->structured_jacobian && !n->s.control ? jacobian : NULL};
     hn_ode_stats os = {0};
     if ((st = set_gravity(n, g)) == HN_OK)
-        st = hn_ode_run(&ode, n->ta, y, h, 2, knots, nk, keep, &os);
+        st = integrate(n, &ode, t_end, knots, nk, join, y, &os);
     hn_neck_output out;
     hn_neck_contact ct;
     if (st == HN_OK) {
@@ -1063,6 +1171,7 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
     if (st == HN_OK)
         track_contact(n, &before, &ct);
     if (st != HN_OK) { /* as before the call */
+        n->fresh = 1;  /* the integrator went on without the neck */
         hn_status keep_st = st;
         char msg[1024];
         snprintf(msg, sizeof msg, "%s", hn_last_error());
@@ -1077,6 +1186,7 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
     n->stats.steps++;
     n->stats.ode_steps += os.steps;
     n->stats.rhs_evals += os.rhs_evals;
+    n->stats.jac_evals += os.jac_evals;
     return HN_OK;
 }
 
@@ -1097,6 +1207,8 @@ hn_status hn_neck_set_t1(hn_neck *n, const hn_neck_t1 *t1)
         hold_t1(n);
         return st;
     }
+    if (!hn_neck_t1_joins(t1, &old))
+        n->fresh = 1; /* T1's motion jumps here (docs/model.md §14.3) */
     n->out = out;
     n->contact = ct;
     return HN_OK;
@@ -1205,6 +1317,11 @@ hn_status hn_neck_state_save(const hn_neck *n, void *buf, size_t size)
     sv.s = n->s;
     sv.checksum = saved_checksum(&sv);
     memcpy(buf, &sv, sizeof sv);
+    /* A save is a restart point (docs/model.md §14.3): the next step starts
+     * the integrator afresh here, as every restore of these bytes will, so
+     * the replay repeats the run bit for bit. The neck is the caller's
+     * (not const-defined); only this flag changes. */
+    ((hn_neck *)n)->fresh = 1;
     return HN_OK;
 }
 
@@ -1305,6 +1422,7 @@ hn_status hn_neck_state_restore(hn_neck *n, const void *buf, size_t size)
         hn_dyn_set_gravity(n->dyn, n->s.g);
         return st;
     }
+    n->fresh = 1; /* a restored state restarts the integrator (docs/model.md §14.3) */
     n->out = out;
     n->contact = ct;
     return HN_OK;

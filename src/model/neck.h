@@ -19,10 +19,18 @@
  * Hermite polynomial that matches pose, velocity and acceleration at both
  * ends (exact for motion that is a polynomial of degree <= 5 over the step;
  * otherwise its error is O(h^6) in pose and O(h^4) in acceleration). CVODE
- * (BDF) integrates the neck across the step and is restarted at every
- * communication point, so the neck's whole state is (t, joint angles and
- * rates, T1's state at t, gravity): saving and restoring it replays a step
- * bit for bit. Gravity is held at the value given with the step.
+ * (BDF) integrates the neck across the step and goes on across the
+ * communication point into the next step with its history and Jacobian
+ * (the quintics join with continuous pose, velocity and acceleration), unless
+ * the step starts at a discontinuity or a restart point (docs/model.md
+ * §14.3): a start, a saved or restored state, a failed step,
+ * hn_neck_restart, T1's state or the head load replaced by more than the
+ * join tolerances below, gravity changed, a knot of the damping or the
+ * reflex's start at the communication point. Then it starts afresh from
+ * the neck's state (t, joint angles and rates, T1's state at t, gravity),
+ * which is what a saved state holds; since a save is a restart point too,
+ * the steps after a restore repeat those after the save bit for bit.
+ * Gravity is held at the value given with the step.
  *
  * Ownership: a neck borrows its model (which must outlive it); one model may
  * serve necks on several threads, each neck used by one thread at a time.
@@ -147,6 +155,39 @@ hn_status hn_neck_set_loadcase(hn_neck *neck, const hn_loadcase *lc);
 hn_status hn_neck_set_initial_joints(hn_neck *neck, const double *angle_rad,
                                      const double *rate_radps);
 
+/* How the integrator goes from one communication step to the next
+ * (docs/model.md §14.3). The default is HN_NECK_STEP_PERSIST; the others are
+ * the levers' "before" for bench/bench_plugin and for tests. */
+typedef enum hn_neck_stepping {
+    HN_NECK_STEP_PERSIST = 0, /* one CVODE, its history and Jacobian kept where T1 is smooth */
+    HN_NECK_STEP_REINIT = 1,  /* one CVODE, re-initialised at every step */
+    HN_NECK_STEP_RESTART = 2, /* a new CVODE at every step (the stepping before §14.3) */
+} hn_neck_stepping;
+/* The stepping, and CVODE's Jacobian: structured 1 uses the dynamics'
+ * structured Jacobian (hn_dyn_jacobian, as simulate does; not with the
+ * controller, which keeps the difference quotients), 0 CVODE's difference
+ * quotients (the default). Before hn_neck_start. */
+hn_status hn_neck_set_stepping(hn_neck *neck, hn_neck_stepping mode, int structured_jacobian);
+/* The host declares a discontinuity at the neck's time: the next step
+ * starts the integrator afresh. Any time (before the start: nothing to do). */
+void hn_neck_restart(hn_neck *neck);
+
+/* The join tolerances: T1's state given at the neck's time
+ * (hn_neck_set_t1) or a head load (hn_neck_set_head_load) that differs from
+ * the one the last step ended with by more than these, in any component, is
+ * a discontinuity (docs/model.md §14.3); within them the integrator goes on
+ * and its error test absorbs the jump. */
+#define HN_NECK_JOIN_POSE_M 1e-6         /* T1 x, z */
+#define HN_NECK_JOIN_PITCH_RAD 1e-6      /* T1 pitch */
+#define HN_NECK_JOIN_SPEED_MPS 1e-4      /* T1 vx, vz */
+#define HN_NECK_JOIN_RATE_RADPS 1e-4     /* T1 pitch rate */
+#define HN_NECK_JOIN_ACCEL_MPS2 0.1      /* T1 ax, az: 0.01 g */
+#define HN_NECK_JOIN_ALPHA_RADPS2 1.0    /* T1 pitch acceleration */
+#define HN_NECK_JOIN_HEAD_FORCE_N 0.1    /* head load fx, fz */
+#define HN_NECK_JOIN_HEAD_MOMENT_NM 0.01 /* head load my */
+/* Whether a is within the join tolerances of b. */
+int hn_neck_t1_joins(const hn_neck_t1 *a, const hn_neck_t1 *b);
+
 /* Find the initial posture now (the settling run of docs/model.md §6, through
  * hn_sim_run, unless joints were given). hn_neck_start does it if needed. */
 hn_status hn_neck_prepare(hn_neck *neck);
@@ -170,6 +211,8 @@ hn_status hn_neck_set_t1(hn_neck *neck, const hn_neck_t1 *t1);
 hn_status hn_neck_output_get(const hn_neck *neck, hn_neck_output *out);
 double hn_neck_time(const hn_neck *neck);
 int hn_neck_started(const hn_neck *neck);
+/* The run's hn_control_mode (after hn_neck_start). */
+int hn_neck_control_mode(const hn_neck *neck);
 
 /* ---- the head restraint and external loads (docs/model.md §18) ---------- */
 
@@ -224,10 +267,12 @@ hn_status hn_neck_state_save(const hn_neck *neck, void *buf, size_t size);
 hn_status hn_neck_state_restore(hn_neck *neck, const void *buf, size_t size);
 
 typedef struct hn_neck_stats {
-    long steps;        /* communication steps taken */
-    long ode_steps;    /* CVODE steps, all of them */
-    long rhs_evals;    /* right-hand side evaluations (Jacobians' included) */
-    long settle_steps; /* of the settling run */
+    long steps;             /* communication steps taken */
+    long ode_steps;         /* CVODE steps, all of them */
+    long rhs_evals;         /* right-hand side evaluations (Jacobians' included) */
+    long settle_steps;      /* of the settling run */
+    long integrator_starts; /* steps that started the integrator afresh (§14.3) */
+    long jac_evals;         /* Jacobians CVODE formed */
 } hn_neck_stats;
 hn_status hn_neck_stats_get(const hn_neck *neck, hn_neck_stats *stats);
 

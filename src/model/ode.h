@@ -70,6 +70,34 @@ hn_status hn_ode_until_root(const hn_ode *ode, double t0, double *y, hn_root_fn 
                             int rest_from, double rest_tol, double rest_time, double *t_end,
                             int *found, hn_ode_stats *stats);
 
+/* ---- a persistent integration ----------------------------------------------
+ * For a caller that integrates a piece at a time and knows the right-hand
+ * side only up to the end of the piece it asks for (the stepped neck,
+ * docs/model.md §14.3): CVODE is created once and keeps its BDF history,
+ * step size, order and Newton matrix (with the Jacobian it was built from)
+ * from one advance to the next, stopping exactly at each end (a stop time:
+ * f is never evaluated beyond it). That is right where f is continuous
+ * across the ends (a jump in a higher derivative is left to CVODE's error
+ * test); where f jumps the caller re-initialises the session, which
+ * forgets all of it, as a new session would. */
+typedef struct hn_ode_session hn_ode_session;
+
+/* A session at (t0, y0) for ode (copied; atol_vec copied; no fine samples). */
+hn_status hn_ode_session_create(const hn_ode *ode, double t0, const double *y0,
+                                hn_ode_session **out);
+void hn_ode_session_free(hn_ode_session *session);
+/* Start afresh at (t, y): history, step size, order and Jacobian forgotten
+ * (CVodeReInit); the next advance begins as a new session would. */
+hn_status hn_ode_session_reinit(hn_ode_session *session, double t, const double *y);
+/* Integrate from the session's time to t_end (> it), not beyond, restarting
+ * (as hn_ode_session_reinit) at each breakpoint strictly inside; y gets the
+ * state at t_end. stats (may be NULL) gets the work of this call added
+ * (not reset). After an error the session's state is undefined: re-initialise
+ * it before the next advance. */
+hn_status hn_ode_session_advance(hn_ode_session *session, double t_end, const double *bp, int nbp,
+                                 double *y, hn_ode_stats *stats);
+double hn_ode_session_time(const hn_ode_session *session);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,5 +1,6 @@
 /* ode_cvode.c - SUNDIALS CVODE behind ode.h (SUNDIALS 6.4 API). */
 #include "model/ode.h"
+#include "model/control.h"
 #include "model/internal.h"
 
 #include <cvode/cvode.h>
@@ -71,9 +72,11 @@ static void solver_free(solver *s)
         N_VDestroy(s->tmp);
     if (s->ctx)
         SUNContext_Free(&s->ctx);
+    memset(s, 0, sizeof *s); /* freed twice is harmless */
 }
 
-static hn_status fail(solver *s, const char *what, int flag)
+/* The error of a CVODE call that returned flag, the solver kept. */
+static hn_status error_of(solver *s, const char *what, int flag)
 {
     hn_status st;
     /* If the right-hand side failed, its own message is already recorded. */
@@ -91,6 +94,13 @@ static hn_status fail(solver *s, const char *what, int flag)
                       name ? name : "?", flag, s->message[0] ? s->message : (name ? name : "?"));
         free(name);
     }
+    return st;
+}
+
+/* The error, and the solver freed. */
+static hn_status fail(solver *s, const char *what, int flag)
+{
+    hn_status st = error_of(s, what, flag);
     solver_free(s);
     return st;
 }
@@ -395,5 +405,133 @@ hn_status hn_ode_until_root(const hn_ode *ode, double t0, double *y, hn_root_fn 
     *t_end = t;
     add_stats(&s, st);
     solver_free(&s);
+    return HN_OK;
+}
+
+/* ---- a persistent integration (ode.h hn_ode_session) ----------------------
+ * One CVODE kept across calls: each advance sets the stop time to its end
+ * (CVODE never evaluates f beyond it, so the caller may define f there only
+ * when it calls) and goes on from where the last one stopped with the BDF
+ * history, step size, order and Newton matrix it had. CVODE's counters run
+ * from its last (re)initialisation; the session hands out their growth. */
+
+struct hn_ode_session {
+    hn_ode ode; /* a copy: the solver points at it */
+    solver s;
+    double t;
+    hn_ode_stats last; /* CVODE's counters at the last hand-out */
+    long restarts;     /* since the last hand-out */
+};
+
+/* CVODE's counters now, as add_stats counts them. */
+static hn_ode_stats counters(solver *s)
+{
+    hn_ode_stats c = {0};
+    add_stats(s, &c);
+    return c;
+}
+
+/* The counters' growth since the last hand-out, added to st. */
+static void hand_out(hn_ode_session *ss, hn_ode_stats *st)
+{
+    hn_ode_stats c = counters(&ss->s);
+    if (st) {
+        st->steps += c.steps - ss->last.steps;
+        st->rhs_evals += c.rhs_evals - ss->last.rhs_evals;
+        st->jac_rhs_evals += c.jac_rhs_evals - ss->last.jac_rhs_evals;
+        st->jac_evals += c.jac_evals - ss->last.jac_evals;
+        st->restarts += ss->restarts;
+    }
+    ss->last = c;
+    ss->restarts = 0;
+}
+
+hn_status hn_ode_session_create(const hn_ode *ode, double t0, const double *y0,
+                                hn_ode_session **out)
+{
+    *out = NULL;
+    if (ode->fine)
+        return hn_error(HN_ERR_ARG, "CVODE session: no fine samples (hn_ode.fine) in a session");
+    if (ode->n < 1 || ode->n > HN_MAX_STATE)
+        return hn_error(HN_ERR_ARG, "CVODE session: %d states, expected 1 .. %d", ode->n,
+                        HN_MAX_STATE);
+    hn_ode_session *ss = calloc(1, sizeof *ss);
+    if (!ss)
+        return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
+    ss->ode = *ode;
+    hn_status rs = solver_init(&ss->s, ode, t0, y0); /* atol_vec copied into CVODE's vector */
+    if (rs != HN_OK) {
+        free(ss);
+        return rs;
+    }
+    ss->s.ode = &ss->ode; /* the copy, which lives as long as the session */
+    ss->ode.atol_vec = NULL;
+    ss->t = t0;
+    *out = ss;
+    return HN_OK;
+}
+
+void hn_ode_session_free(hn_ode_session *ss)
+{
+    if (!ss)
+        return;
+    solver_free(&ss->s);
+    free(ss);
+}
+
+double hn_ode_session_time(const hn_ode_session *ss) { return ss->t; }
+
+hn_status hn_ode_session_reinit(hn_ode_session *ss, double t, const double *y)
+{
+    hand_out(ss, NULL); /* what was not handed out yet is dropped with the history */
+    memcpy(N_VGetArrayPointer(ss->s.y), y, (size_t)ss->ode.n * sizeof *y);
+    ss->s.message[0] = '\0';
+    int flag = CVodeReInit(ss->s.cv, t, ss->s.y);
+    if (flag != CV_SUCCESS)
+        return error_of(&ss->s, "re-initialisation", flag);
+    ss->last = (hn_ode_stats){0}; /* CVODE's counters start again */
+    ss->t = t;
+    return HN_OK;
+}
+
+/* Integrate to target, stopping there exactly (CVODE's stop time). */
+static hn_status session_to(hn_ode_session *ss, double target)
+{
+    double tret;
+    int flag = CVodeSetStopTime(ss->s.cv, target);
+    if (flag == CV_SUCCESS)
+        flag = CVode(ss->s.cv, target, ss->s.y, &tret, CV_NORMAL);
+    if (flag < 0)
+        return error_of(&ss->s, "integration", flag);
+    ss->t = target;
+    return HN_OK;
+}
+
+hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double *bp, int nbp,
+                                 double *y, hn_ode_stats *stats)
+{
+    const double t0 = ss->t, eps = 1e-9 * fabs(t_end - t0);
+    if (!(t_end > t0))
+        return hn_error(HN_ERR_ARG, "CVODE session: advance to t = %.17g s from %.17g s", t_end,
+                        t0);
+    hn_status rs;
+    for (int i = 0; i < nbp; i++) { /* restart at the breakpoints inside */
+        if (!(bp[i] > ss->t + eps && bp[i] < t_end - eps))
+            continue;
+        double b = bp[i];
+        if ((rs = session_to(ss, b)) != HN_OK)
+            return rs;
+        hand_out(ss, stats);
+        double yb[HN_MAX_STATE];
+        memcpy(yb, N_VGetArrayPointer(ss->s.y), (size_t)ss->ode.n * sizeof *yb);
+        if ((rs = hn_ode_session_reinit(ss, b, yb)) != HN_OK)
+            return rs;
+        if (stats)
+            stats->restarts++;
+    }
+    if ((rs = session_to(ss, t_end)) != HN_OK)
+        return rs;
+    memcpy(y, N_VGetArrayPointer(ss->s.y), (size_t)ss->ode.n * sizeof *y);
+    hand_out(ss, stats);
     return HN_OK;
 }
