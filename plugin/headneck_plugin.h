@@ -44,8 +44,9 @@
  * restart point (docs/model.md §14.3): the start, a saved or restored
  * state, a failed step,
  * hnp_neck_restart (the host declares one: a contact, an event, a jump of
- * its T1 motion), T1's state replaced by hnp_neck_set_t1 or the head load
- * changed by more than the join tolerances (1 µm and 1 µrad in pose,
+ * its T1 motion), T1's state (hnp_neck_set_t1) or the head load at a
+ * step's start differing from those the last step ended with by more than
+ * the join tolerances (1 µm and 1 µrad in pose,
  * 1e-4 m/s and rad/s in velocity, 0.1 m/s² and 1 rad/s² in acceleration;
  * 0.1 N and 0.01 N·m in the head load), gravity changed, or a knot of the
  * reflex damping at the communication point.

@@ -99,6 +99,10 @@ struct hn_neck {
     int structured_jacobian;
     hn_ode_session *session; /* NULL until the first step */
     int fresh;               /* the next step starts the integrator afresh */
+    /* what the last step integrated with at its end: the next step's start
+     * must join it (docs/model.md §14.3) */
+    hn_neck_t1 joined_t1;
+    double joined_load[3];
 };
 
 /* ---- the model's fingerprint ------------------------------------------- */
@@ -306,6 +310,17 @@ static int within(const double *a, const double *b, int k, const double *tol)
     return 1;
 }
 
+/* Whether the step about to start joins the last one: T1's state and the
+ * head load now within the join tolerances of those the last step ended
+ * with (the host may have replaced them in between, e.g. an FMU's inputs). */
+static int joins_last(const hn_neck *n)
+{
+    static const double tol[3] = {HN_NECK_JOIN_HEAD_FORCE_N, HN_NECK_JOIN_HEAD_FORCE_N,
+                                  HN_NECK_JOIN_HEAD_MOMENT_NM};
+    return hn_neck_t1_joins(&n->s.t1, &n->joined_t1) &&
+           within(n->s.head_load, n->joined_load, 3, tol);
+}
+
 int hn_neck_t1_joins(const hn_neck_t1 *a, const hn_neck_t1 *b)
 {
     static const double pose[3] = {HN_NECK_JOIN_POSE_M, HN_NECK_JOIN_POSE_M,
@@ -429,10 +444,6 @@ hn_status hn_neck_set_head_load(hn_neck *n, const double load[3])
                                      : "my",
                             load[k], k < 2 ? "N" : "N·m", lim);
     }
-    static const double tol[3] = {HN_NECK_JOIN_HEAD_FORCE_N, HN_NECK_JOIN_HEAD_FORCE_N,
-                                  HN_NECK_JOIN_HEAD_MOMENT_NM};
-    if (!within(load, n->s.head_load, 3, tol))
-        n->fresh = 1; /* a jump of the held load (docs/model.md §14.3) */
     memcpy(n->s.head_load, load, sizeof n->s.head_load);
     return HN_OK;
 }
@@ -1130,8 +1141,8 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
     }
     double knots[MAX_KNOTS];
     int join = 0, nk = step_knots(n, t_end, knots, &join);
-    if (g[0] != n->s.g[0] || g[1] != n->s.g[1])
-        join = 1; /* gravity jumps */
+    if (g[0] != n->s.g[0] || g[1] != n->s.g[1] || !joins_last(n))
+        join = 1; /* gravity, T1's motion or the head load jump */
     double y[HN_MAX_STATE];
     memcpy(y, n->s.y, sizeof y);
     hn_ode ode = {.n = 2 * nb + (n->s.control ? HN_CONTROL_STATES : 0),
@@ -1187,6 +1198,8 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
     n->stats.ode_steps += os.steps;
     n->stats.rhs_evals += os.rhs_evals;
     n->stats.jac_evals += os.jac_evals;
+    n->joined_t1 = *t1;
+    memcpy(n->joined_load, n->s.head_load, sizeof n->joined_load);
     return HN_OK;
 }
 
@@ -1207,8 +1220,6 @@ hn_status hn_neck_set_t1(hn_neck *n, const hn_neck_t1 *t1)
         hold_t1(n);
         return st;
     }
-    if (!hn_neck_t1_joins(t1, &old))
-        n->fresh = 1; /* T1's motion jumps here (docs/model.md §14.3) */
     n->out = out;
     n->contact = ct;
     return HN_OK;

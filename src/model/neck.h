@@ -24,8 +24,8 @@
  * (the quintics join with continuous pose, velocity and acceleration), unless
  * the step starts at a discontinuity or a restart point (docs/model.md
  * §14.3): a start, a saved or restored state, a failed step,
- * hn_neck_restart, T1's state or the head load replaced by more than the
- * join tolerances below, gravity changed, a knot of the damping or the
+ * hn_neck_restart, T1's state or the head load at the step's start off
+ * those the last step ended with by more than the join tolerances below, gravity changed, a knot of the damping or the
  * reflex's start at the communication point. Then it starts afresh from
  * the neck's state (t, joint angles and rates, T1's state at t, gravity),
  * which is what a saved state holds; since a save is a restart point too,
@@ -172,9 +172,9 @@ hn_status hn_neck_set_stepping(hn_neck *neck, hn_neck_stepping mode, int structu
  * starts the integrator afresh. Any time (before the start: nothing to do). */
 void hn_neck_restart(hn_neck *neck);
 
-/* The join tolerances: T1's state given at the neck's time
- * (hn_neck_set_t1) or a head load (hn_neck_set_head_load) that differs from
- * the one the last step ended with by more than these, in any component, is
+/* The join tolerances: T1's state or the head load a step starts from
+ * (as hn_neck_set_t1 and hn_neck_set_head_load left them) that differs from
+ * those the last step ended with by more than these, in any component, is
  * a discontinuity (docs/model.md §14.3); within them the integrator goes on
  * and its error test absorbs the jump. */
 #define HN_NECK_JOIN_POSE_M 1e-6         /* T1 x, z */
