@@ -11,7 +11,10 @@
  * communication points that are simulate's output rows. Prints its
  * figures; never run by the tests.
  *
- *   build/bench_plugin MODEL.yaml [CASE] [REPEATS]
+ *   build/bench_plugin MODEL.yaml [CASE] [REPEATS] [LOADCASE.yaml]
+ *
+ * (the load case: the model's default unless given, e.g.
+ * models/loadcases/at_rest.yaml for the active neck holding its head)
  */
 #include "headneck.h"
 #include "base/base.h"
@@ -198,8 +201,9 @@ static int bench_levers(const bench *b, double h, int repeats, int active)
          HN_SIM_DEFAULT_ATOL},
         {"alone: simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_RESTART, 0, HN_SIM_DEFAULT_RTOL,
          HN_SIM_DEFAULT_ATOL},
+        {"persist, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, 0, 1e-6, 1e-7},
+        {"persist, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, 0, 1e-6, 1e-6},
         {"persist, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 0, 1e-7, 1e-9},
-        {"persist + structured, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 1, 1e-7, 1e-9},
     };
     printf("steps of %g ms:\n", h * 1e3);
     printf("  %-44s %9s %9s %9s %9s %9s %9s %9s %9s\n", "lever", "wall_us", "cpu_us", "cvode/st",
@@ -255,7 +259,7 @@ static int simulate(const bench *b, reference *ref, int repeats)
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        fprintf(stderr, "usage: bench_plugin MODEL.yaml [CASE] [REPEATS]\n");
+        fprintf(stderr, "usage: bench_plugin MODEL.yaml [CASE] [REPEATS] [LOADCASE.yaml]\n");
         return 2;
     }
     int case_number = argc > 2 ? atoi(argv[2]) : 3, repeats = argc > 3 ? atoi(argv[3]) : 3;
@@ -264,8 +268,9 @@ int main(int argc, char **argv)
     hn_model *m;
     hn_loadcase *lc;
     hn_input *in;
-    if (hn_model_load(argv[1], &m) != HN_OK || !hn_model_default_loadcase(m) ||
-        hn_loadcase_load(hn_model_default_loadcase(m), &lc) != HN_OK ||
+    const char *lc_path = argc > 4 ? argv[4] : NULL; /* default: the model's */
+    if (hn_model_load(argv[1], &m) != HN_OK || !(lc_path || hn_model_default_loadcase(m)) ||
+        hn_loadcase_load(lc_path ? lc_path : hn_model_default_loadcase(m), &lc) != HN_OK ||
         hn_input_load(hn_loadcase_input_path(lc), &in) != HN_OK) {
         fprintf(stderr, "bench_plugin: %s\n", hn_last_error());
         return 1;

@@ -286,7 +286,7 @@ HNP_API hnp_status hnp_neck_set_loadcase(hnp_neck *neck, const char *loadcase_pa
  * NULL: the settled posture. */
 HNP_API hnp_status hnp_neck_set_initial_joints(hnp_neck *neck, const double *angle_rad, int n);
 /* CVODE's tolerances across each communication step (default rtol 1e-6,
- * atol 1e-8: CVODE restarts at every step). The settled posture is
+ * atol 1e-8; docs/model.md §14.3). The settled posture is
  * simulate's, found at its default tolerances unless these were set. */
 HNP_API hnp_status hnp_neck_set_tolerances(hnp_neck *neck, double rtol, double atol);
 

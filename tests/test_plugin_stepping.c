@@ -271,11 +271,10 @@ static void test_join_tolerances_at_their_edges(void **state)
     const hn_neck_t1 a = {.pose = {0.1, 0.2, 0.3}, .vel = {1, 2, 3}, .acc = {10, 20, 30}};
     hn_neck_t1 b = a;
     assert_true(hn_neck_t1_joins(&a, &b));
-    const double tol[9] = {HN_NECK_JOIN_POSE_M,     HN_NECK_JOIN_POSE_M,
-                           HN_NECK_JOIN_PITCH_RAD,  HN_NECK_JOIN_SPEED_MPS,
-                           HN_NECK_JOIN_SPEED_MPS,  HN_NECK_JOIN_RATE_RADPS,
-                           HN_NECK_JOIN_ACCEL_MPS2, HN_NECK_JOIN_ACCEL_MPS2,
-                           HN_NECK_JOIN_ALPHA_RADPS2};
+    const double tol[9] = {
+        HN_NECK_JOIN_POSE_M,     HN_NECK_JOIN_POSE_M,     HN_NECK_JOIN_PITCH_RAD,
+        HN_NECK_JOIN_SPEED_MPS,  HN_NECK_JOIN_SPEED_MPS,  HN_NECK_JOIN_RATE_RADPS,
+        HN_NECK_JOIN_ACCEL_MPS2, HN_NECK_JOIN_ACCEL_MPS2, HN_NECK_JOIN_ALPHA_RADPS2};
     for (int i = 0; i < 9; i++) {
         double *x = i < 3 ? &b.pose[i] : i < 6 ? &b.vel[i - 3] : &b.acc[i - 6];
         const double x0 = *x;

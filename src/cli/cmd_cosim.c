@@ -38,8 +38,8 @@ static const hn_opt_command USAGE = {
              "x forward, z up, moment positive in flexion).\n"
              "\n"
              "The output interval --dt-ms must be a whole number of steps. The plugin integrates\n"
-             "with CVODE only (--integrator cvode); its tolerances are the plugin's, as CVODE\n"
-             "restarts at every step; the posture is simulate's.\n",
+             "with CVODE only (--integrator cvode), kept across the communication steps; its\n"
+             "tolerances are the plugin's; the posture is simulate's.\n",
     .example = "example: headneck cosim models/female35.yaml " HN_OPT_NAME_CASE
                " 3 --step-ms 0.1 --out c.csv\n",
 };
@@ -272,7 +272,7 @@ static int write_csv(const table *t, const cosim_opts *o, const hn_run_context *
             hn_model_path(ctx->model), o->case_number);
     fprintf(fp, "# loadcase: %s\n# input: %s\n# synthetic: %s\n", hn_loadcase_path(ctx->loadcase),
             hn_input_path(ctx->input), synthetic ? "yes" : "no");
-    fprintf(fp, "# integrator: cvode rtol %g atol %g, restarted at every communication step\n",
+    fprintf(fp, "# integrator: cvode rtol %g atol %g, kept across communication steps\n",
             o->run.tolerances_given ? o->run.rtol : HN_NECK_DEFAULT_RTOL,
             o->run.tolerances_given ? o->run.atol : HN_NECK_DEFAULT_ATOL);
     fprintf(fp,

@@ -137,9 +137,11 @@ hn_status hn_neck_set_passive(hn_neck *neck, int passive);
  * delay starts the reflex only at the next step. Its states (Padé delay,
  * activations, onset) are part of the saved state. */
 hn_status hn_neck_set_control(hn_neck *neck, hn_control_mode mode);
-/* The integrator's tolerances across each step (CVODE restarts at every
- * communication step, so they are tighter than simulate's whole-run
- * defaults). The settled posture is simulate's: found at HN_SIM_DEFAULT_*
+/* The integrator's tolerances (docs/model.md §14.3), tighter than
+ * simulate's whole-run defaults: chosen when CVODE restarted at every
+ * communication step, kept for the coupling error (at atol 1e-6 the
+ * Simbody host's 0.1 ms co-simulation error grows from 0.0050° to
+ * 0.0166°). The settled posture is simulate's: found at HN_SIM_DEFAULT_*
  * unless tolerances were set here, then at these. */
 #define HN_NECK_DEFAULT_RTOL 1e-6
 #define HN_NECK_DEFAULT_ATOL 1e-8
