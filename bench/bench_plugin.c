@@ -173,7 +173,8 @@ fail:
     return 0;
 }
 
-static void print_row(const char *name, const run_figures *runs, int repeats)
+/* abi: the C ABI's counts have no Jacobians or integrator starts ("-") */
+static void print_row(const char *name, const run_figures *runs, int repeats, int abi)
 {
     double wall[MAX_REPEATS], cpu[MAX_REPEATS];
     for (int k = 0; k < repeats; k++) {
@@ -182,10 +183,14 @@ static void print_row(const char *name, const run_figures *runs, int repeats)
     }
     const run_figures *r = &runs[0];
     double ns = (double)r->steps;
-    printf("  %-44s %9.1f %9.1f %9.2f %9.2f %9.3f %9.3f %9.4f %9.3f\n", name, median(wall, repeats),
-           median(cpu, repeats), (double)r->st.ode_steps / ns, (double)r->st.rhs_evals / ns,
-           (double)r->st.jac_evals / ns, (double)r->st.integrator_starts / ns, r->err_deg,
-           r->peak_rel_deg);
+    char jac[16] = "-", starts[16] = "-";
+    if (!abi) {
+        snprintf(jac, sizeof jac, "%.3f", (double)r->st.jac_evals / ns);
+        snprintf(starts, sizeof starts, "%.3f", (double)r->st.integrator_starts / ns);
+    }
+    printf("  %-44s %9.1f %9.1f %9.2f %9.2f %9s %9s %9.4f %9.3f\n", name, median(wall, repeats),
+           median(cpu, repeats), (double)r->st.ode_steps / ns, (double)r->st.rhs_evals / ns, jac,
+           starts, r->err_deg, r->peak_rel_deg);
 }
 
 static int bench_levers(const bench *b, double h, int repeats, int active)
@@ -218,12 +223,12 @@ static int bench_levers(const bench *b, double h, int repeats, int active)
         for (int k = 0; k < repeats; k++)
             if (!run_neck(b, &levers[i], h, &runs[k]))
                 return 0;
-        print_row(levers[i].name, runs, repeats);
+        print_row(levers[i].name, runs, repeats, 0);
     }
     for (int k = 0; k < repeats; k++)
         if (!run_abi(b, h, &runs[k]))
             return 0;
-    print_row("the C ABI, its defaults", runs, repeats);
+    print_row("the C ABI, its defaults", runs, repeats, 1);
     return 1;
 }
 
