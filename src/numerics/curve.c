@@ -36,6 +36,7 @@ void hn_curve_free(hn_curve *c)
     free(c->x);
     free(c->y);
     free(c->d);
+    free(c->cum);
     memset(c, 0, sizeof *c);
 }
 
@@ -83,7 +84,8 @@ hn_status hn_curve_init(hn_curve *c, const double *x, const double *y, int n)
     c->x = malloc((size_t)n * sizeof *c->x);
     c->y = malloc((size_t)n * sizeof *c->y);
     c->d = malloc((size_t)n * sizeof *c->d);
-    if (!c->x || !c->y || !c->d) {
+    c->cum = malloc((size_t)n * sizeof *c->cum);
+    if (!c->x || !c->y || !c->d || !c->cum) {
         hn_curve_free(c);
         return hn_error(HN_ERR_NOMEM, "curve: out of memory for %d points", n);
     }
@@ -91,6 +93,13 @@ hn_status hn_curve_init(hn_curve *c, const double *x, const double *y, int n)
     memcpy(c->y, y, (size_t)n * sizeof *y);
     c->n = n;
     fritsch_carlson_slopes(n, c->x, c->y, c->d);
+    c->cum[0] = 0.0;
+    for (int k = 0; k + 1 < n; k++) {
+        /* the full interval: h(y0 + y1)/2 + h²(d0 - d1)/12 */
+        double h = c->x[k + 1] - c->x[k];
+        c->cum[k + 1] = c->cum[k] + (0.5 * h * (c->y[k] + c->y[k + 1]) +
+                                     h * h * (c->d[k] - c->d[k + 1]) / 12.0);
+    }
     return HN_OK;
 }
 
@@ -160,12 +169,7 @@ static double antiderivative(const hn_curve *c, double v)
         return c->y[0] * u + 0.5 * c->d[0] * u * u;
     }
     int last = v >= c->x[n - 1] ? n - 1 : interval(c, v);
-    double sum = 0.0;
-    for (int k = 0; k < last; k++) {
-        /* the full interval: h(y0 + y1)/2 + h²(d0 - d1)/12 */
-        double h = c->x[k + 1] - c->x[k];
-        sum += 0.5 * h * (c->y[k] + c->y[k + 1]) + h * h * (c->d[k] - c->d[k + 1]) / 12.0;
-    }
+    double sum = c->cum[last]; /* the whole intervals before v's, as hn_curve_init summed them */
     if (last == n - 1) {
         double u = v - c->x[n - 1];
         return sum + c->y[n - 1] * u + 0.5 * c->d[n - 1] * u * u;

@@ -21,6 +21,9 @@ typedef struct hn_curve {
     double *x; /* knots, strictly increasing */
     double *y; /* values at the knots */
     double *d; /* slopes at the knots (Fritsch-Carlson) */
+    /* cum[k] = the integral from x[0] to x[k], summed interval by interval
+     * in order (so hn_curve_integral's bits do not depend on the table) */
+    double *cum;
 } hn_curve;
 
 /* Build from n points; x must be strictly increasing and finite. Returns
