@@ -19,7 +19,10 @@
  * RKM cross-check at its default accuracy and, last, the production
  * configuration: what hn_sim_create sets.
  *
- * usage: bench_speed [MODEL.yaml] [CASE] [REPEATS]   (run from the source tree)
+ * Then issue 25's levers on that production configuration, alone and added
+ * up (--case: that block only, after the reference).
+ *
+ * usage: bench_speed [MODEL.yaml] [CASE] [REPEATS [--case]]   (from the source tree)
  *        bench_speed MODEL.yaml CASE --tolerances    (steps and errors over a
  *                                                     tolerance grid, untimed)
  */
@@ -306,11 +309,74 @@ static void tolerance_grid(const bench *b)
                 }
 }
 
+/* Issue 25's levers on issue 12's production configuration, one at a
+ * time and added up, as the first two blocks do; n_levers of them. */
+typedef void (*lever_fn)(config *c);
+
+static void lever_fine_dense(config *c) { c->solver.fine_from_dense = 1; }
+static void lever_schur(config *c) { c->solver.schur_solver = 1; }
+
+static const struct {
+    const char *name;
+    lever_fn apply;
+} case_levers[] = {
+    {"fine loads from the dense output", lever_fine_dense},
+    {"Schur-complement linear solver", lever_schur},
+};
+enum { NLEVER = sizeof case_levers / sizeof *case_levers };
+
+static void case_block(const bench *b, int repeats)
+{
+    hn_solver before;
+    hn_solver_production(&before);
+    before.fine_from_dense = 0;
+    before.schur_solver = 0;
+    config c[2 * NLEVER + 2];
+    int nc = 0;
+    c[nc++] = (config){.name = "issue 12's production (before issue 25)",
+                       .integrator = HN_INTEGRATOR_CVODE,
+                       .solver = before};
+    config sum = c[0];
+    char names[2 * NLEVER][64];
+    for (int k = 0; k < NLEVER; k++) { /* added one at a time */
+        case_levers[k].apply(&sum);
+        snprintf(names[k], sizeof names[k], "+ %s", case_levers[k].name);
+        sum.name = names[k];
+        c[nc++] = sum;
+    }
+    for (int k = 0; k < NLEVER; k++) { /* each alone */
+        config one = c[0];
+        case_levers[k].apply(&one);
+        snprintf(names[NLEVER + k], sizeof names[NLEVER + k], "%s only", case_levers[k].name);
+        one.name = names[NLEVER + k];
+        c[nc++] = one;
+    }
+    c[nc++] = (config){.name = "production (hn_sim_create's defaults)",
+                       .integrator = HN_INTEGRATOR_CVODE};
+    hn_solver_production(&c[nc - 1].solver);
+    printf("issue 25's levers on issue 12's production: median of %d runs each, interleaved; "
+           "settling included\n",
+           repeats);
+    measure(b, c, nc, repeats);
+    print_header();
+    for (int k = 0; k < nc; k++) {
+        if (k == 1 + NLEVER || k == nc - 1)
+            printf("\n");
+        print_line(&c[k], repeats);
+    }
+    printf("\n");
+    for (int k = 0; k < nc; k++) {
+        free(c[k].wall);
+        free(c[k].cpu);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
     bench b = {.case_number = argc > 2 ? atoi(argv[2]) : 3};
     int grid = argc > 3 && !strcmp(argv[3], "--tolerances");
+    int case_only = argc > 4 && !strcmp(argv[4], "--case");
     int repeats = argc > 3 && !grid ? atoi(argv[3]) : 21;
     if (repeats < 1 || repeats > 1001)
         repeats = 21;
@@ -342,6 +408,9 @@ int main(int argc, char **argv)
     }
 
     evaluation_cost(m);
+    case_block(&b, repeats);
+    if (case_only)
+        return 0;
     /* The levers, added one at a time (solver.h says what each does). */
     hn_solver base, prod;
     hn_solver_baseline(&base);

@@ -83,16 +83,17 @@ static void move(const hn_model *m, const double t1v[3], const double t1a[3], co
     }
 }
 
-/* The backward pass: the parent's force and moment on every moving body;
- * T1's entry is what the ground's prescribed motion must supply to T1's
- * nominal body on top of the neck's load. ext (NULL: none): an external
- * force at the head's CG and moment on the head, which the parent need not
- * supply. */
-static void loads(const hn_model *m, const double g[2], const double *ext, hn_chain_point *p)
+/* The backward pass from the head down to body `lowest` (0: T1): the
+ * parent's force and moment on every moving body; T1's entry is what the
+ * ground's prescribed motion must supply to T1's nominal body on top of the
+ * neck's load. ext (NULL: none): an external force at the head's CG and
+ * moment on the head, which the parent need not supply. */
+static void loads_from(const hn_model *m, const double g[2], const double *ext, int lowest,
+                       hn_chain_point *p)
 {
     const int n = m->nbody;
     double f_up[2] = {0, 0}, n_up = 0.0;
-    for (int c = n; c >= 0; c--) {
+    for (int c = n; c >= lowest; c--) {
         double mass = c > 0 ? m->body[c - 1].mass_kg : HN_T1_NOMINAL_MASS_KG;
         double inertia = c > 0 ? m->body[c - 1].pitch_inertia_kgm2 : HN_T1_NOMINAL_INERTIA_KGM2;
         double ma[2] = {mass * (p->cg_a[c][0] - g[0]), mass * (p->cg_a[c][1] - g[1])};
@@ -109,6 +110,11 @@ static void loads(const hn_model *m, const double g[2], const double *ext, hn_ch
             f_up[i] = p->force[c][i] = ma[i] + f_up[i];
         p->moment[c] = n_up = moment;
     }
+}
+
+static void loads(const hn_model *m, const double g[2], const double *ext, hn_chain_point *p)
+{
+    loads_from(m, g, ext, 0, p);
 }
 
 /* The mass matrix at a placed configuration (work: a copy of it to run the
@@ -168,6 +174,19 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
         loads(m, g, e, p);
     }
     return 0;
+}
+
+void hn_chain_head_reaction(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
+                            const double *q, const double *u, const double *udot,
+                            hn_chain_head_load_fn head_load, void *head_load_data,
+                            hn_chain_point *p)
+{
+    place(m, t1->q, q, p);
+    move(m, t1->v, t1->a, u, udot, p);
+    double ext[3] = {0, 0, 0};
+    if (head_load) /* a function of positions and velocities, as in hn_chain_forward */
+        head_load(p, ext, head_load_data);
+    loads_from(m, g, head_load ? ext : NULL, m->nbody, p);
 }
 
 void hn_chain_station_acc(const hn_chain_point *p, int c, const double r[2], double out[2])

@@ -85,6 +85,17 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
                      const double *u, const double *tau, hn_chain_head_load_fn head_load,
                      void *head_load_data, double *udot, double *M, hn_chain_point *p);
 
+/* The head's kinematics and its parent's load on it (p->force[n],
+ * p->moment[n]) at q, u and a given u̇ (Simbody signs): the forward pass
+ * and the head's Newton–Euler alone, no mass matrix and no solve. The
+ * lower bodies' force and moment are not computed. head_load as for
+ * hn_chain_forward. With hn_chain_forward's u̇ it gives its head load to
+ * the last bit. */
+void hn_chain_head_reaction(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
+                            const double *q, const double *u, const double *udot,
+                            hn_chain_head_load_fn head_load, void *head_load_data,
+                            hn_chain_point *p);
+
 /* The acceleration (X, Y) at p of the point fixed at r (the body's own
  * frame) in body c (0: T1, k + 1: the model's body k). */
 void hn_chain_station_acc(const hn_chain_point *p, int c, const double r[2], double out[2]);

@@ -525,6 +525,25 @@ int hn_dyn_jacobian(hn_dyn *d, double t, const double *y, double *J)
     return 0;
 }
 
+int hn_dyn_jacobian_blocks(hn_dyn *d, double t, const double *y, double *M, double *dq, double *du)
+{
+    const int n = d->n;
+    if (d->params.control) {
+        hn_error(HN_ERR_ARG, "dynamics: no structured Jacobian with the controller (use CVODE's "
+                             "difference quotients)");
+        return -1;
+    }
+    if (mass_matrix(d, t, y, M) != 0)
+        return -1;
+    double c = d->coefficient(t);
+    for (int j = 0; j < n; j++) {
+        double th = y[j], rate = y[n + j];
+        dq[j] = d->spring_stiffness(j, th) - d->damping_slope(j, th) * rate;
+        du[j] = -d->total_damping(j, c, th);
+    }
+    return 0;
+}
+
 /* The controller's part of the observation, at the last control_at. */
 static void observe_control(const hn_dyn *d, const double *y, hn_observation *o)
 {
@@ -650,6 +669,45 @@ hn_status hn_dyn_observe(hn_dyn *d, double t, const double *y, hn_observation *o
     } catch (const std::exception &e) {
         return hn_error(HN_ERR_SOLVER, "dynamics: Simbody failed at t = %g s: %s", t, e.what());
     }
+}
+
+hn_status hn_dyn_observe_head(hn_dyn *d, double t, const double *y, const double *yp,
+                              hn_observation *o)
+{
+    if (d->simbody_engine())
+        return hn_dyn_observe(d, t, y, o);
+    std::memset(o, 0, sizeof *o);
+    const int n = d->n;
+    hn_chain_t1 t1 = {};
+    double pm[3] = {0, 0, 0}, vm[3] = {0, 0, 0}, am[3] = {0, 0, 0};
+    if (d->params.t1_motion)
+        d->params.t1_motion(t, pm, vm, am, d->params.t1_data);
+    m_to_b(pm, t1.q);
+    m_to_b(vm, t1.v);
+    m_to_b(am, t1.a);
+    double q[HN_MAX_BODIES], u[HN_MAX_BODIES], udot[HN_MAX_BODIES];
+    for (int j = 0; j < n; j++) {
+        q[j] = -y[j];
+        u[j] = -y[n + j];
+        udot[j] = -yp[n + j];
+    }
+    d->chain_t = t;
+    for (int k = 0; k < 3; k++)
+        d->chain_head_load[k] = 0.0;
+    hn_chain_point p;
+    hn_chain_head_reaction(d->model, &t1, d->g, q, u, udot,
+                           d->params.head_load ? chain_head_load : nullptr, d, &p);
+    o->head_angle = -p.angle[n];
+    for (int k = 0; k < 2; k++) {
+        o->head_cg[k] = p.cg[n][k];
+        o->head_vel[k] = p.cg_v[n][k];
+        o->neck_force_on_head[k] = p.force[n][k];
+        o->head_load[k] = d->chain_head_load[k];
+    }
+    o->head_rate = -p.omega[n];
+    o->head_load[2] = d->chain_head_load[2];
+    o->neck_moment_on_head = -p.moment[n];
+    return HN_OK;
 }
 
 hn_status hn_dyn_set_gravity(hn_dyn *d, const double g[2])

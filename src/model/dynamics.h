@@ -109,8 +109,24 @@ int hn_dyn_deriv(hn_dyn *dyn, double t, const double *y, double *ydot);
  * dependence of the inertial and gravity terms on the state is left out
  * (see dynamics.cpp). Returns 0, or -1 if Simbody threw. */
 int hn_dyn_jacobian(hn_dyn *dyn, double t, const double *y, double *J);
+/* The same Jacobian by its blocks (ode.h hn_jac_blocks_fn): the mass
+ * matrix M (n × n, row-major) and the slopes dq = ∂τ/∂θ, du = ∂τ/∂θ̇ of
+ * the joints' torques (M sign), J = [0, I; M⁻¹ diag(dq), M⁻¹ diag(du)].
+ * Returns 0, or -1 (message in hn_last_error). */
+int hn_dyn_jacobian_blocks(hn_dyn *dyn, double t, const double *y, double *M, double *dq,
+                           double *du);
 /* Everything the outputs need at (t, y). */
 hn_status hn_dyn_observe(hn_dyn *dyn, double t, const double *y, hn_observation *obs);
+
+/* The head's part of the observation at (t, y) with the rates yp = ẏ
+ * given (e.g. an integrator's dense output): head_angle, head_cg,
+ * head_vel, head_rate, head_load and the neck's load on the head, the other
+ * fields 0. The chain computes it from yp's joint accelerations without
+ * solving the equations of motion (chain.h hn_chain_head_reaction), so it
+ * is f's answer only as far as yp agrees with f(t, y); on Simbody's
+ * system it is hn_dyn_observe (yp unused). */
+hn_status hn_dyn_observe_head(hn_dyn *dyn, double t, const double *y, const double *yp,
+                              hn_observation *obs);
 
 /* The gravity vector (x, z of M, m/s²) from now on; needs
  * params.gravity_settable. */

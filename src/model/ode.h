@@ -23,8 +23,17 @@ typedef double (*hn_root_fn)(double t, const double *y, void *user_data);
 /* ∂f/∂y at (t, y) into J (n × n, column-major: J[i + j·n] = ∂f_i/∂y_j);
  * fy = f(t, y). Returns 0 ok, > 0 recoverable, < 0 fatal. */
 typedef int (*hn_jac_fn)(double t, const double *y, const double *fy, double *J, void *user_data);
+/* The Jacobian of a mechanical system y = (θ, θ̇) of n = N/2 joints by its
+ * blocks: J = [0, I; M⁻¹ diag(dq), M⁻¹ diag(du)] with M (n × n, row-major)
+ * symmetric. Returns 0 ok, > 0 recoverable, < 0 fatal. */
+typedef int (*hn_jac_blocks_fn)(double t, const double *y, double *M, double *dq, double *du,
+                                void *user_data);
 /* Called at every output time; return HN_OK to go on. */
 typedef hn_status (*hn_output_fn)(double t, const double *y, void *user_data);
+/* A sample with the state's rate too: yp = y' of CVODE's interpolating
+ * polynomial at t (the derivative of the dense output, which agrees with
+ * f(t, y) to the integration's error, not to the last bit). */
+typedef hn_status (*hn_sample_fn)(double t, const double *y, const double *yp, void *user_data);
 
 typedef struct hn_ode {
     int n; /* state size */
@@ -33,7 +42,11 @@ typedef struct hn_ode {
     double rtol, atol; /* CVODE's scalar tolerances */
     double max_step;   /* s; 0 = none */
     /* Optional (zero: CVODE's defaults). */
-    hn_jac_fn jac;          /* the Jacobian; NULL: CVODE's difference quotients */
+    hn_jac_fn jac; /* the Jacobian; NULL: CVODE's difference quotients */
+    /* The Jacobian by blocks instead (n even, no other states): CVODE's
+     * Newton systems are then solved by their n/2 × n/2 Schur complement
+     * (ode_linsol.h) instead of a dense n × n LU. NULL: jac. */
+    hn_jac_blocks_fn jac_blocks;
     const double *atol_vec; /* n absolute tolerances, one per component; NULL: atol */
     int max_order;          /* of the BDF, 1..5; 0: 5 */
     long jac_every;         /* steps between Jacobians (and Newton matrix set-ups); 0: 51/20 */
@@ -45,6 +58,10 @@ typedef struct hn_ode {
      * steps as without it, so the outputs do not change. NULL: none. */
     hn_output_fn fine;
     long fine_per_out;
+    /* Optional, instead of fine: the same samples with y' from the dense
+     * output (CVodeGetDky k = 1), so that the caller need not evaluate f
+     * there (docs/model.md §13.5). NULL: fine. */
+    hn_sample_fn fine_rate;
 } hn_ode;
 
 typedef struct hn_ode_stats {

@@ -1,6 +1,7 @@
 /* ode_cvode.c - SUNDIALS CVODE behind ode.h (SUNDIALS 6.4 API). */
 #include "model/ode.h"
 #include "model/internal.h"
+#include "model/ode_linsol.h"
 
 #include <cvode/cvode.h>
 #include <math.h>
@@ -17,6 +18,7 @@ typedef struct solver {
     hn_root_fn root;
     SUNContext ctx;
     N_Vector y, atol, tmp; /* tmp: the fine samples' states (hn_ode_run) */
+    N_Vector tmp_rate;     /* their rates (ode->fine_rate) */
     SUNMatrix A;
     SUNLinearSolver LS;
     void *cv;
@@ -39,6 +41,19 @@ static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     /* a dense SUNMatrix is column-major with leading dimension M (= n) */
     return s->ode->jac(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), SM_DATA_D(J),
                        s->ode->user_data);
+}
+
+static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
+                              N_Vector t1, N_Vector t2, N_Vector t3)
+{
+    solver *s = user;
+    (void)fy;
+    (void)t1;
+    (void)t2;
+    (void)t3;
+    double *M, *dq, *du;
+    hn_blockmat_blocks(J, &M, &dq, &du);
+    return s->ode->jac_blocks(t, N_VGetArrayPointer(y), M, dq, du, s->ode->user_data);
 }
 
 static int root_adapter(realtype t, N_Vector y, realtype *gout, void *user)
@@ -69,6 +84,8 @@ static void solver_free(solver *s)
         N_VDestroy(s->atol);
     if (s->tmp)
         N_VDestroy(s->tmp);
+    if (s->tmp_rate)
+        N_VDestroy(s->tmp_rate);
     if (s->ctx)
         SUNContext_Free(&s->ctx);
 }
@@ -101,14 +118,21 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
     s->ode = ode;
     if (SUNContext_Create(NULL, &s->ctx) != 0)
         return hn_error(HN_ERR_SOLVER, "CVODE: cannot create a SUNDIALS context");
+    const int blocks = ode->jac_blocks != NULL;
+    if (blocks && (ode->n % 2 || ode->n / 2 > HN_MAX_BODIES))
+        return hn_error(HN_ERR_ARG,
+                        "CVODE: a Jacobian by blocks needs 2 x at most %d states, not %d",
+                        HN_MAX_BODIES, ode->n);
     s->y = N_VNew_Serial(ode->n, s->ctx);
-    s->A = SUNDenseMatrix(ode->n, ode->n, s->ctx);
+    s->A = blocks ? hn_blockmat_create(ode->n / 2, s->ctx) : SUNDenseMatrix(ode->n, ode->n, s->ctx);
     s->cv = CVodeCreate(CV_BDF, s->ctx);
-    if (!s->y || !s->A || !s->cv) {
+    if (s->y && s->A)
+        s->LS = blocks ? hn_schur_solver_create(ode->n / 2, s->ctx)
+                       : SUNLinSol_Dense(s->y, s->A, s->ctx);
+    if (!s->y || !s->A || !s->cv || !s->LS) {
         solver_free(s);
         return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
     }
-    s->LS = SUNLinSol_Dense(s->y, s->A, s->ctx);
     memcpy(N_VGetArrayPointer(s->y), y0, (size_t)ode->n * sizeof *y0);
     int flag;
     if ((flag = CVodeSetErrHandlerFn(s->cv, error_handler, s)) != CV_SUCCESS ||
@@ -121,7 +145,8 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
         return fail(s, "set-up", flag);
     if (ode->max_step > 0 && (flag = CVodeSetMaxStep(s->cv, ode->max_step)) != CV_SUCCESS)
         return fail(s, "set-up", flag);
-    if (ode->jac && (flag = CVodeSetJacFn(s->cv, jac_adapter)) != CV_SUCCESS)
+    if ((blocks || ode->jac) &&
+        (flag = CVodeSetJacFn(s->cv, blocks ? jac_blocks_adapter : jac_adapter)) != CV_SUCCESS)
         return fail(s, "set-up", flag);
     if (ode->max_order > 0 && (flag = CVodeSetMaxOrd(s->cv, ode->max_order)) != CV_SUCCESS)
         return fail(s, "set-up", flag);
@@ -205,9 +230,14 @@ static hn_status emit_fine(solver *s, fine_grid *g, double tn)
         if (tf > tn)
             break;
         int flag = CVodeGetDky(s->cv, tf, 0, s->tmp);
+        if (flag == CV_SUCCESS && s->tmp_rate)
+            flag = CVodeGetDky(s->cv, tf, 1, s->tmp_rate);
         if (flag != CV_SUCCESS)
             return fail(s, "dense output", flag);
-        hn_status rs = s->ode->fine(tf, N_VGetArrayPointer(s->tmp), s->ode->user_data);
+        const double *yf = N_VGetArrayPointer(s->tmp);
+        hn_status rs = s->tmp_rate ? s->ode->fine_rate(tf, yf, N_VGetArrayPointer(s->tmp_rate),
+                                                       s->ode->user_data)
+                                   : s->ode->fine(tf, yf, s->ode->user_data);
         if (rs != HN_OK) {
             solver_free(s);
             return rs;
@@ -328,14 +358,14 @@ hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long no
     if (rs != HN_OK)
         return rs;
     fine_grid grid = {0}, *g = NULL;
-    if (ode->fine && ode->fine_per_out > 1 && nout > 1) {
+    if ((ode->fine || ode->fine_rate) && ode->fine_per_out > 1 && nout > 1) {
         grid = (fine_grid){.t0 = t0,
                            .dt = dt,
                            .dtf = dt / (double)ode->fine_per_out,
                            .per = ode->fine_per_out,
                            .next = 1,
                            .last = (nout - 1) * ode->fine_per_out};
-        if (!(s.tmp = N_VClone(s.y))) {
+        if (!(s.tmp = N_VClone(s.y)) || (ode->fine_rate && !(s.tmp_rate = N_VClone(s.y)))) {
             solver_free(&s);
             return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
         }

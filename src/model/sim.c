@@ -125,7 +125,9 @@ void hn_solver_production(hn_solver *o)
                      .jac_every = 5,
                      .settle_tolerance_factor = 100.0,
                      .dynamics = HN_DYNAMICS_CHAIN,
-                     .fine_loads = 1};
+                     .fine_loads = 1,
+                     .fine_from_dense = 1,
+                     .schur_solver = 1};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -529,6 +531,12 @@ static int jacobian(double t, const double *y, const double *fy, double *J, void
     return hn_dyn_jacobian(s->dyn, t, y, J);
 }
 
+static int jacobian_blocks(double t, const double *y, double *M, double *dq, double *du, void *data)
+{
+    hn_sim *s = data;
+    return hn_dyn_jacobian_blocks(s->dyn, t, y, M, dq, du);
+}
+
 /* ---- the head restraint (docs/model.md §18) ------------------------------ */
 
 hn_status hn_sim_set_head_restraint(hn_sim *s, const hn_head_restraint *hr, double backset_m,
@@ -669,12 +677,14 @@ static hn_status make_dynamics(hn_sim *s, hn_dyn **out)
 static hn_ode cvode_problem(hn_sim *s, double rtol, double atol)
 {
     int control = s->control_on && !s->settling;
+    int structured = s->solver.structured_jacobian && !control;
     return (hn_ode){.n = 2 * s->model->nbody + (control ? HN_CONTROL_STATES : 0),
                     .rhs = rhs,
                     .user_data = s,
                     .rtol = rtol,
                     .atol = atol,
-                    .jac = s->solver.structured_jacobian && !control ? jacobian : NULL,
+                    .jac = structured && !s->solver.schur_solver ? jacobian : NULL,
+                    .jac_blocks = structured && s->solver.schur_solver ? jacobian_blocks : NULL,
                     .jac_every = s->solver.jac_every,
                     .max_steps = s->solver.max_steps};
 }
@@ -892,6 +902,16 @@ static hn_status record_fine(double t, const double *y, void *data)
     hn_sim *s = data;
     hn_observation o;
     HN_TRY(hn_dyn_observe(s->dyn, t, y, &o));
+    put_fine(s, (size_t)lround(t / (s->dt_s / (double)s->per_row)), &o);
+    return HN_OK;
+}
+
+/* The same from the dense output's rates: the head's load alone. */
+static hn_status record_fine_rate(double t, const double *y, const double *yp, void *data)
+{
+    hn_sim *s = data;
+    hn_observation o;
+    HN_TRY(hn_dyn_observe_head(s->dyn, t, y, yp, &o));
     put_fine(s, (size_t)lround(t / (s->dt_s / (double)s->per_row)), &o);
     return HN_OK;
 }
@@ -1184,7 +1204,10 @@ hn_status hn_sim_run(hn_sim *s)
                 bp[nbp++] = cv->x[i];
         nbp = reflex_breakpoint(s, bp, nbp);
         hn_ode ode = cvode_problem(s, s->rtol, s->atol);
-        ode.fine = record_fine;
+        if (s->solver.fine_from_dense)
+            ode.fine_rate = record_fine_rate;
+        else
+            ode.fine = record_fine;
         ode.fine_per_out = s->per_row;
         hn_ode_stats os;
         st = hn_ode_run(&ode, 0.0, y, s->dt_s, nout, bp, nbp, record, &os);

@@ -55,6 +55,18 @@ typedef struct hn_solver {
      * 0: only at the outputs (the filtered loads and Nkm are then not
      * computed at a 1 ms output). bench_simulate measures what it costs. */
     int fine_loads;
+    /* 1: a fine sample takes the joints' accelerations from CVODE's dense
+     * output (its derivative, y') and computes the head's load from them
+     * alone (hn_dyn_observe_head: no mass matrix, no solve; docs/model.md
+     * §13.5); 0: a whole observation at the interpolated state (as before
+     * issue 25). The outputs at the output times do not change; the fine
+     * loads agree to the integration's error. */
+    int fine_from_dense;
+    /* 1 (with structured_jacobian): CVODE's Newton systems solved by the
+     * n × n Schur complement of the structured Jacobian (ode_linsol.h,
+     * docs/model.md §13.5) instead of a dense 2n × 2n LU; the same
+     * Jacobian, so the same Newton iteration up to rounding. */
+    int schur_solver;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
