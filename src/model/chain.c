@@ -117,25 +117,33 @@ static void loads(const hn_model *m, const double g[2], const double *ext, hn_ch
     loads_from(m, g, ext, 0, p);
 }
 
-/* The mass matrix at a placed configuration (work: a copy of it to run the
- * passes on): column j is the joints' moments at u̇ = e_j with nothing else
- * moving and no gravity. */
-static void mass_matrix(const hn_model *m, hn_chain_point *work, double *M)
+/* The mass matrix at a placed configuration, by composite bodies: a unit
+ * rate of joint j (the lower joint of body J = j + 1) turns every body
+ * c >= J about o_J, so with d_c = cg_c − o_J
+ *     M_ij = Σ_{c>=J} I_c + m_c (cg_c − o_{i+1})·(cg_c − o_J)        (i <= j)
+ *          = A_J + (o_J − o_{i+1})·B_J,
+ *     A_J = Σ_{c>=J} I_c + m_c |d_c|²,   B_J = Σ_{c>=J} m_c d_c:
+ * O(n²), every difference taken near the bodies (no cancellation of
+ * positions far from the origin). */
+static void mass_matrix(const hn_model *m, const hn_chain_point *p, double *M)
 {
     const int n = m->nbody;
-    static const double zero3[3] = {0, 0, 0}, g0[2] = {0, 0};
-    double u[HN_MAX_BODIES] = {0}, e[HN_MAX_BODIES] = {0};
-    for (int j = 0; j < n; j++) {
-        e[j] = 1.0;
-        move(m, zero3, zero3, u, e, work);
-        loads(m, g0, NULL, work);
-        for (int i = 0; i < n; i++)
-            M[i * n + j] = work->moment[i + 1];
-        e[j] = 0.0;
+    for (int j = n - 1; j >= 0; j--) {
+        const int J = j + 1;
+        double A = 0.0, B[2] = {0.0, 0.0};
+        for (int c = J; c <= n; c++) {
+            const hn_body *b = &m->body[c - 1];
+            double d[2] = {p->cg[c][0] - p->origin[J][0], p->cg[c][1] - p->origin[J][1]};
+            A += b->pitch_inertia_kgm2 + b->mass_kg * (d[0] * d[0] + d[1] * d[1]);
+            B[0] += b->mass_kg * d[0];
+            B[1] += b->mass_kg * d[1];
+        }
+        for (int i = 0; i <= j; i++) {
+            double r[2] = {p->origin[J][0] - p->origin[i + 1][0],
+                           p->origin[J][1] - p->origin[i + 1][1]};
+            M[i * n + j] = M[j * n + i] = A + r[0] * B[0] + r[1] * B[1];
+        }
     }
-    for (int i = 0; i < n; i++) /* symmetric; average away rounding */
-        for (int j = i + 1; j < n; j++)
-            M[i * n + j] = M[j * n + i] = 0.5 * (M[i * n + j] + M[j * n + i]);
 }
 
 void hn_chain_mass_matrix(const hn_model *m, const double *q, double *M)
@@ -156,8 +164,7 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
     double *mass = M ? M : Mbuf;
     hn_chain_point bias;
     place(m, t1->q, q, &bias);
-    hn_chain_point work = bias;
-    mass_matrix(m, &work, mass);
+    mass_matrix(m, &bias, mass);
     move(m, t1->v, t1->a, u, zero, &bias);
     double ext[3] = {0, 0, 0};
     if (head_load)

@@ -24,8 +24,9 @@
  *     n_k = I_k α_k + c_k × m_k (a_k - g) + (o_{k+1} - o_k) × f_{k+1} + n_{k+1},
  * with c_k the CG from joint k and a_k the CG's acceleration. A pin only
  * carries its applied torque about its axis, so n_k(u̇) = τ_k: with
- * n = M u̇ + h, the columns of M are n at unit u̇_j with no velocity, gravity
- * or T1 acceleration, and u̇ = M⁻¹ (τ - h) by Cholesky.
+ * n = M u̇ + h, h is n at u̇ = 0, M (whose columns are n at unit u̇_j with
+ * no velocity, gravity or T1 acceleration) comes from the composite bodies
+ * above each joint in O(n²) (chain.c), and u̇ = M⁻¹ (τ - h) by Cholesky.
  */
 #ifndef HN_CHAIN_H
 #define HN_CHAIN_H
