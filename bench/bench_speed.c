@@ -22,7 +22,12 @@
  * Then issue 25's levers on that production configuration, alone and added
  * up (--case: that block only, after the reference).
  *
+ * --accuracy: the production configuration's errors on the five cases and
+ * on case 3 under the Stemper passive load case, each against its own
+ * reference (and a candidate's at RTOL ATOL), untimed.
+ *
  * usage: bench_speed [MODEL.yaml] [CASE] [REPEATS [--case]]   (from the source tree)
+ *        bench_speed MODEL.yaml --accuracy [RTOL ATOL]
  *        bench_speed MODEL.yaml CASE --tolerances    (steps and errors over a
  *                                                     tolerance grid, untimed)
  */
@@ -142,9 +147,23 @@ static void check(const bench *b, const config *c)
            c->name, steps, w, deg, mm);
 }
 
+/* The run's control mode: RKM integrates no controller yet, so it refuses
+ * a run with control other than none (hn_sim_run, before any work). */
+static hn_control_mode run_control(const bench *b)
+{
+    hn_sim *s;
+    if (hn_sim_create(b->model, b->case_number, &s) != HN_OK)
+        die("hn_sim_create");
+    hn_sim_set_loadcase(s, b->lc);
+    hn_sim_set_input(s, b->input);
+    hn_control_mode mode = hn_sim_control(s);
+    hn_sim_free(s);
+    return mode;
+}
+
 /* The converged reference, and how far RKM at a tight accuracy and the
  * chain at the same tolerances are from it. */
-static void reference(bench *b)
+static config reference_config(void)
 {
     config ref = {.name = "reference (CVODE rtol 1e-11, atol 1e-13, Simbody's system)",
                   .integrator = HN_INTEGRATOR_CVODE,
@@ -153,14 +172,31 @@ static void reference(bench *b)
     hn_solver_production(&ref.solver);
     ref.solver.settle_tolerance_factor = 1.0;  /* the settling run as tight as the rest */
     ref.solver.dynamics = HN_DYNAMICS_SIMBODY; /* the model of record */
-    double w;
-    hn_sim *s = run(b, &ref, &w, NULL);
+    ref.solver.schur_solver = 0;               /* and its dense LU */
+    return ref;
+}
+
+/* The reference's head angle rel. T1 and head x into b; its steps and time. */
+static void reference_run(bench *b, long *steps, double *wall)
+{
+    config ref = reference_config();
+    long rhs, jacs;
+    hn_sim *s = run(b, &ref, wall, NULL);
     b->nrow = hn_sim_row_count(s);
+    free(b->ref_rel);
+    free(b->ref_x);
     b->ref_rel = copy_channel(s, HN_CH_HEAD_REL_T1, b->nrow);
     b->ref_x = copy_channel(s, HN_CH_HEAD_X, b->nrow);
-    long steps, rhs, jacs;
-    counts(s, HN_INTEGRATOR_CVODE, &steps, &rhs, &jacs);
+    counts(s, HN_INTEGRATOR_CVODE, steps, &rhs, &jacs);
     hn_sim_free(s);
+}
+
+static void reference(bench *b)
+{
+    config ref = reference_config();
+    double w;
+    long steps;
+    reference_run(b, &steps, &w);
     printf("reference: %s, %ld steps, %.2f s\n", ref.name, steps, w);
     config rkm = {.name = "RKM accuracy 1e-10",
                   .integrator = HN_INTEGRATOR_RKM,
@@ -168,7 +204,13 @@ static void reference(bench *b)
                   .atol = 1e-12};
     hn_solver_production(&rkm.solver);
     rkm.solver.settle_tolerance_factor = 1.0;
-    check(b, &rkm);
+    hn_control_mode mode = run_control(b);
+    if (mode != HN_CONTROL_NONE)
+        printf("check:     RKM skipped: control %s, which --integrator rkm does not integrate "
+               "yet (refused \"not yet\")\n",
+               hn_control_mode_name(mode));
+    else
+        check(b, &rkm);
     config chain = ref;
     chain.name = "the planar chain at the reference's tolerances";
     chain.solver.dynamics = HN_DYNAMICS_CHAIN;
@@ -309,12 +351,68 @@ static void tolerance_grid(const bench *b)
                 }
 }
 
+/* The production configuration's accuracy on the five cases (the model's
+ * default load case) and on case 3 under the Stemper passive load case,
+ * each against its own reference; with rtol, atol > 0 also a candidate at
+ * those tolerances. Untimed. */
+static void accuracy(bench *b, double rtol, double atol)
+{
+    static const char *stemper = "models/loadcases/stemper2004_passive.yaml";
+    hn_loadcase *own = NULL;
+    hn_input *own_in = NULL;
+    const hn_loadcase *lc0 = b->lc;
+    const hn_input *in0 = b->input;
+    printf("%-40s %4s %7s %11s %10s", "load case", "case", "steps", "err_rel_deg", "err_x_mm");
+    if (rtol > 0)
+        printf("   | rtol %g atol %g: %7s %11s %10s", rtol, atol, "steps", "err_rel_deg",
+               "err_x_mm");
+    printf("\n");
+    for (int k = 0; k < 6; k++) {
+        if (k == 5) {
+            if (hn_loadcase_load(stemper, &own) != HN_OK ||
+                hn_input_load(hn_loadcase_input_path(own), &own_in) != HN_OK)
+                die(stemper);
+            b->lc = own;
+            b->input = own_in;
+        }
+        b->case_number = k < 5 ? k + 1 : 3;
+        long steps, rhs, jacs;
+        double w;
+        reference_run(b, &steps, &w);
+        config c[2] = {
+            {.name = "production", .integrator = HN_INTEGRATOR_CVODE},
+            {.name = "candidate", .integrator = HN_INTEGRATOR_CVODE, .rtol = rtol, .atol = atol}};
+        printf("%-40s %4d", hn_loadcase_path(b->lc), b->case_number);
+        for (int j = 0; j < (rtol > 0 ? 2 : 1); j++) {
+            hn_solver_production(&c[j].solver);
+            hn_sim *s = run(b, &c[j], NULL, NULL);
+            errors(b, s, &c[j].err_deg, &c[j].err_mm);
+            counts(s, HN_INTEGRATOR_CVODE, &c[j].steps, &rhs, &jacs);
+            hn_sim_free(s);
+            printf("%s %7ld %11.1e %10.1e", j ? "   |                         " : "", c[j].steps,
+                   c[j].err_deg, c[j].err_mm);
+        }
+        printf("\n");
+    }
+    b->lc = lc0;
+    b->input = in0;
+    hn_input_free(own_in);
+    hn_loadcase_free(own);
+}
+
 /* Issue 25's levers on issue 12's production configuration, one at a
  * time and added up, as the first two blocks do; n_levers of them. */
 typedef void (*lever_fn)(config *c);
 
 static void lever_fine_dense(config *c) { c->solver.fine_from_dense = 1; }
 static void lever_schur(config *c) { c->solver.schur_solver = 1; }
+static void lever_control_jacobian(config *c) { c->solver.control_jacobian = 1; }
+/* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's default yet */
+static void lever_tolerances(config *c)
+{
+    c->rtol = 3e-5;
+    c->atol = 3e-6;
+}
 
 static const struct {
     const char *name;
@@ -322,6 +420,8 @@ static const struct {
 } case_levers[] = {
     {"fine loads from the dense output", lever_fine_dense},
     {"Schur-complement linear solver", lever_schur},
+    {"controller's Jacobian without the chain", lever_control_jacobian},
+    {"rtol 3e-5, atol 3e-6 (not the default)", lever_tolerances},
 };
 enum { NLEVER = sizeof case_levers / sizeof *case_levers };
 
@@ -331,6 +431,7 @@ static void case_block(const bench *b, int repeats)
     hn_solver_production(&before);
     before.fine_from_dense = 0;
     before.schur_solver = 0;
+    before.control_jacobian = 0;
     config c[2 * NLEVER + 2];
     int nc = 0;
     c[nc++] = (config){.name = "issue 12's production (before issue 25)",
@@ -377,6 +478,9 @@ int main(int argc, char **argv)
     bench b = {.case_number = argc > 2 ? atoi(argv[2]) : 3};
     int grid = argc > 3 && !strcmp(argv[3], "--tolerances");
     int case_only = argc > 4 && !strcmp(argv[4], "--case");
+    int acc = argc > 2 && !strcmp(argv[2], "--accuracy");
+    if (acc)
+        b.case_number = 3;
     int repeats = argc > 3 && !grid ? atoi(argv[3]) : 21;
     if (repeats < 1 || repeats > 1001)
         repeats = 21;
@@ -401,6 +505,10 @@ int main(int argc, char **argv)
            hn_input_is_synthetic(in) ? ", SYNTHETIC" : "");
     printf("loading (once, not in the times below): model %.2f ms, load case and input %.2f ms\n",
            1e3 * (t1 - t0), 1e3 * (t2 - t1));
+    if (acc) {
+        accuracy(&b, argc > 4 ? atof(argv[3]) : 0.0, argc > 4 ? atof(argv[4]) : 0.0);
+        return 0;
+    }
     reference(&b);
     if (grid) {
         tolerance_grid(&b);
@@ -488,8 +596,12 @@ int main(int argc, char **argv)
     memcpy(all, step, sizeof step);
     memcpy(all + NSTEP, alone, sizeof alone);
     memcpy(all + NSTEP + NALONE, last, sizeof last);
+    /* RKM refuses a run with control: that line is left out (a note says so) */
+    const int rkm = run_control(&b) == HN_CONTROL_NONE, nall = rkm ? NALL : NALL - 1;
+    if (!rkm)
+        all[NALL - 2] = all[NALL - 1];
     printf("median of %d runs each, interleaved; settling included in every column\n", repeats);
-    measure(&b, all, NALL, repeats);
+    measure(&b, all, nall, repeats);
     print_header();
     for (int k = 0; k < NSTEP; k++)
         print_line(&all[k], repeats);
@@ -497,15 +609,19 @@ int main(int argc, char **argv)
     for (int k = NSTEP; k < NSTEP + NALONE; k++)
         print_line(&all[k], repeats);
     printf("\n");
-    for (int k = NSTEP + NALONE; k < NALL; k++)
+    if (!rkm)
+        printf("RKM cross-check: skipped (control %s: --integrator rkm refuses it, \"not yet\")\n",
+               hn_control_mode_name(run_control(&b)));
+    for (int k = NSTEP + NALONE; k < nall; k++)
         print_line(&all[k], repeats);
-    double base_ms = 1e3 * all[0].wall[repeats / 2], rkm_ms = 1e3 * all[NALL - 2].wall[repeats / 2],
-           prod_ms = 1e3 * all[NALL - 1].wall[repeats / 2];
-    printf("\nproduction: %.2f ms per case (wall; %.2f ms CPU), %.1fx faster than the baseline, "
-           "%.1fx faster than RKM; %.0fx faster than the paper's ~35 s\n",
-           prod_ms, 1e3 * all[NALL - 1].cpu[repeats / 2], base_ms / prod_ms, rkm_ms / prod_ms,
-           35e3 / prod_ms);
-    for (int k = 0; k < NALL; k++) {
+    const config *pc = &all[nall - 1];
+    double base_ms = 1e3 * all[0].wall[repeats / 2], prod_ms = 1e3 * pc->wall[repeats / 2];
+    printf("\nproduction: %.2f ms per case (wall; %.2f ms CPU), %.1fx faster than the baseline",
+           prod_ms, 1e3 * pc->cpu[repeats / 2], base_ms / prod_ms);
+    if (rkm)
+        printf(", %.1fx faster than RKM", 1e3 * all[NALL - 2].wall[repeats / 2] / prod_ms);
+    printf("; %.0fx faster than the paper's ~35 s\n", 35e3 / prod_ms);
+    for (int k = 0; k < nall; k++) {
         free(all[k].wall);
         free(all[k].cpu);
     }

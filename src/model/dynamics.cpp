@@ -525,6 +525,63 @@ int hn_dyn_jacobian(hn_dyn *d, double t, const double *y, double *J)
     return 0;
 }
 
+/* The joints' torques (M sign) and the controller's rates at (t, y): the
+ * force laws and control.c, without the chain. */
+static void torques_and_rates(hn_dyn *d, double t, const double *y, double *tau, double *xdot)
+{
+    const int n = d->n;
+    d->control_at(t, y);
+    double c = d->coefficient(t);
+    for (int j = 0; j < n; j++)
+        tau[j] = d->spring_torque(j, y[j]) + d->damper_torque(j, c, y[j], y[n + j]) +
+                 d->active_torque(j);
+    std::memcpy(xdot, d->ctl.xdot, HN_CONTROL_STATES * sizeof *xdot);
+}
+
+int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
+{
+    const int n = d->n, N = 2 * n + HN_CONTROL_STATES;
+    if (!d->params.control) {
+        hn_error(HN_ERR_ARG, "dynamics: hn_dyn_jacobian_control without a controller");
+        return -1;
+    }
+    double M[HN_MAX_BODIES * HN_MAX_BODIES], Minv[HN_MAX_BODIES * HN_MAX_BODIES];
+    if (mass_matrix(d, t, y, M) != 0)
+        return -1;
+    if (!hn_spd_inverse(n, M, Minv)) {
+        hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
+                 t);
+        return -1;
+    }
+    double tau0[HN_MAX_BODIES], x0[HN_CONTROL_STATES], yy[HN_MAX_STATE];
+    torques_and_rates(d, t, y, tau0, x0);
+    std::memcpy(yy, y, N * sizeof *y);
+    std::memset(J, 0, (size_t)N * N * sizeof *J);
+    for (int j = 0; j < n; j++)
+        J[j + (n + j) * N] = 1.0; /* ∂θ̇_j/∂θ̇_j */
+    for (int k = 0; k < N; k++) {
+        /* forward difference quotients of the force laws and the controller */
+        double h = 1.4901161193847656e-08 * std::fmax(std::fabs(y[k]), 1e-3);
+        double tau[HN_MAX_BODIES], x[HN_CONTROL_STATES], dtau[HN_MAX_BODIES];
+        yy[k] = y[k] + h;
+        h = yy[k] - y[k]; /* the increment as represented */
+        torques_and_rates(d, t, yy, tau, x);
+        yy[k] = y[k];
+        for (int j = 0; j < n; j++)
+            dtau[j] = (tau[j] - tau0[j]) / h;
+        for (int i = 0; i < n; i++) {
+            double v = 0.0;
+            for (int j = 0; j < n; j++)
+                v += Minv[i * n + j] * dtau[j];
+            J[(n + i) + k * N] = v;
+        }
+        for (int i = 0; i < HN_CONTROL_STATES; i++)
+            J[(2 * n + i) + k * N] = (x[i] - x0[i]) / h;
+    }
+    d->control_at(t, y); /* leave the controller at y */
+    return 0;
+}
+
 int hn_dyn_jacobian_blocks(hn_dyn *d, double t, const double *y, double *M, double *dq, double *du)
 {
     const int n = d->n;

@@ -115,6 +115,15 @@ int hn_dyn_jacobian(hn_dyn *dyn, double t, const double *y, double *J);
  * Returns 0, or -1 (message in hn_last_error). */
 int hn_dyn_jacobian_blocks(hn_dyn *dyn, double t, const double *y, double *M, double *dq,
                            double *du);
+/* ∂ẏ/∂y with the controller (N = 2n + HN_CONTROL_STATES, column-major as
+ * hn_dyn_jacobian): the joints' rows are M⁻¹ times the slopes of the
+ * joints' torques (springs, dampers with the reflex's c, active torques)
+ * with respect to every state, the controller's rows the slopes of its
+ * rates; both by forward difference quotients of the force laws and
+ * control.c alone (N evaluations of those, no evaluation of the chain),
+ * and, as in hn_dyn_jacobian, without the dependence of the inertial and
+ * gravity terms on the state. Returns 0, or -1 (hn_last_error). */
+int hn_dyn_jacobian_control(hn_dyn *dyn, double t, const double *y, double *J);
 /* Everything the outputs need at (t, y). */
 hn_status hn_dyn_observe(hn_dyn *dyn, double t, const double *y, hn_observation *obs);
 

@@ -64,10 +64,7 @@ static int mat_space(SUNMatrix A, long *lrw, long *liw)
     return 0;
 }
 
-static SUNMatrix mat_clone(SUNMatrix A)
-{
-    return hn_blockmat_create(content(A)->n, A->sunctx);
-}
+static SUNMatrix mat_clone(SUNMatrix A) { return hn_blockmat_create(content(A)->n, A->sunctx); }
 
 SUNMatrix hn_blockmat_create(int n, SUNContext ctx)
 {

@@ -127,7 +127,8 @@ void hn_solver_production(hn_solver *o)
                      .dynamics = HN_DYNAMICS_CHAIN,
                      .fine_loads = 1,
                      .fine_from_dense = 1,
-                     .schur_solver = 1};
+                     .schur_solver = 1,
+                     .control_jacobian = 1};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -531,6 +532,13 @@ static int jacobian(double t, const double *y, const double *fy, double *J, void
     return hn_dyn_jacobian(s->dyn, t, y, J);
 }
 
+static int jacobian_control(double t, const double *y, const double *fy, double *J, void *data)
+{
+    hn_sim *s = data;
+    (void)fy;
+    return hn_dyn_jacobian_control(s->dyn, t, y, J);
+}
+
 static int jacobian_blocks(double t, const double *y, double *M, double *dq, double *du, void *data)
 {
     hn_sim *s = data;
@@ -683,7 +691,9 @@ static hn_ode cvode_problem(hn_sim *s, double rtol, double atol)
                     .user_data = s,
                     .rtol = rtol,
                     .atol = atol,
-                    .jac = structured && !s->solver.schur_solver ? jacobian : NULL,
+                    .jac = structured && !s->solver.schur_solver
+                             ? jacobian
+                             : (control && s->solver.control_jacobian ? jacobian_control : NULL),
                     .jac_blocks = structured && s->solver.schur_solver ? jacobian_blocks : NULL,
                     .jac_every = s->solver.jac_every,
                     .max_steps = s->solver.max_steps};

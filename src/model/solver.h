@@ -67,6 +67,12 @@ typedef struct hn_solver {
      * docs/model.md §13.5) instead of a dense 2n × 2n LU; the same
      * Jacobian, so the same Newton iteration up to rounding. */
     int schur_solver;
+    /* 1: with the active neck's controller, CVODE uses
+     * hn_dyn_jacobian_control (the force laws' and the controller's slopes
+     * through M⁻¹, no evaluation of the chain; docs/model.md §13.5); 0:
+     * CVODE's difference quotients of the whole right-hand side (2n + 5
+     * right-hand sides per Jacobian). */
+    int control_jacobian;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
