@@ -9,6 +9,7 @@
  */
 #include "testutil.h"
 #include "model/channels.h"
+#include "model/control.h"
 #include "model/dynamics.h"
 #include "model/internal.h"
 #include "model/solver.h"
@@ -207,6 +208,85 @@ static void test_production_and_baseline_agree_when_tight(void **state)
     hn_sim_free(y);
 }
 
+static void t1_wave(double t, double q[3], double v[3], double a[3], void *data)
+{
+    (void)data;
+    for (int i = 0; i < 3; i++) {
+        q[i] = 0.01 * sin(30.0 * t + i);
+        v[i] = 0.3 * cos(30.0 * t + i);
+        a[i] = -9.0 * sin(30.0 * t + i);
+    }
+}
+
+/* With the controller (female35_active, posture+reflex, the reflex on):
+ * the Jacobian's controller rows, and its joint rows' controller columns
+ * (the inertial and gravity terms it leaves out do not depend on the
+ * controller's states), against central differences of the chain's whole
+ * right-hand side; the joint rows' joint columns hold the force laws'
+ * slopes through M⁻¹ (the neglected terms are small there, checked loosely). */
+static void test_control_jacobian_against_the_chain(void **state)
+{
+    (void)state;
+    hn_model *m;
+    assert_int_equal(hn_model_load("models/female35_active.yaml", &m), HN_OK);
+    const int n = m->nbody, N = 2 * n + HN_CONTROL_STATES;
+    hn_control c;
+    assert_int_equal(hn_control_init(&c, m, HN_CONTROL_POSTURE_REFLEX, n), HN_OK);
+    c.phi0_rad = 0.05;
+    c.reflex_start_s = 0.0;
+    for (int j = 0; j < n; j++)
+        c.tone_Nm[j] = 0.1 * sin(j + 1.0);
+    double coef = 0.7;
+    hn_dyn_params p = {.gravity_mps2 = 9.81,
+                       .stiffness_scale = 0.65,
+                       .damping = c_const,
+                       .damping_data = &coef,
+                       .stop_damping_factor = 1.0,
+                       .t1_motion = t1_wave,
+                       .dynamics = HN_DYNAMICS_CHAIN,
+                       .control = &c};
+    hn_dyn *d;
+    assert_int_equal(hn_dyn_create(m, &p, &d), HN_OK);
+    double y[HN_MAX_STATE];
+    for (int k = 0; k < N; k++)
+        y[k] = k < n ? 0.02 * sin(3.0 * k) : (k < 2 * n ? 0.5 * cos(2.0 * k) : 0.0);
+    y[2 * n + HN_CTL_DELAY1] = 0.002;
+    y[2 * n + HN_CTL_DELAY2] = 0.03;
+    y[2 * n + HN_CTL_ACT_EXT] = 0.3;
+    y[2 * n + HN_CTL_ACT_FLEX] = 0.1;
+    y[2 * n + HN_CTL_ACT_REFLEX] = 0.4;
+    const double t = 0.05;
+    double J[HN_MAX_STATE * HN_MAX_STATE];
+    assert_int_equal(hn_dyn_jacobian_control(d, t, y, J), 0);
+    double exact = 0.0, exact_scale = 0.0, joints = 0.0, joints_scale = 0.0;
+    for (int k = 0; k < N; k++) {
+        double yp[HN_MAX_STATE], ym[HN_MAX_STATE], fp[HN_MAX_STATE], fm[HN_MAX_STATE];
+        double h = 1e-6 * fmax(1e-2, fabs(y[k]));
+        memcpy(yp, y, sizeof yp);
+        memcpy(ym, y, sizeof ym);
+        yp[k] += h;
+        ym[k] -= h;
+        assert_int_equal(hn_dyn_deriv(d, t, yp, fp), 0);
+        assert_int_equal(hn_dyn_deriv(d, t, ym, fm), 0);
+        for (int i = n; i < N; i++) {
+            double dq = (fp[i] - fm[i]) / (2 * h), jk = J[i + k * N];
+            if (i >= 2 * n || k >= 2 * n) {
+                exact = fmax(exact, fabs(jk - dq));
+                exact_scale = fmax(exact_scale, fabs(dq));
+            } else {
+                joints = fmax(joints, fabs(jk - dq));
+                joints_scale = fmax(joints_scale, fabs(dq));
+            }
+        }
+    }
+    print_message("  controller rows and columns: %.2e of %.2e; joint block: %.2e of %.2e\n", exact,
+                  exact_scale, joints, joints_scale);
+    assert_true(exact < 1e-5 * exact_scale);
+    assert_true(joints < 0.05 * joints_scale);
+    hn_dyn_free(d);
+    hn_model_free(m);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -228,6 +308,7 @@ int main(void)
         cmocka_unit_test(test_neck_jacobian_where_it_is_exact),
         cmocka_unit_test(test_system_reuse_and_input_once_change_no_bit),
         cmocka_unit_test(test_production_and_baseline_agree_when_tight),
+        cmocka_unit_test(test_control_jacobian_against_the_chain),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
