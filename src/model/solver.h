@@ -65,7 +65,8 @@ typedef struct hn_solver {
     /* 1 (with structured_jacobian): CVODE's Newton systems solved by the
      * n × n Schur complement of the structured Jacobian (ode_linsol.h,
      * docs/model.md §13.5) instead of a dense 2n × 2n LU; the same
-     * Jacobian, so the same Newton iteration up to rounding. */
+     * Jacobian, so the same Newton iteration up to rounding. Off in
+     * production for now (docs/model.md §13.5 says why). */
     int schur_solver;
     /* 1: with the active neck's controller, CVODE uses
      * hn_dyn_jacobian_control (the force laws' and the controller's slopes
