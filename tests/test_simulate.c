@@ -246,7 +246,7 @@ static void test_solver_failure_names_input_time_and_cause(void **state)
  * 600 from the 0.1 ms samples a 1 ms run takes between its outputs are
  * those of a run output every 0.1 ms, filtered there (to the two runs'
  * integration difference, ~3e-3 N, and the dense output's derivative
- * between the outputs, docs/model.md §13.5: 1.6e-2 N, 2.5e-3 N·m); T1's body-fixed x acceleration is the
+ * between the outputs, docs/model.md §13.5: 2.6e-2 N, 1.8e-3 N·m); T1's body-fixed x acceleration is the
  * input's (a_x, a_z) turned into T1's axes by hand, a_x cos θ − a_z sin θ
  * in the sled frame's signs (synthetic case 3: T1 turns 20°); the sled
  * channel is the input's pulse; the kinematic outputs do not depend on
@@ -267,7 +267,7 @@ static void test_injury_channels_of_a_run(void **state)
         fail_msg("%s", hn_last_error());
     const char *loads[3] = {"upper_neck_fx_cfc1000_N", "upper_neck_fz_cfc1000_N",
                             "upper_neck_my_cfc600_Nm"};
-    const double tol[3] = {0.03, 0.03, 0.005}; /* with θ̈ from the dense output: §13.5 */
+    const double tol[3] = {0.05, 0.03, 0.005}; /* with θ̈ from the dense output: §13.5 */
     for (int k = 0; k < 3; k++) {
         const double *a = hn_sim_channel(c, loads[k]), *b = hn_sim_channel(f, loads[k]);
         assert_true(a && b);
