@@ -24,8 +24,9 @@
  *     n_k = I_k α_k + c_k × m_k (a_k - g) + (o_{k+1} - o_k) × f_{k+1} + n_{k+1},
  * with c_k the CG from joint k and a_k the CG's acceleration. A pin only
  * carries its applied torque about its axis, so n_k(u̇) = τ_k: with
- * n = M u̇ + h, the columns of M are n at unit u̇_j with no velocity, gravity
- * or T1 acceleration, and u̇ = M⁻¹ (τ - h) by Cholesky.
+ * n = M u̇ + h, h is n at u̇ = 0, M (whose columns are n at unit u̇_j with
+ * no velocity, gravity or T1 acceleration) comes from the composite bodies
+ * above each joint in O(n²) (chain.c), and u̇ = M⁻¹ (τ - h) by Cholesky.
  */
 #ifndef HN_CHAIN_H
 #define HN_CHAIN_H
@@ -84,6 +85,17 @@ typedef void (*hn_chain_head_load_fn)(const hn_chain_point *p, double load[3], v
 int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2], const double *q,
                      const double *u, const double *tau, hn_chain_head_load_fn head_load,
                      void *head_load_data, double *udot, double *M, hn_chain_point *p);
+
+/* The head's kinematics and its parent's load on it (p->force[n],
+ * p->moment[n]) at q, u and a given u̇ (Simbody signs): the forward pass
+ * and the head's Newton–Euler alone, no mass matrix and no solve. The
+ * lower bodies' force and moment are not computed. head_load as for
+ * hn_chain_forward. With hn_chain_forward's u̇ it gives its head load to
+ * the last bit. */
+void hn_chain_head_reaction(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
+                            const double *q, const double *u, const double *udot,
+                            hn_chain_head_load_fn head_load, void *head_load_data,
+                            hn_chain_point *p);
 
 /* The acceleration (X, Y) at p of the point fixed at r (the body's own
  * frame) in body c (0: T1, k + 1: the model's body k). */

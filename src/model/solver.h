@@ -55,6 +55,25 @@ typedef struct hn_solver {
      * 0: only at the outputs (the filtered loads and Nkm are then not
      * computed at a 1 ms output). bench_simulate measures what it costs. */
     int fine_loads;
+    /* 1: a fine sample takes the joints' accelerations from CVODE's dense
+     * output (its derivative, y') and computes the head's load from them
+     * alone (hn_dyn_observe_head: no mass matrix, no solve; docs/model.md
+     * §13.6); 0: a whole observation at the interpolated state (as before
+     * issue 25). The outputs at the output times do not change; the fine
+     * loads agree to the integration's error. */
+    int fine_from_dense;
+    /* 1 (with structured_jacobian): CVODE's Newton systems solved by the
+     * n × n Schur complement of the structured Jacobian (ode_linsol.h,
+     * docs/model.md §13.6) instead of a dense 2n × 2n LU; the same
+     * Jacobian, so the same Newton iteration up to rounding. Off in
+     * production for now (docs/model.md §13.6 says why). */
+    int schur_solver;
+    /* 1: with the active neck's controller, CVODE uses
+     * hn_dyn_jacobian_control (the force laws' and the controller's slopes
+     * through M⁻¹, no evaluation of the chain; docs/model.md §13.6); 0:
+     * CVODE's difference quotients of the whole right-hand side (2n + 5
+     * right-hand sides per Jacobian). */
+    int control_jacobian;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
