@@ -405,7 +405,10 @@ hn_status hn_seat_report_pages(struct hn_document *d, const hn_seat_report *r)
     st = hn_doc_page(d, name, c->title, hn_fig_table_fn, &c->t);
     free(c);
     for (int k = 0; st == HN_OK && k < r->nextra; k++) {
-        snprintf(name, sizeof name, "%s_published_%d", pre, k + 1);
+        if (r->extra[k].page)
+            snprintf(name, sizeof name, "%s_%s", pre, r->extra[k].page);
+        else
+            snprintf(name, sizeof name, "%s_published_%d", pre, k + 1);
         snprintf(title, sizeof title, "%s", r->extra[k].title);
         st = hn_doc_page(d, name, title, extra_fn, (void *)&r->extra[k]);
     }

@@ -51,11 +51,13 @@ typedef struct hn_seat_report_seat {
     double recliner_x_m, recliner_z_m; /* the recliner axis relative to the bight (sled axes) */
 } hn_seat_report_seat;
 
-/* A page of published values: rows of cells (markup), row 0 the header. */
+/* A page of a table (published values, the at-rest check): rows of cells
+ * (markup), row 0 the header. */
 typedef struct hn_seat_report_table {
     const char *title, *note;
     const char *const *cell;
     int nrow, ncol;
+    const char *page; /* the PNG's name after the prefix; NULL: published_K (K from 1) */
 } hn_seat_report_table;
 
 typedef struct hn_seat_report {

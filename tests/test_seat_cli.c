@@ -303,16 +303,34 @@ static void test_report_pages(void **state)
     assert_int_equal(rc, 0);
     char pdf[512];
     snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
-    assert_int_equal(hn_test_pdf_pages(pdf), 4);
+    assert_int_equal(hn_test_pdf_pages(pdf), 5);
     assert_true(exists(dir, "seat_test_side.png") && exists(dir, "seat_test_histories.png") &&
-                exists(dir, "seat_test_criteria.png") && exists(dir, "seat_test_published_1.png"));
+                exists(dir, "seat_test_criteria.png") && exists(dir, "seat_test_settled.png") &&
+                exists(dir, "seat_test_published_1.png"));
     int n = 0;
     char **pages = hn_test_pdf_page_texts(pdf, &n);
     for (int k = 0; k < n; k++) {
         assert_non_null(strstr(pages[k], "estimate"));
         assert_non_null(strstr(pages[k], "BioRID II"));
     }
-    assert_non_null(strstr(pages[3], "3.9"));
+    /* the settled page: the body's weight as criteria.json gives it, the
+     * residual of the loads plus the weight below 1 % of it, the neck live */
+    char json[512], w[64];
+    snprintf(json, sizeof json, "%s/criteria.json", dir);
+    char *cj = hn_test_slurp(json);
+    const char *bw = strstr(cj, "\"body_weight_N\": ");
+    assert_non_null(bw);
+    snprintf(w, sizeof w, "%.2f", strtod(bw + strlen("\"body_weight_N\": "), NULL));
+    free(cj);
+    const char *page = pages[3];
+    assert_non_null(strstr(page, "at rest before the pulse"));
+    assert_non_null(strstr(page, w));
+    const char *cell = strstr(page, "the residual's size, % of W");
+    assert_non_null(cell);
+    double share = strtod(cell + strlen("the residual's size, % of W"), NULL);
+    assert_true(share > 0.0 && share < 1.0);
+    assert_non_null(strstr(page, "live, control posture"));
+    assert_non_null(strstr(pages[4], "3.9"));
     hn_test_free_texts(pages, n);
     snprintf(pub, sizeof pub, "%s/bad.csv", hn_test_dir);
     hn_test_write(pub, "# x\nquantity,criterion,value,tag,source\nNIC,no_such_key,3,P,x\n");

@@ -294,6 +294,36 @@ static void report_of(const hn_seat_plan *p, const hn_seat *seat, const test_run
     }
 }
 
+/* The at-rest check of every run's settling as a table (docs/model.md §19.6). */
+typedef struct settled_table {
+    char cells[(HN_SEATRUN_SETTLED_ROWS + 1) * (HN_SEAT_PLAN_MAX_MODELS + 1)][128];
+    const char *cell[(HN_SEATRUN_SETTLED_ROWS + 1) * (HN_SEAT_PLAN_MAX_MODELS + 1)];
+} settled_table;
+
+static hn_seat_report_table settled_page(const test_run *t, int n, settled_table *s)
+{
+    const int ncol = n + 1, nrow = HN_SEATRUN_SETTLED_ROWS + 1;
+    snprintf(s->cells[0], sizeof s->cells[0], "<b>at rest before the pulse (world axes, N)</b>");
+    for (int k = 0; k < n; k++)
+        snprintf(s->cells[1 + k], sizeof s->cells[0], "<b>%s</b>", t[k].name);
+    for (int row = 0; row < HN_SEATRUN_SETTLED_ROWS; row++) {
+        char *c = s->cells[(row + 1) * ncol];
+        snprintf(c, sizeof s->cells[0], "%s", hn_seatrun_settled_label(row));
+        for (int k = 0; k < n; k++)
+            hn_seatrun_settled_cell(&t[k].r, row, s->cells[(row + 1) * ncol + 1 + k],
+                                    sizeof s->cells[0]);
+    }
+    for (int i = 0; i < nrow * ncol; i++)
+        s->cell[i] = s->cells[i];
+    return (hn_seat_report_table){
+        "Settled: the body and the neck at rest before the pulse",
+        "The loads on the body at the last exchange before t = 0 (world axes: x forward, z up; "
+        "gravity along -z) and their sum plus the body's weight, zero at rest; the fastest "
+        "contact sphere and joint; the neck's head angle relative to T1 over the last 500 ms "
+        "of settling, when it settled live with postural control (criteria.json's settled).",
+        s->cell, nrow, ncol, "settled"};
+}
+
 /* DIR/report.pdf and its PNGs in DIR, committed with the set. */
 static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                         const test_run *t, hn_outset *set)
@@ -314,7 +344,11 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
     rep.title = title;
     rep.run_text = run;
     static hn_seat_published pub;
-    hn_seat_report_table extra;
+    static settled_table settled;
+    hn_seat_report_table extra[2];
+    extra[0] = settled_page(t, p->nmodel, &settled);
+    rep.extra = extra;
+    rep.nextra = 1;
     if (p->published) {
         const hn_seatrun_result *r[HN_SEAT_PLAN_MAX_MODELS];
         const char *names[HN_SEAT_PLAN_MAX_MODELS];
@@ -324,10 +358,9 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
             hn_outset_abort(set);
             return 1;
         }
-        extra = (hn_seat_report_table){"Published values beside the model's", pub.note, pub.cell,
-                                       pub.nrow, pub.ncol};
-        rep.extra = &extra;
-        rep.nextra = 1;
+        extra[rep.nextra++] = (hn_seat_report_table){"Published values beside the model's",
+                                                     pub.note, pub.cell, pub.nrow, pub.ncol,
+                                                     "published_1"};
     }
     snprintf(pdf, sizeof pdf, "%s/report.pdf", p->out);
     hn_doc_options d = {.pdf_path = pdf,

@@ -498,13 +498,70 @@ static void pair(FILE *fp, const char *key, const double v[2], const char *sep)
     fprintf(fp, "\"%s\": [%.6g, %.6g]%s", key, v[0], v[1], sep);
 }
 
-void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r)
+/* The loads on the body at the last exchange before t = 0 summed, plus its
+ * weight W (world axes, N): zero at rest. Returns W. */
+static double settled_residual(const hn_seatrun_result *r, double sum[2])
 {
     const hn_seathost_sample *s = &r->settled;
     double W = r->body_mass_kg * 9.81;
-    double sum[2] = {s->cushion_force[0] + s->back_force[0] + s->belt_force[0] + s->neck_load[0],
-                     s->cushion_force[1] + s->back_force[1] + s->belt_force[1] + s->neck_load[1] -
-                         W};
+    sum[0] = s->cushion_force[0] + s->back_force[0] + s->belt_force[0] + s->neck_load[0];
+    sum[1] = s->cushion_force[1] + s->back_force[1] + s->belt_force[1] + s->neck_load[1] - W;
+    return W;
+}
+
+static const char *const SETTLED_LABEL[HN_SEATRUN_SETTLED_ROWS] = {
+    "t, ms (the last exchange before the pulse)",
+    "the body's weight W, N",
+    "cushion on the body (Fx, Fz), N",
+    "seatback on the body (Fx, Fz), N",
+    "belt on the body (Fx, Fz), N",
+    "neck on the body at T1 (Fx, Fz), N",
+    "sum of the loads plus the weight (Fx, Fz), N",
+    "the residual's size, % of W",
+    "fastest contact sphere (rel. to the sled), m/s",
+    "fastest body joint or recliner, rad/s",
+    "the neck while the body settled",
+    "head angle rel. T1: change over the last 500 ms, deg",
+    "the neck's fastest joint at t = 0, rad/s",
+};
+
+const char *hn_seatrun_settled_label(int row)
+{
+    return row >= 0 && row < HN_SEATRUN_SETTLED_ROWS ? SETTLED_LABEL[row] : "";
+}
+
+void hn_seatrun_settled_cell(const hn_seatrun_result *r, int row, char *out, size_t len)
+{
+    const hn_seathost_sample *s = &r->settled;
+    double sum[2], W = settled_residual(r, sum);
+    const double *pair_of[] = {s->cushion_force, s->back_force, s->belt_force, s->neck_load, sum};
+    const int live = r->neck_live_settle;
+    if (row == 0)
+        snprintf(out, len, "%.4g", s->t_s * 1e3);
+    else if (row == 1)
+        snprintf(out, len, "%.2f", W);
+    else if (row >= 2 && row <= 6)
+        snprintf(out, len, "%.3f, %.3f", pair_of[row - 2][0], pair_of[row - 2][1]);
+    else if (row == 7)
+        snprintf(out, len, "%.3f %%", 100.0 * hypot(sum[0], sum[1]) / W);
+    else if (row == 8)
+        snprintf(out, len, "%.2g", s->max_body_speed_mps);
+    else if (row == 9)
+        snprintf(out, len, "%.2g", s->max_joint_rate_radps);
+    else if (row == 10)
+        snprintf(out, len, "%s", live ? "live, control posture" : "held rigid (its static load)");
+    else if (row == 11 && live)
+        snprintf(out, len, "%.3g", r->neck_rest_drift_deg);
+    else if (row == 12 && live)
+        snprintf(out, len, "%.2g", r->neck_rest_rate_radps);
+    else
+        snprintf(out, len, "-");
+}
+
+void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r)
+{
+    const hn_seathost_sample *s = &r->settled;
+    double sum[2], W = settled_residual(r, sum);
     fprintf(fp,
             "{\"t_ms\": %.6g, \"frame\": \"world (docs/model.md §1 M), x forward, z up; N\", "
             "\"body_weight_N\": %.6g, \"loads_on_body_N\": {",

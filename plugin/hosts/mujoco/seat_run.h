@@ -133,6 +133,12 @@ double hn_seatrun_snap_time_ms(int k);
  * (world axes, N) and their sum plus the weight, the fastest contact and
  * body joint, and the neck's rest (live settling) or that it was rigid. */
 void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r);
+/* The same check as a table (the report's "settled" page): row labels and
+ * one run's cells, HN_SEATRUN_SETTLED_ROWS rows ("-" where a row does not
+ * apply: the neck's rows of a neck held rigid). */
+#define HN_SEATRUN_SETTLED_ROWS 13
+const char *hn_seatrun_settled_label(int row);
+void hn_seatrun_settled_cell(const hn_seatrun_result *r, int row, char *out, size_t len);
 /* r's criteria as hn_seat_criteria_json writes them. */
 void hn_seatrun_criteria_json(FILE *fp, const hn_seatrun_result *r);
 
