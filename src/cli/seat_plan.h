@@ -56,7 +56,8 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
                       "the neck's control: none, posture, posture+reflex (docs/model.md §17)",     \
                       .default_text = "the model's"),                                              \
         HN_OPT_DOUBLE_IN("--settle-ms", &(p)->settle_ms, "MS", 200, 1e5,                           \
-                         "settling before the pulse (the neck held rigid)"),                       \
+                         "settling before the pulse (the neck rigid, then live with control "      \
+                         "posture for the last third if it has control: docs/model.md §19.4)"),    \
         HN_OPT_DOUBLE_IN(HN_OPT_NAME_DURATION_MS, &(p)->duration_ms, "MS", 1, 1e4,                 \
                          "time after the pulse's onset"),                                          \
         HN_OPT_DOUBLE_IN(HN_OPT_NAME_DT_MS, &(p)->dt_ms, "MS", 0.01, 1,                            \
