@@ -315,13 +315,18 @@ static hn_seat_report_table settled_page(const test_run *t, int n, settled_table
     }
     for (int i = 0; i < nrow * ncol; i++)
         s->cell[i] = s->cells[i];
-    return (hn_seat_report_table){
-        "Settled: the body and the neck at rest before the pulse",
+    static const char NOTE_SETTLED[] =
         "The loads on the body at the last exchange before t = 0 (world axes: x forward, z up; "
         "gravity along -z) and their sum plus the body's weight, zero at rest; the fastest "
         "contact sphere and joint; the neck's head angle relative to T1 over the last 500 ms "
-        "of settling, when it settled live with postural control (criteria.json's settled).",
-        s->cell, nrow, ncol, "settled"};
+        "of settling, when it settled live with postural control (criteria.json's settled).";
+    return (hn_seat_report_table){.title =
+                                      "Settled: the body and the neck at rest before the pulse",
+                                  .note = NOTE_SETTLED,
+                                  .cell = s->cell,
+                                  .nrow = nrow,
+                                  .ncol = ncol,
+                                  .page = "settled"};
 }
 
 /* DIR/report.pdf and its PNGs in DIR, committed with the set. */
@@ -358,9 +363,12 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
             hn_outset_abort(set);
             return 1;
         }
-        extra[rep.nextra++] = (hn_seat_report_table){"Published values beside the model's",
-                                                     pub.note, pub.cell, pub.nrow, pub.ncol,
-                                                     "published_1"};
+        extra[rep.nextra++] = (hn_seat_report_table){.title = "Published values beside the model's",
+                                                     .note = pub.note,
+                                                     .cell = pub.cell,
+                                                     .nrow = pub.nrow,
+                                                     .ncol = pub.ncol,
+                                                     .page = "published_1"};
     }
     snprintf(pdf, sizeof pdf, "%s/report.pdf", p->out);
     hn_doc_options d = {.pdf_path = pdf,
