@@ -2,7 +2,8 @@
  * bench_plugin.c - what the embeddable neck costs a host: time per
  * communication step at 0.1 ms and 1 ms over a 250 ms case (T1 prescribed
  * by the model's default load case, as `headneck cosim`), for each lever
- * of the stepping (docs/model.md §14.3) alone and cumulatively, beside the
+ * of the stepping and its Jacobian (docs/model.md §14.3, §14.4) alone and
+ * cumulatively, beside the
  * same case run by `simulate` (hn_sim_run), and once more through the C ABI
  * with its defaults. Wall time and the thread's CPU time
  * (CLOCK_THREAD_CPUTIME_ID: on a shared machine the CPU time is the
@@ -193,33 +194,28 @@ static void print_row(const char *name, const run_figures *runs, int repeats, in
            starts, r->err_deg, r->peak_rel_deg);
 }
 
-static int bench_levers(const bench *b, double h, int repeats, int active)
+static int bench_levers(const bench *b, double h, int repeats)
 {
     /* before; each lever alone; cumulatively (the last: the default and more) */
     static const lever levers[] = {
         {"before: a new CVODE every step", HN_NECK_STEP_RESTART, 0, 0, 0},
         {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, 0, 0, 0},
-        {"alone: structured Jacobian", HN_NECK_STEP_RESTART, 1, 0, 0},
-        {"cumul.: CVODE kept + history kept (default)", HN_NECK_STEP_PERSIST, 0, 0, 0},
-        {"cumul.: + structured Jacobian", HN_NECK_STEP_PERSIST, 1, 0, 0},
+        {"alone: the dynamics' Jacobian", HN_NECK_STEP_RESTART, 1, 0, 0},
+        {"cumul.: CVODE kept + history kept", HN_NECK_STEP_PERSIST, 0, 0, 0},
+        {"cumul.: + the dynamics' Jacobian (default)", HN_NECK_STEP_PERSIST, 1, 0, 0},
         {"cumul.: + simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_PERSIST, 1, HN_SIM_DEFAULT_RTOL,
          HN_SIM_DEFAULT_ATOL},
         {"alone: simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_RESTART, 0, HN_SIM_DEFAULT_RTOL,
          HN_SIM_DEFAULT_ATOL},
-        {"persist, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, 0, 1e-6, 1e-7},
-        {"persist, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, 0, 1e-6, 1e-6},
-        {"persist, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 0, 1e-7, 1e-9},
+        {"default, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, 1, 1e-6, 1e-7},
+        {"default, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, 1, 1e-6, 1e-6},
+        {"default, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 1, 1e-7, 1e-9},
     };
     printf("steps of %g ms:\n", h * 1e3);
     printf("  %-44s %9s %9s %9s %9s %9s %9s %9s %9s\n", "lever", "wall_us", "cpu_us", "cvode/st",
            "rhs/st", "jac/st", "starts/st", "err_deg", "peak_deg");
     run_figures runs[MAX_REPEATS];
     for (size_t i = 0; i < sizeof levers / sizeof *levers; i++) {
-        if (active && strstr(levers[i].name, "structured")) {
-            printf("  %-44s (the controller's Jacobian is CVODE's difference quotients)\n",
-                   levers[i].name);
-            continue;
-        }
         for (int k = 0; k < repeats; k++)
             if (!run_neck(b, &levers[i], h, &runs[k]))
                 return 0;
@@ -311,7 +307,7 @@ int main(int argc, char **argv)
         return 1;
     printf("simulate (hn_sim_run, settling included): %.4f s wall, %.4f s CPU, %zu rows\n",
            ref.wall_s, ref.cpu_s, ref.rows);
-    int ok = bench_levers(&b, 1e-4, repeats, active) && bench_levers(&b, 1e-3, repeats, active);
+    int ok = bench_levers(&b, 1e-4, repeats) && bench_levers(&b, 1e-3, repeats);
     hn_sim_free(ref.sim);
     hn_input_free(in);
     hn_loadcase_free(lc);

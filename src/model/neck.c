@@ -96,7 +96,8 @@ struct hn_neck {
     hn_neck_contact contact;
     /* the integrator across steps (docs/model.md §14.3) */
     hn_neck_stepping stepping;
-    int structured_jacobian;
+    int structured_jacobian; /* 1: the dynamics' Jacobian (neck_jacobian), 0: CVODE's */
+    int contact_seen;        /* the last right-hand side's head touched the restraint */
     hn_ode_session *session; /* NULL until the first step */
     int fresh;               /* the next step starts the integrator afresh */
     /* what the last step integrated with at its end: the next step's start
@@ -185,6 +186,7 @@ hn_status hn_neck_create(const hn_model *model, int case_number, hn_neck **out)
     n->rtol = HN_NECK_DEFAULT_RTOL;
     n->atol = HN_NECK_DEFAULT_ATOL;
     n->control_req = HN_CONTROL_DEFAULT;
+    n->structured_jacobian = 1;
     *out = n;
     return HN_OK;
 }
@@ -661,9 +663,10 @@ static hn_hr_params placed(const hn_neck *n)
 static void head_load(double t, const double pose[3], const double vel[3], double load[3],
                       void *data)
 {
-    const hn_neck *n = data;
+    hn_neck *n = data;
     for (int k = 0; k < 3; k++)
         load[k] = n->s.head_load[k];
+    n->contact_seen = 0;
     if (!n->has_restraint || !n->s.placed)
         return;
     double rp[3], rv[3];
@@ -671,6 +674,7 @@ static void head_load(double t, const double pose[3], const double vel[3], doubl
     hn_hr_params p = placed(n);
     hn_hr_contact c;
     hn_hr_eval(&p, pose, vel, rp, rv, &c);
+    n->contact_seen = c.in_contact;
     for (int k = 0; k < 3; k++)
         load[k] += c.head_load[k];
 }
@@ -1053,11 +1057,44 @@ static int step_knots(const hn_neck *n, double t_end, double *knots, int *join)
     return nk;
 }
 
-static int jacobian(double t, const double *y, const double *fy, double *J, void *data)
+/* ∂f/∂y by forward difference quotients of the whole right-hand side (the
+ * contact's terms included): N evaluations of f, each increment
+ * √ε·max(|y_k|, 1e-3) so that a state at zero (the rates at rest) gets a
+ * slope above round-off. */
+static int dq_jacobian(hn_neck *n, double t, const double *y, const double *fy, double *J, int N)
+{
+    double yy[HN_MAX_STATE], f[HN_MAX_STATE];
+    memcpy(yy, y, (size_t)N * sizeof *y);
+    for (int k = 0; k < N; k++) {
+        double h = 1.4901161193847656e-08 * fmax(fabs(y[k]), 1e-3);
+        yy[k] = y[k] + h;
+        h = yy[k] - y[k]; /* the increment as represented */
+        int rc = rhs(t, yy, f, n);
+        yy[k] = y[k];
+        if (rc != 0)
+            return rc;
+        for (int i = 0; i < N; i++)
+            J[i + k * N] = (f[i] - fy[i]) / h;
+    }
+    n->stats.rhs_evals += N + 1;
+    return rhs(t, y, f, n); /* leave the dynamics (and contact_seen) at y */
+}
+
+/* CVODE's Jacobian for the stepped neck (docs/model.md §14.4): the
+ * dynamics' own (hn_dyn_jacobian, or hn_dyn_jacobian_control with the
+ * controller: the force laws' and the controller's slopes through M⁻¹,
+ * no evaluation of the chain), which leave out the head restraint's
+ * contact; while the head touches the restraint (at the last right-hand
+ * side, which CVODE evaluates at the Jacobian's point) difference quotients
+ * of the whole right-hand side instead. */
+static int neck_jacobian(double t, const double *y, const double *fy, double *J, void *data)
 {
     hn_neck *n = data;
-    (void)fy;
-    return hn_dyn_jacobian(n->dyn, t, y, J);
+    const int N = hn_dyn_size(n->dyn);
+    if (n->contact_seen)
+        return dq_jacobian(n, t, y, fy, J, N);
+    return n->s.control ? hn_dyn_jacobian_control(n->dyn, t, y, J)
+                        : hn_dyn_jacobian(n->dyn, t, y, J);
 }
 
 /* Integrate y across the step from n->ta to t_end (docs/model.md §14.3):
@@ -1150,7 +1187,7 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
                   .user_data = n,
                   .rtol = n->rtol,
                   .atol = n->atol,
-                  .jac = n->structured_jacobian && !n->s.control ? jacobian : NULL};
+                  .jac = n->structured_jacobian ? neck_jacobian : NULL};
     hn_ode_stats os = {0};
     if ((st = set_gravity(n, g)) == HN_OK)
         st = integrate(n, &ode, t_end, knots, nk, join, y, &os);

@@ -165,10 +165,12 @@ typedef enum hn_neck_stepping {
     HN_NECK_STEP_REINIT = 1,  /* one CVODE, re-initialised at every step */
     HN_NECK_STEP_RESTART = 2, /* a new CVODE at every step (the stepping before §14.3) */
 } hn_neck_stepping;
-/* The stepping, and CVODE's Jacobian: structured 1 uses the dynamics'
- * structured Jacobian (hn_dyn_jacobian, as simulate does; not with the
- * controller, which keeps the difference quotients), 0 CVODE's difference
- * quotients (the default). Before hn_neck_start. */
+/* The stepping, and CVODE's Jacobian: structured 1 (the default) uses the
+ * dynamics' Jacobian (hn_dyn_jacobian, or hn_dyn_jacobian_control with the
+ * controller, as simulate does; while the head touches the restraint,
+ * difference quotients of the whole right-hand side: docs/model.md §14.4),
+ * 0 CVODE's difference quotients (the stepping before §14.4). Before
+ * hn_neck_start. */
 hn_status hn_neck_set_stepping(hn_neck *neck, hn_neck_stepping mode, int structured_jacobian);
 /* The host declares a discontinuity at the neck's time: the next step
  * starts the integrator afresh. Any time (before the start: nothing to do). */

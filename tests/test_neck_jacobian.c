@@ -1,0 +1,184 @@
+/*
+ * test_neck_jacobian.c - the stepped neck's Jacobian (docs/model.md §14.4):
+ *  - the active neck (posture and reflex) stepped with the dynamics'
+ *    Jacobian agrees with simulate on case 3's sled pulse at 1 ms and
+ *    0.1 ms steps within the coupling error (0.05° of head angle rel. T1),
+ *    as it does with CVODE's difference quotients;
+ *  - at rest (T1 still, gravity on) the active neck holds its head with few
+ *    Jacobians: at most one per 20 communication steps of 1 ms (CVODE's
+ *    difference quotients took 24 per step, its Newton iteration failing
+ *    on the round-off slopes of the zero rates);
+ *  - the passive neck with the dynamics' Jacobian agrees with its
+ *    difference-quotient stepping within the coupling error.
+ * (test_control.c's posture tests step the neck with its default, now
+ * this Jacobian, at rest for 5 s and after a push.)
+ */
+#include "testutil.h"
+#include "model/neck.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+#define ACTIVE HN_SOURCE_DIR "/models/female35_active.yaml"
+#define PASSIVE HN_SOURCE_DIR "/models/female35.yaml"
+#define AT_REST HN_SOURCE_DIR "/models/loadcases/at_rest.yaml"
+
+typedef struct run {
+    double err_deg;     /* largest |head rel. T1| difference against simulate, deg */
+    double drift_deg;   /* largest |head rel. T1 change| from the start, deg */
+    double jac_per_step;
+    double rhs_per_step;
+} run;
+
+/* simulate's head angle rel. T1 (deg) and its row times (ms). */
+typedef struct reference {
+    hn_sim *sim;
+    const double *time_ms, *rel_deg;
+    size_t rows;
+} reference;
+
+static void reference_run(const hn_model *m, const hn_loadcase *lc, reference *ref)
+{
+    assert_int_equal(hn_sim_create(m, 3, &ref->sim), HN_OK);
+    assert_int_equal(hn_sim_set_loadcase(ref->sim, lc), HN_OK);
+    assert_int_equal(hn_sim_run(ref->sim), HN_OK);
+    ref->time_ms = hn_sim_channel(ref->sim, "time_ms");
+    ref->rel_deg = hn_sim_channel(ref->sim, "head_rel_t1_deg");
+    ref->rows = hn_sim_row_count(ref->sim);
+    assert_non_null(ref->time_ms);
+    assert_non_null(ref->rel_deg);
+    assert_true(ref->rows > 2);
+}
+
+/* 250 ms (or t_end) of case 3 in steps of h with the Jacobian jac (neck.h
+ * hn_neck_set_stepping), compared with ref where given. */
+static void step_run(const hn_model *m, const hn_loadcase *lc, const hn_input *in, int jac,
+                     double h, double t_end, const reference *ref, run *r)
+{
+    hn_neck *n = NULL;
+    hn_prescribed_t1 p;
+    hn_neck_output o;
+    const double g[2] = {0.0, -hn_neck_model_gravity(m)};
+    memset(r, 0, sizeof *r);
+    assert_int_equal(hn_neck_create(m, 3, &n), HN_OK);
+    assert_int_equal(hn_neck_set_loadcase(n, lc), HN_OK);
+    assert_int_equal(hn_neck_set_stepping(n, HN_NECK_STEP_PERSIST, jac), HN_OK);
+    assert_int_equal(hn_neck_prescribed_t1(m, lc, in, 0.0, &p), HN_OK);
+    assert_int_equal(hn_neck_start(n, 0.0, &p.t1, g), HN_OK);
+    assert_int_equal(hn_neck_output_get(n, &o), HN_OK);
+    const double rel0 = o.head_rel_t1_flexion_rad;
+    const long steps = lround(t_end / h);
+    for (long k = 1; k <= steps; k++) {
+        double t = (double)k * h;
+        assert_int_equal(hn_neck_prescribed_t1(m, lc, in, t, &p), HN_OK);
+        assert_int_equal(hn_neck_step(n, t, &p.t1, g), HN_OK);
+        assert_int_equal(hn_neck_output_get(n, &o), HN_OK);
+        double deg = -(o.head_rel_t1_flexion_rad - rel0) / DEG; /* the channel's sign */
+        r->drift_deg = fmax(r->drift_deg, fabs(deg));
+        if (!ref)
+            continue;
+        double row = t * 1e3 / (ref->time_ms[1] - ref->time_ms[0]);
+        long i = lround(row);
+        if (fabs(row - (double)i) < 1e-6 && i >= 0 && (size_t)i < ref->rows)
+            r->err_deg = fmax(r->err_deg, fabs(deg - ref->rel_deg[i]));
+    }
+    hn_neck_stats st;
+    assert_int_equal(hn_neck_stats_get(n, &st), HN_OK);
+    r->jac_per_step = (double)st.jac_evals / (double)st.steps;
+    r->rhs_per_step = (double)st.rhs_evals / (double)st.steps;
+    hn_neck_free(n);
+}
+
+static void test_active_neck_agrees_with_simulate(void **state)
+{
+    (void)state;
+    hn_model *m;
+    hn_loadcase *lc;
+    hn_input *in;
+    assert_int_equal(hn_test_load_default_case(ACTIVE, &m, &lc, &in), 0);
+    reference ref = {0};
+    reference_run(m, lc, &ref);
+    const double steps_s[2] = {1e-3, 1e-4};
+    for (int k = 0; k < 2; k++)
+        for (int jac = 1; jac >= 0; jac--) {
+            run r;
+            step_run(m, lc, in, jac, steps_s[k], 0.250, &ref, &r);
+            print_message("  active, case 3, %g ms steps, %s: |head rel. T1 - simulate| <= "
+                          "%.4f deg (peak %.2f deg); %.2f Jacobians, %.1f rhs per step\n",
+                          steps_s[k] * 1e3, jac ? "the dynamics' Jacobian" : "difference quotients",
+                          r.err_deg, r.drift_deg, r.jac_per_step, r.rhs_per_step);
+            assert_true(r.drift_deg > 5.0); /* the pulse moved the head */
+            assert_true(r.err_deg <= 0.05);
+        }
+    hn_sim_free(ref.sim);
+    hn_test_free_case(m, lc, in);
+}
+
+/* CVODE forms a Jacobian when it starts, every 51 steps (its msbj), when
+ * γ = h·β changes by more than 30 % (its dgmax) or after a Newton failure.
+ * At rest with a Jacobian Newton can use, its steps grow to the 1 ms
+ * communication step and stay there (stopping at each end), so a Jacobian
+ * every 51 CVODE steps or after the few step-size changes: far below one
+ * per 20 communication steps. The difference quotients' Newton failures
+ * took 24 per step. */
+static void test_at_rest_few_jacobians(void **state)
+{
+    (void)state;
+    hn_model *m = hn_test_load_model(ACTIVE);
+    assert_non_null(m);
+    hn_loadcase *lc = NULL;
+    hn_input *in = NULL;
+    assert_int_equal(hn_loadcase_load(AT_REST, &lc), HN_OK);
+    assert_int_equal(hn_input_load(hn_loadcase_input_path(lc), &in), HN_OK);
+    run r;
+    step_run(m, lc, in, 1, 1e-3, 1.0, NULL, &r);
+    print_message("  active at rest, 1 s in 1 ms steps, the dynamics' Jacobian: %.3f Jacobians, "
+                  "%.2f rhs per step; head angle change <= %.4f deg\n",
+                  r.jac_per_step, r.rhs_per_step, r.drift_deg);
+    assert_true(r.jac_per_step <= 0.05);
+    assert_true(r.drift_deg < 1.0); /* holds its head */
+    run dq;
+    step_run(m, lc, in, 0, 1e-3, 0.1, NULL, &dq);
+    print_message("  the same with CVODE's difference quotients (100 ms): %.2f Jacobians, "
+                  "%.1f rhs per step\n",
+                  dq.jac_per_step, dq.rhs_per_step);
+    hn_input_free(in);
+    hn_loadcase_free(lc);
+    hn_model_free(m);
+}
+
+static void test_passive_neck_agrees_with_difference_quotients(void **state)
+{
+    (void)state;
+    hn_model *m;
+    hn_loadcase *lc;
+    hn_input *in;
+    assert_int_equal(hn_test_load_default_case(PASSIVE, &m, &lc, &in), 0);
+    reference ref = {0};
+    reference_run(m, lc, &ref);
+    run a, b;
+    step_run(m, lc, in, 1, 1e-3, 0.250, &ref, &a);
+    step_run(m, lc, in, 0, 1e-3, 0.250, &ref, &b);
+    print_message("  passive, case 3, 1 ms steps: |rel. T1 - simulate| <= %.4f deg with the "
+                  "dynamics' Jacobian (%.2f Jacobians per step), %.4f deg with difference "
+                  "quotients (%.2f)\n",
+                  a.err_deg, a.jac_per_step, b.err_deg, b.jac_per_step);
+    assert_true(a.drift_deg > 5.0);
+    assert_true(a.err_deg <= 0.05);
+    assert_true(b.err_deg <= 0.05);
+    hn_sim_free(ref.sim);
+    hn_test_free_case(m, lc, in);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_active_neck_agrees_with_simulate),
+        cmocka_unit_test(test_at_rest_few_jacobians),
+        cmocka_unit_test(test_passive_neck_agrees_with_difference_quotients),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
