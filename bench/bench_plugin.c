@@ -197,19 +197,21 @@ static void print_row(const char *name, const run_figures *runs, int repeats, in
 static int bench_levers(const bench *b, double h, int repeats)
 {
     /* before; each lever alone; cumulatively (the last: the default and more) */
+    enum { CV = HN_NECK_JAC_CVODE, DYN = HN_NECK_JAC_DYNAMICS, AUTO = HN_NECK_JAC_AUTO };
     static const lever levers[] = {
-        {"before: a new CVODE every step", HN_NECK_STEP_RESTART, 0, 0, 0},
-        {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, 0, 0, 0},
-        {"alone: the dynamics' Jacobian", HN_NECK_STEP_RESTART, 1, 0, 0},
-        {"cumul.: CVODE kept + history kept", HN_NECK_STEP_PERSIST, 0, 0, 0},
-        {"cumul.: + the dynamics' Jacobian (default)", HN_NECK_STEP_PERSIST, 1, 0, 0},
-        {"cumul.: + simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_PERSIST, 1, HN_SIM_DEFAULT_RTOL,
+        {"before: a new CVODE every step", HN_NECK_STEP_RESTART, CV, 0, 0},
+        {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, CV, 0, 0},
+        {"alone: the dynamics' Jacobian", HN_NECK_STEP_RESTART, DYN, 0, 0},
+        {"cumul.: CVODE kept + history kept", HN_NECK_STEP_PERSIST, CV, 0, 0},
+        {"cumul.: + the dynamics' Jacobian", HN_NECK_STEP_PERSIST, DYN, 0, 0},
+        {"default (the dynamics' Jacobian if active)", HN_NECK_STEP_PERSIST, AUTO, 0, 0},
+        {"default + simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_PERSIST, AUTO,
+         HN_SIM_DEFAULT_RTOL, HN_SIM_DEFAULT_ATOL},
+        {"alone: simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_RESTART, CV, HN_SIM_DEFAULT_RTOL,
          HN_SIM_DEFAULT_ATOL},
-        {"alone: simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_RESTART, 0, HN_SIM_DEFAULT_RTOL,
-         HN_SIM_DEFAULT_ATOL},
-        {"default, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, 1, 1e-6, 1e-7},
-        {"default, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, 1, 1e-6, 1e-6},
-        {"default, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, 1, 1e-7, 1e-9},
+        {"default, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, AUTO, 1e-6, 1e-7},
+        {"default, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, AUTO, 1e-6, 1e-6},
+        {"default, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, AUTO, 1e-7, 1e-9},
     };
     printf("steps of %g ms:\n", h * 1e3);
     printf("  %-44s %9s %9s %9s %9s %9s %9s %9s %9s\n", "lever", "wall_us", "cpu_us", "cvode/st",

@@ -8,13 +8,17 @@
  *    Jacobians: at most one per 20 communication steps of 1 ms (CVODE's
  *    difference quotients took 24 per step, its Newton iteration failing
  *    on the round-off slopes of the zero rates);
- *  - the passive neck with the dynamics' Jacobian agrees with its
- *    difference-quotient stepping within the coupling error.
+ *  - in contact with the head restraint it agrees with CVODE's difference
+ *    quotients;
+ *  - the passive neck with the dynamics' Jacobian (not its default) agrees
+ *    with simulate within the coupling error, as its default (CVODE's
+ *    difference quotients) does.
  * (test_control.c's posture tests step the neck with its default, now
  * this Jacobian, at rest for 5 s and after a push.)
  */
 #include "testutil.h"
 #include "model/neck.h"
+#include "model/restraint.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -27,10 +31,11 @@
 #define AT_REST HN_SOURCE_DIR "/models/loadcases/at_rest.yaml"
 
 typedef struct run {
-    double err_deg;     /* largest |head rel. T1| difference against simulate, deg */
-    double drift_deg;   /* largest |head rel. T1 change| from the start, deg */
+    double err_deg;   /* largest |head rel. T1| difference against simulate, deg */
+    double drift_deg; /* largest |head rel. T1 change| from the start, deg */
     double jac_per_step;
     double rhs_per_step;
+    double peak_force_N; /* the head restraint's largest load on the head */
 } run;
 
 /* simulate's head angle rel. T1 (deg) and its row times (ms). */
@@ -53,10 +58,24 @@ static void reference_run(const hn_model *m, const hn_loadcase *lc, reference *r
     assert_true(ref->rows > 2);
 }
 
-/* 250 ms (or t_end) of case 3 in steps of h with the Jacobian jac (neck.h
- * hn_neck_set_stepping), compared with ref where given. */
-static void step_run(const hn_model *m, const hn_loadcase *lc, const hn_input *in, int jac,
-                     double h, double t_end, const reference *ref, run *r)
+/* The head restraint's defaults at backset_m (NaN: none) before the start. */
+static void restraint(hn_neck *n, const hn_model *m, double backset_m)
+{
+    if (isnan(backset_m))
+        return;
+    hn_head_restraint hr;
+    hn_hr_params p;
+    hn_head_restraint_defaults(&hr);
+    assert_int_equal(hn_head_restraint_params(&hr, m, &p), HN_OK);
+    assert_int_equal(hn_neck_set_head_restraint(n, &p, backset_m, hn_head_restraint_height_m(&hr)),
+                     HN_OK);
+}
+
+/* t_end of case 3 in steps of h with the Jacobian jac (neck.h
+ * hn_neck_set_stepping) and the head restraint at backset_m (NaN: none),
+ * compared with ref where given. */
+static void step_run_hr(const hn_model *m, const hn_loadcase *lc, const hn_input *in, int jac,
+                        double h, double t_end, double backset_m, const reference *ref, run *r)
 {
     hn_neck *n = NULL;
     hn_prescribed_t1 p;
@@ -66,6 +85,7 @@ static void step_run(const hn_model *m, const hn_loadcase *lc, const hn_input *i
     assert_int_equal(hn_neck_create(m, 3, &n), HN_OK);
     assert_int_equal(hn_neck_set_loadcase(n, lc), HN_OK);
     assert_int_equal(hn_neck_set_stepping(n, HN_NECK_STEP_PERSIST, jac), HN_OK);
+    restraint(n, m, backset_m);
     assert_int_equal(hn_neck_prescribed_t1(m, lc, in, 0.0, &p), HN_OK);
     assert_int_equal(hn_neck_start(n, 0.0, &p.t1, g), HN_OK);
     assert_int_equal(hn_neck_output_get(n, &o), HN_OK);
@@ -78,6 +98,9 @@ static void step_run(const hn_model *m, const hn_loadcase *lc, const hn_input *i
         assert_int_equal(hn_neck_output_get(n, &o), HN_OK);
         double deg = -(o.head_rel_t1_flexion_rad - rel0) / DEG; /* the channel's sign */
         r->drift_deg = fmax(r->drift_deg, fabs(deg));
+        hn_neck_contact c;
+        assert_int_equal(hn_neck_contact_get(n, &c), HN_OK);
+        r->peak_force_N = fmax(r->peak_force_N, hypot(c.force_head[0], c.force_head[1]));
         if (!ref)
             continue;
         double row = t * 1e3 / (ref->time_ms[1] - ref->time_ms[0]);
@@ -92,6 +115,12 @@ static void step_run(const hn_model *m, const hn_loadcase *lc, const hn_input *i
     hn_neck_free(n);
 }
 
+static void step_run(const hn_model *m, const hn_loadcase *lc, const hn_input *in, int jac,
+                     double h, double t_end, const reference *ref, run *r)
+{
+    step_run_hr(m, lc, in, jac, h, t_end, NAN, ref, r);
+}
+
 static void test_active_neck_agrees_with_simulate(void **state)
 {
     (void)state;
@@ -102,17 +131,21 @@ static void test_active_neck_agrees_with_simulate(void **state)
     reference ref = {0};
     reference_run(m, lc, &ref);
     const double steps_s[2] = {1e-3, 1e-4};
-    for (int k = 0; k < 2; k++)
-        for (int jac = 1; jac >= 0; jac--) {
-            run r;
-            step_run(m, lc, in, jac, steps_s[k], 0.250, &ref, &r);
+    for (int k = 0; k < 2; k++) {
+        run r[2];
+        for (int jac = HN_NECK_JAC_DYNAMICS; jac >= HN_NECK_JAC_CVODE; jac--) {
+            step_run(m, lc, in, jac, steps_s[k], 0.250, &ref, &r[jac]);
             print_message("  active, case 3, %g ms steps, %s: |head rel. T1 - simulate| <= "
-                          "%.4f deg (peak %.2f deg); %.2f Jacobians, %.1f rhs per step\n",
+                          "%.4f deg (peak %.2f deg); %.3f Jacobians, %.2f rhs per step\n",
                           steps_s[k] * 1e3, jac ? "the dynamics' Jacobian" : "difference quotients",
-                          r.err_deg, r.drift_deg, r.jac_per_step, r.rhs_per_step);
-            assert_true(r.drift_deg > 5.0); /* the pulse moved the head */
-            assert_true(r.err_deg <= 0.05);
+                          r[jac].err_deg, r[jac].drift_deg, r[jac].jac_per_step,
+                          r[jac].rhs_per_step);
+            assert_true(r[jac].drift_deg > 5.0); /* the pulse moved the head */
+            assert_true(r[jac].err_deg <= 0.05);
         }
+        /* the Jacobian costs no right-hand side of the chain */
+        assert_true(r[HN_NECK_JAC_DYNAMICS].rhs_per_step < r[HN_NECK_JAC_CVODE].rhs_per_step);
+    }
     hn_sim_free(ref.sim);
     hn_test_free_case(m, lc, in);
 }
@@ -134,14 +167,14 @@ static void test_at_rest_few_jacobians(void **state)
     assert_int_equal(hn_loadcase_load(AT_REST, &lc), HN_OK);
     assert_int_equal(hn_input_load(hn_loadcase_input_path(lc), &in), HN_OK);
     run r;
-    step_run(m, lc, in, 1, 1e-3, 1.0, NULL, &r);
+    step_run(m, lc, in, HN_NECK_JAC_AUTO, 1e-3, 1.0, NULL, &r); /* the default */
     print_message("  active at rest, 1 s in 1 ms steps, the dynamics' Jacobian: %.3f Jacobians, "
                   "%.2f rhs per step; head angle change <= %.4f deg\n",
                   r.jac_per_step, r.rhs_per_step, r.drift_deg);
     assert_true(r.jac_per_step <= 0.05);
     assert_true(r.drift_deg < 1.0); /* holds its head */
     run dq;
-    step_run(m, lc, in, 0, 1e-3, 0.1, NULL, &dq);
+    step_run(m, lc, in, HN_NECK_JAC_CVODE, 1e-3, 0.1, NULL, &dq);
     print_message("  the same with CVODE's difference quotients (100 ms): %.2f Jacobians, "
                   "%.1f rhs per step\n",
                   dq.jac_per_step, dq.rhs_per_step);
@@ -160,16 +193,39 @@ static void test_passive_neck_agrees_with_difference_quotients(void **state)
     reference ref = {0};
     reference_run(m, lc, &ref);
     run a, b;
-    step_run(m, lc, in, 1, 1e-3, 0.250, &ref, &a);
-    step_run(m, lc, in, 0, 1e-3, 0.250, &ref, &b);
+    step_run(m, lc, in, HN_NECK_JAC_DYNAMICS, 1e-3, 0.250, &ref, &a);
+    step_run(m, lc, in, HN_NECK_JAC_AUTO, 1e-3, 0.250, &ref, &b); /* the default: CVODE's */
     print_message("  passive, case 3, 1 ms steps: |rel. T1 - simulate| <= %.4f deg with the "
-                  "dynamics' Jacobian (%.2f Jacobians per step), %.4f deg with difference "
-                  "quotients (%.2f)\n",
+                  "dynamics' Jacobian (%.2f Jacobians per step), %.4f deg with the default, "
+                  "difference quotients (%.2f)\n",
                   a.err_deg, a.jac_per_step, b.err_deg, b.jac_per_step);
     assert_true(a.drift_deg > 5.0);
     assert_true(a.err_deg <= 0.05);
     assert_true(b.err_deg <= 0.05);
     hn_sim_free(ref.sim);
+    hn_test_free_case(m, lc, in);
+}
+
+/* With the head restraint (30 mm backset, the head in contact on the
+ * pulse) the active neck's Jacobian is difference quotients of the whole
+ * right-hand side while in contact: the run agrees with CVODE's own
+ * difference quotients within the coupling error. */
+static void test_active_neck_in_contact(void **state)
+{
+    (void)state;
+    hn_model *m;
+    hn_loadcase *lc;
+    hn_input *in;
+    assert_int_equal(hn_test_load_default_case(ACTIVE, &m, &lc, &in), 0);
+    run a, b;
+    step_run_hr(m, lc, in, HN_NECK_JAC_DYNAMICS, 1e-4, 0.250, 0.030, NULL, &a);
+    step_run_hr(m, lc, in, HN_NECK_JAC_CVODE, 1e-4, 0.250, 0.030, NULL, &b);
+    print_message("  active, case 3, 30 mm backset, 0.1 ms steps: peak contact force %.1f N; "
+                  "peak |head rel. T1| %.4f deg (the dynamics' Jacobian) and %.4f deg (CVODE's); "
+                  "%.2f and %.2f rhs per step\n",
+                  a.peak_force_N, a.drift_deg, b.drift_deg, a.rhs_per_step, b.rhs_per_step);
+    assert_true(a.peak_force_N > 50.0); /* the head reached the pad */
+    assert_true(fabs(a.drift_deg - b.drift_deg) <= 0.05);
     hn_test_free_case(m, lc, in);
 }
 
@@ -179,6 +235,7 @@ int main(void)
         cmocka_unit_test(test_active_neck_agrees_with_simulate),
         cmocka_unit_test(test_at_rest_few_jacobians),
         cmocka_unit_test(test_passive_neck_agrees_with_difference_quotients),
+        cmocka_unit_test(test_active_neck_in_contact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -96,7 +96,7 @@ struct hn_neck {
     hn_neck_contact contact;
     /* the integrator across steps (docs/model.md §14.3) */
     hn_neck_stepping stepping;
-    int structured_jacobian; /* 1: the dynamics' Jacobian (neck_jacobian), 0: CVODE's */
+    int structured_jacobian; /* HN_NECK_JAC_* (neck.h) */
     int contact_seen;        /* the last right-hand side's head touched the restraint */
     hn_ode_session *session; /* NULL until the first step */
     int fresh;               /* the next step starts the integrator afresh */
@@ -186,7 +186,7 @@ hn_status hn_neck_create(const hn_model *model, int case_number, hn_neck **out)
     n->rtol = HN_NECK_DEFAULT_RTOL;
     n->atol = HN_NECK_DEFAULT_ATOL;
     n->control_req = HN_CONTROL_DEFAULT;
-    n->structured_jacobian = 1;
+    n->structured_jacobian = HN_NECK_JAC_AUTO;
     *out = n;
     return HN_OK;
 }
@@ -294,8 +294,13 @@ hn_status hn_neck_set_stepping(hn_neck *n, hn_neck_stepping mode, int structured
                         "stepping %d: expected %d (persist), %d (reinit) or %d "
                         "(restart)",
                         (int)mode, HN_NECK_STEP_PERSIST, HN_NECK_STEP_REINIT, HN_NECK_STEP_RESTART);
-    if (structured_jacobian != 0 && structured_jacobian != 1)
-        return hn_error(HN_ERR_ARG, "structured Jacobian %d: expected 0 or 1", structured_jacobian);
+    if (structured_jacobian != HN_NECK_JAC_CVODE && structured_jacobian != HN_NECK_JAC_DYNAMICS &&
+        structured_jacobian != HN_NECK_JAC_AUTO)
+        return hn_error(HN_ERR_ARG,
+                        "Jacobian %d: expected %d (CVODE's difference quotients), %d (the "
+                        "dynamics') or %d (the dynamics' with the controller, CVODE's without)",
+                        structured_jacobian, HN_NECK_JAC_CVODE, HN_NECK_JAC_DYNAMICS,
+                        HN_NECK_JAC_AUTO);
     n->stepping = mode;
     n->structured_jacobian = structured_jacobian;
     return HN_OK;
@@ -1097,6 +1102,13 @@ static int neck_jacobian(double t, const double *y, const double *fy, double *J,
                         : hn_dyn_jacobian(n->dyn, t, y, J);
 }
 
+/* Whether CVODE gets neck_jacobian (neck.h HN_NECK_JAC_*). */
+static int uses_dynamics_jacobian(const hn_neck *n)
+{
+    return n->structured_jacobian == HN_NECK_JAC_DYNAMICS ||
+           (n->structured_jacobian == HN_NECK_JAC_AUTO && n->s.control != HN_CONTROL_NONE);
+}
+
 /* Integrate y across the step from n->ta to t_end (docs/model.md §14.3):
  * on from the last step, or afresh (a new CVODE, or the session
  * re-initialised) at a discontinuity (join) or as the stepping says. */
@@ -1187,7 +1199,7 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
                   .user_data = n,
                   .rtol = n->rtol,
                   .atol = n->atol,
-                  .jac = n->structured_jacobian ? neck_jacobian : NULL};
+                  .jac = uses_dynamics_jacobian(n) ? neck_jacobian : NULL};
     hn_ode_stats os = {0};
     if ((st = set_gravity(n, g)) == HN_OK)
         st = integrate(n, &ode, t_end, knots, nk, join, y, &os);

@@ -165,12 +165,17 @@ typedef enum hn_neck_stepping {
     HN_NECK_STEP_REINIT = 1,  /* one CVODE, re-initialised at every step */
     HN_NECK_STEP_RESTART = 2, /* a new CVODE at every step (the stepping before §14.3) */
 } hn_neck_stepping;
-/* The stepping, and CVODE's Jacobian: structured 1 (the default) uses the
- * dynamics' Jacobian (hn_dyn_jacobian, or hn_dyn_jacobian_control with the
- * controller, as simulate does; while the head touches the restraint,
- * difference quotients of the whole right-hand side: docs/model.md §14.4),
- * 0 CVODE's difference quotients (the stepping before §14.4). Before
- * hn_neck_start. */
+/* CVODE's Jacobian (docs/model.md §14.4). */
+enum {
+    HN_NECK_JAC_CVODE = 0,    /* CVODE's difference quotients (the stepping before §14.4) */
+    HN_NECK_JAC_DYNAMICS = 1, /* the dynamics': hn_dyn_jacobian, or hn_dyn_jacobian_control
+                               * with the controller, as simulate does; while the head touches
+                               * the restraint, difference quotients of the whole right-hand side */
+    HN_NECK_JAC_AUTO = 2,     /* the default: the dynamics' with the controller, CVODE's without
+                               * (for the passive neck the dynamics' does not pay, §14.4) */
+};
+/* The stepping, and CVODE's Jacobian (structured_jacobian: HN_NECK_JAC_*).
+ * Before hn_neck_start. */
 hn_status hn_neck_set_stepping(hn_neck *neck, hn_neck_stepping mode, int structured_jacobian);
 /* The host declares a discontinuity at the neck's time: the next step
  * starts the integrator afresh. Any time (before the start: nothing to do). */
