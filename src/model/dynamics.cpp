@@ -496,6 +496,21 @@ static int mass_matrix(hn_dyn *d, double t, const double *y, double *M)
     }
 }
 
+/* M⁻¹ at (t, y), the joints' mass matrix inverted; -1 (with the error set)
+ * where it cannot be formed or is not positive definite. */
+static int inverse_mass(hn_dyn *d, double t, const double *y, double *Minv)
+{
+    double M[HN_MAX_BODIES * HN_MAX_BODIES];
+    if (mass_matrix(d, t, y, M) != 0)
+        return -1;
+    if (!hn_spd_inverse(d->n, M, Minv)) {
+        hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
+                 t);
+        return -1;
+    }
+    return 0;
+}
+
 /* ∂ẏ/∂y, structured: the joint rows are M⁻¹ times the force elements'
  * slopes, which act joint by joint (diagonal in joint coordinates), with M
  * the mass matrix of the pins. θ = -q_B, so that θ̈ = M⁻¹ τ_M + …,
@@ -513,14 +528,9 @@ int hn_dyn_jacobian(hn_dyn *d, double t, const double *y, double *J)
                              "difference quotients)");
         return -1;
     }
-    double M[HN_MAX_BODIES * HN_MAX_BODIES], Minv[HN_MAX_BODIES * HN_MAX_BODIES];
-    if (mass_matrix(d, t, y, M) != 0)
+    double Minv[HN_MAX_BODIES * HN_MAX_BODIES];
+    if (inverse_mass(d, t, y, Minv) != 0)
         return -1;
-    if (!hn_spd_inverse(n, M, Minv)) {
-        hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
-                 t);
-        return -1;
-    }
     double c = d->coefficient(t);
     double dq[HN_MAX_BODIES], du[HN_MAX_BODIES];
     for (int j = 0; j < n; j++) {
@@ -560,14 +570,9 @@ int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
         hn_error(HN_ERR_ARG, "dynamics: hn_dyn_jacobian_control without a controller");
         return -1;
     }
-    double M[HN_MAX_BODIES * HN_MAX_BODIES], Minv[HN_MAX_BODIES * HN_MAX_BODIES];
-    if (mass_matrix(d, t, y, M) != 0)
+    double Minv[HN_MAX_BODIES * HN_MAX_BODIES];
+    if (inverse_mass(d, t, y, Minv) != 0)
         return -1;
-    if (!hn_spd_inverse(n, M, Minv)) {
-        hn_error(HN_ERR_SOLVER, "dynamics: the mass matrix is not positive definite at t = %g s",
-                 t);
-        return -1;
-    }
     double tau0[HN_MAX_BODIES], x0[HN_CONTROL_STATES], yy[HN_MAX_STATE];
     torques_and_rates(d, t, y, tau0, x0);
     std::memcpy(yy, y, N * sizeof *y);
