@@ -298,6 +298,20 @@ static SimbodyRep &simbody(hn_dyn *d)
     return *d->sb;
 }
 
+/* T1's pose, velocity and acceleration at t for the chain (its B axes;
+ * zero without a motion). */
+static hn_chain_t1 chain_t1(const hn_dyn *d, double t)
+{
+    hn_chain_t1 t1 = {};
+    double pm[3] = {0, 0, 0}, vm[3] = {0, 0, 0}, am[3] = {0, 0, 0};
+    if (d->params.t1_motion)
+        d->params.t1_motion(t, pm, vm, am, d->params.t1_data);
+    m_to_b(pm, t1.q);
+    m_to_b(vm, t1.v);
+    m_to_b(am, t1.a);
+    return t1;
+}
+
 /* The chain at (t, y): T1's motion, the joints' torques from the force
  * laws, the accelerations, and (with_point) the kinematics and loads at
  * those accelerations into d->chain_p. Evaluated afresh
@@ -308,13 +322,7 @@ static SimbodyRep &simbody(hn_dyn *d)
 static int chain_eval(hn_dyn *d, double t, const double *y, bool with_point)
 {
     const int n = d->n;
-    hn_chain_t1 t1 = {};
-    double pm[3] = {0, 0, 0}, vm[3] = {0, 0, 0}, am[3] = {0, 0, 0};
-    if (d->params.t1_motion)
-        d->params.t1_motion(t, pm, vm, am, d->params.t1_data);
-    m_to_b(pm, t1.q);
-    m_to_b(vm, t1.v);
-    m_to_b(am, t1.a);
+    hn_chain_t1 t1 = chain_t1(d, t);
     double q[HN_MAX_BODIES], u[HN_MAX_BODIES], tau[HN_MAX_BODIES];
     d->control_at(t, y);
     double c = d->coefficient(t);
@@ -581,7 +589,7 @@ int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
         J[j + (n + j) * N] = 1.0; /* ∂θ̇_j/∂θ̇_j */
     for (int k = 0; k < N; k++) {
         /* forward difference quotients of the force laws and the controller */
-        double h = 1.4901161193847656e-08 * std::fmax(std::fabs(y[k]), 1e-3);
+        double h = hn_dq_increment(y[k]);
         double tau[HN_MAX_BODIES], x[HN_CONTROL_STATES], dtau[HN_MAX_BODIES];
         yy[k] = y[k] + h;
         h = yy[k] - y[k]; /* the increment as represented */
@@ -755,13 +763,7 @@ hn_status hn_dyn_observe_head(hn_dyn *d, double t, const double *y, const double
         return hn_dyn_observe(d, t, y, o);
     std::memset(o, 0, sizeof *o);
     const int n = d->n;
-    hn_chain_t1 t1 = {};
-    double pm[3] = {0, 0, 0}, vm[3] = {0, 0, 0}, am[3] = {0, 0, 0};
-    if (d->params.t1_motion)
-        d->params.t1_motion(t, pm, vm, am, d->params.t1_data);
-    m_to_b(pm, t1.q);
-    m_to_b(vm, t1.v);
-    m_to_b(am, t1.a);
+    hn_chain_t1 t1 = chain_t1(d, t);
     double q[HN_MAX_BODIES], u[HN_MAX_BODIES], udot[HN_MAX_BODIES];
     for (int j = 0; j < n; j++) {
         q[j] = -y[j];

@@ -26,6 +26,8 @@
 #include "model/control.h"
 #include "model/internal.h"
 
+#include <math.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -124,6 +126,14 @@ int hn_dyn_jacobian_blocks(hn_dyn *dyn, double t, const double *y, double *M, do
  * and, as in hn_dyn_jacobian, without the dependence of the inertial and
  * gravity terms on the state. Returns 0, or -1 (hn_last_error). */
 int hn_dyn_jacobian_control(hn_dyn *dyn, double t, const double *y, double *J);
+/* The forward difference quotients' increment for a state at y: √ε·max(|y|,
+ * 1e-3), so that a state at zero (the rates at rest) gets a slope above
+ * round-off (hn_dyn_jacobian_control and the stepped neck's contact
+ * Jacobian alike). */
+static inline double hn_dq_increment(double y)
+{
+    return 1.4901161193847656e-08 * fmax(fabs(y), 1e-3);
+}
 /* Everything the outputs need at (t, y). */
 hn_status hn_dyn_observe(hn_dyn *dyn, double t, const double *y, hn_observation *obs);
 

@@ -1071,7 +1071,7 @@ static int dq_jacobian(hn_neck *n, double t, const double *y, const double *fy, 
     double yy[HN_MAX_STATE], f[HN_MAX_STATE];
     memcpy(yy, y, (size_t)N * sizeof *y);
     for (int k = 0; k < N; k++) {
-        double h = 1.4901161193847656e-08 * fmax(fabs(y[k]), 1e-3);
+        double h = hn_dq_increment(y[k]);
         yy[k] = y[k] + h;
         h = yy[k] - y[k]; /* the increment as represented */
         int rc = rhs(t, yy, f, n);
