@@ -63,6 +63,7 @@ typedef struct lever {
     hn_neck_stepping stepping;
     int structured_jacobian;
     double rtol, atol; /* 0: the neck's defaults */
+    int levers;        /* the session's (neck.h HN_NECK_EVEN_STEPS | ...) */
 } lever;
 
 typedef struct run_figures {
@@ -114,6 +115,7 @@ static int run_neck(const bench *b, const lever *lv, double h, run_figures *r)
     if (hn_neck_create(b->m, b->case_number, &n) != HN_OK ||
         hn_neck_set_loadcase(n, b->lc) != HN_OK ||
         hn_neck_set_stepping(n, lv->stepping, lv->structured_jacobian) != HN_OK ||
+        hn_neck_set_levers(n, lv->levers) != HN_OK ||
         (lv->rtol > 0 && hn_neck_set_tolerances(n, lv->rtol, lv->atol) != HN_OK) ||
         hn_neck_prescribed_t1(b->m, b->lc, b->in, 0.0, &p) != HN_OK ||
         hn_neck_start(n, 0.0, &p.t1, b->g) != HN_OK || hn_neck_output_get(n, &o) != HN_OK)
@@ -198,20 +200,29 @@ static int bench_levers(const bench *b, double h, int repeats)
 {
     /* before; each lever alone; cumulatively (the last: the default and more) */
     enum { CV = HN_NECK_JAC_CVODE, DYN = HN_NECK_JAC_DYNAMICS, AUTO = HN_NECK_JAC_AUTO };
+    /* the session's levers (docs/model.md §14.5) */
+    enum { EVEN = HN_NECK_EVEN_STEPS, CATOL = HN_NECK_CONTROL_ATOL, RED = HN_NECK_REDUCED_SOLVE };
+    enum { ALL = HN_NECK_LEVERS_ALL };
     static const lever levers[] = {
-        {"before: a new CVODE every step", HN_NECK_STEP_RESTART, CV, 0, 0},
-        {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, CV, 0, 0},
-        {"alone: the dynamics' Jacobian", HN_NECK_STEP_RESTART, DYN, 0, 0},
-        {"cumul.: CVODE kept + history kept", HN_NECK_STEP_PERSIST, CV, 0, 0},
-        {"cumul.: + the dynamics' Jacobian", HN_NECK_STEP_PERSIST, DYN, 0, 0},
-        {"default (the dynamics' Jacobian if active)", HN_NECK_STEP_PERSIST, AUTO, 0, 0},
+        {"before: a new CVODE every step", HN_NECK_STEP_RESTART, CV, 0, 0, 0},
+        {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, CV, 0, 0, 0},
+        {"alone: the dynamics' Jacobian", HN_NECK_STEP_RESTART, DYN, 0, 0, 0},
+        {"cumul.: CVODE kept + history kept", HN_NECK_STEP_PERSIST, CV, 0, 0, 0},
+        {"cumul.: + the dynamics' Jacobian if active", HN_NECK_STEP_PERSIST, AUTO, 0, 0, 0},
+        {"cumul.: + even steps", HN_NECK_STEP_PERSIST, AUTO, 0, 0, EVEN},
+        {"cumul.: + controller's atol x100", HN_NECK_STEP_PERSIST, AUTO, 0, 0, EVEN | CATOL},
+        {"cumul.: + angles eliminated (default)", HN_NECK_STEP_PERSIST, AUTO, 0, 0, ALL},
+        {"issue-25 default alone: even steps", HN_NECK_STEP_PERSIST, AUTO, 0, 0, EVEN},
+        {"issue-25 default alone: controller's atol", HN_NECK_STEP_PERSIST, AUTO, 0, 0, CATOL},
+        {"issue-25 default alone: angles eliminated", HN_NECK_STEP_PERSIST, AUTO, 0, 0, RED},
+        {"default + the dynamics' Jacobian (passive)", HN_NECK_STEP_PERSIST, DYN, 0, 0, ALL},
         {"default + simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_PERSIST, AUTO,
-         HN_SIM_DEFAULT_RTOL, HN_SIM_DEFAULT_ATOL},
+         HN_SIM_DEFAULT_RTOL, HN_SIM_DEFAULT_ATOL, ALL},
         {"alone: simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_RESTART, CV, HN_SIM_DEFAULT_RTOL,
-         HN_SIM_DEFAULT_ATOL},
-        {"default, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, AUTO, 1e-6, 1e-7},
-        {"default, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, AUTO, 1e-6, 1e-6},
-        {"default, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, AUTO, 1e-7, 1e-9},
+         HN_SIM_DEFAULT_ATOL, 0},
+        {"default, tolerances 1e-6, 1e-7", HN_NECK_STEP_PERSIST, AUTO, 1e-6, 1e-7, ALL},
+        {"default, tolerances 1e-6, 1e-6", HN_NECK_STEP_PERSIST, AUTO, 1e-6, 1e-6, ALL},
+        {"default, tolerances 1e-7, 1e-9", HN_NECK_STEP_PERSIST, AUTO, 1e-7, 1e-9, ALL},
     };
     printf("steps of %g ms:\n", h * 1e3);
     printf("  %-44s %9s %9s %9s %9s %9s %9s %9s %9s\n", "lever", "wall_us", "cpu_us", "cvode/st",

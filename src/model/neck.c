@@ -97,6 +97,7 @@ struct hn_neck {
     /* the integrator across steps (docs/model.md §14.3) */
     hn_neck_stepping stepping;
     int structured_jacobian; /* HN_NECK_JAC_* (neck.h) */
+    int levers;              /* HN_NECK_EVEN_STEPS | ... (neck.h) */
     int contact_seen;        /* the last right-hand side's head touched the restraint */
     hn_ode_session *session; /* NULL until the first step */
     int fresh;               /* the next step starts the integrator afresh */
@@ -187,6 +188,7 @@ hn_status hn_neck_create(const hn_model *model, int case_number, hn_neck **out)
     n->atol = HN_NECK_DEFAULT_ATOL;
     n->control_req = HN_CONTROL_DEFAULT;
     n->structured_jacobian = HN_NECK_JAC_AUTO;
+    n->levers = HN_NECK_LEVERS_ALL;
     *out = n;
     return HN_OK;
 }
@@ -283,6 +285,16 @@ hn_status hn_neck_set_tolerances(hn_neck *n, double rtol, double atol)
     n->rtol = rtol;
     n->atol = atol;
     n->tolerances_set = 1;
+    return HN_OK;
+}
+
+hn_status hn_neck_set_levers(hn_neck *n, int levers)
+{
+    HN_TRY(not_started(n));
+    if (levers < 0 || levers > HN_NECK_LEVERS_ALL)
+        return hn_error(HN_ERR_ARG, "levers %d: expected 0 .. %d (HN_NECK_EVEN_STEPS | ...)",
+                        levers, HN_NECK_LEVERS_ALL);
+    n->levers = levers;
     return HN_OK;
 }
 
@@ -1109,6 +1121,28 @@ static int uses_dynamics_jacobian(const hn_neck *n)
            (n->structured_jacobian == HN_NECK_JAC_AUTO && n->s.control != HN_CONTROL_NONE);
 }
 
+/* The neck's ODE for a step (docs/model.md §14.3–14.5), its absolute
+ * tolerances in atol (HN_MAX_STATE) when the controller's differ. */
+static hn_ode step_ode(hn_neck *n, double *atol)
+{
+    const int nb = n->model->nbody, dyn = uses_dynamics_jacobian(n);
+    const int persist = n->stepping == HN_NECK_STEP_PERSIST; /* the session's own levers */
+    hn_ode ode = {.n = 2 * nb + (n->s.control ? HN_CONTROL_STATES : 0),
+                  .rhs = rhs,
+                  .user_data = n,
+                  .rtol = n->rtol,
+                  .atol = n->atol,
+                  .jac = dyn ? neck_jacobian : NULL,
+                  .even_steps = persist && (n->levers & HN_NECK_EVEN_STEPS),
+                  .positions = persist && dyn && (n->levers & HN_NECK_REDUCED_SOLVE) ? nb : 0};
+    if (n->s.control && (n->levers & HN_NECK_CONTROL_ATOL)) {
+        for (int k = 0; k < ode.n; k++)
+            atol[k] = k < 2 * nb ? n->atol : HN_NECK_CONTROL_ATOL_FACTOR * n->atol;
+        ode.atol_vec = atol;
+    }
+    return ode;
+}
+
 /* Integrate y across the step from n->ta to t_end (docs/model.md §14.3):
  * on from the last step, or afresh (a new CVODE, or the session
  * re-initialised) at a discontinuity (join) or as the stepping says. */
@@ -1179,7 +1213,6 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
         return st;
     const double h = t_end - n->s.t;
     const neck_state before = n->s;
-    const int nb = n->model->nbody;
     n->ta = n->s.t;
     n->tb = t_end;
     n->A = n->s.t1;
@@ -1194,12 +1227,8 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
         join = 1; /* gravity, T1's motion or the head load jump */
     double y[HN_MAX_STATE];
     memcpy(y, n->s.y, sizeof y);
-    hn_ode ode = {.n = 2 * nb + (n->s.control ? HN_CONTROL_STATES : 0),
-                  .rhs = rhs,
-                  .user_data = n,
-                  .rtol = n->rtol,
-                  .atol = n->atol,
-                  .jac = uses_dynamics_jacobian(n) ? neck_jacobian : NULL};
+    double atol[HN_MAX_STATE];
+    hn_ode ode = step_ode(n, atol);
     hn_ode_stats os = {0};
     if ((st = set_gravity(n, g)) == HN_OK)
         st = integrate(n, &ode, t_end, knots, nk, join, y, &os);

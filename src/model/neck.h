@@ -177,6 +177,23 @@ enum {
 /* The stepping, and CVODE's Jacobian (structured_jacobian: HN_NECK_JAC_*).
  * Before hn_neck_start. */
 hn_status hn_neck_set_stepping(hn_neck *neck, hn_neck_stepping mode, int structured_jacobian);
+/* The session's levers (docs/model.md §14.5), bits; the default is all of
+ * them; fewer are the "before" of bench/bench_plugin and of tests. Even
+ * steps and the reduced solve apply to HN_NECK_STEP_PERSIST only (so that
+ * _REINIT stays _RESTART bit for bit). */
+enum {
+    HN_NECK_EVEN_STEPS = 1,    /* CVODE's steps evened out toward each step's end */
+    HN_NECK_CONTROL_ATOL = 2,  /* the controller's states at HN_NECK_CONTROL_ATOL_FACTOR × atol */
+    HN_NECK_REDUCED_SOLVE = 4, /* Newton systems with the joint angles eliminated (with the
+                                 * dynamics' Jacobian only) */
+    HN_NECK_LEVERS_ALL = 7,
+};
+/* The controller's five states (two delay states in N·m and N·m/s, three
+ * activations of 1) are held to this many times the absolute tolerance of
+ * the joints' angles and rates (docs/model.md §14.5). */
+#define HN_NECK_CONTROL_ATOL_FACTOR 100.0
+/* Before hn_neck_start; levers: a combination of the bits above. */
+hn_status hn_neck_set_levers(hn_neck *neck, int levers);
 /* The host declares a discontinuity at the neck's time: the next step
  * starts the integrator afresh. Any time (before the start: nothing to do). */
 void hn_neck_restart(hn_neck *neck);

@@ -3,6 +3,7 @@
 #include "model/control.h"
 #include "model/internal.h"
 #include "model/ode_linsol.h"
+#include "model/ode_reduced.h"
 
 #include <cvode/cvode.h>
 #include <math.h>
@@ -476,6 +477,31 @@ static void hand_out(hn_ode_session *ss, hn_ode_stats *st)
     ss->restarts = 0;
 }
 
+/* The Newton systems by ode_reduced.h instead of the dense LU. On an
+ * error the solver is freed. */
+static hn_status use_reduced(solver *s, const hn_ode *ode)
+{
+    if (!ode->jac || ode->jac_blocks) {
+        solver_free(s);
+        return hn_error(HN_ERR_ARG, "CVODE session: eliminating the positions needs the "
+                                    "caller's dense Jacobian (hn_ode.jac)");
+    }
+    SUNLinearSolver LS = hn_reduced_solver_create(ode->n, ode->positions, s->ctx);
+    if (!LS) {
+        solver_free(s);
+        return hn_error(HN_ERR_ARG, "CVODE session: %d positions of %d states: expected 1 .. %d",
+                        ode->positions, ode->n, ode->n / 2);
+    }
+    int flag = CVodeSetLinearSolver(s->cv, LS, s->A);
+    if (flag == CVLS_SUCCESS)
+        flag = CVodeSetJacFn(s->cv, jac_adapter);
+    SUNLinSolFree(flag == CVLS_SUCCESS ? s->LS : LS);
+    if (flag != CVLS_SUCCESS)
+        return fail(s, "set-up", flag);
+    s->LS = LS;
+    return HN_OK;
+}
+
 hn_status hn_ode_session_create(const hn_ode *ode, double t0, const double *y0,
                                 hn_ode_session **out)
 {
@@ -491,6 +517,10 @@ hn_status hn_ode_session_create(const hn_ode *ode, double t0, const double *y0,
     ss->ode = *ode;
     hn_status rs = solver_init(&ss->s, ode, t0, y0); /* atol_vec copied into CVODE's vector */
     if (rs != HN_OK) {
+        free(ss);
+        return rs;
+    }
+    if (ode->positions > 0 && (rs = use_reduced(&ss->s, ode)) != HN_OK) {
         free(ss);
         return rs;
     }
@@ -524,12 +554,54 @@ hn_status hn_ode_session_reinit(hn_ode_session *ss, double t, const double *y)
     return HN_OK;
 }
 
+/* Where CVODE's next step toward target should stop (docs/model.md
+ * §14.5): target, or, when the step h it would take next leaves a
+ * remainder short of a whole step, the first of the n = ⌈r/h⌉ equal steps
+ * that cover what is left r. (CVODE on its own takes whole steps and
+ * shortens the last to land on target; a short last step, and the smaller
+ * steps it hands to the next advance, cost steps and Newton set-ups.) */
+static double even_stop(hn_ode_session *ss, double target)
+{
+    double tn, h;
+    CVodeGetCurrentTime(ss->s.cv, &tn);
+    CVodeGetCurrentStep(ss->s.cv, &h);
+    const double r = target - tn;
+    if (!(h > 0.0) || r <= h * (1.0 + 1e-9))
+        return target;
+    const double n = ceil(r / h * (1.0 - 1e-9)), stop = tn + r / n;
+    return stop < target - 1e-9 * r ? stop : target;
+}
+
+/* Integrate to target with CVODE's steps evened out: one step at a time,
+ * the next stop from even_stop when CVODE's next step is known (after a
+ * step that did not end at a stop: after a stop CVODE reports the step it
+ * took, not the one it will take). */
+static int even_steps_to(hn_ode_session *ss, double target)
+{
+    const long mxstep = ss->ode.max_steps > 0 ? ss->ode.max_steps : 1000000;
+    int known = 0, flag = CV_SUCCESS;
+    for (long k = 0; k < mxstep; k++) {
+        double tret, stop = known ? even_stop(ss, target) : target;
+        if ((flag = CVodeSetStopTime(ss->s.cv, stop)) != CV_SUCCESS)
+            return flag;
+        flag = CVode(ss->s.cv, target, ss->s.y, &tret, CV_ONE_STEP);
+        if (flag < 0 || (flag == CV_TSTOP_RETURN && stop == target))
+            return flag;
+        known = flag == CV_SUCCESS;
+    }
+    snprintf(ss->s.message, sizeof ss->s.message,
+             "CVODE CVode: mxstep steps taken before reaching %g s.", target);
+    return CV_TOO_MUCH_WORK;
+}
+
 /* Integrate to target, stopping there exactly (CVODE's stop time). */
 static hn_status session_to(hn_ode_session *ss, double target)
 {
     double tret;
-    int flag = CVodeSetStopTime(ss->s.cv, target);
-    if (flag == CV_SUCCESS)
+    int flag;
+    if (ss->ode.even_steps)
+        flag = even_steps_to(ss, target);
+    else if ((flag = CVodeSetStopTime(ss->s.cv, target)) == CV_SUCCESS)
         flag = CVode(ss->s.cv, target, ss->s.y, &tret, CV_NORMAL);
     if (flag < 0)
         return error_of(&ss->s, "integration", flag);
