@@ -13,6 +13,10 @@
  *  - the passive neck with the dynamics' Jacobian (not its default) agrees
  *    with simulate within the coupling error, as its default (CVODE's
  *    difference quotients) does.
+ *  - the session's levers (docs/model.md §14.5: even steps, the
+ *    controller's tolerance, the angles eliminated from the Newton
+ *    systems) take fewer CVODE steps on case 3 at 1 ms steps and agree with
+ *    simulate and with the neck without them within 0.002°.
  * (test_control.c's posture tests step the neck with its default, now
  * this Jacobian, at rest for 5 s and after a push.)
  */
@@ -31,8 +35,10 @@
 #define AT_REST HN_SOURCE_DIR "/models/loadcases/at_rest.yaml"
 
 typedef struct run {
-    double err_deg;   /* largest |head rel. T1| difference against simulate, deg */
-    double drift_deg; /* largest |head rel. T1 change| from the start, deg */
+    double ode_per_step; /* CVODE steps per communication step */
+    double rel_deg[250]; /* head rel. T1 at the first 250 communication points, deg */
+    double err_deg;      /* largest |head rel. T1| difference against simulate, deg */
+    double drift_deg;    /* largest |head rel. T1 change| from the start, deg */
     double jac_per_step;
     double rhs_per_step;
     double peak_force_N; /* the head restraint's largest load on the head */
@@ -71,6 +77,9 @@ static void restraint(hn_neck *n, const hn_model *m, double backset_m)
                      HN_OK);
 }
 
+/* The session's levers step_run_hr sets (neck.h HN_NECK_EVEN_STEPS | ...). */
+static int levers = HN_NECK_LEVERS_ALL;
+
 /* t_end of case 3 in steps of h with the Jacobian jac (neck.h
  * hn_neck_set_stepping) and the head restraint at backset_m (NaN: none),
  * compared with ref where given. */
@@ -85,6 +94,7 @@ static void step_run_hr(const hn_model *m, const hn_loadcase *lc, const hn_input
     assert_int_equal(hn_neck_create(m, 3, &n), HN_OK);
     assert_int_equal(hn_neck_set_loadcase(n, lc), HN_OK);
     assert_int_equal(hn_neck_set_stepping(n, HN_NECK_STEP_PERSIST, jac), HN_OK);
+    assert_int_equal(hn_neck_set_levers(n, levers), HN_OK);
     restraint(n, m, backset_m);
     assert_int_equal(hn_neck_prescribed_t1(m, lc, in, 0.0, &p), HN_OK);
     assert_int_equal(hn_neck_start(n, 0.0, &p.t1, g), HN_OK);
@@ -98,6 +108,8 @@ static void step_run_hr(const hn_model *m, const hn_loadcase *lc, const hn_input
         assert_int_equal(hn_neck_output_get(n, &o), HN_OK);
         double deg = -(o.head_rel_t1_flexion_rad - rel0) / DEG; /* the channel's sign */
         r->drift_deg = fmax(r->drift_deg, fabs(deg));
+        if (k <= 250)
+            r->rel_deg[k - 1] = deg;
         hn_neck_contact c;
         assert_int_equal(hn_neck_contact_get(n, &c), HN_OK);
         r->peak_force_N = fmax(r->peak_force_N, hypot(c.force_head[0], c.force_head[1]));
@@ -112,6 +124,7 @@ static void step_run_hr(const hn_model *m, const hn_loadcase *lc, const hn_input
     assert_int_equal(hn_neck_stats_get(n, &st), HN_OK);
     r->jac_per_step = (double)st.jac_evals / (double)st.steps;
     r->rhs_per_step = (double)st.rhs_evals / (double)st.steps;
+    r->ode_per_step = (double)st.ode_steps / (double)st.steps;
     hn_neck_free(n);
 }
 
@@ -229,6 +242,40 @@ static void test_active_neck_in_contact(void **state)
     hn_test_free_case(m, lc, in);
 }
 
+/* With the levers (the default) against without: 7.14 CVODE steps per
+ * 1 ms step without, 6.37 with (even steps alone 6.48, the controller's
+ * tolerance alone 6.49); the results move by the tolerance. */
+static void test_levers_take_fewer_steps(void **state)
+{
+    (void)state;
+    hn_model *m;
+    hn_loadcase *lc;
+    hn_input *in;
+    assert_int_equal(hn_test_load_default_case(ACTIVE, &m, &lc, &in), 0);
+    reference ref = {0};
+    reference_run(m, lc, &ref);
+    static run r[3];
+    const int sets[3] = {0, HN_NECK_EVEN_STEPS | HN_NECK_CONTROL_ATOL, HN_NECK_LEVERS_ALL};
+    for (int k = 0; k < 3; k++) {
+        levers = sets[k];
+        step_run(m, lc, in, HN_NECK_JAC_AUTO, 1e-3, 0.250, &ref, &r[k]);
+        print_message("  active, case 3, 1 ms steps, levers %d: %.2f CVODE steps per step, "
+                      "|head rel. T1 - simulate| <= %.4f deg\n",
+                      sets[k], r[k].ode_per_step, r[k].err_deg);
+        assert_true(r[k].err_deg <= 0.005);
+    }
+    levers = HN_NECK_LEVERS_ALL;
+    double d = 0.0;
+    for (int i = 0; i < 250; i++)
+        d = fmax(d, fabs(r[2].rel_deg[i] - r[0].rel_deg[i]));
+    print_message("  with the levers against without: %.5f deg at most\n", d);
+    assert_true(d <= 0.002 && d > 0.0);
+    assert_true(r[1].ode_per_step < 0.95 * r[0].ode_per_step);
+    assert_true(r[2].ode_per_step < 0.95 * r[0].ode_per_step);
+    hn_sim_free(ref.sim);
+    hn_test_free_case(m, lc, in);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -236,6 +283,7 @@ int main(void)
         cmocka_unit_test(test_at_rest_few_jacobians),
         cmocka_unit_test(test_passive_neck_agrees_with_difference_quotients),
         cmocka_unit_test(test_active_neck_in_contact),
+        cmocka_unit_test(test_levers_take_fewer_steps),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -95,8 +95,8 @@ static void test_other_matrices_are_solved_whole(void **state)
     SUNMatrix A = SUNDenseMatrix(n, n, ctx);
     newton_matrix(A, n, k, 1e-4, 7u);
     double *a = SUNDenseMatrix_Data(A);
-    a[3 + (k + 3) * n] *= 1.0 + 4e-16;  /* a rate's slope 1 by a difference quotient */
-    a[2 + (k + 5) * n] = 3e-12;         /* and a stray entry */
+    a[3 + (k + 3) * n] *= 1.0 + 4e-16; /* a rate's slope 1 by a difference quotient */
+    a[2 + (k + 5) * n] = 3e-12;        /* and a stray entry */
     long wholes = -1;
     double r = solve(ctx, A, n, k, &wholes);
     assert_true(r < 1e-13);

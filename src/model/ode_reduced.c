@@ -9,10 +9,10 @@
 
 typedef struct reduced {
     int n, k;
-    int whole;   /* the last set-up factored the whole matrix */
-    double g;    /* γ, read off P's first row */
-    long wholes; /* set-ups that factored the whole matrix */
-    double LU[HN_MAX_STATE * HN_MAX_STATE];  /* row-major, m × m (or n × n) */
+    int whole;                                /* the last set-up factored the whole matrix */
+    double g;                                 /* γ, read off P's first row */
+    long wholes;                              /* set-ups that factored the whole matrix */
+    double LU[HN_MAX_STATE * HN_MAX_STATE];   /* row-major, m × m (or n × n) */
     double Pwq[HN_MAX_STATE * HN_MAX_BODIES]; /* P's rows k.., columns ..k, row-major */
     int piv[HN_MAX_STATE];
     sunindextype last_flag;
