@@ -141,8 +141,9 @@ hn_status hn_neck_set_control(hn_neck *neck, hn_control_mode mode);
  * simulate's whole-run defaults: chosen when CVODE restarted at every
  * communication step, kept for the coupling error (at atol 1e-6 the
  * Simbody host's 0.1 ms co-simulation error grows from 0.0050° to
- * 0.0166°). The settled posture is simulate's: found at HN_SIM_DEFAULT_*
- * unless tolerances were set here, then at these. */
+ * 0.0166°). The controller's states get HN_NECK_CONTROL_ATOL_FACTOR × atol
+ * (HN_NECK_CONTROL_ATOL below). The settled posture is simulate's: found
+ * at HN_SIM_DEFAULT_* unless tolerances were set here, then at these. */
 #define HN_NECK_DEFAULT_RTOL 1e-6
 #define HN_NECK_DEFAULT_ATOL 1e-8
 hn_status hn_neck_set_tolerances(hn_neck *neck, double rtol, double atol);
