@@ -142,6 +142,7 @@ stiffness:
         - [6.79, 3.5]
       rom_flexion_deg: 6.79     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -7.05  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c6c7
       table_deg_Nm:  # E Nightingale et al. 2007 C6-C7 osteoligamentous average, male (saferhbm/validation digitisation); (0, 0) P: M(0) = 0, monotone
         - [-7.05, -3.5]
@@ -161,6 +162,7 @@ stiffness:
         - [6.79, 3.5]
       rom_flexion_deg: 6.79     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -7.05  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c5c6
       table_deg_Nm:  # E Nightingale et al. 2007 C4-C5 average, male, angles x 0.9229 (flexion) / 0.8528 (extension): the C5-C6/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
         - [-7.31, -3.5]
@@ -180,6 +182,7 @@ stiffness:
         - [8.07, 3.5]
       rom_flexion_deg: 8.07     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -7.31  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c4c5
       table_deg_Nm:  # E Nightingale et al. 2007 C4-C5 osteoligamentous average, male (the reference curve's source); (0, 0) P: M(0) = 0, monotone
         - [-8.57, -3.5]
@@ -199,6 +202,7 @@ stiffness:
         - [8.75, 3.5]
       rom_flexion_deg: 8.75     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -8.57  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c3c4
       table_deg_Nm:  # E Nightingale et al. 2007 C4-C5 average, male, angles x 0.8057 (flexion) / 0.6009 (extension): the C3-C4/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
         - [-5.15, -3.5]
@@ -218,6 +222,7 @@ stiffness:
         - [7.05, 3.5]
       rom_flexion_deg: 7.05     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -5.15  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c2c3
       table_deg_Nm:  # E Nightingale et al. 2007 C4-C5 average, male, angles x 0.5561 (flexion) / 0.5223 (extension): the C2-C3/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
         - [-4.48, -3.5]
@@ -237,6 +242,7 @@ stiffness:
         - [4.86, 3.5]
       rom_flexion_deg: 4.86     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -4.48  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c1c2
       table_deg_Nm:  # E Nightingale et al. 2007 O-C2 average, male, angles x 0.6399 (flexion) / 0.3794 (extension): C1-C2's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
         - [-9.13, -3.5]
@@ -256,6 +262,7 @@ stiffness:
         - [16.71, 3.5]
       rom_flexion_deg: 16.71     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -9.13  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c0c1
       table_deg_Nm:  # E Nightingale et al. 2007 O-C2 average, male, angles x 0.3601 (flexion) / 0.6206 (extension): C0-C1's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
         - [-14.94, -3.5]
@@ -275,6 +282,7 @@ stiffness:
         - [9.40, 3.5]
       rom_flexion_deg: 9.40     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -14.94  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.0     # E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
 
 # Damping c(t), the same at every joint (docs/model.md §4): c0 until onset (no active
 # response), rising to c_max at peak, held to hold_end, falling to c_late at

@@ -270,6 +270,61 @@ static void test_level_column_factor(void **state)
     hn_study_close(&s);
 }
 
+/* One direction of a joint's torque column (docs/model.md §4.6): "[-][1]"
+ * the 7 rows of negative angle (extension), "[+][1]" the 7 of positive
+ * angle; the curve scales by one factor below 0 and by the other above, the
+ * other joints unchanged; the two together are two parameters, and a
+ * direction of the angle column is refused. */
+static void test_level_direction_factors(void **state)
+{
+    (void)state;
+    static hn_study s;
+    const char *perlevel = HN_SOURCE_DIR "/models/female35_perlevel.yaml";
+    assert_int_equal(hn_study_open(&s, perlevel, 1, 0), HN_OK);
+    assert_int_equal(hn_study_add_param(&s, "stiffness.levels[4].table_deg_Nm[-][1]=0.5:2"), HN_OK);
+    assert_int_equal(hn_study_add_param(&s, "stiffness.levels[4].table_deg_Nm[+][1]=0.5:3"), HN_OK);
+    assert_int_equal(s.param[0].nsite, 7);
+    assert_int_equal(s.param[1].nsite, 7);
+    assert_int_equal(s.param[0].rows, '-');
+    assert_int_equal(hn_study_add_param(&s, "stiffness.levels[4].table_deg_Nm[][1]=0.5:2"),
+                     HN_ERR_INVALID); /* the same numbers again */
+    assert_int_equal(hn_study_add_param(&s, "stiffness.levels[4].table_deg_Nm[-][0]=0.5:2"),
+                     HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "column 0"));
+    double x[2] = {1.5, 2.5};
+    char path[512];
+    snprintf(path, sizeof path, "%s/direction_factor.yaml", dir);
+    hn_sbuf b = {0};
+    assert_int_equal(hn_study_compose(&s, x, NULL, NULL, NULL, path, &b), HN_OK);
+    hn_test_write(path, b.s);
+    hn_sbuf_free(&b);
+    hn_model *a = NULL, *m = NULL;
+    assert_int_equal(hn_model_load(perlevel, &a), HN_OK);
+    if (hn_model_load(path, &m) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    /* C3-C4's knots run -5.15 .. 7.05 deg: one factor on each side, away
+     * from the intervals that meet at 0 (whose cubic's slope at 0 sees both)
+     * and inside the range of motion (the stop is not scaled) */
+    double prev = INFINITY;
+    for (double deg = -8.0; deg <= 8.0; deg += 0.05) {
+        double th = deg * 3.14159265358979 / 180;
+        for (int j = 0; j < 8; j++) {
+            double got = hn_force_joint_spring_torque(m, j, 0.65, th),
+                   was = hn_force_joint_spring_torque(a, j, 0.65, th);
+            if (j != 4)
+                assert_true(got == was);
+            else if ((deg > -5.1 && deg < -1.8) || (deg > 3.2 && deg < 7.0))
+                assert_near(got, (deg < 0 ? 1.5 : 2.5) * was, 1e-9);
+        }
+        double t4 = hn_force_joint_spring_torque(m, 4, 0.65, th);
+        assert_true(t4 < prev); /* still strictly resisting: monotone through 0 */
+        prev = t4;
+    }
+    hn_model_free(a);
+    hn_model_free(m);
+    hn_study_close(&s);
+}
+
 /* A bad --param: exit 2, the message names the path and says why, no file. */
 static void expect_refused(const char *param, const char *path, const char *why, const char *extra)
 {
@@ -373,6 +428,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_column_factor_scales_the_curve),
         cmocka_unit_test(test_level_column_factor),
+        cmocka_unit_test(test_level_direction_factors),
         cmocka_unit_test(test_refusals_name_the_path),
         cmocka_unit_test(test_recovers_two_moved_parameters),
         cmocka_unit_test(test_report_pages_of_a_calibrated_model),

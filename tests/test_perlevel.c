@@ -171,7 +171,7 @@ static void test_loader_refuses_bad_levels(void **state)
 }
 
 /* Case 3 of the calibrated per-level neck on Stemper 2.6 m/s. */
-static hn_sim *stemper_run(hn_model *m)
+static hn_sim *stemper_run(hn_model *m, double damping_factor)
 {
     hn_loadcase *lc = NULL;
     hn_input *in = NULL;
@@ -181,10 +181,97 @@ static hn_sim *stemper_run(hn_model *m)
     assert_int_equal(hn_sim_create(m, 3, &s), HN_OK);
     assert_int_equal(hn_sim_set_loadcase(s, lc), HN_OK);
     assert_int_equal(hn_sim_set_input(s, in), HN_OK);
+    if (damping_factor != 1.0)
+        assert_int_equal(hn_sim_set_damping_factor(s, damping_factor), HN_OK);
     assert_int_equal(hn_sim_run(s), HN_OK);
     hn_input_free(in);
     hn_loadcase_free(lc);
     return s;
+}
+
+/* PERLEVEL with every edits[2k] replaced by edits[2k + 1] (the list ends
+ * with NULL), loaded (NULL and why on a refusal). */
+static hn_model *load_all_edited(const char *const *edits, const char **why)
+{
+    char *text = hn_test_slurp(PERLEVEL), path[512];
+    for (int e = 0; edits[e]; e += 2) {
+        const char *from = edits[e], *to = edits[e + 1];
+        size_t n = strlen(text) * 2 + 1, k = 0;
+        char *out = malloc(n);
+        for (const char *p = text; *p;)
+            if (!strncmp(p, from, strlen(from))) {
+                k += (size_t)snprintf(out + k, n - k, "%s", to);
+                p += strlen(from);
+            } else
+                out[k++] = *p++;
+        out[k] = 0;
+        free(text);
+        text = out;
+    }
+    snprintf(path, sizeof path, "%s/all_edited.yaml", hn_test_dir);
+    hn_test_write(path, text);
+    free(text);
+    hn_model *m = NULL;
+    *why = hn_model_load(path, &m) == HN_OK ? "" : hn_last_error();
+    return m;
+}
+
+/* Each joint's damping factor (docs/model.md §4.8): f_j = 2 at every joint
+ * is the case's c(t) doubled (hn_sim_set_damping_factor 2, which doubles the
+ * stops' Hunt-Crossley term too: both models here have none), bit for bit,
+ * and differs from f_j = 1; one joint's factor scales its damper alone; a
+ * factor of 0 is refused, naming the field. */
+static void test_damping_factors(void **state)
+{
+    (void)state;
+    const char *why;
+    static const char *const no_stop_damping[] = {"stop_dissipation_s_per_rad: 0.2",
+                                                  "stop_dissipation_s_per_rad: 0.0", NULL};
+    static const char *const doubled[] = {"stop_dissipation_s_per_rad: 0.2",
+                                          "stop_dissipation_s_per_rad: 0.0", "damping_factor: 1.0",
+                                          "damping_factor: 2.0", NULL};
+    hn_model *two = load_all_edited(doubled, &why);
+    if (!two)
+        fail_msg("%s", why);
+    hn_model *one = load_all_edited(no_stop_damping, &why);
+    assert_non_null(one);
+    hn_sim *a = stemper_run(two, 1.0), *b = stemper_run(one, 2.0), *c = stemper_run(one, 1.0);
+    const double *ya = hn_sim_channel(a, "head_rel_t1_deg"),
+                 *yb = hn_sim_channel(b, "head_rel_t1_deg"),
+                 *yc = hn_sim_channel(c, "head_rel_t1_deg");
+    double same = 0, apart = 0;
+    for (size_t i = 0; i < hn_sim_row_count(a); i++) {
+        same = fmax(same, fabs(ya[i] - yb[i]));
+        apart = fmax(apart, fabs(ya[i] - yc[i]));
+    }
+    if (same != 0.0)
+        fail_msg("f_j = 2 against c(t) x 2: %.3g deg", same);
+    assert_true(apart > 1.0); /* deg: the dampers matter on this pulse */
+    hn_sim_free(a);
+    hn_sim_free(b);
+    hn_sim_free(c);
+    hn_model_free(two);
+    hn_model_free(one);
+    /* C5/C6 (level 2) at 0.5: its damper halves, the others' stay */
+    static const char *const half_c5c6[] = {
+        "      rom_extension_deg: -7.31  # E the curve's rotation at -3.5 N m (see above)\n"
+        "      damping_factor: 1.0",
+        "      rom_extension_deg: -7.31  # E the curve's rotation at -3.5 N m (see above)\n"
+        "      damping_factor: 0.5",
+        NULL};
+    hn_model *half = load_all_edited(half_c5c6, &why), *ref = hn_test_load_model(PERLEVEL);
+    if (!half)
+        fail_msg("%s", why);
+    for (int j = 0; j < 8; j++)
+        assert_near(hn_force_joint_damper_torque(half, j, 0.4, 1.0, 0.0, 2.0),
+                    (j == 2 ? 0.5 : 1.0) * hn_force_joint_damper_torque(ref, j, 0.4, 1.0, 0.0, 2.0),
+                    1e-15);
+    assert_near(hn_force_joint_damper_torque(half, 2, 0.4, 1.0, 0.0, 2.0), -0.4, 1e-15);
+    hn_model_free(half);
+    hn_model_free(ref);
+    static const char *const zero[] = {"damping_factor: 1.0", "damping_factor: 0", NULL};
+    assert_null(load_all_edited(zero, &why));
+    assert_non_null(strstr(why, "stiffness.levels[0].damping_factor"));
 }
 
 /* The segment peaks over the corridors' window differ across levels as in
@@ -213,7 +300,7 @@ static void test_calibrated_bounds(void **state)
     (void)state;
     hn_model *m = hn_test_load_model(CALIBRATED);
     assert_non_null(m);
-    hn_sim *s = stemper_run(m);
+    hn_sim *s = stemper_run(m, 1.0);
     hn_joint_bounds b;
     assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126, &b), HN_OK);
     hn_joint_bounds_print(stdout, &b, "calibrated per-level neck, Stemper 2.6 m/s");
@@ -244,7 +331,7 @@ static void test_uniform_peaks_do_not_differ(void **state)
     (void)state;
     hn_model *m = hn_test_load_model(UNIFORM_CALIBRATED);
     assert_non_null(m);
-    hn_sim *s = stemper_run(m);
+    hn_sim *s = stemper_run(m, 1.0);
     hn_joint_bounds b;
     assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126, &b), HN_OK);
     assert_false(peaks_as_in_the_data(&b));
@@ -261,6 +348,7 @@ int main(void)
         cmocka_unit_test(test_engines_agree),
         cmocka_unit_test(test_loader_refuses_bad_levels),
         cmocka_unit_test(test_scaling_keeps_the_levels),
+        cmocka_unit_test(test_damping_factors),
         cmocka_unit_test(test_calibrated_bounds),
         cmocka_unit_test(test_uniform_peaks_do_not_differ),
     };

@@ -159,6 +159,10 @@ static int parse_args(int argc, char **argv, calib_args *a)
         HN_OPT_NONNEGATIVE("--extension-bound", &o->extension_weight, "W",
                            "penalty W x the relative excess of the head's peak extension over "
                            "the joints' extension limits + 2° each (docs/model.md §4.7; 0: off)"),
+        HN_OPT_DOUBLE_IN("--extension-margin", &o->extension_margin, "F", 0, 0.5,
+                         "the extension penalty starts F of the bound below it (e.g. 0.005: "
+                         "0.4° of 80°), so that integration noise cannot carry the calibrated "
+                         "head past the bound"),
         HN_OPT_GROUP("method"),
         HN_OPT_CALLBACK("--algorithm", o, algorithm_option, "NAME", "an NLopt algorithm",
                         "bobyqa, cobyla, neldermead, sbplx (local); crs2, direct, isres, mlsl "

@@ -248,7 +248,7 @@ struct hn_dyn {
     }
     double total_damping(int j, double c, double th) const
     {
-        return c + params.stop_damping_factor * hn_force_joint_stop_damping(model, j, th);
+        return hn_force_joint_damping(model, j, c, params.stop_damping_factor, th);
     }
     double damping_slope(int j, double th) const
     {

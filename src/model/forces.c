@@ -185,8 +185,18 @@ double hn_force_joint_damper_torque(const hn_model *m, int joint, double c_Nms_r
 {
     if (no_model(m, "hn_force_damper_torque"))
         return NAN;
-    double c = c_Nms_rad + stop_factor * hn_force_joint_stop_damping(m, joint, angle_rad);
-    return -c * rate_radps;
+    return -hn_force_joint_damping(m, joint, c_Nms_rad, stop_factor, angle_rad) * rate_radps;
+}
+
+/* Joint j's damping coefficient: its factor f_j times c(t) (docs/model.md
+ * §4.8; 1 for the reference law and a model without per-level factors) plus
+ * the stop's Hunt-Crossley term. */
+double hn_force_joint_damping(const hn_model *m, int joint, double c_Nms_rad, double stop_factor,
+                              double angle_rad)
+{
+    double f =
+        m->per_level && joint >= 0 && joint < m->nbody ? m->level[joint].damping_factor : 1.0;
+    return f * c_Nms_rad + stop_factor * hn_force_joint_stop_damping(m, joint, angle_rad);
 }
 
 double hn_force_damper_torque(const hn_model *m, double c_Nms_rad, double stop_factor,

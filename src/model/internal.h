@@ -97,6 +97,7 @@ typedef struct hn_joint_law {
     hn_curve spring;          /* unscaled: rad (flexion +) -> N·m; M(0) = 0 */
     double rom_flexion_rad;   /* its stop begins here (> 0) */
     double rom_extension_rad; /* its stop begins here (< 0) */
+    double damping_factor;    /* its damper: f_j c(t) (§4.8; 1 unless the file gives it) */
 } hn_joint_law;
 
 struct hn_model {
@@ -169,6 +170,10 @@ hn_status hn_model_require_case(const hn_model *m, int number, const char *who,
 double hn_force_stop_damping(const hn_model *m, double angle_rad);
 /* The same for joint j (its own law in a per-level model; j < 0: the reference law). */
 double hn_force_joint_stop_damping(const hn_model *m, int joint, double angle_rad);
+/* Joint j's whole damping coefficient at θ, N·m·s/rad, given the case's c(t):
+ * f_j·c + stop_factor·hn_force_joint_stop_damping (docs/model.md §4.8). */
+double hn_force_joint_damping(const hn_model *m, int joint, double c_Nms_rad, double stop_factor,
+                              double angle_rad);
 double hn_force_joint_spring_stiffness(const hn_model *m, int joint, double scale,
                                        double angle_rad);
 double hn_force_joint_stop_damping_slope(const hn_model *m, int joint, double angle_rad);

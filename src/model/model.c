@@ -447,6 +447,9 @@ static hn_status load_levels(loader *L, const yaml_node_t *stiffness)
         HN_TRY(load_curve(L, e, f, hn_yaml_line(e), &l->spring));
         HN_TRY(phys(L, e, f, "rom_flexion_deg", &l->rom_flexion_rad));
         HN_TRY(phys(L, e, f, "rom_extension_deg", &l->rom_extension_rad));
+        l->damping_factor = 1.0;
+        if (hn_yaml_get(&L->y, e, "damping_factor", NULL))
+            HN_TRY(phys(L, e, f, "damping_factor", &l->damping_factor));
     }
     m->per_level = 1;
     return HN_OK;

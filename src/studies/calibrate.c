@@ -198,8 +198,9 @@ double hn_calib_objective_of(const hn_study *s, const hn_calib_options *o,
         for (int j = 0; o->stop_share_limit >= 0 && j < run->njoint; j++)
             if (run->stop_share[t][j] > o->stop_share_limit)
                 pen += o->stop_share_weight * (run->stop_share[t][j] - o->stop_share_limit);
-        if (o->extension_weight > 0 && run->extension_ratio[t] > 1.0)
-            pen += o->extension_weight * (run->extension_ratio[t] - 1.0);
+        double cap = 1.0 - o->extension_margin; /* the bound less its margin */
+        if (o->extension_weight > 0 && run->extension_ratio[t] > cap)
+            pen += o->extension_weight * (run->extension_ratio[t] - cap);
         if (isfinite(run->S[t]))
             ssum += run->S[t], ns++;
     }
@@ -463,12 +464,15 @@ static void describe_objective(const hn_study *s, const hn_calib_options *o, hn_
                        pre, o->stop_share_weight, o->stop_share_limit);
     if (o->extension_weight > 0)
         hn_sbuf_printf(b,
-                       "%s+ extension bound: %g x sum over fit sets of max(0, E / bound - 1), E "
+                       "%s+ extension bound: %g x sum over fit sets of max(0, E / bound - %g), E "
                        "the head's peak extension rel. T1 from neutral over the whole run, bound "
                        "the sum of the joints' extension limits (the model's ranges of motion) + "
                        "2 deg per joint (docs/model.md 4.7; issue 23 item 4), not a corridor "
-                       "value\n",
-                       pre, o->extension_weight);
+                       "value%s\n",
+                       pre, o->extension_weight, 1.0 - o->extension_margin,
+                       o->extension_margin > 0 ? " (the margin below 1: integration noise cannot "
+                                                 "carry the calibrated head past the bound)"
+                                               : "");
     (void)s;
 }
 
@@ -596,8 +600,12 @@ static void calibrated_comment(const hn_mfile *f, int line, hn_sbuf *b, void *us
         if (br && br > name && !p->column_factor)
             name = br;
         if (p->column_factor)
-            hn_sbuf_printf(b, "%scolumn %d x %.6g in [%g, %g]", sep,
-                           f->sites[p->site[0]].column + 1, best->x[k], p->lo, p->hi);
+            hn_sbuf_printf(b, "%scolumn %d%s x %.6g in [%g, %g]", sep,
+                           f->sites[p->site[0]].column + 1,
+                           p->rows == '-'   ? " (extension rows)"
+                           : p->rows == '+' ? " (flexion rows)"
+                                            : "",
+                           best->x[k], p->lo, p->hi);
         else
             hn_sbuf_printf(b, "%s%s%s%.6g -> %.6g in [%g, %g]", sep, nhere > 1 ? name : "",
                            nhere > 1 ? " " : "", p->start, best->x[k], p->lo, p->hi);

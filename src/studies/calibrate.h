@@ -76,6 +76,8 @@ typedef struct hn_calib_options {
                                  the head's peak extension rel. T1 from neutral and bound the
                                  sum of the joints' extension limits + 2° each (docs/model.md
                                  §4.7); 0: no such term (default) */
+    double extension_margin;  /* that penalty from E / bound > 1 - it (default 0): a
+                                 calibration aims this fraction below the bound */
     double no_worse_weight;   /* > 0: J += it x sum over weighted channels of
                                                 max(0, R at the start - R): no channel may end
                                                 worse than it began (default 0: off) */

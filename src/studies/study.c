@@ -97,20 +97,67 @@ static int is_tag_allowed(const hn_study *s, char tag)
 }
 
 /* The file's numbers of a table column "T[][c]". */
+/* The angle (column 0) of the row a table site lies in, from its path
+ * ("...table_deg_Nm[5][1]" -> the number at "...table_deg_Nm[5][0]"). */
+static int row_angle(hn_mfile *f, const hn_mfile_site *q, double *angle)
+{
+    char path[HN_NAME_LEN * 2];
+    const char *last = strrchr(q->path, '[');
+    if (!last || (size_t)(last - q->path) + 4 > sizeof path)
+        return 0;
+    snprintf(path, sizeof path, "%.*s[0]", (int)(last - q->path), q->path);
+    const hn_mfile_site *a = hn_mfile_find(f, path);
+    if (!a || !a->is_number)
+        return 0;
+    *angle = strtod(a->text, NULL);
+    return 1;
+}
+
+/* Does the site's row belong to the selector's rows: all ('\0'), the
+ * negative angles ('-': extension) or the positive ones ('+': flexion)? */
+static hn_status in_rows(hn_mfile *f, const hn_study_param *p, const hn_mfile_site *q,
+                         const char *file, int *in)
+{
+    double a;
+    *in = 1;
+    if (!p->rows)
+        return HN_OK;
+    if (!row_angle(f, q, &a))
+        return hn_error(HN_ERR_INVALID, "%s: %s:%d: the row has no angle in its column 1", p->path,
+                        file, q->line);
+    *in = p->rows == '-' ? a < 0.0 : a > 0.0;
+    return HN_OK;
+}
+
 static hn_status resolve_column(hn_study *s, hn_study_param *p, const char *file)
 {
-    const hn_mfile *f = &s->mfile;
+    hn_mfile *f = &s->mfile;
     size_t n = strlen(p->path);
-    const char *br = strstr(p->path, "[][");
+    static const char *const forms[] = {"[][", "[-][", "[+]["};
+    const char *br = NULL;
+    char sel = 0;
+    for (int k = 0; k < 3 && !br; k++)
+        if ((br = strstr(p->path, forms[k])) != NULL)
+            sel = k ? forms[k][1] : 0;
+    const char *col = br ? strchr(br + 1, '[') : NULL;
     int c = -1;
+    if (!col || p->path[n - 1] != ']' || sscanf(col, "[%d]", &c) != 1)
+        c = -1;
     char table[HN_NAME_LEN * 2];
-    if (br && p->path[n - 1] == ']' && sscanf(br, "[][%d]", &c) == 1 && c >= 0)
+    if (c >= 0)
         snprintf(table, sizeof table, "%.*s[][]", (int)(br - p->path), p->path);
     else
         return hn_error(HN_ERR_INVALID,
                         "%s: expected a number's path or a table column 'TABLE[][COLUMN]' "
-                        "(e.g. stiffness.table_deg_Nm[][1])",
+                        "(e.g. stiffness.table_deg_Nm[][1]; TABLE[-][COLUMN] the rows of "
+                        "negative angle, TABLE[+][COLUMN] those of positive angle)",
                         p->path);
+    if (sel && c == 0)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: a direction's rows scale a value column, not the angles of "
+                        "column 0 (the selector reads them)",
+                        p->path);
+    p->rows = sel;
     /* the table as written ("stiffness.levels[2].table_deg_Nm"): a site of
      * it has that path with its row and column after */
     size_t tlen = (size_t)(br - p->path);
@@ -121,6 +168,10 @@ static hn_status resolve_column(hn_study *s, hn_study_param *p, const char *file
                   strstr(q->rule_path, "[][]") && strchr(q->path + tlen + 1, '[') &&
                   !strchr(strchr(q->path + tlen + 1, '[') + 1, '[')))
                 continue;
+        int in;
+        HN_TRY(in_rows(f, p, q, file, &in));
+        if (!in)
+            continue;
         if (!q->is_number)
             return hn_error(HN_ERR_INVALID, "%s: %s:%d: '%s' is not a number", p->path, file,
                             q->line, q->text);
@@ -136,8 +187,12 @@ static hn_status resolve_column(hn_study *s, hn_study_param *p, const char *file
         p->site_value[p->nsite++] = strtod(q->text, NULL);
     }
     if (!p->nsite)
-        return hn_error(HN_ERR_INVALID, "%s: no table column %d of '%.*s' in %s", p->path, c,
-                        (int)(strlen(table) - 4), table, file);
+        return hn_error(HN_ERR_INVALID, "%s: no table column %d of '%.*s'%s in %s", p->path, c,
+                        (int)(strlen(table) - 4), table,
+                        sel == '-'   ? " with a negative angle"
+                        : sel == '+' ? " with a positive angle"
+                                     : "",
+                        file);
     p->column_factor = 1;
     p->start = 1.0;
     return HN_OK;
@@ -202,7 +257,8 @@ hn_status hn_study_add_param(hn_study *s, const char *spec)
         return hn_error(HN_ERR_INVALID, "%s: '%s' is not a range LO:HI of two numbers", p->path,
                         eq + 1);
     const char *file = s->model_path;
-    HN_TRY(strstr(p->path, "[]") ? resolve_column(s, p, file) : resolve_value(s, p, file));
+    int column = strstr(p->path, "[]") || strstr(p->path, "[-]") || strstr(p->path, "[+]");
+    HN_TRY(column ? resolve_column(s, p, file) : resolve_value(s, p, file));
     if (!p->tag)
         return hn_error(HN_ERR_INVALID, "%s: %s: the value has no provenance tag", p->path, file);
     if (!is_tag_allowed(s, p->tag))

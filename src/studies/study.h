@@ -22,7 +22,11 @@
  *    torques); the bounds are the factor's, which must be > 0, so that the
  *    torque-angle curve stays strictly increasing through (0, 0) (docs/model.md §4)
  *    by construction. Single points of a table are refused: moving one can
- *    break the curve's monotonicity.
+ *    break the curve's monotonicity;
+ *  - one direction of a column: "stiffness.levels[3].table_deg_Nm[-][1]" the
+ *    rows whose angle (column 0) is negative (extension), "[+][1]" the
+ *    positive ones (flexion); a factor > 0 on either side of M(0) = 0 keeps
+ *    the curve strictly increasing.
  * Numbers tagged P (the paper's) or D (derived from them) are refused unless
  * the study allows paper values; E and C numbers may move. The damping
  * functions' times are P in the bundled models: only their levels move.
@@ -51,6 +55,8 @@ extern "C" {
 typedef struct hn_study_param {
     char path[HN_NAME_LEN * 2]; /* as given, e.g. "stiffness.rom_extension_deg" */
     int column_factor;          /* 1: a table column times the value ("TABLE[][c]") */
+    char rows;                  /* of that column: 0 every row, '-' those of negative
+                                   angle ("TABLE[-][c]"), '+' of positive ("TABLE[+][c]") */
     double lo, hi;              /* bounds (the field's unit; a column: the factor) */
     double start;               /* the file's value (a column: 1) */
     char tag;                   /* the file's tag of it: 'E', 'C' (or 'P', 'D' if allowed) */
