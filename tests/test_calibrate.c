@@ -17,6 +17,7 @@
 #include "testutil.h"
 #include "io/csv.h"
 #include "model/channels.h"
+#include "studies/calibrate.h"
 #include "studies/study.h"
 
 #include <math.h>
@@ -325,6 +326,29 @@ static void test_level_direction_factors(void **state)
     hn_study_close(&s);
 }
 
+/* A file calibrated again names its calibration once ("again"), and a long
+ * source description is cut at a word so that the whole still loads (255
+ * characters). */
+static void test_description_of_a_recalibration(void **state)
+{
+    (void)state;
+    char out[600], src[400];
+    hn_calib_description("neck, 16 estimated parameters CALIBRATED (C) against stemper", 25,
+                         "stemper", out, sizeof out);
+    assert_string_equal(out, "neck, 25 estimated parameters CALIBRATED (C) again against stemper");
+    hn_calib_description("neck", 1, "humm", out, sizeof out);
+    assert_string_equal(out, "neck, 1 estimated parameter CALIBRATED (C) against humm");
+    memset(src, 0, sizeof src);
+    for (int i = 0; i < 50; i++)
+        strcat(src, "word ");
+    hn_calib_description(src, 32, "stemper2004_passive", out, sizeof out);
+    assert_true(strlen(out) <= 255);
+    assert_non_null(strstr(out, "... , 32 estimated parameters") ? strstr(out, "...")
+                                                                 : strstr(out, "word..."));
+    assert_non_null(strstr(out, ", 32 estimated parameters CALIBRATED (C) against "
+                                "stemper2004_passive"));
+}
+
 /* A bad --param: exit 2, the message names the path and says why, no file. */
 static void expect_refused(const char *param, const char *path, const char *why, const char *extra)
 {
@@ -429,6 +453,7 @@ int main(void)
         cmocka_unit_test(test_column_factor_scales_the_curve),
         cmocka_unit_test(test_level_column_factor),
         cmocka_unit_test(test_level_direction_factors),
+        cmocka_unit_test(test_description_of_a_recalibration),
         cmocka_unit_test(test_refusals_name_the_path),
         cmocka_unit_test(test_recovers_two_moved_parameters),
         cmocka_unit_test(test_report_pages_of_a_calibrated_model),

@@ -118,7 +118,8 @@ static void test_keys_of_each_mapping(void **state)
         {"t1", "c7t1_joint_mm accelerometer_origin_mm"},
         {"stiffness", "table_deg_Nm rom_flexion_deg rom_extension_deg stop_torque_Nm "
                       "stop_depth_deg stop_exponent stop_dissipation_s_per_rad levels"},
-        {"stiffness.levels[]", "joint table_deg_Nm rom_flexion_deg rom_extension_deg damping_factor"},
+        {"stiffness.levels[]",
+         "joint table_deg_Nm rom_flexion_deg rom_extension_deg damping_factor"},
         {"damping_functions[]", "id description table_ms_Nms_per_rad c0_Nms_per_rad "
                                 "c_max_Nms_per_rad c_late_Nms_per_rad onset_ms peak_ms "
                                 "hold_end_ms late_ms"},

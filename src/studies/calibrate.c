@@ -786,6 +786,38 @@ static void header_results(hn_sbuf *h, const hn_study *s, const hn_calibration *
                       "the value before).\n");
 }
 
+/* The calibrated model's description: the source's, without an earlier
+ * calibration's ", N estimated parameters CALIBRATED (C) against SET" (a
+ * file calibrated again says so once, with "again"), then this one's;
+ * the source's part is cut at a word, with "...", where the whole would
+ * pass the loader's 255 characters. */
+void hn_calib_description(const char *source, int nparam, const char *set, char *out, size_t len)
+{
+    char base[256], tail[200];
+    snprintf(base, sizeof base, "%s", source);
+    const char *again = "";
+    char *mark = strstr(base, " CALIBRATED (C) against ");
+    if (mark) {
+        char *comma = mark;
+        while (comma > base && *comma != ',')
+            comma--;
+        if (*comma == ',') {
+            *comma = 0;
+            again = " again";
+        }
+    }
+    snprintf(tail, sizeof tail, ", %d estimated parameter%s CALIBRATED (C)%s against %s", nparam,
+             nparam == 1 ? "" : "s", again, set);
+    size_t room = len < 256 ? len - 1 : 255, tl = strlen(tail);
+    if (strlen(base) + tl > room && room > tl + 4) {
+        size_t keep = room - tl - 3;
+        while (keep > 0 && base[keep] != ' ')
+            keep--;
+        snprintf(base + keep, sizeof base - keep, "...");
+    }
+    snprintf(out, len, "%s%s", base, tail);
+}
+
 /* The model file with the calibrated numbers, then its name and
  * description changed too (compose again), into b. */
 static hn_status compose_model(hn_study *s, const hn_calib_options *o, const hn_calibration *c,
@@ -810,9 +842,8 @@ static hn_status compose_model(hn_study *s, const hn_calib_options *o, const hn_
     if (sm)
         hn_mfile_yaml_string(sm->replacement, sizeof sm->replacement, name);
     if (sd) {
-        snprintf(text, sizeof text, "%s, %d estimated parameter%s CALIBRATED (C) against %s",
-                 hn_model_description(s->base), s->nparam, s->nparam == 1 ? "" : "s",
-                 s->target[0].name);
+        hn_calib_description(hn_model_description(s->base), s->nparam, s->target[0].name, text,
+                             sizeof text);
         hn_mfile_yaml_string(sd->replacement, sizeof sd->replacement, text);
     }
     b->len = 0;

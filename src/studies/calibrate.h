@@ -178,6 +178,10 @@ hn_status hn_calib_write_model(hn_study *s, const hn_calib_options *o, const hn_
 hn_status hn_calib_write_log(const hn_study *s, const hn_calib_options *o, const hn_calibration *c,
                              const char *path);
 
+/* The description a calibrated file gets (calibrate.c): the source's, an
+ * earlier calibration's suffix replaced, within the loader's 255 characters. */
+void hn_calib_description(const char *source, int nparam, const char *set, char *out, size_t len);
+
 #ifdef __cplusplus
 }
 #endif
