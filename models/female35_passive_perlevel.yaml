@@ -1,72 +1,81 @@
-# female35_passive_perlevel.yaml - female35_perlevel with 16 estimated parameters CALIBRATED (tag C, docs/model.md §16)
+# female35_passive_perlevel.yaml - female35_passive_perlevel_stage1 with 25 estimated parameters CALIBRATED (tag C, docs/model.md §16)
 # against stemper2004_passive (stemper2004/corridors.csv, Stemper).
 # A fit to a data set is not a validation of the model on it: the validation sets
 # below were never seen by the objective (not independent: it shares Stemper's laboratory and pulse, the same corridor file and T1 input).
 # Only case 3 under the fit sets' load cases was fitted; the calibrated values are
 # shared by every case of the model, whose other cases are therefore not calibrated.
 #
-# Written by: headneck calibrate models/female35_perlevel.yaml --loadcase models/loadcases/stemper2004_passive.yaml --validate-on models/loadcases/humm2021_female_passive.yaml --param damping_functions[2].c0_Nms_per_rad=0.05:3 --param stiffness.levels[0].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[1].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[2].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[3].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[4].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[5].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[6].table_deg_Nm[][1]=0.3:4 --param stiffness.levels[7].table_deg_Nm[][1]=0.3:4 --param stiffness.stop_torque_Nm=0.1:40 --param stiffness.stop_exponent=1.5:6 --param stiffness.stop_dissipation_s_per_rad=0:3 --param head.pitch_inertia_kgm2=0.012:0.020 --param head.cg_from_oc_mm[0]=6:18 --param head.cg_from_oc_mm[1]=25:40 --param t1.c7t1_joint_mm[0]=-35:-15 --weight head_rel_t1_deg=3 --weight c3c4_deg=2 --no-peak-limit --stop-share-limit 0.3 --extension-bound 1 --algorithm crs2+bobyqa --budget 3000 --seed 2 --name female35_passive_perlevel --out models/female35_passive_perlevel.yaml
-# Source: models/female35_perlevel.yaml (its header explains the P/D/E tags and derivations; every
+# Written by: headneck calibrate models/female35_passive_perlevel_stage1.yaml --loadcase models/loadcases/stemper2004_passive.yaml --validate-on models/loadcases/humm2021_female_passive.yaml --param stiffness.levels[0].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[0].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[0].damping_factor=0.2:5 --param stiffness.levels[1].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[1].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[1].damping_factor=0.2:5 --param stiffness.levels[2].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[2].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[2].damping_factor=0.2:5 --param stiffness.levels[3].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[3].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[3].damping_factor=0.2:5 --param stiffness.levels[4].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[4].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[4].damping_factor=0.2:5 --param stiffness.levels[5].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[5].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[5].damping_factor=0.2:5 --param stiffness.levels[6].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[6].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[6].damping_factor=0.2:5 --param stiffness.levels[7].table_deg_Nm[-][1]=0.25:4 --param stiffness.levels[7].table_deg_Nm[+][1]=0.25:4 --param stiffness.levels[7].damping_factor=0.2:5 --param damping_functions[2].c0_Nms_per_rad=0.05:3 --weight head_rel_t1_deg=5 --weight c3c4_deg=2 --weight c6c7_deg=3 --no-peak-limit --stop-share-limit 0.3 --extension-bound 1 --extension-margin 0.005 --algorithm bobyqa --budget 1500 --xtol 1e-6 --threads 2 --name female35_passive_perlevel --out models/female35_passive_perlevel.yaml --quiet
+# Source: models/female35_passive_perlevel_stage1.yaml (its header explains the P/D/E tags and derivations; every
 #   number not listed below is as there).
-# Run: started 2026-12-24 01:28:44 UTC, ended 2026-12-24 01:33:13 UTC; 2218 evaluations in 268.3 s wall (1 thread).
-# Algorithm: crs2+bobyqa (NLopt 2.7.1; stage 1: 2000 evaluations, crs2: MAXEVAL_REACHED; stage 2: 217 evaluations, bobyqa: SUCCESS), budget 3000, seed 2, xtol_rel 0.0001 on the unit cube of the bounds.
+# Run: started 2026-12-24 06:27:25 UTC, ended 2026-12-24 06:27:56 UTC; 696 evaluations in 30.9 s wall (2 threads).
+# Algorithm: bobyqa (NLopt 2.7.1; stage 1: 695 evaluations, bobyqa: SUCCESS), budget 1500, seed 1, xtol_rel 1e-06 on the unit cube of the bounds.
 # Objective iso (minimised):
 #   J = 1 - sum_k w_k R_k / sum_k w_k over the fit sets' corridor channels (ISO/TS 18571 R, each against its reference: the set's mean curve where it gives one, else the corridor mean)
-#   weights w: head_rel_t1_deg 3, c3c4_deg 2; others 1
+#   weights w: head_rel_t1_deg 5, c3c4_deg 2, c6c7_deg 3; others 1
 #   no peak limit (--no-peak-limit)
 #   + stop share: 1 x sum over fit sets and joints of max(0, share - 0.3), share the part of the joint's passive elastic torque (curve plus end stop) its stop carries at the head's peak extension rel. T1 (docs/model.md 4.7; the bound of issue 23 item 4: a peak set by the tissues, not by the stops)
-#   + extension bound: 1 x sum over fit sets of max(0, E / bound - 1), E the head's peak extension rel. T1 from neutral over the whole run, bound the sum of the joints' extension limits (the model's ranges of motion) + 2 deg per joint (docs/model.md 4.7; issue 23 item 4), not a corridor value
-#   start J = 3.2607 (penalty 2.9387); calibrated J = 0.1529 (penalty 0.0000), evaluation 2216.
+#   + extension bound: 1 x sum over fit sets of max(0, E / bound - 0.995), E the head's peak extension rel. T1 from neutral over the whole run, bound the sum of the joints' extension limits (the model's ranges of motion) + 2 deg per joint (docs/model.md 4.7; issue 23 item 4), not a corridor value (the margin below 1: integration noise cannot carry the calibrated head past the bound)
+#   start J = 0.1299 (penalty 0.0050); calibrated J = 0.0679 (penalty 0.0000), evaluation 611.
 # Fit sets:
 #   stemper2004_passive (load case models/loadcases/stemper2004_passive.yaml; corridors models/stemper2004/corridors.csv, source Stemper; case 3; window 0-126 ms)
 # Parameters (file value -> calibrated, bounds; tag and source before):
-#   damping_functions[2].c0_Nms_per_rad 0.3 -> 0.472464 [0.05, 3]; was E placeholder baseline (docs/model.md §4)
-#   stiffness.levels[0].table_deg_Nm[][1] (factor) 1 -> 1.11238 [0.3, 4]; was E as C6-C7: no per-level data for C7-T1 (Nightingale 2007 C6-C7 average, male); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[1].table_deg_Nm[][1] (factor) 1 -> 1.28324 [0.3, 4]; was E Nightingale et al. 2007 C6-C7 osteoligamentous average, male (saferhbm/validation digitisation); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[2].table_deg_Nm[][1] (factor) 1 -> 1.50234 [0.3, 4]; was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.9229 (flexion) / 0.8528 (extension): the C5-C6/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[3].table_deg_Nm[][1] (factor) 1 -> 2.50951 [0.3, 4]; was E Nightingale et al. 2007 C4-C5 osteoligamentous average, male (the reference curve's source); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[4].table_deg_Nm[][1] (factor) 1 -> 3.99963 [0.3, 4]; was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.8057 (flexion) / 0.6009 (extension): the C3-C4/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[5].table_deg_Nm[][1] (factor) 1 -> 3.99917 [0.3, 4]; was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.5561 (flexion) / 0.5223 (extension): the C2-C3/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[6].table_deg_Nm[][1] (factor) 1 -> 0.782648 [0.3, 4]; was E Nightingale et al. 2007 O-C2 average, male, angles x 0.6399 (flexion) / 0.3794 (extension): C1-C2's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-#   stiffness.levels[7].table_deg_Nm[][1] (factor) 1 -> 3.948 [0.3, 4]; was E Nightingale et al. 2007 O-C2 average, male, angles x 0.3601 (flexion) / 0.6206 (extension): C0-C1's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-#   stiffness.stop_torque_Nm 5 -> 0.1 [0.1, 40]; was E stop torque at stop_depth_deg past the RoM (Voo et al. 1998 dynamic segment moments; see above)
-#   stiffness.stop_exponent 3 -> 5.99825 [1.5, 6]; was E cubic: progressive, C2 at the limit (no kink, no jump in stiffness)
-#   stiffness.stop_dissipation_s_per_rad 0.2 -> 2.42223 [0, 3]; was E Hunt-Crossley alpha: restitution 0.83 at 1 rad/s, 0.49 at 5 rad/s (end-range tissue is strongly hysteretic)
-#   head.pitch_inertia_kgm2 0.0157 -> 0.02 [0.012, 0.02]; was E VIVA+ 50F 0.01839 kg m2 at 3.82 kg scaled by (3.47/3.82)^(5/3) = 0.852 -> 0.01567
-#   head.cg_from_oc_mm[0] 12 -> 18 [6, 18]; was E head CG relative to the occipital condyles, model frame (x, z)
-#   head.cg_from_oc_mm[1] 33 -> 25 [25, 40]; was E head CG relative to the occipital condyles, model frame (x, z)
-#   t1.c7t1_joint_mm[0] -25 -> -34.9845 [-35, -15]; was E C7/T1 joint in T1's anatomical frame (x, z)
+#   stiffness.levels[0].table_deg_Nm[-][1] (factor) 1 -> 0.962845 [0.25, 4]; was C calibrated: column 2 x 1.08825 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E as C6-C7: no per-level data for C7-T1 (Nightingale 2007 C6-C7 average, male); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[0].table_deg_Nm[+][1] (factor) 1 -> 1.46676 [0.25, 4]; was C calibrated: column 2 x 1.08825 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E as C6-C7: no per-level data for C7-T1 (Nightingale 2007 C6-C7 average, male); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[0].damping_factor 1 -> 0.432752 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[1].table_deg_Nm[-][1] (factor) 1 -> 0.932372 [0.25, 4]; was C calibrated: column 2 x 1.04253 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C6-C7 osteoligamentous average, male (saferhbm/validation digitisation); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[1].table_deg_Nm[+][1] (factor) 1 -> 1.17241 [0.25, 4]; was C calibrated: column 2 x 1.04253 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C6-C7 osteoligamentous average, male (saferhbm/validation digitisation); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[1].damping_factor 1 -> 0.792112 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[2].table_deg_Nm[-][1] (factor) 1 -> 1.19973 [0.25, 4]; was C calibrated: column 2 x 1.19409 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.9229 (flexion) / 0.8528 (extension): the C5-C6/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[2].table_deg_Nm[+][1] (factor) 1 -> 0.777163 [0.25, 4]; was C calibrated: column 2 x 1.19409 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.9229 (flexion) / 0.8528 (extension): the C5-C6/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[2].damping_factor 1 -> 0.665261 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[3].table_deg_Nm[-][1] (factor) 1 -> 0.710187 [0.25, 4]; was C calibrated: column 2 x 3.13626 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 osteoligamentous average, male (the reference curve's source); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[3].table_deg_Nm[+][1] (factor) 1 -> 1.17429 [0.25, 4]; was C calibrated: column 2 x 3.13626 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 osteoligamentous average, male (the reference curve's source); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[3].damping_factor 1 -> 0.20081 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[4].table_deg_Nm[-][1] (factor) 1 -> 0.854427 [0.25, 4]; was C calibrated: column 2 x 3.67678 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.8057 (flexion) / 0.6009 (extension): the C3-C4/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[4].table_deg_Nm[+][1] (factor) 1 -> 0.700216 [0.25, 4]; was C calibrated: column 2 x 3.67678 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.8057 (flexion) / 0.6009 (extension): the C3-C4/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[4].damping_factor 1 -> 1.22956 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[5].table_deg_Nm[-][1] (factor) 1 -> 0.826829 [0.25, 4]; was C calibrated: column 2 x 3.99885 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.5561 (flexion) / 0.5223 (extension): the C2-C3/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[5].table_deg_Nm[+][1] (factor) 1 -> 1.03237 [0.25, 4]; was C calibrated: column 2 x 3.99885 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.5561 (flexion) / 0.5223 (extension): the C2-C3/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[5].damping_factor 1 -> 1.19019 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[6].table_deg_Nm[-][1] (factor) 1 -> 0.996209 [0.25, 4]; was C calibrated: column 2 x 1.19162 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.6399 (flexion) / 0.3794 (extension): C1-C2's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[6].table_deg_Nm[+][1] (factor) 1 -> 0.430094 [0.25, 4]; was C calibrated: column 2 x 1.19162 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.6399 (flexion) / 0.3794 (extension): C1-C2's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[6].damping_factor 1 -> 1.19029 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   stiffness.levels[7].table_deg_Nm[-][1] (factor) 1 -> 1.00262 [0.25, 4]; was C calibrated: column 2 x 3.62518 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.3601 (flexion) / 0.6206 (extension): C0-C1's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[7].table_deg_Nm[+][1] (factor) 1 -> 0.25 [0.25, 4]; was C calibrated: column 2 x 3.62518 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.3601 (flexion) / 0.6206 (extension): C0-C1's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+#   stiffness.levels[7].damping_factor 1 -> 1.34642 [0.2, 5]; was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
+#   damping_functions[2].c0_Nms_per_rad 0.560747 -> 0.574603 [0.05, 3]; was C calibrated: 0.3 -> 0.560747 in [0.05, 3]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E placeholder baseline (docs/model.md §4)
 # ISO/TS 18571 R, before -> after:
 #   stemper2004_passive (fit set):
-#     c2c3_deg           0.425 -> 0.804
-#     c3c4_deg           0.430 -> 0.644
-#     c4c5_deg           0.830 -> 0.787
-#     c5c6_deg           0.724 -> 0.871
-#     c6c7_deg           0.760 -> 0.874
-#     head_rel_t1_deg    0.768 -> 0.976
-#     head_x_rel_t1_mm   0.876 -> 0.921
-#     mean               0.688 -> 0.839
+#     c2c3_deg           0.840 -> 0.808
+#     c3c4_deg           0.669 -> 0.873
+#     c4c5_deg           0.692 -> 0.901
+#     c5c6_deg           0.923 -> 0.946
+#     c6c7_deg           0.900 -> 0.952
+#     head_rel_t1_deg    0.964 -> 0.968
+#     head_x_rel_t1_mm   0.935 -> 0.950
+#     mean               0.846 -> 0.914
 #   humm2021_female_passive (VALIDATION set, never seen by the objective (not independent: it shares Stemper's laboratory and pulse, the same corridor file and T1 input)):
-#     c2c3_deg           0.664 -> 0.639
-#     c3c4_deg           0.446 -> 0.541
-#     c4c5_deg           0.871 -> 0.780
-#     c5c6_deg           0.840 -> 0.905
-#     c6c7_deg           0.787 -> 0.821
-#     mean               0.722 -> 0.737
+#     c2c3_deg           0.645 -> 0.684
+#     c3c4_deg           0.552 -> 0.752
+#     c4c5_deg           0.689 -> 0.901
+#     c5c6_deg           0.845 -> 0.756
+#     c6c7_deg           0.824 -> 0.798
+#     mean               0.711 -> 0.778
 # Peaks over the whole run, before -> after (limit):
-#   stemper2004_passive c2c3_deg           7.968 -> 3.912 (no limit)
-#   stemper2004_passive c3c4_deg           8.91 -> 4.708 (no limit)
-#   stemper2004_passive c4c5_deg           12.67 -> 10.33 (no limit)
-#   stemper2004_passive c5c6_deg           11.51 -> 11.48 (no limit)
-#   stemper2004_passive c6c7_deg           11.38 -> 11.84 (no limit)
-#   stemper2004_passive head_rel_t1_deg    94.13 -> 79.68 (no limit)
-#   stemper2004_passive head_x_rel_t1_mm   -115.5 -> -107.1 (no limit)
+#   stemper2004_passive c2c3_deg           4.021 -> 4.115 (no limit)
+#   stemper2004_passive c3c4_deg           5.073 -> 5.062 (no limit)
+#   stemper2004_passive c4c5_deg           9.535 -> 10.44 (no limit)
+#   stemper2004_passive c5c6_deg           12.05 -> 11.26 (no limit)
+#   stemper2004_passive c6c7_deg           12.18 -> 12.12 (no limit)
+#   stemper2004_passive head_rel_t1_deg    79.68 -> 79.22 (no limit)
+#   stemper2004_passive head_x_rel_t1_mm   -107.5 -> -107.1 (no limit)
 # Log: models/female35_passive_perlevel.log.csv (every evaluation: objective, parameters, R and peaks).
 # Tags: P paper, D derived, E estimate, C calibrated here (its comment names the
 #   data, objective, algorithm, budget, final objective and the value before).
 
 model: female35_passive_perlevel
-description: "35th-percentile female head-neck model (160 cm, 50 kg), rear impact, each joint its own curve and range of motion (estimated, per-level literature), 16 estimated parameters CALIBRATED (C) against stemper2004_passive"
+description: "35th-percentile female head-neck model (160 cm, 50 kg), rear impact, each joint its own curve and range of motion (estimated, per-level literature), 25 estimated parameters CALIBRATED (C) again against stemper2004_passive"
 
 anthropometry:
   stature_cm: 160          # P paper: 160 cm stature
@@ -77,8 +86,8 @@ gravity_mps2: 9.81         # E standard gravity, rounded
 
 head:
   mass_kg: 3.47            # P paper: head mass 3.47 kg
-  pitch_inertia_kgm2: 0.02    # C calibrated: 0.0157 -> 0.02 in [0.012, 0.02]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E VIVA+ 50F 0.01839 kg m2 at 3.82 kg scaled by (3.47/3.82)^(5/3) = 0.852 -> 0.01567
-  cg_from_oc_mm: [18, 25]  # C calibrated: [0] 12 -> 18 in [6, 18], [1] 33 -> 25 in [25, 40]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E head CG relative to the occipital condyles, model frame (x, z)
+  pitch_inertia_kgm2: 0.01999683919  # C calibrated: 0.0157 -> 0.0199968 in [0.012, 0.02]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E VIVA+ 50F 0.01839 kg m2 at 3.82 kg scaled by (3.47/3.82)^(5/3) = 0.852 -> 0.01567
+  cg_from_oc_mm: [17.99934744, 25]  # C calibrated: [0] 12 -> 17.9993 in [6, 18], [1] 33 -> 25 in [25, 40]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E head CG relative to the occipital condyles, model frame (x, z)
 
 neck:
   arc_radius_mm: 228.75    # P paper: the cervical spine follows an arc of radius 228.75 mm
@@ -95,7 +104,7 @@ neck:
     - {name: C1, height_mm: 14.5}  # P
 
 t1:
-  c7t1_joint_mm: [-34.98446498, 20]   # C calibrated: -25 -> -34.9845 in [-35, -15]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E C7/T1 joint in T1's anatomical frame (x, z)
+  c7t1_joint_mm: [-34.99286439, 20]   # C calibrated: -25 -> -34.9929 in [-35, -15]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E C7/T1 joint in T1's anatomical frame (x, z)
   accelerometer_origin_mm: [-60, 10]  # E skin over the T1 spinous process, T1's frame (x, z)
 
 stiffness:
@@ -138,10 +147,10 @@ stiffness:
   # joint at s = 0.65: 8.3 N m in all, tangent 5.5-5.8 N m/deg, a sharp rise
   # over the curve's 0.5 N m/deg at the limit but far from the former
   # 50 N m/deg wall); 5 deg past: 28 N m, the top of Voo's dynamic range.
-  stop_torque_Nm: 0.1               # C calibrated: 5 -> 0.1 in [0.1, 40]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E stop torque at stop_depth_deg past the RoM (Voo et al. 1998 dynamic segment moments; see above)
+  stop_torque_Nm: 0.1000198001      # C calibrated: 5 -> 0.10002 in [0.1, 40]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E stop torque at stop_depth_deg past the RoM (Voo et al. 1998 dynamic segment moments; see above)
   stop_depth_deg: 3                 # E reference penetration (Stemper et al. 2004: lower segments 7-10 deg past a 7.5 deg RoM)
-  stop_exponent: 5.998249409        # C calibrated: 3 -> 5.99825 in [1.5, 6]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E cubic: progressive, C2 at the limit (no kink, no jump in stiffness)
-  stop_dissipation_s_per_rad: 2.422234186  # C calibrated: 0.2 -> 2.42223 in [0, 3]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Hunt-Crossley alpha: restitution 0.83 at 1 rad/s, 0.49 at 5 rad/s (end-range tissue is strongly hysteretic)
+  stop_exponent: 5.966785397        # C calibrated: 3 -> 5.96679 in [1.5, 6]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E cubic: progressive, C2 at the limit (no kink, no jump in stiffness)
+  stop_dissipation_s_per_rad: 2.999509556  # C calibrated: 0.2 -> 2.99951 in [0, 3]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Hunt-Crossley alpha: restitution 0.83 at 1 rad/s, 0.49 at 5 rad/s (end-range tissue is strongly hysteretic)
   # Each joint its own curve and range of motion (docs/model.md §4.6), C7/T1
   # first; the curve and range above are the reference law (what
   # hn_force_spring_torque and the report's curve page show), which these
@@ -166,157 +175,165 @@ stiffness:
   # their 3.5 deg (the O-C2 split at 1 N m does not reproduce it).
   levels:
     - joint: c7t1
-      table_deg_Nm:  # C calibrated: column 2 x 1.11238 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E as C6-C7: no per-level data for C7-T1 (Nightingale 2007 C6-C7 average, male); (0, 0) P: M(0) = 0, monotone
-        - [-7.05, -3.893324246]
-        - [-6.51, -3.337135068]
-        - [-6.02, -2.78094589]
-        - [-5.31, -2.224756712]
-        - [-4.52, -1.668567534]
-        - [-3.55, -1.112378356]
-        - [-2.22, -0.556189178]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 0.962845 in [0.25, 4], column 2 (flexion rows) x 1.46676 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 1.08825 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E as C6-C7: no per-level data for C7-T1 (Nightingale 2007 C6-C7 average, male); (0, 0) P: M(0) = 0, monotone
+        - [-7.05, -3.667344485]
+        - [-6.51, -3.14343813]
+        - [-6.02, -2.619531775]
+        - [-5.31, -2.095625419]
+        - [-4.52, -1.571719064]
+        - [-3.55, -1.04781271]
+        - [-2.22, -0.5239063549]
         - [0.0, 0.0]
-        - [2.61, 0.556189178]
-        - [3.69, 1.112378356]
-        - [4.55, 1.668567534]
-        - [5.26, 2.224756712]
-        - [5.82, 2.78094589]
-        - [6.31, 3.337135068]
-        - [6.79, 3.893324246]
+        - [2.61, 0.7980981611]
+        - [3.69, 1.596196323]
+        - [4.55, 2.394294483]
+        - [5.26, 3.192392644]
+        - [5.82, 3.990490805]
+        - [6.31, 4.788588967]
+        - [6.79, 5.586687128]
       rom_flexion_deg: 6.79     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -7.05  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 0.4327518728  # C calibrated: 1 -> 0.432752 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c6c7
-      table_deg_Nm:  # C calibrated: column 2 x 1.28324 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C6-C7 osteoligamentous average, male (saferhbm/validation digitisation); (0, 0) P: M(0) = 0, monotone
-        - [-7.05, -4.491336602]
-        - [-6.51, -3.849717087]
-        - [-6.02, -3.208097573]
-        - [-5.31, -2.566478058]
-        - [-4.52, -1.924858544]
-        - [-3.55, -1.283239029]
-        - [-2.22, -0.6416195145]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 0.932372 in [0.25, 4], column 2 (flexion rows) x 1.17241 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 1.04253 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C6-C7 osteoligamentous average, male (saferhbm/validation digitisation); (0, 0) P: M(0) = 0, monotone
+        - [-7.05, -3.402105752]
+        - [-6.51, -2.916090644]
+        - [-6.02, -2.430075537]
+        - [-5.31, -1.944060429]
+        - [-4.52, -1.458045322]
+        - [-3.55, -0.972030215]
+        - [-2.22, -0.4860151073]
         - [0.0, 0.0]
-        - [2.61, 0.6416195145]
-        - [3.69, 1.283239029]
-        - [4.55, 1.924858544]
-        - [5.26, 2.566478058]
-        - [5.82, 3.208097573]
-        - [6.31, 3.849717087]
-        - [6.79, 4.491336602]
+        - [2.61, 0.6111368364]
+        - [3.69, 1.222273673]
+        - [4.55, 1.833410509]
+        - [5.26, 2.444547345]
+        - [5.82, 3.055684182]
+        - [6.31, 3.666821019]
+        - [6.79, 4.277957855]
       rom_flexion_deg: 6.79     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -7.05  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 0.7921122908  # C calibrated: 1 -> 0.792112 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c5c6
-      table_deg_Nm:  # C calibrated: column 2 x 1.50234 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.9229 (flexion) / 0.8528 (extension): the C5-C6/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-        - [-7.31, -5.258194733]
-        - [-6.84, -4.507024057]
-        - [-6.30, -3.755853381]
-        - [-5.64, -3.004682705]
-        - [-4.87, -2.253512029]
-        - [-3.86, -1.502341352]
-        - [-2.52, -0.7511706762]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 1.19973 in [0.25, 4], column 2 (flexion rows) x 0.777163 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 1.19409 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.9229 (flexion) / 0.8528 (extension): the C5-C6/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+        - [-7.31, -5.014057623]
+        - [-6.84, -4.297763677]
+        - [-6.30, -3.581469731]
+        - [-5.64, -2.865175784]
+        - [-4.87, -2.148881838]
+        - [-3.86, -1.432587893]
+        - [-2.52, -0.7162939461]
         - [0.0, 0.0]
-        - [3.64, 0.7511706762]
-        - [5.20, 1.502341352]
-        - [5.97, 2.253512029]
-        - [6.69, 3.004682705]
-        - [7.22, 3.755853381]
-        - [7.62, 4.507024057]
-        - [8.07, 5.258194733]
+        - [3.64, 0.4640015596]
+        - [5.20, 0.9280031195]
+        - [5.97, 1.392004679]
+        - [6.69, 1.856006238]
+        - [7.22, 2.320007798]
+        - [7.62, 2.784009358]
+        - [8.07, 3.248010917]
       rom_flexion_deg: 8.07     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -7.31  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 0.6652609296  # C calibrated: 1 -> 0.665261 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c4c5
-      table_deg_Nm:  # C calibrated: column 2 x 2.50951 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 osteoligamentous average, male (the reference curve's source); (0, 0) P: M(0) = 0, monotone
-        - [-8.57, -8.783301057]
-        - [-8.02, -7.528543764]
-        - [-7.39, -6.27378647]
-        - [-6.61, -5.019029176]
-        - [-5.71, -3.764271882]
-        - [-4.53, -2.509514588]
-        - [-2.96, -1.254757294]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 0.710187 in [0.25, 4], column 2 (flexion rows) x 1.17429 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 3.13626 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 osteoligamentous average, male (the reference curve's source); (0, 0) P: M(0) = 0, monotone
+        - [-8.57, -7.795656303]
+        - [-8.02, -6.681991119]
+        - [-7.39, -5.568325932]
+        - [-6.61, -4.454660746]
+        - [-5.71, -3.340995559]
+        - [-4.53, -2.227330373]
+        - [-2.96, -1.113665186]
         - [0.0, 0.0]
-        - [3.95, 1.254757294]
-        - [5.63, 2.509514588]
-        - [6.47, 3.764271882]
-        - [7.25, 5.019029176]
-        - [7.82, 6.27378647]
-        - [8.26, 7.528543764]
-        - [8.75, 8.783301057]
+        - [3.95, 1.841435005]
+        - [5.63, 3.682870011]
+        - [6.47, 5.524305016]
+        - [7.25, 7.365740022]
+        - [7.82, 9.207175027]
+        - [8.26, 11.04861003]
+        - [8.75, 12.89004503]
       rom_flexion_deg: 8.75     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -8.57  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 0.2008097419  # C calibrated: 1 -> 0.20081 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c3c4
-      table_deg_Nm:  # C calibrated: column 2 x 3.99963 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.8057 (flexion) / 0.6009 (extension): the C3-C4/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-        - [-5.15, -13.99869398]
-        - [-4.82, -11.99888056]
-        - [-4.44, -9.999067129]
-        - [-3.97, -7.999253703]
-        - [-3.43, -5.999440278]
-        - [-2.72, -3.999626852]
-        - [-1.78, -1.999813426]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 0.854427 in [0.25, 4], column 2 (flexion rows) x 0.700216 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 3.67678 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.8057 (flexion) / 0.6009 (extension): the C3-C4/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+        - [-5.15, -10.99539334]
+        - [-4.82, -9.42462286]
+        - [-4.44, -7.853852385]
+        - [-3.97, -6.283081908]
+        - [-3.43, -4.712311431]
+        - [-2.72, -3.141540954]
+        - [-1.78, -1.570770477]
         - [0.0, 0.0]
-        - [3.18, 1.999813426]
-        - [4.54, 3.999626852]
-        - [5.21, 5.999440278]
-        - [5.84, 7.999253703]
-        - [6.30, 9.999067129]
-        - [6.65, 11.99888056]
-        - [7.05, 13.99869398]
+        - [3.18, 1.287271033]
+        - [4.54, 2.574542066]
+        - [5.21, 3.861813099]
+        - [5.84, 5.149084131]
+        - [6.30, 6.436355164]
+        - [6.65, 7.723626196]
+        - [7.05, 9.010897231]
       rom_flexion_deg: 7.05     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -5.15  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.229556545  # C calibrated: 1 -> 1.22956 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c2c3
-      table_deg_Nm:  # C calibrated: column 2 x 3.99917 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.5561 (flexion) / 0.5223 (extension): the C2-C3/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-        - [-4.48, -13.99710891]
-        - [-4.19, -11.99752192]
-        - [-3.86, -9.997934935]
-        - [-3.45, -7.998347948]
-        - [-2.98, -5.998760961]
-        - [-2.36, -3.999173974]
-        - [-1.55, -1.999586987]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 0.826829 in [0.25, 4], column 2 (flexion rows) x 1.03237 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 3.99885 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 C4-C5 average, male, angles x 0.5561 (flexion) / 0.5223 (extension): the C2-C3/C4-C5 rotation ratios at 1 N m of Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+        - [-4.48, -11.57228975]
+        - [-4.19, -9.919105505]
+        - [-3.86, -8.265921252]
+        - [-3.45, -6.612737002]
+        - [-2.98, -4.959552751]
+        - [-2.36, -3.3063685]
+        - [-1.55, -1.65318425]
         - [0.0, 0.0]
-        - [2.20, 1.999586987]
-        - [3.13, 3.999173974]
-        - [3.60, 5.998760961]
-        - [4.03, 7.998347948]
-        - [4.35, 9.997934935]
-        - [4.59, 11.99752192]
-        - [4.86, 13.99710891]
+        - [2.20, 2.064155592]
+        - [3.13, 4.128311183]
+        - [3.60, 6.192466775]
+        - [4.03, 8.256622367]
+        - [4.35, 10.32077796]
+        - [4.59, 12.38493355]
+        - [4.86, 14.44908914]
       rom_flexion_deg: 4.86     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -4.48  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.190193146  # C calibrated: 1 -> 1.19019 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c1c2
-      table_deg_Nm:  # C calibrated: column 2 x 0.782648 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.6399 (flexion) / 0.3794 (extension): C1-C2's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-        - [-9.13, -2.73926858]
-        - [-8.88, -2.347944497]
-        - [-8.64, -1.956620414]
-        - [-8.39, -1.565296331]
-        - [-7.82, -1.173972248]
-        - [-7.12, -0.7826481656]
-        - [-6.13, -0.3913240828]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 0.996209 in [0.25, 4], column 2 (flexion rows) x 0.430094 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 1.19162 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.6399 (flexion) / 0.3794 (extension): C1-C2's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+        - [-9.13, -4.154850562]
+        - [-8.88, -3.561300482]
+        - [-8.64, -2.967750401]
+        - [-8.39, -2.374200321]
+        - [-7.82, -1.78065024]
+        - [-7.12, -1.187100161]
+        - [-6.13, -0.5935500803]
         - [0.0, 0.0]
-        - [8.38, 0.3913240828]
-        - [11.03, 0.7826481656]
-        - [12.97, 1.173972248]
-        - [14.21, 1.565296331]
-        - [15.17, 1.956620414]
-        - [15.91, 2.347944497]
-        - [16.71, 2.73926858]
+        - [8.38, 0.2562539267]
+        - [11.03, 0.5125078535]
+        - [12.97, 0.7687617798]
+        - [14.21, 1.025015707]
+        - [15.17, 1.281269633]
+        - [15.91, 1.53752356]
+        - [16.71, 1.793777487]
       rom_flexion_deg: 16.71     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -9.13  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.190288187  # C calibrated: 1 -> 1.19029 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
     - joint: c0c1
-      table_deg_Nm:  # C calibrated: column 2 x 3.948 in [0.3, 4]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.3601 (flexion) / 0.6206 (extension): C0-C1's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
-        - [-14.94, -13.81798327]
-        - [-14.54, -11.84398566]
-        - [-14.13, -9.869988049]
-        - [-13.73, -7.895990439]
-        - [-12.79, -5.92199283]
-        - [-11.65, -3.94799522]
-        - [-10.03, -1.97399761]
+      table_deg_Nm:  # C calibrated: column 2 (extension rows) x 1.00262 in [0.25, 4], column 2 (flexion rows) x 0.25 in [0.25, 4]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: column 2 x 3.62518 in [0.3, 4]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E Nightingale et al. 2007 O-C2 average, male, angles x 0.3601 (flexion) / 0.6206 (extension): C0-C1's share of O-C2 at 1 N m, Panjabi et al. 2001 (D); (0, 0) P: M(0) = 0, monotone
+        - [-14.94, -12.72141707]
+        - [-14.54, -10.90407178]
+        - [-14.13, -9.086726482]
+        - [-13.73, -7.269381186]
+        - [-12.79, -5.45203589]
+        - [-11.65, -3.634690593]
+        - [-10.03, -1.817345297]
         - [0.0, 0.0]
-        - [4.71, 1.97399761]
-        - [6.21, 3.94799522]
-        - [7.30, 5.92199283]
-        - [7.99, 7.895990439]
-        - [8.54, 9.869988049]
-        - [8.95, 11.84398566]
-        - [9.40, 13.81798327]
+        - [4.71, 0.4531477513]
+        - [6.21, 0.9062955022]
+        - [7.30, 1.359443254]
+        - [7.99, 1.812591004]
+        - [8.54, 2.265738756]
+        - [8.95, 2.718886508]
+        - [9.40, 3.172034258]
       rom_flexion_deg: 9.40     # E the curve's rotation at +3.5 N m (Nightingale et al. 2007 test range; see above)
       rom_extension_deg: -14.94  # E the curve's rotation at -3.5 N m (see above)
+      damping_factor: 1.346416253  # C calibrated: 1 -> 1.34642 in [0.2, 5]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E one damper coefficient at every joint (the paper's model); docs/model.md §4.8
 
 # Damping c(t), the same at every joint (docs/model.md §4): c0 until onset (no active
 # response), rising to c_max at peak, held to hold_end, falling to c_late at
@@ -344,7 +361,7 @@ damping_functions:
     late_ms: 180             # P
   - id: 3
     description: "case 3: the placeholder levels of docs/model.md §4 (prototype ~65 deg head extension rel. T1 at 250 ms on the synthetic input)"
-    c0_Nms_per_rad: 0.4724644341  # C calibrated: 0.3 -> 0.472464 in [0.05, 3]; iso J 0.1529 (start 3.2607); crs2+bobyqa, budget 3000, 2218 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E placeholder baseline (docs/model.md §4)
+    c0_Nms_per_rad: 0.5746025145  # C calibrated: 0.560747 -> 0.574603 in [0.05, 3]; iso J 0.0679 (start 0.1299); bobyqa, budget 1500, 696 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was C calibrated: 0.3 -> 0.560747 in [0.05, 3]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E placeholder baseline (docs/model.md §4)
     c_max_Nms_per_rad: 2.0   # E placeholder (docs/model.md §4)
     c_late_Nms_per_rad: 1.0  # E placeholder (docs/model.md §4)
     onset_ms: 80             # P
