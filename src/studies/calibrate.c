@@ -198,8 +198,9 @@ double hn_calib_objective_of(const hn_study *s, const hn_calib_options *o,
         for (int j = 0; o->stop_share_limit >= 0 && j < run->njoint; j++)
             if (run->stop_share[t][j] > o->stop_share_limit)
                 pen += o->stop_share_weight * (run->stop_share[t][j] - o->stop_share_limit);
-        if (o->extension_weight > 0 && run->extension_ratio[t] > 1.0)
-            pen += o->extension_weight * (run->extension_ratio[t] - 1.0);
+        double cap = 1.0 - o->extension_margin; /* the bound less its margin */
+        if (o->extension_weight > 0 && run->extension_ratio[t] > cap)
+            pen += o->extension_weight * (run->extension_ratio[t] - cap);
         if (isfinite(run->S[t]))
             ssum += run->S[t], ns++;
     }
@@ -463,12 +464,15 @@ static void describe_objective(const hn_study *s, const hn_calib_options *o, hn_
                        pre, o->stop_share_weight, o->stop_share_limit);
     if (o->extension_weight > 0)
         hn_sbuf_printf(b,
-                       "%s+ extension bound: %g x sum over fit sets of max(0, E / bound - 1), E "
+                       "%s+ extension bound: %g x sum over fit sets of max(0, E / bound - %g), E "
                        "the head's peak extension rel. T1 from neutral over the whole run, bound "
                        "the sum of the joints' extension limits (the model's ranges of motion) + "
                        "2 deg per joint (docs/model.md 4.7; issue 23 item 4), not a corridor "
-                       "value\n",
-                       pre, o->extension_weight);
+                       "value%s\n",
+                       pre, o->extension_weight, 1.0 - o->extension_margin,
+                       o->extension_margin > 0 ? " (the margin below 1: integration noise cannot "
+                                                 "carry the calibrated head past the bound)"
+                                               : "");
     (void)s;
 }
 
@@ -596,8 +600,12 @@ static void calibrated_comment(const hn_mfile *f, int line, hn_sbuf *b, void *us
         if (br && br > name && !p->column_factor)
             name = br;
         if (p->column_factor)
-            hn_sbuf_printf(b, "%scolumn %d x %.6g in [%g, %g]", sep,
-                           f->sites[p->site[0]].column + 1, best->x[k], p->lo, p->hi);
+            hn_sbuf_printf(b, "%scolumn %d%s x %.6g in [%g, %g]", sep,
+                           f->sites[p->site[0]].column + 1,
+                           p->rows == '-'   ? " (extension rows)"
+                           : p->rows == '+' ? " (flexion rows)"
+                                            : "",
+                           best->x[k], p->lo, p->hi);
         else
             hn_sbuf_printf(b, "%s%s%s%.6g -> %.6g in [%g, %g]", sep, nhere > 1 ? name : "",
                            nhere > 1 ? " " : "", p->start, best->x[k], p->lo, p->hi);
@@ -778,6 +786,38 @@ static void header_results(hn_sbuf *h, const hn_study *s, const hn_calibration *
                       "the value before).\n");
 }
 
+/* The calibrated model's description: the source's, without an earlier
+ * calibration's ", N estimated parameters CALIBRATED (C) against SET" (a
+ * file calibrated again says so once, with "again"), then this one's;
+ * the source's part is cut at a word, with "...", where the whole would
+ * pass the loader's 255 characters. */
+void hn_calib_description(const char *source, int nparam, const char *set, char *out, size_t len)
+{
+    char base[256], tail[200];
+    snprintf(base, sizeof base, "%s", source);
+    const char *again = "";
+    char *mark = strstr(base, " CALIBRATED (C) against ");
+    if (mark) {
+        char *comma = mark;
+        while (comma > base && *comma != ',')
+            comma--;
+        if (*comma == ',') {
+            *comma = 0;
+            again = " again";
+        }
+    }
+    snprintf(tail, sizeof tail, ", %d estimated parameter%s CALIBRATED (C)%s against %s", nparam,
+             nparam == 1 ? "" : "s", again, set);
+    size_t room = len < 256 ? len - 1 : 255, tl = strlen(tail);
+    if (strlen(base) + tl > room && room > tl + 4) {
+        size_t keep = room - tl - 3;
+        while (keep > 0 && base[keep] != ' ')
+            keep--;
+        snprintf(base + keep, sizeof base - keep, "...");
+    }
+    snprintf(out, len, "%s%s", base, tail);
+}
+
 /* The model file with the calibrated numbers, then its name and
  * description changed too (compose again), into b. */
 static hn_status compose_model(hn_study *s, const hn_calib_options *o, const hn_calibration *c,
@@ -802,9 +842,8 @@ static hn_status compose_model(hn_study *s, const hn_calib_options *o, const hn_
     if (sm)
         hn_mfile_yaml_string(sm->replacement, sizeof sm->replacement, name);
     if (sd) {
-        snprintf(text, sizeof text, "%s, %d estimated parameter%s CALIBRATED (C) against %s",
-                 hn_model_description(s->base), s->nparam, s->nparam == 1 ? "" : "s",
-                 s->target[0].name);
+        hn_calib_description(hn_model_description(s->base), s->nparam, s->target[0].name, text,
+                             sizeof text);
         hn_mfile_yaml_string(sd->replacement, sizeof sd->replacement, text);
     }
     b->len = 0;

@@ -76,6 +76,8 @@ typedef struct hn_calib_options {
                                  the head's peak extension rel. T1 from neutral and bound the
                                  sum of the joints' extension limits + 2° each (docs/model.md
                                  §4.7); 0: no such term (default) */
+    double extension_margin;  /* that penalty from E / bound > 1 - it (default 0): a
+                                 calibration aims this fraction below the bound */
     double no_worse_weight;   /* > 0: J += it x sum over weighted channels of
                                                 max(0, R at the start - R): no channel may end
                                                 worse than it began (default 0: off) */
@@ -175,6 +177,10 @@ hn_status hn_calib_write_model(hn_study *s, const hn_calib_options *o, const hn_
  * ok = 0 and their R and peaks written as 0. */
 hn_status hn_calib_write_log(const hn_study *s, const hn_calib_options *o, const hn_calibration *c,
                              const char *path);
+
+/* The description a calibrated file gets (calibrate.c): the source's, an
+ * earlier calibration's suffix replaced, within the loader's 255 characters. */
+void hn_calib_description(const char *source, int nparam, const char *set, char *out, size_t len);
 
 #ifdef __cplusplus
 }
