@@ -209,6 +209,22 @@ static void test_recovers_two_moved_parameters(void **state)
     hn_model_free(m);
 }
 
+/* The study's file with the parameters at x, written as NAME in the scratch
+ * folder and loaded. */
+static hn_model *composed(hn_study *s, const double *x, const char *name)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    hn_sbuf b = {0};
+    assert_int_equal(hn_study_compose(s, x, NULL, NULL, NULL, path, &b), HN_OK);
+    hn_test_write(path, b.s);
+    hn_sbuf_free(&b);
+    hn_model *m = NULL;
+    if (hn_model_load(path, &m) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    return m;
+}
+
 static void test_column_factor_scales_the_curve(void **state)
 {
     (void)state;
@@ -217,16 +233,8 @@ static void test_column_factor_scales_the_curve(void **state)
     assert_int_equal(hn_study_add_param(&s, "stiffness.table_deg_Nm[][1]=0.5:2"), HN_OK);
     assert_int_equal(s.param[0].nsite, 15);
     double x = 1.75;
-    char path[512];
-    snprintf(path, sizeof path, "%s/factor.yaml", dir);
-    hn_sbuf b = {0};
-    assert_int_equal(hn_study_compose(&s, &x, NULL, NULL, NULL, path, &b), HN_OK);
-    hn_test_write(path, b.s);
-    hn_sbuf_free(&b);
-    hn_model *a = NULL, *m = NULL;
+    hn_model *a = NULL, *m = composed(&s, &x, "factor.yaml");
     assert_int_equal(hn_model_load(FEMALE35, &a), HN_OK);
-    if (hn_model_load(path, &m) != HN_OK)
-        fail_msg("%s", hn_last_error());
     for (double deg = -7.0; deg <= 6.9; deg += 0.25) {
         double th = deg * 3.14159265358979 / 180;
         assert_near(hn_force_spring_torque(m, 0.65, th), 1.75 * hn_force_spring_torque(a, 0.65, th),
@@ -249,16 +257,8 @@ static void test_level_column_factor(void **state)
     assert_int_equal(hn_study_add_param(&s, "stiffness.levels[3].table_deg_Nm[][1]=0.5:2"), HN_OK);
     assert_int_equal(s.param[0].nsite, 15);
     double x = 1.75;
-    char path[512];
-    snprintf(path, sizeof path, "%s/level_factor.yaml", dir);
-    hn_sbuf b = {0};
-    assert_int_equal(hn_study_compose(&s, &x, NULL, NULL, NULL, path, &b), HN_OK);
-    hn_test_write(path, b.s);
-    hn_sbuf_free(&b);
-    hn_model *a = NULL, *m = NULL;
+    hn_model *a = NULL, *m = composed(&s, &x, "level_factor.yaml");
     assert_int_equal(hn_model_load(perlevel, &a), HN_OK);
-    if (hn_model_load(path, &m) != HN_OK)
-        fail_msg("%s", hn_last_error());
     for (double deg = -8.0; deg <= 8.0; deg += 0.25) {
         double th = deg * 3.14159265358979 / 180;
         for (int j = 0; j < 8; j++)
@@ -293,16 +293,8 @@ static void test_level_direction_factors(void **state)
                      HN_ERR_INVALID);
     assert_non_null(strstr(hn_last_error(), "column 0"));
     double x[2] = {1.5, 2.5};
-    char path[512];
-    snprintf(path, sizeof path, "%s/direction_factor.yaml", dir);
-    hn_sbuf b = {0};
-    assert_int_equal(hn_study_compose(&s, x, NULL, NULL, NULL, path, &b), HN_OK);
-    hn_test_write(path, b.s);
-    hn_sbuf_free(&b);
-    hn_model *a = NULL, *m = NULL;
+    hn_model *a = NULL, *m = composed(&s, x, "direction_factor.yaml");
     assert_int_equal(hn_model_load(perlevel, &a), HN_OK);
-    if (hn_model_load(path, &m) != HN_OK)
-        fail_msg("%s", hn_last_error());
     /* C3-C4's knots run -5.15 .. 7.05 deg: one factor on each side, away
      * from the intervals that meet at 0 (whose cubic's slope at 0 sees both)
      * and inside the range of motion (the stop is not scaled) */
