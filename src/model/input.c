@@ -40,15 +40,27 @@ static void channel_free(hn_channel *c)
 }
 
 /* The sample interval [t[lo], t[lo+1]] holding t (t clamped to the
- * samples): first the caller's hint and its successor (a run asks for
- * nearby times), then bisection. */
+ * samples; the last interval holds the last sample): a walk of a few
+ * intervals either way from the caller's hint (a run asks for nearby
+ * times, forward by an integrator step, back to an output or a fine
+ * sample inside it), then bisection. Either finds the one interval, so
+ * the hint changes the cost only. */
 static size_t interval_of(const double *tt, size_t n, double t, size_t hint)
 {
-    if (hint + 1 < n && tt[hint] <= t && t < tt[hint + 1])
-        return hint;
-    if (hint + 2 < n && tt[hint + 1] <= t && t < tt[hint + 2])
-        return hint + 1;
-    size_t lo = 0, hi = n - 1;
+    size_t lo = hint;
+    for (int k = 0; lo + 1 < n && k < 16; k++) {
+        if (t < tt[lo]) {
+            if (lo == 0)
+                break;
+            lo--;
+        } else if (lo + 2 >= n || t < tt[lo + 1]) {
+            return lo;
+        } else {
+            lo++;
+        }
+    }
+    lo = 0;
+    size_t hi = n - 1;
     while (hi - lo > 1) {
         size_t mid = (lo + hi) / 2;
         if (tt[mid] <= t)
