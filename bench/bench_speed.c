@@ -419,7 +419,7 @@ static const struct {
     lever_fn apply;
 } case_levers[] = {
     {"fine loads from the dense output", lever_fine_dense},
-    {"Schur-complement solver (not the default)", lever_schur},
+    {"Schur-complement solver", lever_schur},
     {"controller's Jacobian without the chain", lever_control_jacobian},
     {"rtol 3e-5, atol 3e-6 (not the default)", lever_tolerances},
 };

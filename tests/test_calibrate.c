@@ -1,9 +1,14 @@
 /*
  * test_calibrate.c - `headneck calibrate` (studies/calibrate.h, study.h):
  *  - a synthetic problem with a known answer: corridors generated from
- *    female35 with two estimated parameters moved (the passive damping and
- *    the end stop's torque, each to its value / 0.7), and calibration from
- *    the file's values (30 % below) recovers both within 1 %;
+ *    female35 with two parameters moved (the passive damping and the
+ *    spring's torque column, each to its value / 0.7), and calibration from
+ *    the file's values (30 % below) lowers the objective and recovers both
+ *    within 1 %. Both shape every channel of the response, so the answer
+ *    is resolved far more finely than 1 % whatever the integrator's
+ *    rounding (the end stop's torque, tried first, barely engages in this
+ *    case: the objective cannot place it to 1 %, and a change of linear
+ *    solver moved it 3.7 %);
  *  - the calibrated file loads and runs; its values are tagged C and are
  *    the log's best evaluation; the comment names the data and the method;
  *  - a table column moved by a factor scales the spring torque by exactly
@@ -31,8 +36,10 @@
 static char *const dir = hn_test_dir;
 static char out[1 << 16];
 
+#define C0_PARAM "damping_functions[2].c0_Nms_per_rad=0.1:1"
+#define FACTOR_PARAM "stiffness.table_deg_Nm[][1]=0.5:2"
 #define C0_TRUE (0.3 / 0.7)
-#define STOP_TRUE (5.0 / 0.7)
+#define FACTOR_TRUE (1.0 / 0.7)
 
 static char *read_text(const char *path)
 {
@@ -45,32 +52,32 @@ static char *read_text(const char *path)
     return text;
 }
 
-/* Replace the k-th (1-based) occurrence of what in text by with (in place;
- * text has room). */
-static void replace_nth(char *text, const char *what, const char *with, int k)
-{
-    char *p = text;
-    for (int i = 0; i < k; i++) {
-        p = strstr(i ? p + 1 : p, what);
-        assert_non_null(p);
-    }
-    size_t a = strlen(what), b = strlen(with), rest = strlen(p + a);
-    memmove(p + b, p + a, rest + 1);
-    memcpy(p, with, b);
-}
-
-/* The truth: female35 with c0 of damping function 3 and the stop torque moved. */
+/* The truth: female35 with c0 of damping function 3 and the spring's
+ * torque column moved, written as calibrate writes a candidate. */
 static void write_truth(const char *path)
 {
-    char *t = read_text(FEMALE35);
-    char c0[64], stop[64];
-    snprintf(c0, sizeof c0, "c0_Nms_per_rad: %.12f ", C0_TRUE);
-    snprintf(stop, sizeof stop, "stop_torque_Nm: %.12f ", STOP_TRUE);
-    replace_nth(t, "c0_Nms_per_rad: 0.3 ", c0, 3);
-    replace_nth(t, "stop_torque_Nm: 5 ", stop, 1);
-    replace_nth(t, "default_loadcase: loadcases/jari_synthetic.yaml",
-                "default_loadcase: " HN_SOURCE_DIR "/models/loadcases/jari_synthetic.yaml", 1);
-    hn_test_write(path, t);
+    static hn_study s;
+    assert_int_equal(hn_study_open(&s, FEMALE35, 1, 0), HN_OK);
+    assert_int_equal(hn_study_add_param(&s, C0_PARAM), HN_OK);
+    assert_int_equal(hn_study_add_param(&s, FACTOR_PARAM), HN_OK);
+    const double x[2] = {C0_TRUE, FACTOR_TRUE};
+    hn_sbuf b = {0};
+    assert_int_equal(hn_study_compose(&s, x, NULL, NULL, NULL, path, &b), HN_OK);
+    hn_test_write(path, b.s);
+    hn_sbuf_free(&b);
+    hn_study_close(&s);
+}
+
+/* The factor by which m's spring torque stands to female35's (one factor
+ * at every angle: test_column_factor_scales_the_curve). */
+static double spring_factor(const hn_model *m)
+{
+    hn_model *a = NULL;
+    assert_int_equal(hn_model_load(FEMALE35, &a), HN_OK);
+    double th = 5.0 * 3.14159265358979 / 180;
+    double f = hn_force_spring_torque(m, 0.65, th) / hn_force_spring_torque(a, 0.65, th);
+    hn_model_free(a);
+    return f;
 }
 
 /* Corridors lo = hi = the truth's response, 0-150 ms, and a load case using them. */
@@ -90,7 +97,7 @@ static void write_synthetic_set(const char *truth, const char *corridors, const 
                          "c4c5_deg",        "c5c6_deg",         "c6c7_deg"};
     FILE *fp = fopen(corridors, "w");
     assert_non_null(fp);
-    fprintf(fp, "# SYNTHETIC corridors: female35 with c0 and the stop torque moved (test)\n");
+    fprintf(fp, "# SYNTHETIC corridors: female35 with c0 and the spring's torque moved (test)\n");
     fprintf(fp, "%s", HN_TIME_COLUMN);
     for (int k = 0; k < 7; k++)
         fprintf(fp, ",%s_lo,%s_hi", ch[k], ch[k]);
@@ -139,9 +146,8 @@ static void test_recovers_two_moved_parameters(void **state)
     write_truth(truth);
     write_synthetic_set(truth, cor, lc);
     int rc = hn_test_run(out, sizeof out,
-                         "%s calibrate %s --loadcase %s --param "
-                         "'damping_functions[2].c0_Nms_per_rad=0.1:1' --param "
-                         "stiffness.stop_torque_Nm=2:15 --no-peak-limit --algorithm bobyqa "
+                         "%s calibrate %s --loadcase %s --param '" C0_PARAM
+                         "' --param '" FACTOR_PARAM "' --no-peak-limit --algorithm bobyqa "
                          "--budget 150 --xtol 1e-7 --duration-ms 160 --out %s --quiet",
                          HN_CLI, FEMALE35, lc, cal);
     if (rc != 0)
@@ -169,16 +175,16 @@ static void test_recovers_two_moved_parameters(void **state)
     assert_non_null(strstr(line, "was E placeholder baseline"));
     *eol = '\n';
     assert_non_null(strstr(text, "# Written by: headneck calibrate "));
-    double stop = atof(param(m, "stiffness.stop_torque_Nm", &p)->value);
-    assert_int_equal(p.tag, 'C');
-    print_message("  c0 %.6f (true %.6f), stop torque %.6f (true %.6f)\n", c0, C0_TRUE, stop,
-                  STOP_TRUE);
+    double factor = spring_factor(m);
+    assert_int_equal(param(m, "stiffness.table_deg_Nm", &p)->tag, 'C');
+    print_message("  c0 %.6f (true %.6f), spring factor %.6f (true %.6f)\n", c0, C0_TRUE, factor,
+                  FACTOR_TRUE);
     assert_near(c0, C0_TRUE, 0.01 * C0_TRUE);
-    assert_near(stop, STOP_TRUE, 0.01 * STOP_TRUE);
+    assert_near(factor, FACTOR_TRUE, 0.01 * FACTOR_TRUE);
     /* the other damping functions and numbers keep their values and tags */
     assert_string_equal(param(m, "damping_functions[1].c0_Nms_per_rad", &p)->value, "0.3");
     assert_int_equal(p.tag, 'E');
-    assert_int_equal(hn_model_param_tag_count(m, 'C'), 2);
+    assert_int_equal(hn_model_param_tag_count(m, 'C'), 2); /* c0 and the table */
 
     /* the log's best evaluation holds the file's values */
     hn_table t;
@@ -191,8 +197,12 @@ static void test_recovers_two_moved_parameters(void **state)
         if (J[i] < J[best])
             best = i;
     assert_near(x0[best], c0, 1e-9 * c0);
-    assert_near(x1[best], stop, 1e-9 * stop);
+    assert_near(x1[best], factor, 1e-9 * factor);
     assert_true(J[best] < 0.02); /* R close to 1 on every channel */
+    /* the first evaluation is the file's values; the calibration improved on it */
+    assert_true(x0[0] == 0.3 && x1[0] == 1.0);
+    print_message("  J %.3g at the file's values, %.3g at the best\n", J[0], J[best]);
+    assert_true(J[best] < 0.1 * J[0]);
     hn_table_free(&t);
 
     /* it runs */

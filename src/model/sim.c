@@ -145,7 +145,7 @@ void hn_solver_production(hn_solver *o)
                      .dynamics = HN_DYNAMICS_CHAIN,
                      .fine_loads = 1,
                      .fine_from_dense = 1,
-                     .schur_solver = 0,
+                     .schur_solver = 1,
                      .control_jacobian = 1};
 }
 

@@ -65,8 +65,8 @@ typedef struct hn_solver {
     /* 1 (with structured_jacobian): CVODE's Newton systems solved by the
      * n × n Schur complement of the structured Jacobian (ode_linsol.h,
      * docs/model.md §13.6) instead of a dense 2n × 2n LU; the same
-     * Jacobian, so the same Newton iteration up to rounding. Off in
-     * production for now (docs/model.md §13.6 says why). */
+     * Jacobian, so the same Newton iteration up to rounding. On in
+     * production (docs/model.md §13.7). */
     int schur_solver;
     /* 1: with the active neck's controller, CVODE uses
      * hn_dyn_jacobian_control (the force laws' and the controller's slopes
