@@ -407,6 +407,7 @@ typedef void (*lever_fn)(config *c);
 static void lever_fine_dense(config *c) { c->solver.fine_from_dense = 1; }
 static void lever_schur(config *c) { c->solver.schur_solver = 1; }
 static void lever_control_jacobian(config *c) { c->solver.control_jacobian = 1; }
+static void lever_fine_taylor(config *c) { c->solver.fine_taylor = 1; }
 /* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's default yet */
 static void lever_tolerances(config *c)
 {
@@ -421,6 +422,7 @@ static const struct {
     {"fine loads from the dense output", lever_fine_dense},
     {"Schur-complement solver", lever_schur},
     {"controller's Jacobian without the chain", lever_control_jacobian},
+    {"fine samples by each step's Taylor terms", lever_fine_taylor},
     {"rtol 3e-5, atol 3e-6 (not the default)", lever_tolerances},
 };
 enum { NLEVER = sizeof case_levers / sizeof *case_levers };
@@ -432,6 +434,7 @@ static void case_block(const bench *b, int repeats)
     before.fine_from_dense = 0;
     before.schur_solver = 0;
     before.control_jacobian = 0;
+    before.fine_taylor = 0;
     config c[2 * NLEVER + 2];
     int nc = 0;
     c[nc++] = (config){.name = "issue 12's production (before issue 25)",

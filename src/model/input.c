@@ -252,22 +252,28 @@ static void rotate(double th, const double p[2], double r[2])
 void hn_input_t1_state(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
                        const double accel_origin_m[2], hn_t1_state *s)
 {
-    size_t hint = 0;
+    hn_input_hint hint = {0};
     hn_input_t1_state_hint(in, t, v0_mps, rail_angle_rad, accel_origin_m, &hint, s);
 }
 
 void hn_input_t1_state_hint(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
-                            const double accel_origin_m[2], size_t *hint, hn_t1_state *s)
+                            const double accel_origin_m[2], hn_input_hint *hint, hn_t1_state *s)
 {
     /* The four channels share the input's time grid: one interval for all. */
     double tc = clamp_time(in->t, in->n, t);
-    size_t lo = interval_of(in->t, in->n, tc, *hint);
-    *hint = lo;
+    size_t lo = interval_of(in->t, in->n, tc, hint->lo);
+    hint->lo = lo;
+    if (!hint->rail_known || hint->rail_angle_rad != rail_angle_rad) {
+        hint->rail_fwd[0] = cos(rail_angle_rad);
+        hint->rail_fwd[1] = sin(rail_angle_rad);
+        hint->rail_angle_rad = rail_angle_rad;
+        hint->rail_known = 1;
+    }
     double tau = tc - in->t[lo];
 
     /* The rails fall toward the rear; the sled moves rearward along them at
      * v0 and its (positive) acceleration points forward and up (docs/model.md §6). */
-    const double fwd[2] = {cos(rail_angle_rad), sin(rail_angle_rad)};
+    const double *fwd = hint->rail_fwd;
     double sa, sv, sp;
     channel_at(&in->sled, lo, tau, &sa, &sv, &sp);
     s->sled_rail_acc_mps2 = sa;

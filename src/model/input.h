@@ -65,11 +65,21 @@ typedef struct hn_t1_state {
 
 void hn_input_t1_state(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
                        const double accel_origin_m[2], hn_t1_state *s);
-/* The same, faster for a run that asks for nearby times: *hint holds the
- * sample interval of the previous call (start with 0) and is updated. The
- * input stays read-only, so threads share it, each with its own hint. */
+/* A run's place in the input: the sample interval of its previous call
+ * and the rails' direction for the rail angle it last asked with. Start
+ * from {0}. */
+typedef struct hn_input_hint {
+    size_t lo;
+    int rail_known;
+    double rail_angle_rad, rail_fwd[2]; /* (cos, sin) of the rail angle */
+} hn_input_hint;
+
+/* The same, faster for a run that asks for nearby times: *hint (updated)
+ * saves the interval search and the rails' trigonometry; the result is
+ * the same to the bit. The input stays read-only, so threads share it,
+ * each with its own hint. */
 void hn_input_t1_state_hint(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
-                            const double accel_origin_m[2], size_t *hint, hn_t1_state *s);
+                            const double accel_origin_m[2], hn_input_hint *hint, hn_t1_state *s);
 
 #ifdef __cplusplus
 }

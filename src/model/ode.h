@@ -62,6 +62,11 @@ typedef struct hn_ode {
      * output (CVodeGetDky k = 1), so that the caller need not evaluate f
      * there (docs/model.md §13.6). NULL: fine. */
     hn_sample_fn fine_rate;
+    /* 1: each fine sample by CVodeGetDky at its time (as before issue 25's
+     * second round); 0: from the Taylor coefficients of the step that
+     * covers it, taken once per step (the same polynomial; docs/model.md
+     * §13.7). */
+    int fine_by_dky;
 } hn_ode;
 
 typedef struct hn_ode_stats {

@@ -14,12 +14,15 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+enum { HN_BDF_MAX_ORDER = 5 }; /* CVODE's BDF */
+
 typedef struct solver {
     const hn_ode *ode;
     hn_root_fn root;
     SUNContext ctx;
-    N_Vector y, atol, tmp; /* tmp: the fine samples' states (hn_ode_run) */
-    N_Vector tmp_rate;     /* their rates (ode->fine_rate) */
+    N_Vector y, atol, tmp;            /* tmp: the fine samples' states (hn_ode_run) */
+    N_Vector tmp_rate;                /* their rates (ode->fine_rate) */
+    N_Vector D[HN_BDF_MAX_ORDER + 1]; /* the last step's Taylor coefficients (taylor_of) */
     SUNMatrix A;
     SUNLinearSolver LS;
     void *cv;
@@ -87,6 +90,9 @@ static void solver_free(solver *s)
         N_VDestroy(s->tmp);
     if (s->tmp_rate)
         N_VDestroy(s->tmp_rate);
+    for (int k = 0; k <= HN_BDF_MAX_ORDER; k++)
+        if (s->D[k])
+            N_VDestroy(s->D[k]);
     if (s->ctx)
         SUNContext_Free(&s->ctx);
     memset(s, 0, sizeof *s); /* freed twice is harmless */
@@ -230,24 +236,84 @@ static double fine_time(const fine_grid *g, long j)
     return g->t0 + (double)(j / g->per) * g->dt + (double)(j % g->per) * g->dtf;
 }
 
+/* The last step's dense output as its Taylor polynomial about the step's
+ * end tn: D[k] = the k-th derivative there (CVodeGetDky(tn, k)) for k = 0
+ * .. q, q the step's order. CVODE's interpolant has degree q, so
+ * y(t) = Σ D[k] (t − tn)^k / k! is the same polynomial (the same values to
+ * rounding), and each sample then costs a few multiply-adds instead of
+ * two CVodeGetDky calls. Returns the order, or -1 (message recorded). */
+static int taylor_of(solver *s, double tn)
+{
+    int q;
+    if (CVodeGetLastOrder(s->cv, &q) != CV_SUCCESS || q < 1 || q > HN_BDF_MAX_ORDER)
+        return -1;
+    for (int k = 0; k <= q; k++)
+        if (CVodeGetDky(s->cv, tn, k, s->D[k]) != CV_SUCCESS)
+            return -1;
+    return q;
+}
+
+/* y and (if yp) y' at tn + h from the Taylor coefficients, by Horner. */
+static void taylor_at(solver *s, int q, double h, double *y, double *yp)
+{
+    const int n = s->ode->n;
+    const double *D[HN_BDF_MAX_ORDER + 1];
+    double c[HN_BDF_MAX_ORDER + 1];
+    for (int k = 0; k <= q; k++) {
+        D[k] = N_VGetArrayPointer(s->D[k]);
+        c[k] = h / (double)(k + 1);
+    }
+    for (int i = 0; i < n; i++) {
+        double v = D[q][i];
+        for (int k = q - 1; k >= 0; k--)
+            v = D[k][i] + v * c[k];
+        y[i] = v;
+    }
+    for (int i = 0; yp && i < n; i++) {
+        double v = D[q][i];
+        for (int k = q - 1; k >= 1; k--)
+            v = D[k][i] + v * c[k - 1];
+        yp[i] = v;
+    }
+}
+
+/* The fine sample at tf of the last step (ending at tn) into s->tmp and
+ * s->tmp_rate: from the Taylor coefficients (*q their order, 0 until a
+ * sample needs them) or from CVodeGetDky (hn_ode.fine_by_dky). */
+static int dense_at(solver *s, double tn, double tf, int *q)
+{
+    double *ypf = s->tmp_rate ? N_VGetArrayPointer(s->tmp_rate) : NULL;
+    if (s->ode->fine_by_dky) {
+        int flag = CVodeGetDky(s->cv, tf, 0, s->tmp);
+        if (flag == CV_SUCCESS && ypf)
+            flag = CVodeGetDky(s->cv, tf, 1, s->tmp_rate);
+        return flag;
+    }
+    if (!*q && (*q = taylor_of(s, tn)) < 0) {
+        *q = 0;
+        return CV_ILL_INPUT;
+    }
+    taylor_at(s, *q, tf - tn, N_VGetArrayPointer(s->tmp), ypf);
+    return CV_SUCCESS;
+}
+
 /* Every fine sample not on an output time up to tn, from the last step. */
 static hn_status emit_fine(solver *s, fine_grid *g, double tn)
 {
+    int q = 0;
     for (; g->next < g->last; g->next++) {
         if (g->next % g->per == 0)
             continue; /* an output: the output callback records it */
         double tf = fine_time(g, g->next);
         if (tf > tn)
             break;
-        int flag = CVodeGetDky(s->cv, tf, 0, s->tmp);
-        if (flag == CV_SUCCESS && s->tmp_rate)
-            flag = CVodeGetDky(s->cv, tf, 1, s->tmp_rate);
+        int flag = dense_at(s, tn, tf, &q);
         if (flag != CV_SUCCESS)
             return fail(s, "dense output", flag);
-        const double *yf = N_VGetArrayPointer(s->tmp);
-        hn_status rs = s->tmp_rate ? s->ode->fine_rate(tf, yf, N_VGetArrayPointer(s->tmp_rate),
-                                                       s->ode->user_data)
-                                   : s->ode->fine(tf, yf, s->ode->user_data);
+        double *yf = N_VGetArrayPointer(s->tmp);
+        double *ypf = s->tmp_rate ? N_VGetArrayPointer(s->tmp_rate) : NULL;
+        hn_status rs = ypf ? s->ode->fine_rate(tf, yf, ypf, s->ode->user_data)
+                           : s->ode->fine(tf, yf, s->ode->user_data);
         if (rs != HN_OK) {
             solver_free(s);
             return rs;
@@ -375,7 +441,10 @@ hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long no
                            .per = ode->fine_per_out,
                            .next = 1,
                            .last = (nout - 1) * ode->fine_per_out};
-        if (!(s.tmp = N_VClone(s.y)) || (ode->fine_rate && !(s.tmp_rate = N_VClone(s.y)))) {
+        int ok = (s.tmp = N_VClone(s.y)) && (!ode->fine_rate || (s.tmp_rate = N_VClone(s.y)));
+        for (int k = 0; ok && k <= HN_BDF_MAX_ORDER; k++)
+            ok = (s.D[k] = N_VClone(s.y)) != NULL;
+        if (!ok) {
             solver_free(&s);
             return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
         }

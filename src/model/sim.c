@@ -56,8 +56,8 @@ struct hn_sim {
     int control_on; /* the run's control is not none: ctl holds it */
     hn_control ctl; /* the active neck (docs/model.md §17) */
     hn_dyn *dyn;
-    size_t input_hint;   /* the input's sample interval of the last T1 evaluation */
-    hn_observation obs0; /* t = 0, for relative outputs */
+    hn_input_hint input_hint; /* the input's sample interval of the last T1 evaluation */
+    hn_observation obs0;      /* t = 0, for relative outputs */
     double sled0[2];
     size_t row;
 
@@ -146,7 +146,8 @@ void hn_solver_production(hn_solver *o)
                      .fine_loads = 1,
                      .fine_from_dense = 1,
                      .schur_solver = 1,
-                     .control_jacobian = 1};
+                     .control_jacobian = 1,
+                     .fine_taylor = 1};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -769,7 +770,8 @@ static hn_ode cvode_problem(hn_sim *s, double rtol, double atol)
                              : (control && s->solver.control_jacobian ? jacobian_control : NULL),
                     .jac_blocks = structured && s->solver.schur_solver ? jacobian_blocks : NULL,
                     .jac_every = s->solver.jac_every,
-                    .max_steps = s->solver.max_steps};
+                    .max_steps = s->solver.max_steps,
+                    .fine_by_dky = !s->solver.fine_taylor};
 }
 
 /* ---- the active neck (docs/model.md §17) ---------------------------------- */
@@ -1221,7 +1223,7 @@ static hn_status initial_state(hn_sim *s, double *y)
 {
     const int n = s->model->nbody;
     hn_status st;
-    s->input_hint = 0;
+    s->input_hint = (hn_input_hint){0};
     if (s->has_initial) {
         memcpy(s->q0, s->initial_q, (size_t)n * sizeof *s->q0);
     } else if (s->loadcase->posture == HN_POSTURE_SETTLE) {

@@ -74,6 +74,13 @@ typedef struct hn_solver {
      * CVODE's difference quotients of the whole right-hand side (2n + 5
      * right-hand sides per Jacobian). */
     int control_jacobian;
+    /* 1: the fine samples from the Taylor coefficients of the CVODE step
+     * that covers them, taken once per step (CVodeGetDky at the step's end
+     * for each derivative up to its order), then a few multiply-adds per
+     * sample; 0: two CVodeGetDky calls per sample (as before). The same
+     * interpolating polynomial, so the fine loads agree to rounding
+     * (docs/model.md §13.7). */
+    int fine_taylor;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
