@@ -58,6 +58,11 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* Issue 12's production tolerances (hn_sim's defaults): the first blocks
+ * name them, so that they read as before whatever the defaults become. */
+#define ISSUE12_RTOL 1e-5
+#define ISSUE12_ATOL 1e-6
+
 /* One way to run the case. */
 typedef struct config {
     const char *name;
@@ -408,7 +413,9 @@ static void lever_fine_dense(config *c) { c->solver.fine_from_dense = 1; }
 static void lever_schur(config *c) { c->solver.schur_solver = 1; }
 static void lever_control_jacobian(config *c) { c->solver.control_jacobian = 1; }
 static void lever_fine_taylor(config *c) { c->solver.fine_taylor = 1; }
-/* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's default yet */
+/* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's
+ * default (it holds the head's accuracy targets, but the fine loads' error
+ * against a converged run grows 3-7 times: docs/model.md §13.7) */
 static void lever_tolerances(config *c)
 {
     c->rtol = 3e-5;
@@ -439,7 +446,9 @@ static void case_block(const bench *b, int repeats)
     int nc = 0;
     c[nc++] = (config){.name = "issue 12's production (before issue 25)",
                        .integrator = HN_INTEGRATOR_CVODE,
-                       .solver = before};
+                       .solver = before,
+                       .rtol = ISSUE12_RTOL,
+                       .atol = ISSUE12_ATOL};
     config sum = c[0];
     char names[2 * NLEVER][64];
     for (int k = 0; k < NLEVER; k++) { /* added one at a time */
@@ -553,18 +562,18 @@ int main(int argc, char **argv)
             o.settle_tolerance_factor = prod.settle_tolerance_factor;
         if (k == 6)
             o.dynamics = prod.dynamics;
-        step[k] = (config){.name = names[k], .integrator = HN_INTEGRATOR_CVODE, .solver = o};
-        if (k < 5) {
-            step[k].rtol = 1e-6;
-            step[k].atol = 1e-8;
-        }
+        step[k] = (config){.name = names[k],
+                           .integrator = HN_INTEGRATOR_CVODE,
+                           .solver = o,
+                           .rtol = k < 5 ? 1e-6 : ISSUE12_RTOL,
+                           .atol = k < 5 ? 1e-8 : ISSUE12_ATOL};
     }
     /* Each lever alone on the baseline. */
     enum { NALONE = 5 };
     config alone[NALONE];
     const char *alone_names[NALONE] = {
         "baseline + one Simbody system only", "baseline + input once only",
-        "baseline + structured Jacobian only", "baseline + production tolerances only",
+        "baseline + structured Jacobian only", "baseline + issue 12's tolerances only",
         "baseline + planar chain only"};
     for (int k = 0; k < NALONE; k++) {
         hn_solver a = base;
@@ -582,6 +591,8 @@ int main(int argc, char **argv)
             alone[k].atol = 1e-8;
         } else {
             alone[k].solver.settle_tolerance_factor = prod.settle_tolerance_factor;
+            alone[k].rtol = ISSUE12_RTOL;
+            alone[k].atol = ISSUE12_ATOL;
         }
     }
     config last[2] = {
