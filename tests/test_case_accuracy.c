@@ -1,6 +1,6 @@
 /*
  * test_case_accuracy.c - the production configuration's accuracy (issue
- * 25's targets, docs/model.md §13.6): on the five cases and on case 3
+ * 25's targets, docs/model.md §13.7): on the five cases and on case 3
  * under the Stemper passive load case, for female35 and female35_active,
  * the head angle relative to T1 stays within 0.01° and head x within
  * 0.01 mm of a converged run (the chain at rtol 1e-10, atol 1e-12, the
