@@ -413,6 +413,7 @@ static void lever_fine_dense(config *c) { c->solver.fine_from_dense = 1; }
 static void lever_schur(config *c) { c->solver.schur_solver = 1; }
 static void lever_control_jacobian(config *c) { c->solver.control_jacobian = 1; }
 static void lever_fine_taylor(config *c) { c->solver.fine_taylor = 1; }
+static void lever_kinematic(config *c) { c->solver.kinematic_solver = 1; }
 /* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's
  * default (it holds the head's accuracy targets, but the fine loads' error
  * against a converged run grows 3-7 times: docs/model.md §13.7) */
@@ -430,6 +431,7 @@ static const struct {
     {"Schur-complement solver", lever_schur},
     {"controller's Jacobian without the chain", lever_control_jacobian},
     {"fine samples by each step's Taylor terms", lever_fine_taylor},
+    {"controller's Newton systems reduced", lever_kinematic},
     {"rtol 3e-5, atol 3e-6 (not the default)", lever_tolerances},
 };
 enum { NLEVER = sizeof case_levers / sizeof *case_levers };
@@ -442,6 +444,7 @@ static void case_block(const bench *b, int repeats)
     before.schur_solver = 0;
     before.control_jacobian = 0;
     before.fine_taylor = 0;
+    before.kinematic_solver = 0;
     config c[2 * NLEVER + 2];
     int nc = 0;
     c[nc++] = (config){.name = "issue 12's production (before issue 25)",

@@ -3,7 +3,10 @@
  * systems (src/model/ode_linsol.c, docs/model.md §13.6) against the dense
  * 2n × 2n matrix P = I − γ J built by hand from J = [0, I; M⁻¹ Dq, M⁻¹ Du]
  * (M⁻¹ by Cholesky, chain.h), and through CVODE on a problem whose
- * solution is known in closed form.
+ * solution is known in closed form; the kinematic rows' elimination
+ * (hn_kinematic_solver) against the residual of the dense P = I − γ J of a
+ * Jacobian with rows [0, I, 0] and dense other rows (the active neck's
+ * shape), and a matrix without those rows factored whole.
  */
 #include "testutil.h"
 #include "model/chain.h"
@@ -15,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sundials/sundials_context.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 /* A reproducible symmetric positive definite n × n matrix (row-major):
  * B Bᵀ + n I with B's entries in [-1, 1). */
@@ -189,11 +193,68 @@ static void test_cvode_with_the_blocks(void **state)
     assert_true(e_blk < 10.0 * e_dq + 1e-6);
 }
 
+/* |P x − b| / |b| for the dense N × N P (column-major SUNDenseMatrix). */
+static double residual(SUNMatrix P, const double *x, const double *b, int N)
+{
+    double worst = 0.0, scale = 0.0;
+    for (int i = 0; i < N; i++) {
+        double v = -b[i];
+        for (int j = 0; j < N; j++)
+            v += SM_ELEMENT_D(P, i, j) * x[j];
+        worst = fmax(worst, fabs(v));
+        scale = fmax(scale, fabs(b[i]));
+    }
+    return worst / scale;
+}
+
+static void test_kinematic_rows_eliminated(void **state)
+{
+    (void)state;
+    SUNContext ctx;
+    assert_int_equal(SUNContext_Create(NULL, &ctx), 0);
+    const int n = 8, N = 2 * n + 5;
+    for (int broken = 0; broken < 2; broken++) {
+        SUNMatrix A = SUNDenseMatrix(N, N, ctx);
+        SUNLinearSolver LS = hn_kinematic_solver_create(N, n, ctx);
+        assert_true(A && LS);
+        SUNMatZero(A);
+        srand(7u);
+        for (int i = 0; i < n; i++)
+            SM_ELEMENT_D(A, i, n + i) = 1.0; /* θ̇ = u */
+        for (int i = n; i < N; i++)          /* the rest dense, stiff */
+            for (int j = 0; j < N; j++)
+                SM_ELEMENT_D(A, i, j) =
+                    (i == j ? -400.0 : 0.0) + 50.0 * (2.0 * rand() / (double)RAND_MAX - 1.0);
+        if (broken) /* not kinematic any more: the whole LU */
+            SM_ELEMENT_D(A, 2, 5) = 0.5;
+        const double gamma = 2.3e-3;
+        assert_int_equal(SUNMatScaleAddI(-gamma, A), 0); /* P = I − γ J, as CVODE forms it */
+        assert_int_equal(SUNLinSolInitialize(LS), 0);
+        assert_int_equal(SUNLinSolSetup(LS, A), 0);
+        assert_int_equal(hn_kinematic_solver_reduced(LS), !broken);
+        N_Vector b = N_VNew_Serial(N, ctx), x = N_VNew_Serial(N, ctx);
+        double *bb = N_VGetArrayPointer(b);
+        for (int i = 0; i < N; i++)
+            bb[i] = cos(0.5 + 2.0 * i) * (i < n ? 1e-3 : 1.0);
+        assert_int_equal(SUNLinSolSolve(LS, A, x, b, 0.0), 0);
+        double r = residual(A, N_VGetArrayPointer(x), bb, N);
+        print_message("  %s: relative residual %.2e\n", broken ? "whole LU" : "reduced 13 x 13", r);
+        assert_true(r < 1e-14);
+        N_VDestroy(b);
+        N_VDestroy(x);
+        SUNLinSolFree(LS);
+        SUNMatDestroy(A);
+    }
+    assert_null(hn_kinematic_solver_create(9, 5, ctx)); /* 2 nq > N */
+    SUNContext_Free(&ctx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_schur_solves_the_dense_system),
         cmocka_unit_test(test_cvode_with_the_blocks),
+        cmocka_unit_test(test_kinematic_rows_eliminated),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

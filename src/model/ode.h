@@ -67,6 +67,11 @@ typedef struct hn_ode {
      * covers it, taken once per step (the same polynomial; docs/model.md
      * §13.7). */
     int fine_by_dky;
+    /* With jac (dense): the first kinematic_rows equations are θ̇ = u with
+     * u the next kinematic_rows states, and jac writes J's rows for them
+     * exactly [0, I, 0]; the Newton systems are then solved with those rows
+     * eliminated (ode_linsol.h hn_kinematic_solver). 0: a dense LU. */
+    int kinematic_rows;
 } hn_ode;
 
 typedef struct hn_ode_stats {

@@ -144,7 +144,9 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
     s->cv = CVodeCreate(CV_BDF, s->ctx);
     if (s->y && s->A)
         s->LS = blocks ? hn_schur_solver_create(ode->n / 2, s->ctx)
-                       : SUNLinSol_Dense(s->y, s->A, s->ctx);
+              : ode->jac && ode->kinematic_rows > 0
+                  ? hn_kinematic_solver_create(ode->n, ode->kinematic_rows, s->ctx)
+                  : SUNLinSol_Dense(s->y, s->A, s->ctx);
     if (!s->y || !s->A || !s->cv || !s->LS) {
         solver_free(s);
         return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");

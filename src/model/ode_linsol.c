@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -291,5 +292,145 @@ SUNLinearSolver hn_schur_solver_create(int n, SUNContext ctx)
     S->ops->lastflag = ls_last_flag;
     S->ops->space = ls_space;
     S->ops->free = ls_free;
+    return S;
+}
+
+/* ---- the kinematic rows eliminated (hn_kinematic_solver) ------------------ */
+
+typedef struct kinematic {
+    int N, nq;
+    int reduced;  /* the last set-up found the structure */
+    double gamma; /* −P[0][nq] */
+    double *LU;   /* (N − nq)² reduced, or N² whole, row-major */
+    double *P1;   /* the reduced rows' columns for x₁: (N − nq) × nq */
+    int *piv;
+    long last_flag;
+} kinematic;
+
+static kinematic *kin_of(SUNLinearSolver S) { return (kinematic *)S->content; }
+
+/* P's first nq rows are [I, −γ I, 0] exactly (CVODE's I − γJ of J's
+ * [0, I, 0]): their γ, or NAN. */
+static double kinematic_gamma(SUNMatrix A, int N, int nq)
+{
+    double g = -SM_ELEMENT_D(A, 0, nq);
+    for (int i = 0; i < nq; i++)
+        for (int j = 0; j < N; j++) {
+            double want = j == i ? 1.0 : j == nq + i ? -g : 0.0;
+            if (SM_ELEMENT_D(A, i, j) != want)
+                return NAN;
+        }
+    return g;
+}
+
+static int kin_setup(SUNLinearSolver S, SUNMatrix A)
+{
+    kinematic *k = kin_of(S);
+    const int N = k->N, nq = k->nq, m = N - nq;
+    if (SM_ROWS_D(A) != N || SM_COLUMNS_D(A) != N)
+        return k->last_flag = SUNLS_PACKAGE_FAIL_UNREC;
+    k->gamma = kinematic_gamma(A, N, nq);
+    k->reduced = !isnan(k->gamma);
+    if (!k->reduced) { /* a whole LU */
+        for (int i = 0; i < N; i++)
+            for (int j = 0; j < N; j++)
+                k->LU[i * N + j] = SM_ELEMENT_D(A, i, j);
+        int zero = lu_factor(N, k->LU, k->piv);
+        k->last_flag = zero;
+        return zero ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+    }
+    for (int r = 0; r < m; r++) {
+        for (int c = 0; c < nq; c++)
+            k->P1[r * nq + c] = SM_ELEMENT_D(A, nq + r, c);
+        for (int c = 0; c < m; c++) /* x₂'s columns take γ times x₁'s */
+            k->LU[r * m + c] =
+                SM_ELEMENT_D(A, nq + r, nq + c) + (c < nq ? k->gamma * k->P1[r * nq + c] : 0.0);
+    }
+    int zero = lu_factor(m, k->LU, k->piv);
+    k->last_flag = zero;
+    return zero ? SUNLS_LUFACT_FAIL : SUNLS_SUCCESS;
+}
+
+static int kin_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bv, realtype tol)
+{
+    (void)A;
+    (void)tol;
+    kinematic *k = kin_of(S);
+    const int N = k->N, nq = k->nq, m = N - nq;
+    const double *b = N_VGetArrayPointer(bv);
+    double *out = N_VGetArrayPointer(x);
+    if (!k->reduced) {
+        memmove(out, b, (size_t)N * sizeof *out);
+        lu_solve(N, k->LU, k->piv, out);
+    } else {
+        double z[HN_MAX_BODIES * 2 + 8];
+        for (int r = 0; r < m; r++) {
+            double v = b[nq + r];
+            for (int c = 0; c < nq; c++)
+                v -= k->P1[r * nq + c] * b[c];
+            z[r] = v;
+        }
+        lu_solve(m, k->LU, k->piv, z);
+        for (int i = 0; i < nq; i++)
+            out[i] = b[i] + k->gamma * z[i];
+        memcpy(out + nq, z, (size_t)m * sizeof *z);
+    }
+    k->last_flag = 0;
+    return SUNLS_SUCCESS;
+}
+
+static sunindextype kin_last_flag(SUNLinearSolver S) { return kin_of(S)->last_flag; }
+
+static int kin_initialize(SUNLinearSolver S)
+{
+    kin_of(S)->last_flag = 0;
+    return SUNLS_SUCCESS;
+}
+
+static int kin_free(SUNLinearSolver S)
+{
+    if (!S)
+        return SUNLS_SUCCESS;
+    kinematic *k = kin_of(S);
+    if (k) {
+        free(k->LU);
+        free(k->P1);
+        free(k->piv);
+        free(k);
+    }
+    S->content = NULL;
+    SUNLinSolFreeEmpty(S);
+    return SUNLS_SUCCESS;
+}
+
+int hn_kinematic_solver_reduced(SUNLinearSolver S) { return kin_of(S)->reduced; }
+
+SUNLinearSolver hn_kinematic_solver_create(int N, int nq, SUNContext ctx)
+{
+    if (nq < 1 || 2 * nq > N || N - nq > 2 * HN_MAX_BODIES + 8)
+        return NULL;
+    SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+    if (!S)
+        return NULL;
+    kinematic *k = calloc(1, sizeof *k);
+    if (k) {
+        k->N = N;
+        k->nq = nq;
+        k->LU = malloc((size_t)N * N * sizeof *k->LU);
+        k->P1 = malloc((size_t)(N - nq) * nq * sizeof *k->P1);
+        k->piv = malloc((size_t)N * sizeof *k->piv);
+    }
+    S->content = k;
+    if (!k || !k->LU || !k->P1 || !k->piv) {
+        kin_free(S);
+        return NULL;
+    }
+    S->ops->gettype = ls_type;
+    S->ops->getid = ls_id;
+    S->ops->initialize = kin_initialize;
+    S->ops->setup = kin_setup;
+    S->ops->solve = kin_solve;
+    S->ops->lastflag = kin_last_flag;
+    S->ops->free = kin_free;
     return S;
 }

@@ -40,6 +40,20 @@ void hn_blockmat_apply(SUNMatrix A, const double *x, double *out);
 /* The direct solver for hn_blockmat; NULL if out of memory. */
 SUNLinearSolver hn_schur_solver_create(int n, SUNContext ctx);
 
+/* A direct solver for CVODE's dense N × N Newton matrix P = I − γJ of a
+ * system whose first nq equations are kinematic, θ̇ = u with u the next nq
+ * states (J's first nq rows [0, I, 0]; the active neck: nq joints, then
+ * their rates, then the controller's states). Those rows give
+ * x₁ = b₁ + γ x₂, which leaves an (N − nq)-square system for the rest
+ * (the other rows' columns for x₂ plus γ times their columns for x₁),
+ * factored by LU with partial pivoting: for the active neck 13 × 13
+ * instead of 21 × 21. A matrix without that structure (checked at every
+ * set-up: exact ones, −γ and zeros) is factored whole. NULL if out of
+ * memory or 2 nq > N. */
+SUNLinearSolver hn_kinematic_solver_create(int N, int nq, SUNContext ctx);
+/* 1 if the last set-up found the kinematic rows (and reduced), for the tests. */
+int hn_kinematic_solver_reduced(SUNLinearSolver S);
+
 #ifdef __cplusplus
 }
 #endif

@@ -147,7 +147,8 @@ void hn_solver_production(hn_solver *o)
                      .fine_from_dense = 1,
                      .schur_solver = 1,
                      .control_jacobian = 1,
-                     .fine_taylor = 1};
+                     .fine_taylor = 1,
+                     .kinematic_solver = 1};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -771,7 +772,11 @@ static hn_ode cvode_problem(hn_sim *s, double rtol, double atol)
                     .jac_blocks = structured && s->solver.schur_solver ? jacobian_blocks : NULL,
                     .jac_every = s->solver.jac_every,
                     .max_steps = s->solver.max_steps,
-                    .fine_by_dky = !s->solver.fine_taylor};
+                    .fine_by_dky = !s->solver.fine_taylor,
+                    .kinematic_rows =
+                        control && s->solver.control_jacobian && s->solver.kinematic_solver
+                            ? s->model->nbody
+                            : 0};
 }
 
 /* ---- the active neck (docs/model.md §17) ---------------------------------- */

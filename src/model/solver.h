@@ -81,6 +81,11 @@ typedef struct hn_solver {
      * interpolating polynomial, so the fine loads agree to rounding
      * (docs/model.md §13.7). */
     int fine_taylor;
+    /* 1 (with control_jacobian): the active neck's Newton systems with the
+     * kinematic rows θ̇ = u eliminated (ode_linsol.h hn_kinematic_solver:
+     * 13 × 13 instead of 21 × 21 for eight joints); 0: CVODE's dense LU.
+     * The same Newton iteration up to rounding (docs/model.md §13.7). */
+    int kinematic_solver;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
