@@ -40,15 +40,27 @@ static void channel_free(hn_channel *c)
 }
 
 /* The sample interval [t[lo], t[lo+1]] holding t (t clamped to the
- * samples): first the caller's hint and its successor (a run asks for
- * nearby times), then bisection. */
+ * samples; the last interval holds the last sample): a walk of a few
+ * intervals either way from the caller's hint (a run asks for nearby
+ * times, forward by an integrator step, back to an output or a fine
+ * sample inside it), then bisection. Either finds the one interval, so
+ * the hint changes the cost only. */
 static size_t interval_of(const double *tt, size_t n, double t, size_t hint)
 {
-    if (hint + 1 < n && tt[hint] <= t && t < tt[hint + 1])
-        return hint;
-    if (hint + 2 < n && tt[hint + 1] <= t && t < tt[hint + 2])
-        return hint + 1;
-    size_t lo = 0, hi = n - 1;
+    size_t lo = hint;
+    for (int k = 0; lo + 1 < n && k < 16; k++) {
+        if (t < tt[lo]) {
+            if (lo == 0)
+                break;
+            lo--;
+        } else if (lo + 2 >= n || t < tt[lo + 1]) {
+            return lo;
+        } else {
+            lo++;
+        }
+    }
+    lo = 0;
+    size_t hi = n - 1;
     while (hi - lo > 1) {
         size_t mid = (lo + hi) / 2;
         if (tt[mid] <= t)
@@ -240,22 +252,28 @@ static void rotate(double th, const double p[2], double r[2])
 void hn_input_t1_state(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
                        const double accel_origin_m[2], hn_t1_state *s)
 {
-    size_t hint = 0;
+    hn_input_hint hint = {0};
     hn_input_t1_state_hint(in, t, v0_mps, rail_angle_rad, accel_origin_m, &hint, s);
 }
 
 void hn_input_t1_state_hint(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
-                            const double accel_origin_m[2], size_t *hint, hn_t1_state *s)
+                            const double accel_origin_m[2], hn_input_hint *hint, hn_t1_state *s)
 {
     /* The four channels share the input's time grid: one interval for all. */
     double tc = clamp_time(in->t, in->n, t);
-    size_t lo = interval_of(in->t, in->n, tc, *hint);
-    *hint = lo;
+    size_t lo = interval_of(in->t, in->n, tc, hint->lo);
+    hint->lo = lo;
+    if (!hint->rail_known || hint->rail_angle_rad != rail_angle_rad) {
+        hint->rail_fwd[0] = cos(rail_angle_rad);
+        hint->rail_fwd[1] = sin(rail_angle_rad);
+        hint->rail_angle_rad = rail_angle_rad;
+        hint->rail_known = 1;
+    }
     double tau = tc - in->t[lo];
 
     /* The rails fall toward the rear; the sled moves rearward along them at
      * v0 and its (positive) acceleration points forward and up (docs/model.md §6). */
-    const double fwd[2] = {cos(rail_angle_rad), sin(rail_angle_rad)};
+    const double *fwd = hint->rail_fwd;
     double sa, sv, sp;
     channel_at(&in->sled, lo, tau, &sa, &sv, &sp);
     s->sled_rail_acc_mps2 = sa;

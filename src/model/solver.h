@@ -65,8 +65,8 @@ typedef struct hn_solver {
     /* 1 (with structured_jacobian): CVODE's Newton systems solved by the
      * n × n Schur complement of the structured Jacobian (ode_linsol.h,
      * docs/model.md §13.6) instead of a dense 2n × 2n LU; the same
-     * Jacobian, so the same Newton iteration up to rounding. Off in
-     * production for now (docs/model.md §13.6 says why). */
+     * Jacobian, so the same Newton iteration up to rounding. On in
+     * production (docs/model.md §13.7). */
     int schur_solver;
     /* 1: with the active neck's controller, CVODE uses
      * hn_dyn_jacobian_control (the force laws' and the controller's slopes
@@ -74,6 +74,18 @@ typedef struct hn_solver {
      * CVODE's difference quotients of the whole right-hand side (2n + 5
      * right-hand sides per Jacobian). */
     int control_jacobian;
+    /* 1: the fine samples from the Taylor coefficients of the CVODE step
+     * that covers them, taken once per step (CVodeGetDky at the step's end
+     * for each derivative up to its order), then a few multiply-adds per
+     * sample; 0: two CVodeGetDky calls per sample (as before). The same
+     * interpolating polynomial, so the fine loads agree to rounding
+     * (docs/model.md §13.7). */
+    int fine_taylor;
+    /* 1 (with control_jacobian): the active neck's Newton systems with the
+     * kinematic rows θ̇ = u eliminated (ode_linsol.h hn_kinematic_solver:
+     * 13 × 13 instead of 21 × 21 for eight joints); 0: CVODE's dense LU.
+     * The same Newton iteration up to rounding (docs/model.md §13.7). */
+    int kinematic_solver;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
