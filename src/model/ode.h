@@ -64,10 +64,6 @@ typedef struct hn_ode {
     hn_sample_fn fine_rate;
     /* Sessions only (hn_ode_session_*, docs/model.md §14.5); 0: off. */
     int even_steps; /* CVODE's steps toward an advance's end evened out: none left short */
-    /* k > 0: the first k states' rates are states k .. 2k − 1 exactly and
-     * jac's first k rows are [0, I, 0]: the Newton systems are solved with
-     * those k eliminated (ode_reduced.h). Needs jac. */
-    int positions;
 
     /* 1: each fine sample by CVodeGetDky at its time (as before issue 25's
      * second round); 0: from the Taylor coefficients of the step that

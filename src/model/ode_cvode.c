@@ -3,7 +3,6 @@
 #include "model/control.h"
 #include "model/internal.h"
 #include "model/ode_linsol.h"
-#include "model/ode_reduced.h"
 
 #include <cvode/cvode.h>
 #include <math.h>
@@ -548,31 +547,6 @@ static void hand_out(hn_ode_session *ss, hn_ode_stats *st)
     ss->restarts = 0;
 }
 
-/* The Newton systems by ode_reduced.h instead of the dense LU. On an
- * error the solver is freed. */
-static hn_status use_reduced(solver *s, const hn_ode *ode)
-{
-    if (!ode->jac || ode->jac_blocks) {
-        solver_free(s);
-        return hn_error(HN_ERR_ARG, "CVODE session: eliminating the positions needs the "
-                                    "caller's dense Jacobian (hn_ode.jac)");
-    }
-    SUNLinearSolver LS = hn_reduced_solver_create(ode->n, ode->positions, s->ctx);
-    if (!LS) {
-        solver_free(s);
-        return hn_error(HN_ERR_ARG, "CVODE session: %d positions of %d states: expected 1 .. %d",
-                        ode->positions, ode->n, ode->n / 2);
-    }
-    int flag = CVodeSetLinearSolver(s->cv, LS, s->A);
-    if (flag == CVLS_SUCCESS)
-        flag = CVodeSetJacFn(s->cv, jac_adapter);
-    SUNLinSolFree(flag == CVLS_SUCCESS ? s->LS : LS);
-    if (flag != CVLS_SUCCESS)
-        return fail(s, "set-up", flag);
-    s->LS = LS;
-    return HN_OK;
-}
-
 hn_status hn_ode_session_create(const hn_ode *ode, double t0, const double *y0,
                                 hn_ode_session **out)
 {
@@ -588,10 +562,6 @@ hn_status hn_ode_session_create(const hn_ode *ode, double t0, const double *y0,
     ss->ode = *ode;
     hn_status rs = solver_init(&ss->s, ode, t0, y0); /* atol_vec copied into CVODE's vector */
     if (rs != HN_OK) {
-        free(ss);
-        return rs;
-    }
-    if (ode->positions > 0 && (rs = use_reduced(&ss->s, ode)) != HN_OK) {
         free(ss);
         return rs;
     }

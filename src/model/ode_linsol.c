@@ -295,10 +295,6 @@ SUNLinearSolver hn_schur_solver_create(int n, SUNContext ctx)
     return S;
 }
 
-int hn_lu_factor(int n, double *a, int *piv) { return lu_factor(n, a, piv); }
-
-void hn_lu_solve(int n, const double *a, const int *piv, double *x) { lu_solve(n, a, piv, x); }
-
 /* ---- the kinematic rows eliminated (hn_kinematic_solver) ------------------ */
 
 typedef struct kinematic {

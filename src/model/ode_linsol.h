@@ -40,12 +40,6 @@ void hn_blockmat_apply(SUNMatrix A, const double *x, double *out);
 /* The direct solver for hn_blockmat; NULL if out of memory. */
 SUNLinearSolver hn_schur_solver_create(int n, SUNContext ctx);
 
-/* LU with partial pivoting of the n × n row-major a in place (the row
- * swapped into place k in piv[k]; 0, or k + 1 for a zero pivot), and
- * x = A⁻¹ x from it: the factorisation the solvers here use. */
-int hn_lu_factor(int n, double *a, int *piv);
-void hn_lu_solve(int n, const double *a, const int *piv, double *x);
-
 /* A direct solver for CVODE's dense N × N Newton matrix P = I − γJ of a
  * system whose first nq equations are kinematic, θ̇ = u with u the next nq
  * states (J's first nq rows [0, I, 0]; the active neck: nq joints, then
