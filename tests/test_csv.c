@@ -56,6 +56,35 @@ static void test_rejects_bad_tables(void **state)
     expect_error("text.csv", "time_ms,a\n0,abc\n", "'abc'");
 }
 
+/* The rows are read in one pass (csv.c read_row_fast) unless a row is
+ * not plain numbers between separators, which the splitting reader then
+ * reads or refuses: both give strtod's values and the same messages. */
+static void test_one_pass_rows_as_split_ones(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "blanks.csv");
+    hn_test_write(p, "time_ms;a;b\r\n0 ;\t1.5; -2e-3\r\n1;0x1p3 ; 0.12345678901234567890123\n"
+                     "2;+7;\v4\n");
+    hn_table t;
+    assert_int_equal(hn_table_read(p, &t), HN_OK);
+    assert_int_equal(t.ncol, 3);
+    assert_int_equal(t.nrow, 3);
+    const double want[3][3] = {{0, 1.5, strtod("-2e-3", NULL)},
+                               {1, 8.0, strtod("0.12345678901234567890123", NULL)},
+                               {2, 7.0, 4.0}};
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 3; c++)
+            if (memcmp(&t.col[c][r], &want[r][c], sizeof(double)) != 0)
+                fail_msg("row %d column %d: %.17g, expected %.17g", r, c, t.col[c][r], want[r][c]);
+    assert_int_equal(t.line[2], 4);
+    hn_table_free(&t);
+    expect_error("trailing.csv", "time_ms,a\n0,1\n1,1e5x\n", "'1e5x'");
+    expect_error("short.csv", "time_ms,a,b\n0,1,2\n1,2\n", "2 fields, expected 3");
+    expect_error("tiny.csv", "time_ms,a\n0,1e-400\n", "'1e-400'");
+    expect_error("blank_cell.csv", "time_ms,a\n0,  \t\n", ":2: column 'a'");
+}
+
 static void test_rejects_nonincreasing_time(void **state)
 {
     (void)state;
@@ -166,6 +195,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_reads_table_with_comments),
         cmocka_unit_test(test_rejects_bad_tables),
+        cmocka_unit_test(test_one_pass_rows_as_split_ones),
         cmocka_unit_test(test_rejects_nonincreasing_time),
         cmocka_unit_test(test_writer_is_atomic),
         cmocka_unit_test(test_writer_refuses_nonfinite),

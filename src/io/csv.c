@@ -9,6 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* Split line in place at sep; returns the number of fields (max maxf). */
@@ -98,18 +99,15 @@ static hn_status read_header(hn_table *t, char *s, int lineno, char *sep, char *
     return HN_OK;
 }
 
-/* Room for one more row (*rowcap rows allocated). */
-static hn_status grow_rows(hn_table *t, size_t *rowcap)
+/* Room for *rowcap rows in the line numbers and every column. */
+static hn_status resize_rows(hn_table *t, size_t rowcap)
 {
-    if (t->nrow < *rowcap)
-        return HN_OK;
-    *rowcap = *rowcap ? 2 * *rowcap : 256;
-    int *ln = realloc(t->line, *rowcap * sizeof *ln);
+    int *ln = realloc(t->line, (rowcap ? rowcap : 1) * sizeof *ln);
     if (!ln)
         return hn_error(HN_ERR_NOMEM, "out of memory");
     t->line = ln;
     for (int i = 0; i < t->ncol; i++) {
-        double *c = realloc(t->col[i], *rowcap * sizeof *c);
+        double *c = realloc(t->col[i], (rowcap ? rowcap : 1) * sizeof *c);
         if (!c)
             return hn_error(HN_ERR_NOMEM, "out of memory");
         t->col[i] = c;
@@ -117,14 +115,35 @@ static hn_status grow_rows(hn_table *t, size_t *rowcap)
     return HN_OK;
 }
 
-/* A data row s: as many fields as the header, each a finite number. */
-static hn_status read_row(hn_table *t, char *s, char sep, char **field, int lineno, size_t *rowcap)
+/* Room for one more row (*rowcap rows allocated). The first allocation
+ * holds every row the file's size allows (a row of ncol numbers takes at
+ * least 2 ncol bytes), up to HN_CSV_PRESIZE_ROWS: the rows are then read
+ * without copying the columns as they grow, and a page of a column is
+ * first touched when a row is written to it (a fresh process pays for
+ * every page it touches: docs/speed.md, loading). */
+#define HN_CSV_PRESIZE_ROWS ((size_t)1 << 20)
+static hn_status grow_rows(hn_table *t, size_t *rowcap, size_t file_bytes)
+{
+    if (t->nrow < *rowcap)
+        return HN_OK;
+    if (*rowcap)
+        *rowcap *= 2;
+    else {
+        size_t fit = file_bytes / (2 * (size_t)t->ncol) + 1;
+        *rowcap = fit < 16 ? 16 : fit > HN_CSV_PRESIZE_ROWS ? HN_CSV_PRESIZE_ROWS : fit;
+    }
+    return resize_rows(t, *rowcap);
+}
+
+/* A data row s: as many fields as the header, each a finite number;
+ * its fields split in place into field (the checking path, whose errors
+ * name the line and column). */
+static hn_status read_row_split(hn_table *t, char *s, char sep, char **field, int lineno)
 {
     int n = split(s, sep, field, t->ncol + 1);
     if (n != t->ncol)
         return hn_error(HN_ERR_PARSE, "%s:%d: %d fields, expected %d (as in the header)", t->path,
                         lineno, n, t->ncol);
-    HN_TRY(grow_rows(t, rowcap));
     for (int i = 0; i < t->ncol; i++) {
         char *cell = hn_trim(field[i]), *end;
         errno = 0;
@@ -134,13 +153,59 @@ static hn_status read_row(hn_table *t, char *s, char sep, char **field, int line
                             t->path, lineno, t->names[i], cell);
         t->col[i][t->nrow] = v;
     }
+    return HN_OK;
+}
+
+static int blank(char c) { return c == ' ' || c == '\t'; }
+
+/* The same row read without splitting it: 1 if every field is a finite
+ * number between separators (blanks around it, as hn_trim allows them),
+ * its values stored; 0 for anything else, which read_row_split then reads
+ * (or names the error of) as before. Each field is ended with a '\0' for
+ * hn_strtod's exact fast path while it is read, then given back its
+ * character. */
+static int read_row_fast(hn_table *t, char *s, char sep)
+{
+    char *p = s;
+    errno = 0;
+    for (int i = 0; i < t->ncol; i++) {
+        while (blank(*p))
+            p++;
+        int last = i + 1 == t->ncol;
+        char *q = strchr(p, sep);
+        if (last ? q != NULL : q == NULL)
+            return 0;
+        if (last)
+            q = p + strlen(p);
+        char *e = q;
+        while (e > p && (blank(e[-1]) || e[-1] == '\r' || e[-1] == '\n'))
+            e--;
+        char saved = *e, *end;
+        *e = '\0';
+        double v = hn_strtod(p, &end);
+        *e = saved;
+        if (e == p || end != e || !isfinite(v))
+            return 0;
+        t->col[i][t->nrow] = v;
+        p = q + 1;
+    }
+    return errno != ERANGE;
+}
+
+/* A data row s: as many fields as the header, each a finite number. */
+static hn_status read_row(hn_table *t, char *s, char sep, char **field, int lineno, size_t *rowcap,
+                          size_t file_bytes)
+{
+    HN_TRY(grow_rows(t, rowcap, file_bytes));
+    if (!read_row_fast(t, s, sep))
+        HN_TRY(read_row_split(t, s, sep, field, lineno));
     t->line[t->nrow] = lineno;
     t->nrow++;
     return HN_OK;
 }
 
 /* Every line of fp: comments, the header, the rows. */
-static hn_status read_lines(hn_table *t, FILE *fp, const char *path)
+static hn_status read_lines(hn_table *t, FILE *fp, const char *path, size_t file_bytes)
 {
     char *line = NULL, sep = ',', **field = NULL;
     size_t cap = 0, rowcap = 0;
@@ -162,10 +227,12 @@ static hn_status read_lines(hn_table *t, FILE *fp, const char *path)
         else if (!t->names)
             st = read_header(t, s, lineno, &sep, &field);
         else
-            st = read_row(t, s, sep, field, lineno, &rowcap);
+            st = read_row(t, s, sep, field, lineno, &rowcap, file_bytes);
     }
     free(line);
     free(field);
+    if (st == HN_OK && t->nrow > 0 && t->nrow < rowcap)
+        st = resize_rows(t, t->nrow); /* in place: the rest back to the heap */
     return st;
 }
 
@@ -177,7 +244,8 @@ hn_status hn_table_read(const char *path, hn_table *t)
     FILE *fp = hn_open_bounded(path, HN_TEXT_MAX_BYTES, "a CSV table", &st);
     if (!fp)
         return st;
-    st = read_lines(t, fp, path);
+    struct stat sb;
+    st = read_lines(t, fp, path, fstat(fileno(fp), &sb) == 0 ? (size_t)sb.st_size : 0);
     if (st == HN_OK && ferror(fp))
         st = hn_error(HN_ERR_IO, "%s: read error: %s", path, strerror(errno));
     else if (st == HN_OK && !t->names)

@@ -10,16 +10,17 @@
 #include <string.h>
 
 /* Exact integrals of the piecewise-linear a(t): trapezoid for v, and for p
- * the cubic's closed form p(t+h) = p + v h + (2 a0 + a1) h²/6. */
-static hn_status channel_init(hn_channel *c, const double *t, const double *samples, hn_axis axis,
+ * the cubic's closed form p(t+h) = p + v h + (2 a0 + a1) h²/6. The channel
+ * takes samples (n values, malloc'd) as its a, converted in place. */
+static hn_status channel_init(hn_channel *c, const double *t, double *samples, hn_axis axis,
                               size_t n)
 {
     c->n = n;
     c->t = t;
-    c->a = malloc(n * sizeof *c->a);
+    c->a = samples;
     c->v = malloc(n * sizeof *c->v);
     c->p = malloc(n * sizeof *c->p);
-    if (!c->a || !c->v || !c->p)
+    if (!c->v || !c->p)
         return hn_error(HN_ERR_NOMEM, "out of memory");
     for (size_t i = 0; i < n; i++)
         c->a[i] = hn_frame_s_from_m(axis, samples[i]);
@@ -30,6 +31,15 @@ static hn_status channel_init(hn_channel *c, const double *t, const double *samp
         c->p[i + 1] = c->p[i] + c->v[i] * h + (2.0 * c->a[i] + c->a[i + 1]) * h * h / 6.0;
     }
     return HN_OK;
+}
+
+/* Column k of tab (HN_INPUT_*), taken out of it: the caller owns it. */
+static double *take_column(hn_table *tab, int k)
+{
+    int i = hn_table_find(tab, hn_input_columns[k]);
+    double *c = tab->col[i];
+    tab->col[i] = NULL;
+    return c;
 }
 
 static void channel_free(hn_channel *c)
@@ -182,21 +192,23 @@ hn_status hn_input_load(const char *path, hn_input **out)
         goto fail;
     snprintf(in->path, sizeof in->path, "%s", path);
     in->n = tab.nrow;
-    in->t = malloc(in->n * sizeof *in->t);
-    if (!in->t) {
-        hn_input_free(in);
-        st = hn_error(HN_ERR_NOMEM, "out of memory");
-        goto fail;
-    }
+    /* the table's columns become the input's time and accelerations
+     * (converted in place, not copied) */
+    in->t = take_column(&tab, HN_INPUT_TIME);
     for (size_t i = 0; i < in->n; i++)
-        in->t[i] = col[HN_INPUT_TIME][i] * 1e-3;
+        in->t[i] *= 1e-3;
     /* S -> M (docs/model.md §1); the sled's own axis is its rails, not S's */
-    if ((st = channel_init(&in->sled, in->t, col[HN_INPUT_SLED_AX], HN_AXIS_NONE, in->n)) !=
-            HN_OK ||
-        (st = channel_init(&in->t1_ax, in->t, col[HN_INPUT_T1_AX], HN_AXIS_X, in->n)) != HN_OK ||
-        (st = channel_init(&in->t1_az, in->t, col[HN_INPUT_T1_AZ], HN_AXIS_Z, in->n)) != HN_OK ||
-        (st = channel_init(&in->t1_alpha, in->t, col[HN_INPUT_T1_ALPHA], HN_AXIS_PITCH, in->n)) !=
-            HN_OK) {
+    static const hn_axis axis[HN_INPUT_NCOL] = {[HN_INPUT_SLED_AX] = HN_AXIS_NONE,
+                                                [HN_INPUT_T1_AX] = HN_AXIS_X,
+                                                [HN_INPUT_T1_AZ] = HN_AXIS_Z,
+                                                [HN_INPUT_T1_ALPHA] = HN_AXIS_PITCH};
+    hn_channel *chan[HN_INPUT_NCOL] = {[HN_INPUT_SLED_AX] = &in->sled,
+                                       [HN_INPUT_T1_AX] = &in->t1_ax,
+                                       [HN_INPUT_T1_AZ] = &in->t1_az,
+                                       [HN_INPUT_T1_ALPHA] = &in->t1_alpha};
+    for (int k = HN_INPUT_SLED_AX; k < HN_INPUT_NCOL && st == HN_OK; k++)
+        st = channel_init(chan[k], in->t, take_column(&tab, k), axis[k], in->n);
+    if (st != HN_OK) {
         hn_input_free(in);
         goto fail;
     }
