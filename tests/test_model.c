@@ -133,7 +133,7 @@ static void test_female35_loads_in_si(void **state)
     assert_non_null(p);
     assert_int_equal(p->tag, 'P');
     assert_string_equal(p->value, "3.47");
-    assert_non_null(strstr(p->source, "3.47"));
+    assert_non_null(strstr(m->param_sources + p->source_at, "3.47"));
     assert_int_equal(param(m, "head.pitch_inertia_kgm2")->tag, 'E');
     assert_int_equal(param(m, "stiffness.table_deg_Nm")->tag, 'E');
     assert_int_equal(param(m, "cases[4].stiffness_scale")->tag, 'P');

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 /* The deepest nesting of the text, block indentation levels and flow
  * brackets together, outside comments and quoted scalars; stops counting
@@ -64,7 +65,11 @@ static hn_status read_file(hn_yaml *y, const char *path)
     FILE *fp = hn_open_bounded(path, HN_YAML_MAX_BYTES, "a model or load-case file", &st);
     if (!fp)
         return st;
-    size_t cap = 8192, n = 0;
+    /* room for the whole file at once (its size when opened; more if it
+     * grows): one read, no copies */
+    struct stat sb;
+    size_t cap = fstat(fileno(fp), &sb) == 0 && sb.st_size > 0 ? (size_t)sb.st_size + 2 : 8192,
+           n = 0;
     char *buf = malloc(cap);
     while (buf) {
         size_t got = fread(buf + n, 1, cap - n - 1, fp);

@@ -46,10 +46,10 @@ typedef struct hn_body {
 
 /* Where a number in a model file came from (docs/model.md: P paper, D derived, E estimate). */
 typedef struct hn_param {
-    char name[HN_NAME_LEN];     /* dotted field path, e.g. "head.mass_kg" */
-    char value[HN_NAME_LEN];    /* as written */
-    char tag;                   /* 'P', 'D' or 'E' */
-    char source[HN_SOURCE_LEN]; /* the rest of the comment (longer: refused) */
+    char name[HN_NAME_LEN];  /* dotted field path, e.g. "head.mass_kg" */
+    char value[HN_NAME_LEN]; /* as written */
+    char tag;                /* 'P', 'D' or 'E' */
+    unsigned source_at;      /* the rest of the comment: hn_model.param_sources + source_at */
 } hn_param;
 
 /* One validation case (docs/model.md §5). */
@@ -145,6 +145,12 @@ struct hn_model {
 
     int nparam; /* provenance of the file's numbers, for reports */
     hn_param params[HN_MAX_PARAMS];
+    /* the params' sources one after the other, each ended by '\0' (each
+     * shorter than HN_SOURCE_LEN: longer are refused), so that a model
+     * touches the memory its sources take, not HN_SOURCE_LEN bytes for
+     * each (a fresh process pays for every page it touches) */
+    size_t param_sources_used;
+    char param_sources[HN_MAX_PARAMS * HN_SOURCE_LEN];
 
     /* The parsed file, kept by hn_model_load so that hn_model_derive can
      * compile variants without reading it again (io/yamltree.h); NULL in a

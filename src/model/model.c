@@ -63,7 +63,11 @@ static hn_status record(loader *L, const char *field, const yaml_node_t *n, char
     snprintf(p->name, sizeof p->name, "%s", field);
     hn_yaml_text(&L->y, n, p->value, sizeof p->value); /* a table's: a summary, cut at 63 bytes */
     p->tag = tag;
-    snprintf(p->source, sizeof p->source, "%s", source);
+    size_t len = strnlen(source, HN_SOURCE_LEN - 1);
+    p->source_at = (unsigned)m->param_sources_used;
+    memcpy(m->param_sources + m->param_sources_used, source, len);
+    m->param_sources[m->param_sources_used + len] = '\0';
+    m->param_sources_used += len + 1;
     return HN_OK;
 }
 
@@ -1130,7 +1134,10 @@ hn_status hn_model_param(const hn_model *m, int i, hn_param_info *out)
     if (!m || !out || i < 0 || i >= m->nparam)
         return hn_error(HN_ERR_ARG, "hn_model_param: no parameter %d", i);
     const hn_param *p = &m->params[i];
-    *out = (hn_param_info){.name = p->name, .value = p->value, .tag = p->tag, .source = p->source};
+    *out = (hn_param_info){.name = p->name,
+                           .value = p->value,
+                           .tag = p->tag,
+                           .source = m->param_sources + p->source_at};
     return HN_OK;
 }
 
