@@ -158,6 +158,12 @@ struct SimbodyRep {
     /* the (t, y) last loaded into the state */
     double loaded_t = 0.0;
     std::vector<double> loaded_y;
+    /* 1: a call at the (t, y) last loaded uses the state as realised (the
+     * chain check, whose T1 motion, damping and loads are fixed functions
+     * of (t, y): one realisation for its derivatives, observation and
+     * load on T1); 0: every call loads afresh (a caller's T1 motion,
+     * damping and gravity may change between calls at one (t, y)) */
+    bool reuse_state = false;
 
     SimbodyRep() : matter(system), forces(system) {}
 
@@ -183,6 +189,12 @@ struct SimbodyRep {
             neck->forgetControl(); /* the caller may have changed its controller */
         }
         system.prescribe(state);
+    }
+    /* (t, y) in the state, loaded afresh unless reuse_state holds it */
+    void at(double t, const double *y)
+    {
+        if (!reuse_state || !holds(t, y))
+            load(t, y);
     }
     bool holds(double t, const double *y) const
     {
@@ -456,7 +468,7 @@ int hn_dyn_deriv(hn_dyn *d, double t, const double *y, double *ydot)
     try {
         SimbodyRep &r = simbody(d);
         d->control_at(t, y);
-        r.load(t, y);
+        r.at(t, y);
         r.system.realize(r.state, Stage::Acceleration);
         const Vector &udot = r.state.getUDot();
         for (int j = 0; j < n; j++) {
@@ -695,7 +707,7 @@ hn_status hn_dyn_observe(hn_dyn *d, double t, const double *y, hn_observation *o
         const hn_model *m = d->model;
         int n = d->n;
         d->control_at(t, y);
-        rep.load(t, y);
+        rep.at(t, y);
         rep.system.realize(rep.state, Stage::Acceleration);
         const State &s = rep.state;
 
@@ -821,7 +833,7 @@ hn_status hn_dyn_t1_load(hn_dyn *d, double t, const double *y, double load[3])
     try {
         SimbodyRep &rep = simbody(d);
         d->control_at(t, y);
-        rep.load(t, y);
+        rep.at(t, y);
         rep.system.realize(rep.state, Stage::Acceleration);
         const State &s = rep.state;
         /* [moment, force] on T1 at the joint (C7's F frame), Ground axes;
@@ -1009,7 +1021,9 @@ static hn_status check_engines(const hn_model *model, const hn_model *simbody_mo
     p.dynamics = HN_DYNAMICS_CHAIN;
     HN_TRY(hn_dyn_create(model, &p, chain));
     p.dynamics = HN_DYNAMICS_SIMBODY;
-    return hn_dyn_create(simbody_model, &p, sim);
+    HN_TRY(hn_dyn_create(simbody_model, &p, sim));
+    (*sim)->sb->reuse_state = true; /* one realisation a state (SimbodyRep) */
+    return HN_OK;
 }
 
 /* State k of the check's sequence: the joints' angles and rates, tone,
@@ -1124,6 +1138,7 @@ static hn_status check_states(const hn_model *model, const hn_model *simbody_mod
         int pressed = 0;
         if (k < first)
             continue;
+        sim->sb->loaded_y.clear(); /* a new state: its load and controller loaded afresh */
         st = check_compare(chain, sim, model->nbody, t, y, load, &worst, &pressed);
         touched += pressed;
         loaded += load.on;
