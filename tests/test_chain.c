@@ -208,6 +208,17 @@ static void test_the_quick_check_sees_what_the_full_one_sees(void **state)
         assert_true(quick > 1e-6);
         assert_true(full > 1e-6);
     }
+    /* one realisation of Simbody's state a state (the default) finds the
+     * numbers of one realisation for each comparison, to the bit */
+    memcpy(other, m, sizeof *other);
+    other->body[4].com_m[0] = -other->body[4].com_m[0];
+    double once = 0.0, thrice = 0.0;
+    assert_int_equal(hn_dyn_check_chain(m, other, &p, HN_CHAIN_CHECK_STATES_FULL, &once), HN_OK);
+    hn_dyn_check_set_one_realisation(0);
+    assert_int_equal(hn_dyn_check_chain(m, other, &p, HN_CHAIN_CHECK_STATES_FULL, &thrice), HN_OK);
+    hn_dyn_check_set_one_realisation(1);
+    assert_true(once > 1e-6);
+    assert_memory_equal(&once, &thrice, sizeof once);
     free(other);
     double quick = 1.0, full = 1.0;
     assert_int_equal(hn_dyn_check_chain_quick(m, NULL, &p, &quick), HN_OK);

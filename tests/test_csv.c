@@ -3,6 +3,7 @@
 #include "io/csv.h"
 #include "model/internal.h"
 
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -83,6 +84,62 @@ static void test_one_pass_rows_as_split_ones(void **state)
     expect_error("short.csv", "time_ms,a,b\n0,1,2\n1,2\n", "2 fields, expected 3");
     expect_error("tiny.csv", "time_ms,a\n0,1e-400\n", "'1e-400'");
     expect_error("blank_cell.csv", "time_ms,a\n0,  \t\n", ":2: column 'a'");
+}
+
+/* Table a read in one pass is table b read by splitting its rows: the
+ * same names, rows, lines and bits. */
+static int same_table(const hn_table *a, const hn_table *b)
+{
+    if (a->ncol != b->ncol || a->nrow != b->nrow || strcmp(a->comments, b->comments) ||
+        memcmp(a->line, b->line, a->nrow * sizeof *a->line))
+        return 0;
+    for (int c = 0; c < a->ncol; c++)
+        if (strcmp(a->names[c], b->names[c]) ||
+            memcmp(a->col[c], b->col[c], a->nrow * sizeof *a->col[c]))
+            return 0;
+    return 1;
+}
+
+/* Every bundled CSV file (models/ and its directories) reads the same in
+ * one pass as split row by row (hn_table_set_one_pass 0: the reader
+ * before the one-pass rows). */
+static void test_bundled_tables_one_pass_as_split(void **state)
+{
+    (void)state;
+    static const char *const dirs[] = {"models",
+                                       "models/inputs",
+                                       "models/corridors",
+                                       "models/stemper2004",
+                                       "models/stemper2004/female35",
+                                       "models/volunteer2021"};
+    long rows = 0;
+    int files = 0;
+    for (size_t d = 0; d < sizeof dirs / sizeof *dirs; d++) {
+        DIR *dir = opendir(dirs[d]);
+        assert_non_null(dir);
+        for (struct dirent *de; (de = readdir(dir));) {
+            size_t l = strlen(de->d_name);
+            if (l < 5 || strcmp(de->d_name + l - 4, ".csv"))
+                continue;
+            char path[1024];
+            snprintf(path, sizeof path, "%s/%s", dirs[d], de->d_name);
+            hn_table a, b;
+            hn_status sa = hn_table_read(path, &a);
+            hn_table_set_one_pass(0);
+            hn_status sb = hn_table_read(path, &b);
+            hn_table_set_one_pass(1);
+            assert_int_equal(sa, sb);
+            if (sa == HN_OK && !same_table(&a, &b))
+                fail_msg("%s: read in one pass differs from the split reading", path);
+            rows += sa == HN_OK ? (long)a.nrow : 0;
+            files++;
+            hn_table_free(&a);
+            hn_table_free(&b);
+        }
+        closedir(dir);
+    }
+    print_message("  %d files, %ld rows: identical\n", files, rows);
+    assert_true(files >= 18 && rows > 7000);
 }
 
 static void test_rejects_nonincreasing_time(void **state)
@@ -196,6 +253,7 @@ int main(void)
         cmocka_unit_test(test_reads_table_with_comments),
         cmocka_unit_test(test_rejects_bad_tables),
         cmocka_unit_test(test_one_pass_rows_as_split_ones),
+        cmocka_unit_test(test_bundled_tables_one_pass_as_split),
         cmocka_unit_test(test_rejects_nonincreasing_time),
         cmocka_unit_test(test_writer_is_atomic),
         cmocka_unit_test(test_writer_refuses_nonfinite),

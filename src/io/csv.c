@@ -122,12 +122,16 @@ static hn_status resize_rows(hn_table *t, size_t rowcap)
  * first touched when a row is written to it (a fresh process pays for
  * every page it touches: docs/speed.md, loading). */
 #define HN_CSV_PRESIZE_ROWS ((size_t)1 << 20)
+static int one_pass = 1; /* hn_table_set_one_pass */
+
+void hn_table_set_one_pass(int on) { one_pass = on != 0; }
+
 static hn_status grow_rows(hn_table *t, size_t *rowcap, size_t file_bytes)
 {
     if (t->nrow < *rowcap)
         return HN_OK;
-    if (*rowcap)
-        *rowcap *= 2;
+    if (*rowcap || !one_pass)
+        *rowcap = *rowcap ? 2 * *rowcap : 256;
     else {
         size_t fit = file_bytes / (2 * (size_t)t->ncol) + 1;
         *rowcap = fit < 16 ? 16 : fit > HN_CSV_PRESIZE_ROWS ? HN_CSV_PRESIZE_ROWS : fit;
@@ -197,7 +201,7 @@ static hn_status read_row(hn_table *t, char *s, char sep, char **field, int line
                           size_t file_bytes)
 {
     HN_TRY(grow_rows(t, rowcap, file_bytes));
-    if (!read_row_fast(t, s, sep))
+    if (!one_pass || !read_row_fast(t, s, sep))
         HN_TRY(read_row_split(t, s, sep, field, lineno));
     t->line[t->nrow] = lineno;
     t->nrow++;

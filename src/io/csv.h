@@ -55,6 +55,11 @@ typedef struct hn_table {
  * cells and ragged rows are errors naming file:line:column. */
 hn_status hn_table_read(const char *path, hn_table *t);
 void hn_table_free(hn_table *t);
+/* 1 (the default): the rows read in one pass into columns sized from the
+ * file's length; 0: each row split into fields and the columns grown by
+ * doubling, as before (the same values and messages): for bench_load's
+ * levers only. Not for threads that read tables meanwhile. */
+void hn_table_set_one_pass(int on);
 /* The value of the table's first "# key: value" comment line (a provenance
  * line such as "# model: female35"), copied into out: 1; 0 (out "") if
  * there is none; -1 (out "") if the value does not fit in len bytes, with

@@ -1001,6 +1001,8 @@ static double worse(double worst, double a, double b, double scale = 0.0)
     return std::isnan(d) ? INFINITY : std::fmax(worst, d);
 }
 
+static bool check_one_realisation = true; /* hn_dyn_check_set_one_realisation */
+
 /* The check's two engines: params' laws with the check's damping, T1
  * motion, gravity and head load. */
 static hn_status check_engines(const hn_model *model, const hn_model *simbody_model,
@@ -1022,7 +1024,7 @@ static hn_status check_engines(const hn_model *model, const hn_model *simbody_mo
     HN_TRY(hn_dyn_create(model, &p, chain));
     p.dynamics = HN_DYNAMICS_SIMBODY;
     HN_TRY(hn_dyn_create(simbody_model, &p, sim));
-    (*sim)->sb->reuse_state = true; /* one realisation a state (SimbodyRep) */
+    (*sim)->sb->reuse_state = check_one_realisation; /* SimbodyRep */
     return HN_OK;
 }
 
@@ -1156,6 +1158,8 @@ static hn_status check_states(const hn_model *model, const hn_model *simbody_mod
         *touched_out = touched;
     return st;
 }
+
+void hn_dyn_check_set_one_realisation(int on) { check_one_realisation = on != 0; }
 
 hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_model,
                              const hn_dyn_params *params, int count, double *max_rel_diff)

@@ -192,6 +192,11 @@ hn_status hn_dyn_check_chain(const hn_model *model, const hn_model *simbody_mode
 hn_status hn_dyn_check_chain_quick(const hn_model *model, const hn_model *simbody_model,
                                    const hn_dyn_params *params, double *max_rel_diff);
 
+/* 1 (the default): the checks realise Simbody's state once a state for its
+ * derivatives, observation and load on T1; 0: once for each, as before
+ * (the same numbers): for bench_load's levers only, not while a check runs. */
+void hn_dyn_check_set_one_realisation(int on);
+
 /* Integrate with Simbody's RungeKuttaMerson from (t0, y) and call `report`
  * at t0 + k·dt_out for k = 0..nout-1 (y updated in place, the controller's
  * states too: with params.control they are continuous states of Simbody's
