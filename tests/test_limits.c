@@ -14,6 +14,7 @@
 #include "io/yamltree.h"
 #include "studies/sweep.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -97,6 +98,37 @@ static void test_yaml_size_and_depth(void **state)
     long rss = max_rss_kb();
     print_message("  peak resident memory of this test: %ld kB\n", rss);
     assert_true(rss < 100 * 1024);
+}
+
+/* A field's name joined (hn_yaml_join, hn_yaml_index) is snprintf's
+ * "%s.%s", "%s" and "%s[%d]", cut where snprintf cuts and -1 when cut. */
+static void test_field_names_as_snprintf(void **state)
+{
+    (void)state;
+    const char *prefixes[] = {"", "a", "neck.segments", "cases[2].damping_function_id"};
+    const char *keys[] = {"", "x", "mass_kg", "a_rather_long_key_name_of_forty_bytes__"};
+    const int index[] = {0, 7, -12, 123456, INT_MIN, INT_MAX};
+    int checked = 0;
+    for (size_t len = 1; len < 48; len++)
+        for (int a = 0; a < 4; a++) {
+            char got[64], want[64];
+            for (int b = 0; b < 4; b++) {
+                int n = prefixes[a][0] ? snprintf(want, len, "%s.%s", prefixes[a], keys[b])
+                                       : snprintf(want, len, "%s", keys[b]);
+                int r = hn_yaml_join(got, len, prefixes[a], keys[b]);
+                assert_string_equal(got, want);
+                assert_int_equal(r, (size_t)n < len ? 0 : -1);
+                checked++;
+            }
+            for (int i = 0; i < 6; i++) {
+                int n = snprintf(want, len, "%s[%d]", prefixes[a], index[i]);
+                int r = hn_yaml_index(got, len, prefixes[a], index[i]);
+                assert_string_equal(got, want);
+                assert_int_equal(r, (size_t)n < len ? 0 : -1);
+                checked++;
+            }
+        }
+    print_message("  %d names, each as snprintf writes it\n", checked);
 }
 
 static void test_csv_limits(void **state)
@@ -337,6 +369,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_yaml_size_and_depth),
+        cmocka_unit_test(test_field_names_as_snprintf),
         cmocka_unit_test(test_csv_limits),
         cmocka_unit_test(test_digitised_and_mme_limits),
         cmocka_unit_test(test_input_plausibility_boundaries),

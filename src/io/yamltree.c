@@ -164,17 +164,42 @@ yaml_node_t *hn_yaml_root(hn_yaml *y) { return yaml_document_get_root_node(&y->d
 
 int hn_yaml_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 : 0; }
 
+/* a, then sep (unless '\0'), then b into out (len bytes, cut to fit as
+ * snprintf cuts): 0, or -1 if it was cut. Without snprintf, whose cost
+ * was a fifth of reading a model file (a field's name is joined for each
+ * of its numbers). */
+static int put(char *out, size_t len, const char *a, char sep, const char *b)
+{
+    size_t na = strlen(a), nb = strlen(b), need = na + (sep != '\0') + nb;
+    if (len == 0)
+        return -1;
+    size_t k = na < len - 1 ? na : len - 1;
+    memcpy(out, a, k);
+    if (sep && k < len - 1)
+        out[k++] = sep;
+    size_t m = nb < len - 1 - k ? nb : len - 1 - k;
+    memcpy(out + k, b, m);
+    out[k + m] = '\0';
+    return need < len ? 0 : -1;
+}
+
 int hn_yaml_join(char *out, size_t len, const char *prefix, const char *key)
 {
-    int n = prefix && prefix[0] ? snprintf(out, len, "%s.%s", prefix, key)
-                                : snprintf(out, len, "%s", key);
-    return n >= 0 && (size_t)n < len ? 0 : -1;
+    return prefix && prefix[0] ? put(out, len, prefix, '.', key) : put(out, len, "", '\0', key);
 }
 
 int hn_yaml_index(char *out, size_t len, const char *prefix, int i)
 {
-    int n = snprintf(out, len, "%s[%d]", prefix, i);
-    return n >= 0 && (size_t)n < len ? 0 : -1;
+    char digits[16], *d = digits + sizeof digits;
+    unsigned u = i < 0 ? 0u - (unsigned)i : (unsigned)i;
+    *--d = '\0';
+    *--d = ']';
+    do
+        *--d = (char)('0' + u % 10);
+    while (u /= 10);
+    if (i < 0)
+        *--d = '-';
+    return put(out, len, prefix, '[', d);
 }
 
 static const char *kind_name(const yaml_node_t *n)
@@ -539,8 +564,11 @@ int hn_yaml_tag_source(const hn_yaml *y, int line, char *tag, const char **sourc
 static void append(char *out, size_t len, const char *s)
 {
     size_t l = strlen(out);
-    if (l + 1 < len)
-        snprintf(out + l, len - l, "%s", s);
+    if (l + 1 < len) { /* as snprintf "%s" would cut it */
+        size_t n = strnlen(s, len - 1 - l);
+        memcpy(out + l, s, n);
+        out[l + n] = '\0';
+    }
 }
 
 static void text_of(const hn_yaml *y, const yaml_node_t *n, char *out, size_t len, int depth)

@@ -60,7 +60,9 @@ static hn_status record(loader *L, const char *field, const yaml_node_t *n, char
                         hn_yaml_line(n), field, strlen((const char *)n->data.scalar.value),
                         sizeof m->params[0].value - 1); /* its text is kept whole, never cut */
     hn_param *p = &m->params[m->nparam++];
-    snprintf(p->name, sizeof p->name, "%s", field);
+    size_t name_len = strnlen(field, sizeof p->name - 1); /* as snprintf "%s" cuts */
+    memcpy(p->name, field, name_len);
+    p->name[name_len] = '\0';
     hn_yaml_text(&L->y, n, p->value, sizeof p->value); /* a table's: a summary, cut at 63 bytes */
     p->tag = tag;
     size_t len = strnlen(source, HN_SOURCE_LEN - 1);
@@ -109,7 +111,9 @@ static const hn_field *field_of(const char *field, int column)
     char p[2 * HN_NAME_LEN];
     const hn_field *f = hn_schema_find(field, column);
     if (!f || f->kind != HN_FIELD_NUMBER) {
-        snprintf(p, sizeof p, "%s%s", field, column >= 0 ? "[][]" : "[]");
+        size_t n = strnlen(field, sizeof p - 5); /* "[][]" and its end */
+        memcpy(p, field, n);
+        memcpy(p + n, column >= 0 ? "[][]" : "[]", column >= 0 ? 5 : 3);
         f = hn_schema_find(p, column);
     }
     return f;
