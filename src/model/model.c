@@ -20,6 +20,7 @@
 
 #include <math.h>
 #include <stdatomic.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -43,6 +44,18 @@ typedef struct loader {
     int ndamp;
     damping_fn damp[HN_MAX_CASES];
 } loader;
+
+/* A loader with its damping functions not yet zeroed (each is zeroed when
+ * read; only the first ndamp are ever read): its 17 kB of tables are
+ * touched as far as a file fills them (a fresh process pays for every page
+ * it first touches). NULL when out of memory. */
+static loader *new_loader(void)
+{
+    loader *L = malloc(sizeof *L);
+    if (L)
+        memset(L, 0, offsetof(loader, damp));
+    return L;
+}
 
 /* ---- provenance ---------------------------------------------------------- */
 
@@ -620,6 +633,7 @@ static hn_status load_damping(loader *L, const yaml_node_t *root)
         char field[HN_NAME_LEN];
         hn_yaml_index(field, sizeof field, "damping_functions", i);
         damping_fn *d = &L->damp[i];
+        *d = (damping_fn){0};
         HN_TRY(load_damping_fn(L, hn_yaml_item(&L->y, n, i), field, d));
         for (int j = 0; j < i; j++)
             if (L->damp[j].id == d->id)
@@ -902,7 +916,7 @@ hn_status hn_model_load_checked(const char *path, hn_chain_check level, hn_model
     *out = NULL;
     if (!path)
         return hn_error(HN_ERR_ARG, "hn_model_load: path is NULL");
-    loader *L = calloc(1, sizeof *L);
+    loader *L = new_loader();
     hn_model *m = calloc(1, sizeof *m);
     hn_yaml *source = calloc(1, sizeof *source);
     if (!L || !m || !source) {
@@ -946,7 +960,7 @@ hn_status hn_model_derive(const hn_model *base, int n, const char *const *paths,
                         "(hn_model_load), not a derived one",
                         base->path);
     hn_yaml_override *ov = calloc((size_t)(n > 0 ? n : 1), sizeof *ov);
-    loader *L = calloc(1, sizeof *L);
+    loader *L = new_loader();
     hn_model *m = calloc(1, sizeof *m);
     hn_status st = ov && L && m ? HN_OK : hn_error(HN_ERR_NOMEM, "%s: out of memory", base->path);
     for (int k = 0; st == HN_OK && k < n; k++) {
