@@ -7,7 +7,8 @@
  * Cold: each sample is this program run again as a child (posix_spawn of
  * /proc/self/exe, so the libraries and the heap start as a user's process
  * does); the child times one sequence and prints it; the parent prints the
- * median over SAMPLES children. Warm: the same sequence REPEATS more times
+ * median over SAMPLES children (the lines' children in turn). Warm: the
+ * same sequence REPEATS more times
  * in one process, the median. Per part: wall and CPU time (this thread's,
  * CLOCK_THREAD_CPUTIME_ID: on a shared machine the wall clock also counts
  * other people's work), ms, and the page faults (minor + major, getrusage)
@@ -362,12 +363,23 @@ int main(int argc, char **argv)
     for (int p = 0; p < NPART; p++)
         printf(" %17s", PART_NAME[p]);
     printf("  %17s  %6s\n", "total", "life");
+    /* the lines' cold samples in turn, so that a change of the machine's
+     * load during the run falls on every line alike */
+    figures *all = malloc(sizeof *all * (size_t)samples * NLINE * NPART);
+    double *all_lives = malloc(sizeof *all_lives * (size_t)samples * NLINE);
+    if (!all || !all_lives)
+        die("out of memory");
+    for (int k = 0; k < samples; k++)
+        for (int l = 0; l < NLINE; l++)
+            cold_sample(argv[0], path, l, all + ((size_t)l * samples + k) * NPART,
+                        &all_lives[(size_t)l * samples + k]);
     for (int l = 0; l < NLINE; l++) {
-        for (int k = 0; k < samples; k++)
-            cold_sample(argv[0], path, l, s + (size_t)k * NPART, &lives[k]);
-        medians(s, samples, m);
-        print_line("cold", LINES[l].name, m, LINES[l].seq == SEQ_LOAD ? median(lives, samples) : 0);
+        medians(all + (size_t)l * samples * NPART, samples, m);
+        print_line("cold", LINES[l].name, m,
+                   LINES[l].seq == SEQ_LOAD ? median(all_lives + (size_t)l * samples, samples) : 0);
     }
+    free(all);
+    free(all_lives);
     for (int l = 0; l < NLINE; l++) {
         for (int k = 0; k < repeats; k++)
             run_line(path, &LINES[l], s + (size_t)k * NPART);
