@@ -20,6 +20,7 @@
 
 #include <math.h>
 #include <stdatomic.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -44,6 +45,18 @@ typedef struct loader {
     damping_fn damp[HN_MAX_CASES];
 } loader;
 
+/* A loader with its damping functions not yet zeroed (each is zeroed when
+ * read; only the first ndamp are ever read): its 17 kB of tables are
+ * touched as far as a file fills them (a fresh process pays for every page
+ * it first touches). NULL when out of memory. */
+static loader *new_loader(void)
+{
+    loader *L = malloc(sizeof *L);
+    if (L)
+        memset(L, 0, offsetof(loader, damp));
+    return L;
+}
+
 /* ---- provenance ---------------------------------------------------------- */
 
 static hn_status record(loader *L, const char *field, const yaml_node_t *n, char tag,
@@ -60,10 +73,16 @@ static hn_status record(loader *L, const char *field, const yaml_node_t *n, char
                         hn_yaml_line(n), field, strlen((const char *)n->data.scalar.value),
                         sizeof m->params[0].value - 1); /* its text is kept whole, never cut */
     hn_param *p = &m->params[m->nparam++];
-    snprintf(p->name, sizeof p->name, "%s", field);
+    size_t name_len = strnlen(field, sizeof p->name - 1); /* as snprintf "%s" cuts */
+    memcpy(p->name, field, name_len);
+    p->name[name_len] = '\0';
     hn_yaml_text(&L->y, n, p->value, sizeof p->value); /* a table's: a summary, cut at 63 bytes */
     p->tag = tag;
-    snprintf(p->source, sizeof p->source, "%s", source);
+    size_t len = strnlen(source, HN_SOURCE_LEN - 1);
+    p->source_at = (unsigned)m->param_sources_used;
+    memcpy(m->param_sources + m->param_sources_used, source, len);
+    m->param_sources[m->param_sources_used + len] = '\0';
+    m->param_sources_used += len + 1;
     return HN_OK;
 }
 
@@ -105,7 +124,9 @@ static const hn_field *field_of(const char *field, int column)
     char p[2 * HN_NAME_LEN];
     const hn_field *f = hn_schema_find(field, column);
     if (!f || f->kind != HN_FIELD_NUMBER) {
-        snprintf(p, sizeof p, "%s%s", field, column >= 0 ? "[][]" : "[]");
+        size_t n = strnlen(field, sizeof p - 5); /* "[][]" and its end */
+        memcpy(p, field, n);
+        memcpy(p + n, column >= 0 ? "[][]" : "[]", column >= 0 ? 5 : 3);
         f = hn_schema_find(p, column);
     }
     return f;
@@ -615,6 +636,7 @@ static hn_status load_damping(loader *L, const yaml_node_t *root)
         char field[HN_NAME_LEN];
         hn_yaml_index(field, sizeof field, "damping_functions", i);
         damping_fn *d = &L->damp[i];
+        *d = (damping_fn){0};
         HN_TRY(load_damping_fn(L, hn_yaml_item(&L->y, n, i), field, d));
         for (int j = 0; j < i; j++)
             if (L->damp[j].id == d->id)
@@ -897,7 +919,7 @@ hn_status hn_model_load_checked(const char *path, hn_chain_check level, hn_model
     *out = NULL;
     if (!path)
         return hn_error(HN_ERR_ARG, "hn_model_load: path is NULL");
-    loader *L = calloc(1, sizeof *L);
+    loader *L = new_loader();
     hn_model *m = calloc(1, sizeof *m);
     hn_yaml *source = calloc(1, sizeof *source);
     if (!L || !m || !source) {
@@ -941,7 +963,7 @@ hn_status hn_model_derive(const hn_model *base, int n, const char *const *paths,
                         "(hn_model_load), not a derived one",
                         base->path);
     hn_yaml_override *ov = calloc((size_t)(n > 0 ? n : 1), sizeof *ov);
-    loader *L = calloc(1, sizeof *L);
+    loader *L = new_loader();
     hn_model *m = calloc(1, sizeof *m);
     hn_status st = ov && L && m ? HN_OK : hn_error(HN_ERR_NOMEM, "%s: out of memory", base->path);
     for (int k = 0; st == HN_OK && k < n; k++) {
@@ -1133,7 +1155,10 @@ hn_status hn_model_param(const hn_model *m, int i, hn_param_info *out)
     if (!m || !out || i < 0 || i >= m->nparam)
         return hn_error(HN_ERR_ARG, "hn_model_param: no parameter %d", i);
     const hn_param *p = &m->params[i];
-    *out = (hn_param_info){.name = p->name, .value = p->value, .tag = p->tag, .source = p->source};
+    *out = (hn_param_info){.name = p->name,
+                           .value = p->value,
+                           .tag = p->tag,
+                           .source = m->param_sources + p->source_at};
     return HN_OK;
 }
 
