@@ -124,7 +124,9 @@ static const hn_field *field_of(const char *field, int column)
     char p[2 * HN_NAME_LEN];
     const hn_field *f = hn_schema_find(field, column);
     if (!f || f->kind != HN_FIELD_NUMBER) {
-        size_t n = strnlen(field, sizeof p - 5); /* "[][]" and its end */
+        size_t n = strlen(field); /* a field name, NUL-terminated; room for "[][]" */
+        if (n > sizeof p - 5)
+            n = sizeof p - 5;
         memcpy(p, field, n);
         memcpy(p + n, column >= 0 ? "[][]" : "[]", column >= 0 ? 5 : 3);
         f = hn_schema_find(p, column);
