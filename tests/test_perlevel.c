@@ -16,6 +16,7 @@
 #include "model/internal.h"
 #include "studies/joint_bounds.h"
 #include "studies/scale.h"
+#include "studies/study.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -27,6 +28,7 @@
 #define CALIBRATED HN_SOURCE_DIR "/models/female35_passive_perlevel.yaml"
 #define UNIFORM_CALIBRATED HN_SOURCE_DIR "/models/female35_passive_calibrated.yaml"
 #define STEMPER HN_SOURCE_DIR "/models/loadcases/stemper2004_passive.yaml"
+#define HUMM HN_SOURCE_DIR "/models/loadcases/humm2021_female_passive.yaml"
 
 enum { C7T1, C6C7, C5C6, C4C5, C3C4, C2C3, C1C2, C0C1 };
 
@@ -324,6 +326,59 @@ static void test_calibrated_bounds(void **state)
     hn_model_free(m);
 }
 
+/* SAFER HBM v11's published ISO/TS 18571 R of a cell
+ * (models/stemper2004/safer_v11_iso18571.csv: loadcase,channel,R). */
+static double safer_rating(const char *set, const char *channel)
+{
+    FILE *fp = fopen(HN_SOURCE_DIR "/models/stemper2004/safer_v11_iso18571.csv", "r");
+    assert_non_null(fp);
+    char line[256], lc[64], ch[64];
+    double R, found = NAN;
+    while (fgets(line, sizeof line, fp))
+        if (line[0] != '#' && sscanf(line, "%63[^,],%63[^,],%lf", lc, ch, &R) == 3 &&
+            !strcmp(lc, set) && !strcmp(ch, channel))
+            found = R;
+    fclose(fp);
+    return found;
+}
+
+/* Item 5 of the per-level neck: the shipped calibrated neck leads SAFER HBM
+ * v11 on every cell of the fit set (Stemper 2.6 m/s: the head angle and the
+ * five segments) and on at least four of Humm's five (docs/calibration.md:
+ * C6-C7 trails, by phase), scored as the calibration scores them. */
+static void test_calibrated_ratings_lead_safer(void **state)
+{
+    (void)state;
+    static hn_study s;
+    if (hn_study_open(&s, CALIBRATED, 1, 0) != HN_OK ||
+        hn_study_add_param(&s, "damping_functions[2].c0_Nms_per_rad=0.05:3") != HN_OK ||
+        hn_study_add_target(&s, STEMPER, NULL, NULL, 3, 0) != HN_OK ||
+        hn_study_add_target(&s, HUMM, NULL, NULL, 3, 0) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    double x[1];
+    hn_study_start(&s, x);
+    static hn_study_run run;
+    assert_int_equal(hn_study_evaluate(&s, x, &run, NULL), HN_OK);
+    assert_true(run.ok);
+    int cells[2] = {0, 0}, ahead[2] = {0, 0};
+    for (int t = 0; t < 2; t++)
+        for (int c = 0; c < s.target[t].cs.n; c++) {
+            const char *ch = s.target[t].cs.c[c].channel;
+            double safer = safer_rating(t ? "humm2021_female_passive" : "stemper2004_passive", ch);
+            if (isnan(safer))
+                continue; /* the retraction: SAFER's was not quoted */
+            cells[t]++;
+            ahead[t] += run.R[t][c] > safer;
+            printf("  %s %-16s R %.3f  SAFER %.3f  %+.3f\n", t ? "Humm   " : "Stemper", ch,
+                   run.R[t][c], safer, run.R[t][c] - safer);
+        }
+    assert_int_equal(cells[0], 6);
+    assert_int_equal(cells[1], 5);
+    assert_int_equal(ahead[0], 6);
+    assert_true(ahead[1] >= 4);
+    hn_study_close(&s);
+}
+
 /* The uniform calibrated neck fails the same check: all its segments peak
  * within a few tenths of a degree of each other (so the check can fail). */
 static void test_uniform_peaks_do_not_differ(void **state)
@@ -350,6 +405,7 @@ int main(void)
         cmocka_unit_test(test_scaling_keeps_the_levels),
         cmocka_unit_test(test_damping_factors),
         cmocka_unit_test(test_calibrated_bounds),
+        cmocka_unit_test(test_calibrated_ratings_lead_safer),
         cmocka_unit_test(test_uniform_peaks_do_not_differ),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
