@@ -232,6 +232,10 @@ void hn_appendf(char *buf, size_t len, size_t *used, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 void hn_vappendf(char *buf, size_t len, size_t *used, const char *fmt, va_list ap);
 
+/* s copied into out (len > 0 bytes), cut to fit as snprintf's "%s" cuts it
+ * but without its cost: the copy's length (strlen(out)). */
+size_t hn_strcut(char *out, size_t len, const char *s);
+
 /* s without its leading blanks (space, tab) and, cut in place, its trailing
  * blanks and line end (space, tab, CR, LF): a field or line of a text file. */
 char *hn_trim(char *s);

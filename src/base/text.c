@@ -20,6 +20,14 @@ void hn_appendf(char *buf, size_t len, size_t *used, const char *fmt, ...)
     va_end(ap);
 }
 
+size_t hn_strcut(char *out, size_t len, const char *s)
+{
+    size_t n = strnlen(s, len - 1);
+    memcpy(out, s, n);
+    out[n] = '\0';
+    return n;
+}
+
 char *hn_trim(char *s)
 {
     while (*s == ' ' || *s == '\t')

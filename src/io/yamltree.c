@@ -170,17 +170,13 @@ int hn_yaml_line(const yaml_node_t *n) { return n ? (int)n->start_mark.line + 1 
  * of its numbers). */
 static int put(char *out, size_t len, const char *a, char sep, const char *b)
 {
-    size_t na = strlen(a), nb = strlen(b), need = na + (sep != '\0') + nb;
     if (len == 0)
         return -1;
-    size_t k = na < len - 1 ? na : len - 1;
-    memcpy(out, a, k);
+    size_t k = hn_strcut(out, len, a);
     if (sep && k < len - 1)
         out[k++] = sep;
-    size_t m = nb < len - 1 - k ? nb : len - 1 - k;
-    memcpy(out + k, b, m);
-    out[k + m] = '\0';
-    return need < len ? 0 : -1;
+    k += hn_strcut(out + k, len - k, b);
+    return strlen(a) + (sep != '\0') + strlen(b) < len ? 0 : -1;
 }
 
 int hn_yaml_join(char *out, size_t len, const char *prefix, const char *key)
@@ -564,11 +560,8 @@ int hn_yaml_tag_source(const hn_yaml *y, int line, char *tag, const char **sourc
 static void append(char *out, size_t len, const char *s)
 {
     size_t l = strlen(out);
-    if (l + 1 < len) { /* as snprintf "%s" would cut it */
-        size_t n = strnlen(s, len - 1 - l);
-        memcpy(out + l, s, n);
-        out[l + n] = '\0';
-    }
+    if (l + 1 < len)
+        hn_strcut(out + l, len - l, s);
 }
 
 static void text_of(const hn_yaml *y, const yaml_node_t *n, char *out, size_t len, int depth)

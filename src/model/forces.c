@@ -22,15 +22,16 @@
 typedef struct law {
     const hn_curve *spring;
     double flex, ext; /* the range of motion, rad */
+    double damping;   /* the damper's factor f_j on c(t) (docs/model.md §4.8) */
 } law;
 
 static law law_of(const hn_model *m, int joint)
 {
     if (m->per_level && joint >= 0 && joint < m->nbody) {
         const hn_joint_law *l = &m->level[joint];
-        return (law){&l->spring, l->rom_flexion_rad, l->rom_extension_rad};
+        return (law){&l->spring, l->rom_flexion_rad, l->rom_extension_rad, l->damping_factor};
     }
-    return (law){&m->spring, m->rom_flexion_rad, m->rom_extension_rad};
+    return (law){&m->spring, m->rom_flexion_rad, m->rom_extension_rad, 1.0};
 }
 
 /* How far past the range of motion the joint is: δ >= 0 past the nearer
@@ -194,9 +195,8 @@ double hn_force_joint_damper_torque(const hn_model *m, int joint, double c_Nms_r
 double hn_force_joint_damping(const hn_model *m, int joint, double c_Nms_rad, double stop_factor,
                               double angle_rad)
 {
-    double f =
-        m->per_level && joint >= 0 && joint < m->nbody ? m->level[joint].damping_factor : 1.0;
-    return f * c_Nms_rad + stop_factor * hn_force_joint_stop_damping(m, joint, angle_rad);
+    return law_of(m, joint).damping * c_Nms_rad +
+           stop_factor * hn_force_joint_stop_damping(m, joint, angle_rad);
 }
 
 double hn_force_damper_torque(const hn_model *m, double c_Nms_rad, double stop_factor,

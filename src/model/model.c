@@ -73,16 +73,12 @@ static hn_status record(loader *L, const char *field, const yaml_node_t *n, char
                         hn_yaml_line(n), field, strlen((const char *)n->data.scalar.value),
                         sizeof m->params[0].value - 1); /* its text is kept whole, never cut */
     hn_param *p = &m->params[m->nparam++];
-    size_t name_len = strnlen(field, sizeof p->name - 1); /* as snprintf "%s" cuts */
-    memcpy(p->name, field, name_len);
-    p->name[name_len] = '\0';
+    hn_strcut(p->name, sizeof p->name, field);
     hn_yaml_text(&L->y, n, p->value, sizeof p->value); /* a table's: a summary, cut at 63 bytes */
     p->tag = tag;
-    size_t len = strnlen(source, HN_SOURCE_LEN - 1);
     p->source_at = (unsigned)m->param_sources_used;
-    memcpy(m->param_sources + m->param_sources_used, source, len);
-    m->param_sources[m->param_sources_used + len] = '\0';
-    m->param_sources_used += len + 1;
+    m->param_sources_used +=
+        hn_strcut(m->param_sources + m->param_sources_used, HN_SOURCE_LEN, source) + 1;
     return HN_OK;
 }
 
@@ -124,10 +120,7 @@ static const hn_field *field_of(const char *field, int column)
     char p[2 * HN_NAME_LEN];
     const hn_field *f = hn_schema_find(field, column);
     if (!f || f->kind != HN_FIELD_NUMBER) {
-        size_t n = strlen(field); /* a field name, NUL-terminated; room for "[][]" */
-        if (n > sizeof p - 5)
-            n = sizeof p - 5;
-        memcpy(p, field, n);
+        size_t n = hn_strcut(p, sizeof p - 4, field); /* room for "[][]" */
         memcpy(p + n, column >= 0 ? "[][]" : "[]", column >= 0 ? 5 : 3);
         f = hn_schema_find(p, column);
     }
