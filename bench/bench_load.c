@@ -32,9 +32,12 @@
  * The levers that can be switched off in this build (the rest are in the
  * before figures of docs/speed.md): the CSV rows read in one pass into
  * columns sized from the file (hn_table_set_one_pass; the input's part),
- * and the check's one realisation of Simbody's state a state
- * (hn_dyn_check_set_one_realisation; the check's part). Each acts on its
- * own part, so a part's change is its lever alone and the totals add them.
+ * the check's one realisation of Simbody's state a state
+ * (hn_dyn_check_set_one_realisation; the check's part), and the pages
+ * mapped ahead (hn_pages_warm_set: the top of the heap before the model
+ * file's parse and before the check, and the CSV columns' pages; the model
+ * file's, the check's and the input's parts). The first two each act on
+ * their own part, so a part's change is that lever alone.
  *
  * usage: bench_load [MODEL.yaml] [SAMPLES] [REPEATS]  (run from the source
  *                                                       tree; defaults 21, 21)
@@ -70,19 +73,21 @@ typedef struct line {
     const char *name;
     sequence seq;
     hn_chain_check check;
-    int one_pass, one_realisation; /* the levers (1: on, this build's default) */
+    int one_pass, one_realisation, pages; /* the levers (1: on, this build's default) */
 } line;
 
 static const line LINES[] = {
-    {"parts, full, levers off", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 0, 0},
-    {"parts, full, one-pass CSV", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 1, 0},
-    {"parts, full, one realisation", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 0, 1},
-    {"parts, full, both", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 1, 1},
-    {"parts, quick, levers off", SEQ_PARTS, HN_CHAIN_CHECK_QUICK, 0, 0},
-    {"parts, quick, both", SEQ_PARTS, HN_CHAIN_CHECK_QUICK, 1, 1},
-    {"hn_model_load (quick)", SEQ_LOAD, HN_CHAIN_CHECK_QUICK, 1, 1},
-    {"--check-simbody (full)", SEQ_LOAD, HN_CHAIN_CHECK_FULL, 1, 1},
-    {"Simbody's system alone", SEQ_SIMBODY, HN_CHAIN_CHECK_NONE, 1, 1},
+    {"parts, full, levers off", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 0, 0, 0},
+    {"parts, full, one-pass CSV", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 1, 0, 0},
+    {"parts, full, one realisation", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 0, 1, 0},
+    {"parts, full, pages ahead", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 0, 0, 1},
+    {"parts, full, all three", SEQ_PARTS, HN_CHAIN_CHECK_FULL, 1, 1, 1},
+    {"parts, quick, levers off", SEQ_PARTS, HN_CHAIN_CHECK_QUICK, 0, 0, 0},
+    {"parts, quick, first two", SEQ_PARTS, HN_CHAIN_CHECK_QUICK, 1, 1, 0},
+    {"parts, quick, all three", SEQ_PARTS, HN_CHAIN_CHECK_QUICK, 1, 1, 1},
+    {"hn_model_load (quick)", SEQ_LOAD, HN_CHAIN_CHECK_QUICK, 1, 1, 1},
+    {"--check-simbody (full)", SEQ_LOAD, HN_CHAIN_CHECK_FULL, 1, 1, 1},
+    {"Simbody's system alone", SEQ_SIMBODY, HN_CHAIN_CHECK_NONE, 1, 1, 1},
 };
 enum { NLINE = sizeof LINES / sizeof LINES[0] };
 
@@ -162,6 +167,7 @@ static void run_line(const char *path, const line *l, figures f[NPART])
     hn_input *in;
     hn_table_set_one_pass(l->one_pass);
     hn_dyn_check_set_one_realisation(l->one_realisation);
+    hn_pages_warm_set(l->pages);
     memset(f, 0, NPART * sizeof *f);
     mark t0 = now();
     if (l->seq == SEQ_LOAD) {
@@ -388,6 +394,7 @@ int main(int argc, char **argv)
     }
     hn_table_set_one_pass(1);
     hn_dyn_check_set_one_realisation(1);
+    hn_pages_warm_set(1);
     free(s);
     free(lives);
     return 0;

@@ -1,5 +1,6 @@
 /* test_csv.c - the CSV table reader: good tables and each kind of bad one. */
 #include "testutil.h"
+#include "base/base.h"
 #include "io/csv.h"
 #include "model/internal.h"
 
@@ -8,6 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 static char *const dir = hn_test_dir; /* testutil.h */
 
@@ -98,6 +101,67 @@ static int same_table(const hn_table *a, const hn_table *b)
             memcmp(a->col[c], b->col[c], a->nrow * sizeof *a->col[c]))
             return 0;
     return 1;
+}
+
+/* The columns' pages mapped ahead for the rows the first row's length
+ * predicts (csv.c grow_rows): a first row far shorter or far longer than
+ * the rest reads to the same table as with nothing mapped ahead. */
+static void test_pages_ahead_any_row_lengths(void **state)
+{
+    (void)state;
+    for (int first_short = 0; first_short < 2; first_short++) {
+        char p[512];
+        path_of(p, sizeof p, first_short ? "first_short.csv" : "first_long.csv");
+        FILE *f = fopen(p, "w");
+        assert_non_null(f);
+        fprintf(f, "time_ms,a,b\n");
+        if (first_short)
+            fprintf(f, "0,1,2\n");
+        else
+            fprintf(f, "0,1.000000000000000000000000000000000000001,2.0000000000000000000000001\n");
+        for (int r = 1; r < 5000; r++)
+            fprintf(f, first_short ? "%d,%.17g,%.17g\n" : "%d,%g,%g\n", r, r * 0.1234567,
+                    -r * 3.3e-3);
+        fclose(f);
+        hn_table a, b;
+        assert_int_equal(hn_table_read(p, &a), HN_OK);
+        hn_pages_warm_set(0);
+        hn_status sb = hn_table_read(p, &b);
+        hn_pages_warm_set(1);
+        assert_int_equal(sb, HN_OK);
+        assert_int_equal(a.nrow, 5000);
+        if (!same_table(&a, &b))
+            fail_msg("%s: the table read with its pages mapped ahead differs", p);
+        hn_table_free(&a);
+        hn_table_free(&b);
+    }
+}
+
+/* hn_prefault maps the whole pages inside the range, and only those. */
+static void test_prefault_maps_whole_pages(void **state)
+{
+    (void)state;
+    long page = sysconf(_SC_PAGESIZE);
+    size_t len = 16 * (size_t)page;
+    unsigned char *m = mmap(NULL, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    assert_true(m != MAP_FAILED);
+    unsigned char res[16];
+    assert_int_equal(mincore(m, len, res), 0);
+    for (int i = 0; i < 16; i++)
+        assert_int_equal(res[i] & 1, 0);
+#ifdef MADV_POPULATE_WRITE
+    if (madvise(m + 8 * page, (size_t)page, MADV_POPULATE_WRITE) != 0) {
+        munmap(m, len);
+        skip(); /* a kernel before 5.14: hn_prefault does nothing there */
+    }
+#endif
+    hn_prefault(m + 100, len - 200); /* pages 1 .. 14 whole, 0 and 15 in part */
+    assert_int_equal(mincore(m, len, res), 0);
+    for (int i = 0; i < 16; i++)
+        if ((res[i] & 1) != (i >= 1 && i <= 14))
+            fail_msg("page %d of 16: resident %d after hn_prefault of bytes 100 .. %zu", i,
+                     res[i] & 1, len - 100);
+    munmap(m, len);
 }
 
 /* Every bundled CSV file (models/ and its directories) reads the same in
@@ -254,6 +318,8 @@ int main(void)
         cmocka_unit_test(test_rejects_bad_tables),
         cmocka_unit_test(test_one_pass_rows_as_split_ones),
         cmocka_unit_test(test_bundled_tables_one_pass_as_split),
+        cmocka_unit_test(test_pages_ahead_any_row_lengths),
+        cmocka_unit_test(test_prefault_maps_whole_pages),
         cmocka_unit_test(test_rejects_nonincreasing_time),
         cmocka_unit_test(test_writer_is_atomic),
         cmocka_unit_test(test_writer_refuses_nonfinite),

@@ -249,6 +249,26 @@ double hn_strtod(const char *s, char **end);
  * how inputs and corridor files declare generated data (docs/model.md §12). */
 int hn_text_says_synthetic(const char *comments);
 
+/* ---- fresh pages (pages.c) -----------------------------------------------------
+ * Map the whole pages inside bytes at p, a fresh allocation about to be
+ * written, in one call (MADV_POPULATE_WRITE, Linux 5.14; elsewhere
+ * nothing): cheaper than a page fault for each page first touched. */
+void hn_prefault(void *p, size_t bytes);
+
+/* Before a burst of small allocations (a model file's parse, Simbody's
+ * system): allocate bytes, map their pages in one call and free them, so
+ * that the allocations that follow reuse mapped pages rather than fault
+ * in fresh ones (glibc keeps a freed top of the heap up to its trim
+ * threshold, 128 kB by default, so bytes above that gain nothing).
+ * Changes no result. */
+#define HN_HEAP_WARM_MAX_BYTES ((size_t)120 * 1024)
+void hn_heap_warm(size_t bytes);
+/* Loading's pages mapped ahead: hn_heap_warm and the CSV columns' pages
+ * (csv.c), on by default; hn_pages_warm_set(0) turns both off (bench_load's
+ * lever; the input's own channels are mapped ahead always). */
+void hn_pages_warm_set(int on);
+int hn_pages_warm_on(void);
+
 #ifdef __cplusplus
 }
 #endif

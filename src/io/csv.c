@@ -126,7 +126,7 @@ static int one_pass = 1; /* hn_table_set_one_pass */
 
 void hn_table_set_one_pass(int on) { one_pass = on != 0; }
 
-static hn_status grow_rows(hn_table *t, size_t *rowcap, size_t file_bytes)
+static hn_status grow_rows(hn_table *t, size_t *rowcap, size_t file_bytes, const char *row)
 {
     if (t->nrow < *rowcap)
         return HN_OK;
@@ -135,6 +135,19 @@ static hn_status grow_rows(hn_table *t, size_t *rowcap, size_t file_bytes)
     else {
         size_t fit = file_bytes / (2 * (size_t)t->ncol) + 1;
         *rowcap = fit < 16 ? 16 : fit > HN_CSV_PRESIZE_ROWS ? HN_CSV_PRESIZE_ROWS : fit;
+        HN_TRY(resize_rows(t, *rowcap));
+        if (!hn_pages_warm_on())
+            return HN_OK;
+        /* the pages the rows will fill, if the others are as long as the
+         * first (a tenth more, for shorter ones), mapped in one call each */
+        size_t rows = file_bytes / (strlen(row) + 1);
+        rows += rows / 10 + 16;
+        if (rows > *rowcap)
+            rows = *rowcap;
+        hn_prefault(t->line, rows * sizeof *t->line);
+        for (int i = 0; i < t->ncol; i++)
+            hn_prefault(t->col[i], rows * sizeof *t->col[i]);
+        return HN_OK;
     }
     return resize_rows(t, *rowcap);
 }
@@ -200,7 +213,7 @@ static int read_row_fast(hn_table *t, char *s, char sep)
 static hn_status read_row(hn_table *t, char *s, char sep, char **field, int lineno, size_t *rowcap,
                           size_t file_bytes)
 {
-    HN_TRY(grow_rows(t, rowcap, file_bytes));
+    HN_TRY(grow_rows(t, rowcap, file_bytes, s));
     if (!one_pass || !read_row_fast(t, s, sep))
         HN_TRY(read_row_split(t, s, sep, field, lineno));
     t->line[t->nrow] = lineno;

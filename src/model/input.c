@@ -5,29 +5,9 @@
 #include "model/internal.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
-#include <unistd.h>
-
-/* The pages of a fresh allocation of bytes at p mapped in one call
- * (MADV_POPULATE_WRITE, Linux 5.14; elsewhere nothing): a fresh process
- * pays for every page it first touches, and one call for the channels'
- * 47 pages costs less than a fault for each (docs/speed.md, loading). */
-static void prefault(void *p, size_t bytes)
-{
-#ifdef MADV_POPULATE_WRITE
-    uintptr_t page = (uintptr_t)sysconf(_SC_PAGESIZE);
-    uintptr_t a = ((uintptr_t)p + page - 1) & ~(page - 1), e = ((uintptr_t)p + bytes) & ~(page - 1);
-    if (page > 1 && e > a)
-        (void)madvise((void *)a, e - a, MADV_POPULATE_WRITE);
-#else
-    (void)p;
-    (void)bytes;
-#endif
-}
 
 /* Exact integrals of the piecewise-linear a(t): trapezoid for v, and for p
  * the cubic's closed form p(t+h) = p + v h + (2 a0 + a1) h²/6. The channel
@@ -42,8 +22,8 @@ static hn_status channel_init(hn_channel *c, const double *t, double *samples, h
     c->p = malloc(n * sizeof *c->p);
     if (!c->v || !c->p)
         return hn_error(HN_ERR_NOMEM, "out of memory");
-    prefault(c->v, n * sizeof *c->v);
-    prefault(c->p, n * sizeof *c->p);
+    hn_prefault(c->v, n * sizeof *c->v);
+    hn_prefault(c->p, n * sizeof *c->p);
     for (size_t i = 0; i < n; i++)
         c->a[i] = hn_frame_s_from_m(axis, samples[i]);
     c->v[0] = c->p[0] = 0.0;

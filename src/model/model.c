@@ -883,6 +883,7 @@ hn_status hn_model_check_chain(const hn_model *m, hn_chain_check level)
                         (int)level);
     hn_dyn_params p = {.stiffness_scale = 1.0, .stop_damping_factor = 1.0};
     double diff = 0.0;
+    hn_heap_warm(HN_HEAP_WARM_MAX_BYTES); /* Simbody's system: many small allocations */
     hn_status st = level == HN_CHAIN_CHECK_FULL
                      ? hn_dyn_check_chain(m, NULL, &p, HN_CHAIN_CHECK_STATES_FULL, &diff)
                      : hn_dyn_check_chain_quick(m, NULL, &p, &diff);
@@ -914,6 +915,7 @@ hn_status hn_model_load_checked(const char *path, hn_chain_check level, hn_model
     *out = NULL;
     if (!path)
         return hn_error(HN_ERR_ARG, "hn_model_load: path is NULL");
+    hn_heap_warm(HN_HEAP_WARM_MAX_BYTES); /* the parse's many small allocations */
     loader *L = new_loader();
     hn_model *m = calloc(1, sizeof *m);
     hn_yaml *source = calloc(1, sizeof *source);
