@@ -40,7 +40,8 @@ int main(int argc, char **argv)
     o.pulse = &pulse;
     o.model = model;
     o.backset_mm = 60;
-    double best_wall = 1e300, settle = 0, pulse_s = 1e300, neck = 0;
+    double best_wall = 1e300, settle = 0, pulse_s = 1e300, neck = 0, cvode_pulse = 0,
+           cvode_settle = 0;
     int live = 0;
     for (int k = 0; k < (repeats > 0 ? repeats : 1); k++) {
         hn_seatrun_result r;
@@ -53,9 +54,16 @@ int main(int argc, char **argv)
             hn_seatrun_free(&r);
             return 1;
         }
-        if (r.cpu_pulse_s < pulse_s)
+        if (r.cpu_pulse_s < pulse_s) {
             pulse_s = r.cpu_pulse_s, neck = r.cpu_neck_pulse_s, settle = r.cpu_settle_s,
             live = r.neck_live_settle;
+            cvode_pulse = r.neck_pulse_steps > 0
+                            ? (double)r.neck_pulse_cvode_steps / (double)r.neck_pulse_steps
+                            : 0.0;
+            cvode_settle = r.neck_settle_steps > 0
+                             ? (double)r.neck_settle_cvode_steps / (double)r.neck_settle_steps
+                             : 0.0;
+        }
         if (wall < best_wall)
             best_wall = wall;
         hn_seatrun_free(&r);
@@ -68,10 +76,15 @@ int main(int argc, char **argv)
            live ? "rigid for the first two thirds, live with control posture for the last"
                 : "rigid",
            settle);
+    if (live)
+        printf("            the live neck: %.1f CVODE steps per coupling step\n", cvode_settle);
     printf("  pulse     %6.0f ms (%ld steps): %.3f s CPU (target <= 1 s): the neck %.3f s "
            "(%.0f %%, %.1f us/step), MuJoCo and the host's contacts %.3f s (%.1f us/step)\n",
            o.duration_ms, steps, pulse_s, neck, 100.0 * neck / pulse_s, 1e6 * neck / steps,
            pulse_s - neck, 1e6 * (pulse_s - neck) / steps);
+    printf("            the neck: %.1f CVODE steps per coupling step (bench_plugin's prescribed "
+           "sled T1: about 1.4; docs/speed.md, the seat test)\n",
+           cvode_pulse);
     printf("  whole run (load, settle, pulse, criteria): %.3f s wall\n", best_wall);
     hn_pulse_free(&pulse);
     return 0;

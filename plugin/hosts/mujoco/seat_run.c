@@ -629,6 +629,11 @@ static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *
     r->restraint = nc->restraint;
     r->contact = nc->contact;
     r->cpu_neck_pulse_s = nc->cpu_s;
+    long rhs;
+    if (nc->neck)
+        hnp_neck_counts(nc->neck, &r->neck_pulse_steps, &r->neck_pulse_cvode_steps, &rhs);
+    if (nc->settle_neck)
+        hnp_neck_counts(nc->settle_neck, &r->neck_settle_steps, &r->neck_settle_cvode_steps, &rhs);
     r->neck_live_settle = nc->settle_neck != NULL;
     snprintf(r->control, sizeof r->control, "%s", nc->control_text);
     r->neck_rest_drift_deg = nc->rest_drift_rad / DEG;

@@ -118,6 +118,9 @@ typedef struct hn_seatrun_result {
     int nsnap;
     double cpu_settle_s, cpu_pulse_s,
         cpu_neck_pulse_s; /* CPU time: settling, the pulse, the neck's share of the pulse */
+    /* the necks' work (hnp_neck_counts): coupling steps and CVODE steps, the
+     * pulse's neck and the live settling's (0 if the neck settles rigid) */
+    long neck_pulse_steps, neck_pulse_cvode_steps, neck_settle_steps, neck_settle_cvode_steps;
 } hn_seatrun_result;
 
 /* Run one seat test; 0, or 1 with a message in err (the file and what is
