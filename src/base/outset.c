@@ -52,10 +52,19 @@ const char *hn_outset_dir(const hn_outset *s) { return s && s->dir[0] ? s->dir :
  * line (pid and command). */
 static hn_status refused(hn_outset *s, const char *path, int e)
 {
+    /* The holder writes its line just after it takes the lock: an empty
+     * file is a holder between the two, so wait for its line a little
+     * (up to 0.2 s) rather than name no one. */
     char holder[1024] = "";
-    ssize_t n = pread(s->lock_fd, holder, sizeof holder - 1, 0);
-    holder[n > 0 ? n : 0] = '\0';
-    hn_trim(holder);
+    for (int tries = 0; tries < 200; tries++) {
+        ssize_t n = pread(s->lock_fd, holder, sizeof holder - 1, 0);
+        holder[n > 0 ? n : 0] = '\0';
+        hn_trim(holder);
+        if (holder[0] || e != EWOULDBLOCK)
+            break;
+        struct timespec ms = {0, 1000000};
+        nanosleep(&ms, NULL);
+    }
     close(s->lock_fd);
     s->lock_fd = -1;
     if (e != EWOULDBLOCK)
@@ -98,7 +107,10 @@ static hn_status take_lock(hn_outset *s)
                        s->command ? s->command : "headneck");
     if (len >= (int)sizeof line)
         len = (int)sizeof line - 1;
-    if (ftruncate(s->lock_fd, 0) != 0 || pwrite(s->lock_fd, line, (size_t)len, 0) != len)
+    /* the line first, then the file cut to it: a reader finds this holder's
+     * line whole, never an emptied file nor the tail of a longer line left
+     * by a holder that was killed */
+    if (pwrite(s->lock_fd, line, (size_t)len, 0) != len || ftruncate(s->lock_fd, len) != 0)
         return hn_error(HN_ERR_IO, "%s: cannot write the holder: %s", path, strerror(errno));
     return HN_OK;
 }
