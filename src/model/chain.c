@@ -3,6 +3,7 @@
  * frames and signs).
  */
 #include "model/chain.h"
+#include "numerics/trig.h"
 
 #include <math.h>
 #include <string.h>
@@ -34,25 +35,36 @@ static void point_vel(const double vo[2], double omega, const double r[2], doubl
 
 /* The configuration: every body's angle, the offsets of its joint from its
  * parent's origin and of its CG from its own origin (ground axes), and the
- * positions. The only trigonometry of an evaluation. */
-static void place(const hn_model *m, const double t1q[3], const double *q, hn_chain_point *p)
+ * positions. The only trigonometry of an evaluation: the angles first, then
+ * their sines and cosines, each independent of the others (with fast,
+ * hn_sincos, inline, so that they are computed side by side; else libm's),
+ * then the offsets. */
+static void place(const hn_model *m, const double t1q[3], const double *q, int fast,
+                  hn_chain_point *p)
 {
     const int n = m->nbody;
+    double sn[HN_MAX_BODIES + 1], cs[HN_MAX_BODIES + 1];
     p->n = n;
     p->angle[0] = t1q[0];
+    for (int k = 0; k < n; k++)
+        p->angle[k + 1] = p->angle[k] + q[k];
+    if (fast)
+        for (int c = 0; c <= n; c++)
+            hn_sincos(p->angle[c], &sn[c], &cs[c]);
+    else
+        for (int c = 0; c <= n; c++) {
+            sn[c] = sin(p->angle[c]);
+            cs[c] = cos(p->angle[c]);
+        }
     p->origin[0][0] = p->cg[0][0] = t1q[1];
     p->origin[0][1] = p->cg[0][1] = t1q[2];
     p->joint_offset[0][0] = p->joint_offset[0][1] = 0.0;
     p->cg_offset[0][0] = p->cg_offset[0][1] = 0.0;
-    double cs = cos(p->angle[0]), sn = sin(p->angle[0]);
     for (int k = 0; k < n; k++) {
         const hn_body *b = &m->body[k];
         int c = k + 1;
-        rotate(cs, sn, b->joint_in_parent_m, p->joint_offset[c]);
-        p->angle[c] = p->angle[k] + q[k];
-        cs = cos(p->angle[c]);
-        sn = sin(p->angle[c]);
-        rotate(cs, sn, b->com_m, p->cg_offset[c]);
+        rotate(cs[k], sn[k], b->joint_in_parent_m, p->joint_offset[c]);
+        rotate(cs[c], sn[c], b->com_m, p->cg_offset[c]);
         for (int i = 0; i < 2; i++) {
             p->origin[c][i] = p->origin[k][i] + p->joint_offset[c][i];
             p->cg[c][i] = p->origin[c][i] + p->cg_offset[c][i];
@@ -151,7 +163,7 @@ void hn_chain_mass_matrix(const hn_model *m, const double *q, double *M)
     /* The inertia does not depend on T1's pose: T1 at the origin. */
     static const double t1q[3] = {0, 0, 0};
     hn_chain_point p;
-    place(m, t1q, q, &p);
+    place(m, t1q, q, 0, &p);
     mass_matrix(m, &p, M);
 }
 
@@ -163,7 +175,7 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
     double Mbuf[HN_MAX_BODIES * HN_MAX_BODIES], rhs[HN_MAX_BODIES], zero[HN_MAX_BODIES] = {0};
     double *mass = M ? M : Mbuf;
     hn_chain_point bias;
-    place(m, t1->q, q, &bias);
+    place(m, t1->q, q, 0, &bias);
     mass_matrix(m, &bias, mass);
     move(m, t1->v, t1->a, u, zero, &bias);
     double ext[3] = {0, 0, 0};
@@ -185,10 +197,10 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
 
 void hn_chain_head_reaction(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
                             const double *q, const double *u, const double *udot,
-                            hn_chain_head_load_fn head_load, void *head_load_data,
+                            hn_chain_head_load_fn head_load, void *head_load_data, int fast_trig,
                             hn_chain_point *p)
 {
-    place(m, t1->q, q, p);
+    place(m, t1->q, q, fast_trig, p);
     move(m, t1->v, t1->a, u, udot, p);
     double ext[3] = {0, 0, 0};
     if (head_load) /* a function of positions and velocities, as in hn_chain_forward */

@@ -90,11 +90,12 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
  * p->moment[n]) at q, u and a given u̇ (Simbody signs): the forward pass
  * and the head's Newton–Euler alone, no mass matrix and no solve. The
  * lower bodies' force and moment are not computed. head_load as for
- * hn_chain_forward. With hn_chain_forward's u̇ it gives its head load to
- * the last bit. */
+ * hn_chain_forward. fast_trig 0: libm's sines and cosines, as
+ * hn_chain_forward takes them, so that with its u̇ it gives its head load
+ * to the last bit; 1: hn_sincos's (numerics/trig.h, within 2 ulp of 1). */
 void hn_chain_head_reaction(const hn_model *m, const hn_chain_t1 *t1, const double g[2],
                             const double *q, const double *u, const double *udot,
-                            hn_chain_head_load_fn head_load, void *head_load_data,
+                            hn_chain_head_load_fn head_load, void *head_load_data, int fast_trig,
                             hn_chain_point *p);
 
 /* The acceleration (X, Y) at p of the point fixed at r (the body's own

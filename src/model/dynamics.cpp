@@ -787,7 +787,8 @@ hn_status hn_dyn_observe_head(hn_dyn *d, double t, const double *y, const double
         d->chain_head_load[k] = 0.0;
     hn_chain_point p;
     hn_chain_head_reaction(d->model, &t1, d->g, q, u, udot,
-                           d->params.head_load ? chain_head_load : nullptr, d, &p);
+                           d->params.head_load ? chain_head_load : nullptr, d,
+                           d->params.fast_trig_observe, &p);
     o->head_angle = -p.angle[n];
     for (int k = 0; k < 2; k++) {
         o->head_cg[k] = p.cg[n][k];

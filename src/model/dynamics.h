@@ -75,6 +75,10 @@ typedef struct hn_dyn_params {
      * may change the struct's contents between calls (its posture, tone,
      * reflex start). */
     const hn_control *control;
+    /* 1: hn_dyn_observe_head's chain takes its sines and cosines from
+     * hn_sincos (numerics/trig.h) instead of libm's; the right-hand side
+     * keeps libm's, so the integration is the same to the bit. */
+    int fast_trig_observe;
 } hn_dyn_params;
 
 typedef struct hn_dyn hn_dyn;

@@ -15,6 +15,7 @@
 #include "model/restraint.h"
 #include "model/sim_reuse.h"
 #include "model/solver.h"
+#include "numerics/trig.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -148,7 +149,8 @@ void hn_solver_production(hn_solver *o)
                      .schur_solver = 1,
                      .control_jacobian = 1,
                      .fine_taylor = 1,
-                     .kinematic_solver = 1};
+                     .kinematic_solver = 1,
+                     .fast_trig_fine = 1};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -748,7 +750,8 @@ static hn_status make_dynamics(hn_sim *s, hn_dyn **out)
                        .t1_motion = t1_motion,
                        .t1_data = s,
                        .dynamics = run_dynamics(s),
-                       .control = s->control_on && !s->settling ? &s->ctl : NULL};
+                       .control = s->control_on && !s->settling ? &s->ctl : NULL,
+                       .fast_trig_observe = s->solver.fast_trig_fine};
     if (s->has_hr) {
         p.head_load = head_load;
         p.head_load_data = s;
@@ -958,10 +961,16 @@ static double *column(const hn_sim *s, hn_channel_id id)
 /* The upper-neck load (channels.h, SAE J211-1): the neck's force on the head
  * in the head's axes x forward, z down, and its moment about y of M (left,
  * flexion +) turned to J211's y (right), as the channels report them. */
-static void upper_neck_load(const hn_observation *o, double load[3])
+static void upper_neck_load(const hn_observation *o, int fast_trig, double load[3])
 {
-    double th = o->head_angle;
-    double ex[2] = {cos(th), -sin(th)}, ez_down[2] = {-sin(th), -cos(th)};
+    double sn, cs;
+    if (fast_trig)
+        hn_sincos(o->head_angle, &sn, &cs);
+    else {
+        sn = sin(o->head_angle);
+        cs = cos(o->head_angle);
+    }
+    double ex[2] = {cs, -sn}, ez_down[2] = {-sn, -cs};
     const double *F = o->neck_force_on_head;
     load[0] = F[0] * ex[0] + F[1] * ex[1];
     load[1] = F[0] * ez_down[0] + F[1] * ez_down[1];
@@ -976,7 +985,7 @@ static double along_body_x(const double a[2], double th) { return a[0] * cos(th)
 static void put_fine(hn_sim *s, size_t j, const hn_observation *o)
 {
     double load[3];
-    upper_neck_load(o, load);
+    upper_neck_load(o, s->solver.fast_trig_fine, load);
     for (int k = 0; k < 3 && j < s->nfine; k++)
         s->fine_load[k][j] = load[k];
     if (s->has_hr && j < s->nfine) {
@@ -1045,7 +1054,7 @@ static hn_status record(double t, const double *y, void *data)
         put(s, HN_CH_JOINT_DAMPER, j, o.damper_Nm[j]);
     }
     double load[3];
-    upper_neck_load(&o, load); /* as the channels report them: no axis map */
+    upper_neck_load(&o, s->solver.fast_trig_fine, load); /* as the channels report them */
     column(s, HN_CH_UPPER_NECK_FX)[s->row] = load[0];
     column(s, HN_CH_UPPER_NECK_FZ)[s->row] = load[1];
     column(s, HN_CH_UPPER_NECK_MY)[s->row] = load[2];

@@ -86,6 +86,14 @@ typedef struct hn_solver {
      * 13 × 13 instead of 21 × 21 for eight joints); 0: CVODE's dense LU.
      * The same Newton iteration up to rounding (docs/model.md §13.7). */
     int kinematic_solver;
+    /* 1: the fine samples' chain (hn_dyn_observe_head) and the upper-neck
+     * load's axes take their sines and cosines from hn_sincos
+     * (numerics/trig.h: within 2 ulp of 1, inline, the chain's angles side
+     * by side) instead of libm's; 0: libm's. The right-hand side keeps
+     * libm's: a different rounding in f moves CVODE's steps, and with them
+     * the fine loads' integration error (docs/model.md §13.7), while these
+     * samples do not feed back, so the steps stay the same to the bit. */
+    int fast_trig_fine;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
