@@ -414,6 +414,7 @@ static void lever_schur(config *c) { c->solver.schur_solver = 1; }
 static void lever_control_jacobian(config *c) { c->solver.control_jacobian = 1; }
 static void lever_fine_taylor(config *c) { c->solver.fine_taylor = 1; }
 static void lever_kinematic(config *c) { c->solver.kinematic_solver = 1; }
+static void lever_fine_accelerations(config *c) { c->solver.fine_accelerations_only = 1; }
 static void lever_fast_trig(config *c) { c->solver.fast_trig_fine = 1; }
 /* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's
  * default (it holds the head's accuracy targets, but the fine loads' error
@@ -433,6 +434,7 @@ static const struct {
     {"controller's Jacobian without the chain", lever_control_jacobian},
     {"fine samples by each step's Taylor terms", lever_fine_taylor},
     {"controller's Newton systems reduced", lever_kinematic},
+    {"fine samples' y': accelerations alone", lever_fine_accelerations},
     {"fine samples' trig by hn_sincos", lever_fast_trig},
     {"rtol 3e-5, atol 3e-6 (not the default)", lever_tolerances},
 };
@@ -447,6 +449,7 @@ static void case_block(const bench *b, int repeats)
     before.control_jacobian = 0;
     before.fine_taylor = 0;
     before.kinematic_solver = 0;
+    before.fine_accelerations_only = 0;
     before.fast_trig_fine = 0;
     config c[2 * NLEVER + 2];
     int nc = 0;

@@ -773,7 +773,6 @@ hn_status hn_dyn_observe_head(hn_dyn *d, double t, const double *y, const double
 {
     if (d->simbody_engine())
         return hn_dyn_observe(d, t, y, o);
-    std::memset(o, 0, sizeof *o);
     const int n = d->n;
     hn_chain_t1 t1 = chain_t1(d, t);
     double q[HN_MAX_BODIES], u[HN_MAX_BODIES], udot[HN_MAX_BODIES];

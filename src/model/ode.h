@@ -62,6 +62,11 @@ typedef struct hn_ode {
      * output (CVodeGetDky k = 1), so that the caller need not evaluate f
      * there (docs/model.md §13.6). NULL: fine. */
     hn_sample_fn fine_rate;
+    /* With fine_rate: the entries of y' it reads, [fine_rate_first,
+     * fine_rate_first + fine_rate_count); the others are left undefined
+     * (a head's load needs the accelerations, not the rates, which y
+     * holds). 0 count: all of y'. */
+    int fine_rate_first, fine_rate_count;
     /* Sessions only (hn_ode_session_*, docs/model.md §14.5); 0: off. */
     int even_steps; /* CVODE's steps toward an advance's end evened out: none left short */
 

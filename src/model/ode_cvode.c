@@ -255,7 +255,8 @@ static int taylor_of(solver *s, double tn)
     return q;
 }
 
-/* y and (if yp) y' at tn + h from the Taylor coefficients, by Horner. */
+/* y and (if yp) y' at tn + h from the Taylor coefficients, by Horner;
+ * of y' only the entries fine_rate reads (hn_ode.fine_rate_first, _count). */
 static void taylor_at(solver *s, int q, double h, double *y, double *yp)
 {
     const int n = s->ode->n;
@@ -271,7 +272,9 @@ static void taylor_at(solver *s, int q, double h, double *y, double *yp)
             v = D[k][i] + v * c[k];
         y[i] = v;
     }
-    for (int i = 0; yp && i < n; i++) {
+    const int first = s->ode->fine_rate_count > 0 ? s->ode->fine_rate_first : 0;
+    const int end = s->ode->fine_rate_count > 0 ? first + s->ode->fine_rate_count : n;
+    for (int i = first; yp && i < end; i++) {
         double v = D[q][i];
         for (int k = q - 1; k >= 1; k--)
             v = D[k][i] + v * c[k - 1];
@@ -431,6 +434,10 @@ hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long no
     hn_ode_stats local = {0};
     hn_ode_stats *st = stats ? stats : &local;
     memset(st, 0, sizeof *st);
+    if (ode->fine_rate_count < 0 || ode->fine_rate_first < 0 ||
+        ode->fine_rate_first + ode->fine_rate_count > ode->n)
+        return hn_error(HN_ERR_ARG, "CVODE: fine rates [%d, %d + %d) outside the %d states",
+                        ode->fine_rate_first, ode->fine_rate_first, ode->fine_rate_count, ode->n);
     solver s;
     hn_status rs = solver_init(&s, ode, t0, y);
     if (rs != HN_OK)
@@ -450,6 +457,8 @@ hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long no
             solver_free(&s);
             return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
         }
+        if (s.tmp_rate) /* the entries taylor_at leaves out stay zero */
+            N_VConst(0.0, s.tmp_rate);
         g = &grid;
     }
     rs = run_outputs(&s, g, t0, dt, nout, bp, nbp, out, st);

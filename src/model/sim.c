@@ -150,6 +150,7 @@ void hn_solver_production(hn_solver *o)
                      .control_jacobian = 1,
                      .fine_taylor = 1,
                      .kinematic_solver = 1,
+                     .fine_accelerations_only = 1,
                      .fast_trig_fine = 1};
 }
 
@@ -1297,9 +1298,13 @@ hn_status hn_sim_run(hn_sim *s)
                 bp[nbp++] = cv->x[i];
         nbp = reflex_breakpoint(s, bp, nbp);
         hn_ode ode = cvode_problem(s, s->rtol, s->atol);
-        if (s->solver.fine_from_dense)
+        if (s->solver.fine_from_dense) {
             ode.fine_rate = record_fine_rate;
-        else
+            if (s->solver.fine_accelerations_only) { /* hn_dyn_observe_head reads θ̈ alone */
+                ode.fine_rate_first = s->model->nbody;
+                ode.fine_rate_count = s->model->nbody;
+            }
+        } else
             ode.fine = record_fine;
         ode.fine_per_out = s->per_row;
         hn_ode_stats os;

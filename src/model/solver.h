@@ -86,6 +86,11 @@ typedef struct hn_solver {
      * 13 × 13 instead of 21 × 21 for eight joints); 0: CVODE's dense LU.
      * The same Newton iteration up to rounding (docs/model.md §13.7). */
     int kinematic_solver;
+    /* 1 (with fine_from_dense and fine_taylor): of the dense output's y' a
+     * fine sample takes only the joints' accelerations, the half the head's
+     * load reads (hn_ode.fine_rate_first, _count); 0: the whole y' (the
+     * rates again, which y holds, and the controller's). The same bits. */
+    int fine_accelerations_only;
     /* 1: the fine samples' chain (hn_dyn_observe_head) and the upper-neck
      * load's axes take their sines and cosines from hn_sincos
      * (numerics/trig.h: within 2 ulp of 1, inline, the chain's angles side
