@@ -80,6 +80,12 @@ typedef struct hn_ode {
      * exactly [0, I, 0]; the Newton systems are then solved with those rows
      * eliminated (ode_linsol.h hn_kinematic_solver). 0: a dense LU. */
     int kinematic_rows;
+    /* 1: the serial vectors' fused operations (N_VEnableFusedOps_Serial):
+     * CVODE's linear combinations (its prediction, its step's completion,
+     * CVodeGetDky) in one pass over their vectors instead of a scale and an
+     * axpy call per vector; the same products and sums in the same order.
+     * 0: SUNDIALS' default (off). */
+    int fused_vector_ops;
 } hn_ode;
 
 typedef struct hn_ode_stats {

@@ -140,6 +140,12 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
                         "CVODE: a Jacobian by blocks needs 2 x at most %d states, not %d",
                         HN_MAX_BODIES, ode->n);
     s->y = N_VNew_Serial(ode->n, s->ctx);
+    /* CVODE's vectors are clones of y (as are the fine samples'): they
+     * inherit its fused operations */
+    if (s->y && ode->fused_vector_ops && N_VEnableFusedOps_Serial(s->y, SUNTRUE) != 0) {
+        solver_free(s);
+        return hn_error(HN_ERR_SOLVER, "CVODE: cannot enable the fused vector operations");
+    }
     s->A = blocks ? hn_blockmat_create(ode->n / 2, s->ctx) : SUNDenseMatrix(ode->n, ode->n, s->ctx);
     s->cv = CVodeCreate(CV_BDF, s->ctx);
     if (s->y && s->A)

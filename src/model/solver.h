@@ -99,6 +99,13 @@ typedef struct hn_solver {
      * the fine loads' integration error (docs/model.md §13.7), while these
      * samples do not feed back, so the steps stay the same to the bit. */
     int fast_trig_fine;
+    /* 1: CVODE's vectors with SUNDIALS' fused operations (hn_ode
+     * fused_vector_ops): a linear combination of its history (prediction,
+     * step completion, the dense output) in one call instead of one axpy
+     * per vector; 0: SUNDIALS' default. The same operations in the same
+     * order: every channel of the five cases byte-identical on and off,
+     * female35 and female35_active. */
+    int fused_vector_ops;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
