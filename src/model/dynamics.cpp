@@ -773,7 +773,6 @@ hn_status hn_dyn_observe_head(hn_dyn *d, double t, const double *y, const double
 {
     if (d->simbody_engine())
         return hn_dyn_observe(d, t, y, o);
-    std::memset(o, 0, sizeof *o);
     const int n = d->n;
     hn_chain_t1 t1 = chain_t1(d, t);
     double q[HN_MAX_BODIES], u[HN_MAX_BODIES], udot[HN_MAX_BODIES];
@@ -787,7 +786,8 @@ hn_status hn_dyn_observe_head(hn_dyn *d, double t, const double *y, const double
         d->chain_head_load[k] = 0.0;
     hn_chain_point p;
     hn_chain_head_reaction(d->model, &t1, d->g, q, u, udot,
-                           d->params.head_load ? chain_head_load : nullptr, d, &p);
+                           d->params.head_load ? chain_head_load : nullptr, d,
+                           d->params.fast_trig_observe, &p);
     o->head_angle = -p.angle[n];
     for (int k = 0; k < 2; k++) {
         o->head_cg[k] = p.cg[n][k];

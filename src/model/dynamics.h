@@ -75,6 +75,10 @@ typedef struct hn_dyn_params {
      * may change the struct's contents between calls (its posture, tone,
      * reflex start). */
     const hn_control *control;
+    /* 1: hn_dyn_observe_head's chain takes its sines and cosines from
+     * hn_sincos (numerics/trig.h) instead of libm's; the right-hand side
+     * keeps libm's, so the integration is the same to the bit. */
+    int fast_trig_observe;
 } hn_dyn_params;
 
 typedef struct hn_dyn hn_dyn;
@@ -139,8 +143,9 @@ hn_status hn_dyn_observe(hn_dyn *dyn, double t, const double *y, hn_observation 
 
 /* The head's part of the observation at (t, y) with the rates yp = ẏ
  * given (e.g. an integrator's dense output): head_angle, head_cg,
- * head_vel, head_rate, head_load and the neck's load on the head, the other
- * fields 0. The chain computes it from yp's joint accelerations without
+ * head_vel, head_rate, head_load and the neck's load on the head; the
+ * chain leaves the other fields as they were (a fine sample, taken
+ * thousands of times a run, does not clear the whole observation). The chain computes it from yp's joint accelerations without
  * solving the equations of motion (chain.h hn_chain_head_reaction), so it
  * is f's answer only as far as yp agrees with f(t, y); on Simbody's
  * system it is hn_dyn_observe (yp unused). */
