@@ -313,7 +313,7 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   target_link_libraries(headneck_cli PRIVATE hn_seat_run)
   target_compile_definitions(headneck_cli PRIVATE HN_HAVE_SEAT_TEST)
   add_executable(test_seat_host tests/test_seat_host.c)
-  target_link_libraries(test_seat_host PRIVATE hn_seat_host headneck_plugin hn_testsupport)
+  target_link_libraries(test_seat_host PRIVATE hn_seat_run hn_seat_host headneck_plugin hn_testsupport)
   target_compile_options(test_seat_host PRIVATE ${HN_WARNINGS})
   target_compile_definitions(test_seat_host PRIVATE HN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     HN_SEAT_HOST_CLI="$<TARGET_FILE:headneck_seat_host>")

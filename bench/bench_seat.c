@@ -1,11 +1,14 @@
 /*
  * bench_seat.c - what one seat test costs (docs/model.md §19, issue 24):
  * the settling and the pulse phase timed apart, and the pulse phase split
- * between the neck (the plugin's hnp_neck_start at t = 0 and
- * hnp_neck_step after, the head restraint included) and the rest (MuJoCo's steps and the host's foam contacts,
- * friction and belt). CPU times of one thread from clock(), the run's wall
- * time from the monotonic clock; the best of REPEATS runs. Prints its
- * figures (target: the 300 ms pulse phase in <= 1 s); never run by the tests.
+ * between the neck (the plugin's hnp_neck_start at t = 0 and hnp_neck_step
+ * after, the head restraint included) and the rest (MuJoCo's steps and the
+ * host's foam contacts, friction and belt), with the necks' CVODE steps per
+ * coupling step. Twice: the settling neck given MuJoCo's T1 pose as it is
+ * (before) and smoothed (the default, docs/model.md §19.4). CPU times of
+ * one thread from clock(), the run's wall time from the monotonic clock;
+ * the best of REPEATS runs. Prints its figures (target: the 300 ms pulse
+ * phase in <= 1 s); never run by the tests.
  *
  *   build/bench_seat [MODEL.yaml [BODY.xml [REPEATS]]]
  *     (default models/female35_active.yaml on models/hosts/female35_seated.xml,
@@ -40,52 +43,62 @@ int main(int argc, char **argv)
     o.pulse = &pulse;
     o.model = model;
     o.backset_mm = 60;
-    double best_wall = 1e300, settle = 0, pulse_s = 1e300, neck = 0, cvode_pulse = 0,
-           cvode_settle = 0;
-    int live = 0;
-    for (int k = 0; k < (repeats > 0 ? repeats : 1); k++) {
-        hn_seatrun_result r;
-        char err[1600];
-        double t0 = hn_now_s();
-        int rc = hn_seatrun(&o, &r, err, sizeof err);
-        double wall = hn_now_s() - t0;
-        if (rc) {
-            fprintf(stderr, "bench_seat: %s\n", err);
-            hn_seatrun_free(&r);
-            return 1;
-        }
-        if (r.cpu_pulse_s < pulse_s) {
-            pulse_s = r.cpu_pulse_s, neck = r.cpu_neck_pulse_s, settle = r.cpu_settle_s,
-            live = r.neck_live_settle;
-            cvode_pulse = r.neck_pulse_steps > 0
-                            ? (double)r.neck_pulse_cvode_steps / (double)r.neck_pulse_steps
-                            : 0.0;
-            cvode_settle = r.neck_settle_steps > 0
-                             ? (double)r.neck_settle_cvode_steps / (double)r.neck_settle_steps
-                             : 0.0;
-        }
-        if (wall < best_wall)
-            best_wall = wall;
-        hn_seatrun_free(&r);
-    }
     long steps = lround(o.duration_ms / o.dt_ms), settle_steps = lround(o.settle_ms / o.dt_ms);
     printf(
         "seat test: %s on %s, generic seat, medium pulse, backset 60 mm, dt %g ms (best of %d)\n",
         model, body, o.dt_ms, repeats);
-    printf("  settling  %6.0f ms (%ld steps, the neck %s): %.3f s CPU\n", o.settle_ms, settle_steps,
-           live ? "rigid for the first two thirds, live with control posture for the last"
-                : "rigid",
-           settle);
-    if (live)
-        printf("            the live neck: %.1f CVODE steps per coupling step\n", cvode_settle);
-    printf("  pulse     %6.0f ms (%ld steps): %.3f s CPU (target <= 1 s): the neck %.3f s "
-           "(%.0f %%, %.1f us/step), MuJoCo and the host's contacts %.3f s (%.1f us/step)\n",
-           o.duration_ms, steps, pulse_s, neck, 100.0 * neck / pulse_s, 1e6 * neck / steps,
-           pulse_s - neck, 1e6 * (pulse_s - neck) / steps);
-    printf("            the neck: %.1f CVODE steps per coupling step (bench_plugin's prescribed "
-           "sled T1: about 1.4; docs/speed.md, the seat test)\n",
-           cvode_pulse);
-    printf("  whole run (load, settle, pulse, criteria): %.3f s wall\n", best_wall);
+    /* the settling neck's T1 pose as MuJoCo gives it (before), then smoothed (the default) */
+    for (int given = 1; given >= 0; given--) {
+        o.settle_t1_as_given = given;
+        double best_wall = 1e300, settle = 0, pulse_s = 1e300, neck = 0, cvode_pulse = 0,
+               cvode_settle = 0, ext = NAN;
+        int live = 0;
+        for (int k = 0; k < (repeats > 0 ? repeats : 1); k++) {
+            hn_seatrun_result r;
+            char err[1600];
+            double t0 = hn_now_s();
+            int rc = hn_seatrun(&o, &r, err, sizeof err);
+            double wall = hn_now_s() - t0;
+            if (rc) {
+                fprintf(stderr, "bench_seat: %s\n", err);
+                hn_seatrun_free(&r);
+                return 1;
+            }
+            if (r.cpu_pulse_s < pulse_s) {
+                pulse_s = r.cpu_pulse_s, neck = r.cpu_neck_pulse_s, settle = r.cpu_settle_s,
+                live = r.neck_live_settle, ext = r.criteria.ext.value;
+                cvode_pulse = r.neck_pulse_steps > 0
+                                ? (double)r.neck_pulse_cvode_steps / (double)r.neck_pulse_steps
+                                : 0.0;
+                cvode_settle = r.neck_settle_steps > 0
+                                 ? (double)r.neck_settle_cvode_steps / (double)r.neck_settle_steps
+                                 : 0.0;
+            }
+            if (wall < best_wall)
+                best_wall = wall;
+            hn_seatrun_free(&r);
+        }
+        printf("%s\n", given ? "the settling neck given MuJoCo's T1 pose as it is (before)"
+                             : "the settling neck's T1 pose smoothed (hn_mjhost_smooth_pose; the "
+                               "default)");
+        printf("  settling  %6.0f ms (%ld steps, the neck %s): %.3f s CPU\n", o.settle_ms,
+               settle_steps,
+               live ? "rigid for the first two thirds, live with control posture for the last"
+                    : "rigid",
+               settle);
+        if (live)
+            printf("            the live neck: %.1f CVODE steps per coupling step\n", cvode_settle);
+        printf("  pulse     %6.0f ms (%ld steps): %.3f s CPU (target <= 1 s): the neck %.3f s "
+               "(%.0f %%, %.1f us/step), MuJoCo and the host's contacts %.3f s (%.1f us/step)\n",
+               o.duration_ms, steps, pulse_s, neck, 100.0 * neck / pulse_s, 1e6 * neck / steps,
+               pulse_s - neck, 1e6 * (pulse_s - neck) / steps);
+        printf("            the neck: %.1f CVODE steps per coupling step (bench_plugin's "
+               "prescribed sled T1: about 1.4; docs/speed.md, the seat test)\n",
+               cvode_pulse);
+        printf("  peak head extension rel. T1 %.4f deg; whole run (load, settle, pulse, "
+               "criteria): %.3f s wall\n",
+               ext, best_wall);
+    }
     hn_pulse_free(&pulse);
     return 0;
 }

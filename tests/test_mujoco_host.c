@@ -504,10 +504,88 @@ static void test_program_writes_the_csv_and_summary(void **state)
     hn_test_rmdir(dir);
 }
 
+/* The quintic join's acceleration at s in [0, 1] of a step of h from
+ * (p0, v0, a0) to (p1, v1, a1): the second derivative of the quintic
+ * Hermite interpolant the plugin puts through T1's ends. */
+static double join_acc(double s, double h, const double e0[3], const double e1[3])
+{
+    double hp0 = -60 * s + 180 * s * s - 120 * s * s * s;
+    double hv0 = (-36 * s + 96 * s * s - 60 * s * s * s) * h;
+    double ha0 = (2 - 18 * s + 36 * s * s - 20 * s * s * s) / 2 * h * h;
+    double hv1 = (-24 * s + 84 * s * s - 60 * s * s * s) * h;
+    double ha1 = (6 * s - 24 * s * s + 20 * s * s * s) / 2 * h * h;
+    return (hp0 * (e0[0] - e1[0]) + hv0 * e0[1] + ha0 * e0[2] + hv1 * e1[1] + ha1 * e1[2]) /
+           (h * h);
+}
+
+/* hn_mjhost_smooth_pose: exact on a quartic motion, and on a semi-implicit
+ * Euler host's motion it takes the quintic join's in-step swing from about
+ * three times the acceleration to under 1 % of it, within h |v - v0| / 2 of
+ * the host's pose. */
+static void test_smooth_pose(void **state)
+{
+    (void)state;
+    const double h = 1e-4, c[3][5] = {{0.1, -0.5, 3.0, -20.0, 40.0},
+                                      {0.8, 0.2, -1.0, 5.0, -9.0},
+                                      {0.01, 1.5, -30.0, 100.0, 250.0}};
+    double pose[3];
+    for (int i = 0; i < 3; i++)
+        pose[i] = c[i][0];
+    for (int n = 1; n <= 2000; n++) {
+        double t0 = (n - 1) * h, t1 = n * h, v0[3], a0[3], v1[3], a1[3], next[3];
+        for (int i = 0; i < 3; i++) {
+            const double *k = c[i];
+            v0[i] = k[1] + 2 * k[2] * t0 + 3 * k[3] * t0 * t0 + 4 * k[4] * t0 * t0 * t0;
+            a0[i] = 2 * k[2] + 6 * k[3] * t0 + 12 * k[4] * t0 * t0;
+            v1[i] = k[1] + 2 * k[2] * t1 + 3 * k[3] * t1 * t1 + 4 * k[4] * t1 * t1 * t1;
+            a1[i] = 2 * k[2] + 6 * k[3] * t1 + 12 * k[4] * t1 * t1;
+        }
+        hn_mjhost_smooth_pose(pose, v0, a0, v1, a1, h, next);
+        memcpy(pose, next, sizeof pose);
+        for (int i = 0; i < 3; i++) {
+            const double *k = c[i];
+            double exact =
+                k[0] + k[1] * t1 + k[2] * t1 * t1 + k[3] * t1 * t1 * t1 + k[4] * t1 * t1 * t1 * t1;
+            if (fabs(pose[i] - exact) > 1e-13)
+                fail_msg("quartic %d at step %d: %.17g, exact %.17g", i, n, pose[i], exact);
+        }
+    }
+    /* a semi-implicit Euler host: v1 = v0 + h a0, p1 = p0 + h v1, a = A sin(ωt) */
+    const double A = 30.0, w = 2 * M_PI * 20.0;
+    double e[3] = {0, 0, 0}, sm[3] = {0, 0, 0}, raw_swing = 0, smooth_swing = 0, off = 0, bound = 0;
+    for (int n = 1; n <= 3000; n++) {
+        double e1[3];
+        e1[1] = e[1] + h * e[2];
+        e1[0] = e[0] + h * e1[1];
+        e1[2] = A * sin(w * n * h);
+        double s1[3] = {0, e1[1], e1[2]}, p1[3];
+        double pv0[3] = {e[1], 0, 0}, pa0[3] = {e[2], 0, 0}, pv1[3] = {e1[1], 0, 0},
+               pa1[3] = {e1[2], 0, 0}, pp0[3] = {sm[0], 0, 0};
+        hn_mjhost_smooth_pose(pp0, pv0, pa0, pv1, pa1, h, p1);
+        s1[0] = p1[0];
+        for (int k = 1; k < 20; k++) {
+            double s = k / 20.0, lin = (1 - s) * e[2] + s * e1[2];
+            raw_swing = fmax(raw_swing, fabs(join_acc(s, h, e, e1) - lin));
+            smooth_swing = fmax(smooth_swing, fabs(join_acc(s, h, sm, s1) - lin));
+        }
+        off = fmax(off, fabs(s1[0] - e1[0]));
+        bound = fmax(bound, h * fabs(e1[1]) / 2);
+        memcpy(e, e1, sizeof e);
+        memcpy(sm, s1, sizeof sm);
+    }
+    print_message("  Euler host, a = 30 sin(2π 20 t) m/s², h 0.1 ms: the join's swing %.3g m/s² as "
+                  "given, %.3g smoothed; pose within %.3g m (h |v|/2 <= %.3g)\n",
+                  raw_swing, smooth_swing, off, bound);
+    assert_true(raw_swing > 2.0 * A);
+    assert_true(smooth_swing < 0.01 * A);
+    assert_true(off <= bound * (1 + 1e-9) + 1e-15);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_moment_transfer_by_hand),
+        cmocka_unit_test(test_smooth_pose),
         cmocka_unit_test(test_planar_state_of_a_spinning_free_body),
         cmocka_unit_test(test_pose_and_velocity_follow_stepped_motion),
         cmocka_unit_test(test_applied_load_accelerates_the_body_by_hand),

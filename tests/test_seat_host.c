@@ -5,10 +5,12 @@
  * neck: at rest, the seat's and the belt's forces balancing the weight of
  * body, head and neck; the same with the neck live under postural control
  * (the neck at rest too); the reflex's onset taken from the pulse, not from
- * the settling. */
+ * the settling; the settling neck's smoothed T1 pose (seat_run.c). */
 #include "testutil.h"
 #include "seat_host.h"
+#include "seat_run.h"
 #include "io/csv.h"
+#include "model/pulse.h"
 #include "plugin/headneck_plugin.h"
 
 #include <math.h>
@@ -463,6 +465,49 @@ static void test_reflex_onset_from_the_pulse(void **state)
     hn_test_rmdir(dir);
 }
 
+/* The settling neck given T1's pose by hn_mjhost_smooth_pose (the default)
+ * or MuJoCo's as it is (settle_t1_as_given): the same seat test (head
+ * extension within 0.005°, NIC within 0.2 %), the live settling neck in
+ * less than 1/2.5 of the CVODE steps (docs/model.md §19.4). */
+static void test_settling_neck_smoothed_t1(void **state)
+{
+    (void)state;
+    hn_seat seat = generic();
+    hn_pulse pulse;
+    assert_int_equal(hn_pulse_open("medium", HN_SOURCE_DIR "/models", &pulse), HN_OK);
+    hn_seatrun_opts o;
+    hn_seatrun_defaults(&o);
+    o.body = HN_SOURCE_DIR "/models/hosts/female35_seated.xml";
+    o.seat_path = HN_SOURCE_DIR "/models/seats/generic.yaml";
+    o.seat = &seat;
+    o.pulse = &pulse;
+    o.model = HN_SOURCE_DIR "/models/female35_active.yaml";
+    o.backset_mm = 60;
+    o.settle_ms = 1500;
+    o.duration_ms = 150;
+    double ext[2], nic[2], per_step[2];
+    for (int given = 0; given < 2; given++) {
+        o.settle_t1_as_given = given;
+        hn_seatrun_result r;
+        char err[1600];
+        int rc = hn_seatrun(&o, &r, err, sizeof err);
+        if (rc)
+            fail_msg("%s", err);
+        assert_true(r.neck_live_settle && r.neck_settle_steps > 0);
+        ext[given] = r.criteria.ext.value;
+        nic[given] = r.criteria.nic.value;
+        per_step[given] = (double)r.neck_settle_cvode_steps / (double)r.neck_settle_steps;
+        hn_seatrun_free(&r);
+    }
+    print_message("settling neck's T1 smoothed / as given: head extension %.4f / %.4f deg, NIC "
+                  "%.4f / %.4f m²/s², %.1f / %.1f CVODE steps per coupling step\n",
+                  ext[0], ext[1], nic[0], nic[1], per_step[0], per_step[1]);
+    assert_true(fabs(ext[0] - ext[1]) < 0.005);
+    assert_true(fabs(nic[0] - nic[1]) < 0.002 * fabs(nic[1]));
+    assert_true(per_step[0] * 2.5 < per_step[1]); /* 8.5 against 30.6 when written */
+    hn_pulse_free(&pulse);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -474,6 +519,7 @@ int main(void)
         cmocka_unit_test(test_settled_with_the_neck_live_is_at_rest),
         cmocka_unit_test(test_reflex_onset_from_the_pulse),
         cmocka_unit_test(test_seat_test_with_and_without_the_restraint),
+        cmocka_unit_test(test_settling_neck_smoothed_t1),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -117,6 +117,13 @@ static void body_point(const mjData *d, int body, const double point_body[3], do
         p[i] = d->xpos[3 * body + i] + r[i];
 }
 
+void hn_mjhost_smooth_pose(const double pose0[3], const double vel0[3], const double acc0[3],
+                           const double vel1[3], const double acc1[3], double h, double pose1[3])
+{
+    for (int i = 0; i < 3; i++)
+        pose1[i] = pose0[i] + h * (vel0[i] + vel1[i]) / 2.0 - h * h * (acc1[i] - acc0[i]) / 12.0;
+}
+
 void hn_mjhost_planar_state(const mjModel *m, const mjData *d, int body, const double point_body[3],
                             double pose[3], double vel[3], double acc[3])
 {

@@ -73,6 +73,19 @@ void hn_mjhost_sled_pulse(double peak_mps2, double duration_s, double t_s, doubl
 void hn_mjhost_planar_state(const mjModel *m, const mjData *d, int body, const double point_body[3],
                             double pose[3], double vel[3], double acc[3]);
 
+/* T1's pose for the neck's next exchange, from the last pose handed over
+ * (pose0, with vel0 and acc0 h seconds before) and the host's velocity and
+ * acceleration now: the increment of the smooth motion with those end
+ * values, h (v0 + v1)/2 - h² (a1 - a0)/12 (exact when the pose is a
+ * polynomial of degree 4 or less in time), each of the three (x, z, pitch).
+ * A semi-implicit Euler host sets p1 = p0 + h v1 instead, about h² a/2 a
+ * step away, and the plugin's quintic join of p, v and a would carry that
+ * mismatch δ as an in-step acceleration swing of up to 5.8 δ/h² (docs/speed.md,
+ * the seat test). The smoothed pose stays within about h |v1 - v(start)| / 2
+ * of an Euler host's. */
+void hn_mjhost_smooth_pose(const double pose0[3], const double vel0[3], const double acc0[3],
+                           const double vel1[3], const double acc1[3], double h, double pose1[3]);
+
 /* Apply a planar load (fx, fz, my) acting at point_body (body frame, m) of
  * body `body`: writes d->xfrc_applied (world frame, at the body's centre of
  * mass, so the moment is transferred with r × F). Overwrites that body's row. */

@@ -3,6 +3,7 @@
  * callback, the settling and the pulse, the records, the criteria.
  */
 #include "seat_run.h"
+#include "mujoco_host.h"
 
 #include "base/base.h"
 
@@ -41,6 +42,10 @@ typedef struct neck_ctx {
     hnp_neck *settle_neck; /* NULL: rigid while settling */
     double live_from_s;    /* the settling neck runs from here (rigid before) */
     int settle_started;
+    /* the settling neck's T1 as last handed over (hn_mjhost_smooth_pose):
+     * smooth 0: MuJoCo's pose as it is (hn_seatrun_opts.settle_t1_as_given) */
+    int smooth, t1_have;
+    double t1_t, t1_pose[3], t1_vel[3], t1_acc[3];
     hnp_output settle_out;
     int rest_ref_set;
     double rest_ref_rad;    /* the settling head angle rel. T1 at the window's start */
@@ -121,11 +126,25 @@ static void settle_track(neck_ctx *c, double t)
         c->rest_rate_radps = fmax(c->rest_rate_radps, fabs(q->joint_rate_flexion_radps[j]));
 }
 
+/* The settling neck's T1: MuJoCo's velocity and acceleration, and the pose
+ * by the smooth increment from the last one handed over (within about
+ * h |Δv| / 2 of MuJoCo's, whose semi-implicit Euler positions would put an
+ * in-step swing into the plugin's quintic join that CVODE then resolves:
+ * docs/model.md §19.4). The pulse's neck takes MuJoCo's pose as it is. */
 static hnp_status neck_settle_step(neck_ctx *c, double t, const double pose[3], const double vel[3],
                                    const double acc[3], const double gravity[2])
 {
     hnp_t1 t1;
-    memcpy(t1.pose, pose, sizeof t1.pose);
+    double h = t - c->t1_t;
+    if (c->smooth && c->t1_have && h > 0.0 && h <= 1e-3)
+        hn_mjhost_smooth_pose(c->t1_pose, c->t1_vel, c->t1_acc, vel, acc, h, t1.pose);
+    else
+        memcpy(t1.pose, pose, sizeof t1.pose);
+    c->t1_have = 1;
+    c->t1_t = t;
+    memcpy(c->t1_pose, t1.pose, sizeof c->t1_pose);
+    memcpy(c->t1_vel, vel, sizeof c->t1_vel);
+    memcpy(c->t1_acc, acc, sizeof c->t1_acc);
     memcpy(t1.vel, vel, sizeof t1.vel);
     memcpy(t1.acc, acc, sizeof t1.acc);
     hnp_status st = c->settle_started
@@ -615,6 +634,7 @@ static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *
             write_header(fp = out.fp, o, model);
         nc->host = h;
         nc->live_from_s = (isnan(o->live_from_ms) ? -o->settle_ms / 3.0 : o->live_from_ms) * 1e-3;
+        nc->smooth = !o->settle_t1_as_given;
         hn_seathost_set_neck(h, neck_fn, nc);
         hn_seathost_set_sled(h, sled_fn, (void *)o->pulse);
         run_ctx c = {o, h, nc, fp, r, (size_t)lround(o->duration_ms / o->dt_ms) + 2};

@@ -48,10 +48,12 @@ typedef struct hn_seatrun_opts {
      * active and passive necks); 0: a model without one is refused */
     int control_where_given;
     int case_number;
-    int no_restraint;    /* 1: no head restraint even if the seat has one */
-    int rigid_settle;    /* 1: the neck held rigid while settling even with a control block */
-    double live_from_ms; /* the settling neck runs from this time (ms, < 0), rigid before;
+    int no_restraint;       /* 1: no head restraint even if the seat has one */
+    int rigid_settle;       /* 1: the neck held rigid while settling even with a control block */
+    double live_from_ms;    /* the settling neck runs from this time (ms, < 0), rigid before;
                             NaN (the default): the last third of the settling */
+    int settle_t1_as_given; /* 1: the settling neck gets MuJoCo's T1 pose as it is; 0 (the
+                               default): by hn_mjhost_smooth_pose (docs/model.md §19.4) */
     double settle_ms, duration_ms, dt_ms;
     double backset_mm, hr_height_mm; /* NaN: the seat file's */
     double seatback_stiffness_scale; /* the recliner's stiffness times this (1: as the file) */
