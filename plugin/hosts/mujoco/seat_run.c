@@ -44,7 +44,7 @@ typedef struct neck_ctx {
     int settle_started;
     /* the settling neck's T1 as last handed over (hn_mjhost_smooth_pose):
      * smooth 0: MuJoCo's pose as it is (hn_seatrun_opts.settle_t1_as_given) */
-    int smooth, t1_have;
+    int smooth;
     double t1_t, t1_pose[3], t1_vel[3], t1_acc[3];
     hnp_output settle_out;
     int rest_ref_set;
@@ -135,12 +135,10 @@ static hnp_status neck_settle_step(neck_ctx *c, double t, const double pose[3], 
                                    const double acc[3], const double gravity[2])
 {
     hnp_t1 t1;
-    double h = t - c->t1_t;
-    if (c->smooth && c->t1_have && h > 0.0 && h <= 1e-3)
-        hn_mjhost_smooth_pose(c->t1_pose, c->t1_vel, c->t1_acc, vel, acc, h, t1.pose);
+    if (c->smooth && c->settle_started) /* from the pose of its last step */
+        hn_mjhost_smooth_pose(c->t1_pose, c->t1_vel, c->t1_acc, vel, acc, t - c->t1_t, t1.pose);
     else
         memcpy(t1.pose, pose, sizeof t1.pose);
-    c->t1_have = 1;
     c->t1_t = t;
     memcpy(c->t1_pose, t1.pose, sizeof c->t1_pose);
     memcpy(c->t1_vel, vel, sizeof c->t1_vel);
