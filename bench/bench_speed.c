@@ -417,6 +417,7 @@ static void lever_kinematic(config *c) { c->solver.kinematic_solver = 1; }
 static void lever_fine_accelerations(config *c) { c->solver.fine_accelerations_only = 1; }
 static void lever_fast_trig(config *c) { c->solver.fast_trig_fine = 1; }
 static void lever_fused(config *c) { c->solver.fused_vector_ops = 1; }
+static void lever_own_vectors(config *c) { c->solver.own_vector_ops = 1; }
 /* the tolerance grid's choice (--tolerances, --accuracy): not hn_sim's
  * default (it holds the head's accuracy targets, but the fine loads' error
  * against a converged run grows 3-7 times: docs/model.md §13.7) */
@@ -438,6 +439,7 @@ static const struct {
     {"fine samples' y': accelerations alone", lever_fine_accelerations},
     {"fine samples' trig by hn_sincos", lever_fast_trig},
     {"CVODE's fused vector operations", lever_fused},
+    {"CVODE's vector arithmetic compiled here", lever_own_vectors},
     {"rtol 3e-5, atol 3e-6 (not the default)", lever_tolerances},
 };
 enum { NLEVER = sizeof case_levers / sizeof *case_levers };
@@ -454,6 +456,7 @@ static void case_block(const bench *b, int repeats)
     before.fine_accelerations_only = 0;
     before.fast_trig_fine = 0;
     before.fused_vector_ops = 0;
+    before.own_vector_ops = 0;
     config c[2 * NLEVER + 2];
     int nc = 0;
     c[nc++] = (config){.name = "issue 12's production (before issue 25)",

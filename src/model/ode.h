@@ -86,6 +86,11 @@ typedef struct hn_ode {
      * axpy call per vector; the same products and sums in the same order.
      * 0: SUNDIALS' default (off). */
     int fused_vector_ops;
+    /* 0 (the default): the vectors' arithmetic compiled with the project
+     * (ode_vector.h: the serial vector's expressions, the same bits);
+     * 1: SUNDIALS' own serial vector (Debian builds it unoptimised), as
+     * before. */
+    int sundials_vector_ops;
 } hn_ode;
 
 typedef struct hn_ode_stats {

@@ -3,6 +3,7 @@
 #include "model/control.h"
 #include "model/internal.h"
 #include "model/ode_linsol.h"
+#include "model/ode_vector.h"
 
 #include <cvode/cvode.h>
 #include <math.h>
@@ -146,6 +147,8 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
         solver_free(s);
         return hn_error(HN_ERR_SOLVER, "CVODE: cannot enable the fused vector operations");
     }
+    if (s->y && !ode->sundials_vector_ops)
+        hn_vector_ops_use(s->y);
     s->A = blocks ? hn_blockmat_create(ode->n / 2, s->ctx) : SUNDenseMatrix(ode->n, ode->n, s->ctx);
     s->cv = CVodeCreate(CV_BDF, s->ctx);
     if (s->y && s->A)
@@ -184,6 +187,8 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
             solver_free(s);
             return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
         }
+        if (!ode->sundials_vector_ops)
+            hn_vector_ops_use(s->atol);
         memcpy(N_VGetArrayPointer(s->atol), ode->atol_vec, (size_t)ode->n * sizeof(double));
         if ((flag = CVodeSVtolerances(s->cv, ode->rtol, s->atol)) != CV_SUCCESS)
             return fail(s, "set-up", flag);

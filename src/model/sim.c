@@ -152,7 +152,8 @@ void hn_solver_production(hn_solver *o)
                      .kinematic_solver = 1,
                      .fine_accelerations_only = 1,
                      .fast_trig_fine = 1,
-                     .fused_vector_ops = 1};
+                     .fused_vector_ops = 1,
+                     .own_vector_ops = 1};
 }
 
 void hn_solver_baseline(hn_solver *o)
@@ -779,6 +780,7 @@ static hn_ode cvode_problem(hn_sim *s, double rtol, double atol)
                     .max_steps = s->solver.max_steps,
                     .fine_by_dky = !s->solver.fine_taylor,
                     .fused_vector_ops = s->solver.fused_vector_ops,
+                    .sundials_vector_ops = !s->solver.own_vector_ops,
                     .kinematic_rows =
                         control && s->solver.control_jacobian && s->solver.kinematic_solver
                             ? s->model->nbody

@@ -106,6 +106,12 @@ typedef struct hn_solver {
      * order: every channel of the five cases byte-identical on and off,
      * female35 and female35_active. */
     int fused_vector_ops;
+    /* 1: CVODE's vector arithmetic compiled with the project
+     * (ode_vector.h; Debian's SUNDIALS is built unoptimised): each element
+     * by the serial vector's own expression, so every channel is the same
+     * bits on and off; 0: SUNDIALS' serial vector (hn_ode
+     * sundials_vector_ops). */
+    int own_vector_ops;
 } hn_solver;
 
 /* What hn_sim_create sets (chosen from bench/bench_speed.c's figures). */
