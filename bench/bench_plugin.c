@@ -202,7 +202,7 @@ static int bench_levers(const bench *b, double h, int repeats)
     enum { CV = HN_NECK_JAC_CVODE, DYN = HN_NECK_JAC_DYNAMICS, AUTO = HN_NECK_JAC_AUTO };
     /* the session's levers (docs/model.md §14.5) */
     enum { EVEN = HN_NECK_EVEN_STEPS, CATOL = HN_NECK_CONTROL_ATOL, RED = HN_NECK_REDUCED_SOLVE };
-    enum { ALL = HN_NECK_LEVERS_ALL };
+    enum { VEC = HN_NECK_OWN_VECTORS, ALL = HN_NECK_LEVERS_ALL };
     static const lever levers[] = {
         {"before: a new CVODE every step", HN_NECK_STEP_RESTART, CV, 0, 0, 0},
         {"alone: CVODE kept, re-initialised every step", HN_NECK_STEP_REINIT, CV, 0, 0, 0},
@@ -211,10 +211,13 @@ static int bench_levers(const bench *b, double h, int repeats)
         {"cumul.: + the dynamics' Jacobian if active", HN_NECK_STEP_PERSIST, AUTO, 0, 0, 0},
         {"cumul.: + even steps", HN_NECK_STEP_PERSIST, AUTO, 0, 0, EVEN},
         {"cumul.: + controller's atol x100", HN_NECK_STEP_PERSIST, AUTO, 0, 0, EVEN | CATOL},
-        {"cumul.: + angles eliminated (default)", HN_NECK_STEP_PERSIST, AUTO, 0, 0, ALL},
+        {"cumul.: + angles eliminated", HN_NECK_STEP_PERSIST, AUTO, 0, 0, ALL & ~VEC},
+        {"cumul.: + vector arithmetic here (default)", HN_NECK_STEP_PERSIST, AUTO, 0, 0, ALL},
         {"issue-25 default alone: even steps", HN_NECK_STEP_PERSIST, AUTO, 0, 0, EVEN},
         {"issue-25 default alone: controller's atol", HN_NECK_STEP_PERSIST, AUTO, 0, 0, CATOL},
         {"issue-25 default alone: angles eliminated", HN_NECK_STEP_PERSIST, AUTO, 0, 0, RED},
+        {"issue-25 default alone: vector arithmetic", HN_NECK_STEP_PERSIST, AUTO, 0, 0, VEC},
+        {"alone: vector arithmetic here", HN_NECK_STEP_RESTART, CV, 0, 0, VEC},
         {"default + the dynamics' Jacobian (passive)", HN_NECK_STEP_PERSIST, DYN, 0, 0, ALL},
         {"default + simulate's tolerances 1e-5, 1e-6", HN_NECK_STEP_PERSIST, AUTO,
          HN_SIM_DEFAULT_RTOL, HN_SIM_DEFAULT_ATOL, ALL},

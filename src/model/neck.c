@@ -1134,7 +1134,8 @@ static hn_ode step_ode(hn_neck *n, double *atol)
                   .atol = n->atol,
                   .jac = dyn ? neck_jacobian : NULL,
                   .even_steps = persist && (n->levers & HN_NECK_EVEN_STEPS),
-                  .kinematic_rows = persist && dyn && (n->levers & HN_NECK_REDUCED_SOLVE) ? nb : 0};
+                  .kinematic_rows = persist && dyn && (n->levers & HN_NECK_REDUCED_SOLVE) ? nb : 0,
+                  .sundials_vector_ops = !(n->levers & HN_NECK_OWN_VECTORS)};
     if (n->s.control && (n->levers & HN_NECK_CONTROL_ATOL)) {
         for (int k = 0; k < ode.n; k++)
             atol[k] = k < 2 * nb ? n->atol : HN_NECK_CONTROL_ATOL_FACTOR * n->atol;

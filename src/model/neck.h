@@ -187,7 +187,9 @@ enum {
     HN_NECK_CONTROL_ATOL = 2,  /* the controller's states at HN_NECK_CONTROL_ATOL_FACTOR × atol */
     HN_NECK_REDUCED_SOLVE = 4, /* Newton systems with the joint angles eliminated (with the
                                  * dynamics' Jacobian only) */
-    HN_NECK_LEVERS_ALL = 7,
+    HN_NECK_OWN_VECTORS = 8,   /* CVODE's vector arithmetic compiled here (ode_vector.h; the
+                                 * same bits, any stepping) */
+    HN_NECK_LEVERS_ALL = 15,
 };
 /* The controller's five states (two delay states in N·m and N·m/s, three
  * activations of 1) are held to this many times the absolute tolerance of
