@@ -4,8 +4,9 @@
  * every operation it replaces, every branch of the linear sum (a, b = ±1,
  * equal, opposite, zero, other; z apart from x and y or the same vector),
  * linear combinations of one to six vectors (z apart, z the first, z a
- * later one), scaled sums, norms and the vector arrays; then a CVODE
- * integration and a whole case (hn_sim) the same bits with it and without.
+ * later one), scaled sums, norms and the vector arrays, and the dense
+ * matrix's operations; then a CVODE integration and whole cases (hn_sim,
+ * the passive and the active neck) the same bits with it and without.
  */
 #include "testutil.h"
 #include "model/ode_vector.h"
@@ -278,6 +279,48 @@ static void test_vector_arrays(void **state)
     pair_free(&p);
 }
 
+static void test_dense_matrix(void **state)
+{
+    (void)state;
+    SUNContext ctx;
+    assert_int_equal(SUNContext_Create(NULL, &ctx), 0);
+    SUNMatrix R = SUNDenseMatrix(N, N, ctx), O = SUNDenseMatrix(N, N, ctx);
+    hn_dense_ops_use(O);
+    SUNMatrix Rc = SUNMatClone(R), Oc = SUNMatClone(O); /* CVODE's saved Jacobian */
+    assert_ptr_equal(Oc->ops->scaleaddi, O->ops->scaleaddi);
+    assert_ptr_not_equal(Oc->ops->scaleaddi, R->ops->scaleaddi);
+    unsigned seed = 77u;
+    for (int ic = 0; ic < NCOEF; ic++) {
+        for (int k = 0; k < N * N; k++) {
+            double v = number(&seed);
+            SM_DATA_D(R)[k] = SM_DATA_D(O)[k] = v;
+            v = number(&seed);
+            SM_DATA_D(Rc)[k] = SM_DATA_D(Oc)[k] = v;
+        }
+        double c = COEF[ic];
+        assert_int_equal(SUNMatScaleAddI(c, R), 0);
+        assert_int_equal(SUNMatScaleAddI(c, O), 0);
+        assert_memory_equal(SM_DATA_D(R), SM_DATA_D(O), N * N * sizeof(double));
+        assert_int_equal(SUNMatScaleAdd(c, R, Rc), 0);
+        assert_int_equal(SUNMatScaleAdd(c, O, Oc), 0);
+        assert_memory_equal(SM_DATA_D(R), SM_DATA_D(O), N * N * sizeof(double));
+        assert_int_equal(SUNMatCopy(R, Rc), 0);
+        assert_int_equal(SUNMatCopy(O, Oc), 0);
+        assert_memory_equal(SM_DATA_D(Rc), SM_DATA_D(Oc), N * N * sizeof(double));
+    }
+    assert_int_equal(SUNMatZero(O), 0);
+    for (int k = 0; k < N * N; k++)
+        assert_true(SM_DATA_D(O)[k] == 0.0 && !signbit(SM_DATA_D(O)[k]));
+    SUNMatrix small = SUNDenseMatrix(3, 3, ctx);
+    assert_int_not_equal(SUNMatCopy(O, small), 0); /* shapes that differ: refused */
+    SUNMatDestroy(small);
+    SUNMatDestroy(R);
+    SUNMatDestroy(O);
+    SUNMatDestroy(Rc);
+    SUNMatDestroy(Oc);
+    SUNContext_Free(&ctx);
+}
+
 /* A damped oscillator chain, the neck's size: y = (θ, θ̇), θ̈_i = −k_i θ_i − c θ̇_i + coupling. */
 static int oscillators(sunrealtype t, N_Vector y, N_Vector yd, void *u)
 {
@@ -335,12 +378,13 @@ static void test_cvode_same_bits(void **state)
     assert_memory_equal(a, b, sizeof a);
 }
 
-/* A whole case, every channel, with the project's arithmetic and SUNDIALS'. */
-static void test_case_same_bits(void **state)
+/* A whole case, every channel, with the project's arithmetic and SUNDIALS':
+ * the passive neck (the Schur solver's blocks) and the active one (a dense
+ * matrix for its Newton systems). */
+static void case_same_bits(const char *model)
 {
-    (void)state;
     hn_model *m;
-    assert_int_equal(hn_model_load(HN_SOURCE_DIR "/models/female35.yaml", &m), HN_OK);
+    assert_int_equal(hn_model_load(model, &m), HN_OK);
     hn_sim *s[2];
     for (int own = 0; own < 2; own++) {
         hn_solver o;
@@ -369,13 +413,20 @@ static void test_case_same_bits(void **state)
     hn_model_free(m);
 }
 
+static void test_case_same_bits(void **state)
+{
+    (void)state;
+    case_same_bits(HN_SOURCE_DIR "/models/female35.yaml");
+    case_same_bits(HN_SOURCE_DIR "/models/female35_active.yaml");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_clones_inherit), cmocka_unit_test(test_linear_sum_every_branch),
-        cmocka_unit_test(test_elementwise),    cmocka_unit_test(test_fused),
-        cmocka_unit_test(test_vector_arrays),  cmocka_unit_test(test_cvode_same_bits),
-        cmocka_unit_test(test_case_same_bits),
+        cmocka_unit_test(test_clones_inherit),  cmocka_unit_test(test_linear_sum_every_branch),
+        cmocka_unit_test(test_elementwise),     cmocka_unit_test(test_fused),
+        cmocka_unit_test(test_vector_arrays),   cmocka_unit_test(test_dense_matrix),
+        cmocka_unit_test(test_cvode_same_bits), cmocka_unit_test(test_case_same_bits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

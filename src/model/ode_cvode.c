@@ -150,6 +150,8 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
     if (s->y && !ode->sundials_vector_ops)
         hn_vector_ops_use(s->y);
     s->A = blocks ? hn_blockmat_create(ode->n / 2, s->ctx) : SUNDenseMatrix(ode->n, ode->n, s->ctx);
+    if (s->A && !blocks && !ode->sundials_vector_ops)
+        hn_dense_ops_use(s->A);
     s->cv = CVodeCreate(CV_BDF, s->ctx);
     if (s->y && s->A)
         s->LS = blocks ? hn_schur_solver_create(ode->n / 2, s->ctx)

@@ -18,6 +18,8 @@
 
 #include <math.h>
 #include <nvector/nvector_serial.h>
+#include <string.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 static double *data(N_Vector v) { return NV_DATA_S(v); }
 static long length(N_Vector v) { return (long)NV_LENGTH_S(v); }
@@ -248,4 +250,66 @@ void hn_vector_ops_use(N_Vector v)
         o->nvconstvectorarray = const_array;
     if (o->nvwrmsnormvectorarray)
         o->nvwrmsnormvectorarray = wrms_norm_array;
+}
+
+/* ---- the dense matrix (column-major, SM_ELEMENT_D(A, i, j)) ---------------- */
+
+static int dense_zero(SUNMatrix A)
+{
+    double *a = SM_DATA_D(A);
+    for (sunindextype k = 0, n = SM_LDATA_D(A); k < n; k++)
+        a[k] = 0.0;
+    return 0;
+}
+
+/* B = A (the same shape: CVODE's saved Jacobian is A's clone) */
+static int dense_copy(SUNMatrix A, SUNMatrix B)
+{
+    if (SM_ROWS_D(A) != SM_ROWS_D(B) || SM_COLUMNS_D(A) != SM_COLUMNS_D(B))
+        return -1;
+    memcpy(SM_DATA_D(B), SM_DATA_D(A), (size_t)SM_LDATA_D(A) * sizeof(double));
+    return 0;
+}
+
+/* A = c A + I: each element times c, then 1 added on the diagonal */
+static int dense_scale_add_identity(double c, SUNMatrix A)
+{
+    const sunindextype m = SM_ROWS_D(A), n = SM_COLUMNS_D(A);
+    double *a = SM_DATA_D(A);
+    for (sunindextype j = 0; j < n; j++)
+        for (sunindextype i = 0; i < m; i++) {
+            a[j * m + i] *= c;
+            if (i == j)
+                a[j * m + i] += 1.0;
+        }
+    return 0;
+}
+
+/* A = c A + B */
+static int dense_scale_add(double c, SUNMatrix A, SUNMatrix B)
+{
+    if (SM_ROWS_D(A) != SM_ROWS_D(B) || SM_COLUMNS_D(A) != SM_COLUMNS_D(B))
+        return -1;
+    double *a = SM_DATA_D(A);
+    const double *b = SM_DATA_D(B);
+    for (sunindextype k = 0, n = SM_LDATA_D(A); k < n; k++)
+        a[k] = c * a[k] + b[k];
+    return 0;
+}
+
+static SUNMatrix dense_clone(SUNMatrix A)
+{
+    SUNMatrix B = SUNDenseMatrix(SM_ROWS_D(A), SM_COLUMNS_D(A), A->sunctx);
+    if (B)
+        hn_dense_ops_use(B);
+    return B;
+}
+
+void hn_dense_ops_use(SUNMatrix A)
+{
+    A->ops->zero = dense_zero;
+    A->ops->copy = dense_copy;
+    A->ops->scaleaddi = dense_scale_add_identity;
+    A->ops->scaleadd = dense_scale_add;
+    A->ops->clone = dense_clone;
 }

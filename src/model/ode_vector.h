@@ -17,9 +17,14 @@
 #ifndef HN_ODE_VECTOR_H
 #define HN_ODE_VECTOR_H
 
+#include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nvector.h>
 
 /* Replace v's arithmetic (v a serial vector; its later clones inherit it). */
 void hn_vector_ops_use(N_Vector v);
+/* The same for a dense matrix (SUNDenseMatrix): zero, copy, c A + I,
+ * c A + B, each element by SUNDIALS' expression, and a clone that keeps
+ * them (CVODE's saved Jacobian is one). */
+void hn_dense_ops_use(SUNMatrix A);
 
 #endif

@@ -106,8 +106,8 @@ typedef struct hn_solver {
      * order: every channel of the five cases byte-identical on and off,
      * female35 and female35_active. */
     int fused_vector_ops;
-    /* 1: CVODE's vector arithmetic compiled with the project
-     * (ode_vector.h; Debian's SUNDIALS is built unoptimised): each element
+    /* 1: CVODE's vector (and dense-matrix) arithmetic compiled with the
+     * project (ode_vector.h; Debian's SUNDIALS is built unoptimised): each element
      * by the serial vector's own expression, so every channel is the same
      * bits on and off; 0: SUNDIALS' serial vector (hn_ode
      * sundials_vector_ops). */
