@@ -207,10 +207,10 @@ static void test_passive_neck_agrees_with_difference_quotients(void **state)
     reference_run(m, lc, &ref);
     run a, b;
     step_run(m, lc, in, HN_NECK_JAC_DYNAMICS, 1e-3, 0.250, &ref, &a);
-    step_run(m, lc, in, HN_NECK_JAC_AUTO, 1e-3, 0.250, &ref, &b); /* the default: CVODE's */
+    step_run(m, lc, in, HN_NECK_JAC_CVODE, 1e-3, 0.250, &ref, &b);
     print_message("  passive, case 3, 1 ms steps: |rel. T1 - simulate| <= %.4f deg with the "
-                  "dynamics' Jacobian (%.2f Jacobians per step), %.4f deg with the default, "
-                  "difference quotients (%.2f)\n",
+                  "dynamics' Jacobian (the default; %.2f Jacobians per step), %.4f deg with "
+                  "CVODE's difference quotients (%.2f)\n",
                   a.err_deg, a.jac_per_step, b.err_deg, b.jac_per_step);
     assert_true(a.drift_deg > 5.0);
     assert_true(a.err_deg <= 0.05);

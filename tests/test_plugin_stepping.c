@@ -233,7 +233,9 @@ static void test_knot_on_a_communication_point(void **state)
 }
 
 /* Through the C ABI: hnp_neck_restart takes a neck, changes no output, and
- * the step after it rebuilds the Jacobian (more right-hand sides). */
+ * the step after it starts CVODE afresh: from its first, tiny step at
+ * order one, so more integrator steps and right-hand sides than the step
+ * before. */
 static void test_abi_restart(void **state)
 {
     (void)state;
@@ -246,7 +248,7 @@ static void test_abi_restart(void **state)
     hn_neck_t1 t1 = t1_at(0.0);
     hnp_output o, o2;
     assert_int_equal(hnp_neck_start(n, 0.0, (const hnp_t1 *)&t1, G, &o), HNP_OK);
-    long rhs[40];
+    long rhs[40], solver[40];
     for (int k = 1; k <= 40; k++) {
         if (k == 30) {
             assert_int_equal(hnp_neck_output(n, &o), HNP_OK);
@@ -256,12 +258,15 @@ static void test_abi_restart(void **state)
         }
         t1 = t1_at(k * 1e-4);
         assert_int_equal(hnp_neck_step(n, k * 1e-4, (const hnp_t1 *)&t1, G, NULL), HNP_OK);
-        assert_int_equal(hnp_neck_counts(n, NULL, NULL, &rhs[k - 1]), HNP_OK);
+        assert_int_equal(hnp_neck_counts(n, NULL, &solver[k - 1], &rhs[k - 1]), HNP_OK);
     }
     long at = rhs[29] - rhs[28], before = rhs[28] - rhs[27];
-    print_message("  right-hand sides: %ld in the step before hnp_neck_restart, %ld after\n",
-                  before, at);
-    assert_true(at >= before + 16); /* a difference-quotient Jacobian: a column per state */
+    long steps_at = solver[29] - solver[28], steps_before = solver[28] - solver[27];
+    print_message("  the step before hnp_neck_restart: %ld CVODE steps, %ld right-hand sides; "
+                  "the step after: %ld, %ld\n",
+                  steps_before, before, steps_at, at);
+    assert_true(steps_at >= steps_before + 3); /* the climb from CVODE's first step */
+    assert_true(at >= before + 4);
     hnp_neck_free(n);
 }
 

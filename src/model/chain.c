@@ -73,9 +73,13 @@ static void place(const hn_model *m, const double t1q[3], const double *q, int f
 }
 
 /* The rates and accelerations at a placed configuration, from T1's (v, a)
- * (angular first, then X, Y) and the joints' u and u̇. */
-static void move(const hn_model *m, const double t1v[3], const double t1a[3], const double *u,
-                 const double *udot, hn_chain_point *p)
+ * (angular first, then X, Y) and the joints' u and u̇. Of the bodies below
+ * the head, with velocities 0 their origins' and CGs' velocities are left
+ * unset (the loads read accelerations and angular rates only), and with
+ * head_only their CGs' velocities and accelerations: every value computed
+ * is the one the whole pass gives. */
+static void move_parts(const hn_model *m, const double t1v[3], const double t1a[3], const double *u,
+                       const double *udot, int velocities, int head_only, hn_chain_point *p)
 {
     const int n = m->nbody;
     p->omega[0] = t1v[0];
@@ -86,13 +90,23 @@ static void move(const hn_model *m, const double t1v[3], const double t1a[3], co
     }
     for (int k = 0; k < n; k++) {
         int c = k + 1;
-        point_vel(p->origin_v[k], p->omega[k], p->joint_offset[c], p->origin_v[c]);
+        if (velocities)
+            point_vel(p->origin_v[k], p->omega[k], p->joint_offset[c], p->origin_v[c]);
         point_acc(p->origin_a[k], p->alpha[k], p->omega[k], p->joint_offset[c], p->origin_a[c]);
         p->omega[c] = p->omega[k] + u[k];
         p->alpha[c] = p->alpha[k] + udot[k];
-        point_vel(p->origin_v[c], p->omega[c], p->cg_offset[c], p->cg_v[c]);
+        if (head_only && c < n)
+            continue;
+        if (velocities)
+            point_vel(p->origin_v[c], p->omega[c], p->cg_offset[c], p->cg_v[c]);
         point_acc(p->origin_a[c], p->alpha[c], p->omega[c], p->cg_offset[c], p->cg_a[c]);
     }
+}
+
+static void move(const hn_model *m, const double t1v[3], const double t1a[3], const double *u,
+                 const double *udot, hn_chain_point *p)
+{
+    move_parts(m, t1v, t1a, u, udot, 1, 0, p);
 }
 
 /* The backward pass from the head down to body `lowest` (0: T1): the
@@ -177,7 +191,8 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
     hn_chain_point bias;
     place(m, t1->q, q, 0, &bias);
     mass_matrix(m, &bias, mass);
-    move(m, t1->v, t1->a, u, zero, &bias);
+    /* the velocities only for the head's load (its CG's) and the point's */
+    move_parts(m, t1->v, t1->a, u, zero, head_load || p, 0, &bias);
     double ext[3] = {0, 0, 0};
     if (head_load)
         head_load(&bias, ext, head_load_data);
@@ -201,7 +216,7 @@ void hn_chain_head_reaction(const hn_model *m, const hn_chain_t1 *t1, const doub
                             hn_chain_point *p)
 {
     place(m, t1->q, q, fast_trig, p);
-    move(m, t1->v, t1->a, u, udot, p);
+    move_parts(m, t1->v, t1->a, u, udot, 1, 1, p); /* the head's CG alone of the CGs */
     double ext[3] = {0, 0, 0};
     if (head_load) /* a function of positions and velocities, as in hn_chain_forward */
         head_load(p, ext, head_load_data);
@@ -269,7 +284,7 @@ static void cholesky_solve(int n, const double *L, const double *b, double *x)
 
 int hn_spd_solve(int n, const double *A, const double *b, double *x)
 {
-    double L[HN_MAX_BODIES * HN_MAX_BODIES] = {0};
+    double L[HN_MAX_BODIES * HN_MAX_BODIES]; /* its lower triangle alone is written and read */
     if (!cholesky(n, A, L))
         return 0;
     cholesky_solve(n, L, b, x);

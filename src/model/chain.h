@@ -89,7 +89,8 @@ int hn_chain_forward(const hn_model *m, const hn_chain_t1 *t1, const double g[2]
 /* The head's kinematics and its parent's load on it (p->force[n],
  * p->moment[n]) at q, u and a given u̇ (Simbody signs): the forward pass
  * and the head's Newton–Euler alone, no mass matrix and no solve. The
- * lower bodies' force and moment are not computed. head_load as for
+ * lower bodies' force and moment, and their CGs' velocities and
+ * accelerations, are not computed. head_load as for
  * hn_chain_forward. fast_trig 0: libm's sines and cosines, as
  * hn_chain_forward takes them, so that with its u̇ it gives its head load
  * to the last bit; 1: hn_sincos's (numerics/trig.h, within 2 ulp of 1). */

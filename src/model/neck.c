@@ -1117,8 +1117,7 @@ static int neck_jacobian(double t, const double *y, const double *fy, double *J,
 /* Whether CVODE gets neck_jacobian (neck.h HN_NECK_JAC_*). */
 static int uses_dynamics_jacobian(const hn_neck *n)
 {
-    return n->structured_jacobian == HN_NECK_JAC_DYNAMICS ||
-           (n->structured_jacobian == HN_NECK_JAC_AUTO && n->s.control != HN_CONTROL_NONE);
+    return n->structured_jacobian != HN_NECK_JAC_CVODE;
 }
 
 /* The neck's ODE for a step (docs/model.md §14.3–14.5), its absolute

@@ -172,8 +172,9 @@ enum {
     HN_NECK_JAC_DYNAMICS = 1, /* the dynamics': hn_dyn_jacobian, or hn_dyn_jacobian_control
                                * with the controller, as simulate does; while the head touches
                                * the restraint, difference quotients of the whole right-hand side */
-    HN_NECK_JAC_AUTO = 2,     /* the default: the dynamics' with the controller, CVODE's without
-                               * (for the passive neck the dynamics' does not pay, §14.4) */
+    HN_NECK_JAC_AUTO = 2,     /* the default: the dynamics', with the controller and without
+                               * (the passive neck kept CVODE's until the persistent steps made
+                               * the dynamics' pay there too, §14.4) */
 };
 /* The stepping, and CVODE's Jacobian (structured_jacobian: HN_NECK_JAC_*).
  * Before hn_neck_start. */
