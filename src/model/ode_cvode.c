@@ -15,6 +15,10 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+/* A serial vector's numbers (every vector here is one): the macro, not
+ * SUNDIALS' generic call, which Debian builds unoptimised. */
+static inline double *vec(N_Vector v) { return NV_DATA_S(v); }
+
 enum { HN_BDF_MAX_ORDER = 5 }; /* CVODE's BDF */
 
 typedef struct solver {
@@ -33,7 +37,7 @@ typedef struct solver {
 static int rhs_adapter(realtype t, N_Vector y, N_Vector ydot, void *user)
 {
     solver *s = user;
-    return s->ode->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), s->ode->user_data);
+    return s->ode->rhs(t, vec(y), vec(ydot), s->ode->user_data);
 }
 
 static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
@@ -44,8 +48,7 @@ static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     (void)t2;
     (void)t3;
     /* a dense SUNMatrix is column-major with leading dimension M (= n) */
-    return s->ode->jac(t, N_VGetArrayPointer(y), N_VGetArrayPointer(fy), SM_DATA_D(J),
-                       s->ode->user_data);
+    return s->ode->jac(t, vec(y), vec(fy), SM_DATA_D(J), s->ode->user_data);
 }
 
 static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
@@ -58,13 +61,13 @@ static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, 
     (void)t3;
     double *M, *dq, *du;
     hn_blockmat_blocks(J, &M, &dq, &du);
-    return s->ode->jac_blocks(t, N_VGetArrayPointer(y), M, dq, du, s->ode->user_data);
+    return s->ode->jac_blocks(t, vec(y), M, dq, du, s->ode->user_data);
 }
 
 static int root_adapter(realtype t, N_Vector y, realtype *gout, void *user)
 {
     solver *s = user;
-    gout[0] = s->root(t, N_VGetArrayPointer(y), s->ode->user_data);
+    gout[0] = s->root(t, vec(y), s->ode->user_data);
     return 0;
 }
 
@@ -162,7 +165,7 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
         solver_free(s);
         return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
     }
-    memcpy(N_VGetArrayPointer(s->y), y0, (size_t)ode->n * sizeof *y0);
+    memcpy(vec(s->y), y0, (size_t)ode->n * sizeof *y0);
     int flag;
     if ((flag = CVodeSetErrHandlerFn(s->cv, error_handler, s)) != CV_SUCCESS ||
         (flag = CVodeInit(s->cv, rhs_adapter, t0, s->y)) != CV_SUCCESS ||
@@ -191,7 +194,7 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
         }
         if (!ode->sundials_vector_ops)
             hn_vector_ops_use(s->atol);
-        memcpy(N_VGetArrayPointer(s->atol), ode->atol_vec, (size_t)ode->n * sizeof(double));
+        memcpy(vec(s->atol), ode->atol_vec, (size_t)ode->n * sizeof(double));
         if ((flag = CVodeSVtolerances(s->cv, ode->rtol, s->atol)) != CV_SUCCESS)
             return fail(s, "set-up", flag);
     }
@@ -276,7 +279,7 @@ static void taylor_at(solver *s, int q, double h, double *y, double *yp)
     const double *D[HN_BDF_MAX_ORDER + 1];
     double c[HN_BDF_MAX_ORDER + 1];
     for (int k = 0; k <= q; k++) {
-        D[k] = N_VGetArrayPointer(s->D[k]);
+        D[k] = vec(s->D[k]);
         c[k] = h / (double)(k + 1);
     }
     for (int i = 0; i < n; i++) {
@@ -300,7 +303,7 @@ static void taylor_at(solver *s, int q, double h, double *y, double *yp)
  * sample needs them) or from CVodeGetDky (hn_ode.fine_by_dky). */
 static int dense_at(solver *s, double tn, double tf, int *q)
 {
-    double *ypf = s->tmp_rate ? N_VGetArrayPointer(s->tmp_rate) : NULL;
+    double *ypf = s->tmp_rate ? vec(s->tmp_rate) : NULL;
     if (s->ode->fine_by_dky) {
         int flag = CVodeGetDky(s->cv, tf, 0, s->tmp);
         if (flag == CV_SUCCESS && ypf)
@@ -311,7 +314,7 @@ static int dense_at(solver *s, double tn, double tf, int *q)
         *q = 0;
         return CV_ILL_INPUT;
     }
-    taylor_at(s, *q, tf - tn, N_VGetArrayPointer(s->tmp), ypf);
+    taylor_at(s, *q, tf - tn, vec(s->tmp), ypf);
     return CV_SUCCESS;
 }
 
@@ -328,8 +331,8 @@ static hn_status emit_fine(solver *s, fine_grid *g, double tn)
         int flag = dense_at(s, tn, tf, &q);
         if (flag != CV_SUCCESS)
             return fail(s, "dense output", flag);
-        double *yf = N_VGetArrayPointer(s->tmp);
-        double *ypf = s->tmp_rate ? N_VGetArrayPointer(s->tmp_rate) : NULL;
+        double *yf = vec(s->tmp);
+        double *ypf = s->tmp_rate ? vec(s->tmp_rate) : NULL;
         hn_status rs = ypf ? s->ode->fine_rate(tf, yf, ypf, s->ode->user_data)
                            : s->ode->fine(tf, yf, s->ode->user_data);
         if (rs != HN_OK) {
@@ -407,7 +410,7 @@ static hn_status run_outputs(solver *s, fine_grid *g, double t0, double dt, long
     int flag = CVodeSetStopTime(s->cv, seg_end);
     if (flag != CV_SUCCESS)
         return fail(s, "set-up", flag);
-    double *yy = N_VGetArrayPointer(s->y);
+    double *yy = vec(s->y);
     hn_status rs;
     if ((rs = out(t0, yy, ode->user_data)) != HN_OK) {
         solver_free(s);
@@ -476,7 +479,7 @@ hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long no
     }
     rs = run_outputs(&s, g, t0, dt, nout, bp, nbp, out, st);
     if (rs == HN_OK) {
-        memcpy(y, N_VGetArrayPointer(s.y), (size_t)ode->n * sizeof *y);
+        memcpy(y, vec(s.y), (size_t)ode->n * sizeof *y);
         add_stats(&s, st);
         solver_free(&s);
     }
@@ -501,7 +504,7 @@ hn_status hn_ode_until_root(const hn_ode *ode, double t0, double *y, hn_root_fn 
         (flag = CVodeSetRootDirection(s.cv, &dir)) != CV_SUCCESS ||
         (flag = CVodeSetStopTime(s.cv, t_max)) != CV_SUCCESS)
         return fail(&s, "root set-up", flag);
-    double *yy = N_VGetArrayPointer(s.y), t = t0, rest_since = -1.0;
+    double *yy = vec(s.y), t = t0, rest_since = -1.0;
     for (;;) {
         flag = CVode(s.cv, t_max, s.y, &t, CV_ONE_STEP);
         if (flag < 0)
@@ -607,7 +610,7 @@ double hn_ode_session_time(const hn_ode_session *ss) { return ss->t; }
 hn_status hn_ode_session_reinit(hn_ode_session *ss, double t, const double *y)
 {
     hand_out(ss, NULL); /* what was not handed out yet is dropped with the history */
-    memcpy(N_VGetArrayPointer(ss->s.y), y, (size_t)ss->ode.n * sizeof *y);
+    memcpy(vec(ss->s.y), y, (size_t)ss->ode.n * sizeof *y);
     ss->s.message[0] = '\0';
     int flag = CVodeReInit(ss->s.cv, t, ss->s.y);
     if (flag != CV_SUCCESS)
@@ -688,7 +691,7 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
             return rs;
         hand_out(ss, stats);
         double yb[HN_MAX_STATE];
-        memcpy(yb, N_VGetArrayPointer(ss->s.y), (size_t)ss->ode.n * sizeof *yb);
+        memcpy(yb, vec(ss->s.y), (size_t)ss->ode.n * sizeof *yb);
         if ((rs = hn_ode_session_reinit(ss, b, yb)) != HN_OK)
             return rs;
         if (stats)
@@ -696,7 +699,7 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
     }
     if ((rs = session_to(ss, t_end)) != HN_OK)
         return rs;
-    memcpy(y, N_VGetArrayPointer(ss->s.y), (size_t)ss->ode.n * sizeof *y);
+    memcpy(y, vec(ss->s.y), (size_t)ss->ode.n * sizeof *y);
     hand_out(ss, stats);
     return HN_OK;
 }

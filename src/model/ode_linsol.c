@@ -9,6 +9,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A serial vector's numbers (every vector here is one): the macro, not
+ * SUNDIALS' generic call, which Debian builds unoptimised. */
+static inline double *vec(N_Vector v) { return NV_DATA_S(v); }
+
 /* P = α J + β I with J's blocks M (row-major), dq, du. */
 typedef struct blockmat {
     int n;
@@ -234,8 +238,8 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bv, rea
     schur *s = solver_of(S);
     const blockmat *b = content(A);
     const int n = b->n;
-    const double *rhs = N_VGetArrayPointer(bv);
-    double *out = N_VGetArrayPointer(x);
+    const double *rhs = vec(bv);
+    double *out = vec(x);
     double b1[HN_MAX_BODIES], x2[HN_MAX_BODIES];
     memcpy(b1, rhs, (size_t)n * sizeof *b1);
     mul_M(b, rhs + n, x2);
@@ -357,8 +361,8 @@ static int kin_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bv, re
     (void)tol;
     kinematic *k = kin_of(S);
     const int N = k->N, nq = k->nq, m = N - nq;
-    const double *b = N_VGetArrayPointer(bv);
-    double *out = N_VGetArrayPointer(x);
+    const double *b = vec(bv);
+    double *out = vec(x);
     if (!k->reduced) {
         memmove(out, b, (size_t)N * sizeof *out);
         lu_solve(N, k->LU, k->piv, out);
