@@ -75,6 +75,9 @@ set(HN_LIB_DEPS SUNDIALS::cvode_static ${Simbody_LIBRARIES} PkgConfig::YAML PkgC
 # The library's objects, compiled once with hidden visibility: only what
 # src/headneck.h declares (HN_API) is exported from the shared library.
 add_library(headneck_objects OBJECT ${HN_LIB_SOURCES})
+# CVODE's arithmetic compiled here gives SUNDIALS' bits only if no product
+# and sum is fused (a build for a CPU with FMA would contract them).
+set_source_files_properties(src/model/ode_vector.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 set_target_properties(headneck_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(headneck_objects PUBLIC ${CMAKE_SOURCE_DIR}/src)
