@@ -238,18 +238,14 @@ void hn_vector_ops_use(N_Vector v)
     o->nvmaxnormlocal = max_norm;
     /* the optional ones only where the vector has them (CVODE's path
      * depends on whether they are there) */
-    if (o->nvlinearcombination)
-        o->nvlinearcombination = linear_combination;
-    if (o->nvscaleaddmulti)
-        o->nvscaleaddmulti = scale_add_multi;
-    if (o->nvlinearsumvectorarray)
-        o->nvlinearsumvectorarray = linear_sum_array;
-    if (o->nvscalevectorarray)
-        o->nvscalevectorarray = scale_array;
-    if (o->nvconstvectorarray)
-        o->nvconstvectorarray = const_array;
-    if (o->nvwrmsnormvectorarray)
-        o->nvwrmsnormvectorarray = wrms_norm_array;
+#define WHERE_PRESENT(op, fn) (o->op = o->op ? fn : NULL)
+    WHERE_PRESENT(nvlinearcombination, linear_combination);
+    WHERE_PRESENT(nvscaleaddmulti, scale_add_multi);
+    WHERE_PRESENT(nvlinearsumvectorarray, linear_sum_array);
+    WHERE_PRESENT(nvscalevectorarray, scale_array);
+    WHERE_PRESENT(nvconstvectorarray, const_array);
+    WHERE_PRESENT(nvwrmsnormvectorarray, wrms_norm_array);
+#undef WHERE_PRESENT
 }
 
 /* ---- the dense matrix (column-major, SM_ELEMENT_D(A, i, j)) ---------------- */
