@@ -217,6 +217,9 @@ struct hn_dyn {
     hn_chain_point chain_p;
     double chain_t = 0.0;                  /* the time of the chain's evaluation */
     double chain_head_load[3] = {0, 0, 0}; /* its external load on the head, M */
+    /* the joints' spring and damper torques of the last chain_eval (M's
+     * sign, on the upper body), for the observation at the same (t, y) */
+    double chain_spring[HN_MAX_BODIES] = {}, chain_damper[HN_MAX_BODIES] = {};
     /* the controller at the (t, y) of the last evaluation (params.control) */
     hn_control_out ctl;
     double ctl_y[HN_MAX_STATE];
@@ -342,7 +345,9 @@ static int chain_eval(hn_dyn *d, double t, const double *y, bool with_point)
         q[j] = -y[j];
         u[j] = -y[n + j];
         /* the torques on the upper body in M's sign, then on Simbody's q */
-        tau[j] = -(d->spring_torque(j, y[j]) + d->damper_torque(j, c, y[j], y[n + j]));
+        d->chain_spring[j] = d->spring_torque(j, y[j]);
+        d->chain_damper[j] = d->damper_torque(j, c, y[j], y[n + j]);
+        tau[j] = -(d->chain_spring[j] + d->chain_damper[j]);
         if (d->params.control)
             tau[j] -= d->active_torque(j);
     }
@@ -667,14 +672,14 @@ static hn_status observe_chain(hn_dyn *d, double t, const double *y, hn_observat
         o->t1_pos[k] = p.origin[0][k];
     o->t1_angle = -p.angle[0];
     hn_chain_station_acc(&p, 0, m->t1_accelerometer_m, o->t1_origin_acc);
-    double angle = o->t1_angle, coef = d->coefficient(t);
+    double angle = o->t1_angle;
     for (int j = 0; j < n; j++) {
         angle += y[j];
         o->body_angle[j] = angle;
         o->joint_pos[j][0] = p.origin[j + 1][0];
         o->joint_pos[j][1] = p.origin[j + 1][1];
-        o->spring_Nm[j] = d->spring_torque(j, y[j]);
-        o->damper_Nm[j] = d->damper_torque(j, coef, y[j], y[n + j]);
+        o->spring_Nm[j] = d->chain_spring[j]; /* chain_eval's, at this (t, y) */
+        o->damper_Nm[j] = d->chain_damper[j];
     }
     observe_control(d, y, o);
     o->head_angle = o->body_angle[n - 1];
