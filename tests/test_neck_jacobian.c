@@ -242,6 +242,33 @@ static void test_active_neck_in_contact(void **state)
     hn_test_free_case(m, lc, in);
 }
 
+/* The passive neck takes the dynamics' Jacobian too (HN_NECK_JAC_AUTO):
+ * in contact with the restraint its Jacobian is difference quotients of
+ * the whole right-hand side, as the active neck's, and the run agrees with
+ * CVODE's own difference quotients within the coupling error. */
+static void test_passive_neck_in_contact(void **state)
+{
+    (void)state;
+    hn_model *m;
+    hn_loadcase *lc;
+    hn_input *in;
+    assert_int_equal(hn_test_load_default_case(PASSIVE, &m, &lc, &in), 0);
+    run a, b;
+    step_run_hr(m, lc, in, HN_NECK_JAC_AUTO, 1e-3, 0.250, 0.030, NULL, &a);
+    step_run_hr(m, lc, in, HN_NECK_JAC_CVODE, 1e-3, 0.250, 0.030, NULL, &b);
+    double worst = 0.0;
+    for (int k = 0; k < 250; k++)
+        worst = fmax(worst, fabs(a.rel_deg[k] - b.rel_deg[k]));
+    print_message("  passive, case 3, 30 mm backset, 1 ms steps: peak contact force %.1f N; "
+                  "head rel. T1 within %.4f deg of CVODE's difference quotients over 250 ms; "
+                  "%.2f and %.2f rhs per step\n",
+                  a.peak_force_N, worst, a.rhs_per_step, b.rhs_per_step);
+    assert_true(a.peak_force_N > 50.0); /* the head reached the pad */
+    assert_true(fabs(a.drift_deg - b.drift_deg) <= 0.05);
+    assert_true(worst <= 0.01);
+    hn_test_free_case(m, lc, in);
+}
+
 /* With the levers (the default) against without: 7.14 CVODE steps per
  * 1 ms step without, 6.37 with (even steps alone 6.48, the controller's
  * tolerance alone 6.49); the results move by the tolerance. */
@@ -283,6 +310,7 @@ int main(void)
         cmocka_unit_test(test_at_rest_few_jacobians),
         cmocka_unit_test(test_passive_neck_agrees_with_difference_quotients),
         cmocka_unit_test(test_active_neck_in_contact),
+        cmocka_unit_test(test_passive_neck_in_contact),
         cmocka_unit_test(test_levers_take_fewer_steps),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
