@@ -219,6 +219,19 @@ static void test_passive_neck_agrees_with_difference_quotients(void **state)
     hn_test_free_case(m, lc, in);
 }
 
+/* 250 ms of case 3 at a 30 mm backset in steps of h, with the Jacobian
+ * jac (a) and with CVODE's difference quotients (b). */
+static void contact_runs(const char *model, int jac, double h, run *a, run *b)
+{
+    hn_model *m;
+    hn_loadcase *lc;
+    hn_input *in;
+    assert_int_equal(hn_test_load_default_case(model, &m, &lc, &in), 0);
+    step_run_hr(m, lc, in, jac, h, 0.250, 0.030, NULL, a);
+    step_run_hr(m, lc, in, HN_NECK_JAC_CVODE, h, 0.250, 0.030, NULL, b);
+    hn_test_free_case(m, lc, in);
+}
+
 /* With the head restraint (30 mm backset, the head in contact on the
  * pulse) the active neck's Jacobian is difference quotients of the whole
  * right-hand side while in contact: the run agrees with CVODE's own
@@ -226,20 +239,14 @@ static void test_passive_neck_agrees_with_difference_quotients(void **state)
 static void test_active_neck_in_contact(void **state)
 {
     (void)state;
-    hn_model *m;
-    hn_loadcase *lc;
-    hn_input *in;
-    assert_int_equal(hn_test_load_default_case(ACTIVE, &m, &lc, &in), 0);
     run a, b;
-    step_run_hr(m, lc, in, HN_NECK_JAC_DYNAMICS, 1e-4, 0.250, 0.030, NULL, &a);
-    step_run_hr(m, lc, in, HN_NECK_JAC_CVODE, 1e-4, 0.250, 0.030, NULL, &b);
+    contact_runs(ACTIVE, HN_NECK_JAC_DYNAMICS, 1e-4, &a, &b);
     print_message("  active, case 3, 30 mm backset, 0.1 ms steps: peak contact force %.1f N; "
                   "peak |head rel. T1| %.4f deg (the dynamics' Jacobian) and %.4f deg (CVODE's); "
                   "%.2f and %.2f rhs per step\n",
                   a.peak_force_N, a.drift_deg, b.drift_deg, a.rhs_per_step, b.rhs_per_step);
     assert_true(a.peak_force_N > 50.0); /* the head reached the pad */
     assert_true(fabs(a.drift_deg - b.drift_deg) <= 0.05);
-    hn_test_free_case(m, lc, in);
 }
 
 /* The passive neck takes the dynamics' Jacobian too (HN_NECK_JAC_AUTO):
@@ -249,13 +256,8 @@ static void test_active_neck_in_contact(void **state)
 static void test_passive_neck_in_contact(void **state)
 {
     (void)state;
-    hn_model *m;
-    hn_loadcase *lc;
-    hn_input *in;
-    assert_int_equal(hn_test_load_default_case(PASSIVE, &m, &lc, &in), 0);
     run a, b;
-    step_run_hr(m, lc, in, HN_NECK_JAC_AUTO, 1e-3, 0.250, 0.030, NULL, &a);
-    step_run_hr(m, lc, in, HN_NECK_JAC_CVODE, 1e-3, 0.250, 0.030, NULL, &b);
+    contact_runs(PASSIVE, HN_NECK_JAC_AUTO, 1e-3, &a, &b);
     double worst = 0.0;
     for (int k = 0; k < 250; k++)
         worst = fmax(worst, fabs(a.rel_deg[k] - b.rel_deg[k]));
@@ -266,7 +268,6 @@ static void test_passive_neck_in_contact(void **state)
     assert_true(a.peak_force_N > 50.0); /* the head reached the pad */
     assert_true(fabs(a.drift_deg - b.drift_deg) <= 0.05);
     assert_true(worst <= 0.01);
-    hn_test_free_case(m, lc, in);
 }
 
 /* With the levers (the default) against without: 7.14 CVODE steps per

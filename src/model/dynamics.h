@@ -145,7 +145,8 @@ hn_status hn_dyn_observe(hn_dyn *dyn, double t, const double *y, hn_observation 
  * given (e.g. an integrator's dense output): head_angle, head_cg,
  * head_vel, head_rate, head_load and the neck's load on the head; the
  * chain leaves the other fields as they were (a fine sample, taken
- * thousands of times a run, does not clear the whole observation). The chain computes it from yp's joint accelerations without
+ * thousands of times a run, does not clear the whole observation). The
+ * chain computes it from yp's joint accelerations without
  * solving the equations of motion (chain.h hn_chain_head_reaction), so it
  * is f's answer only as far as yp agrees with f(t, y); on Simbody's
  * system it is hn_dyn_observe (yp unused). */

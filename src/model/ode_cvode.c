@@ -15,10 +15,6 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-/* A serial vector's numbers (every vector here is one): the macro, not
- * SUNDIALS' generic call, which Debian builds unoptimised. */
-static inline double *vec(N_Vector v) { return NV_DATA_S(v); }
-
 enum { HN_BDF_MAX_ORDER = 5 }; /* CVODE's BDF */
 
 typedef struct solver {
@@ -37,7 +33,7 @@ typedef struct solver {
 static int rhs_adapter(realtype t, N_Vector y, N_Vector ydot, void *user)
 {
     solver *s = user;
-    return s->ode->rhs(t, vec(y), vec(ydot), s->ode->user_data);
+    return s->ode->rhs(t, hn_nv_data(y), hn_nv_data(ydot), s->ode->user_data);
 }
 
 static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
@@ -48,7 +44,7 @@ static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     (void)t2;
     (void)t3;
     /* a dense SUNMatrix is column-major with leading dimension M (= n) */
-    return s->ode->jac(t, vec(y), vec(fy), SM_DATA_D(J), s->ode->user_data);
+    return s->ode->jac(t, hn_nv_data(y), hn_nv_data(fy), SM_DATA_D(J), s->ode->user_data);
 }
 
 static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
@@ -61,13 +57,13 @@ static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, 
     (void)t3;
     double *M, *dq, *du;
     hn_blockmat_blocks(J, &M, &dq, &du);
-    return s->ode->jac_blocks(t, vec(y), M, dq, du, s->ode->user_data);
+    return s->ode->jac_blocks(t, hn_nv_data(y), M, dq, du, s->ode->user_data);
 }
 
 static int root_adapter(realtype t, N_Vector y, realtype *gout, void *user)
 {
     solver *s = user;
-    gout[0] = s->root(t, vec(y), s->ode->user_data);
+    gout[0] = s->root(t, hn_nv_data(y), s->ode->user_data);
     return 0;
 }
 
@@ -165,7 +161,7 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
         solver_free(s);
         return hn_error(HN_ERR_NOMEM, "CVODE: out of memory");
     }
-    memcpy(vec(s->y), y0, (size_t)ode->n * sizeof *y0);
+    memcpy(hn_nv_data(s->y), y0, (size_t)ode->n * sizeof *y0);
     int flag;
     if ((flag = CVodeSetErrHandlerFn(s->cv, error_handler, s)) != CV_SUCCESS ||
         (flag = CVodeInit(s->cv, rhs_adapter, t0, s->y)) != CV_SUCCESS ||
@@ -194,7 +190,7 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
         }
         if (!ode->sundials_vector_ops)
             hn_vector_ops_use(s->atol);
-        memcpy(vec(s->atol), ode->atol_vec, (size_t)ode->n * sizeof(double));
+        memcpy(hn_nv_data(s->atol), ode->atol_vec, (size_t)ode->n * sizeof(double));
         if ((flag = CVodeSVtolerances(s->cv, ode->rtol, s->atol)) != CV_SUCCESS)
             return fail(s, "set-up", flag);
     }
@@ -279,7 +275,7 @@ static void taylor_at(solver *s, int q, double h, double *y, double *yp)
     const double *D[HN_BDF_MAX_ORDER + 1];
     double c[HN_BDF_MAX_ORDER + 1];
     for (int k = 0; k <= q; k++) {
-        D[k] = vec(s->D[k]);
+        D[k] = hn_nv_data(s->D[k]);
         c[k] = h / (double)(k + 1);
     }
     for (int i = 0; i < n; i++) {
@@ -303,7 +299,7 @@ static void taylor_at(solver *s, int q, double h, double *y, double *yp)
  * sample needs them) or from CVodeGetDky (hn_ode.fine_by_dky). */
 static int dense_at(solver *s, double tn, double tf, int *q)
 {
-    double *ypf = s->tmp_rate ? vec(s->tmp_rate) : NULL;
+    double *ypf = s->tmp_rate ? hn_nv_data(s->tmp_rate) : NULL;
     if (s->ode->fine_by_dky) {
         int flag = CVodeGetDky(s->cv, tf, 0, s->tmp);
         if (flag == CV_SUCCESS && ypf)
@@ -314,7 +310,7 @@ static int dense_at(solver *s, double tn, double tf, int *q)
         *q = 0;
         return CV_ILL_INPUT;
     }
-    taylor_at(s, *q, tf - tn, vec(s->tmp), ypf);
+    taylor_at(s, *q, tf - tn, hn_nv_data(s->tmp), ypf);
     return CV_SUCCESS;
 }
 
@@ -331,8 +327,8 @@ static hn_status emit_fine(solver *s, fine_grid *g, double tn)
         int flag = dense_at(s, tn, tf, &q);
         if (flag != CV_SUCCESS)
             return fail(s, "dense output", flag);
-        double *yf = vec(s->tmp);
-        double *ypf = s->tmp_rate ? vec(s->tmp_rate) : NULL;
+        double *yf = hn_nv_data(s->tmp);
+        double *ypf = s->tmp_rate ? hn_nv_data(s->tmp_rate) : NULL;
         hn_status rs = ypf ? s->ode->fine_rate(tf, yf, ypf, s->ode->user_data)
                            : s->ode->fine(tf, yf, s->ode->user_data);
         if (rs != HN_OK) {
@@ -410,7 +406,7 @@ static hn_status run_outputs(solver *s, fine_grid *g, double t0, double dt, long
     int flag = CVodeSetStopTime(s->cv, seg_end);
     if (flag != CV_SUCCESS)
         return fail(s, "set-up", flag);
-    double *yy = vec(s->y);
+    double *yy = hn_nv_data(s->y);
     hn_status rs;
     if ((rs = out(t0, yy, ode->user_data)) != HN_OK) {
         solver_free(s);
@@ -479,7 +475,7 @@ hn_status hn_ode_run(const hn_ode *ode, double t0, double *y, double dt, long no
     }
     rs = run_outputs(&s, g, t0, dt, nout, bp, nbp, out, st);
     if (rs == HN_OK) {
-        memcpy(y, vec(s.y), (size_t)ode->n * sizeof *y);
+        memcpy(y, hn_nv_data(s.y), (size_t)ode->n * sizeof *y);
         add_stats(&s, st);
         solver_free(&s);
     }
@@ -504,7 +500,7 @@ hn_status hn_ode_until_root(const hn_ode *ode, double t0, double *y, hn_root_fn 
         (flag = CVodeSetRootDirection(s.cv, &dir)) != CV_SUCCESS ||
         (flag = CVodeSetStopTime(s.cv, t_max)) != CV_SUCCESS)
         return fail(&s, "root set-up", flag);
-    double *yy = vec(s.y), t = t0, rest_since = -1.0;
+    double *yy = hn_nv_data(s.y), t = t0, rest_since = -1.0;
     for (;;) {
         flag = CVode(s.cv, t_max, s.y, &t, CV_ONE_STEP);
         if (flag < 0)
@@ -610,7 +606,7 @@ double hn_ode_session_time(const hn_ode_session *ss) { return ss->t; }
 hn_status hn_ode_session_reinit(hn_ode_session *ss, double t, const double *y)
 {
     hand_out(ss, NULL); /* what was not handed out yet is dropped with the history */
-    memcpy(vec(ss->s.y), y, (size_t)ss->ode.n * sizeof *y);
+    memcpy(hn_nv_data(ss->s.y), y, (size_t)ss->ode.n * sizeof *y);
     ss->s.message[0] = '\0';
     int flag = CVodeReInit(ss->s.cv, t, ss->s.y);
     if (flag != CV_SUCCESS)
@@ -691,7 +687,7 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
             return rs;
         hand_out(ss, stats);
         double yb[HN_MAX_STATE];
-        memcpy(yb, vec(ss->s.y), (size_t)ss->ode.n * sizeof *yb);
+        memcpy(yb, hn_nv_data(ss->s.y), (size_t)ss->ode.n * sizeof *yb);
         if ((rs = hn_ode_session_reinit(ss, b, yb)) != HN_OK)
             return rs;
         if (stats)
@@ -699,7 +695,7 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
     }
     if ((rs = session_to(ss, t_end)) != HN_OK)
         return rs;
-    memcpy(y, vec(ss->s.y), (size_t)ss->ode.n * sizeof *y);
+    memcpy(y, hn_nv_data(ss->s.y), (size_t)ss->ode.n * sizeof *y);
     hand_out(ss, stats);
     return HN_OK;
 }

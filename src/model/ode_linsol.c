@@ -2,16 +2,13 @@
  * solver (see ode_linsol.h for the algebra). */
 #include "model/ode_linsol.h"
 #include "model/chain.h"
+#include "model/ode_vector.h"
 
 #include <math.h>
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <stdlib.h>
 #include <string.h>
-
-/* A serial vector's numbers (every vector here is one): the macro, not
- * SUNDIALS' generic call, which Debian builds unoptimised. */
-static inline double *vec(N_Vector v) { return NV_DATA_S(v); }
 
 /* P = α J + β I with J's blocks M (row-major), dq, du. */
 typedef struct blockmat {
@@ -238,8 +235,8 @@ static int ls_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bv, rea
     schur *s = solver_of(S);
     const blockmat *b = content(A);
     const int n = b->n;
-    const double *rhs = vec(bv);
-    double *out = vec(x);
+    const double *rhs = hn_nv_data(bv);
+    double *out = hn_nv_data(x);
     double b1[HN_MAX_BODIES], x2[HN_MAX_BODIES];
     memcpy(b1, rhs, (size_t)n * sizeof *b1);
     mul_M(b, rhs + n, x2);
@@ -361,8 +358,8 @@ static int kin_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector bv, re
     (void)tol;
     kinematic *k = kin_of(S);
     const int N = k->N, nq = k->nq, m = N - nq;
-    const double *b = vec(bv);
-    double *out = vec(x);
+    const double *b = hn_nv_data(bv);
+    double *out = hn_nv_data(x);
     if (!k->reduced) {
         memmove(out, b, (size_t)N * sizeof *out);
         lu_solve(N, k->LU, k->piv, out);

@@ -21,7 +21,6 @@
 #include <string.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-static double *data(N_Vector v) { return NV_DATA_S(v); }
 static long length(N_Vector v) { return (long)NV_LENGTH_S(v); }
 
 static void lin(double a, const double *x, double b, const double *y, double *z, long n)
@@ -43,67 +42,67 @@ static void lin(double a, const double *x, double b, const double *y, double *z,
 
 static void linear_sum(double a, N_Vector x, double b, N_Vector y, N_Vector z)
 {
-    lin(a, data(x), b, data(y), data(z), length(z));
+    lin(a, hn_nv_data(x), b, hn_nv_data(y), hn_nv_data(z), length(z));
 }
 
 static void set_const(double c, N_Vector z)
 {
-    double *zd = data(z);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = c;
 }
 
 static void prod(N_Vector x, N_Vector y, N_Vector z)
 {
-    const double *xd = data(x), *yd = data(y);
-    double *zd = data(z);
+    const double *xd = hn_nv_data(x), *yd = hn_nv_data(y);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = xd[i] * yd[i];
 }
 
 static void quotient(N_Vector x, N_Vector y, N_Vector z)
 {
-    const double *xd = data(x), *yd = data(y);
-    double *zd = data(z);
+    const double *xd = hn_nv_data(x), *yd = hn_nv_data(y);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = xd[i] / yd[i];
 }
 
 static void scale(double c, N_Vector x, N_Vector z)
 {
-    const double *xd = data(x);
-    double *zd = data(z);
+    const double *xd = hn_nv_data(x);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = c * xd[i];
 }
 
 static void absolute(N_Vector x, N_Vector z)
 {
-    const double *xd = data(x);
-    double *zd = data(z);
+    const double *xd = hn_nv_data(x);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = fabs(xd[i]);
 }
 
 static void inverse(N_Vector x, N_Vector z)
 {
-    const double *xd = data(x);
-    double *zd = data(z);
+    const double *xd = hn_nv_data(x);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = 1.0 / xd[i];
 }
 
 static void add_const(N_Vector x, double b, N_Vector z)
 {
-    const double *xd = data(x);
-    double *zd = data(z);
+    const double *xd = hn_nv_data(x);
+    double *zd = hn_nv_data(z);
     for (long i = 0, n = length(z); i < n; i++)
         zd[i] = xd[i] + b;
 }
 
 static double weighted_squares(N_Vector x, N_Vector w)
 {
-    const double *xd = data(x), *wd = data(w);
+    const double *xd = hn_nv_data(x), *wd = hn_nv_data(w);
     double sum = 0.0;
     for (long i = 0, n = length(x); i < n; i++) {
         double p = xd[i] * wd[i];
@@ -119,7 +118,7 @@ static double wrms_norm(N_Vector x, N_Vector w)
 
 static double max_norm(N_Vector x)
 {
-    const double *xd = data(x);
+    const double *xd = hn_nv_data(x);
     double m = 0.0;
     for (long i = 0, n = length(x); i < n; i++)
         if (fabs(xd[i]) > m)
@@ -127,42 +126,33 @@ static double max_norm(N_Vector x)
     return m;
 }
 
-static double *array_pointer(N_Vector v) { return data(v); }
-
-/* z = Σ c_i X_i, i = 0 .. nvec − 1, in order (z may be X_0). */
+/* z = Σ c_i X_i, i = 0 .. nvec − 1, in order (z may be any X_i); one
+ * vector is c₀X₀, the serial vector's scale. */
 static int linear_combination(int nvec, double *c, N_Vector *X, N_Vector z)
 {
     if (nvec < 1)
         return -1;
     const long n = length(z);
-    double *zd = data(z);
-    if (nvec == 1) {
-        scale(c[0], X[0], z);
-        return 0;
-    }
+    double *zd = hn_nv_data(z);
     if (nvec == 2) {
-        lin(c[0], data(X[0]), c[1], data(X[1]), zd, n);
+        lin(c[0], hn_nv_data(X[0]), c[1], hn_nv_data(X[1]), zd, n);
         return 0;
     }
     for (int i = 1; i < nvec; i++)
         if (X[i] == z) { /* z is read after its first term: the serial order, vector by vector */
-            if (X[0] != z)
-                scale(c[0], X[0], z);
-            else
-                for (long j = 0; j < n; j++)
-                    zd[j] *= c[0];
+            scale(c[0], X[0], z);
             for (int k = 1; k < nvec; k++) {
-                const double *xk = data(X[k]);
+                const double *xk = hn_nv_data(X[k]);
                 for (long j = 0; j < n; j++)
                     zd[j] += c[k] * xk[j];
             }
             return 0;
         }
-    const double *x0 = data(X[0]);
+    const double *x0 = hn_nv_data(X[0]);
     for (long j = 0; j < n; j++) {
         double v = c[0] * x0[j];
         for (int i = 1; i < nvec; i++)
-            v += c[i] * data(X[i])[j];
+            v += c[i] * hn_nv_data(X[i])[j];
         zd[j] = v;
     }
     return 0;
@@ -174,10 +164,10 @@ static int scale_add_multi(int nvec, double *a, N_Vector x, N_Vector *Y, N_Vecto
     if (nvec < 1)
         return -1;
     const long n = length(x);
-    const double *xd = data(x);
+    const double *xd = hn_nv_data(x);
     for (int i = 0; i < nvec; i++) {
-        const double *yd = data(Y[i]);
-        double *zd = data(Z[i]);
+        const double *yd = hn_nv_data(Y[i]);
+        double *zd = hn_nv_data(Z[i]);
         for (long j = 0; j < n; j++)
             zd[j] = a[i] * xd[j] + yd[j];
     }
@@ -223,7 +213,7 @@ static int wrms_norm_array(int nvec, N_Vector *X, N_Vector *W, double *norm)
 void hn_vector_ops_use(N_Vector v)
 {
     N_Vector_Ops o = v->ops;
-    o->nvgetarraypointer = array_pointer;
+    o->nvgetarraypointer = hn_nv_data;
     o->nvlinearsum = linear_sum;
     o->nvconst = set_const;
     o->nvprod = prod;

@@ -17,8 +17,14 @@
 #ifndef HN_ODE_VECTOR_H
 #define HN_ODE_VECTOR_H
 
+#include <nvector/nvector_serial.h>
 #include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nvector.h>
+
+/* A serial vector's numbers (every vector of src/model/'s CVODE is one):
+ * the macro, not SUNDIALS' generic N_VGetArrayPointer, which Debian
+ * builds unoptimised. */
+static inline double *hn_nv_data(N_Vector v) { return NV_DATA_S(v); }
 
 /* Replace v's arithmetic (v a serial vector; its later clones inherit it). */
 void hn_vector_ops_use(N_Vector v);
