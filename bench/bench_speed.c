@@ -20,7 +20,10 @@
  * configuration: what hn_sim_create sets.
  *
  * Then issue 25's levers on that production configuration, alone and added
- * up (--case: that block only, after the reference).
+ * up, and what the production case's parts cost: the case without its
+ * 10 kHz loads, without its 1 ms rows, at the loosest tolerances that hold
+ * the accuracy targets and at rtol 1e-2 (--case: those two blocks only,
+ * after the reference).
  *
  * --accuracy: the production configuration's errors on the five cases and
  * on case 3 under the Stemper passive load case, each against its own
@@ -69,6 +72,7 @@ typedef struct config {
     hn_integrator integrator;
     hn_solver solver;
     double rtol, atol; /* 0: hn_sim_create's */
+    double dt_s;       /* output interval; 0: hn_sim_create's (1 ms) */
     /* results */
     double *wall, *cpu;
     long steps, rhs, jacs;
@@ -101,7 +105,7 @@ static hn_sim *run(const bench *b, const config *c, double *wall, double *cpu)
         hn_sim_set_integrator(s, c->integrator) != HN_OK ||
         hn_sim_set_solver(s, &c->solver) != HN_OK ||
         (c->rtol > 0 && hn_sim_set_tolerances(s, c->rtol, c->atol) != HN_OK) ||
-        hn_sim_run(s) != HN_OK)
+        (c->dt_s > 0 && hn_sim_set_output_interval(s, c->dt_s) != HN_OK) || hn_sim_run(s) != HN_OK)
         die(c->name);
     if (wall)
         *wall = hn_now_s() - t0;
@@ -110,14 +114,17 @@ static hn_sim *run(const bench *b, const config *c, double *wall, double *cpu)
     return s;
 }
 
+/* Against the reference's rows at the run's output times (a run with a
+ * longer output interval has every stride-th of them). */
 static void errors(const bench *b, const hn_sim *s, double *deg, double *mm)
 {
     const double *rel = hn_sim_channel(s, hn_channel_name(HN_CH_HEAD_REL_T1));
     const double *x = hn_sim_channel(s, hn_channel_name(HN_CH_HEAD_X));
+    size_t n = hn_sim_row_count(s), stride = n > 1 ? (b->nrow - 1) / (n - 1) : 1;
     *deg = *mm = 0.0;
-    for (size_t i = 0; i < b->nrow; i++) {
-        *deg = fmax(*deg, fabs(rel[i] - b->ref_rel[i]));
-        *mm = fmax(*mm, fabs(x[i] - b->ref_x[i]));
+    for (size_t i = 0; i < n && i * stride < b->nrow; i++) {
+        *deg = fmax(*deg, fabs(rel[i] - b->ref_rel[i * stride]));
+        *mm = fmax(*mm, fabs(x[i] - b->ref_x[i * stride]));
     }
 }
 
@@ -499,6 +506,51 @@ static void case_block(const bench *b, int repeats)
     }
 }
 
+/* What the production case's parts cost: the case with them taken out
+ * (runs no user gets: without the 10 kHz loads there are no CFC 1000 and
+ * 600 channels and no Nkm, docs/model.md §10.4). What is left when the
+ * fine grid, the 1 ms rows and most steps are gone is the floor under a
+ * case's time. */
+static void parts_block(const bench *b, int repeats)
+{
+    hn_solver prod, coarse;
+    hn_solver_production(&prod);
+    coarse = prod;
+    coarse.fine_loads = 0;
+    config c[] = {
+        {.name = "production", .solver = prod},
+        {.name = "- the 10 kHz loads", .solver = coarse},
+        {.name = "- the 10 kHz loads, rows every 10 ms", .solver = coarse, .dt_s = 0.01},
+        /* the loosest of the grid that holds 0.01 deg and 0.01 mm on the five cases */
+        {.name = "rtol 3e-5, atol 3e-6 - loads, 10 ms rows",
+         .solver = coarse,
+         .rtol = 3e-5,
+         .atol = 3e-6,
+         .dt_s = 0.01},
+        {.name = "rtol 1e-2, atol 1e-3", .solver = prod, .rtol = 1e-2, .atol = 1e-3},
+        {.name = "rtol 1e-2, atol 1e-3 - loads, 10 ms rows",
+         .solver = coarse,
+         .rtol = 1e-2,
+         .atol = 1e-3,
+         .dt_s = 0.01},
+    };
+    enum { NPART = sizeof c / sizeof *c };
+    for (int k = 0; k < NPART; k++)
+        c[k].integrator = HN_INTEGRATOR_CVODE;
+    printf("what a case's parts cost: production with parts taken out (not runs a user gets); "
+           "median of %d runs each, interleaved\n",
+           repeats);
+    measure(b, c, NPART, repeats);
+    print_header();
+    for (int k = 0; k < NPART; k++)
+        print_line(&c[k], repeats);
+    printf("\n");
+    for (int k = 0; k < NPART; k++) {
+        free(c[k].wall);
+        free(c[k].cpu);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
@@ -544,6 +596,7 @@ int main(int argc, char **argv)
 
     evaluation_cost(m);
     case_block(&b, repeats);
+    parts_block(&b, repeats);
     if (case_only)
         return 0;
     /* The levers, added one at a time (solver.h says what each does). */
