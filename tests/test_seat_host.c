@@ -508,6 +508,86 @@ static void test_settling_neck_smoothed_t1(void **state)
     hn_pulse_free(&pulse);
 }
 
+/* One row of r's criteria as seat-study writes them. */
+static char *csv_row(const hn_seatrun_result *r)
+{
+    char *text = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&text, &len);
+    assert_non_null(fp);
+    hn_seatrun_csv_values(fp, r);
+    fclose(fp);
+    return text;
+}
+
+/* Runs from one settled state (hn_seatrun_settle, then hn_seatrun_from, as
+ * seat-study runs its backsets) are the runs that settle alone, bit for bit:
+ * every record, peak, snapshot and criterion, at two backsets that differ
+ * (the state is copied, not used up); a settled state refuses the options of
+ * a run that would settle otherwise. */
+static void test_settled_once_runs_as_settled_alone(void **state)
+{
+    (void)state;
+    hn_seat seat = generic();
+    hn_pulse pulse;
+    assert_int_equal(hn_pulse_open("medium", HN_SOURCE_DIR "/models", &pulse), HN_OK);
+    hn_seatrun_opts o;
+    hn_seatrun_defaults(&o);
+    o.body = HN_SOURCE_DIR "/models/hosts/female35_seated.xml";
+    o.seat_path = HN_SOURCE_DIR "/models/seats/generic.yaml";
+    o.seat = &seat;
+    o.pulse = &pulse;
+    o.model = HN_SOURCE_DIR "/models/female35_active.yaml";
+    o.control = "posture+reflex";
+    o.settle_ms = 1000;
+    o.duration_ms = 150;
+    char err[1600];
+    hn_seatrun_settled *st = NULL;
+    if (hn_seatrun_settle(&o, &st, err, sizeof err))
+        fail_msg("%s", err);
+    const double backset[2] = {20, 100};
+    double peak_hr[2];
+    for (int k = 0; k < 2; k++) {
+        o.backset_mm = backset[k];
+        hn_seatrun_result a, b;
+        if (hn_seatrun_from(&o, st, &a, err, sizeof err) || hn_seatrun(&o, &b, err, sizeof err))
+            fail_msg("%s", err);
+        assert_true(a.n == b.n && a.n > 1000);
+        for (int c = 0; c < HN_SR_N; c++)
+            assert_memory_equal(a.x[c], b.x[c], a.n * sizeof *a.x[c]);
+        assert_memory_equal(&a.peaks, &b.peaks, sizeof a.peaks);
+        assert_memory_equal(&a.settled, &b.settled, sizeof a.settled);
+        assert_int_equal(a.nsnap, b.nsnap);
+        assert_memory_equal(a.snap, b.snap, sizeof a.snap);
+        assert_true(a.neck_live_settle && b.neck_live_settle);
+        assert_int_equal(a.neck_settle_cvode_steps, b.neck_settle_cvode_steps);
+        assert_int_equal(a.neck_pulse_cvode_steps, b.neck_pulse_cvode_steps);
+        assert_true(a.neck_rest_drift_deg == b.neck_rest_drift_deg);
+        char *ra = csv_row(&a), *rb = csv_row(&b);
+        assert_string_equal(ra, rb);
+        assert_string_equal(a.run_text, b.run_text);
+        peak_hr[k] = 0.0;
+        for (size_t i = 0; i < a.n; i++)
+            peak_hr[k] = fmax(peak_hr[k], a.x[HN_SR_HR][i]);
+        free(ra);
+        free(rb);
+        hn_seatrun_free(&a);
+        hn_seatrun_free(&b);
+    }
+    print_message("from one settled state: head-restraint force peaks %.1f N (%.0f mm), %.1f N "
+                  "(%.0f mm), each as when settled alone\n",
+                  peak_hr[0], backset[0], peak_hr[1], backset[1]);
+    assert_true(fabs(peak_hr[0] - peak_hr[1]) > 10.0); /* the two runs differ */
+    o.case_number = 2;                                 /* another posture: settles otherwise */
+    assert_false(hn_seatrun_settled_fits(st, &o));
+    hn_seatrun_result r;
+    assert_int_equal(hn_seatrun_from(&o, st, &r, err, sizeof err), 1);
+    assert_non_null(strstr(err, "another run's"));
+    hn_seatrun_free(&r);
+    hn_seatrun_settled_free(st);
+    hn_pulse_free(&pulse);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -520,6 +600,7 @@ int main(void)
         cmocka_unit_test(test_reflex_onset_from_the_pulse),
         cmocka_unit_test(test_seat_test_with_and_without_the_restraint),
         cmocka_unit_test(test_settling_neck_smoothed_t1),
+        cmocka_unit_test(test_settled_once_runs_as_settled_alone),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

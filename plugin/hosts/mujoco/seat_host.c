@@ -443,33 +443,49 @@ static void describe(const hn_seathost *h, hn_seathost_sample *s)
     s->max_joint_rate_radps = w;
 }
 
-static void exchange(hn_seathost *h, hn_seathost_sample *out)
+/* The exchange at the host's time, up to the neck: the sled's state, the
+ * seat's and belt's loads, T1's state under them (and the neck's last
+ * load); into *s. */
+static void exchange_to_neck(hn_seathost *h, hn_seathost_sample *s)
 {
     const mjModel *m = h->m;
     mjData *d = h->d;
     double t = h->t0_s + (double)h->step * h->dt_s;
-    hn_seathost_sample s = {.t_s = t};
+    *s = (hn_seathost_sample){.t_s = t};
     d->time = t;
-    sled_state(h, t, &s.sled_a_mps2, &s.sled_v_mps, &s.sled_x_m);
-    d->qpos[h->rail_qpos] = s.sled_x_m;
-    d->qvel[h->rail_dof] = s.sled_v_mps;
+    sled_state(h, t, &s->sled_a_mps2, &s->sled_v_mps, &s->sled_x_m);
+    d->qpos[h->rail_qpos] = s->sled_x_m;
+    d->qvel[h->rail_dof] = s->sled_v_mps;
     mj_forward(m, d);
     mju_zero(d->qfrc_applied, m->nv);
-    d->qfrc_applied[h->rail_dof] = m->body_subtreemass[h->sled] * s.sled_a_mps2;
-    all_loads(h, &s);
+    d->qfrc_applied[h->rail_dof] = m->body_subtreemass[h->sled] * s->sled_a_mps2;
+    all_loads(h, s);
     mj_forward(m, d); /* T1's acceleration under these loads (and the neck's last) */
     mj_rnePostConstraint(m, d);
     const double *t1p = m->site_pos + 3 * h->t1_site;
-    hn_mjhost_planar_state(m, d, h->thorax, t1p, s.t1_pose, s.t1_vel, s.t1_acc);
-    s.t1_pose[2] = site_pitch(d, h->t1_site);
-    s.gravity[0] = m->opt.gravity[0];
-    s.gravity[1] = m->opt.gravity[2];
+    hn_mjhost_planar_state(m, d, h->thorax, t1p, s->t1_pose, s->t1_vel, s->t1_acc);
+    s->t1_pose[2] = site_pitch(d, h->t1_site);
+    s->gravity[0] = m->opt.gravity[0];
+    s->gravity[1] = m->opt.gravity[2];
+}
+
+/* The rest of the exchange: the neck's load on T1, held over the next step. */
+static void exchange_from_neck(hn_seathost *h, hn_seathost_sample *s, hn_seathost_sample *out)
+{
     if (h->neck)
-        h->neck(t, s.t1_pose, s.t1_vel, s.t1_acc, s.gravity, s.neck_load, h->neck_user);
-    hn_mjhost_apply_planar_load(m, d, h->thorax, t1p, s.neck_load);
-    describe(h, &s);
+        h->neck(s->t_s, s->t1_pose, s->t1_vel, s->t1_acc, s->gravity, s->neck_load, h->neck_user);
+    hn_mjhost_apply_planar_load(h->m, h->d, h->thorax, h->m->site_pos + 3 * h->t1_site,
+                                s->neck_load);
+    describe(h, s);
     if (out)
-        *out = s;
+        *out = *s;
+}
+
+static void exchange(hn_seathost *h, hn_seathost_sample *out)
+{
+    hn_seathost_sample s;
+    exchange_to_neck(h, &s);
+    exchange_from_neck(h, &s, out);
 }
 
 /* The smallest gap between the spheres of one surface's group and it. */
@@ -531,7 +547,7 @@ int hn_seathost_start(hn_seathost *h, double t0_s, double lift_m, hn_seathost_sa
 
 void hn_seathost_buckle(hn_seathost *h) { h->belt_L0_m = belt_length(h); }
 
-int hn_seathost_step(hn_seathost *h, hn_seathost_sample *out, char *err, size_t errlen)
+int hn_seathost_step_to_neck(hn_seathost *h, hn_seathost_sample *s, char *err, size_t errlen)
 {
     mj_step(h->m, h->d);
     h->step++;
@@ -543,6 +559,41 @@ int hn_seathost_step(hn_seathost *h, hn_seathost_sample *out, char *err, size_t 
                  h->t0_s + (double)h->step * h->dt_s);
         return -1;
     }
-    exchange(h, out);
+    exchange_to_neck(h, s);
     return 0;
+}
+
+void hn_seathost_step_from_neck(hn_seathost *h, hn_seathost_sample *s, hn_seathost_sample *out)
+{
+    exchange_from_neck(h, s, out);
+}
+
+int hn_seathost_step(hn_seathost *h, hn_seathost_sample *out, char *err, size_t errlen)
+{
+    hn_seathost_sample s;
+    if (hn_seathost_step_to_neck(h, &s, err, errlen) != 0)
+        return -1;
+    exchange_from_neck(h, &s, out);
+    return 0;
+}
+
+hn_seathost *hn_seathost_copy(const hn_seathost *h, char *err, size_t errlen)
+{
+    hn_seathost *c = malloc(sizeof *c);
+    if (!c) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    *c = *h;
+    c->neck = NULL;
+    c->neck_user = NULL;
+    c->sled_fn = NULL;
+    c->sled_user = NULL;
+    c->d = NULL;
+    if (!(c->m = mj_copyModel(NULL, h->m)) || !(c->d = mj_copyData(NULL, c->m, h->d))) {
+        snprintf(err, errlen, "out of memory");
+        hn_seathost_free(c);
+        return NULL;
+    }
+    return c;
 }

@@ -88,6 +88,15 @@ void hn_seathost_buckle(hn_seathost *h);
 /* One MuJoCo step with the loads held, then the exchange; -1 and a message
  * if MuJoCo became unstable. */
 int hn_seathost_step(hn_seathost *h, hn_seathost_sample *out, char *err, size_t errlen);
+/* hn_seathost_step in two halves: the step and the exchange up to the neck
+ * (*s: the sample so far, T1's state for the neck), then the neck's call and
+ * the rest; the two in turn are hn_seathost_step. */
+int hn_seathost_step_to_neck(hn_seathost *h, hn_seathost_sample *s, char *err, size_t errlen);
+void hn_seathost_step_from_neck(hn_seathost *h, hn_seathost_sample *s, hn_seathost_sample *out);
+/* A copy of h as it is (MuJoCo's model and data copied whole; neck and sled
+ * callbacks unset): stepped on, it computes what h would, bit for bit. NULL
+ * on error (err says why). */
+hn_seathost *hn_seathost_copy(const hn_seathost *h, char *err, size_t errlen);
 
 /* The body's mass without head and neck (kg), the body file's neck model
  * (its <custom> text neck_model; "" if none). */

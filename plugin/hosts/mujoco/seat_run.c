@@ -39,7 +39,8 @@ double hn_seatrun_snap_time_ms(int k) { return 50.0 * k; }
 typedef struct neck_ctx {
     hn_model *model;
     hnp_neck *neck;
-    hnp_neck *settle_neck; /* NULL: rigid while settling */
+    hnp_neck *settle_neck; /* NULL: rigid while settling (or settled already) */
+    int live_settle;       /* 1: the neck settled live (settle_out its posture at t = 0) */
     double live_from_s;    /* the settling neck runs from here (rigid before) */
     int settle_started;
     /* the settling neck's T1 as last handed over (hn_mjhost_smooth_pose):
@@ -154,15 +155,12 @@ static hnp_status neck_settle_step(neck_ctx *c, double t, const double pose[3], 
     return st;
 }
 
-/* t = 0: the settling neck steps to 0 and hands its posture over. */
-static hnp_status hand_over(neck_ctx *c, double t, const double pose[3], const double vel[3],
-                            const double acc[3], const double gravity[2])
+/* t = 0: the settling neck, stepped to 0 (hn_seatrun_settle), hands its
+ * posture over. */
+static hnp_status hand_over(neck_ctx *c)
 {
-    hnp_status st = neck_settle_step(c, t, pose, vel, acc, gravity);
-    if (st == HNP_OK)
-        st = hnp_neck_set_initial_joints(c->neck, c->settle_out.joint_angle_flexion_rad,
-                                         c->settle_out.njoint);
-    return st;
+    return hnp_neck_set_initial_joints(c->neck, c->settle_out.joint_angle_flexion_rad,
+                                       c->settle_out.njoint);
 }
 
 static void neck_fn(double t, const double pose[3], const double vel[3], const double acc[3],
@@ -182,11 +180,8 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
     } else if (t < -1e-12) {
         st = hnp_neck_static_load(c->neck, pose, gravity, load);
     } else {
-        if (!c->started && c->settle_neck) {
-            which = c->settle_neck;
-            st = hand_over(c, t, pose, vel, acc, gravity);
-            which = c->neck;
-        }
+        if (!c->started && c->live_settle)
+            st = hand_over(c);
         if (st == HNP_OK)
             st = neck_pulse_step(c, t, pose, vel, acc, gravity);
         if (st == HNP_OK)
@@ -224,9 +219,10 @@ static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, s
     return 1;
 }
 
-/* The neck, its control and its head restraint. */
-static int open_neck(const hn_seatrun_opts *o, const char *model, neck_ctx *nc, char *err,
-                     size_t len)
+/* The neck, its control and its head restraint; with settle, the settling
+ * neck too. */
+static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, neck_ctx *nc,
+                     char *err, size_t len)
 {
     if (hnp_abi_version() != HNP_ABI_VERSION || hnp_model_load(model, &nc->model) != HNP_OK ||
         hnp_neck_create_shared(nc->model, o->case_number, &nc->neck) != HNP_OK) {
@@ -245,7 +241,7 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, neck_ctx *nc, 
                  : block    ? "the model file's"
                             : "none (no control block)");
     }
-    if (!open_settle_neck(o, nc, err, len))
+    if (settle && !open_settle_neck(o, nc, err, len))
         return 0;
     if (o->no_restraint || !o->seat->has_head_restraint) {
         if (isfinite(o->backset_mm) || isfinite(o->hr_height_mm)) {
@@ -385,6 +381,25 @@ static void snapshot(hn_seatrun_result *r, hn_seathost *h, const hn_seathost_sam
     p->in_contact = n->contact.in_contact;
 }
 
+/* The body settled, at t = 0 (hn_seatrun_settle): the host stepped to 0
+ * and its exchange up to the neck, the settling neck stepped to 0. */
+struct hn_seatrun_settled {
+    hn_seathost *h;
+    hn_seathost_sample at0;     /* the exchange at t = 0 so far */
+    hn_seathost_sample settled; /* the last exchange before t = 0 */
+    int live;                   /* the neck settled live (settle_out its posture at 0) */
+    hnp_output settle_out;
+    double rest_drift_rad, rest_rate_radps;
+    long settle_steps, settle_cvode_steps;
+    double cpu_settle_s;
+    /* what it depends on (hn_seatrun_settled_fits): the options (their
+     * seat and pulse the same objects) and copies of their texts */
+    hn_seatrun_opts o;
+    hn_seat seat; /* o.seat with the seatback's stiffness scaled */
+    char body[PATH_MAX], seat_path[PATH_MAX], model[PATH_MAX], control[64];
+    int has_control;
+};
+
 typedef struct run_ctx {
     const hn_seatrun_opts *o;
     hn_seathost *h;
@@ -394,34 +409,72 @@ typedef struct run_ctx {
     size_t cap;
 } run_ctx;
 
-/* Settle (the belt buckled halfway), then the pulse. */
-static int run(run_ctx *c, const hn_seat *seat, char *err, size_t len)
+static long settle_steps_of(const hn_seatrun_opts *o) { return lround(o->settle_ms / o->dt_ms); }
+
+static long total_steps(const hn_seatrun_opts *o)
+{
+    return settle_steps_of(o) + lround(o->duration_ms / o->dt_ms);
+}
+
+static void progress_at(const hn_seatrun_opts *o, long k)
+{
+    long every = total_steps(o) / 50 + 1;
+    if (o->progress && k % every == 0)
+        o->progress((double)k / (double)total_steps(o), o->progress_user);
+}
+
+/* Settle (the belt buckled halfway) up to t = 0: the step to 0, its
+ * exchange up to the neck and the settling neck's step to 0 (st->at0). */
+static int settle_run(const hn_seatrun_opts *o, hn_seathost *h, neck_ctx *nc,
+                      hn_seatrun_settled *st, char *err, size_t len)
+{
+    long settle = settle_steps_of(o);
+    hn_seathost_sample s;
+    hn_seathost_start(h, -(double)settle * o->dt_ms * 1e-3, 0.005, &s);
+    for (long k = 0; k < settle; k++) {
+        if (k == settle / 2)
+            hn_seathost_buckle(h);
+        if (k > 0 && hn_seathost_step(h, &s, err, len) != 0)
+            return 1;
+        if (nc->failed) {
+            snprintf(err, len, "%s", nc->error);
+            return 1;
+        }
+        progress_at(o, k);
+    }
+    st->settled = s; /* the last exchange before the neck starts */
+    if (hn_seathost_step_to_neck(h, &st->at0, err, len) != 0)
+        return 1;
+    const hn_seathost_sample *z = &st->at0;
+    if (nc->settle_neck &&
+        neck_settle_step(nc, z->t_s, z->t1_pose, z->t1_vel, z->t1_acc, z->gravity) != HNP_OK) {
+        snprintf(err, len, "the settling neck at t = %.4f s: %s", z->t_s,
+                 hnp_neck_error(nc->settle_neck));
+        return 1;
+    }
+    return 0;
+}
+
+/* The pulse from the settled state: the exchange at t = 0 finished (the
+ * pulse's neck starts), then every step to the end. */
+static int pulse_run(run_ctx *c, const hn_seatrun_settled *st, const hn_seat *seat, char *err,
+                     size_t len)
 {
     const hn_seatrun_opts *o = c->o;
-    long settle = lround(o->settle_ms / o->dt_ms), steps = lround(o->duration_ms / o->dt_ms);
-    hn_seathost_sample s;
-    hn_seathost_start(c->h, -(double)settle * o->dt_ms * 1e-3, 0.005, &s);
+    long settle = settle_steps_of(o);
     hn_seatrun_peaks *pk = &c->r->peaks;
     *pk = (hn_seatrun_peaks){.t1_ax = -INFINITY, .ext = -INFINITY, .fz = -INFINITY};
-    clock_t c0 = clock(), c1 = c0;
-    long every = (settle + steps) / 50 + 1;
-    for (long k = 0; k <= settle + steps; k++) {
-        if (k == settle / 2)
-            hn_seathost_buckle(c->h);
-        if (k > 0 && hn_seathost_step(c->h, &s, err, len) != 0)
+    hn_seathost_sample s = st->at0;
+    for (long k = settle; k <= total_steps(o); k++) {
+        if (k == settle)
+            hn_seathost_step_from_neck(c->h, &s, &s);
+        else if (hn_seathost_step(c->h, &s, err, len) != 0)
             return 1;
         if (c->nc->failed) {
             snprintf(err, len, "%s", c->nc->error);
             return 1;
         }
-        if (o->progress && k % every == 0)
-            o->progress((double)k / (double)(settle + steps), o->progress_user);
-        if (k == settle - 1) {
-            c->r->settled = s; /* settled: the last exchange before the neck starts */
-            c1 = clock();
-        }
-        if (k < settle)
-            continue;
+        progress_at(o, k);
         track(pk, &s, c->nc);
         record(c->r, c->cap, &s, c->nc);
         snapshot(c->r, c->h, &s, c->nc, seat);
@@ -430,8 +483,6 @@ static int run(run_ctx *c, const hn_seat *seat, char *err, size_t len)
     }
     if (o->progress)
         o->progress(1.0, o->progress_user);
-    c->r->cpu_settle_s = (double)(c1 - c0) / CLOCKS_PER_SEC;
-    c->r->cpu_pulse_s = (double)(clock() - c1) / CLOCKS_PER_SEC;
     return 0;
 }
 
@@ -505,7 +556,7 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_res
              o->body, o->seat_path, p->name, p->protocol,
              p->reconstructed ? "; RECONSTRUCTED, not the protocol's own curve" : "", r->model,
              o->case_number, nc->control_text,
-             nc->settle_neck ? "live, control posture" : "neck held rigid",
+             nc->live_settle ? "live, control posture" : "neck held rigid",
              hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), o->dt_ms);
     return 0;
 }
@@ -607,22 +658,139 @@ void hn_seatrun_criteria_json(FILE *fp, const hn_seatrun_result *r)
     hn_seat_criteria_json(fp, &r->criteria, r->pulse_name, r->run_text);
 }
 
-static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *r, neck_ctx *nc,
-              char *err, size_t len)
+static const char *neck_model_of(const hn_seatrun_opts *o, const hn_seathost *h)
+{
+    return o->model ? o->model : hn_seathost_neck_model(h);
+}
+
+static int checked(const hn_seatrun_opts *o, char *err, size_t len)
+{
+    if (!(o->seatback_stiffness_scale > 0.0)) {
+        snprintf(err, len, "the seatback's stiffness scale must be > 0, got %g",
+                 o->seatback_stiffness_scale);
+        return 0;
+    }
+    if (settle_steps_of(o) < 1) {
+        snprintf(err, len, "settling of %g ms at %g ms steps: expected at least one step",
+                 o->settle_ms, o->dt_ms);
+        return 0;
+    }
+    return 1;
+}
+
+static void free_necks(neck_ctx *nc)
+{
+    hnp_neck_free(nc->neck);
+    hnp_neck_free(nc->settle_neck);
+    hnp_model_free(nc->model);
+}
+
+int hn_seatrun_settle(const hn_seatrun_opts *o, hn_seatrun_settled **out, char *err, size_t len)
 {
     err[0] = '\0';
-    hn_seathost *h = hn_seathost_create(o->body, seat, o->dt_ms * 1e-3, err, len);
-    if (!h)
+    *out = NULL;
+    if (!checked(o, err, len))
         return 1;
-    const char *model = o->model ? o->model : hn_seathost_neck_model(h);
+    hn_seatrun_settled *st = calloc(1, sizeof *st);
+    if (!st) {
+        snprintf(err, len, "out of memory");
+        return 1;
+    }
+    st->o = *o;
+    st->seat = *o->seat;
+    st->seat.recliner_k_Nm_rad *= o->seatback_stiffness_scale;
+    snprintf(st->body, sizeof st->body, "%s", o->body);
+    snprintf(st->seat_path, sizeof st->seat_path, "%s", o->seat_path ? o->seat_path : "");
+    snprintf(st->control, sizeof st->control, "%s", o->control ? o->control : "");
+    st->has_control = o->control != NULL;
+    clock_t c0 = clock();
+    neck_ctx nc = {0};
+    int rc = 1;
+    hn_seathost *h = hn_seathost_create(o->body, &st->seat, o->dt_ms * 1e-3, err, len);
+    if (h) {
+        const char *model = neck_model_of(o, h);
+        snprintf(st->model, sizeof st->model, "%s", model);
+        if (!model[0])
+            snprintf(err, len, "%s names no neck_model: give the neck's model", o->body);
+        else if (open_neck(o, model, 1, &nc, err, len)) {
+            nc.host = h;
+            nc.live_from_s =
+                (isnan(o->live_from_ms) ? -o->settle_ms / 3.0 : o->live_from_ms) * 1e-3;
+            nc.smooth = !o->settle_t1_as_given;
+            hn_seathost_set_neck(h, neck_fn, &nc);
+            hn_seathost_set_sled(h, sled_fn, (void *)o->pulse);
+            rc = settle_run(o, h, &nc, st, err, len);
+            hn_seathost_set_neck(h, NULL, NULL);
+            hn_seathost_set_sled(h, NULL, NULL);
+        }
+    }
+    st->h = h;
+    st->live = nc.settle_neck != NULL;
+    st->settle_out = nc.settle_out;
+    st->rest_drift_rad = nc.rest_drift_rad;
+    st->rest_rate_radps = nc.rest_rate_radps;
+    long rhs;
+    if (nc.settle_neck)
+        hnp_neck_counts(nc.settle_neck, &st->settle_steps, &st->settle_cvode_steps, &rhs);
+    free_necks(&nc);
+    st->cpu_settle_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
+    if (rc != 0) {
+        hn_seatrun_settled_free(st);
+        return 1;
+    }
+    *out = st;
+    return 0;
+}
+
+void hn_seatrun_settled_free(hn_seatrun_settled *st)
+{
+    if (!st)
+        return;
+    hn_seathost_free(st->h);
+    free(st);
+}
+
+static int same_text(const char *a, const char *b) { return !strcmp(a ? a : "", b ? b : ""); }
+
+static int same_number(double a, double b) { return a == b || (isnan(a) && isnan(b)); }
+
+int hn_seatrun_settled_fits(const hn_seatrun_settled *st, const hn_seatrun_opts *o)
+{
+    const hn_seatrun_opts *a = &st->o;
+    return same_text(st->body, o->body) && same_text(st->seat_path, o->seat_path) &&
+           a->seat == o->seat && a->pulse == o->pulse && same_text(a->model, o->model) &&
+           st->has_control == (o->control != NULL) && same_text(st->control, o->control) &&
+           a->control_where_given == o->control_where_given && a->case_number == o->case_number &&
+           a->no_restraint == o->no_restraint && a->rigid_settle == o->rigid_settle &&
+           same_number(a->live_from_ms, o->live_from_ms) &&
+           a->settle_t1_as_given == o->settle_t1_as_given && a->settle_ms == o->settle_ms &&
+           a->dt_ms == o->dt_ms && a->seatback_stiffness_scale == o->seatback_stiffness_scale;
+}
+
+/* The pulse from st on h, the settled host itself or a copy (freed here). */
+static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_seathost *h,
+                    hn_seatrun_result *r, char *err, size_t len)
+{
+    r->dt_s = o->dt_ms * 1e-3;
+    r->pulse_name = pulse_key(o->pulse);
+    r->settled = st->settled;
+    r->cpu_settle_s = st->cpu_settle_s;
+    if (records_alloc(r, (size_t)lround(o->duration_ms / o->dt_ms) + 2) != 0) {
+        snprintf(err, len, "out of memory");
+        hn_seathost_free(h);
+        return 1;
+    }
+    const char *model = st->model;
     snprintf(r->model, sizeof r->model, "%s", model);
     r->body_mass_kg = hn_seathost_body_mass(h);
+    neck_ctx nc = {.live_settle = st->live,
+                   .settle_out = st->settle_out,
+                   .rest_drift_rad = st->rest_drift_rad,
+                   .rest_rate_radps = st->rest_rate_radps};
     hn_outfile out;
     FILE *fp = NULL;
     int rc = 1;
-    int ok = model[0] && open_neck(o, model, nc, err, len);
-    if (!model[0])
-        snprintf(err, len, "%s names no neck_model: give the neck's model", o->body);
+    int ok = open_neck(o, model, 0, &nc, err, len);
     if (ok && o->csv_path && hn_out_open(&out, o->csv_path) != HN_OK) {
         snprintf(err, len, "%s", hn_last_error());
         ok = 0;
@@ -630,13 +798,13 @@ static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *
     if (ok) {
         if (o->csv_path)
             write_header(fp = out.fp, o, model);
-        nc->host = h;
-        nc->live_from_s = (isnan(o->live_from_ms) ? -o->settle_ms / 3.0 : o->live_from_ms) * 1e-3;
-        nc->smooth = !o->settle_t1_as_given;
-        hn_seathost_set_neck(h, neck_fn, nc);
+        nc.host = h;
+        hn_seathost_set_neck(h, neck_fn, &nc);
         hn_seathost_set_sled(h, sled_fn, (void *)o->pulse);
-        run_ctx c = {o, h, nc, fp, r, (size_t)lround(o->duration_ms / o->dt_ms) + 2};
-        rc = run(&c, seat, err, len);
+        run_ctx c = {o, h, &nc, fp, r, (size_t)lround(o->duration_ms / o->dt_ms) + 2};
+        clock_t c0 = clock();
+        rc = pulse_run(&c, st, &st->seat, err, len);
+        r->cpu_pulse_s = (double)(clock() - c0) / CLOCKS_PER_SEC;
         if (fp && rc == 0 && hn_out_commit(&out) != HN_OK) {
             snprintf(err, len, "%s", hn_last_error());
             rc = 1;
@@ -644,45 +812,50 @@ static int go(const hn_seatrun_opts *o, const hn_seat *seat, hn_seatrun_result *
             hn_out_abort(&out);
         }
     }
-    r->restraint = nc->restraint;
-    r->contact = nc->contact;
-    r->cpu_neck_pulse_s = nc->cpu_s;
+    r->restraint = nc.restraint;
+    r->contact = nc.contact;
+    r->cpu_neck_pulse_s = nc.cpu_s;
     long rhs;
-    if (nc->neck)
-        hnp_neck_counts(nc->neck, &r->neck_pulse_steps, &r->neck_pulse_cvode_steps, &rhs);
-    if (nc->settle_neck)
-        hnp_neck_counts(nc->settle_neck, &r->neck_settle_steps, &r->neck_settle_cvode_steps, &rhs);
-    r->neck_live_settle = nc->settle_neck != NULL;
-    snprintf(r->control, sizeof r->control, "%s", nc->control_text);
-    r->neck_rest_drift_deg = nc->rest_drift_rad / DEG;
-    r->neck_rest_rate_radps = nc->rest_rate_radps;
+    if (nc.neck)
+        hnp_neck_counts(nc.neck, &r->neck_pulse_steps, &r->neck_pulse_cvode_steps, &rhs);
+    r->neck_settle_steps = st->settle_steps;
+    r->neck_settle_cvode_steps = st->settle_cvode_steps;
+    r->neck_live_settle = st->live;
+    snprintf(r->control, sizeof r->control, "%s", nc.control_text);
+    r->neck_rest_drift_deg = nc.rest_drift_rad / DEG;
+    r->neck_rest_rate_radps = nc.rest_rate_radps;
     if (rc == 0)
-        rc = criteria(o, nc, r, err, len);
+        rc = criteria(o, &nc, r, err, len);
+    free_necks(&nc);
     hn_seathost_free(h);
     return rc;
+}
+
+int hn_seatrun_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_seatrun_result *r,
+                    char *err, size_t len)
+{
+    memset(r, 0, sizeof *r);
+    err[0] = '\0';
+    if (!hn_seatrun_settled_fits(st, o)) {
+        snprintf(err, len,
+                 "hn_seatrun_from: the settled state is another run's (its body, seat, "
+                 "neck, case, settling or step differ)");
+        return 1;
+    }
+    hn_seathost *h = hn_seathost_copy(st->h, err, len);
+    return h ? run_from(o, st, h, r, err, len) : 1;
 }
 
 int hn_seatrun(const hn_seatrun_opts *o, hn_seatrun_result *r, char *err, size_t len)
 {
     memset(r, 0, sizeof *r);
-    if (!(o->seatback_stiffness_scale > 0.0)) {
-        snprintf(err, len, "the seatback's stiffness scale must be > 0, got %g",
-                 o->seatback_stiffness_scale);
+    hn_seatrun_settled *st;
+    if (hn_seatrun_settle(o, &st, err, len) != 0)
         return 1;
-    }
-    r->dt_s = o->dt_ms * 1e-3;
-    r->pulse_name = pulse_key(o->pulse);
-    if (records_alloc(r, (size_t)lround(o->duration_ms / o->dt_ms) + 2) != 0) {
-        snprintf(err, len, "out of memory");
-        return 1;
-    }
-    hn_seat seat = *o->seat;
-    seat.recliner_k_Nm_rad *= o->seatback_stiffness_scale;
-    neck_ctx nc = {0};
-    int rc = go(o, &seat, r, &nc, err, len);
-    hnp_neck_free(nc.neck);
-    hnp_neck_free(nc.settle_neck);
-    hnp_model_free(nc.model);
+    hn_seathost *h = st->h; /* the settled host itself: nothing copied */
+    st->h = NULL;
+    int rc = run_from(o, st, h, r, err, len);
+    hn_seatrun_settled_free(st);
     return rc;
 }
 

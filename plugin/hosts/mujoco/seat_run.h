@@ -126,9 +126,29 @@ typedef struct hn_seatrun_result {
 } hn_seatrun_result;
 
 /* Run one seat test; 0, or 1 with a message in err (the file and what is
- * wrong). r must be freed with hn_seatrun_free either way. */
+ * wrong). r must be freed with hn_seatrun_free either way. It is
+ * hn_seatrun_settle, then hn_seatrun_from. */
 int hn_seatrun(const hn_seatrun_opts *o, hn_seatrun_result *r, char *err, size_t errlen);
 void hn_seatrun_free(hn_seatrun_result *r);
+
+/* A seat test in two parts, so that runs which settle alike settle once
+ * (`seat-study`'s backsets and head-restraint heights; docs/model.md
+ * §19.4). The settling does not depend on the pulse (the sled is at rest
+ * before t = 0), the backset or the head restraint's height (the restraint
+ * is placed at t = 0), nor the output file: hn_seatrun_settle runs the
+ * settling up to t = 0 and keeps the body's and the settling neck's state
+ * there; hn_seatrun_from runs the pulse from a copy of it (hn_seatrun from
+ * the state itself), so that each run from one settled state gives what
+ * hn_seatrun gives, bit for bit. The
+ * options must agree with the settling's in all but backset, head-restraint
+ * height, duration, output file and progress (hn_seatrun_settled_fits; the
+ * same seat and pulse objects), else hn_seatrun_from refuses. */
+typedef struct hn_seatrun_settled hn_seatrun_settled;
+int hn_seatrun_settle(const hn_seatrun_opts *o, hn_seatrun_settled **st, char *err, size_t errlen);
+int hn_seatrun_settled_fits(const hn_seatrun_settled *st, const hn_seatrun_opts *o);
+int hn_seatrun_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_seatrun_result *r,
+                    char *err, size_t errlen);
+void hn_seatrun_settled_free(hn_seatrun_settled *st);
 
 /* The snapshot times (ms after the onset): 0, 50, ..., 250. */
 double hn_seatrun_snap_time_ms(int k);
