@@ -7,8 +7,12 @@
  * coupling step. Twice: the settling neck given MuJoCo's T1 pose as it is
  * (before) and smoothed (the default, docs/model.md §19.4). CPU times of
  * one thread from clock(), the run's wall time from the monotonic clock;
- * the best of REPEATS runs. Prints its figures (target: the 300 ms pulse
- * phase in <= 1 s); never run by the tests.
+ * the best of REPEATS runs. Then a backset study of five runs (20 to 100 mm,
+ * as `seat-study` runs one on a thread): each run settled for itself (as
+ * before) and all from one settled state (hn_seatrun_settle, the default),
+ * their CPU and whether their criteria agree bit for bit. Prints its
+ * figures (target: the 300 ms pulse phase in <= 1 s); never run by the
+ * tests.
  *
  *   build/bench_seat [MODEL.yaml [BODY.xml [REPEATS]]]
  *     (default models/female35_active.yaml on models/hosts/female35_seated.xml,
@@ -22,6 +26,37 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+enum { NSTUDY = 5 };
+
+/* A backset study on one thread: each run settled for itself (shared 0) or
+ * all from one settled state; CPU seconds, criteria into crit. */
+static double study(hn_seatrun_opts *o, int shared, hn_seat_criteria crit[NSTUDY])
+{
+    char err[1600];
+    clock_t c0 = clock();
+    hn_seatrun_settled *st = NULL;
+    if (shared && hn_seatrun_settle(o, &st, err, sizeof err)) {
+        fprintf(stderr, "bench_seat: %s\n", err);
+        exit(1);
+    }
+    for (int k = 0; k < NSTUDY; k++) {
+        o->backset_mm = 20.0 + 20.0 * k;
+        hn_seatrun_result r;
+        if (shared ? hn_seatrun_from(o, st, &r, err, sizeof err)
+                   : hn_seatrun(o, &r, err, sizeof err)) {
+            fprintf(stderr, "bench_seat: %s\n", err);
+            exit(1);
+        }
+        crit[k] = r.criteria;
+        hn_seatrun_free(&r);
+    }
+    hn_seatrun_settled_free(st);
+    o->backset_mm = 60;
+    return (double)(clock() - c0) / CLOCKS_PER_SEC;
+}
 
 int main(int argc, char **argv)
 {
@@ -99,6 +134,17 @@ int main(int argc, char **argv)
                "criteria): %.3f s wall\n",
                ext, best_wall);
     }
+    hn_seat_criteria each[NSTUDY], once[NSTUDY];
+    double cpu_each = study(&o, 0, each), cpu_once = study(&o, 1, once);
+    int same = 1;
+    for (int k = 0; k < NSTUDY; k++)
+        same &= each[k].ext.value == once[k].ext.value && each[k].nic.value == once[k].nic.value &&
+                each[k].fz.value == once[k].fz.value;
+    printf("a backset study, %d runs (20 to 100 mm) on one thread: each settled for itself %.3f "
+           "s CPU (%.3f s a run), from one settled state %.3f s CPU (%.3f s a run; the default "
+           "of seat-study); criteria %s\n",
+           NSTUDY, cpu_each, cpu_each / NSTUDY, cpu_once, cpu_once / NSTUDY,
+           same ? "the same, bit for bit" : "DIFFERENT");
     hn_pulse_free(&pulse);
-    return 0;
+    return same ? 0 : 1;
 }

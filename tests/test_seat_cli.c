@@ -193,7 +193,8 @@ static int study_col(const char *csv, const char *model, int col, double *v, int
 }
 
 /* seat-study: a row per run, head extension growing with the backset, and
- * two shards concatenated are the whole study byte for byte. */
+ * two shards concatenated are the whole study byte for byte, however the
+ * runs shared their settling. */
 static void test_study_rows_and_shards(void **state)
 {
     (void)state;
@@ -216,6 +217,9 @@ static void test_study_rows_and_shards(void **state)
         hn_test_run(out, sizeof out, HN_CLI "%s --threads 1 --shard 1/2 --out %s", args, a), 0);
     assert_int_equal(
         hn_test_run(out, sizeof out, HN_CLI "%s --threads 1 --shard 2/2 --out %s", args, b), 0);
+    /* its two backsets settle once (seat_run.h: hn_seatrun_settle); the rows
+     * still equal the whole study's, whose two workers settled for themselves */
+    assert_non_null(strstr(out, "2 runs, 1 of them settled"));
     char *w = hn_test_slurp(whole), *sa = hn_test_slurp(a), *sb = hn_test_slurp(b);
     assert_non_null(strstr(w, "sample,model,backset_mm,"));
     double ext[8];

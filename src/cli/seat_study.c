@@ -18,6 +18,7 @@
 #include "studies/sweep.h"
 
 #include <limits.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,6 +26,22 @@
 static const char *const EXTERNAL[] = {"model", "backset_mm", "hr_height_mm",
                                        "seatback_stiffness_scale"};
 #define NEXTERNAL 4
+
+/* Each worker keeps the settled state it made last (hn_seatrun_settle): the
+ * study's samples that differ only in backset or head-restraint height
+ * settle once per worker, and run their pulses from copies of it, bit for
+ * bit the rows they would have settled alone (seat_run.h). */
+typedef struct settled_slot {
+    pthread_t owner;
+    int used;
+    hn_seatrun_settled *st;
+} settled_slot;
+
+typedef struct settled_cache {
+    pthread_mutex_t lock;
+    settled_slot slot[256]; /* hn_sweep_options.threads at most */
+    long settlings, runs;
+} settled_cache;
 
 typedef struct study {
     const char *cmd;
@@ -40,7 +57,48 @@ typedef struct study {
     double *backset; /* the plotted axis's value (backset, height or stiffness scale) */
     int axis; /* the plotted axis: 1 backset_mm, 2 hr_height_mm, 3 seatback_stiffness_scale */
     int *model, *ok;
+    settled_cache *cache;
 } study;
+
+/* This worker's slot (NULL if all are taken: it settles every run). */
+static settled_slot *worker_slot(settled_cache *c)
+{
+    settled_slot *mine = NULL;
+    pthread_mutex_lock(&c->lock);
+    for (int k = 0; k < 256 && !mine; k++)
+        if (c->slot[k].used && pthread_equal(c->slot[k].owner, pthread_self()))
+            mine = &c->slot[k];
+    for (int k = 0; k < 256 && !mine; k++)
+        if (!c->slot[k].used) {
+            mine = &c->slot[k];
+            mine->used = 1;
+            mine->owner = pthread_self();
+        }
+    c->runs++;
+    pthread_mutex_unlock(&c->lock);
+    return mine;
+}
+
+/* One seat test, settled from the worker's last settled state if it fits. */
+static int seat_test(settled_cache *c, const hn_seatrun_opts *o, hn_seatrun_result *r, char *err,
+                     size_t len)
+{
+    settled_slot *slot = worker_slot(c);
+    if (!slot)
+        return hn_seatrun(o, r, err, len);
+    if (!slot->st || !hn_seatrun_settled_fits(slot->st, o)) {
+        hn_seatrun_settled_free(slot->st);
+        slot->st = NULL;
+        if (hn_seatrun_settle(o, &slot->st, err, len) != 0) {
+            memset(r, 0, sizeof *r);
+            return 1;
+        }
+        pthread_mutex_lock(&c->lock);
+        c->settlings++;
+        pthread_mutex_unlock(&c->lock);
+    }
+    return hn_seatrun_from(o, slot->st, r, err, len);
+}
 
 static double param(const study *s, const hn_sweep_run *run, int k, double fallback)
 {
@@ -72,7 +130,7 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     o.seatback_stiffness_scale = param(s, run, 3, 1.0);
     hn_seatrun_result r;
     char err[1600];
-    int rc = hn_seatrun(&o, &r, err, sizeof err);
+    int rc = seat_test(s->cache, &o, &r, err, sizeof err);
     if (s->crit) { /* each sample its own slot: no lock */
         long i = run->sample - s->first;
         s->crit[i] = r.criteria;
@@ -253,6 +311,12 @@ static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
                      ? hn_error(HN_ERR_NOMEM, "out of memory")
                      : hn_sweep_execute(sw, base, &o, NULL, s, f.fp, &failed);
     hn_model_free(base);
+    if (rc == HN_OK)
+        fprintf(stderr,
+                "headneck %s: %ld run%s, %ld of them settled (the others from their worker's "
+                "settled state: runs that differ only in backset or head-restraint height "
+                "settle once a worker)\n",
+                s->cmd, s->cache->runs, s->cache->runs == 1 ? "" : "s", s->cache->settlings);
     if (rc != HN_OK || hn_out_commit(&f) != HN_OK) {
         if (rc != HN_OK)
             hn_out_abort(&f);
@@ -266,12 +330,15 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
                            int argc, char **argv)
 {
     static study s;
+    static settled_cache cache = {.lock = PTHREAD_MUTEX_INITIALIZER};
     hn_seat seat;
     hn_pulse pulse;
     char dir[PATH_MAX];
     memset(&s, 0, sizeof s);
     s.cmd = cmd;
     s.p = p;
+    s.cache = &cache;
+    cache.settlings = cache.runs = 0;
     hn_seat_plan_pulses_dir(p, dir, sizeof dir);
     hn_arg_file out[3] = {{"--out", p->out, HN_ARG_FILE_MKDIR},
                           {"--plot", st->plot, HN_ARG_FILE_MKDIR},
@@ -304,6 +371,10 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     if (rc == 0)
         rc = execute(&s, st, sw, line);
     hn_sweep_free(sw);
+    for (int k = 0; k < 256; k++) {
+        hn_seatrun_settled_free(cache.slot[k].st);
+        cache.slot[k] = (settled_slot){0};
+    }
     free(s.crit);
     free(s.backset);
     free(s.model);
