@@ -26,8 +26,11 @@ static const hn_opt_command USAGE = {
              "the error of a run that failed. --grid NAME=VALUES (a,b,c or FROM:TO:N), several\n"
              "axes separated by ';' or several --grid. --shard K/N runs the K-th of N contiguous\n"
              "blocks; the shards' outputs concatenated in order are the whole study's (only shard\n"
-             "1 writes the header). The seat's, the pulses' and the bodies' numbers are\n"
-             "estimates or reconstructions (E); the Euro NCAP limits were set for BioRID II.\n"
+             "1 writes the header). Runs that differ only in backset or head-restraint height\n"
+             "settle once a thread and run their pulses from copies of that state: the rows are\n"
+             "those of runs settled one by one, bit for bit (docs/model.md §19.6). The seat's,\n"
+             "the pulses' and the bodies' numbers are estimates or reconstructions (E); the Euro\n"
+             "NCAP limits were set for BioRID II.\n"
              "Needs MuJoCo at build time. Exit status: 0 done (failed runs say so in their row),\n"
              "1 nothing written, 2 bad usage.\n",
     .example = "example: headneck seat-study models/female35_active.yaml models/male50.yaml \\\n"
