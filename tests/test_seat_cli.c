@@ -69,8 +69,9 @@ static void test_model_without_body_refused(void **state)
     assert_false(exists(hn_test_dir, "noctl/criteria.json"));
 }
 
-/* --compare: both models, each on its own body, as one set; the criteria
- * with their limits and the note that they were set for BioRID II. */
+/* --compare: both models, each on its own body, as one set, the same on one
+ * thread as on two; the criteria with their limits and the note that they
+ * were set for BioRID II. */
 static void test_compare_writes_one_set(void **state)
 {
     (void)state;
@@ -80,11 +81,37 @@ static void test_compare_writes_one_set(void **state)
                          HN_CLI " seat-test models/female35.yaml" SEAT " --pulse medium"
                                 " --backset-mm 60" SHORT
                                 " --compare models/male50.yaml --control posture+reflex "
-                                "--no-report --out %s",
+                                "--threads 2 --no-report --out %s",
                          dir);
     if (rc)
         print_message("%s\n", out);
     assert_int_equal(rc, 0);
+    /* the two models side by side on two threads, or one after the other:
+     * the same files, byte for byte */
+    char one[400];
+    snprintf(one, sizeof one, "%s/st_one_thread", hn_test_dir);
+    char *stdout2 = malloc(sizeof out);
+    assert_non_null(stdout2);
+    assert_int_equal(hn_test_run(stdout2, sizeof out,
+                                 HN_CLI " seat-test models/female35.yaml" SEAT " --pulse medium"
+                                        " --backset-mm 60" SHORT
+                                        " --compare models/male50.yaml --control posture+reflex "
+                                        "--threads 1 --no-report --out %s",
+                                 one),
+                     0);
+    free(stdout2);
+    static const char *const files[] = {"criteria.json", "female35.csv", "male50.csv"};
+    for (int k = 0; k < 3; k++) {
+        char a[512], b[512];
+        snprintf(a, sizeof a, "%s/%s", dir, files[k]);
+        snprintf(b, sizeof b, "%s/%s", one, files[k]);
+        char *ta = hn_test_slurp(a), *tb = hn_test_slurp(b);
+        assert_non_null(ta);
+        assert_non_null(tb);
+        assert_string_equal(ta, tb);
+        free(ta);
+        free(tb);
+    }
     /* --control for the model with a control block; the other runs none and says so */
     assert_non_null(strstr(out, "female35: control none (no control block); settling with the "
                                 "neck held rigid"));

@@ -78,6 +78,16 @@ ssize_t hn_getline_bounded(char **line, size_t *cap, FILE *fp, size_t max_line, 
  * (differences of two readings), never for dates. */
 double hn_now_s(void);
 
+/* ---- jobs on threads (parallel.c) -------------------------------------------
+ * fn(k, user) for every k in 0 .. n-1, each once, on at most threads threads
+ * (this one among them), each thread taking the next job in order when it
+ * is free; returns when all are done, with the number of threads that ran
+ * (fewer if a thread could not be started: the others take its jobs). The
+ * jobs must not depend on each other or on which thread runs them. */
+#define HN_PARALLEL_MAX_THREADS 256
+typedef void (*hn_parallel_fn)(int k, void *user);
+int hn_parallel_for(int n, int threads, hn_parallel_fn fn, void *user);
+
 /* ---- temporary files (tmpfiles.c) ------------------------------------------
  * Files written under a temporary name and renamed when complete register
  * that name while it exists, so that an interrupted command can remove

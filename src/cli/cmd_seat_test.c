@@ -20,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define CMD "seat-test"
 
@@ -33,7 +34,8 @@ static const hn_opt_command USAGE = {
              "volunteer sled pulse, RECONSTRUCTED) or a measured sled acceleration CSV. The head\n"
              "restraint is the seat file's, placed by --backset-mm and --hr-height-mm (measured\n"
              "on the neck's head at t = 0, docs/model.md §18). --compare adds models, each on its\n"
-             "own body in the same seat with the same pulse.\n"
+             "own body in the same seat with the same pulse; the models run side by side on\n"
+             "--threads threads (the results do not depend on it).\n"
              "\n"
              "Writes into DIR, as one output set: MODEL.csv per model (the time histories of the\n"
              "body, the seat, the belt, the neck and the head restraint after the onset; frames\n"
@@ -55,6 +57,8 @@ static const hn_opt_command USAGE = {
 static int parse_args(int argc, char **argv, hn_seat_plan *p)
 {
     hn_seat_plan_defaults(p);
+    long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+    p->threads = ncpu > 0 ? (int)ncpu : 1;
     const char *compare[HN_SEAT_PLAN_MAX_MODELS - 1];
     int ncompare = 0;
     const hn_option opts[] = {
@@ -70,6 +74,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p)
                       "(models/volunteer2021/published_hr10.csv)"),
         HN_OPT_FLAG("--no-report", &p->no_report,
                     "no report (DIR/report.pdf and DIR/report/*.png)"),
+        HN_OPT_THREADS(&p->threads, 256, .default_text = "the cores"),
         HN_OPT_OUT(&p->out, "DIR", "the output folder", .flags = HN_OPT_REQUIRED),
         HN_OPT_END(),
     };

@@ -96,7 +96,7 @@ int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char 
 }
 
 typedef struct progress_line {
-    char what[HN_NAME_LEN + 64];
+    char what[2 * HN_NAME_LEN + PATH_MAX + 64];
     int quarter; /* the last quarter said */
 } progress_line;
 
@@ -112,21 +112,16 @@ static void progress(double f, void *user)
 }
 
 typedef struct test_run {
-    char name[HN_NAME_LEN + 8], body[PATH_MAX];
+    char name[HN_NAME_LEN + 8], body[PATH_MAX], csv[PATH_MAX + 64];
     hn_seatrun_result r;
 } test_run;
 
-/* Run model k into its staged CSV. */
+/* Run model k into its staged CSV (t->csv). */
 static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
-                   const hn_pulse *pulse, hn_outset *set, test_run *t, int k)
+                   const hn_pulse *pulse, test_run *t, int k)
 {
-    char csv[PATH_MAX + 64], file[HN_NAME_LEN + 16], err[1600];
+    char err[1600];
     progress_line pl = {.quarter = -1};
-    snprintf(file, sizeof file, "%s.csv", t->name);
-    if (hn_outset_file(set, file, csv, sizeof csv) != HN_OK) {
-        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
-        return 1;
-    }
     hn_seatrun_opts o;
     hn_seatrun_defaults(&o);
     o.body = t->body;
@@ -143,7 +138,7 @@ static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     o.dt_ms = p->dt_ms;
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
-    o.csv_path = csv;
+    o.csv_path = t->csv;
     o.csv_title = "headneck seat-test";
     snprintf(pl.what, sizeof pl.what, "headneck %s: [%d/%d] %s on %s:", cmd, k + 1, p->nmodel,
              t->name, t->body);
@@ -216,14 +211,39 @@ static int plan_models(const char *cmd, const hn_seat_plan *p, test_run *t)
     return 0;
 }
 
+typedef struct all_runs {
+    const char *cmd;
+    const hn_seat_plan *p;
+    const hn_seat *seat;
+    const hn_pulse *pulse;
+    test_run *t;
+    int failed[HN_SEAT_PLAN_MAX_MODELS];
+} all_runs;
+
+static void run_job(int k, void *user)
+{
+    all_runs *a = user;
+    a->failed[k] = run_one(a->cmd, a->p, a->seat, a->pulse, &a->t[k], k);
+}
+
 static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    const hn_pulse *pulse, hn_outset *set, test_run *t)
 {
     const hn_seatrun_result *r[HN_SEAT_PLAN_MAX_MODELS];
     const char *names[HN_SEAT_PLAN_MAX_MODELS];
     char rt[400];
+    all_runs a = {cmd, p, seat, pulse, t, {0}};
+    for (int k = 0; k < p->nmodel; k++) { /* the set's members before the threads */
+        char file[HN_NAME_LEN + 16];
+        snprintf(file, sizeof file, "%s.csv", t[k].name);
+        if (hn_outset_file(set, file, t[k].csv, sizeof t[k].csv) != HN_OK) {
+            fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+            return 1;
+        }
+    }
+    hn_parallel_for(p->nmodel, p->threads > 0 ? p->threads : 1, run_job, &a);
     for (int k = 0; k < p->nmodel; k++) {
-        if (run_one(cmd, p, seat, pulse, set, &t[k], k))
+        if (a.failed[k])
             return 1;
         r[k] = &t[k].r;
         names[k] = t[k].name;

@@ -22,6 +22,7 @@ typedef struct hn_seat_plan {
     const char *seat, *pulse, *pulses_dir, *control, *out;
     double backset_mm, hr_height_mm, settle_ms, duration_ms, dt_ms;
     int case_number, no_restraint, no_report;
+    int threads;           /* seat-test: the models' runs on this many threads at most */
     const char *published; /* seat-test --published FILE.csv, or NULL */
 } hn_seat_plan;
 
