@@ -465,6 +465,20 @@ static void test_reflex_onset_from_the_pulse(void **state)
     hn_test_rmdir(dir);
 }
 
+/* female35_active on its seated body in the generic seat, the medium pulse
+ * (opened into *pulse: the caller frees it). */
+static void female_in_generic_seat(hn_seatrun_opts *o, hn_seat *seat, hn_pulse *pulse)
+{
+    *seat = generic();
+    assert_int_equal(hn_pulse_open("medium", HN_SOURCE_DIR "/models", pulse), HN_OK);
+    hn_seatrun_defaults(o);
+    o->body = HN_SOURCE_DIR "/models/hosts/female35_seated.xml";
+    o->seat_path = HN_SOURCE_DIR "/models/seats/generic.yaml";
+    o->seat = seat;
+    o->pulse = pulse;
+    o->model = HN_SOURCE_DIR "/models/female35_active.yaml";
+}
+
 /* The settling neck given T1's pose by hn_mjhost_smooth_pose (the default)
  * or MuJoCo's as it is (settle_t1_as_given): the same seat test (head
  * extension within 0.005°, NIC within 0.2 %), the live settling neck in
@@ -472,16 +486,10 @@ static void test_reflex_onset_from_the_pulse(void **state)
 static void test_settling_neck_smoothed_t1(void **state)
 {
     (void)state;
-    hn_seat seat = generic();
+    hn_seat seat;
     hn_pulse pulse;
-    assert_int_equal(hn_pulse_open("medium", HN_SOURCE_DIR "/models", &pulse), HN_OK);
     hn_seatrun_opts o;
-    hn_seatrun_defaults(&o);
-    o.body = HN_SOURCE_DIR "/models/hosts/female35_seated.xml";
-    o.seat_path = HN_SOURCE_DIR "/models/seats/generic.yaml";
-    o.seat = &seat;
-    o.pulse = &pulse;
-    o.model = HN_SOURCE_DIR "/models/female35_active.yaml";
+    female_in_generic_seat(&o, &seat, &pulse);
     o.backset_mm = 60;
     o.settle_ms = 1500;
     o.duration_ms = 150;
@@ -528,16 +536,10 @@ static char *csv_row(const hn_seatrun_result *r)
 static void test_settled_once_runs_as_settled_alone(void **state)
 {
     (void)state;
-    hn_seat seat = generic();
+    hn_seat seat;
     hn_pulse pulse;
-    assert_int_equal(hn_pulse_open("medium", HN_SOURCE_DIR "/models", &pulse), HN_OK);
     hn_seatrun_opts o;
-    hn_seatrun_defaults(&o);
-    o.body = HN_SOURCE_DIR "/models/hosts/female35_seated.xml";
-    o.seat_path = HN_SOURCE_DIR "/models/seats/generic.yaml";
-    o.seat = &seat;
-    o.pulse = &pulse;
-    o.model = HN_SOURCE_DIR "/models/female35_active.yaml";
+    female_in_generic_seat(&o, &seat, &pulse);
     o.control = "posture+reflex";
     o.settle_ms = 1000;
     o.duration_ms = 150;
