@@ -7,6 +7,7 @@
 #include "cli.h"
 #include "common_options.h"
 #include "seat_plan.h"
+#include "studies/sweep.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -61,7 +62,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p, hn_seat_study *s)
                        "axes backset_mm, hr_height_mm, seatback_stiffness_scale =a,b,c or "
                        "FROM:TO:N",
                        .flags = HN_OPT_REQUIRED),
-        HN_OPT_INT("--threads", &s->threads, "N", 1, 256, "worker threads",
+        HN_OPT_INT("--threads", &s->threads, "N", 1, HN_SWEEP_MAX_THREADS, "worker threads",
                    .default_text = "the cores"),
         HN_OPT_CALLBACK("--shard", s, shard_option, "K/N", "K/N with 1 <= K <= N",
                         "run only the K-th of N blocks of runs"),

@@ -39,7 +39,7 @@ typedef struct settled_slot {
 
 typedef struct settled_cache {
     pthread_mutex_t lock;
-    settled_slot slot[256]; /* hn_sweep_options.threads at most */
+    settled_slot slot[HN_SWEEP_MAX_THREADS];
     long settlings, runs;
 } settled_cache;
 
@@ -65,10 +65,10 @@ static settled_slot *worker_slot(settled_cache *c)
 {
     settled_slot *mine = NULL;
     pthread_mutex_lock(&c->lock);
-    for (int k = 0; k < 256 && !mine; k++)
+    for (int k = 0; k < HN_SWEEP_MAX_THREADS && !mine; k++)
         if (c->slot[k].used && pthread_equal(c->slot[k].owner, pthread_self()))
             mine = &c->slot[k];
-    for (int k = 0; k < 256 && !mine; k++)
+    for (int k = 0; k < HN_SWEEP_MAX_THREADS && !mine; k++)
         if (!c->slot[k].used) {
             mine = &c->slot[k];
             mine->used = 1;
@@ -371,7 +371,7 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     if (rc == 0)
         rc = execute(&s, st, sw, line);
     hn_sweep_free(sw);
-    for (int k = 0; k < 256; k++) {
+    for (int k = 0; k < HN_SWEEP_MAX_THREADS; k++) {
         hn_seatrun_settled_free(cache.slot[k].st);
         cache.slot[k] = (settled_slot){0};
     }

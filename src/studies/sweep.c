@@ -880,8 +880,9 @@ static hn_status check_plan(const hn_sweep *sw, const hn_model *model, const hn_
 {
     if (hn_sweep_count(sw) < 1)
         return hn_error(HN_ERR_ARG, "sweep: the plan has no samples (give --grid or --samples)");
-    if (o->threads < 1 || o->threads > 256)
-        return hn_error(HN_ERR_ARG, "sweep: %d threads, expected 1..256", o->threads);
+    if (o->threads < 1 || o->threads > HN_SWEEP_MAX_THREADS)
+        return hn_error(HN_ERR_ARG, "sweep: %d threads, expected 1..%d", o->threads,
+                        HN_SWEEP_MAX_THREADS);
     if (o->nshard < 0 || (o->nshard > 0 && (o->shard < 1 || o->shard > o->nshard)))
         return hn_error(HN_ERR_ARG, "sweep: shard %d/%d, expected K/N with 1 <= K <= N", o->shard,
                         o->nshard);

@@ -101,8 +101,9 @@ const char *hn_sweep_describe(const hn_sweep *sw);
 
 /* How to run. */
 typedef struct hn_sweep_run hn_sweep_run; /* one run, below */
+#define HN_SWEEP_MAX_THREADS 256
 typedef struct hn_sweep_options {
-    int threads;       /* worker threads, 1..256 */
+    int threads;       /* worker threads, 1..HN_SWEEP_MAX_THREADS */
     int shard, nshard; /* run block `shard` (1..nshard) of nshard; 0, 0: all */
     int case_number;   /* when the plan has no "case" (0: it must have one) */
     /* Load case and input of runs whose sample names no load case: borrowed

@@ -392,8 +392,9 @@ struct hn_seatrun_settled {
     double rest_drift_rad, rest_rate_radps;
     long settle_steps, settle_cvode_steps;
     double cpu_settle_s;
-    /* what it depends on (hn_seatrun_settled_fits): the options (their
-     * seat and pulse the same objects) and copies of their texts */
+    /* what it depends on (hn_seatrun_settled_fits): the options' numbers
+     * (their texts cleared; seat and pulse kept as the objects' identity),
+     * copies of the texts, and the neck's model file as resolved */
     hn_seatrun_opts o;
     hn_seat seat; /* o.seat with the seatback's stiffness scaled */
     char body[PATH_MAX], seat_path[PATH_MAX], model[PATH_MAX], control[64];
@@ -697,6 +698,10 @@ int hn_seatrun_settle(const hn_seatrun_opts *o, hn_seatrun_settled **out, char *
         return 1;
     }
     st->o = *o;
+    st->o.body = st->o.seat_path = st->o.model = st->o.control = NULL;
+    st->o.csv_path = st->o.csv_title = NULL;
+    st->o.progress = NULL;
+    st->o.progress_user = NULL;
     st->seat = *o->seat;
     st->seat.recliner_k_Nm_rad *= o->seatback_stiffness_scale;
     snprintf(st->body, sizeof st->body, "%s", o->body);
@@ -758,7 +763,8 @@ int hn_seatrun_settled_fits(const hn_seatrun_settled *st, const hn_seatrun_opts 
 {
     const hn_seatrun_opts *a = &st->o;
     return same_text(st->body, o->body) && same_text(st->seat_path, o->seat_path) &&
-           a->seat == o->seat && a->pulse == o->pulse && same_text(a->model, o->model) &&
+           a->seat == o->seat && a->pulse == o->pulse &&
+           same_text(st->model, neck_model_of(o, st->h)) &&
            st->has_control == (o->control != NULL) && same_text(st->control, o->control) &&
            a->control_where_given == o->control_where_given && a->case_number == o->case_number &&
            a->no_restraint == o->no_restraint && a->rigid_settle == o->rigid_settle &&
@@ -783,10 +789,7 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
     const char *model = st->model;
     snprintf(r->model, sizeof r->model, "%s", model);
     r->body_mass_kg = hn_seathost_body_mass(h);
-    neck_ctx nc = {.live_settle = st->live,
-                   .settle_out = st->settle_out,
-                   .rest_drift_rad = st->rest_drift_rad,
-                   .rest_rate_radps = st->rest_rate_radps};
+    neck_ctx nc = {.live_settle = st->live, .settle_out = st->settle_out};
     hn_outfile out;
     FILE *fp = NULL;
     int rc = 1;
@@ -822,8 +825,8 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
     r->neck_settle_cvode_steps = st->settle_cvode_steps;
     r->neck_live_settle = st->live;
     snprintf(r->control, sizeof r->control, "%s", nc.control_text);
-    r->neck_rest_drift_deg = nc.rest_drift_rad / DEG;
-    r->neck_rest_rate_radps = nc.rest_rate_radps;
+    r->neck_rest_drift_deg = st->rest_drift_rad / DEG;
+    r->neck_rest_rate_radps = st->rest_rate_radps;
     if (rc == 0)
         rc = criteria(o, &nc, r, err, len);
     free_necks(&nc);
