@@ -407,6 +407,49 @@ static void test_rkm_with_control(void **state)
     hn_loadcase_free(lb);
 }
 
+/* The reflex's excitation steps on at its start, a breakpoint where the
+ * integration stops and starts afresh. The step that ends there must see
+ * the excitation off (hn_ode.has_jump): seen on, the activation starts a
+ * share of that step early, 4.8e-5 above the converged run's just after
+ * the start at the production tolerances, and the chain and Simbody's
+ * system, whose last steps differ, disagreed by as much. At the
+ * production tolerances the first 5 ms after the start are now within
+ * 1e-6 of an rtol 1e-11 run, on the chain and on Simbody's system. */
+static void test_reflex_starts_on_time(void **state)
+{
+    (void)state;
+    hn_loadcase *lr, *la, *lb;
+    hn_sim *ref =
+        run_integ(NULL, HN_CONTROL_POSTURE_REFLEX, HN_INTEGRATOR_CVODE, 1e-11, 0.25, 0.001, &lr);
+    hn_sim *a = run(active, NULL, HN_CONTROL_POSTURE_REFLEX, 0.25, 0.001, HN_DYNAMICS_CHAIN, &la);
+    hn_sim *b = run(active, NULL, HN_CONTROL_POSTURE_REFLEX, 0.25, 0.001, HN_DYNAMICS_SIMBODY, &lb);
+    assert_non_null(a);
+    assert_non_null(b);
+    const double *r = hn_sim_channel(ref, "activation"), *x = hn_sim_channel(a, "activation"),
+                 *y = hn_sim_channel(b, "activation");
+    size_t n = hn_sim_row_count(ref), on = 0;
+    while (on < n && r[on] == 0.0)
+        on++;
+    assert_true(on > 10 && on + 5 < n); /* the reflex starts inside the run */
+    assert_true(x[on - 1] == 0.0 && y[on - 1] == 0.0);
+    double dx = 0.0, dy = 0.0;
+    for (size_t i = on; i < on + 5; i++) {
+        dx = fmax(dx, fabs(x[i] - r[i]));
+        dy = fmax(dy, fabs(y[i] - r[i]));
+    }
+    print_message("  reflex from row %zu (activation %.4g there): 5 ms on, the chain %.3g and "
+                  "Simbody's system %.3g from rtol 1e-11\n",
+                  on, r[on], dx, dy);
+    assert_true(r[on] > 1e-3);
+    assert_true(dx < 1e-6 && dy < 1e-6);
+    hn_sim_free(ref);
+    hn_sim_free(a);
+    hn_sim_free(b);
+    hn_loadcase_free(lr);
+    hn_loadcase_free(la);
+    hn_loadcase_free(lb);
+}
+
 /* headneck.h's controller (for a host's own integrator) is control.c's:
  * the same torques, rates and damping at a state; the onset rule linear
  * between the samples given; refused without a control block. */
@@ -620,6 +663,7 @@ int main(void)
         cmocka_unit_test(test_none_is_the_paper),
         cmocka_unit_test(test_reflex_activation_analytic),
         cmocka_unit_test(test_chain_simbody_with_control),
+        cmocka_unit_test(test_reflex_starts_on_time),
         cmocka_unit_test(test_rkm_with_control),
         cmocka_unit_test(test_public_controller),
         cmocka_unit_test(test_saved_state_with_control),

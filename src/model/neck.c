@@ -1135,6 +1135,10 @@ static hn_ode step_ode(hn_neck *n, double *atol)
                   .even_steps = persist && (n->levers & HN_NECK_EVEN_STEPS),
                   .kinematic_rows = persist && dyn && (n->levers & HN_NECK_REDUCED_SOLVE) ? nb : 0,
                   .sundials_vector_ops = !(n->levers & HN_NECK_OWN_VECTORS)};
+    if (n->s.control == HN_CONTROL_POSTURE_REFLEX && isfinite(n->s.ctl.reflex_start_s)) {
+        ode.has_jump = 1; /* the reflex's excitation steps (step_knots) */
+        ode.jump_s = n->s.ctl.reflex_start_s;
+    }
     if (n->s.control && (n->levers & HN_NECK_CONTROL_ATOL)) {
         for (int k = 0; k < ode.n; k++)
             atol[k] = k < 2 * nb ? n->atol : HN_NECK_CONTROL_ATOL_FACTOR * n->atol;
@@ -1163,6 +1167,8 @@ static hn_status integrate(hn_neck *n, const hn_ode *ode, double t_end, const do
         n->stats.integrator_starts++;
     }
     n->fresh = st != HN_OK;
+    if (st == HN_OK)
+        hn_ode_session_set_jump(n->session, ode->has_jump, ode->jump_s);
     if (st == HN_OK && (st = hn_ode_session_advance(n->session, t_end, knots, nk, y, os)) != HN_OK)
         n->fresh = 1;
     return st;

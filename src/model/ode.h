@@ -91,6 +91,17 @@ typedef struct hn_ode {
      * 1: SUNDIALS' own serial vector (Debian builds it unoptimised), as
      * before. */
     int sundials_vector_ops;
+    /* Optional: the one breakpoint where f itself jumps (has_jump 1), not
+     * only a derivative of f (the reflex's excitation steps there,
+     * docs/model.md §17). CVODE's step toward a stop time ends exactly on
+     * it and evaluates f there, where a caller's f, written as "the new
+     * value from jump_s on", would give that step the next step's value.
+     * So the step that ends on jump_s sees f, and the Jacobian, at the
+     * double just below it (f's left side), and the restart sees f at
+     * jump_s (its right side). 0: every breakpoint a kink, f taken at the
+     * breakpoint itself. */
+    int has_jump;
+    double jump_s;
 } hn_ode;
 
 typedef struct hn_ode_stats {
@@ -135,6 +146,9 @@ void hn_ode_session_free(hn_ode_session *session);
 /* Start afresh at (t, y): history, step size, order and Jacobian forgotten
  * (CVodeReInit); the next advance begins as a new session would. */
 hn_status hn_ode_session_reinit(hn_ode_session *session, double t, const double *y);
+/* The session's jump (hn_ode.has_jump, jump_s) from now on: a controller
+ * learns its reflex's start while it runs. */
+void hn_ode_session_set_jump(hn_ode_session *session, int has_jump, double jump_s);
 /* Integrate from the session's time to t_end (> it), not beyond, restarting
  * (as hn_ode_session_reinit) at each breakpoint strictly inside; y gets the
  * state at t_end. stats (may be NULL) gets the work of this call added

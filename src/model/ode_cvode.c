@@ -27,13 +27,33 @@ typedef struct solver {
     SUNMatrix A;
     SUNLinearSolver LS;
     void *cv;
+    /* The jump the integration is stopping at (INFINITY: none) and the
+     * double just below it (set_jump). */
+    double jump_at, below_jump;
     char message[512]; /* CVODE's last error message */
 } solver;
+
+/* The jump (hn_ode.has_jump) the integration is stopping at, if it is:
+ * f, the Jacobian and the linear solver's set-up take t = b at the double
+ * just below b (INFINITY: no jump ahead). */
+static void set_jump(solver *s, double b)
+{
+    s->jump_at = b;
+    s->below_jump = isfinite(b) ? nextafter(b, -INFINITY) : b;
+}
+
+/* Whether a stop at b is on the jump (within eps). */
+static int is_jump(const hn_ode *ode, double b, double eps)
+{
+    return ode->has_jump && fabs(b - ode->jump_s) <= eps;
+}
+
+static double side_of(const solver *s, double t) { return t < s->jump_at ? t : s->below_jump; }
 
 static int rhs_adapter(realtype t, N_Vector y, N_Vector ydot, void *user)
 {
     solver *s = user;
-    return s->ode->rhs(t, hn_nv_data(y), hn_nv_data(ydot), s->ode->user_data);
+    return s->ode->rhs(side_of(s, t), hn_nv_data(y), hn_nv_data(ydot), s->ode->user_data);
 }
 
 static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
@@ -44,7 +64,8 @@ static int jac_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *u
     (void)t2;
     (void)t3;
     /* a dense SUNMatrix is column-major with leading dimension M (= n) */
-    return s->ode->jac(t, hn_nv_data(y), hn_nv_data(fy), SM_DATA_D(J), s->ode->user_data);
+    return s->ode->jac(side_of(s, t), hn_nv_data(y), hn_nv_data(fy), SM_DATA_D(J),
+                       s->ode->user_data);
 }
 
 static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user,
@@ -57,7 +78,7 @@ static int jac_blocks_adapter(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, 
     (void)t3;
     double *M, *dq, *du;
     hn_blockmat_blocks(J, &M, &dq, &du);
-    return s->ode->jac_blocks(t, hn_nv_data(y), M, dq, du, s->ode->user_data);
+    return s->ode->jac_blocks(side_of(s, t), hn_nv_data(y), M, dq, du, s->ode->user_data);
 }
 
 static int root_adapter(realtype t, N_Vector y, realtype *gout, void *user)
@@ -132,6 +153,7 @@ static hn_status solver_init(solver *s, const hn_ode *ode, double t0, const doub
 {
     memset(s, 0, sizeof *s);
     s->ode = ode;
+    set_jump(s, INFINITY);
     if (SUNContext_Create(NULL, &s->ctx) != 0)
         return hn_error(HN_ERR_SOLVER, "CVODE: cannot create a SUNDIALS context");
     const int blocks = ode->jac_blocks != NULL;
@@ -391,6 +413,15 @@ static hn_status restart_grid(solver *s, fine_grid *g, double t, hn_ode_stats *s
     return restart(s, t, st, stop);
 }
 
+/* The end of the segment from breakpoint ib on: bp[ib] if it falls before
+ * t_end, else t_end; set_jump'd if it is the jump. */
+static double segment_end(solver *s, const double *bp, int nbp, int ib, double t_end, double eps)
+{
+    double end = ib < nbp && bp[ib] < t_end - eps ? bp[ib] : t_end;
+    set_jump(s, is_jump(s->ode, end, eps) ? end : INFINITY);
+    return end;
+}
+
 /* The outputs at t0 + k·dt, k = 0 .. nout − 1, stopping and restarting at
  * the breakpoints. On an error the solver is freed. */
 static hn_status run_outputs(solver *s, fine_grid *g, double t0, double dt, long nout,
@@ -402,7 +433,7 @@ static hn_status run_outputs(solver *s, fine_grid *g, double t0, double dt, long
     int ib = 0; /* next breakpoint */
     while (ib < nbp && bp[ib] <= t0 + eps)
         ib++;
-    double seg_end = ib < nbp && bp[ib] < t_end - eps ? bp[ib] : t_end;
+    double seg_end = segment_end(s, bp, nbp, ib, t_end, eps);
     int flag = CVodeSetStopTime(s->cv, seg_end);
     if (flag != CV_SUCCESS)
         return fail(s, "set-up", flag);
@@ -419,7 +450,7 @@ static hn_status run_outputs(solver *s, fine_grid *g, double t0, double dt, long
                 return rs;
             double t = seg_end;
             ib++;
-            seg_end = ib < nbp && bp[ib] < t_end - eps ? bp[ib] : t_end;
+            seg_end = segment_end(s, bp, nbp, ib, t_end, eps);
             if ((rs = restart_grid(s, g, t, st, seg_end)) != HN_OK)
                 return rs;
         }
@@ -432,7 +463,7 @@ static hn_status run_outputs(solver *s, fine_grid *g, double t0, double dt, long
         }
         if (at_stop && k + 1 < nout) {
             ib++;
-            seg_end = ib < nbp && bp[ib] < t_end - eps ? bp[ib] : t_end;
+            seg_end = segment_end(s, bp, nbp, ib, t_end, eps);
             if ((rs = restart_grid(s, g, tout, st, seg_end)) != HN_OK)
                 return rs;
         }
@@ -603,6 +634,12 @@ void hn_ode_session_free(hn_ode_session *ss)
 
 double hn_ode_session_time(const hn_ode_session *ss) { return ss->t; }
 
+void hn_ode_session_set_jump(hn_ode_session *ss, int has_jump, double jump_s)
+{
+    ss->ode.has_jump = has_jump;
+    ss->ode.jump_s = jump_s;
+}
+
 hn_status hn_ode_session_reinit(hn_ode_session *ss, double t, const double *y)
 {
     hand_out(ss, NULL); /* what was not handed out yet is dropped with the history */
@@ -683,7 +720,10 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
         if (!(bp[i] > ss->t + eps && bp[i] < t_end - eps))
             continue;
         double b = bp[i];
-        if ((rs = session_to(ss, b)) != HN_OK)
+        set_jump(&ss->s, is_jump(&ss->ode, b, eps) ? b : INFINITY);
+        rs = session_to(ss, b);
+        set_jump(&ss->s, INFINITY);
+        if (rs != HN_OK)
             return rs;
         hand_out(ss, stats);
         double yb[HN_MAX_STATE];
@@ -693,7 +733,12 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
         if (stats)
             stats->restarts++;
     }
-    if ((rs = session_to(ss, t_end)) != HN_OK)
+    /* the jump on the end: its left side up to it (the caller starts the
+     * session afresh there before the next advance) */
+    set_jump(&ss->s, is_jump(&ss->ode, t_end, eps) ? t_end : INFINITY);
+    rs = session_to(ss, t_end);
+    set_jump(&ss->s, INFINITY);
+    if (rs != HN_OK)
         return rs;
     memcpy(y, hn_nv_data(ss->s.y), (size_t)ss->ode.n * sizeof *y);
     hand_out(ss, stats);

@@ -1219,13 +1219,21 @@ static hn_status explain_failure(const hn_sim *s, int settling)
                     t * 1e3, inner, cause);
 }
 
-/* The time where the reflex's excitation steps (docs/model.md §17) into
- * the sorted breakpoints bp[0..nbp) (room for one more), if inside the run. */
+/* Whether the reflex's excitation steps (docs/model.md §17) inside the
+ * run, at s->ctl.reflex_start_s: f's one jump (hn_ode.has_jump). */
+static int reflex_steps_inside(const hn_sim *s)
+{
+    double t = s->ctl.reflex_start_s;
+    return s->control_on && s->ctl.mode == HN_CONTROL_POSTURE_REFLEX && t > 0.0 &&
+           t < s->duration_s;
+}
+
+/* The time where the reflex's excitation steps into the sorted
+ * breakpoints bp[0..nbp) (room for one more), if inside the run. */
 static int reflex_breakpoint(const hn_sim *s, double *bp, int nbp)
 {
     double t = s->ctl.reflex_start_s;
-    if (!s->control_on || s->ctl.mode != HN_CONTROL_POSTURE_REFLEX || !(t > 0.0) ||
-        !(t < s->duration_s))
+    if (!reflex_steps_inside(s))
         return nbp;
     int k = nbp++;
     while (k > 0 && bp[k - 1] > t) {
@@ -1302,6 +1310,8 @@ hn_status hn_sim_run(hn_sim *s)
                 bp[nbp++] = cv->x[i];
         nbp = reflex_breakpoint(s, bp, nbp);
         hn_ode ode = cvode_problem(s, s->rtol, s->atol);
+        ode.has_jump = reflex_steps_inside(s);
+        ode.jump_s = s->ctl.reflex_start_s;
         if (s->solver.fine_from_dense) {
             ode.fine_rate = record_fine_rate;
             if (s->solver.fine_accelerations_only) { /* hn_dyn_observe_head reads θ̈ alone */
