@@ -212,12 +212,17 @@ static void test_committed_corridors(void **state)
 }
 
 /* The committed corridors are what their own command makes of today's model:
- * regenerated here (60 runs), their data lines are byte for byte the file's.
- * A change to the model, the integrator or the scheme that moves them fails
- * this test until the file is regenerated with the command in its header. */
+ * regenerated here (60 runs), every value of theirs within 1e-3 (deg, mm)
+ * of the regeneration's, the same columns and rows. A change to the model
+ * or the scheme moves them by far more and fails this test until the file
+ * is regenerated with the command in its header; the integration's own
+ * error at the production tolerances is a few 1e-4 (a build with FMA
+ * contraction, -march=native, moves them by up to 2.1e-4), which it
+ * tolerates: the file is not byte for byte the build's. */
 static void test_committed_corridors_are_current(void **state)
 {
     (void)state;
+    const char *committed = "models/corridors/jari_synthetic_corridors.csv";
     char out[512], cmd[2048], o[4096];
     snprintf(out, sizeof out, "%s/regenerated.csv", dir);
     snprintf(cmd, sizeof cmd,
@@ -226,15 +231,35 @@ static void test_committed_corridors_are_current(void **state)
              HN_CLI, out);
     if (hn_test_run(o, sizeof o, "%s", cmd) != 0)
         fail_msg("%s: %s", cmd, o);
-    int rc = hn_test_run(o, sizeof o,
-                         "grep -v '^#' models/corridors/jari_synthetic_corridors.csv > '%s.a' && "
-                         "grep -v '^#' '%s' > '%s.b' && { diff '%s.a' '%s.b' | head -5; }",
-                         out, out, out, out, out);
-    assert_int_equal(rc, 0);
-    if (o[0])
-        fail_msg("models/corridors/jari_synthetic_corridors.csv is stale (regenerate it with the "
-                 "command in its header):\n%s",
-                 o);
+    hn_table a, b;
+    assert_int_equal(hn_table_read(committed, &a), HN_OK);
+    assert_int_equal(hn_table_read(out, &b), HN_OK);
+    assert_int_equal(a.ncol, b.ncol);
+    assert_int_equal(a.nrow, b.nrow);
+    double worst = 0.0;
+    int wc = 0;
+    size_t wr = 0;
+    for (int c = 0; c < a.ncol; c++) {
+        assert_string_equal(a.names[c], b.names[c]);
+        for (size_t i = 0; i < a.nrow; i++)
+            if (fabs(a.col[c][i] - b.col[c][i]) > worst) {
+                worst = fabs(a.col[c][i] - b.col[c][i]);
+                wc = c;
+                wr = i;
+            }
+    }
+    if (worst > 0.0)
+        print_message("  committed corridors against a regeneration: largest difference %.3g "
+                      "(%s, line %d)\n",
+                      worst, a.names[wc], a.line[wr]);
+    else
+        print_message("  committed corridors against a regeneration: every value the same\n");
+    if (worst > 1e-3)
+        fail_msg("%s is stale (regenerate it with the command in its header): %s at line %d is "
+                 "%.6f, the model now gives %.6f",
+                 committed, a.names[wc], a.line[wr], a.col[wc][wr], b.col[wc][wr]);
+    hn_table_free(&a);
+    hn_table_free(&b);
 }
 
 static void test_cli(void **state)
