@@ -78,7 +78,8 @@ int main(int argc, char **argv)
     o.pulse = &pulse;
     o.model = model;
     o.backset_mm = 60;
-    long steps = lround(o.duration_ms / o.dt_ms), settle_steps = lround(o.settle_ms / o.dt_ms);
+    long steps = lround(o.duration_ms / o.dt_ms),
+         settle_steps = lround(o.settle_ms / o.settle_dt_ms);
     printf(
         "seat test: %s on %s, generic seat, medium pulse, backset 60 mm, dt %g ms (best of %d)\n",
         model, body, o.dt_ms, repeats);

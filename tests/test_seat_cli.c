@@ -429,13 +429,40 @@ static double criterion(const char *json, const char *key)
     return p ? strtod(p + strlen(k), NULL) : NAN;
 }
 
+/* The first data row (t = 0) of a time-history CSV, malloc'd. */
+static char *first_row(const char *path)
+{
+    char *text = hn_test_slurp(path);
+    assert_non_null(text);
+    char *line = text, *row = NULL;
+    int header = 1;
+    while (line && *line && !row) {
+        char *end = strchr(line, '\n');
+        if (end)
+            *end = '\0';
+        if (line[0] != '#' && !header)
+            row = strdup(line);
+        else if (line[0] != '#')
+            header = 0;
+        line = end ? end + 1 : NULL;
+    }
+    free(text);
+    assert_non_null(row);
+    return row;
+}
+
 /* The coupling step: peak head extension and NIC within 1 % between 0.1 ms
  * and 0.05 ms steps (issue 24's check; the medium pulse at 60 mm, settled
- * as the main job settles). */
+ * as the main job settles). Both settle at 0.1 ms (--settle-dt-ms's
+ * default), so their t = 0 rows are the same seated body to the bit: at
+ * its own step the settling's stick-slip friction leaves it elsewhere by
+ * a few 0.1 mm (docs/model.md §19.4), and this check was 0.9996 % apart
+ * (0.82 % now). */
 static void test_coupling_step_converged(void **state)
 {
     (void)state;
     double nic[2], ext[2];
+    char *row[2];
     const char *dt[2] = {"0.1", "0.05"};
     for (int k = 0; k < 2; k++) {
         char dir[512];
@@ -452,7 +479,12 @@ static void test_coupling_step_converged(void **state)
         nic[k] = criterion(j, "nic_max_m2ps2");
         ext[k] = criterion(j, "head_extension_rel_t1_deg");
         free(j);
+        snprintf(path, sizeof path, "%s/female35_active.csv", dir);
+        row[k] = first_row(path);
     }
+    assert_string_equal(row[0], row[1]);
+    free(row[0]);
+    free(row[1]);
     print_message("  coupling 0.1 / 0.05 ms: NIC %.4g / %.4g, head extension %.4g / %.4g deg\n",
                   nic[0], nic[1], ext[0], ext[1]);
     assert_true(isfinite(nic[0]) && isfinite(ext[0]) && ext[0] > 5.0);

@@ -31,6 +31,7 @@ void hn_seat_plan_defaults(hn_seat_plan *p)
     p->settle_ms = 3000;
     p->duration_ms = 300;
     p->dt_ms = 0.1;
+    p->settle_dt_ms = HN_SEATRUN_SETTLE_DT_MS;
     p->case_number = 3;
 }
 
@@ -136,6 +137,7 @@ static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     o.settle_ms = p->settle_ms;
     o.duration_ms = p->duration_ms;
     o.dt_ms = p->dt_ms;
+    o.settle_dt_ms = p->settle_dt_ms;
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
     o.csv_path = t->csv;
@@ -362,10 +364,12 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
     hn_seatrun_defaults(&o);
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
-    snprintf(run, sizeof run, "%s; case %d, control %s%s; dt %g ms",
+    char steps[96];
+    hn_seatrun_steps_text(p->dt_ms, p->settle_dt_ms, steps, sizeof steps);
+    snprintf(run, sizeof run, "%s; case %d, control %s%s; %s",
              hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number,
              p->control ? p->control : "the model's",
-             p->control ? " (none for a model without a control block)" : "", p->dt_ms);
+             p->control ? " (none for a model without a control block)" : "", steps);
     rep.title = title;
     rep.run_text = run;
     static hn_seat_published pub;

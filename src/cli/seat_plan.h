@@ -20,7 +20,7 @@ typedef struct hn_seat_plan {
     int nmodel;
     const char *body; /* the first model's body; NULL: its seated_body */
     const char *seat, *pulse, *pulses_dir, *control, *out;
-    double backset_mm, hr_height_mm, settle_ms, duration_ms, dt_ms;
+    double backset_mm, hr_height_mm, settle_ms, duration_ms, dt_ms, settle_dt_ms;
     int case_number, no_restraint, no_report;
     int threads;           /* seat-test: the models' runs on this many threads at most */
     const char *published; /* seat-test --published FILE.csv, or NULL */
@@ -62,7 +62,10 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
         HN_OPT_DOUBLE_IN(HN_OPT_NAME_DURATION_MS, &(p)->duration_ms, "MS", 1, 1e4,                 \
                          "time after the pulse's onset"),                                          \
         HN_OPT_DOUBLE_IN(HN_OPT_NAME_DT_MS, &(p)->dt_ms, "MS", 0.01, 1,                            \
-                         "MuJoCo's timestep and the coupling step")
+                         "MuJoCo's timestep and the coupling step of the pulse"),                  \
+        HN_OPT_DOUBLE_IN("--settle-dt-ms", &(p)->settle_dt_ms, "MS", 0.01, 1,                      \
+                         "the settling's timestep and coupling step, whatever --dt-ms: runs at "   \
+                         "different steps then start from one seated body (docs/model.md §19.4)")
 
 /* Run the seat test of plan p for command cmd (argv for the manifest):
  * every model, its files as one output set in p->out. The exit status. */

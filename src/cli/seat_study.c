@@ -125,6 +125,7 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     o.settle_ms = p->settle_ms;
     o.duration_ms = p->duration_ms;
     o.dt_ms = p->dt_ms;
+    o.settle_dt_ms = p->settle_dt_ms;
     o.backset_mm = param(s, run, 1, p->backset_mm);
     o.hr_height_mm = param(s, run, 2, p->hr_height_mm);
     o.seatback_stiffness_scale = param(s, run, 3, 1.0);
@@ -238,11 +239,12 @@ static int plot(const study *s, const hn_seat_study *st, long n)
                             .x_label = LABEL[s->axis],
                             .page = PAGE[s->axis],
                             .criteria = s->crit};
-    char title[300], run[600];
+    char title[300], run[600], steps[96];
     snprintf(title, sizeof title, "Seat study: %s seat, %s pulse: criteria against %s",
              s->seat->name, s->p->pulse, WORD[s->axis]);
-    snprintf(run, sizeof run, "case %d; control %s; dt %g ms; the grid: %s", s->p->case_number,
-             s->p->control ? s->p->control : "the model's", s->p->dt_ms, hn_sweep_describe(s->sw));
+    hn_seatrun_steps_text(s->p->dt_ms, s->p->settle_dt_ms, steps, sizeof steps);
+    snprintf(run, sizeof run, "case %d; control %s; %s; the grid: %s", s->p->case_number,
+             s->p->control ? s->p->control : "the model's", steps, hn_sweep_describe(s->sw));
     p.title = title;
     p.run_text = run;
     for (int k = 0; k < p.nmodel && k < HN_SEAT_REPORT_MAX_MODELS; k++)

@@ -547,6 +547,18 @@ int hn_seathost_start(hn_seathost *h, double t0_s, double lift_m, hn_seathost_sa
 
 void hn_seathost_buckle(hn_seathost *h) { h->belt_L0_m = belt_length(h); }
 
+void hn_seathost_set_timestep(hn_seathost *h, double dt_s)
+{
+    if (dt_s == h->dt_s)
+        return;
+    /* the time now, snapped to 0 when a settling ends there to rounding */
+    double t = h->t0_s + (double)h->step * h->dt_s;
+    h->t0_s = fabs(t) < 1e-9 * h->dt_s ? 0.0 : t;
+    h->step = 0;
+    h->dt_s = dt_s;
+    h->m->opt.timestep = dt_s;
+}
+
 int hn_seathost_step_to_neck(hn_seathost *h, hn_seathost_sample *s, char *err, size_t errlen)
 {
     mj_step(h->m, h->d);

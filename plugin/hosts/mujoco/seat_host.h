@@ -85,6 +85,9 @@ void hn_seathost_set_seatback_load(hn_seathost *h, const double load[3]);
  * holds its pretension on the body as it sits (call once settled; before,
  * the belt is as fitted on the body when it was put in the seat). */
 void hn_seathost_buckle(hn_seathost *h);
+/* MuJoCo's timestep and the exchanges' from now on (the host's time goes
+ * on from where it is; unchanged: nothing changes). */
+void hn_seathost_set_timestep(hn_seathost *h, double dt_s);
 /* One MuJoCo step with the loads held, then the exchange; -1 and a message
  * if MuJoCo became unstable. */
 int hn_seathost_step(hn_seathost *h, hn_seathost_sample *out, char *err, size_t errlen);

@@ -31,7 +31,7 @@
 
 typedef struct options {
     const char *body, *seat, *pulse, *model, *out, *control, *models_dir;
-    double settle_ms, duration_ms, dt_ms, backset_mm, hr_height_mm, live_from_ms;
+    double settle_ms, duration_ms, dt_ms, settle_dt_ms, backset_mm, hr_height_mm, live_from_ms;
     int case_number, no_restraint, rigid_settle;
 } options;
 
@@ -56,7 +56,10 @@ static void usage(FILE *fp)
         "  --hr-height-mm H   its height (likewise)\n"
         "  --settle-ms MS     settling before the pulse (default 3000; belt buckled halfway)\n"
         "  --duration-ms MS   time after the pulse's onset (default 300)\n"
-        "  --dt-ms MS         MuJoCo timestep and communication step (default 0.1)\n"
+        "  --dt-ms MS         MuJoCo timestep and communication step of the pulse\n"
+        "                     (default 0.1)\n"
+        "  --settle-dt-ms MS  the settling's (default 0.1, whatever --dt-ms: runs at\n"
+        "                     different steps start from one seated body)\n"
         "  --models DIR       where the named pulses are (default models)\n"
         "  --out DIR          time_histories.csv (every exchange after the onset) and\n"
         "                     criteria.json (the criteria, the Euro NCAP limits beside them)\n");
@@ -85,6 +88,7 @@ static int parse_args(int argc, char **argv, options *o)
                    .live_from_ms = NAN,
                    .duration_ms = 300,
                    .dt_ms = 0.1,
+                   .settle_dt_ms = HN_SEATRUN_SETTLE_DT_MS,
                    .backset_mm = NAN,
                    .hr_height_mm = NAN,
                    .case_number = 3};
@@ -95,6 +99,7 @@ static int parse_args(int argc, char **argv, options *o)
     } nums[] = {{"--settle-ms", offsetof(options, settle_ms), 200, 1e5},
                 {"--duration-ms", offsetof(options, duration_ms), 1, 1e5},
                 {"--dt-ms", offsetof(options, dt_ms), 0.01, 1},
+                {"--settle-dt-ms", offsetof(options, settle_dt_ms), 0.01, 1},
                 {"--backset-mm", offsetof(options, backset_mm), -50, 300},
                 {"--hr-height-mm", offsetof(options, hr_height_mm), -200, 200},
                 {"--live-from-ms", offsetof(options, live_from_ms), -1e5, 0}};
@@ -189,8 +194,14 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
         printf("  head restraint: T-HRC %.1f .. %.1f ms (the neck's, NaN: no contact or not "
                "ended)\n",
                r->contact.t_hrc_start_s * 1e3, r->contact.t_hrc_end_s * 1e3);
-    printf("%ld steps of %g ms in %.2f s CPU\n", lround((o->settle_ms + o->duration_ms) / o->dt_ms),
-           o->dt_ms, r->cpu_settle_s + r->cpu_pulse_s);
+    if (o->settle_dt_ms == o->dt_ms)
+        printf("%ld steps of %g ms in %.2f s CPU\n",
+               lround((o->settle_ms + o->duration_ms) / o->dt_ms), o->dt_ms,
+               r->cpu_settle_s + r->cpu_pulse_s);
+    else
+        printf("%ld steps of %g ms (settling) and %ld of %g ms in %.2f s CPU\n",
+               lround(o->settle_ms / o->settle_dt_ms), o->settle_dt_ms,
+               lround(o->duration_ms / o->dt_ms), o->dt_ms, r->cpu_settle_s + r->cpu_pulse_s);
 }
 
 /* DIR (created if need be) and its two files' paths. */
@@ -252,6 +263,7 @@ int main(int argc, char **argv)
     ro.settle_ms = o.settle_ms;
     ro.duration_ms = o.duration_ms;
     ro.dt_ms = o.dt_ms;
+    ro.settle_dt_ms = o.settle_dt_ms;
     ro.backset_mm = o.backset_mm;
     ro.hr_height_mm = o.hr_height_mm;
     ro.csv_title = ME;

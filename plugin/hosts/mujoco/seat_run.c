@@ -20,6 +20,7 @@ void hn_seatrun_defaults(hn_seatrun_opts *o)
     *o = (hn_seatrun_opts){.settle_ms = 3000,
                            .duration_ms = 300,
                            .dt_ms = 0.1,
+                           .settle_dt_ms = HN_SEATRUN_SETTLE_DT_MS,
                            .backset_mm = NAN,
                            .hr_height_mm = NAN,
                            .seatback_stiffness_scale = 1.0,
@@ -410,7 +411,10 @@ typedef struct run_ctx {
     size_t cap;
 } run_ctx;
 
-static long settle_steps_of(const hn_seatrun_opts *o) { return lround(o->settle_ms / o->dt_ms); }
+static long settle_steps_of(const hn_seatrun_opts *o)
+{
+    return lround(o->settle_ms / o->settle_dt_ms);
+}
 
 static long total_steps(const hn_seatrun_opts *o)
 {
@@ -431,7 +435,7 @@ static int settle_run(const hn_seatrun_opts *o, hn_seathost *h, neck_ctx *nc,
 {
     long settle = settle_steps_of(o);
     hn_seathost_sample s;
-    hn_seathost_start(h, -(double)settle * o->dt_ms * 1e-3, 0.005, &s);
+    hn_seathost_start(h, -(double)settle * o->settle_dt_ms * 1e-3, 0.005, &s);
     for (long k = 0; k < settle; k++) {
         if (k == settle / 2)
             hn_seathost_buckle(h);
@@ -466,6 +470,7 @@ static int pulse_run(run_ctx *c, const hn_seatrun_settled *st, const hn_seat *se
     hn_seatrun_peaks *pk = &c->r->peaks;
     *pk = (hn_seatrun_peaks){.t1_ax = -INFINITY, .ext = -INFINITY, .fz = -INFINITY};
     hn_seathost_sample s = st->at0;
+    hn_seathost_set_timestep(c->h, o->dt_ms * 1e-3);
     for (long k = settle; k <= total_steps(o); k++) {
         if (k == settle)
             hn_seathost_step_from_neck(c->h, &s, &s);
@@ -549,17 +554,26 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_res
         snprintf(err, len, "%s", hn_last_error());
         return 1;
     }
-    char rt[512];
+    char rt[512], steps[96];
     const hn_pulse *p = o->pulse;
+    hn_seatrun_steps_text(o->dt_ms, o->settle_dt_ms, steps, sizeof steps);
     snprintf(r->run_text, sizeof r->run_text,
-             "%s in %s, pulse %s (%s%s), neck %s case %d, control %s (settling: %s); %s; dt %g "
-             "ms",
+             "%s in %s, pulse %s (%s%s), neck %s case %d, control %s (settling: %s); %s; %s",
              o->body, o->seat_path, p->name, p->protocol,
              p->reconstructed ? "; RECONSTRUCTED, not the protocol's own curve" : "", r->model,
              o->case_number, nc->control_text,
              nc->live_settle ? "live, control posture" : "neck held rigid",
-             hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), o->dt_ms);
+             hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), steps);
     return 0;
+}
+
+const char *hn_seatrun_steps_text(double dt_ms, double settle_dt_ms, char *buf, size_t len)
+{
+    if (settle_dt_ms == dt_ms)
+        snprintf(buf, len, "dt %g ms", dt_ms);
+    else
+        snprintf(buf, len, "dt %g ms (the settling's %g ms)", dt_ms, settle_dt_ms);
+    return buf;
 }
 
 static void pair(FILE *fp, const char *key, const double v[2], const char *sep)
@@ -671,9 +685,13 @@ static int checked(const hn_seatrun_opts *o, char *err, size_t len)
                  o->seatback_stiffness_scale);
         return 0;
     }
+    if (!(o->settle_dt_ms >= 0.01 && o->settle_dt_ms <= 1.0)) {
+        snprintf(err, len, "the settling's step %g ms: expected 0.01 to 1 ms", o->settle_dt_ms);
+        return 0;
+    }
     if (settle_steps_of(o) < 1) {
         snprintf(err, len, "settling of %g ms at %g ms steps: expected at least one step",
-                 o->settle_ms, o->dt_ms);
+                 o->settle_ms, o->settle_dt_ms);
         return 0;
     }
     return 1;
@@ -711,7 +729,7 @@ int hn_seatrun_settle(const hn_seatrun_opts *o, hn_seatrun_settled **out, char *
     clock_t c0 = clock();
     neck_ctx nc = {0};
     int rc = 1;
-    hn_seathost *h = hn_seathost_create(o->body, &st->seat, o->dt_ms * 1e-3, err, len);
+    hn_seathost *h = hn_seathost_create(o->body, &st->seat, o->settle_dt_ms * 1e-3, err, len);
     if (h) {
         const char *model = neck_model_of(o, h);
         snprintf(st->model, sizeof st->model, "%s", model);
@@ -770,7 +788,8 @@ int hn_seatrun_settled_fits(const hn_seatrun_settled *st, const hn_seatrun_opts 
            a->no_restraint == o->no_restraint && a->rigid_settle == o->rigid_settle &&
            same_number(a->live_from_ms, o->live_from_ms) &&
            a->settle_t1_as_given == o->settle_t1_as_given && a->settle_ms == o->settle_ms &&
-           a->dt_ms == o->dt_ms && a->seatback_stiffness_scale == o->seatback_stiffness_scale;
+           a->settle_dt_ms == o->settle_dt_ms &&
+           a->seatback_stiffness_scale == o->seatback_stiffness_scale;
 }
 
 /* The pulse from st on h, the settled host itself or a copy (freed here). */

@@ -54,7 +54,12 @@ typedef struct hn_seatrun_opts {
                             NaN (the default): the last third of the settling */
     int settle_t1_as_given; /* 1: the settling neck gets MuJoCo's T1 pose as it is; 0 (the
                                default): by hn_mjhost_smooth_pose (docs/model.md §19.4) */
-    double settle_ms, duration_ms, dt_ms;
+    /* dt_ms: the pulse's MuJoCo timestep and coupling step; settle_dt_ms
+     * the settling's (0.1 ms by default whatever dt_ms: the body settles
+     * on stick-slip friction, whose resting place depends on the path, so
+     * that runs at different pulse steps start from one seated body,
+     * docs/model.md §19.4) */
+    double settle_ms, duration_ms, dt_ms, settle_dt_ms;
     double backset_mm, hr_height_mm; /* NaN: the seat file's */
     double seatback_stiffness_scale; /* the recliner's stiffness times this (1: as the file) */
     const char *csv_path;            /* the time histories (NULL: none) */
@@ -63,11 +68,19 @@ typedef struct hn_seatrun_opts {
     void *progress_user;
 } hn_seatrun_opts;
 
+/* The settling's step by default, ms (hn_seatrun_opts.settle_dt_ms). */
+#define HN_SEATRUN_SETTLE_DT_MS 0.1
+
+/* "dt 0.1 ms", or with a settling at another step "dt 0.05 ms (the
+ * settling's 0.1 ms)", into buf; buf. */
+const char *hn_seatrun_steps_text(double dt_ms, double settle_dt_ms, char *buf, size_t len);
+
 /* The window of the neck's at-rest check before t = 0, s. */
 #define HN_SEATRUN_REST_WINDOW_S 0.5
 
 /* The defaults of headneck_seat_host: settle 3000 ms, 300 ms of pulse, dt
- * 0.1 ms, case 3, the seat file's backset and height. */
+ * 0.1 ms and the settling's 0.1 ms, case 3, the seat file's backset and
+ * height. */
 void hn_seatrun_defaults(hn_seatrun_opts *o);
 
 /* Records after the onset, every dt (one per exchange). */
