@@ -4,8 +4,10 @@
  * between the neck (the plugin's hnp_neck_start at t = 0 and hnp_neck_step
  * after, the head restraint included) and the rest (MuJoCo's steps and the
  * host's foam contacts, friction and belt), with the necks' CVODE steps per
- * coupling step. Twice: the settling neck given MuJoCo's T1 pose as it is
- * (before) and smoothed (the default, docs/model.md §19.4). CPU times of
+ * coupling step. Three times: the settling neck given MuJoCo's T1 pose as
+ * it is and the pulse neck at the plugin's tolerances (before), the pose
+ * smoothed, and the pulse neck at its own tolerances (the defaults,
+ * docs/model.md §19.4). CPU times of
  * one thread from clock(), the run's wall time from the monotonic clock;
  * the best of REPEATS runs. Then a backset study of five runs (20 to 100 mm,
  * as `seat-study` runs one on a thread): each run settled for itself (as
@@ -83,9 +85,27 @@ int main(int argc, char **argv)
     printf(
         "seat test: %s on %s, generic seat, medium pulse, backset 60 mm, dt %g ms (best of %d)\n",
         model, body, o.dt_ms, repeats);
-    /* the settling neck's T1 pose as MuJoCo gives it (before), then smoothed (the default) */
-    for (int given = 1; given >= 0; given--) {
-        o.settle_t1_as_given = given;
+    /* the settling neck's T1 pose as MuJoCo gives it and the pulse neck at the plugin's
+     * tolerances (before), then the pose smoothed, then the pulse neck at its own
+     * tolerances (the defaults) */
+    static const struct {
+        int given;
+        double rtol, atol;
+        const char *what;
+    } variant[] = {
+        {1, 1e-6, 1e-8,
+         "the settling neck given MuJoCo's T1 pose as it is, the pulse neck at the plugin's "
+         "tolerances 1e-6, 1e-8 (before)"},
+        {0, 1e-6, 1e-8,
+         "the settling neck's T1 pose smoothed (hn_mjhost_smooth_pose), the pulse neck at the "
+         "plugin's tolerances"},
+        {0, 0, 0,
+         "the pulse neck at HN_SEATRUN_PULSE_RTOL, _ATOL (1e-5, 1e-6 at 0.1 ms; the defaults)"},
+    };
+    for (int v = 0; v < 3; v++) {
+        o.settle_t1_as_given = variant[v].given;
+        o.pulse_rtol = variant[v].rtol;
+        o.pulse_atol = variant[v].atol;
         double best_wall = 1e300, settle = 0, pulse_s = 1e300, neck = 0, cvode_pulse = 0,
                cvode_settle = 0, ext = NAN;
         int live = 0;
@@ -114,9 +134,7 @@ int main(int argc, char **argv)
                 best_wall = wall;
             hn_seatrun_free(&r);
         }
-        printf("%s\n", given ? "the settling neck given MuJoCo's T1 pose as it is (before)"
-                             : "the settling neck's T1 pose smoothed (hn_mjhost_smooth_pose; the "
-                               "default)");
+        printf("%s\n", variant[v].what);
         printf("  settling  %6.0f ms (%ld steps, the neck %s): %.3f s CPU\n", o.settle_ms,
                settle_steps,
                live ? "rigid for the first two thirds, live with control posture for the last"

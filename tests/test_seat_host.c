@@ -516,6 +516,50 @@ static void test_settling_neck_smoothed_t1(void **state)
     hn_pulse_free(&pulse);
 }
 
+/* The pulse neck's own tolerances (HN_SEATRUN_PULSE_RTOL, _ATOL at 0.1 ms,
+ * docs/model.md §19.4) against the neck at rtol 1e-9, atol 1e-11 from one
+ * settled state: head extension within 0.02° and NIC within 0.2 % (the
+ * coupling step's own error is 0.4°, 1.7 %), in fewer CVODE steps than at
+ * the plugin's 1e-6, 1e-8. */
+static void test_pulse_neck_tolerances(void **state)
+{
+    (void)state;
+    hn_seat seat;
+    hn_pulse pulse;
+    hn_seatrun_opts o;
+    female_in_generic_seat(&o, &seat, &pulse);
+    o.backset_mm = 60;
+    o.settle_ms = 1500;
+    o.duration_ms = 150;
+    char err[1600];
+    hn_seatrun_settled *st = NULL;
+    if (hn_seatrun_settle(&o, &st, err, sizeof err))
+        fail_msg("%s", err);
+    const double rtol[3] = {0, 1e-6, 1e-9}, atol[3] = {0, 1e-8, 1e-11};
+    double ext[3], nic[3], per_step[3];
+    for (int k = 0; k < 3; k++) {
+        o.pulse_rtol = rtol[k];
+        o.pulse_atol = atol[k];
+        hn_seatrun_result r;
+        if (hn_seatrun_from(&o, st, &r, err, sizeof err))
+            fail_msg("%s", err);
+        ext[k] = r.criteria.ext.value;
+        nic[k] = r.criteria.nic.value;
+        per_step[k] = (double)r.neck_pulse_cvode_steps / (double)r.neck_pulse_steps;
+        hn_seatrun_free(&r);
+    }
+    print_message("pulse neck at its own / the plugin's / rtol 1e-9 tolerances: head extension "
+                  "%.4f / %.4f / %.4f deg, NIC %.4f / %.4f / %.4f m²/s², %.1f / %.1f / %.1f "
+                  "CVODE steps per coupling step\n",
+                  ext[0], ext[1], ext[2], nic[0], nic[1], nic[2], per_step[0], per_step[1],
+                  per_step[2]);
+    assert_true(fabs(ext[0] - ext[2]) < 0.02 && fabs(ext[1] - ext[2]) < 0.02);
+    assert_true(fabs(nic[0] - nic[2]) < 0.002 * fabs(nic[2]));
+    assert_true(per_step[0] < per_step[1] && per_step[1] < per_step[2]);
+    hn_seatrun_settled_free(st);
+    hn_pulse_free(&pulse);
+}
+
 /* One row of r's criteria as seat-study writes them. */
 static char *csv_row(const hn_seatrun_result *r)
 {
@@ -603,6 +647,7 @@ int main(void)
         cmocka_unit_test(test_seat_test_with_and_without_the_restraint),
         cmocka_unit_test(test_settling_neck_smoothed_t1),
         cmocka_unit_test(test_settled_once_runs_as_settled_alone),
+        cmocka_unit_test(test_pulse_neck_tolerances),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -220,6 +220,20 @@ static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, s
     return 1;
 }
 
+/* The pulse neck's tolerances (hn_seatrun_opts.pulse_rtol). Its posture
+ * stays the one found at the plugin's own, which the settling held (the
+ * rigid neck's static load): taken first and given back. 1: done. */
+static int pulse_tolerances(const hn_seatrun_opts *o, hnp_neck *neck)
+{
+    double f = o->dt_ms / 0.1, q[HN_MAX_BODIES];
+    double rtol = o->pulse_rtol > 0.0 ? o->pulse_rtol : HN_SEATRUN_PULSE_RTOL * f;
+    double atol = o->pulse_atol > 0.0 ? o->pulse_atol : HN_SEATRUN_PULSE_ATOL * f;
+    int n = hnp_neck_joint_count(neck);
+    return n > 0 && n <= HN_MAX_BODIES && hnp_neck_initial_joints(neck, q, n) == HNP_OK &&
+           hnp_neck_set_tolerances(neck, rtol, atol) == HNP_OK &&
+           hnp_neck_set_initial_joints(neck, q, n) == HNP_OK;
+}
+
 /* The neck, its control and its head restraint; with settle, the settling
  * neck too. */
 static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, neck_ctx *nc,
@@ -241,6 +255,10 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
                  o->control ? o->control
                  : block    ? "the model file's"
                             : "none (no control block)");
+    }
+    if (!settle && !pulse_tolerances(o, nc->neck)) {
+        snprintf(err, len, "%s", hnp_neck_error(nc->neck));
+        return 0;
     }
     if (settle && !open_settle_neck(o, nc, err, len))
         return 0;

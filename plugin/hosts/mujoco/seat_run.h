@@ -60,6 +60,11 @@ typedef struct hn_seatrun_opts {
      * that runs at different pulse steps start from one seated body,
      * docs/model.md §19.4) */
     double settle_ms, duration_ms, dt_ms, settle_dt_ms;
+    /* The pulse neck's CVODE tolerances across each coupling step; 0 (the
+     * default): HN_SEATRUN_PULSE_RTOL and _ATOL times dt_ms / 0.1 ms, so
+     * that its error over the pulse stays below the coupling step's
+     * (docs/model.md §19.4) */
+    double pulse_rtol, pulse_atol;
     double backset_mm, hr_height_mm; /* NaN: the seat file's */
     double seatback_stiffness_scale; /* the recliner's stiffness times this (1: as the file) */
     const char *csv_path;            /* the time histories (NULL: none) */
@@ -70,6 +75,10 @@ typedef struct hn_seatrun_opts {
 
 /* The settling's step by default, ms (hn_seatrun_opts.settle_dt_ms). */
 #define HN_SEATRUN_SETTLE_DT_MS 0.1
+/* The pulse neck's tolerances at a 0.1 ms step, in proportion to it at
+ * others (hn_seatrun_opts.pulse_rtol): simulate's defaults. */
+#define HN_SEATRUN_PULSE_RTOL 1e-5
+#define HN_SEATRUN_PULSE_ATOL 1e-6
 
 /* "dt 0.1 ms", or with a settling at another step "dt 0.05 ms (the
  * settling's 0.1 ms)", into buf; buf. */
