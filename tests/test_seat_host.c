@@ -479,6 +479,15 @@ static void female_in_generic_seat(hn_seatrun_opts *o, hn_seat *seat, hn_pulse *
     o->model = HN_SOURCE_DIR "/models/female35_active.yaml";
 }
 
+/* The same at 60 mm, settled for 1.5 s, 150 ms of pulse: a short run. */
+static void female_short_run(hn_seatrun_opts *o, hn_seat *seat, hn_pulse *pulse)
+{
+    female_in_generic_seat(o, seat, pulse);
+    o->backset_mm = 60;
+    o->settle_ms = 1500;
+    o->duration_ms = 150;
+}
+
 /* The settling neck given T1's pose by hn_mjhost_smooth_pose (the default)
  * or MuJoCo's as it is (settle_t1_as_given): the same seat test (head
  * extension within 0.005°, NIC within 0.2 %), the live settling neck in
@@ -489,10 +498,7 @@ static void test_settling_neck_smoothed_t1(void **state)
     hn_seat seat;
     hn_pulse pulse;
     hn_seatrun_opts o;
-    female_in_generic_seat(&o, &seat, &pulse);
-    o.backset_mm = 60;
-    o.settle_ms = 1500;
-    o.duration_ms = 150;
+    female_short_run(&o, &seat, &pulse);
     double ext[2], nic[2], per_step[2];
     for (int given = 0; given < 2; given++) {
         o.settle_t1_as_given = given;
@@ -527,10 +533,7 @@ static void test_pulse_neck_tolerances(void **state)
     hn_seat seat;
     hn_pulse pulse;
     hn_seatrun_opts o;
-    female_in_generic_seat(&o, &seat, &pulse);
-    o.backset_mm = 60;
-    o.settle_ms = 1500;
-    o.duration_ms = 150;
+    female_short_run(&o, &seat, &pulse);
     char err[1600];
     hn_seatrun_settled *st = NULL;
     if (hn_seatrun_settle(&o, &st, err, sizeof err))
