@@ -458,7 +458,13 @@ HN_API hn_status hn_controller_hold(hn_controller *c, const double *angle_rad,
  * time order: the reflex starts the model's delay after the first time it
  * reaches the model's threshold (linear between the samples given). */
 HN_API hn_status hn_controller_t1_acceleration(hn_controller *c, double t_s, double acc_mps2);
-/* When the reflex's excitation starts (s; INFINITY until the onset is seen). */
+/* When the reflex's excitation starts (s; INFINITY until the onset is seen).
+ * The excitation jumps there (on from this time, t >= it, in
+ * hn_controller_eval): a host integrator that stops at it should give the
+ * step that ends there a time just below it (nextafter(t, -INFINITY)), and
+ * restart from it, as headneck's own integrations do (docs/model.md
+ * §17.2); a step that sees the excitation on at its end starts the
+ * activation a share of that step early. */
 HN_API double hn_controller_reflex_start(const hn_controller *c);
 /* At t_s and y: the active torque per joint (torque_Nm[n], N·m on the
  * upper body, flexion +), z's rates (zdot[HN_CONTROLLER_STATES]) and the
