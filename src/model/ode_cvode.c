@@ -693,15 +693,18 @@ static int even_steps_to(hn_ode_session *ss, double target)
     return CV_TOO_MUCH_WORK;
 }
 
-/* Integrate to target, stopping there exactly (CVODE's stop time). */
-static hn_status session_to(hn_ode_session *ss, double target)
+/* Integrate to target, stopping there exactly (CVODE's stop time); on the
+ * jump (within eps) from its left side (set_jump). */
+static hn_status session_to(hn_ode_session *ss, double target, double eps)
 {
     double tret;
     int flag;
+    set_jump(&ss->s, is_jump(&ss->ode, target, eps) ? target : INFINITY);
     if (ss->ode.even_steps)
         flag = even_steps_to(ss, target);
     else if ((flag = CVodeSetStopTime(ss->s.cv, target)) == CV_SUCCESS)
         flag = CVode(ss->s.cv, target, ss->s.y, &tret, CV_NORMAL);
+    set_jump(&ss->s, INFINITY);
     if (flag < 0)
         return error_of(&ss->s, "integration", flag);
     ss->t = target;
@@ -720,10 +723,7 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
         if (!(bp[i] > ss->t + eps && bp[i] < t_end - eps))
             continue;
         double b = bp[i];
-        set_jump(&ss->s, is_jump(&ss->ode, b, eps) ? b : INFINITY);
-        rs = session_to(ss, b);
-        set_jump(&ss->s, INFINITY);
-        if (rs != HN_OK)
+        if ((rs = session_to(ss, b, eps)) != HN_OK)
             return rs;
         hand_out(ss, stats);
         double yb[HN_MAX_STATE];
@@ -733,12 +733,9 @@ hn_status hn_ode_session_advance(hn_ode_session *ss, double t_end, const double 
         if (stats)
             stats->restarts++;
     }
-    /* the jump on the end: its left side up to it (the caller starts the
+    /* a jump on the end: its left side up to it (the caller starts the
      * session afresh there before the next advance) */
-    set_jump(&ss->s, is_jump(&ss->ode, t_end, eps) ? t_end : INFINITY);
-    rs = session_to(ss, t_end);
-    set_jump(&ss->s, INFINITY);
-    if (rs != HN_OK)
+    if ((rs = session_to(ss, t_end, eps)) != HN_OK)
         return rs;
     memcpy(y, hn_nv_data(ss->s.y), (size_t)ss->ode.n * sizeof *y);
     hand_out(ss, stats);

@@ -225,7 +225,7 @@ static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, s
  * rigid neck's static load): taken first and given back. 1: done. */
 static int pulse_tolerances(const hn_seatrun_opts *o, hnp_neck *neck)
 {
-    double f = o->dt_ms / 0.1, q[HN_MAX_BODIES];
+    double f = o->dt_ms / HN_SEATRUN_PULSE_TOL_DT_MS, q[HN_MAX_BODIES];
     double rtol = o->pulse_rtol > 0.0 ? o->pulse_rtol : HN_SEATRUN_PULSE_RTOL * f;
     double atol = o->pulse_atol > 0.0 ? o->pulse_atol : HN_SEATRUN_PULSE_ATOL * f;
     int n = hnp_neck_joint_count(neck);

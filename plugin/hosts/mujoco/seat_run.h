@@ -75,8 +75,10 @@ typedef struct hn_seatrun_opts {
 
 /* The settling's step by default, ms (hn_seatrun_opts.settle_dt_ms). */
 #define HN_SEATRUN_SETTLE_DT_MS 0.1
-/* The pulse neck's tolerances at a 0.1 ms step, in proportion to it at
- * others (hn_seatrun_opts.pulse_rtol): simulate's defaults. */
+/* The pulse neck's tolerances at a HN_SEATRUN_PULSE_TOL_DT_MS step, in
+ * proportion to it at others (hn_seatrun_opts.pulse_rtol): simulate's
+ * defaults at the default step. */
+#define HN_SEATRUN_PULSE_TOL_DT_MS 0.1
 #define HN_SEATRUN_PULSE_RTOL 1e-5
 #define HN_SEATRUN_PULSE_ATOL 1e-6
 
