@@ -244,9 +244,15 @@ static void test_solver_failure_names_input_time_and_cause(void **state)
 
 /* The injury channels of a run (docs/model.md §10): the loads at CFC 1000 /
  * 600 from the 0.1 ms samples a 1 ms run takes between its outputs are
- * those of a run output every 0.1 ms, filtered there (to the two runs'
- * integration difference, ~3e-3 N, and the dense output's derivative
- * between the outputs, docs/model.md §13.6: 2.6e-2 N, 1.8e-3 N·m); T1's body-fixed x acceleration is the
+ * those of a run output every 0.1 ms, filtered there, to the integration's
+ * error: the dense output's derivative between the outputs against f(t, y)
+ * (docs/model.md §13.6). That error is not rounding's: six roundings of the
+ * same equations (libm's or hn_sincos's trigonometry in the right-hand
+ * side, the Cholesky and LU pivots divided or multiplied by reciprocals, a
+ * -march=native build) gave 0.025–0.082 N in Fx, 0.005–0.012 N in Fz and
+ * 0.0020–0.0039 N·m in My, and the bounds stand above that. States taken
+ * half a sample (50 µs) late in the fine samples fail them (Fz 0.063 N, My
+ * 0.012 N·m). T1's body-fixed x acceleration is the
  * input's (a_x, a_z) turned into T1's axes by hand, a_x cos θ − a_z sin θ
  * in the sled frame's signs (synthetic case 3: T1 turns 20°); the sled
  * channel is the input's pulse; the kinematic outputs do not depend on
@@ -267,16 +273,18 @@ static void test_injury_channels_of_a_run(void **state)
         fail_msg("%s", hn_last_error());
     const char *loads[3] = {"upper_neck_fx_cfc1000_N", "upper_neck_fz_cfc1000_N",
                             "upper_neck_my_cfc600_Nm"};
-    const double tol[3] = {0.05, 0.03, 0.005}; /* with θ̈ from the dense output: §13.6 */
+    const double tol[3] = {0.15, 0.03, 0.008}; /* with θ̈ from the dense output: §13.6 */
+    double fine_worst[3] = {0, 0, 0};
     for (int k = 0; k < 3; k++) {
         const double *a = hn_sim_channel(c, loads[k]), *b = hn_sim_channel(f, loads[k]);
         assert_true(a && b);
-        double worst = 0;
         for (size_t i = 0; i < hn_sim_row_count(c); i++)
-            worst = fmax(worst, fabs(a[i] - b[10 * i]));
-        print_message("  %s: 1 ms run against a 0.1 ms run: %.2e\n", loads[k], worst);
-        assert_true(worst < tol[k]);
+            fine_worst[k] = fmax(fine_worst[k], fabs(a[i] - b[10 * i]));
+        print_message("  %s: 1 ms run against a 0.1 ms run: %.2e (bound %g)\n", loads[k],
+                      fine_worst[k], tol[k]);
     }
+    for (int k = 0; k < 3; k++)
+        assert_true(fine_worst[k] < tol[k]);
     /* without the samples between the outputs a 1 ms run cannot carry CFC 1000:
      * NaN, which the CSV leaves out with a "# not computed:" line */
     assert_true(isnan(hn_sim_channel(off, "upper_neck_fx_cfc1000_N")[100]));

@@ -444,7 +444,15 @@ static int last_row(const char *path, double *v, int max, char *runs_line, size_
 
 /* --dynamics simbody reaches the sweep's runs (it used to be accepted and
  * ignored): the CSV says which equations ran, and the results agree with
- * the chain's (the same equations) to the integrator's level. */
+ * the chain's (the same equations) to the integrator's level. Two
+ * integrations of the same equations at rtol 1e-5 take different steps
+ * wherever their right-hand sides round differently, so they agree to the
+ * tolerance's order, not to rounding: here 1.7e-6 relative (head x) with the
+ * chain's Cholesky dividing by its pivots and 1.7e-5 (head z) with it
+ * multiplying by their reciprocals (docs/speed.md, the sixth round); the
+ * bound is ten times rtol. A model built differently on the two sides
+ * moves them by more: a stiffness scale of 0.601 instead of 0.6 moves head
+ * x by 3.5e-4 relative. */
 static void test_command_dynamics(void **state)
 {
     (void)state;
@@ -466,7 +474,8 @@ static void test_command_dynamics(void **state)
     for (int k = 0; k < na; k++) {
         if (isnan(a[k]) && isnan(b[k]))
             continue;
-        assert_true(fabs(a[k] - b[k]) <= 1e-5 * fmax(1.0, fabs(a[k])));
+        if (!(fabs(a[k] - b[k]) <= 1e-4 * fmax(1.0, fabs(a[k]))))
+            fail_msg("result %d: the chain %.9g, Simbody's system %.9g", k, a[k], b[k]);
     }
 }
 

@@ -243,9 +243,11 @@ double hn_chain_energy(const hn_model *m, const double g[2], const hn_chain_poin
     return e;
 }
 
-/* The lower-triangular Cholesky factor L of A (L Lᵀ = A); false if A is
- * not positive definite. */
-static int cholesky(int n, const double *A, double *L)
+/* The lower-triangular Cholesky factor L of A (L Lᵀ = A) and the
+ * reciprocals of its diagonal, r[j] = 1 / L_jj: one division a column, and
+ * the factor's columns and both substitutions multiply by them (docs/speed.md,
+ * the sixth round). False if A is not positive definite. */
+static int cholesky(int n, const double *A, double *L, double *r)
 {
     for (int j = 0; j < n; j++) {
         double d = A[j * n + j];
@@ -254,51 +256,54 @@ static int cholesky(int n, const double *A, double *L)
         if (!(d > 0.0))
             return 0;
         L[j * n + j] = sqrt(d);
+        r[j] = 1.0 / L[j * n + j];
         for (int i = j + 1; i < n; i++) {
             double v = A[i * n + j];
             for (int k = 0; k < j; k++)
                 v -= L[i * n + k] * L[j * n + k];
-            L[i * n + j] = v / L[j * n + j];
+            L[i * n + j] = v * r[j];
         }
     }
     return 1;
 }
 
-/* x = (L Lᵀ)⁻¹ b */
-static void cholesky_solve(int n, const double *L, const double *b, double *x)
+/* x = (L Lᵀ)⁻¹ b, r the reciprocals of L's diagonal */
+static void cholesky_solve(int n, const double *L, const double *r, const double *b, double *x)
 {
     double z[HN_MAX_BODIES];
     for (int i = 0; i < n; i++) {
         double v = b[i];
         for (int k = 0; k < i; k++)
             v -= L[i * n + k] * z[k];
-        z[i] = v / L[i * n + i];
+        z[i] = v * r[i];
     }
     for (int i = n - 1; i >= 0; i--) {
         double v = z[i];
         for (int k = i + 1; k < n; k++)
             v -= L[k * n + i] * x[k];
-        x[i] = v / L[i * n + i];
+        x[i] = v * r[i];
     }
 }
 
 int hn_spd_solve(int n, const double *A, const double *b, double *x)
 {
     double L[HN_MAX_BODIES * HN_MAX_BODIES]; /* its lower triangle alone is written and read */
-    if (!cholesky(n, A, L))
+    double r[HN_MAX_BODIES];
+    if (!cholesky(n, A, L, r))
         return 0;
-    cholesky_solve(n, L, b, x);
+    cholesky_solve(n, L, r, b, x);
     return 1;
 }
 
 int hn_spd_inverse(int n, const double *A, double *inv)
 {
     double L[HN_MAX_BODIES * HN_MAX_BODIES] = {0}, e[HN_MAX_BODIES] = {0}, col[HN_MAX_BODIES];
-    if (!cholesky(n, A, L))
+    double r[HN_MAX_BODIES];
+    if (!cholesky(n, A, L, r))
         return 0;
     for (int c = 0; c < n; c++) {
         e[c] = 1.0;
-        cholesky_solve(n, L, e, col);
+        cholesky_solve(n, L, r, e, col);
         for (int i = 0; i < n; i++)
             inv[i * n + c] = col[i];
         e[c] = 0.0;

@@ -161,7 +161,8 @@ static int ls_initialize(SUNLinearSolver S)
     return SUNLS_SUCCESS;
 }
 
-/* LU with partial pivoting of the n × n row-major a, in place; the row
+/* LU with partial pivoting of the n × n row-major a, in place, U's
+ * diagonal kept as its reciprocals (lu_solve multiplies by them); the row
  * swapped into place k in piv[k]. Returns 0, or k + 1 for a zero pivot. */
 static int lu_factor(int n, double *a, int *piv)
 {
@@ -185,11 +186,13 @@ static int lu_factor(int n, double *a, int *piv)
             for (int j = k + 1; j < n; j++)
                 a[i * n + j] -= l * a[k * n + j];
         }
+        a[k * n + k] = inv;
     }
     return 0;
 }
 
-/* x = A⁻¹ x from lu_factor's P A = L U (whole rows swapped, so P first). */
+/* x = A⁻¹ x from lu_factor's P A = L U (whole rows swapped, so P first;
+ * U's diagonal as its reciprocals). */
 static void lu_solve(int n, const double *a, const int *piv, double *x)
 {
     for (int k = 0; k < n; k++) {
@@ -204,7 +207,7 @@ static void lu_solve(int n, const double *a, const int *piv, double *x)
         double v = x[i];
         for (int j = i + 1; j < n; j++)
             v -= a[i * n + j] * x[j];
-        x[i] = v / a[i * n + i];
+        x[i] = v * a[i * n + i];
     }
 }
 
