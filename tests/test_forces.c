@@ -3,6 +3,7 @@
 #include "model/internal.h"
 
 #include <math.h>
+#include <string.h>
 
 /* female35's table (docs/model.md §4, Nightingale 2007 C4-C5 male), deg -> N·m */
 static const double table_deg[] = {-8.6, -8.0, -7.4, -6.6, -5.7, -4.5, -3.0, 0,
@@ -364,6 +365,39 @@ static void test_damper_opposes_rate(void **state)
     assert_near(hn_force_damper_torque(m, 2.0, 0.0, ROM_FLEX + STOP.depth_rad, 3.0), -6.0, 0.0);
 }
 
+/* hn_force_joint_torques (one evaluation of a joint's law for the chain)
+ * gives the spring and damper torques of the two laws' own functions to the
+ * bit: inside the range of motion, on and past both limits, at rates of
+ * either sign, with a cubic stop and a non-integer exponent (female35_active's
+ * calibrated 5.97). */
+static void test_joint_torques_are_the_laws(void **state)
+{
+    (void)state;
+    const hn_stop_law stops[2] = {STOP, {5.0, 3.0 * HN_DEG, 5.966785397, 0.2}};
+    const double deg[] = {-14.0, -10.5, -7.5, -7.4999, -3.0, 0.0, 2.0, 7.0, 7.0001, 9.0, 12.5};
+    const double rates[] = {-4.0, 0.0, 0.7};
+    int n = 0;
+    for (int k = 0; k < 2; k++)
+        for (size_t i = 0; i < sizeof deg / sizeof *deg; i++)
+            for (size_t r = 0; r < sizeof rates / sizeof *rates; r++)
+                for (int f = 0; f < 2; f++) {
+                    const hn_model *m = laws(&spring, ROM_FLEX, ROM_EXT, &stops[k]);
+                    double th = deg[i] * HN_DEG, c = 0.35 + 0.1 * (double)r, sf = f ? 1.0 : 0.0;
+                    double spring_Nm, damper_Nm;
+                    hn_force_joint_torques(m, 0, 0.8, c, sf, th, rates[r], &spring_Nm, &damper_Nm);
+                    double want_s = hn_force_joint_spring_torque(m, 0, 0.8, th);
+                    double want_d = hn_force_joint_damper_torque(m, 0, c, sf, th, rates[r]);
+                    if (memcmp(&spring_Nm, &want_s, sizeof want_s) ||
+                        memcmp(&damper_Nm, &want_d, sizeof want_d))
+                        fail_msg("at %g deg, rate %g, exponent %g: %.17g, %.17g against %.17g, "
+                                 "%.17g",
+                                 deg[i], rates[r], stops[k].exponent, spring_Nm, damper_Nm, want_s,
+                                 want_d);
+                    n++;
+                }
+    assert_int_equal(n, 2 * 11 * 3 * 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -377,6 +411,7 @@ int main(void)
         cmocka_unit_test(test_stop_damping_zero_at_zero_penetration),
         cmocka_unit_test(test_stop_bounce_loses_hunt_crossley_energy),
         cmocka_unit_test(test_damper_opposes_rate),
+        cmocka_unit_test(test_joint_torques_are_the_laws),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -256,6 +256,13 @@ struct hn_dyn {
     {
         return hn_force_joint_damper_torque(model, j, c, params.stop_damping_factor, th, rate);
     }
+    /* both, from one evaluation of the joint's law (the same values) */
+    void passive_torques(int j, double c, double th, double rate, double *spring,
+                         double *damper) const
+    {
+        hn_force_joint_torques(model, j, params.stiffness_scale, c, params.stop_damping_factor, th,
+                               rate, spring, damper);
+    }
     /* d(spring torque)/dθ; the damping coefficient at θ given c(t), and its d/dθ */
     double spring_stiffness(int j, double th) const
     {
@@ -345,8 +352,7 @@ static int chain_eval(hn_dyn *d, double t, const double *y, bool with_point)
         q[j] = -y[j];
         u[j] = -y[n + j];
         /* the torques on the upper body in M's sign, then on Simbody's q */
-        d->chain_spring[j] = d->spring_torque(j, y[j]);
-        d->chain_damper[j] = d->damper_torque(j, c, y[j], y[n + j]);
+        d->passive_torques(j, c, y[j], y[n + j], &d->chain_spring[j], &d->chain_damper[j]);
         tau[j] = -(d->chain_spring[j] + d->chain_damper[j]);
         if (d->params.control)
             tau[j] -= d->active_torque(j);
@@ -575,17 +581,28 @@ int hn_dyn_jacobian(hn_dyn *d, double t, const double *y, double *J)
     return 0;
 }
 
-/* The joints' torques (M sign) and the controller's rates at (t, y): the
- * force laws and control.c, without the chain. */
-static void torques_and_rates(hn_dyn *d, double t, const double *y, double *tau, double *xdot)
+/* A joint's passive torques are a function of its angle, its rate and c
+ * alone (forces.c). The joints' torques (M sign) and the controller's rates
+ * at (t, y): the force laws and control.c, without the chain; passive[j]
+ * (spring plus damper torque) is evaluated afresh where joint j's angle or
+ * rate differs from ref's or c from ref_c, and else kept (the value its law
+ * would give again); ref NULL: every joint's. *c_out: c at y. */
+static void torques_and_rates(hn_dyn *d, double t, const double *y, const double *ref, double ref_c,
+                              double *passive, double *tau, double *xdot, double *c_out)
 {
     const int n = d->n;
     d->control_at(t, y);
     double c = d->coefficient(t);
-    for (int j = 0; j < n; j++)
-        tau[j] = d->spring_torque(j, y[j]) + d->damper_torque(j, c, y[j], y[n + j]) +
-                 d->active_torque(j);
+    for (int j = 0; j < n; j++) {
+        if (!ref || y[j] != ref[j] || y[n + j] != ref[n + j] || c != ref_c) {
+            double spring, damper;
+            d->passive_torques(j, c, y[j], y[n + j], &spring, &damper);
+            passive[j] = spring + damper;
+        }
+        tau[j] = passive[j] + d->active_torque(j);
+    }
     std::memcpy(xdot, d->ctl.xdot, HN_CONTROL_STATES * sizeof *xdot);
+    *c_out = c;
 }
 
 int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
@@ -599,7 +616,8 @@ int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
     if (inverse_mass(d, t, y, Minv) != 0)
         return -1;
     double tau0[HN_MAX_BODIES], x0[HN_CONTROL_STATES], yy[HN_MAX_STATE];
-    torques_and_rates(d, t, y, tau0, x0);
+    double passive0[HN_MAX_BODIES], passive[HN_MAX_BODIES], c0, c;
+    torques_and_rates(d, t, y, nullptr, 0.0, passive0, tau0, x0, &c0);
     std::memcpy(yy, y, N * sizeof *y);
     std::memset(J, 0, (size_t)N * N * sizeof *J);
     for (int j = 0; j < n; j++)
@@ -610,7 +628,10 @@ int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
         double tau[HN_MAX_BODIES], x[HN_CONTROL_STATES], dtau[HN_MAX_BODIES];
         yy[k] = y[k] + h;
         h = yy[k] - y[k]; /* the increment as represented */
-        torques_and_rates(d, t, yy, tau, x);
+        /* an angle or a rate moves its own joint's law alone, a controller
+         * state the laws only through c (the reflex's damping) */
+        std::memcpy(passive, passive0, n * sizeof *passive);
+        torques_and_rates(d, t, yy, y, c0, passive, tau, x, &c);
         yy[k] = y[k];
         for (int j = 0; j < n; j++)
             dtau[j] = (tau[j] - tau0[j]) / h;

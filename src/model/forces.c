@@ -181,6 +181,24 @@ double hn_force_stop_damping_slope(const hn_model *m, double angle_rad)
 }
 
 /* The damper: -(c + stop_factor·c_stop(θ))·θ̇. */
+/* Joint j's spring and damper torques at one state, with the end stop's
+ * P(δ) computed once for both: the same expressions, so the same values to
+ * the bit, as hn_force_joint_spring_torque and hn_force_joint_damper_torque
+ * (the chain's right-hand side and Jacobian call this; `tests/test_forces.c`
+ * holds the two ways equal). */
+void hn_force_joint_torques(const hn_model *m, int joint, double scale, double c_Nms_rad,
+                            double stop_factor, double angle_rad, double rate_radps,
+                            double *spring_Nm, double *damper_Nm)
+{
+    law l = law_of(m, joint);
+    double dir, depth = penetration(&l, angle_rad, &dir);
+    double t = scale * hn_curve_eval(l.spring, angle_rad);
+    double p = depth > 0.0 ? stop_torque(&m->stop, depth) : 0.0;
+    *spring_Nm = -(depth > 0.0 ? t + dir * p : t);
+    double stop = depth > 0.0 ? 1.5 * m->stop.dissipation_s_per_rad * p : 0.0;
+    *damper_Nm = -(l.damping * c_Nms_rad + stop_factor * stop) * rate_radps;
+}
+
 double hn_force_joint_damper_torque(const hn_model *m, int joint, double c_Nms_rad,
                                     double stop_factor, double angle_rad, double rate_radps)
 {

@@ -183,6 +183,12 @@ double hn_force_joint_damping(const hn_model *m, int joint, double c_Nms_rad, do
 double hn_force_joint_spring_stiffness(const hn_model *m, int joint, double scale,
                                        double angle_rad);
 double hn_force_joint_stop_damping_slope(const hn_model *m, int joint, double angle_rad);
+/* Joint j's spring and damper torques (N·m, the signs of
+ * hn_force_joint_spring_torque and hn_force_joint_damper_torque, their
+ * values to the bit) from one evaluation of its law. */
+void hn_force_joint_torques(const hn_model *m, int joint, double scale, double c_Nms_rad,
+                            double stop_factor, double angle_rad, double rate_radps,
+                            double *spring_Nm, double *damper_Nm);
 /* Slopes, for the integrator's Jacobian: d(hn_force_spring_torque)/dθ,
  * N·m/rad (negative: the spring resists), and d(hn_force_stop_damping)/dθ,
  * N·m·s/rad². */
