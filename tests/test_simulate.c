@@ -246,11 +246,12 @@ static void test_solver_failure_names_input_time_and_cause(void **state)
  * 600 from the 0.1 ms samples a 1 ms run takes between its outputs are
  * those of a run output every 0.1 ms, filtered there, to the integration's
  * error: the dense output's derivative between the outputs against f(t, y)
- * (docs/model.md §13.6). That error is not rounding's: six roundings of the
- * same equations (libm's or hn_sincos's trigonometry in the right-hand
- * side, the Cholesky and LU pivots divided or multiplied by reciprocals, a
- * -march=native build) gave 0.025–0.082 N in Fx, 0.005–0.012 N in Fz and
- * 0.0020–0.0039 N·m in My, and the bounds stand above that. States taken
+ * (docs/model.md §13.6). How large that error comes out depends on how the
+ * equations round: six roundings of the same equations (libm's or
+ * hn_sincos's trigonometry in the right-hand side, the Cholesky and LU
+ * pivots divided by or their reciprocals multiplied by, a -march=native
+ * build) gave 0.025–0.082 N in Fx, 0.005–0.012 N in Fz and 0.0020–0.0039
+ * N·m in My, and the bounds stand above that. States taken
  * half a sample (50 µs) late in the fine samples fail them (Fz 0.063 N, My
  * 0.012 N·m). T1's body-fixed x acceleration is the
  * input's (a_x, a_z) turned into T1's axes by hand, a_x cos θ − a_z sin θ

@@ -447,10 +447,10 @@ static int last_row(const char *path, double *v, int max, char *runs_line, size_
  * the chain's (the same equations) to the integrator's level. Two
  * integrations of the same equations at rtol 1e-5 take different steps
  * wherever their right-hand sides round differently, so they agree to the
- * tolerance's order, not to rounding: here 1.7e-6 relative (head x) with the
- * factors' pivots divided by and 2.0e-5 (head z) with their reciprocals
- * multiplied by (docs/speed.md, the sixth round); the
- * bound is ten times rtol. A model built differently on the two sides
+ * tolerance's order, not to rounding: here 1.7e-6 relative (head x) when
+ * the solvers' factors divided by their pivots and 2.0e-5 (head z) now that
+ * they multiply by the pivots' reciprocals (docs/speed.md, the sixth round);
+ * the bound is ten times rtol. A model built differently on the two sides
  * moves them by more: a stiffness scale of 0.601 instead of 0.6 moves head
  * x by 3.5e-4 relative. */
 static void test_command_dynamics(void **state)

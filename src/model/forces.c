@@ -180,7 +180,6 @@ double hn_force_stop_damping_slope(const hn_model *m, double angle_rad)
     return hn_force_joint_stop_damping_slope(m, -1, angle_rad);
 }
 
-/* The damper: -(c + stop_factor·c_stop(θ))·θ̇. */
 /* Joint j's spring and damper torques at one state, with the end stop's
  * P(δ) computed once for both: the same expressions, so the same values to
  * the bit, as hn_force_joint_spring_torque and hn_force_joint_damper_torque
@@ -199,6 +198,7 @@ void hn_force_joint_torques(const hn_model *m, int joint, double scale, double c
     *damper_Nm = -(l.damping * c_Nms_rad + stop_factor * stop) * rate_radps;
 }
 
+/* The damper: -(c + stop_factor·c_stop(θ))·θ̇. */
 double hn_force_joint_damper_torque(const hn_model *m, int joint, double c_Nms_rad,
                                     double stop_factor, double angle_rad, double rate_radps)
 {
