@@ -586,7 +586,7 @@ int hn_dyn_jacobian(hn_dyn *d, double t, const double *y, double *J)
  * at (t, y): the force laws and control.c, without the chain; passive[j]
  * (spring plus damper torque) is evaluated afresh where joint j's angle or
  * rate differs from ref's or c from ref_c, and else kept (the value its law
- * would give again); ref NULL: every joint's. *c_out: c at y. */
+ * would give again); ref NULL: every joint's. c_out (may be NULL): c at y. */
 static void torques_and_rates(hn_dyn *d, double t, const double *y, const double *ref, double ref_c,
                               double *passive, double *tau, double *xdot, double *c_out)
 {
@@ -602,7 +602,8 @@ static void torques_and_rates(hn_dyn *d, double t, const double *y, const double
         tau[j] = passive[j] + d->active_torque(j);
     }
     std::memcpy(xdot, d->ctl.xdot, HN_CONTROL_STATES * sizeof *xdot);
-    *c_out = c;
+    if (c_out)
+        *c_out = c;
 }
 
 int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
@@ -616,7 +617,7 @@ int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
     if (inverse_mass(d, t, y, Minv) != 0)
         return -1;
     double tau0[HN_MAX_BODIES], x0[HN_CONTROL_STATES], yy[HN_MAX_STATE];
-    double passive0[HN_MAX_BODIES], passive[HN_MAX_BODIES], c0, c;
+    double passive0[HN_MAX_BODIES], passive[HN_MAX_BODIES], c0;
     torques_and_rates(d, t, y, nullptr, 0.0, passive0, tau0, x0, &c0);
     std::memcpy(yy, y, N * sizeof *y);
     std::memset(J, 0, (size_t)N * N * sizeof *J);
@@ -631,7 +632,7 @@ int hn_dyn_jacobian_control(hn_dyn *d, double t, const double *y, double *J)
         /* an angle or a rate moves its own joint's law alone, a controller
          * state the laws only through c (the reflex's damping) */
         std::memcpy(passive, passive0, n * sizeof *passive);
-        torques_and_rates(d, t, yy, y, c0, passive, tau, x, &c);
+        torques_and_rates(d, t, yy, y, c0, passive, tau, x, nullptr);
         yy[k] = y[k];
         for (int j = 0; j < n; j++)
             dtau[j] = (tau[j] - tau0[j]) / h;

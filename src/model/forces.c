@@ -63,6 +63,32 @@ static double stop_energy(const hn_stop_law *stop, double depth)
            pow(depth / stop->depth_rad, stop->exponent + 1.0);
 }
 
+/* P(δ) where the joint is δ past its range of motion, 0 inside it. */
+static double stop_part(const hn_stop_law *stop, double depth)
+{
+    return depth > 0.0 ? stop_torque(stop, depth) : 0.0;
+}
+
+/* The spring's torque from its parts: the scaled curve's t and the stop's
+ * P = stop_part (dir its side). */
+static double spring_from(double t, double dir, double depth, double p)
+{
+    return -(depth > 0.0 ? t + dir * p : t);
+}
+
+/* The stop's Hunt-Crossley coefficient 3/2·α·P(δ) from P = stop_part (see
+ * hn_force_joint_stop_damping), and the damper's whole coefficient f_j·c +
+ * stop_factor times it (hn_force_joint_damping). */
+static double stop_damping_from(const hn_stop_law *stop, double depth, double p)
+{
+    return depth > 0.0 ? 1.5 * stop->dissipation_s_per_rad * p : 0.0;
+}
+
+static double damping_from(const law *l, double c_Nms_rad, double stop_factor, double stop_c)
+{
+    return l->damping * c_Nms_rad + stop_factor * stop_c;
+}
+
 static int no_model(const hn_model *m, const char *who)
 {
     if (m)
@@ -80,7 +106,7 @@ double hn_force_joint_spring_torque(const hn_model *m, int joint, double scale, 
     law l = law_of(m, joint);
     double dir, depth = penetration(&l, angle_rad, &dir);
     double t = scale * hn_curve_eval(l.spring, angle_rad);
-    return -(depth > 0.0 ? t + dir * stop_torque(&m->stop, depth) : t);
+    return spring_from(t, dir, depth, stop_part(&m->stop, depth));
 }
 
 double hn_force_spring_torque(const hn_model *m, double scale, double angle_rad)
@@ -154,7 +180,7 @@ double hn_force_joint_stop_damping(const hn_model *m, int joint, double angle_ra
 {
     law l = law_of(m, joint);
     double dir, depth = penetration(&l, angle_rad, &dir);
-    return depth > 0.0 ? 1.5 * m->stop.dissipation_s_per_rad * stop_torque(&m->stop, depth) : 0.0;
+    return stop_damping_from(&m->stop, depth, stop_part(&m->stop, depth));
 }
 
 double hn_force_stop_damping(const hn_model *m, double angle_rad)
@@ -181,8 +207,8 @@ double hn_force_stop_damping_slope(const hn_model *m, double angle_rad)
 }
 
 /* Joint j's spring and damper torques at one state, with the end stop's
- * P(δ) computed once for both: the same expressions, so the same values to
- * the bit, as hn_force_joint_spring_torque and hn_force_joint_damper_torque
+ * P(δ) computed once for both: the same parts, so the same values to the
+ * bit, as hn_force_joint_spring_torque and hn_force_joint_damper_torque
  * (the chain's right-hand side and Jacobian call this; `tests/test_forces.c`
  * holds the two ways equal). */
 void hn_force_joint_torques(const hn_model *m, int joint, double scale, double c_Nms_rad,
@@ -191,11 +217,10 @@ void hn_force_joint_torques(const hn_model *m, int joint, double scale, double c
 {
     law l = law_of(m, joint);
     double dir, depth = penetration(&l, angle_rad, &dir);
-    double t = scale * hn_curve_eval(l.spring, angle_rad);
-    double p = depth > 0.0 ? stop_torque(&m->stop, depth) : 0.0;
-    *spring_Nm = -(depth > 0.0 ? t + dir * p : t);
-    double stop = depth > 0.0 ? 1.5 * m->stop.dissipation_s_per_rad * p : 0.0;
-    *damper_Nm = -(l.damping * c_Nms_rad + stop_factor * stop) * rate_radps;
+    double p = stop_part(&m->stop, depth);
+    *spring_Nm = spring_from(scale * hn_curve_eval(l.spring, angle_rad), dir, depth, p);
+    double stop_c = stop_damping_from(&m->stop, depth, p);
+    *damper_Nm = -damping_from(&l, c_Nms_rad, stop_factor, stop_c) * rate_radps;
 }
 
 /* The damper: -(c + stop_factor·c_stop(θ))·θ̇. */
@@ -213,8 +238,9 @@ double hn_force_joint_damper_torque(const hn_model *m, int joint, double c_Nms_r
 double hn_force_joint_damping(const hn_model *m, int joint, double c_Nms_rad, double stop_factor,
                               double angle_rad)
 {
-    return law_of(m, joint).damping * c_Nms_rad +
-           stop_factor * hn_force_joint_stop_damping(m, joint, angle_rad);
+    law l = law_of(m, joint);
+    return damping_from(&l, c_Nms_rad, stop_factor,
+                        hn_force_joint_stop_damping(m, joint, angle_rad));
 }
 
 double hn_force_damper_torque(const hn_model *m, double c_Nms_rad, double stop_factor,
