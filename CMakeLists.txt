@@ -76,8 +76,11 @@ set(HN_LIB_DEPS SUNDIALS::cvode_static ${Simbody_LIBRARIES} PkgConfig::YAML PkgC
 # src/headneck.h declares (HN_API) is exported from the shared library.
 add_library(headneck_objects OBJECT ${HN_LIB_SOURCES})
 # CVODE's arithmetic compiled here gives SUNDIALS' bits only if no product
-# and sum is fused (a build for a CPU with FMA would contract them).
-set_source_files_properties(src/model/ode_vector.c PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# and sum is fused (a build for a CPU with FMA would contract them). Its
+# element-wise loops over the 16 (21) states are vectorised: the same
+# operations two at a time, so the same bits (GCC keeps sums in order), and
+# a case 3-4 % faster (docs/speed.md, seventh round).
+set_source_files_properties(src/model/ode_vector.c PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-ftree-vectorize")
 set_target_properties(headneck_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(headneck_objects PUBLIC ${CMAKE_SOURCE_DIR}/src)
