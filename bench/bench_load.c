@@ -42,6 +42,7 @@
  * usage: bench_load [MODEL.yaml] [SAMPLES] [REPEATS]  (run from the source
  *                                                       tree; defaults 21, 21)
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "base/base.h"
 #include "io/csv.h"
@@ -50,6 +51,7 @@
 #include "model/internal.h"
 
 #include <fcntl.h>
+#include <math.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -379,11 +381,21 @@ int main(int argc, char **argv)
         for (int l = 0; l < NLINE; l++)
             cold_sample(argv[0], path, l, all + ((size_t)l * samples + k) * NPART,
                         &all_lives[(size_t)l * samples + k]);
+    double check_cpu = NAN, load_cpu = NAN; /* the targets' figures, cold */
     for (int l = 0; l < NLINE; l++) {
         medians(all + (size_t)l * samples * NPART, samples, m);
         print_line("cold", LINES[l].name, m,
                    LINES[l].seq == SEQ_LOAD ? median(all_lives + (size_t)l * samples, samples) : 0);
+        if (!strcmp(LINES[l].name, "parts, quick, all three"))
+            check_cpu = m[1].cpu;
+        if (!strcmp(LINES[l].name, "hn_model_load (quick)")) {
+            load_cpu = 0.0;
+            for (int p = 0; p < NPART; p++)
+                load_cpu += m[p].cpu;
+        }
     }
+    bench_target("the Simbody check, quick, cold, CPU", check_cpu, 1, 1.0, "ms");
+    bench_target("hn_model_load + load case + input, cold, CPU", load_cpu, 1, 2.0, "ms");
     free(all);
     free(all_lives);
     for (int l = 0; l < NLINE; l++) {

@@ -17,6 +17,7 @@
  * (the load case: the model's default unless given, e.g.
  * models/loadcases/at_rest.yaml for the active neck holding its head)
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "base/base.h"
 #include "model/neck.h"
@@ -177,7 +178,8 @@ fail:
 }
 
 /* abi: the C ABI's counts have no Jacobians or integrator starts ("-") */
-static void print_row(const char *name, const run_figures *runs, int repeats, int abi)
+/* Prints the row; returns its median CPU µs a step. */
+static double print_row(const char *name, const run_figures *runs, int repeats, int abi)
 {
     double wall[MAX_REPEATS], cpu[MAX_REPEATS];
     for (int k = 0; k < repeats; k++) {
@@ -194,6 +196,7 @@ static void print_row(const char *name, const run_figures *runs, int repeats, in
     printf("  %-44s %9.1f %9.1f %9.2f %9.2f %9s %9s %9.4f %9.3f\n", name, median(wall, repeats),
            median(cpu, repeats), (double)r->st.ode_steps / ns, (double)r->st.rhs_evals / ns, jac,
            starts, r->err_deg, r->peak_rel_deg);
+    return median(cpu, repeats);
 }
 
 static int bench_levers(const bench *b, double h, int repeats)
@@ -240,7 +243,11 @@ static int bench_levers(const bench *b, double h, int repeats)
     for (int k = 0; k < repeats; k++)
         if (!run_abi(b, h, &runs[k]))
             return 0;
-    print_row("the C ABI, its defaults", runs, repeats, 1);
+    double cpu_us = print_row("the C ABI, its defaults", runs, repeats, 1);
+    char what[64];
+    snprintf(what, sizeof what, "a plugin step of %g ms, the C ABI, CPU", h * 1e3);
+    bench_target(what, cpu_us, 1, h < 0.5e-3 ? 10.0 : 30.0, "us");
+    bench_target("  its head angle rel. T1 against simulate's", runs[0].err_deg, 1, 0.01, "deg");
     return 1;
 }
 

@@ -34,6 +34,7 @@
  *        bench_speed MODEL.yaml CASE --tolerances    (steps and errors over a
  *                                                     tolerance grid, untimed)
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "base/base.h"
 #include "model/channels.h"
@@ -379,6 +380,7 @@ static void accuracy(bench *b, double rtol, double atol)
         printf("   | rtol %g atol %g: %7s %11s %10s", rtol, atol, "steps", "err_rel_deg",
                "err_x_mm");
     printf("\n");
+    double worst_deg = 0.0, worst_mm = 0.0; /* production's, over the six */
     for (int k = 0; k < 6; k++) {
         if (k == 5) {
             if (hn_loadcase_load(stemper, &own) != HN_OK ||
@@ -405,7 +407,11 @@ static void accuracy(bench *b, double rtol, double atol)
                    c[j].err_deg, c[j].err_mm);
         }
         printf("\n");
+        worst_deg = fmax(worst_deg, c[0].err_deg);
+        worst_mm = fmax(worst_mm, c[0].err_mm);
     }
+    bench_target("production's largest error, head angle rel. T1", worst_deg, 1, 0.01, "deg");
+    bench_target("production's largest error, head x", worst_mm, 1, 0.01, "mm");
     b->lc = lc0;
     b->input = in0;
     hn_input_free(own_in);
@@ -499,6 +505,7 @@ static void case_block(const bench *b, int repeats)
             printf("\n");
         print_line(&c[k], repeats);
     }
+    bench_target("a 250 ms case, production, CPU", 1e3 * c[nc - 1].cpu[repeats / 2], 1, 1.0, "ms");
     printf("\n");
     for (int k = 0; k < nc; k++) {
         free(c[k].wall);

@@ -21,6 +21,7 @@
  * usage: bench_sweep [MODEL.yaml] [RUNS] [MEMRUNS]   (run from the source tree;
  *                                                     defaults 400, 10000)
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "base/base.h"
 #include "studies/sweep.h"
@@ -81,8 +82,10 @@ static void options(hn_sweep_options *o, int threads)
     o->case_number = HN_DEFAULT_CASE;
 }
 
-static void throughput(const hn_model *m, const char *label, const char *spec, int fresh)
+/* Prints the sweep on 1 and 2 threads; returns the 2 threads' runs a second. */
+static double throughput(const hn_model *m, const char *label, const char *spec, int fresh)
 {
+    double per_s = 0.0;
     hn_sweep *sw = plan(spec);
     long n = hn_sweep_count(sw);
     for (int threads = 1; threads <= 2; threads++) {
@@ -99,8 +102,10 @@ static void throughput(const hn_model *m, const char *label, const char *spec, i
         fclose(null);
         printf("%-34s %-8s %7ld %7d %9.2f %9.1f %11.2f\n", label, fresh ? "fresh" : "reused", n,
                threads, wall, n / wall, 1e3 * cpu / n);
+        per_s = n / wall;
     }
     hn_sweep_free(sw);
+    return per_s;
 }
 
 /* Run fn in a child process; it prints its own line. */
@@ -227,10 +232,13 @@ int main(int argc, char **argv)
     snprintf(b, sizeof b, "damping_functions[2].c_max_Nms_per_rad=1.0:3.0:%ld", runs);
     /* before and after the lever: a new simulation per sample (fresh),
      * or the worker's kept with its buffers (reused, the default) */
+    double stiffness_per_s = 0.0;
     for (int fresh = 1; fresh >= 0; fresh--) {
-        throughput(m, "stiffness (each run settles)", a, fresh);
+        stiffness_per_s = throughput(m, "stiffness (each run settles)", a, fresh);
         throughput(m, "reflex c_max (posture shared)", b, fresh);
     }
+    bench_target("the stiffness sweep, reused, 2 threads, wall", stiffness_per_s, 0, 1500.0,
+                 "runs/s");
     hn_model_free(m);
     printf("\nmemory (each in a child process):\n");
     in_child(mem_load, path, 0);
