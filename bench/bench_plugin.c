@@ -177,8 +177,8 @@ fail:
     return 0;
 }
 
-/* abi: the C ABI's counts have no Jacobians or integrator starts ("-") */
-/* Prints the row; returns its median CPU µs a step. */
+/* Prints a row and returns its median CPU µs a step; abi: the C ABI's
+ * counts have no Jacobians or integrator starts ("-"). */
 static double print_row(const char *name, const run_figures *runs, int repeats, int abi)
 {
     double wall[MAX_REPEATS], cpu[MAX_REPEATS];
@@ -247,7 +247,7 @@ static int bench_levers(const bench *b, double h, int repeats)
     char what[64];
     snprintf(what, sizeof what, "a plugin step of %g ms, the C ABI, CPU", h * 1e3);
     bench_target(what, cpu_us, 1, h < 0.5e-3 ? 10.0 : 30.0, "us");
-    bench_target("  its head angle rel. T1 against simulate's", runs[0].err_deg, 1, 0.01, "deg");
+    bench_target("its head angle rel. T1 against simulate's", runs[0].err_deg, 1, 0.01, "deg");
     return 1;
 }
 
