@@ -18,6 +18,62 @@ static char out[64 * 1024];
 static const char *HEADER_START =
     "time_ms,t1_x_mm,t1_z_mm,t1_theta_deg,head_x_mm,head_z_mm,head_theta_deg,head_rel_t1_deg,";
 
+/* The summary's peak is the CSV's largest |head angle rel. T1| (within its
+ * 0.01 deg print) and that row's time, or, when it is the last row, no
+ * peak: "≥ X deg (still rising at T ms)" (female35's passive cases are
+ * still extending at 250 ms; female35_active's case 3 peaks at 197 ms). */
+static void summary_reads_the_csv(const char *msg, const char *csv)
+{
+    hn_table tab;
+    assert_int_equal(hn_table_read(csv, &tab), HN_OK);
+    const double *rel = hn_table_require(&tab, "head_rel_t1_deg");
+    const double *t = hn_table_require(&tab, "time_ms");
+    assert_non_null(rel);
+    assert_non_null(t);
+    size_t imax = 0;
+    for (size_t i = 1; i < tab.nrow; i++)
+        if (fabs(rel[i]) > fabs(rel[imax]))
+            imax = i;
+    const int at_end = imax == tab.nrow - 1;
+    const char *key = "peak head angle rel. T1 ", *p = strstr(msg, key);
+    if (!p)
+        fail_msg("%s: no summary line in: %s", csv, msg);
+    p += strlen(key);
+    const char *mark = rel[imax] < 0 ? "≤ " : "≥ ";
+    if (at_end != (strncmp(p, mark, strlen(mark)) == 0))
+        fail_msg("%s: the largest value is %s the last row, but the summary reads: %s", csv,
+                 at_end ? "on" : "before", p);
+    if (at_end)
+        p += strlen(mark);
+    char *rest;
+    double v = strtod(p, &rest);
+    if (fabs(v - rel[imax]) > 0.006)
+        fail_msg("%s: the summary's %.4f deg against the CSV's %.4f", csv, v, rel[imax]);
+    char want[64];
+    if (at_end)
+        snprintf(want, sizeof want, " deg (still %s at %.0f ms)",
+                 rel[imax] < 0 ? "falling" : "rising", t[imax]);
+    else
+        snprintf(want, sizeof want, " deg at %.0f ms", t[imax]);
+    if (strncmp(rest, want, strlen(want)))
+        fail_msg("%s: expected \"%s\" after the value, the summary reads: %s", csv, want, rest);
+    hn_table_free(&tab);
+}
+
+/* A peak before the run's end reads as a peak (the other case above). */
+static void test_summary_peak_before_the_end(void **state)
+{
+    (void)state;
+    char csv[512];
+    snprintf(csv, sizeof csv, "%s/active3.csv", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35_active.yaml --case 3 --out %s", HN_CLI, csv);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    summary_reads_the_csv(out, csv);
+    assert_null(strstr(out, "still rising"));
+}
+
 static void test_every_case_runs_and_writes_the_csv(void **state)
 {
     (void)state;
@@ -29,6 +85,7 @@ static void test_every_case_runs_and_writes_the_csv(void **state)
         if (rc != 0)
             fail_msg("case %d: exit %d: %s", c, rc, out);
         assert_non_null(strstr(out, "peak head angle rel. T1")); /* the summary line */
+        summary_reads_the_csv(out, csv);
         FILE *fp = fopen(csv, "r");
         assert_non_null(fp);
         char line[8192], prov[2048] = "";
@@ -342,6 +399,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_case_runs_and_writes_the_csv),
+        cmocka_unit_test(test_summary_peak_before_the_end),
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_short_run_leaves_nic_out),

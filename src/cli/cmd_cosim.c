@@ -423,22 +423,21 @@ int hn_cli_cosim(int argc, char **argv)
             const double *rel = column(&t, HN_CH_HEAD_REL_T1);
             const double *fx = column(&t, HN_CH_T1_LOAD_FX), *fz = column(&t, HN_CH_T1_LOAD_FZ);
             size_t ir = 0, ifz = 0;
-            for (size_t i = 1; i < t.nrow; i++) {
-                if (fabs(rel[i]) > fabs(rel[ir]))
-                    ir = i;
-                if (hypot(fx[i], fz[i]) > hypot(fx[ifz], fz[ifz]))
-                    ifz = i;
+            for (size_t i = 1; i < t.nrow; i++) { /* the largest |angle| and |load| */
+                ir = fabs(rel[i]) > fabs(rel[ir]) ? i : ir;
+                ifz = hypot(fx[i], fz[i]) > hypot(fx[ifz], fz[ifz]) ? i : ifz;
             }
             long steps, solver, rhs;
             hnp_neck_counts(neck, &steps, &solver, &rhs);
+            char pk[96];
+            hn_run_peak_text(rel[ir], ir, t.nrow, column(&t, HN_CH_TIME)[ir], pk, sizeof pk);
             fprintf(stderr,
                     "  case %d: %.0f ms in %ld steps of %g ms through the C ABI, %.3f s wall "
-                    "(%.1f us per step; %ld CVODE steps); peak head angle rel. T1 %.2f deg at "
-                    "%.0f ms; peak load on T1 %.1f N at %.0f ms\n",
+                    "(%.1f us per step; %ld CVODE steps); peak head angle rel. T1 %s; peak "
+                    "load on T1 %.1f N at %.0f ms\n",
                     o.case_number, o.run.duration_ms, steps, o.step_ms, hn_now_s() - wall0,
-                    (hn_now_s() - wall0) / (double)(steps ? steps : 1) * 1e6, solver, rel[ir],
-                    column(&t, HN_CH_TIME)[ir], hypot(fx[ifz], fz[ifz]),
-                    column(&t, HN_CH_TIME)[ifz]);
+                    (hn_now_s() - wall0) / (double)(steps ? steps : 1) * 1e6, solver, pk,
+                    hypot(fx[ifz], fz[ifz]), column(&t, HN_CH_TIME)[ifz]);
             fprintf(stderr, "  wrote %s (%zu rows, %d channels)\n", hn_out_name(o.out), t.nrow,
                     t.ncol);
         }

@@ -189,6 +189,16 @@ static int show_progress(double t, double duration, void *data)
     return 0;
 }
 
+const char *hn_run_peak_text(double deg, size_t i, size_t n, double t_ms, char *out, size_t len)
+{
+    if (n > 1 && i == n - 1)
+        snprintf(out, len, "%s %.2f deg (still %s at %.0f ms)", deg < 0 ? "≤" : "≥", deg,
+                 deg < 0 ? "falling" : "rising", t_ms);
+    else
+        snprintf(out, len, "%.2f deg at %.0f ms", deg, t_ms);
+    return out;
+}
+
 hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_options *o,
                     const char *cmd)
 {
@@ -225,16 +235,18 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
     for (size_t i = 1; i < n; i++)
         if (fabs(rel[i]) > fabs(rel[imax]))
             imax = i;
+    char peak[96];
+    hn_run_peak_text(rel[imax], imax, n, t[imax], peak, sizeof peak);
     if (!o->quiet)
         fprintf(stderr,
                 "  case %d: %.0f ms simulated in %.3f s wall, %ld %s steps%s (settling: %ld "
-                "steps, %.1f ms); peak head angle rel. T1 %.2f deg at %.0f ms\n",
+                "steps, %.1f ms); peak head angle rel. T1 %s\n",
                 case_number, o->duration_ms, st.wall_s, st.steps,
                 o->integrator == HN_INTEGRATOR_CVODE ? "CVODE" : "RKM",
                 o->integrator == HN_INTEGRATOR_RKM || o->dynamics == HN_DYNAMICS_SIMBODY
                     ? " on Simbody's system"
                     : "",
-                st.settle_steps, st.settle_time_s * 1e3, rel[imax], t[imax]);
+                st.settle_steps, st.settle_time_s * 1e3, peak);
     return sim;
 }
 
