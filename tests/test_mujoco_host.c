@@ -443,6 +443,27 @@ static void test_missing_humanoid_is_a_clear_error(void **state)
     hn_test_rmdir(dir);
 }
 
+/* Every time the summary gives ("… at T ms") is a peak before the run's
+ * end, or, at the end (end_ms), is marked as none: "(still rising at T ms)"
+ * or "(still falling …)". Returns how many times it read. */
+static int times_read_against_the_end(const char *out, double end_ms)
+{
+    int n = 0;
+    for (const char *p = strstr(out, " at "); p; p = strstr(p + 1, " at ")) {
+        double t;
+        char unit[4];
+        if (sscanf(p, " at %lf %3s", &t, unit) != 2 || strncmp(unit, "ms", 2))
+            continue;
+        int still = p - out >= 13 && (!strncmp(p - 13, "(still rising", 13) ||
+                                      (p - out >= 14 && !strncmp(p - 14, "(still falling", 14)));
+        if (still != (fabs(t - end_ms) < 1e-9))
+            fail_msg("\"…%.40s\": at %.1f ms, the run ending at %.1f ms, %s", p, t, end_ms,
+                     still ? "is marked still rising or falling" : "is called a peak");
+        n++;
+    }
+    return n;
+}
+
 static void test_program_writes_the_csv_and_summary(void **state)
 {
     (void)state;
@@ -458,6 +479,7 @@ static void test_program_writes_the_csv_and_summary(void **state)
     assert_non_null(strstr(out, "peak T1 rotation"));
     assert_non_null(strstr(out, "peak T1 x acceleration"));
     assert_non_null(strstr(out, "peak head angle rel. T1"));
+    assert_true(times_read_against_the_end(out, 20.0) >= 5); /* three of T1, two of the neck */
     assert_non_null(strstr(out, "the plugin's neck through its C ABI"));
     /* the default neck is the active one (issue 23); --model chooses */
     assert_non_null(strstr(out, "neck (female35_active case 3, C ABI)"));

@@ -322,7 +322,42 @@ static void test_calibrated_bounds(void **state)
     assert_true(b.head_peak_deg <= b.bound_deg);
     assert_true(b.extension_ok);
     assert_true(peaks_as_in_the_data(&b));
+    assert_false(b.head_peak_at_end); /* a peak before 250 ms */
     hn_sim_free(s);
+    hn_model_free(m);
+}
+
+/* A run stopped before the head turns (150 ms, its peak near 211 ms) has
+ * no head peak: the table says where it stopped, still rising. */
+static void test_bounds_of_a_run_ending_before_the_peak(void **state)
+{
+    (void)state;
+    hn_model *m = hn_test_load_model(CALIBRATED);
+    assert_non_null(m);
+    hn_loadcase *lc = NULL;
+    hn_input *in = NULL;
+    assert_int_equal(hn_loadcase_load(STEMPER, &lc), HN_OK);
+    assert_int_equal(hn_input_load(hn_loadcase_input_path(lc), &in), HN_OK);
+    hn_sim *s = NULL;
+    assert_int_equal(hn_sim_create(m, 3, &s), HN_OK);
+    assert_int_equal(hn_sim_set_loadcase(s, lc), HN_OK);
+    assert_int_equal(hn_sim_set_input(s, in), HN_OK);
+    assert_int_equal(hn_sim_set_duration(s, 0.150), HN_OK);
+    assert_int_equal(hn_sim_run(s), HN_OK);
+    hn_joint_bounds b;
+    assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126, &b), HN_OK);
+    assert_true(b.head_peak_at_end);
+    assert_near(b.head_peak_ms, 150.0, 1e-9);
+    char text[8192] = "";
+    FILE *fp = fmemopen(text, sizeof text - 1, "w");
+    assert_non_null(fp);
+    hn_joint_bounds_print(fp, &b, "stopped at 150 ms");
+    fclose(fp);
+    assert_non_null(strstr(text, "(still rising at 150.0 ms, the run's end)"));
+    assert_null(strstr(text, "peak extension rel. T1 from neutral"));
+    hn_sim_free(s);
+    hn_input_free(in);
+    hn_loadcase_free(lc);
     hn_model_free(m);
 }
 
@@ -405,6 +440,7 @@ int main(void)
         cmocka_unit_test(test_scaling_keeps_the_levels),
         cmocka_unit_test(test_damping_factors),
         cmocka_unit_test(test_calibrated_bounds),
+        cmocka_unit_test(test_bounds_of_a_run_ending_before_the_peak),
         cmocka_unit_test(test_calibrated_ratings_lead_safer),
         cmocka_unit_test(test_uniform_peaks_do_not_differ),
     };

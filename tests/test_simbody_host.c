@@ -218,6 +218,25 @@ static void test_cosim_converges_to_monolithic_at_first_order(void **state)
     assert_int_equal(n, 161);
     /* at rest at t = 0 the torso carries (about) the weight of head and neck */
     assert_near(v[0], -(3.47 + 0.663) * 9.81, 3.0);
+    /* the summary's peak is the monolithic run's largest |head angle rel.
+     * T1|, and on its last row (160 ms: the head still extending) none */
+    static double rel_deg[300], t_ms[300];
+    assert_int_equal(column(mono, "head_rel_t1_deg", rel_deg, 300), 161);
+    column(mono, "time_ms", t_ms, 300);
+    int ipk = 0;
+    for (int i = 1; i < 161; i++)
+        if (fabs(rel_deg[i]) > fabs(rel_deg[ipk]))
+            ipk = i;
+    char want[128];
+    if (ipk == 160)
+        snprintf(
+            want, sizeof want, "monolithic: peak head rel. T1 %s %.2f deg (still %s at 160 ms)",
+            rel_deg[ipk] < 0 ? "≤" : "≥", rel_deg[ipk], rel_deg[ipk] < 0 ? "falling" : "rising");
+    else
+        snprintf(want, sizeof want, "monolithic: peak head rel. T1 %.2f deg at %.0f ms",
+                 rel_deg[ipk], t_ms[ipk]);
+    if (!strstr(out, want))
+        fail_msg("expected \"%s\" in the summary", want);
 }
 
 /* --out-dir's files are one output set: a manifest names them, and a run

@@ -66,6 +66,7 @@ hn_status hn_joint_bounds_of(const hn_model *m, const hn_sim *sim, double scale,
     }
     size_t at = head_peak(ang, n, rows, &b->head_peak_deg);
     b->head_peak_ms = t[at];
+    b->head_peak_at_end = rows > 1 && at == rows - 1;
     b->window_ms = window_ms;
     b->n = n;
     b->share_ok = 1;
@@ -99,8 +100,14 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
     fprintf(fp,
             "joint angles extension positive from the neutral posture (deg); torques the moment "
             "holding the joint, extension positive (N m)\n");
-    fprintf(fp, "the head's peak extension rel. T1 from neutral: %.2f deg at %.1f ms\n",
-            b->head_peak_deg, b->head_peak_ms);
+    if (b->head_peak_at_end) /* no peak: where the run stopped, still extending */
+        fprintf(fp,
+                "the head's largest extension rel. T1 from neutral: >= %.2f deg (still rising at "
+                "%.1f ms, the run's end)\n",
+                b->head_peak_deg, b->head_peak_ms);
+    else
+        fprintf(fp, "the head's peak extension rel. T1 from neutral: %.2f deg at %.1f ms\n",
+                b->head_peak_deg, b->head_peak_ms);
     fprintf(fp, "%-6s %9s %9s %13s %13s | at the head's peak: %8s %9s %8s %7s\n", "joint",
             "rom flex", "rom ext", "peak ext", "run peak ext", "angle", "curve", "stop", "share");
     for (int j = b->n - 1; j >= 0; j--) { /* the top joint first, as the CSV */

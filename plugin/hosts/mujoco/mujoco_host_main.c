@@ -278,8 +278,23 @@ static void neck_track(neck_peaks *p, const neck_ctx *n, const hn_mjhost_sample 
 typedef struct run_peaks {
     hn_mjhost_sample s0; /* T1 at t = 0 */
     double rot, rot_t, ax, ax_t, xrel, xrel_t;
+    double end_t; /* the run's last sample */
     neck_peaks np;
 } run_peaks;
+
+/* value (formatted) at t_s, "+90.71 deg at 175.0 ms"; on the run's last
+ * sample it is no peak, the curve still rising (largest) or falling
+ * (lowest) where the run stopped: "≥ +90.71 deg (still rising at 250.0 ms)". */
+static const char *peak_at(const run_peaks *pk, const char *value, int largest, double t_s,
+                           double dt, char *out, size_t len)
+{
+    if (t_s >= pk->end_t - 0.5 * dt)
+        snprintf(out, len, "%s %s (still %s at %.1f ms)", largest ? "≥" : "≤", value,
+                 largest ? "rising" : "falling", t_s * 1e3);
+    else
+        snprintf(out, len, "%s at %.1f ms", value, t_s * 1e3);
+    return out;
+}
 
 /* The plugin's neck through its C ABI (message printed on failure). */
 static int open_neck(const options *o, neck_ctx *nc)
@@ -336,6 +351,7 @@ static int run(hn_mjhost *h, const options *o, neck_ctx *nc, FILE *fp, run_peaks
             neck_track(&pk->np, nc, &s);
         if (fp)
             write_row(fp, &s, sled_x, o->neck == NECK_REAL ? nc : NULL);
+        pk->end_t = s.t_s;
     }
     return 0;
 }
@@ -365,22 +381,30 @@ static void print_summary(const options *o, const hn_mjhost *h, const neck_ctx *
            o->peak_mps2, o->pulse_ms, dv, dv * 3.6);
     printf("T1 at t = 0: x %.1f mm, z %.1f mm, pitch %.2f deg\n", pk->s0.t1_pose[0] * 1e3,
            pk->s0.t1_pose[1] * 1e3, pk->s0.t1_pose[2] / DEG);
-    printf("peak T1 rotation from t = 0: %+.2f deg at %.1f ms (negative = rearward/extension)\n",
-           pk->rot / DEG, pk->rot_t * 1e3);
-    printf("peak T1 x acceleration: %.2f m/s^2 at %.1f ms\n", pk->ax, pk->ax_t * 1e3);
-    printf("peak T1 x displacement relative to the sled: %+.1f mm at %.1f ms\n", pk->xrel * 1e3,
-           pk->xrel_t * 1e3);
+    const double dt = o->dt_ms * 1e-3;
+    char v[48], when[96];
+    snprintf(v, sizeof v, "%+.2f deg", pk->rot / DEG);
+    printf("peak T1 rotation from t = 0 (negative = rearward/extension): %s\n",
+           peak_at(pk, v, pk->rot >= 0, pk->rot_t, dt, when, sizeof when));
+    snprintf(v, sizeof v, "%.2f m/s^2", pk->ax);
+    printf("peak T1 x acceleration: %s\n", peak_at(pk, v, 1, pk->ax_t, dt, when, sizeof when));
+    snprintf(v, sizeof v, "%+.1f mm", pk->xrel * 1e3);
+    printf("peak T1 x displacement relative to the sled: %s\n",
+           peak_at(pk, v, 0, pk->xrel_t, dt, when, sizeof when));
     if (o->neck == NECK_REAL) {
         long steps = 0, solver = 0, rhs = 0;
         const neck_peaks *np = &pk->np;
         hnp_neck_counts(nc->neck, &steps, &solver, &rhs);
-        printf("neck (%s case %d, C ABI): peak head angle rel. T1 %+.2f deg at %.1f ms "
-               "(positive = extension); peak load on T1 %.1f N at %.1f ms (fx %.1f N, fz "
-               "%.1f N, my %.2f N.m); peak upper neck Fx %.1f N, Fz %.1f N, My %.2f N.m; %ld "
-               "neck steps\n",
-               model_stem(o->model, stem, sizeof stem), o->case_number, np->rel_deg,
-               np->rel_t * 1e3, np->load_N, np->load_t * 1e3, np->load[0], np->load[1], np->load[2],
-               np->fx, np->fz, np->my, steps);
+        snprintf(v, sizeof v, "%+.2f deg", np->rel_deg);
+        char load[48], load_when[96];
+        snprintf(load, sizeof load, "%.1f N", np->load_N);
+        printf("neck (%s case %d, C ABI): peak head angle rel. T1 (positive = extension) %s; "
+               "peak load on T1 %s (fx %.1f N, fz %.1f N, my %.2f N.m); peak upper neck Fx "
+               "%.1f N, Fz %.1f N, My %.2f N.m; %ld neck steps\n",
+               model_stem(o->model, stem, sizeof stem), o->case_number,
+               peak_at(pk, v, np->rel_deg >= 0, np->rel_t, dt, when, sizeof when),
+               peak_at(pk, load, 1, np->load_t, dt, load_when, sizeof load_when), np->load[0],
+               np->load[1], np->load[2], np->fx, np->fz, np->my, steps);
     }
     printf("%ld steps of %g ms (%g ms settling) in %.2f s CPU\n", settle_steps + run_steps,
            o->dt_ms, o->settle_ms, wall);

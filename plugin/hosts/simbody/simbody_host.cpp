@@ -791,8 +791,12 @@ int run_hosts(const hn_model *model, const Options &o)
         for (const Row &r : mono)
             if (std::fabs(r.head_rel_t1_deg) > std::fabs(pk->head_rel_t1_deg))
                 pk = &r;
-        std::printf("monolithic: peak head rel. T1 %.2f deg at %.0f ms; wrote %s/simbody_*.csv\n",
-                    pk->head_rel_t1_deg, pk->t_ms, o.out_dir);
+        /* on the run's last row no peak: the curve had not turned where the run stopped */
+        const bool end = pk == &mono.back(), up = pk->head_rel_t1_deg >= 0;
+        std::printf("monolithic: peak head rel. T1 %s%.2f deg %s%.0f ms%s; wrote %s/simbody_*.csv\n",
+                    end ? (up ? "≥ " : "≤ ") : "", pk->head_rel_t1_deg,
+                    end ? (up ? "(still rising at " : "(still falling at ") : "at ", pk->t_ms,
+                    end ? ")" : "", o.out_dir);
     }
     return 0;
 }
