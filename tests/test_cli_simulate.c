@@ -60,17 +60,25 @@ static void summary_reads_the_csv(const char *msg, const char *csv)
     hn_table_free(&tab);
 }
 
+/* `simulate MODEL --case c` into dir/STEMc.csv (its path into csv), its
+ * messages in out, and the summary read against the CSV. */
+static void simulate_case(const char *model, const char *stem, int c, char *csv, size_t len)
+{
+    snprintf(csv, len, "%s/%s%d.csv", dir, stem, c);
+    int rc =
+        hn_test_run(out, sizeof out, "%s simulate %s --case %d --out %s", HN_CLI, model, c, csv);
+    if (rc != 0)
+        fail_msg("%s case %d: exit %d: %s", model, c, rc, out);
+    assert_non_null(strstr(out, "peak head angle rel. T1")); /* the summary line */
+    summary_reads_the_csv(out, csv);
+}
+
 /* A peak before the run's end reads as a peak (the other case above). */
 static void test_summary_peak_before_the_end(void **state)
 {
     (void)state;
     char csv[512];
-    snprintf(csv, sizeof csv, "%s/active3.csv", dir);
-    int rc = hn_test_run(out, sizeof out,
-                         "%s simulate models/female35_active.yaml --case 3 --out %s", HN_CLI, csv);
-    if (rc != 0)
-        fail_msg("exit %d: %s", rc, out);
-    summary_reads_the_csv(out, csv);
+    simulate_case("models/female35_active.yaml", "active", 3, csv, sizeof csv);
     assert_null(strstr(out, "still rising"));
 }
 
@@ -79,13 +87,7 @@ static void test_every_case_runs_and_writes_the_csv(void **state)
     (void)state;
     for (int c = 1; c <= 5; c++) {
         char csv[512];
-        snprintf(csv, sizeof csv, "%s/case%d.csv", dir, c);
-        int rc = hn_test_run(out, sizeof out, "%s simulate models/female35.yaml --case %d --out %s",
-                             HN_CLI, c, csv);
-        if (rc != 0)
-            fail_msg("case %d: exit %d: %s", c, rc, out);
-        assert_non_null(strstr(out, "peak head angle rel. T1")); /* the summary line */
-        summary_reads_the_csv(out, csv);
+        simulate_case("models/female35.yaml", "case", c, csv, sizeof csv);
         FILE *fp = fopen(csv, "r");
         assert_non_null(fp);
         char line[8192], prov[2048] = "";

@@ -173,7 +173,8 @@ static void test_loader_refuses_bad_levels(void **state)
 }
 
 /* Case 3 of the calibrated per-level neck on Stemper 2.6 m/s. */
-static hn_sim *stemper_run(hn_model *m, double damping_factor)
+/* duration_s > 0: the run stops there (else the case's 250 ms). */
+static hn_sim *stemper_run_for(hn_model *m, double damping_factor, double duration_s)
 {
     hn_loadcase *lc = NULL;
     hn_input *in = NULL;
@@ -185,10 +186,17 @@ static hn_sim *stemper_run(hn_model *m, double damping_factor)
     assert_int_equal(hn_sim_set_input(s, in), HN_OK);
     if (damping_factor != 1.0)
         assert_int_equal(hn_sim_set_damping_factor(s, damping_factor), HN_OK);
+    if (duration_s > 0)
+        assert_int_equal(hn_sim_set_duration(s, duration_s), HN_OK);
     assert_int_equal(hn_sim_run(s), HN_OK);
     hn_input_free(in);
     hn_loadcase_free(lc);
     return s;
+}
+
+static hn_sim *stemper_run(hn_model *m, double damping_factor)
+{
+    return stemper_run_for(m, damping_factor, 0.0);
 }
 
 /* PERLEVEL with every edits[2k] replaced by edits[2k + 1] (the list ends
@@ -334,16 +342,7 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     (void)state;
     hn_model *m = hn_test_load_model(CALIBRATED);
     assert_non_null(m);
-    hn_loadcase *lc = NULL;
-    hn_input *in = NULL;
-    assert_int_equal(hn_loadcase_load(STEMPER, &lc), HN_OK);
-    assert_int_equal(hn_input_load(hn_loadcase_input_path(lc), &in), HN_OK);
-    hn_sim *s = NULL;
-    assert_int_equal(hn_sim_create(m, 3, &s), HN_OK);
-    assert_int_equal(hn_sim_set_loadcase(s, lc), HN_OK);
-    assert_int_equal(hn_sim_set_input(s, in), HN_OK);
-    assert_int_equal(hn_sim_set_duration(s, 0.150), HN_OK);
-    assert_int_equal(hn_sim_run(s), HN_OK);
+    hn_sim *s = stemper_run_for(m, 1.0, 0.150);
     hn_joint_bounds b;
     assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126, &b), HN_OK);
     assert_true(b.head_peak_at_end);
@@ -356,8 +355,6 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     assert_non_null(strstr(text, "(still rising at 150.0 ms, the run's end)"));
     assert_null(strstr(text, "peak extension rel. T1 from neutral"));
     hn_sim_free(s);
-    hn_input_free(in);
-    hn_loadcase_free(lc);
     hn_model_free(m);
 }
 
