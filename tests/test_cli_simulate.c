@@ -6,6 +6,7 @@
  */
 #include "testutil.h"
 #include "io/csv.h"
+#include "model/injury.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -19,8 +20,8 @@ static const char *HEADER_START =
     "time_ms,t1_x_mm,t1_z_mm,t1_theta_deg,head_x_mm,head_z_mm,head_theta_deg,head_rel_t1_deg,";
 
 /* The summary's peak is the CSV's largest |head angle rel. T1| (within its
- * 0.01 deg print) and that row's time, or, when it is the last row, no
- * peak: "≥ X deg (still rising at T ms)" (female35's passive cases are
+ * 0.01 deg print) and that row's time, or, within HN_PEAK_AT_END_MS of the
+ * last row, no peak: "≥ X deg (still rising at T ms)" (female35's passive cases are
  * still extending at 250 ms; female35_active's case 3 peaks at 197 ms). */
 static void summary_reads_the_csv(const char *msg, const char *csv)
 {
@@ -34,7 +35,7 @@ static void summary_reads_the_csv(const char *msg, const char *csv)
     for (size_t i = 1; i < tab.nrow; i++)
         if (fabs(rel[i]) > fabs(rel[imax]))
             imax = i;
-    const int at_end = imax == tab.nrow - 1;
+    const int at_end = t[imax] >= t[tab.nrow - 1] - HN_PEAK_AT_END_MS - 1e-9;
     const char *key = "peak head angle rel. T1 ", *p = strstr(msg, key);
     if (!p)
         fail_msg("%s: no summary line in: %s", csv, msg);

@@ -2,6 +2,7 @@
  * transfer, the planar state of a MuJoCo body against known motions, the load
  * path into xfrc_applied, the sled pulse, and the humanoid on the sled. */
 #include "testutil.h"
+#include "model/injury.h"
 #include "mujoco_host.h"
 
 #include <math.h>
@@ -444,7 +445,7 @@ static void test_missing_humanoid_is_a_clear_error(void **state)
 }
 
 /* Every time the summary gives ("… at T ms") is a peak before the run's
- * end, or, at the end (end_ms), is marked as none: "(still rising at T ms)"
+ * end, or, within HN_PEAK_AT_END_MS of its end (end_ms), is marked as none: "(still rising at T ms)"
  * or "(still falling …)". Returns how many times it read. */
 static int times_read_against_the_end(const char *out, double end_ms)
 {
@@ -456,7 +457,7 @@ static int times_read_against_the_end(const char *out, double end_ms)
             continue;
         int still = p - out >= 13 && (!strncmp(p - 13, "(still rising", 13) ||
                                       (p - out >= 14 && !strncmp(p - 14, "(still falling", 14)));
-        if (still != (fabs(t - end_ms) < 1e-9))
+        if (still != (t >= end_ms - HN_PEAK_AT_END_MS - 1e-9))
             fail_msg("\"…%.40s\": at %.1f ms, the run ending at %.1f ms, %s", p, t, end_ms,
                      still ? "is marked still rising or falling" : "is called a peak");
         n++;

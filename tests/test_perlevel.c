@@ -352,7 +352,7 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     assert_non_null(fp);
     hn_joint_bounds_print(fp, &b, "stopped at 150 ms");
     fclose(fp);
-    assert_non_null(strstr(text, "(still rising at 150.0 ms, the run's end)"));
+    assert_non_null(strstr(text, "(still rising at 150.0 ms, where the run stops)"));
     assert_null(strstr(text, "peak extension rel. T1 from neutral"));
     hn_sim_free(s);
     hn_model_free(m);

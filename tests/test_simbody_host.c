@@ -16,6 +16,7 @@
  *    over the host's step).
  */
 #include "testutil.h"
+#include "model/injury.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -219,7 +220,7 @@ static void test_cosim_converges_to_monolithic_at_first_order(void **state)
     /* at rest at t = 0 the torso carries (about) the weight of head and neck */
     assert_near(v[0], -(3.47 + 0.663) * 9.81, 3.0);
     /* the summary's peak is the monolithic run's largest |head angle rel.
-     * T1|, and on its last row (160 ms: the head still extending) none */
+     * T1|, and near its end (160 ms: the head still extending) none */
     static double rel_deg[300], t_ms[300];
     assert_int_equal(column(mono, "head_rel_t1_deg", rel_deg, 300), 161);
     column(mono, "time_ms", t_ms, 300);
@@ -228,10 +229,11 @@ static void test_cosim_converges_to_monolithic_at_first_order(void **state)
         if (fabs(rel_deg[i]) > fabs(rel_deg[ipk]))
             ipk = i;
     char want[128];
-    if (ipk == 160)
-        snprintf(
-            want, sizeof want, "monolithic: peak head rel. T1 %s %.2f deg (still %s at 160 ms)",
-            rel_deg[ipk] < 0 ? "≤" : "≥", rel_deg[ipk], rel_deg[ipk] < 0 ? "falling" : "rising");
+    if (t_ms[ipk] >= t_ms[160] - HN_PEAK_AT_END_MS - 1e-9)
+        snprintf(want, sizeof want,
+                 "monolithic: peak head rel. T1 %s %.2f deg (still %s at %.0f ms)",
+                 rel_deg[ipk] < 0 ? "≤" : "≥", rel_deg[ipk],
+                 rel_deg[ipk] < 0 ? "falling" : "rising", t_ms[ipk]);
     else
         snprintf(want, sizeof want, "monolithic: peak head rel. T1 %.2f deg at %.0f ms",
                  rel_deg[ipk], t_ms[ipk]);

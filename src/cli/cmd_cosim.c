@@ -430,14 +430,15 @@ int hn_cli_cosim(int argc, char **argv)
             long steps, solver, rhs;
             hnp_neck_counts(neck, &steps, &solver, &rhs);
             char pk[96];
-            hn_run_peak_text(rel[ir], ir, t.nrow, column(&t, HN_CH_TIME)[ir], pk, sizeof pk);
+            const double *tm = column(&t, HN_CH_TIME);
+            hn_run_peak_text(rel[ir], tm[ir], tm[t.nrow - 1], pk, sizeof pk);
             fprintf(stderr,
                     "  case %d: %.0f ms in %ld steps of %g ms through the C ABI, %.3f s wall "
                     "(%.1f us per step; %ld CVODE steps); peak head angle rel. T1 %s; peak "
                     "load on T1 %.1f N at %.0f ms\n",
                     o.case_number, o.run.duration_ms, steps, o.step_ms, hn_now_s() - wall0,
                     (hn_now_s() - wall0) / (double)(steps ? steps : 1) * 1e6, solver, pk,
-                    hypot(fx[ifz], fz[ifz]), column(&t, HN_CH_TIME)[ifz]);
+                    hypot(fx[ifz], fz[ifz]), tm[ifz]);
             fprintf(stderr, "  wrote %s (%zu rows, %d channels)\n", hn_out_name(o.out), t.nrow,
                     t.ncol);
         }

@@ -3,6 +3,7 @@
 #include "model/chain_check.h"
 #include "base/base.h"
 #include "model/channels.h"
+#include "model/injury.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -189,9 +190,9 @@ static int show_progress(double t, double duration, void *data)
     return 0;
 }
 
-const char *hn_run_peak_text(double deg, size_t i, size_t n, double t_ms, char *out, size_t len)
+const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, size_t len)
 {
-    if (n > 1 && i == n - 1)
+    if (t_ms >= end_ms - HN_PEAK_AT_END_MS - 1e-9)
         snprintf(out, len, "%s %.2f deg (still %s at %.0f ms)", deg < 0 ? "≤" : "≥", deg,
                  deg < 0 ? "falling" : "rising", t_ms);
     else
@@ -236,7 +237,7 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
         if (fabs(rel[i]) > fabs(rel[imax]))
             imax = i;
     char peak[96];
-    hn_run_peak_text(rel[imax], imax, n, t[imax], peak, sizeof peak);
+    hn_run_peak_text(rel[imax], t[imax], t[n - 1], peak, sizeof peak);
     if (!o->quiet)
         fprintf(stderr,
                 "  case %d: %.0f ms simulated in %.3f s wall, %ld %s steps%s (settling: %ld "

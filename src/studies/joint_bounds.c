@@ -6,6 +6,7 @@
 
 #include "io/csv.h"
 #include "model/channels.h"
+#include "model/injury.h"
 
 #include <math.h>
 #include <string.h>
@@ -66,7 +67,7 @@ hn_status hn_joint_bounds_of(const hn_model *m, const hn_sim *sim, double scale,
     }
     size_t at = head_peak(ang, n, rows, &b->head_peak_deg);
     b->head_peak_ms = t[at];
-    b->head_peak_at_end = rows > 1 && at == rows - 1;
+    b->head_peak_at_end = t[at] >= t[rows - 1] - HN_PEAK_AT_END_MS - 1e-9;
     b->window_ms = window_ms;
     b->n = n;
     b->share_ok = 1;
@@ -103,7 +104,7 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
     if (b->head_peak_at_end) /* no peak: where the run stopped, still extending */
         fprintf(fp,
                 "the head's largest extension rel. T1 from neutral: >= %.2f deg (still rising at "
-                "%.1f ms, the run's end)\n",
+                "%.1f ms, where the run stops)\n",
                 b->head_peak_deg, b->head_peak_ms);
     else
         fprintf(fp, "the head's peak extension rel. T1 from neutral: %.2f deg at %.1f ms\n",

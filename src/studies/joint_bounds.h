@@ -47,7 +47,7 @@ typedef struct hn_joint_bounds {
     double window_ms;     /* the segment peaks' window (the corridors'), or the run */
     double head_peak_deg; /* the head's largest extension rel. T1 from neutral (sum of joints) */
     double head_peak_ms;  /* when */
-    int head_peak_at_end; /* on the run's last row: the head still extending, no peak */
+    int head_peak_at_end; /* within HN_PEAK_AT_END_MS of the run's end: still extending, no peak */
     double extension_sum_deg; /* sum of the joints' extension limits */
     double bound_deg;         /* extension_sum_deg + 2° per joint */
     double max_share;         /* the largest stop share at the head's peak */

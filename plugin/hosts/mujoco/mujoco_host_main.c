@@ -13,6 +13,7 @@
  */
 #include "base/base.h"
 #include "model/channels.h"
+#include "model/injury.h"
 #include "mujoco_host.h"
 #include "plugin/headneck_plugin.h"
 
@@ -282,13 +283,14 @@ typedef struct run_peaks {
     neck_peaks np;
 } run_peaks;
 
-/* value (formatted) at t_s, "+90.71 deg at 175.0 ms"; on the run's last
- * sample it is no peak, the curve still rising (largest) or falling
- * (lowest) where the run stopped: "≥ +90.71 deg (still rising at 250.0 ms)". */
+/* value (formatted) at t_s, "+90.71 deg at 175.0 ms"; within
+ * HN_PEAK_AT_END_MS of the run's last sample it is no peak, the curve still
+ * rising (largest) or falling (lowest) where the run stopped: "≥ +90.71 deg
+ * (still rising at 250.0 ms)". */
 static const char *peak_at(const run_peaks *pk, const char *value, int largest, double t_s,
-                           double dt, char *out, size_t len)
+                           char *out, size_t len)
 {
-    if (t_s >= pk->end_t - 0.5 * dt)
+    if (t_s >= pk->end_t - HN_PEAK_AT_END_MS * 1e-3 - 1e-12)
         snprintf(out, len, "%s %s (still %s at %.1f ms)", largest ? "≥" : "≤", value,
                  largest ? "rising" : "falling", t_s * 1e3);
     else
@@ -381,16 +383,15 @@ static void print_summary(const options *o, const hn_mjhost *h, const neck_ctx *
            o->peak_mps2, o->pulse_ms, dv, dv * 3.6);
     printf("T1 at t = 0: x %.1f mm, z %.1f mm, pitch %.2f deg\n", pk->s0.t1_pose[0] * 1e3,
            pk->s0.t1_pose[1] * 1e3, pk->s0.t1_pose[2] / DEG);
-    const double dt = o->dt_ms * 1e-3;
     char v[48], when[96];
     snprintf(v, sizeof v, "%+.2f deg", pk->rot / DEG);
     printf("peak T1 rotation from t = 0 (negative = rearward/extension): %s\n",
-           peak_at(pk, v, pk->rot >= 0, pk->rot_t, dt, when, sizeof when));
+           peak_at(pk, v, pk->rot >= 0, pk->rot_t, when, sizeof when));
     snprintf(v, sizeof v, "%.2f m/s^2", pk->ax);
-    printf("peak T1 x acceleration: %s\n", peak_at(pk, v, 1, pk->ax_t, dt, when, sizeof when));
+    printf("peak T1 x acceleration: %s\n", peak_at(pk, v, 1, pk->ax_t, when, sizeof when));
     snprintf(v, sizeof v, "%+.1f mm", pk->xrel * 1e3);
     printf("peak T1 x displacement relative to the sled: %s\n",
-           peak_at(pk, v, 0, pk->xrel_t, dt, when, sizeof when));
+           peak_at(pk, v, 0, pk->xrel_t, when, sizeof when));
     if (o->neck == NECK_REAL) {
         long steps = 0, solver = 0, rhs = 0;
         const neck_peaks *np = &pk->np;
@@ -402,8 +403,8 @@ static void print_summary(const options *o, const hn_mjhost *h, const neck_ctx *
                "peak load on T1 %s (fx %.1f N, fz %.1f N, my %.2f N.m); peak upper neck Fx "
                "%.1f N, Fz %.1f N, My %.2f N.m; %ld neck steps\n",
                model_stem(o->model, stem, sizeof stem), o->case_number,
-               peak_at(pk, v, np->rel_deg >= 0, np->rel_t, dt, when, sizeof when),
-               peak_at(pk, load, 1, np->load_t, dt, load_when, sizeof load_when), np->load[0],
+               peak_at(pk, v, np->rel_deg >= 0, np->rel_t, when, sizeof when),
+               peak_at(pk, load, 1, np->load_t, load_when, sizeof load_when), np->load[0],
                np->load[1], np->load[2], np->fx, np->fz, np->my, steps);
     }
     printf("%ld steps of %g ms (%g ms settling) in %.2f s CPU\n", settle_steps + run_steps,

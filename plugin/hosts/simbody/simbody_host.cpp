@@ -40,6 +40,7 @@
 #include "headneck.h"
 #include "io/csv.h"
 #include "model/channels.h"
+#include "model/injury.h"
 #include "model/neck.h"
 
 #include "Simbody.h"
@@ -791,8 +792,10 @@ int run_hosts(const hn_model *model, const Options &o)
         for (const Row &r : mono)
             if (std::fabs(r.head_rel_t1_deg) > std::fabs(pk->head_rel_t1_deg))
                 pk = &r;
-        /* on the run's last row no peak: the curve had not turned where the run stopped */
-        const bool end = pk == &mono.back(), up = pk->head_rel_t1_deg >= 0;
+        /* within HN_PEAK_AT_END_MS of the run's end no peak: the curve had not
+         * turned where the run stopped */
+        const bool end = pk->t_ms >= mono.back().t_ms - HN_PEAK_AT_END_MS - 1e-9,
+                   up = pk->head_rel_t1_deg >= 0;
         std::printf("monolithic: peak head rel. T1 %s%.2f deg %s%.0f ms%s; wrote %s/simbody_*.csv\n",
                     end ? (up ? "≥ " : "≤ ") : "", pk->head_rel_t1_deg,
                     end ? (up ? "(still rising at " : "(still falling at ") : "at ", pk->t_ms,
