@@ -536,6 +536,17 @@ const char *hn_peak_text(double value, int at_end, double end_ms, char *out, siz
     return out;
 }
 
+const char *hn_peak_when_text(const char *value, int largest, double t_ms, double end_ms,
+                              int ms_digits, char *out, size_t len)
+{
+    if (hn_peak_at_end(t_ms, end_ms))
+        snprintf(out, len, "%s %s (still %s at %.*f ms)", largest ? "≥" : "≤", value,
+                 largest ? "rising" : "falling", ms_digits, t_ms);
+    else
+        snprintf(out, len, "%s at %.*f ms", value, ms_digits, t_ms);
+    return out;
+}
+
 void hn_json_write_case(FILE *fp, const hn_case_result *c, int ind, int with_units)
 {
     int i2 = ind + 2, i4 = ind + 4;

@@ -82,6 +82,13 @@ void hn_json_write_injury(FILE *fp, const hn_injury_result *r, int ind);
  * else the value ("%.4g"); negative values at the end read "≤ … (still
  * falling …)". Returns out. */
 const char *hn_peak_text(double value, int at_end, double end_ms, char *out, size_t len);
+/* A summary's value (formatted with its unit) at t_ms of a record ending at
+ * end_ms: "80.04 deg at 175 ms", or at the end (hn_peak_at_end), where the
+ * curve had not turned, "≥ 80.04 deg (still rising at 250 ms)" (largest: the
+ * run's largest value; else its lowest, "≤ … (still falling …)"); the time
+ * with ms_digits decimals. Returns out. */
+const char *hn_peak_when_text(const char *value, int largest, double t_ms, double end_ms,
+                              int ms_digits, char *out, size_t len);
 
 typedef struct hn_case_result {
     double T_ms; /* evaluation interval [0, T] */

@@ -3,7 +3,7 @@
 #include "model/chain_check.h"
 #include "base/base.h"
 #include "model/channels.h"
-#include "model/injury.h"
+#include "assess/score.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -192,12 +192,9 @@ static int show_progress(double t, double duration, void *data)
 
 const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, size_t len)
 {
-    if (t_ms >= end_ms - HN_PEAK_AT_END_MS - 1e-9)
-        snprintf(out, len, "%s %.2f deg (still %s at %.0f ms)", deg < 0 ? "≤" : "≥", deg,
-                 deg < 0 ? "falling" : "rising", t_ms);
-    else
-        snprintf(out, len, "%.2f deg at %.0f ms", deg, t_ms);
-    return out;
+    char value[48];
+    snprintf(value, sizeof value, "%.2f deg", deg);
+    return hn_peak_when_text(value, deg >= 0, t_ms, end_ms, 0, out, len);
 }
 
 hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_options *o,

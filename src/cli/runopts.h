@@ -107,10 +107,8 @@ int hn_run_context_files(const hn_run_context *ctx, hn_arg_file *in);
 int hn_run_study_files(const hn_study *s, const char *model_path, hn_arg_file *in, int max);
 
 /* A summary's peak of a head angle (deg) at t_ms of a record ending at
- * end_ms: "80.04 deg at 175 ms", or within HN_PEAK_AT_END_MS of the end,
- * where the run stopped before the curve turned, "≥ 80.04 deg (still rising
- * at 250 ms)" (≤ … falling below zero), as `compare` and the scores print
- * it. Returns out. */
+ * end_ms: hn_peak_when_text's "80.04 deg at 175 ms" or, at the record's end,
+ * "≥ 80.04 deg (still rising at 250 ms)" (≤ … falling below zero). */
 const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, size_t len);
 
 /* Run one case with progress on stderr and a one-line summary; returns the

@@ -286,13 +286,13 @@ void hn_peak_find(const double *x, size_t n, double dt_s, hn_peak *out)
     out->index = ip;
     out->value = x[ip];
     out->t_ms = 1e3 * dt_s * (double)ip;
-    out->at_end = out->t_ms >= t_last - HN_PEAK_AT_END_MS - 1e-9;
+    out->at_end = hn_peak_at_end(out->t_ms, t_last);
     /* in the peak's sense: s·x, s its sign (an extension peak's first
      * maximum in extension, not a flexion dip before it) */
     double sgn = x[ip] < 0 ? -1.0 : 1.0, floor = 0.1 * fabs(x[ip]);
     for (size_t i = 1; i + 1 < n; i++) {
         double t = 1e3 * dt_s * (double)i;
-        if (t >= t_last - HN_PEAK_AT_END_MS - 1e-9)
+        if (hn_peak_at_end(t, t_last))
             break;
         double a = sgn * x[i];
         if (!(a > sgn * x[i - 1] && a > floor))

@@ -37,6 +37,12 @@ extern "C" {
 /* A peak within this many ms of a record's last sample is not a peak but
  * the record's end (the curve may still be rising). */
 #define HN_PEAK_AT_END_MS 2.0
+/* Whether a value at t_ms of a record whose last sample is at end_ms lies
+ * at its end (within HN_PEAK_AT_END_MS): no peak. */
+static inline int hn_peak_at_end(double t_ms, double end_ms)
+{
+    return t_ms >= end_ms - HN_PEAK_AT_END_MS - 1e-9;
+}
 
 /* ---- Nkm ------------------------------------------------------------------ */
 

@@ -67,7 +67,7 @@ hn_status hn_joint_bounds_of(const hn_model *m, const hn_sim *sim, double scale,
     }
     size_t at = head_peak(ang, n, rows, &b->head_peak_deg);
     b->head_peak_ms = t[at];
-    b->head_peak_at_end = t[at] >= t[rows - 1] - HN_PEAK_AT_END_MS - 1e-9;
+    b->head_peak_at_end = hn_peak_at_end(t[at], t[rows - 1]);
     b->window_ms = window_ms;
     b->n = n;
     b->share_ok = 1;

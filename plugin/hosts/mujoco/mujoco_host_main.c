@@ -13,7 +13,7 @@
  */
 #include "base/base.h"
 #include "model/channels.h"
-#include "model/injury.h"
+#include "assess/score.h"
 #include "mujoco_host.h"
 #include "plugin/headneck_plugin.h"
 
@@ -283,19 +283,12 @@ typedef struct run_peaks {
     neck_peaks np;
 } run_peaks;
 
-/* value (formatted) at t_s, "+90.71 deg at 175.0 ms"; within
- * HN_PEAK_AT_END_MS of the run's last sample it is no peak, the curve still
- * rising (largest) or falling (lowest) where the run stopped: "≥ +90.71 deg
- * (still rising at 250.0 ms)". */
+/* value (formatted) at t_s of the run: hn_peak_when_text's "+90.71 deg at
+ * 175.0 ms", or at the run's end "≥ +90.71 deg (still rising at 250.0 ms)". */
 static const char *peak_at(const run_peaks *pk, const char *value, int largest, double t_s,
                            char *out, size_t len)
 {
-    if (t_s >= pk->end_t - HN_PEAK_AT_END_MS * 1e-3 - 1e-12)
-        snprintf(out, len, "%s %s (still %s at %.1f ms)", largest ? "≥" : "≤", value,
-                 largest ? "rising" : "falling", t_s * 1e3);
-    else
-        snprintf(out, len, "%s at %.1f ms", value, t_s * 1e3);
-    return out;
+    return hn_peak_when_text(value, largest, t_s * 1e3, pk->end_t * 1e3, 1, out, len);
 }
 
 /* The plugin's neck through its C ABI (message printed on failure). */

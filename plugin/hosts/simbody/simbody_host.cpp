@@ -40,7 +40,7 @@
 #include "headneck.h"
 #include "io/csv.h"
 #include "model/channels.h"
-#include "model/injury.h"
+#include "assess/score.h"
 #include "model/neck.h"
 
 #include "Simbody.h"
@@ -792,14 +792,12 @@ int run_hosts(const hn_model *model, const Options &o)
         for (const Row &r : mono)
             if (std::fabs(r.head_rel_t1_deg) > std::fabs(pk->head_rel_t1_deg))
                 pk = &r;
-        /* within HN_PEAK_AT_END_MS of the run's end no peak: the curve had not
-         * turned where the run stopped */
-        const bool end = pk->t_ms >= mono.back().t_ms - HN_PEAK_AT_END_MS - 1e-9,
-                   up = pk->head_rel_t1_deg >= 0;
-        std::printf("monolithic: peak head rel. T1 %s%.2f deg %s%.0f ms%s; wrote %s/simbody_*.csv\n",
-                    end ? (up ? "≥ " : "≤ ") : "", pk->head_rel_t1_deg,
-                    end ? (up ? "(still rising at " : "(still falling at ") : "at ", pk->t_ms,
-                    end ? ")" : "", o.out_dir);
+        char value[48], when[128];
+        std::snprintf(value, sizeof value, "%.2f deg", pk->head_rel_t1_deg);
+        std::printf("monolithic: peak head rel. T1 %s; wrote %s/simbody_*.csv\n",
+                    hn_peak_when_text(value, pk->head_rel_t1_deg >= 0, pk->t_ms, mono.back().t_ms,
+                                      0, when, sizeof when),
+                    o.out_dir);
     }
     return 0;
 }
