@@ -31,6 +31,8 @@
  *
  * usage: bench_speed [MODEL.yaml] [CASE] [REPEATS [--case]]   (from the source tree)
  *        bench_speed MODEL.yaml --accuracy [RTOL ATOL]
+ *        bench_speed MODEL.yaml --production [REPEATS]   (the five cases'
+ *                                                 best CPU, default 15)
  *        bench_speed MODEL.yaml CASE --tolerances    (steps and errors over a
  *                                                     tolerance grid, untimed)
  */
@@ -418,6 +420,35 @@ static void accuracy(bench *b, double rtol, double atol)
     hn_loadcase_free(own);
 }
 
+/* --production: the five cases as hn_sim_create makes them (every
+ * default), each run repeats times in a row; the best CPU time of each and
+ * their sum, the figure a change to production moves (and, run under
+ * `valgrind --tool=callgrind`, 5 x repeats calls of hn_sim_run to count). */
+static void production_block(bench *b, int repeats)
+{
+    printf("production (hn_sim_create's defaults), the five cases, best CPU of %d runs each\n",
+           repeats);
+    printf("%4s %8s %6s\n", "case", "cpu_ms", "steps");
+    double sum = 0.0;
+    for (int k = 1; k <= 5; k++) {
+        b->case_number = k;
+        config c = {.name = "production", .integrator = HN_INTEGRATOR_CVODE};
+        hn_solver_production(&c.solver);
+        double best = INFINITY;
+        long steps = 0, rhs, jacs;
+        for (int r = 0; r < repeats; r++) {
+            double cpu;
+            hn_sim *s = run(b, &c, NULL, &cpu);
+            counts(s, c.integrator, &steps, &rhs, &jacs);
+            hn_sim_free(s);
+            best = fmin(best, cpu);
+        }
+        printf("%4d %8.3f %6ld\n", k, 1e3 * best, steps);
+        sum += best;
+    }
+    printf("five cases, the best of each summed: %.3f ms CPU\n", 1e3 * sum);
+}
+
 /* Issue 25's levers on issue 12's production configuration, one at a
  * time and added up, as the first two blocks do; n_levers of them. */
 typedef void (*lever_fn)(config *c);
@@ -565,7 +596,8 @@ int main(int argc, char **argv)
     int grid = argc > 3 && !strcmp(argv[3], "--tolerances");
     int case_only = argc > 4 && !strcmp(argv[4], "--case");
     int acc = argc > 2 && !strcmp(argv[2], "--accuracy");
-    if (acc)
+    int production = argc > 2 && !strcmp(argv[2], "--production");
+    if (acc || production)
         b.case_number = 3;
     int repeats = argc > 3 && !grid ? atoi(argv[3]) : 21;
     if (repeats < 1 || repeats > 1001)
@@ -593,6 +625,10 @@ int main(int argc, char **argv)
            1e3 * (t1 - t0), 1e3 * (t2 - t1));
     if (acc) {
         accuracy(&b, argc > 4 ? atof(argv[3]) : 0.0, argc > 4 ? atof(argv[4]) : 0.0);
+        return 0;
+    }
+    if (production) {
+        production_block(&b, argc > 3 && atoi(argv[3]) > 0 ? atoi(argv[3]) : 15);
         return 0;
     }
     reference(&b);
