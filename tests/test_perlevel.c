@@ -302,6 +302,56 @@ static int peaks_as_in_the_data(const hn_joint_bounds *b)
     return lower > upper && lo > 0 && hi >= 2 * lo;
 }
 
+/* The table's per-joint cells read against the run's own joint angles:
+ * each joint's largest extension over [0, window_ms] and over the run,
+ * "value@ms" with "*" after the time exactly where that row lies within 2
+ * ms of the window's (the run's) end (still extending: no peak). Returns
+ * how many cells are marked. */
+static int cells_as_in_the_run(const hn_model *m, hn_sim *s, const hn_joint_bounds *b,
+                               double window_ms)
+{
+    char text[8192] = "";
+    FILE *fp = fmemopen(text, sizeof text - 1, "w");
+    assert_non_null(fp);
+    hn_joint_bounds_print(fp, b, "cells");
+    fclose(fp);
+    const double *t = hn_sim_channel(s, HN_TIME_COLUMN);
+    size_t rows = hn_sim_row_count(s);
+    double end = t[rows - 1], wend = fmin(window_ms, end);
+    int marked = 0;
+    for (int j = 0; j < b->n; j++) {
+        char name[96];
+        hn_channel_name_of(HN_CH_JOINT_ANGLE, hn_model_joint_name(m, j), name, sizeof name);
+        const double *a = hn_sim_channel(s, name);
+        assert_non_null(a);
+        size_t w = 0, r = 0;
+        for (size_t i = 1; i < rows; i++) {
+            if (t[i] <= window_ms && a[i] > a[w])
+                w = i;
+            if (a[i] > a[r])
+                r = i;
+        }
+        const char *line = strstr(text, hn_model_joint_name(m, j));
+        assert_non_null(line);
+        const size_t pick[2] = {w, r};
+        const double until[2] = {wend, end};
+        for (int k = 0; k < 2; k++) {
+            int at_end = until[k] - t[pick[k]] <= 2.0;
+            char cell[64];
+            snprintf(cell, sizeof cell, "%.2f@%.1f%s", a[pick[k]] + 0.0, t[pick[k]],
+                     at_end ? "*" : " ");
+            const char *eol = strchr(line, '\n');
+            const char *hit = strstr(line, cell);
+            if (!hit || hit > eol)
+                fail_msg("%s: no cell '%s' in: %.*s", name, cell, (int)(eol - line), line);
+            marked += at_end;
+        }
+    }
+    /* the footnote is there if and only if a cell is marked */
+    assert_int_equal(marked > 0, strstr(text, "\n*: within 2 ms of the end") != NULL);
+    return marked;
+}
+
 /* Item 4 of the per-level neck: the stops' share and the extension bound
  * hold, the table's torques are the run's spring channels split in two, and
  * the segment peaks differ as in the data. */
@@ -331,6 +381,9 @@ static void test_calibrated_bounds(void **state)
     assert_true(b.extension_ok);
     assert_true(peaks_as_in_the_data(&b));
     assert_false(b.head_peak_at_end); /* a peak before 250 ms */
+    /* the five lower joints' largest extensions over 0-126 ms lie at 126
+     * ms, still rising; none of the run's lies at its end */
+    assert_int_equal(cells_as_in_the_run(m, s, &b, 126), 6);
     hn_sim_free(s);
     hn_model_free(m);
 }
@@ -354,6 +407,7 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     fclose(fp);
     assert_non_null(strstr(text, "(still rising at 150.0 ms, where the run stops)"));
     assert_null(strstr(text, "peak extension rel. T1 from neutral"));
+    assert_true(cells_as_in_the_run(m, s, &b, 126) > 6); /* the run's own ends too */
     hn_sim_free(s);
     hn_model_free(m);
 }

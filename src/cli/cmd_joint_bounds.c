@@ -14,8 +14,10 @@
 
 static const hn_opt_command USAGE = {
     .about = "Runs one case of the model and prints, for each joint (the top one first), its\n"
-             "range of motion, its peak extension over the corridors' window (--window-ms)\n"
-             "and over the run, and at the peak of the head's extension relative to T1 its\n"
+             "range of motion, its largest extension over the corridors' window (--window-ms)\n"
+             "and over the run (marked * where it lies at the window's or the run's end: the\n"
+             "joint still extending there, no peak), and at the peak of the head's extension\n"
+             "relative to T1 (or where the run stops, if it is still rising there) its\n"
              "angle, the spring's two parts (the curve s·M_j and the end stop) and the share\n"
              "the stop carries; then the largest share against 30 % and the head's extension\n"
              "from the neutral posture against the sum of the joints' extension limits plus\n"

@@ -33,6 +33,8 @@ static size_t head_peak(const double *const *ang, int n, size_t rows, double *pe
 static void segment_peaks(hn_joint_bound *r, const double *a, const double *t, size_t rows,
                           double window_ms)
 {
+    const double end = t[rows - 1];
+    const double window_end = window_ms > 0 && window_ms < end ? window_ms : end;
     r->peak_ext_deg = r->run_peak_ext_deg = -INFINITY;
     for (size_t i = 0; i < rows; i++) {
         double ms = t[i];
@@ -45,6 +47,17 @@ static void segment_peaks(hn_joint_bound *r, const double *a, const double *t, s
             r->peak_ext_ms = ms;
         }
     }
+    r->peak_ext_at_end = hn_peak_at_end(r->peak_ext_ms, window_end);
+    r->run_peak_at_end = hn_peak_at_end(r->run_peak_ms, end);
+}
+
+/* "value@ms" as the table's column (time left-aligned), "*" after the time
+ * where the value lies at its window's end (no peak). */
+static void print_cell(FILE *fp, double deg, double ms, int at_end)
+{
+    char when[32];
+    snprintf(when, sizeof when, "%.1f%s", ms, at_end ? "*" : "");
+    fprintf(fp, " %6.2f@%-6s", deg + 0.0, when);
 }
 
 hn_status hn_joint_bounds_of(const hn_model *m, const hn_sim *sim, double scale, double window_ms,
@@ -111,17 +124,25 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
                 b->head_peak_deg, b->head_peak_ms);
     fprintf(fp, "%-6s %9s %9s %13s %13s | at the head's peak: %8s %9s %8s %7s\n", "joint",
             "rom flex", "rom ext", "peak ext", "run peak ext", "angle", "curve", "stop", "share");
+    int marked = 0;
     for (int j = b->n - 1; j >= 0; j--) { /* the top joint first, as the CSV */
         const hn_joint_bound *r = &b->j[j];
-        fprintf(fp, "%-6s %9.2f %9.2f %6.2f@%-6.1f %6.2f@%-6.1f | %27.2f %9.3f %8.3f %6.1f%%\n",
-                r->joint, r->rom_flexion_deg, r->rom_extension_deg, r->peak_ext_deg + 0.0,
-                r->peak_ext_ms, r->run_peak_ext_deg + 0.0, r->run_peak_ms, r->angle_deg + 0.0,
-                r->curve_Nm + 0.0, r->stop_Nm + 0.0, 100.0 * r->stop_share);
+        fprintf(fp, "%-6s %9.2f %9.2f", r->joint, r->rom_flexion_deg, r->rom_extension_deg);
+        print_cell(fp, r->peak_ext_deg, r->peak_ext_ms, r->peak_ext_at_end);
+        print_cell(fp, r->run_peak_ext_deg, r->run_peak_ms, r->run_peak_at_end);
+        fprintf(fp, " | %27.2f %9.3f %8.3f %6.1f%%\n", r->angle_deg + 0.0, r->curve_Nm + 0.0,
+                r->stop_Nm + 0.0, 100.0 * r->stop_share);
+        marked |= r->peak_ext_at_end || r->run_peak_at_end;
     }
     fprintf(fp,
             "peak ext: the largest extension (value@ms) over 0-%.0f ms (the corridors' window); "
             "run peak ext: over the run (0 at 0 ms: the joint only flexed)\n",
             b->window_ms);
+    if (marked)
+        fprintf(fp,
+                "*: within %.0f ms of the end of its window (run peak ext: of the run): the "
+                "joint was still extending there, so this is its largest value, not a peak\n",
+                HN_PEAK_AT_END_MS);
     fprintf(fp, "stop share: largest %.1f %% (bound %.0f %%): %s\n", 100.0 * b->max_share,
             100.0 * HN_STOP_SHARE_MAX, b->share_ok ? "within" : "EXCEEDED");
     fprintf(fp,

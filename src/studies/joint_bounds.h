@@ -36,9 +36,12 @@ typedef struct hn_joint_bound {
     double rom_extension_deg;             /* its extension limit, extension + (> 0) */
     double peak_ext_deg, peak_ext_ms;     /* largest extension over the window */
     double run_peak_ext_deg, run_peak_ms; /* ... over the whole run */
-    double angle_deg;                     /* at the head's peak */
-    double curve_Nm, stop_Nm;             /* the spring's two parts there */
-    double stop_share;                    /* |stop| / (|curve| + |stop|), 0 if both 0 */
+    /* each within HN_PEAK_AT_END_MS of its window's (the run's) end: the
+     * joint still extending there, a largest value but no peak */
+    int peak_ext_at_end, run_peak_at_end;
+    double angle_deg;         /* at the head's peak */
+    double curve_Nm, stop_Nm; /* the spring's two parts there */
+    double stop_share;        /* |stop| / (|curve| + |stop|), 0 if both 0 */
 } hn_joint_bound;
 
 typedef struct hn_joint_bounds {
