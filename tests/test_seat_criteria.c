@@ -74,6 +74,34 @@ static void test_criteria_by_hand(void **state)
     assert_non_null(strstr(c.rebound.why, "no head restraint"));
 }
 
+/* A largest value within HN_PEAK_AT_END_MS (2 ms) of the record's end, 2
+ * ms itself included as everywhere else in the project (hn_peak_at_end), is
+ * marked as no peak; 2.1 ms before the end it is a peak. The seatback's
+ * rotation here is a tent whose top is moved. */
+static void test_extreme_at_the_record_end(void **state)
+{
+    (void)state;
+    hn_nkm_intercepts male;
+    hn_nkm_intercepts_male(&male);
+    static const struct {
+        int before_end; /* samples of 0.1 ms */
+        int marked;
+    } cases[] = {{0, 1}, {19, 1}, {20, 1}, {21, 0}, {100, 0}};
+    for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
+        hn_seat_record r = make_record(0);
+        int top = N - 1 - cases[k].before_end;
+        for (int i = 0; i < N; i++)
+            sb[i] = 10.0 - 0.01 * abs(i - top);
+        hn_seat_criteria c;
+        assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+        assert_true(fabs(c.seatback.value - 10.0) < 1e-12);
+        assert_true(fabs(c.seatback.t_ms - top * DT * 1e3) < 1e-9);
+        if (cases[k].marked != (strstr(c.seatback.why, "AT THE RECORD'S END") != NULL))
+            fail_msg("the top %d samples before the end: '%s'", cases[k].before_end,
+                     c.seatback.why);
+    }
+}
+
 static void test_criteria_json_has_the_limits(void **state)
 {
     (void)state;
@@ -105,6 +133,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_criteria_by_hand),
         cmocka_unit_test(test_criteria_json_has_the_limits),
+        cmocka_unit_test(test_extreme_at_the_record_end),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -196,7 +196,7 @@ static void assess_nic(hn_channel_fn get, void *ud, size_t nrow, const hn_injury
         return;
     }
     r->nic_ok = 1;
-    r->nic_at_window_end = r->nic_t_ms >= r->nic_end_ms - HN_PEAK_AT_END_MS - 1e-9;
+    r->nic_at_window_end = hn_peak_at_end(r->nic_t_ms, r->nic_end_ms);
 }
 
 /* With a head restraint: NIC with the window ended as without contact, and
@@ -233,7 +233,7 @@ static void assess_restraint(hn_channel_fn get, void *ud, size_t nrow, const hn_
     }
     if (isfinite(r->rebound_mps)) {
         r->rebound_ok = 1;
-        r->rebound_at_end = r->rebound_t_ms >= (double)(nrow - 2) - HN_PEAK_AT_END_MS;
+        r->rebound_at_end = hn_peak_at_end(r->rebound_t_ms, (double)(nrow - 2)); /* its last row */
     }
 }
 
@@ -258,7 +258,7 @@ static void assess_bostrom_nkm(hn_channel_fn get, void *ud, size_t nrow,
             HN_OK) {
             r->nkm_ok = 1;
             r->nkm_t_ms = (double)imax;
-            r->nkm_at_end = r->nkm_t_ms >= (double)(nrow - 1) - HN_PEAK_AT_END_MS - 1e-9;
+            r->nkm_at_end = hn_peak_at_end(r->nkm_t_ms, (double)(nrow - 1));
         } else {
             note_to(note, len, "Nkm not computed: %s", hn_last_error());
         }

@@ -36,7 +36,7 @@ static void extreme(const double *x, size_t n, double dt, int sign, hn_seat_valu
         if (sign * x[i] > sign * x[k])
             k = i;
     char text[200];
-    int at_end = (double)(n - 1 - k) * dt * 1e3 < HN_PEAK_AT_END_MS;
+    int at_end = hn_peak_at_end(k * dt * 1e3, (double)(n - 1) * dt * 1e3);
     snprintf(text, sizeof text, "%s%s", how,
              at_end ? "; AT THE RECORD'S END: not a peak, the curve may still be rising" : "");
     set(v, x[k], k * dt * 1e3, text);
