@@ -5,7 +5,10 @@
  * For every case of the model on its default load case, and for case 3 on
  * the Stemper et al. (2004) passive load case, prints:
  *   - the peak head angle relative to T1 (head_rel_t1_deg, largest
- *     magnitude; relative to t = 0, extension positive) and its time;
+ *     magnitude; relative to t = 0, extension positive) and its time, or,
+ *     where that lies at the run's end (hn_peak_at_end: the head still
+ *     turning), "largest … ≥ X (still rising at T ms)", the lines below then
+ *     taken at the run's end;
  *   - each joint's largest penetration past its range of motion, deg
  *     (E extension, F flexion; "-" never past it);
  *   - the ringing ratio of the unfiltered upper-neck loads upper_neck_fx_N,
@@ -31,6 +34,8 @@
  * stop_exponent, stop_dissipation_s_per_rad) for a sensitivity study.
  */
 #include "headneck.h"
+#include "assess/score.h"
+#include "model/injury.h"
 #include "model/internal.h"
 #include "numerics/signal.h"
 
@@ -157,7 +162,13 @@ static int report(const hn_model *m, int number, const hn_loadcase *lc, const ch
     for (size_t i = 1; i < n; i++)
         if (fabs(rel[i]) > fabs(rel[ipk]))
             ipk = i;
-    printf("%s: peak head angle rel. T1 %.2f deg at %.0f ms\n", label, rel[ipk], t[ipk]);
+    /* the largest |angle| at the run's end is no peak: the head still turning */
+    const int at_end = hn_peak_at_end(t[ipk], t[n - 1]);
+    const char *when = at_end ? "the run's end" : "the peak";
+    char value[32], text[96];
+    snprintf(value, sizeof value, "%.2f deg", rel[ipk]);
+    hn_peak_when_text(value, rel[ipk] >= 0, t[ipk], t[n - 1], 0, text, sizeof text);
+    printf("%s: %s head angle rel. T1 %s\n", label, at_end ? "largest" : "peak", text);
 
     /* penetration past the RoM; channels are extension positive (-θ_M) */
     printf("  max penetration past RoM, deg:");
@@ -186,15 +197,15 @@ static int report(const hn_model *m, int number, const hn_loadcase *lc, const ch
     }
     printf("\n");
     double total = sum[0] + sum[1] + sum[2] + sum[3];
-    printf("  joint torques at the peak (sum over joints %.2f N·m): curve %.0f%%, stop %.0f%% "
+    printf("  joint torques at %s (sum over joints %.2f N·m): curve %.0f%%, stop %.0f%% "
            "(elastic %.0f%%, damping %.0f%%), damper c(t) %.0f%%\n",
-           total, 100 * sum[0] / total, 100 * (sum[1] + sum[2]) / total, 100 * sum[1] / total,
+           when, total, 100 * sum[0] / total, 100 * (sum[1] + sum[2]) / total, 100 * sum[1] / total,
            100 * sum[2] / total, 100 * sum[3] / total);
     double w[4];
     energy_budget(m, kase, lc, fine, kase->stiffness_scale, t[ipk], w);
-    printf("  work to the peak, J: curve %+.3f, stop %+.3f (stored), damper c(t) %.3f, stop "
+    printf("  work to %s, J: curve %+.3f, stop %+.3f (stored), damper c(t) %.3f, stop "
            "damping %.3f (dissipated)\n",
-           w[0], w[1], w[2], w[3]);
+           when, w[0], w[1], w[2], w[3]);
 
     double dt_s = (t[1] - t[0]) * 1e-3;
     printf("  ringing ratio TV/TV(%.0f Hz):", LOWPASS_HZ);
