@@ -7,8 +7,8 @@
  *   - the peak head angle relative to T1 (head_rel_t1_deg, largest
  *     magnitude; relative to t = 0, extension positive) and its time, or,
  *     where that lies at the run's end (hn_peak_at_end: the head still
- *     turning), "largest … ≥ X (still rising at T ms)", the lines below then
- *     taken at the run's end;
+ *     turning), "≥ X (still rising at T ms)" as simulate's summary, the lines
+ *     below then taken at the run's end;
  *   - each joint's largest penetration past its range of motion, deg
  *     (E extension, F flexion; "-" never past it);
  *   - the ringing ratio of the unfiltered upper-neck loads upper_neck_fx_N,
@@ -168,7 +168,7 @@ static int report(const hn_model *m, int number, const hn_loadcase *lc, const ch
     char value[32], text[96];
     snprintf(value, sizeof value, "%.2f deg", rel[ipk]);
     hn_peak_when_text(value, rel[ipk] >= 0, t[ipk], t[n - 1], 0, text, sizeof text);
-    printf("%s: %s head angle rel. T1 %s\n", label, at_end ? "largest" : "peak", text);
+    printf("%s: peak head angle rel. T1 %s\n", label, text); /* as simulate's summary */
 
     /* penetration past the RoM; channels are extension positive (-θ_M) */
     printf("  max penetration past RoM, deg:");
