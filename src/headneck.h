@@ -286,7 +286,9 @@ HN_API hn_status hn_sim_set_output_interval(hn_sim *sim, double dt_s); /* defaul
 #define HN_MEMORY_MAX_BYTES ((size_t)768 << 20) /* 768 MiB */
 HN_API size_t hn_memory_held(void);
 /* HN_OK if a run of duration_s with outputs every dt_s is within the
- * setters' ranges and HN_SIM_MAX_ROWS, else the error hn_sim_run gives:
+ * setters' ranges and HN_SIM_MAX_ROWS, and the duration a whole number of
+ * output intervals (within 1e-9 of one: the last row is the run's end),
+ * else the error hn_sim_run gives:
  * for a program that refuses before it loads anything. */
 HN_API hn_status hn_sim_check_output(double duration_s, double dt_s);
 /* The bytes the results of one run of the model take (0 for bad arguments),

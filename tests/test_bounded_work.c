@@ -74,6 +74,40 @@ static void test_row_cap(void **state)
     assert_int_equal(hn_sim_result_bytes(model, 10.0, 1e-6), 0);
 }
 
+/* A run's last row is its end: a duration that is not a whole number of
+ * output intervals (0.5 ms at 1 ms rows once ran to 1 ms) is refused by the
+ * check and by hn_sim_run before anything runs; a multiple, whatever its
+ * rounding in binary (0.3 s / 0.1 ms = 2999.9999999999995), runs to it. */
+static void test_duration_in_whole_intervals(void **state)
+{
+    (void)state;
+    const char *want[] = {"0.5 ms (--duration-ms)",
+                          "not a whole number of output intervals of 1 ms (--dt-ms)"};
+    expect_refused(hn_sim_check_output(0.0005, 0.001), HN_ERR_ARG, want, 2);
+    assert_int_equal(hn_sim_check_output(0.2505, 0.001), HN_ERR_ARG);
+    assert_int_equal(hn_sim_check_output(0.25, 0.001), HN_OK);
+    assert_int_equal(hn_sim_check_output(0.3, 1e-4), HN_OK);
+    assert_int_equal(hn_sim_check_output(0.1003, 1e-4), HN_OK);
+    hn_sim *sim = NULL;
+    assert_int_equal(hn_sim_create(model, 3, &sim), HN_OK);
+    assert_int_equal(hn_sim_set_loadcase(sim, loadcase), HN_OK);
+    assert_int_equal(hn_sim_set_input(sim, input), HN_OK);
+    assert_int_equal(hn_sim_set_duration(sim, 0.0505), HN_OK);
+    assert_int_equal(hn_sim_set_progress(sim, count_progress, NULL), HN_OK);
+    progress_calls = 0;
+    const char *want2[] = {"50.5 ms (--duration-ms)", "of 1 ms (--dt-ms)"};
+    expect_refused(hn_sim_run(sim), HN_ERR_ARG, want2, 2);
+    assert_int_equal(progress_calls, 0);
+    assert_int_equal(hn_sim_row_count(sim), 0);
+    assert_int_equal(hn_sim_set_duration(sim, 0.0503), HN_OK);
+    assert_int_equal(hn_sim_set_output_interval(sim, 1e-4), HN_OK);
+    assert_int_equal(hn_sim_run(sim), HN_OK);
+    size_t rows = hn_sim_row_count(sim);
+    assert_int_equal(rows, 504);
+    assert_true(fabs(hn_sim_channel(sim, "time_ms")[rows - 1] - 50.3) < 1e-9);
+    hn_sim_free(sim);
+}
+
 /* An input's samples and a run's results are counted while they exist and
  * given back when freed; a run that would pass the bound is refused with
  * what is held, and one that fits runs. */
@@ -189,6 +223,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_row_cap),
+        cmocka_unit_test(test_duration_in_whole_intervals),
         cmocka_unit_test(test_memory_is_counted),
         cmocka_unit_test(test_command_refuses_before_loading),
         cmocka_unit_test(test_command_refuses_a_fifo),

@@ -85,7 +85,9 @@ static void test_help_lists_the_commands(void **state)
     assert_int_equal(hn_test_run(again, sizeof again, "%s sweep --help", HN_CLI), 0);
     assert_string_equal(list, again);
     assert_non_null(strstr(list, "usage: headneck sweep MODEL.yaml (--grid SPEC ... | --samples "));
-    assert_non_null(strstr(list, "  --duration-ms MS       simulated time [default: 250]\n"));
+    assert_non_null(
+        strstr(list, "  --duration-ms MS       simulated time, a whole number of --dt-ms [default: "
+                     "250]\n"));
     assert_int_equal(hn_test_run(out, sizeof out, "%s help frobnicate", HN_CLI), 2);
     assert_int_equal(hn_test_run(out, sizeof out, "%s version", HN_CLI), 0);
     assert_true(!strncmp(out, "headneck ", 9));

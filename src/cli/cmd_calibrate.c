@@ -185,7 +185,8 @@ static int parse_args(int argc, char **argv, calib_args *a)
         HN_OPT_QUIET(&a->quiet),
         HN_OPT_END(),
     };
-    return hn_opt_parse(&USAGE, opts, argc, argv);
+    int rc = hn_opt_parse(&USAGE, opts, argc, argv);
+    return rc < 0 && hn_run_check_study_duration(CMD, a->duration_ms) ? 2 : rc;
 }
 
 /* The model and the log against the inputs of both studies (args.h);

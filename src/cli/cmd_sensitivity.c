@@ -104,6 +104,8 @@ static int parse_args(int argc, char **argv, sens_args *a)
         fprintf(stderr, "headneck " CMD ": --png-dir needs --report\n");
         return 2;
     }
+    if (hn_run_check_study_duration(CMD, a->duration_ms))
+        return 2;
     if (!a->samples)
         a->samples = a->sobol ? 64 : 10;
     return -1;

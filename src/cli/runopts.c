@@ -156,6 +156,17 @@ int hn_run_context_files(const hn_run_context *ctx, hn_arg_file *in)
     return n;
 }
 
+int hn_run_check_study_duration(const char *cmd, double duration_ms)
+{
+    if (hn_sim_check_output(duration_ms * 1e-3, 1e-3) == HN_OK)
+        return 0;
+    fprintf(stderr,
+            "headneck %s: " HN_OPT_NAME_DURATION_MS " %g: the runs keep a row every 1 ms and end "
+            "at their last row, so the simulated time is a whole number of ms (at most 10000)\n",
+            cmd, duration_ms);
+    return 2;
+}
+
 int hn_run_study_files(const hn_study *s, const char *model_path, hn_arg_file *in, int max)
 {
     int n = 0;

@@ -56,7 +56,7 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
     HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
         HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_NUMERICS(o)
 #define HN_OPT_RUN_NUMERICS(o)                                                                     \
-    HN_OPT_DURATION_MS(&(o)->duration_ms, "simulated time"),                                       \
+    HN_OPT_DURATION_MS(&(o)->duration_ms, "simulated time, a whole number of --dt-ms"),            \
         HN_OPT_DT_MS(&(o)->dt_ms, "output interval"), HN_OPT_INTEGRATOR(&(o)->integrator),         \
         HN_OPT_DYNAMICS(&(o)->dynamics), HN_OPT_CONTROL(&(o)->control),                            \
         HN_OPT_RTOL(&(o)->rtol, &(o)->tolerances_given),                                           \
@@ -105,6 +105,10 @@ int hn_run_context_files(const hn_run_context *ctx, hn_arg_file *in);
 /* The same for a study's targets (studies/study.h: each load case, its
  * input and corridors) after the model file: at most max entries. */
 int hn_run_study_files(const hn_study *s, const char *model_path, hn_arg_file *in, int max);
+/* A study's runs (studies/study.h) keep a row every 1 ms, the simulation's
+ * default: --duration-ms must be a whole number of them (hn_sim_check_output).
+ * Returns 0, or 2 with the message printed. */
+int hn_run_check_study_duration(const char *cmd, double duration_ms);
 
 /* A summary's peak of a head angle (deg) at t_ms of a record ending at
  * end_ms: hn_peak_when_text's "80.04 deg at 175 ms" or, at the record's end,

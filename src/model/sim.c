@@ -308,6 +308,15 @@ hn_status hn_sim_check_output(double duration_s, double dt_s)
         return hn_error(HN_ERR_ARG, "duration %g s: expected 0 < duration <= 10 s", duration_s);
     if (!(dt_s >= 1e-6 && dt_s <= 0.1))
         return hn_error(HN_ERR_ARG, "output interval %g s: expected 1e-6 .. 0.1 s", dt_s);
+    /* the last row is the run's end: a duration that is not a whole number
+     * of intervals would end a part of one early or late */
+    double intervals = duration_s / dt_s, whole = floor(intervals + 0.5);
+    if (whole < 1.0 || fabs(intervals - whole) > 1e-9 * intervals)
+        return hn_error(HN_ERR_ARG,
+                        "a run of %g ms (--duration-ms) is not a whole number of output intervals "
+                        "of %g ms (--dt-ms): its last row would not be at its end; give a "
+                        "duration that is a multiple of the interval",
+                        duration_s * 1e3, dt_s * 1e3);
     double rows = output_rows(duration_s, dt_s);
     if (rows <= (double)HN_SIM_MAX_ROWS)
         return HN_OK;
