@@ -381,7 +381,7 @@ static void test_calibrated_bounds(void **state)
     assert_true(b.extension_ok);
     assert_true(peaks_as_in_the_data(&b));
     assert_false(b.head_peak_at_end); /* a peak before 250 ms */
-    /* the five lower joints' largest extensions over 0-126 ms lie at 126
+    /* the six lower joints' (c2c3 .. c7t1) largest extensions over 0-126 ms lie at 126
      * ms, still rising; none of the run's lies at its end */
     assert_int_equal(cells_as_in_the_run(m, s, &b, 126), 6);
     hn_sim_free(s);
