@@ -74,6 +74,24 @@ static void simulate_case(const char *model, const char *stem, int c, char *csv,
     summary_reads_the_csv(out, csv);
 }
 
+/* A run that barely moves: its largest angle, a tiny negative value at the
+ * end, reads "≤ 0.00 deg (still falling at 1 ms)", not "-0.00". */
+static void test_summary_of_a_run_that_barely_moves(void **state)
+{
+    (void)state;
+    char csv[512];
+    snprintf(csv, sizeof csv, "%s/barely.csv", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35.yaml --case 3 --duration-ms 1 --out %s",
+                         HN_CLI, csv);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    summary_reads_the_csv(out, csv);
+    if (strstr(out, "-0.00"))
+        fail_msg("the summary prints a negative zero: %s", out);
+    assert_non_null(strstr(out, "T1 ≤ 0.00 deg (still falling at 1 ms)"));
+}
+
 /* A peak before the run's end reads as a peak (the other case above). */
 static void test_summary_peak_before_the_end(void **state)
 {
@@ -403,6 +421,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_case_runs_and_writes_the_csv),
         cmocka_unit_test(test_summary_peak_before_the_end),
+        cmocka_unit_test(test_summary_of_a_run_that_barely_moves),
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_short_run_leaves_nic_out),

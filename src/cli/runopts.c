@@ -205,6 +205,8 @@ const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, 
 {
     char value[48];
     snprintf(value, sizeof value, "%.2f deg", deg);
+    if (!strcmp(value, "-0.00 deg")) /* a small negative value: no sign on zero */
+        memmove(value, value + 1, strlen(value));
     return hn_peak_when_text(value, deg >= 0, t_ms, end_ms, 0, out, len);
 }
 

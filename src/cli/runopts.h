@@ -112,7 +112,8 @@ int hn_run_check_study_duration(const char *cmd, double duration_ms);
 
 /* A summary's peak of a head angle (deg) at t_ms of a record ending at
  * end_ms: hn_peak_when_text's "80.04 deg at 175 ms" or, at the record's end,
- * "≥ 80.04 deg (still rising at 250 ms)" (≤ … falling below zero). */
+ * "≥ 80.04 deg (still rising at 250 ms)" (≤ … falling below zero; a value
+ * that rounds to zero reads 0.00, never -0.00). */
 const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, size_t len);
 
 /* Run one case with progress on stderr and a one-line summary; returns the
