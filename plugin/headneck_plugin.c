@@ -64,10 +64,12 @@ static hnp_status failf(hnp_neck *n, hnp_status st, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 static hnp_status failf(hnp_neck *n, hnp_status st, const char *fmt, ...)
 {
+    char message[sizeof thread_error]; /* a message may quote the last one */
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(thread_error, sizeof thread_error, fmt, ap);
+    vsnprintf(message, sizeof message, fmt, ap);
     va_end(ap);
+    memcpy(thread_error, message, sizeof message);
     if (n)
         snprintf(n->error, sizeof n->error, "%s", thread_error);
     return st;

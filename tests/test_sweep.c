@@ -87,6 +87,17 @@ static void test_sample_file(void **state)
     print_message("  %s\n", hn_last_error());
     assert_non_null(strstr(hn_last_error(), "samples.csv:3: 1 values, expected 2"));
     hn_sweep_free(sw);
+
+    /* a message that quotes the one before it reads whole (hn_error formats
+     * apart from the message it quotes) */
+    hn_test_write(path, "case,stiffness_scale,case\n3,0.5,3\n");
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_true(hn_sweep_read_samples(sw, path) != HN_OK);
+    print_message("  %s\n", hn_last_error());
+    char want[600];
+    snprintf(want, sizeof want, "%s:1: sweep: parameter 'case' given twice", path);
+    assert_string_equal(hn_last_error(), want);
+    hn_sweep_free(sw);
 }
 
 /* A sweep's table in memory (fresh_tables: every sample a new simulation). */

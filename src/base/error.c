@@ -7,12 +7,16 @@
 
 static _Thread_local char last_error[2048];
 
+/* Formatted apart and then copied: a message may quote the last one
+ * (hn_error(st, "%s: %s", path, hn_last_error())). */
 hn_status hn_error(hn_status status, const char *fmt, ...)
 {
+    char message[sizeof last_error];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(last_error, sizeof last_error, fmt, ap);
+    vsnprintf(message, sizeof message, fmt, ap);
     va_end(ap);
+    memcpy(last_error, message, sizeof message);
     return status;
 }
 
