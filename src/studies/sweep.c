@@ -270,7 +270,7 @@ static hn_status check_grid_count(const hn_sweep *sw, const char *spec)
         snprintf(count, sizeof count, "%llu", n);
     return hn_error(HN_ERR_ARG,
                     "--grid '%.200s': the grid has %s = %s runs, more than the %ld (10^8) a "
-                    "sweep may run (HN_SWEEP_MAX_RUNS: about two days on two cores at ~560 "
+                    "sweep may run (HN_SWEEP_MAX_RUNS: about 30 hours on two cores at ~900 "
                     "runs/s); coarsen an axis or split the study into several sweeps",
                     spec, factors, count, (long)HN_SWEEP_MAX_RUNS);
 }

@@ -44,8 +44,8 @@ extern "C" {
 #define HN_SWEEP_MAX_PARAMS 32
 #define HN_SWEEP_MAX_VALUES 100000 /* on one grid axis */
 /* The most runs a plan may have (a grid's product of axis lengths, computed
- * with overflow checks, or a sample file's rows): 10^8 runs take about two
- * days on two cores at the ~560 runs/s of bench_sweep (docs/speed.md), an
+ * with overflow checks, or a sample file's rows): 10^8 runs take about 30
+ * hours on two cores at the ~900 runs/s of bench_sweep (docs/speed.md), an
  * hour or so sharded over a cluster; a grid beyond it is a mistake (an axis
  * far too fine) rather than a study, and is refused before any run starts. */
 #define HN_SWEEP_MAX_RUNS 100000000L
