@@ -18,6 +18,7 @@
 #include "assess/corridor.h"
 #include "assess/corridor_label.h"
 #include "io/csv.h"
+#include "model/internal.h"
 #include "studies/corridor_scale.h"
 
 #include <math.h>
@@ -74,7 +75,7 @@ static void write_case(const char *name, const char *corridors_text, const char 
     char lc[2048];
     snprintf(lc, sizeof lc,
              "name: hand\ninput: in.csv\nsled_initial_velocity_kmh: 3.6\nrail_angle_deg: 0\n"
-             "posture: neutral\ndamping: passive\ncorridors: %s\n"
+             "posture: neutral\ndamping: passive\ncontrol: none\ncorridors: %s\n"
              "corridor_scaling:\n  status: unknown\n  evidence: \"made by hand\"\n",
              corridors_name);
     snprintf(p, sizeof p, "%s/%s", dir, name);
@@ -193,6 +194,8 @@ static void test_outline_times_lengths_angles(void **state)
     assert_non_null(strstr(hn_loadcase_corridor_scaling_text(lc, "from"), "180 cm, 80 kg"));
     assert_non_null(strstr(hn_loadcase_corridor_scaling_text(lc, "evidence"), "scaling unknown"));
     assert_string_equal(hn_loadcase_corridor_scaling_text(lc, "derived_from"), "hand");
+    /* the source's control (a passive specimen's none) is kept, not left to the model file */
+    assert_int_equal(lc->control, HN_CONTROL_NONE);
     hn_loadcase_free(lc);
     char *y = hn_test_slurp(p[2]);
     char speed[64];
@@ -505,6 +508,14 @@ static void test_shipped_sets_are_current(void **state)
         assert_string_equal(hn_loadcase_name(lc), lcs[k]);
         assert_string_equal(hn_loadcase_corridor_scaling(lc), "scaled");
         assert_non_null(strstr(hn_loadcase_corridor_scaling_text(lc, "to"), "160 cm, 50 kg"));
+        /* its source's control: the specimens' none */
+        hn_loadcase *src = NULL;
+        snprintf(p, sizeof p, "models/loadcases/%s.yaml",
+                 hn_loadcase_corridor_scaling_text(lc, "derived_from"));
+        assert_int_equal(hn_loadcase_load(p, &src), HN_OK);
+        if (lc->control != src->control || src->control != HN_CONTROL_NONE)
+            fail_msg("%s: control %d, its source %s's %d", lcs[k], lc->control, p, src->control);
+        hn_loadcase_free(src);
         hn_loadcase_free(lc);
     }
 }

@@ -14,6 +14,7 @@ sled_initial_velocity_kmh: 0   # x lambda_L / lambda_T
 rail_angle_deg: 0
 posture: neutral
 damping: passive
+control: none
 corridors: ../stemper2004/female35/humm_from_male50_corridors.csv
 corridor_source: Humm
 synthetic: false

@@ -480,6 +480,7 @@ static hn_status loadcase_body(job *j, hn_mfile *m, hn_sbuf *b)
     copy_key(b, m, "rail_angle_deg");
     copy_key(b, m, "posture");
     copy_key(b, m, "damping");
+    copy_key(b, m, "control"); /* a passive specimen's none stays none */
     if (hn_mfile_relative_to(rel, sizeof rel, r->out_corridors, r->out_loadcase) != 0)
         return hn_error(HN_ERR_ARG,
                         "%s: the corridors' path from the load case is longer than %zu bytes",
