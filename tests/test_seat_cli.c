@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <sys/stat.h>
 
 #define SEAT " --seat models/seats/generic.yaml"
@@ -267,6 +268,43 @@ static void test_study_rows_and_shards(void **state)
     assert_non_null(strstr(out, "head.mass_kg"));
 }
 
+/* seat-study's failed runs: every row written, the failed ones with their
+ * error, and exit 3 with how many failed and why (as sweep); a grid value
+ * seat-test's options refuse is refused before any run (exit 2, no file). */
+static void test_study_failed_runs(void **state)
+{
+    (void)state;
+    char csv[400];
+    snprintf(csv, sizeof csv, "%s/failed.csv", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT
+                                        " --pulse medium" SHORT
+                                        " --case 9 --grid backset_mm=20,40 --threads 1 --out %s",
+                                 csv),
+                     3);
+    assert_non_null(strstr(out, "seat-study: 2 of 2 runs failed (their rows in"));
+    assert_non_null(strstr(out, "  sample 0: "));
+    assert_non_null(strstr(out, "  sample 1: "));
+    char *w = hn_test_slurp(csv);
+    assert_non_null(strstr(w, "\n0,female35,20,"));
+    assert_non_null(strstr(w, "\n1,female35,40,"));
+    assert_non_null(strstr(w, "case 9"));
+    free(w);
+    static const char *const refused[] = {"backset_mm=20,400", "hr_height_mm=-250",
+                                          "seatback_stiffness_scale=0,1"};
+    for (size_t k = 0; k < 3; k++) {
+        char bad[400];
+        snprintf(bad, sizeof bad, "%s/refused%zu.csv", hn_test_dir, k);
+        int rc = hn_test_run(out, sizeof out,
+                             HN_CLI " seat-study models/female35.yaml" SEAT " --pulse medium" SHORT
+                                    " --grid %s --out %s",
+                             refused[k], bad);
+        if (rc != 2 || !strstr(out, "--grid: sample ") || access(bad, F_OK) == 0)
+            fail_msg("--grid %s: exit %d, %s: %s", refused[k], rc,
+                     access(bad, F_OK) == 0 ? "a file written" : "no file", out);
+    }
+}
+
 /* seat-study --plot over the restraint's height and the seatback's
  * stiffness: a page against that axis; a softer recliner turns further. */
 static void test_study_plot_other_axes(void **state)
@@ -500,6 +538,7 @@ int main(void)
         cmocka_unit_test(test_compare_writes_one_set),
         cmocka_unit_test(test_failed_run_leaves_folder),
         cmocka_unit_test(test_study_rows_and_shards),
+        cmocka_unit_test(test_study_failed_runs),
         cmocka_unit_test(test_study_plot_other_axes),
         cmocka_unit_test(test_report_pages),
         cmocka_unit_test(test_same_run_as_the_host),

@@ -32,8 +32,9 @@ static const hn_opt_command USAGE = {
              "those of runs settled one by one, bit for bit (docs/model.md §19.6). The seat's,\n"
              "the pulses' and the bodies' numbers are estimates or reconstructions (E); the Euro\n"
              "NCAP limits were set for BioRID II.\n"
-             "Needs MuJoCo at build time. Exit status: 0 done (failed runs say so in their row),\n"
-             "1 nothing written, 2 bad usage.\n",
+             "Needs MuJoCo at build time. Exit status: 0 every run done; 3 every row written,\n"
+             "some runs failed (their rows have the error column set and nan results; the\n"
+             "command prints how many and the first reasons); 1 nothing written; 2 bad usage.\n",
     .example = "example: headneck seat-study models/female35_active.yaml models/male50.yaml \\\n"
                "    --seat models/seats/generic.yaml --pulse medium --grid backset_mm=0:150:6 \\\n"
                "    --threads 2 --out study.csv\n",

@@ -130,21 +130,6 @@ static void show_progress(long done, long total, double wall, void *user)
         fputc('\n', stderr);
 }
 
-/* How many of the runs failed and the first reasons, on stderr (even with
- * --quiet: the exit status alone does not say which). Returns the count. */
-static long report_failures(const hn_sweep_failures *f, long runs, const char *out)
-{
-    if (!f->count)
-        return 0;
-    fprintf(stderr,
-            "headneck sweep: %ld of %ld runs failed (their rows in %s have the error column set "
-            "and nan results; the other rows stand)%s\n",
-            f->count, runs, out, f->count > f->nshown ? "; the first:" : ":");
-    for (int k = 0; k < f->nshown; k++)
-        fprintf(stderr, "  sample %ld: %s\n", f->sample[k], f->reason[k]);
-    return f->count;
-}
-
 int hn_cli_sweep(int argc, char **argv)
 {
     sweep_args a;
@@ -210,7 +195,8 @@ int hn_cli_sweep(int argc, char **argv)
         fprintf(stderr, "headneck sweep: %s\n", hn_last_error());
         rc = st == HN_ERR_ARG ? 2 : 1;
     } else {
-        rc = report_failures(&failed, end - first, a.out) ? HN_EXIT_SOME_RUNS_FAILED : 0;
+        rc = hn_run_report_failures("sweep", &failed, end - first, a.out) ? HN_EXIT_SOME_RUNS_FAILED
+                                                                          : 0;
         if (!failed.count && !a.run.quiet)
             fprintf(stderr, "  wrote %s\n", a.out);
     }

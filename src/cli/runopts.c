@@ -279,3 +279,16 @@ void hn_run_sweep_options(const hn_run_context *ctx, int case_number, const hn_r
     so->nkm_intercepts = o->nkm.set ? &o->nkm.ic : NULL;
     so->load_cell_m = o->load_cell.set ? o->load_cell.m : NULL;
 }
+
+long hn_run_report_failures(const char *cmd, const hn_sweep_failures *f, long runs, const char *out)
+{
+    if (!f->count)
+        return 0;
+    fprintf(stderr,
+            "headneck %s: %ld of %ld runs failed (their rows in %s have the error column set "
+            "and nan results; the other rows stand)%s\n",
+            cmd, f->count, runs, out, f->count > f->nshown ? "; the first:" : ":");
+    for (int k = 0; k < f->nshown; k++)
+        fprintf(stderr, "  sample %ld: %s\n", f->sample[k], f->reason[k]);
+    return f->count;
+}

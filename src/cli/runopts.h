@@ -121,6 +121,11 @@ const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, 
 hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_options *o,
                     const char *cmd);
 
+/* How many of a study's runs failed and the first reasons, on stderr (even
+ * with --quiet: the exit status alone does not say which); returns the count. */
+long hn_run_report_failures(const char *cmd, const hn_sweep_failures *f, long runs,
+                            const char *out);
+
 /* Sweep options (studies/sweep.h, defaults first) for runs of case
  * case_number with the run options o over ctx's load case and input. */
 void hn_run_sweep_options(const hn_run_context *ctx, int case_number, const hn_run_options *o,

@@ -9,8 +9,11 @@
 #ifdef HN_HAVE_SEAT_TEST
 #include "args.h"
 #include "base/base.h"
+#include "cli.h"
 #include "headneck.h"
+#include "runopts.h"
 #include "model/pulse.h"
+#include "model/restraint.h"
 #include "model/seat.h"
 #include "plugin/hosts/mujoco/seat_run.h"
 #include "reports/document.h"
@@ -18,6 +21,7 @@
 #include "studies/sweep.h"
 
 #include <limits.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,6 +45,7 @@ typedef struct settled_cache {
     pthread_mutex_t lock;
     settled_slot slot[HN_SWEEP_MAX_THREADS];
     long settlings, runs;
+    hn_sweep_failures failed; /* the runs that failed, the first in sample order */
 } settled_cache;
 
 typedef struct study {
@@ -100,6 +105,27 @@ static int seat_test(settled_cache *c, const hn_seatrun_opts *o, hn_seatrun_resu
     return hn_seatrun_from(o, slot->st, r, err, len);
 }
 
+/* Count a failed run and keep its reason if it is among the first few in
+ * sample order (whatever order the workers finish in). */
+static void count_failure(settled_cache *c, long sample, const char *err)
+{
+    pthread_mutex_lock(&c->lock);
+    hn_sweep_failures *f = &c->failed;
+    f->count++;
+    int at = f->nshown;
+    while (at > 0 && f->sample[at - 1] > sample)
+        at--;
+    if (at < HN_SWEEP_SHOWN_FAILURES) { /* the later ones move up, the last drops out */
+        f->nshown += f->nshown < HN_SWEEP_SHOWN_FAILURES;
+        size_t move = (size_t)(f->nshown - 1 - at);
+        memmove(&f->sample[at + 1], &f->sample[at], move * sizeof f->sample[0]);
+        memmove(f->reason[at + 1], f->reason[at], move * sizeof f->reason[0]);
+        f->sample[at] = sample;
+        snprintf(f->reason[at], sizeof f->reason[at], "%.1000s", err);
+    }
+    pthread_mutex_unlock(&c->lock);
+}
+
 static double param(const study *s, const hn_sweep_run *run, int k, double fallback)
 {
     return s->col[k] >= 0 ? run->values[s->col[k]] : fallback;
@@ -132,6 +158,8 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     hn_seatrun_result r;
     char err[1600];
     int rc = seat_test(s->cache, &o, &r, err, sizeof err);
+    if (rc != 0)
+        count_failure(s->cache, run->sample, err);
     if (s->crit) { /* each sample its own slot: no lock */
         long i = run->sample - s->first;
         s->crit[i] = r.criteria;
@@ -171,6 +199,30 @@ static void progress(long done, long total, double wall_s, void *user)
 }
 
 /* The plan: the model axis, then the grids, each naming only the study's names. */
+/* 1 (message printed) if a grid value is one seat-test's options refuse
+ * (--backset-mm -50..300, --hr-height-mm -200..200, a stiffness scale > 0). */
+static int grid_values_refused(const study *s, const hn_sweep *sw)
+{
+    double v[HN_SWEEP_MAX_PARAMS];
+    for (long i = 0; i < hn_sweep_count(sw); i++) {
+        if (hn_sweep_sample(sw, i, v) != HN_OK)
+            break;
+        double backset = s->col[1] >= 0 ? v[s->col[1]] : NAN;
+        double height = s->col[2] >= 0 ? v[s->col[2]] : NAN;
+        double stiffness = s->col[3] >= 0 ? v[s->col[3]] : 1.0;
+        const char *why = NULL;
+        if (hn_head_restraint_check_placement(backset, height) != HN_OK)
+            why = hn_last_error();
+        else if (!(stiffness > 0.0 && isfinite(stiffness)))
+            why = "seatback_stiffness_scale: expected a finite value > 0";
+        if (why) {
+            fprintf(stderr, "headneck %s: --grid: sample %ld: %s\n", s->cmd, i, why);
+            return 1;
+        }
+    }
+    return 0;
+}
+
 static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
 {
     char axis[64 + 4 * HN_SEAT_PLAN_MAX_MODELS] = "model=";
@@ -212,6 +264,8 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
     for (int e = 1; e < NEXTERNAL; e++)
         if (s->col[e] >= 0)
             s->axis = e;
+    if (grid_values_refused(s, sw))
+        return 2;
     if (st->plot && st->nshard > 1) {
         fprintf(stderr,
                 "headneck %s: --plot: a shard has part of the study; plot the "
@@ -325,7 +379,10 @@ static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
         fprintf(stderr, "headneck %s: %s\n", s->cmd, hn_last_error());
         return 1;
     }
-    return st->plot ? plot(s, st, end - s->first) : 0;
+    int plotted = st->plot ? plot(s, st, end - s->first) : 0;
+    if (!hn_run_report_failures(s->cmd, &s->cache->failed, end - s->first, s->p->out))
+        return plotted;
+    return plotted ? plotted : HN_EXIT_SOME_RUNS_FAILED;
 }
 
 int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat_study *st,
@@ -341,6 +398,7 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     s.p = p;
     s.cache = &cache;
     cache.settlings = cache.runs = 0;
+    cache.failed = (hn_sweep_failures){0};
     hn_seat_plan_pulses_dir(p, dir, sizeof dir);
     hn_arg_file out[3] = {{"--out", p->out, HN_ARG_FILE_MKDIR},
                           {"--plot", st->plot, HN_ARG_FILE_MKDIR},
