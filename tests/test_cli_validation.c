@@ -135,6 +135,16 @@ static void test_score(void **state)
     assert_non_null(strstr(out, "head_x_mm"));
     assert_non_null(strstr(out, "cor.csv"));
     assert_false(hn_test_exists(json2));
+    /* corridors of channels the CSV does not have: nothing scored is an error, no JSON */
+    fp = fopen(cor, "w");
+    fprintf(fp, "time_ms,c2c3_deg_lo,c2c3_deg_hi\n0,0,10\n30,0,10\n");
+    fclose(fp);
+    assert_int_equal(hn_test_run(out, sizeof out, "%s score --sim %s --corridors %s --json %s",
+                                 HN_CLI, sim, cor, json2),
+                     1);
+    assert_non_null(strstr(out, "none of the corridor channels of"));
+    assert_non_null(strstr(out, "(c2c3_deg) is a column of it: nothing to score"));
+    assert_false(hn_test_exists(json2));
     assert_int_equal(hn_test_run(out, sizeof out, "%s score --sim %s", HN_CLI, sim), 2);
     free(text);
 }

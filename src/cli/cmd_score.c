@@ -15,7 +15,9 @@ static const hn_opt_command USAGE = {
     .about = "Scores a simulation output against corridors (lo/hi or mean/sd CSV, or\n"
              "outline polygons such as data/stemper2004-2.6ms/corridors.csv; --source\n"
              "picks the polygon file's source, e.g. Humm). T defaults to the shorter of\n"
-             "the simulation and the corridors' common coverage.\n",
+             "the simulation and the corridors' common coverage. Exit status: 0 scored;\n"
+             "1 an unreadable input, or none of the corridors' channels in the CSV;\n"
+             "2 bad usage.\n",
 };
 
 int hn_cli_score(int argc, char **argv)
@@ -62,6 +64,17 @@ int hn_cli_score(int argc, char **argv)
     if (hn_corridor_set_load(corr, source, &cs) ||
         hn_case_score(hn_channel_of_table, &t, t.nrow, &cs, T, r)) {
         fprintf(stderr, "headneck score: %s\n", hn_last_error());
+        goto done;
+    }
+    if (r->nchan == 0) { /* nothing to score: not a result */
+        char names[512] = "";
+        for (int k = 0; k < cs.n; k++)
+            snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", k ? ", " : "",
+                     cs.c[k].channel);
+        fprintf(stderr,
+                "headneck score: %s: none of the corridor channels of %s (%s) is a column of it: "
+                "nothing to score (is --sim a simulation CSV and --corridors its corridor set?)\n",
+                sim, corr, names);
         goto done;
     }
     printf("score of %s against %s%s%s, 0 .. %g ms\n\n", sim, corr, cs.source[0] ? " source " : "",
