@@ -399,6 +399,41 @@ static void test_refusals_name_the_path(void **state)
     assert_true(hn_test_exists(cal));
 }
 
+/* What cannot be fitted is refused before any evaluation, with no model
+ * written: every channel at weight 0 (the ISO term has nothing to fit), and
+ * a run shorter than the corridors' window (its scores would be taken over
+ * the run alone while the file says 0-126 ms). */
+static void test_refused_before_any_run(void **state)
+{
+    (void)state;
+    char cal[512], weights[2048] = "";
+    snprintf(cal, sizeof cal, "%s/unfittable.yaml", dir);
+    hn_study s;
+    assert_int_equal(hn_study_open(&s, FEMALE35, 1, 0), HN_OK);
+    assert_int_equal(hn_study_add_target(&s, STEMPER_LC, NULL, NULL, 3, 0), HN_OK);
+    const hn_corridor_set *cs = &s.target[0].cs;
+    for (int k = 0; k < cs->n; k++)
+        snprintf(weights + strlen(weights), sizeof weights - strlen(weights), " --weight %s=0",
+                 cs->c[k].channel);
+    assert_int_equal(hn_study_set_duration(&s, 0, 125), HN_ERR_ARG); /* the window: 0-126 ms */
+    assert_int_equal(hn_study_set_duration(&s, 0, 126), HN_OK);
+    assert_int_equal(hn_study_set_duration(&s, 0, 0), HN_OK); /* 250 ms */
+    hn_study_close(&s);
+    const char *param = "--param 'stiffness.stop_torque_Nm=3:8' --budget 3";
+    int rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s%s --out %s", HN_CLI,
+                         FEMALE35, STEMPER_LC, param, weights, cal);
+    if (rc == 0 || !strstr(out, "every corridor channel of the fit sets has weight 0") ||
+        strstr(out, "calibrate:    1/"))
+        fail_msg("every weight 0: exit %d: %s", rc, out);
+    assert_false(hn_test_exists(cal));
+    rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s --duration-ms 50 --out %s",
+                     HN_CLI, FEMALE35, STEMPER_LC, param, cal);
+    if (rc != 2 || !strstr(out, "its scores' window is 0-126 ms (what its corridors cover), "
+                                "longer than the 50 ms simulated"))
+        fail_msg("--duration-ms 50: exit %d: %s", rc, out);
+    assert_false(hn_test_exists(cal));
+}
+
 /* headneck report --calibrated: the calibrated model's pages after the
  * report's own, each marked CALIBRATED, the fit and validation sets named,
  * the published ratings shown (text read back with poppler's pdftotext). */
@@ -457,6 +492,7 @@ int main(void)
         cmocka_unit_test(test_level_direction_factors),
         cmocka_unit_test(test_description_of_a_recalibration),
         cmocka_unit_test(test_refusals_name_the_path),
+        cmocka_unit_test(test_refused_before_any_run),
         cmocka_unit_test(test_recovers_two_moved_parameters),
         cmocka_unit_test(test_report_pages_of_a_calibrated_model),
     };

@@ -231,7 +231,10 @@ static int open_study(hn_study *s, const calib_args *a, const char *const *lcs, 
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 1;
         }
-        s->target[s->ntarget - 1].duration_ms = a->duration_ms;
+        if (hn_study_set_duration(s, s->ntarget - 1, a->duration_ms) != HN_OK) {
+            fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
+            return 2;
+        }
     }
     return 0;
 }

@@ -164,6 +164,16 @@ hn_status hn_calib_limits(const hn_study *s, const hn_calib_options *o, hn_calib
         }
         free(lo), free(hi);
     }
+    int weighted = 0; /* the ISO term needs a channel to fit */
+    for (int t = 0; t < s->ntarget; t++)
+        for (int k = 0; k < s->target[t].cs.n; k++)
+            weighted |= lim->weight[t][k] > 0;
+    if (!weighted && o->objective != HN_CALIB_S)
+        return hn_error(HN_ERR_INVALID,
+                        "--weight: every corridor channel of the fit sets has weight 0, so the "
+                        "objective '%s' has no ISO term to fit (give a channel a weight > 0, or "
+                        "--objective S)",
+                        hn_calib_objective_name(o->objective));
     return HN_OK;
 }
 
