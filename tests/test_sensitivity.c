@@ -230,6 +230,17 @@ static void test_model_study_is_thread_independent(void **state)
                          HN_CLI, HN_SOURCE_DIR, HN_SOURCE_DIR);
     assert_int_equal(rc, 2);
     assert_non_null(strstr(out, "cases[2].stiffness_scale: tagged P"));
+    /* one trajectory has no spread (sigma): refused, not a CSV of no rows */
+    char one[600];
+    snprintf(one, sizeof one, "%s/single.csv", dir);
+    rc = hn_test_run(out, sizeof out,
+                     "%s sensitivity %s/models/female35.yaml --loadcase %s/models/loadcases/"
+                     "stemper2004_passive.yaml --param 'stiffness.stop_torque_Nm=3:8' "
+                     "--samples 1 --out %s",
+                     HN_CLI, HN_SOURCE_DIR, HN_SOURCE_DIR, one);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--samples '1': expected a whole number from 2"));
+    assert_false(hn_test_exists(one));
     hn_test_rmdir(dir);
 }
 

@@ -77,8 +77,9 @@ static int parse_args(int argc, char **argv, sens_args *a)
         HN_OPT_CHOICE("--method", &a->sobol, "NAME",
                       ((const char *const[]){"morris", "sobol", NULL}), NULL,
                       "morris (elementary effects) or sobol (first-order and total indices)"),
-        HN_OPT_INT("--samples", &a->samples, "N", 1, 1e7,
-                   "Morris trajectories or Sobol base samples",
+        HN_OPT_INT("--samples", &a->samples, "N", 2, 1e7,
+                   "Morris trajectories or Sobol base samples (at least 2: an effect's spread "
+                   "sigma, a Sobol index's estimate, needs two)",
                    .default_text = "10 for morris, 64 for sobol"),
         HN_OPT_INT("--levels", &a->levels, "P", 2, 1e7, "Morris grid levels (even)"),
         HN_OPT_SEED(&a->seed, 1e7),
