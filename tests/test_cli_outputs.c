@@ -144,7 +144,8 @@ static void test_out_dash_is_standard_output(void **state)
     assert_int_equal(
         hn_test_run(out, sizeof out, "%s filter --cfc 60 %s - > %s", HN_CLI, ref, filtered), 0);
     char *f = hn_test_slurp(filtered);
-    assert_int_equal(strncmp(f, "# CFC 60 filtered", 17), 0);
+    assert_int_equal(strncmp(f, "# headneck ", 11), 0); /* the simulation's comments first */
+    assert_non_null(strstr(f, "\n# CFC 60 filtered"));
     free(f);
     char json[512];
     path_of(json, sizeof json, "score.json");

@@ -18,15 +18,22 @@ static void test_filter(void **state)
     path_of(in, sizeof in, "sig.csv");
     path_of(res, sizeof res, "sig_f.csv");
     FILE *fp = fopen(in, "w");
-    fprintf(fp, "time_ms,a_mps2,b_mps2\n");
+    fprintf(fp, "# model: hand\n# synthetic: yes\ntime_ms,a_mps2,b_mps2\n");
     for (int i = 0; i < 300; i++)
         fprintf(fp, "%d,2.5,%g\n", i, i % 2 ? 1.0 : -1.0); /* DC, and a 500 Hz square wave */
     fclose(fp);
     assert_int_equal(hn_test_run(out, sizeof out, "%s filter --cfc 60 %s %s", HN_CLI, in, res), 0);
     char *text = hn_test_read_text(res);
     assert_non_null(text);
-    assert_non_null(strstr(text, "# CFC 60"));
-    assert_non_null(strstr(text, "time_ms,a_mps2,b_mps2"));
+    /* the input's comments carried over (what a later command reads from
+     * them: model, synthetic, intercepts), then what filter did */
+    char want[700];
+    snprintf(want, sizeof want,
+             "# model: hand\n# synthetic: yes\n# CFC 60 filtered (SAE J211-1, forward-backward "
+             "Butterworth) from %s: every column but time_ms, whatever its name says\n"
+             "time_ms,a_mps2,b_mps2\n",
+             in);
+    assert_int_equal(strncmp(text, want, strlen(want)), 0);
     /* row 150: DC passes (gain 1); the Nyquist-rate alternation is removed
      * (the bilinear filter has a double zero at fs/2) */
     char *row = strstr(text, "\n150,");
@@ -54,8 +61,21 @@ static void test_filter(void **state)
     assert_int_equal(hn_test_run(out, sizeof out, "%s filter --cfc 60 %s %s", HN_CLI, shortf, bad),
                      1);
     assert_non_null(strstr(out, "samples"));
+    /* a gap (48 ms missing) is named where it is, not at the first row */
+    char gap[512];
+    path_of(gap, sizeof gap, "gap.csv");
+    fp = fopen(gap, "w");
+    fprintf(fp, "time_ms,a\n");
+    for (int i = 0; i < 100; i++)
+        if (i != 48)
+            fprintf(fp, "%d,1\n", i);
+    fclose(fp);
+    assert_int_equal(hn_test_run(out, sizeof out, "%s filter --cfc 60 %s %s", HN_CLI, gap, bad), 1);
+    if (!strstr(out, "not uniformly sampled (step 2 ms before data row 49, time_ms 49; the first "
+                     "step 1 ms)"))
+        fail_msg("%s", out);
     assert_false(hn_test_exists(bad));
-    assert_int_equal(hn_test_dir_count(dir), before + 2); /* only the two inputs written above */
+    assert_int_equal(hn_test_dir_count(dir), before + 3); /* only the three inputs written above */
     free(text);
 }
 

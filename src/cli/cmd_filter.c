@@ -50,12 +50,13 @@ int hn_cli_filter(int argc, char **argv)
         goto done;
     }
     double dt = t.nrow > 1 ? (t.col[0][t.nrow - 1] - t.col[0][0]) / (double)(t.nrow - 1) : 0;
+    double dt0 = t.nrow > 1 ? t.col[0][1] - t.col[0][0] : 0; /* a gap: the row it follows */
     for (size_t i = 1; i < t.nrow; i++)
-        if (fabs(t.col[0][i] - t.col[0][i - 1] - dt) > 1e-6 * dt + 1e-9) {
+        if (fabs(t.col[0][i] - t.col[0][i - 1] - dt0) > 1e-6 * dt0 + 1e-9) {
             fprintf(stderr,
-                    "headneck filter: %s: time_ms is not uniformly sampled (step %g ms at row %zu, "
-                    "mean step %g ms)\n",
-                    in, t.col[0][i] - t.col[0][i - 1], i + 1, dt);
+                    "headneck filter: %s: time_ms is not uniformly sampled (step %g ms before "
+                    "data row %zu, time_ms %g; the first step %g ms)\n",
+                    in, t.col[0][i] - t.col[0][i - 1], i + 1, t.col[0][i], dt0);
             goto done;
         }
     for (int j = 1; j < t.ncol; j++)
@@ -64,10 +65,25 @@ int hn_cli_filter(int argc, char **argv)
                     hn_last_error());
             goto done;
         }
-    char comment[PATH_MAX + 100];
-    snprintf(comment, sizeof comment,
-             "CFC %d filtered (SAE J211-1, forward-backward Butterworth) from %s", cfc, in);
-    if (hn_table_write(out, &t, comment)) {
+    /* IN's comments (its model, case, intercepts, what is synthetic) carried
+     * over, each a '#' line, then what this command did */
+    char *comment = NULL;
+    size_t clen = 0;
+    FILE *cf = open_memstream(&comment, &clen);
+    if (!cf) {
+        fprintf(stderr, "headneck filter: out of memory\n");
+        goto done;
+    }
+    for (const char *c = t.comments ? t.comments : ""; *c; c++)
+        fputs(*c == '\n' ? "\n# " : (char[2]){*c, 0}, cf);
+    fprintf(cf,
+            "%sCFC %d filtered (SAE J211-1, forward-backward Butterworth) from %s: every column "
+            "but time_ms, whatever its name says",
+            t.comments && *t.comments ? "\n# " : "", cfc, in);
+    fclose(cf);
+    int written = hn_table_write(out, &t, comment);
+    free(comment);
+    if (written) {
         fprintf(stderr, "headneck filter: %s\n", hn_last_error());
         goto done;
     }
