@@ -322,6 +322,7 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
     snprintf(c->cells[ncol - 3], sizeof c->cells[0], "<b>HPL</b>");
     snprintf(c->cells[ncol - 2], sizeof c->cells[0], "<b>LPL</b>");
     snprintf(c->cells[ncol - 1], sizeof c->cells[0], "<b>cap</b>");
+    int marked = 0;
     for (int i = 0; i < NROW; i++) {
         char(*row)[200] = &c->cells[(i + 1) * ncol];
         double hpl, lpl, cap;
@@ -332,13 +333,16 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
                 (const hn_seat_value *)((const char *)r->model[k].criteria + ROWS[i].off);
             const char *bg =
                 v->available && ROWS[i].colour ? band_colour(v->value, hpl, lpl, cap) : "";
+            const char *mark = v->available && v->at_end ? "*" : "";
+            marked |= mark[0];
             if (!v->available)
                 snprintf(row[1 + k], sizeof row[0], "none");
             else if (bg[0])
-                snprintf(row[1 + k], sizeof row[0], "<span background=\"%s\">%.3g</span> @ %.0f ms",
-                         bg, v->value, v->t_ms);
+                snprintf(row[1 + k], sizeof row[0],
+                         "<span background=\"%s\">%.3g</span> @ %.0f ms%s", bg, v->value, v->t_ms,
+                         mark);
             else
-                snprintf(row[1 + k], sizeof row[0], "%.3g @ %.0f ms", v->value, v->t_ms);
+                snprintf(row[1 + k], sizeof row[0], "%.3g @ %.0f ms%s", v->value, v->t_ms, mark);
         }
         limit_text(hpl, row[ncol - 3], sizeof row[0]);
         limit_text(lpl, row[ncol - 2], sizeof row[0]);
@@ -351,9 +355,9 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
              "(LPL), red beyond it or the capping limit; no colour where the protocol's limit is "
              "conditional (T1 acceleration and T-HRC cap together) or absent. The limits are "
              "Euro NCAP's for the %s pulse, set for BioRID II, a 50th-percentile male dummy; "
-             "N<sub>km</sub> with the protocol's intercepts is the one they apply to. Values "
-             "at the record's end are labelled so in criteria.json.",
-             r->pulse_name ? r->pulse_name : "(none)");
+             "N<sub>km</sub> with the protocol's intercepts is the one they apply to.%s%s",
+             r->pulse_name ? r->pulse_name : "(none)", marked ? " " : "",
+             marked ? HN_SEAT_AT_END_NOTE "." : "");
     c->t = (hn_fig_table_data){.title = c->title,
                                .cell = c->cell,
                                .nrow = NROW + 1,

@@ -268,6 +268,37 @@ static void test_study_rows_and_shards(void **state)
     assert_non_null(strstr(out, "head.mass_kg"));
 }
 
+/* A run stopped at 50 ms: the table marks every value taken at the
+ * record's end ('*' and its footnote), and only those. */
+static void test_table_marks_the_record_end(void **state)
+{
+    (void)state;
+    char dir[400];
+    snprintf(dir, sizeof dir, "%s/short50", hn_test_dir);
+    int rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-test models/female35.yaml" SEAT
+                                " --pulse medium --settle-ms 1000 --duration-ms 50 --no-report "
+                                "--out %s",
+                         dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    int marks = 0;
+    for (const char *p = strstr(out, "\nnic_max_m2ps2"); p && *p; p = strchr(p + 1, '\n')) {
+        char name[64], cell[64];
+        double t;
+        if (sscanf(p + 1, "%63s %*s @ %lf%63s", name, &t, cell) < 2 || !strchr(name, '_'))
+            continue;
+        int marked = strchr(p + 1, '*') && strchr(p + 1, '*') < strchr(p + 1, '\n');
+        if (marked != (t >= 48.0 - 1e-9))
+            fail_msg("%s at %.1f ms of 50: %s", name, t, marked ? "marked" : "not marked");
+        marks += marked;
+    }
+    assert_true(marks >= 2); /* NIC over its 150 ms window, stopped at 50: at the end */
+    assert_non_null(strstr(out, "\nnic_max_m2ps2"));
+    assert_non_null(strstr(out, "@ 50.0*"));
+    assert_non_null(strstr(out, "\n* at the record's end: a largest value, not a peak"));
+}
+
 /* seat-study's failed runs: every row written, the failed ones with their
  * error, and exit 3 with how many failed and why (as sweep); a grid value
  * seat-test's options refuse is refused before any run (exit 2, no file). */
@@ -539,6 +570,7 @@ int main(void)
         cmocka_unit_test(test_failed_run_leaves_folder),
         cmocka_unit_test(test_study_rows_and_shards),
         cmocka_unit_test(test_study_failed_runs),
+        cmocka_unit_test(test_table_marks_the_record_end),
         cmocka_unit_test(test_study_plot_other_axes),
         cmocka_unit_test(test_report_pages),
         cmocka_unit_test(test_same_run_as_the_host),

@@ -96,10 +96,55 @@ static void test_extreme_at_the_record_end(void **state)
         assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
         assert_true(fabs(c.seatback.value - 10.0) < 1e-12);
         assert_true(fabs(c.seatback.t_ms - top * DT * 1e3) < 1e-9);
-        if (cases[k].marked != (strstr(c.seatback.why, "AT THE RECORD'S END") != NULL))
-            fail_msg("the top %d samples before the end: '%s'", cases[k].before_end,
-                     c.seatback.why);
+        if (cases[k].marked != (strstr(c.seatback.why, "AT THE RECORD'S END") != NULL) ||
+            cases[k].marked != c.seatback.at_end)
+            fail_msg("the top %d samples before the end: at_end %d, '%s'", cases[k].before_end,
+                     c.seatback.at_end, c.seatback.why);
     }
+}
+
+/* A record cut at 100 ms: every criterion whose value lies at its end says
+ * so (at_end, and its text), the others do not; T-HRC(end) with the head
+ * still on the restraint too. A head that only flexes has extension 0, not
+ * -0, at t = 0. */
+static void test_record_cut_short(void **state)
+{
+    (void)state;
+    hn_nkm_intercepts male;
+    hn_nkm_intercepts_male(&male);
+    hn_seat_record r = make_record(1);
+    r.n = 1001; /* 0-100 ms: NIC, extension still rising, the restraint on at the end */
+    for (int i = 0; i < N; i++)
+        hr[i] = i * DT * 1e3 >= 60 ? 50.0 : 0.0;
+    hn_seat_criteria c;
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    const struct {
+        const char *name;
+        const hn_seat_value *v;
+        int at_end;
+    } want[] = {{"NIC", &c.nic, 1},
+                {"extension", &c.ext, 1},
+                {"T-HRC(end)", &c.thrc_end, 1},
+                {"T-HRC(start)", &c.thrc_start, 0},
+                {"seatback", &c.seatback, 0},
+                {"tension", &c.fz, 1},
+                {"shear fwd", &c.fx_pos, 0}};
+    for (size_t k = 0; k < sizeof want / sizeof *want; k++) {
+        const hn_seat_value *v = want[k].v;
+        if (!v->available || v->at_end != want[k].at_end ||
+            want[k].at_end != (strstr(v->why, "AT THE RECORD'S END") != NULL))
+            fail_msg("%s: %g @ %g ms, at_end %d (expected %d): '%s'", want[k].name, v->value,
+                     v->t_ms, v->at_end, want[k].at_end, v->why);
+    }
+    assert_true(fabs(c.thrc_end.value - 100.0) < 1e-9);
+    assert_non_null(strstr(c.thrc_end.why, "the head is still on the restraint"));
+    assert_false(c.rebound.available); /* still on the restraint */
+    for (int i = 0; i < N; i++)
+        ext[i] = -0.5 * i * DT * 1e3; /* flexion only: the largest extension is at t = 0 */
+    ext[0] = -0.0;
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    assert_true(c.ext.value == 0.0 && !signbit(c.ext.value) && c.ext.t_ms == 0.0);
+    make_record(1); /* the arrays as the other tests expect them */
 }
 
 static void test_criteria_json_has_the_limits(void **state)
@@ -134,6 +179,7 @@ int main(void)
         cmocka_unit_test(test_criteria_by_hand),
         cmocka_unit_test(test_criteria_json_has_the_limits),
         cmocka_unit_test(test_extreme_at_the_record_end),
+        cmocka_unit_test(test_record_cut_short),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -15,9 +15,20 @@
 static void set(hn_seat_value *v, double value, double t_ms, const char *how)
 {
     v->available = 1;
-    v->value = value;
+    v->value = value + 0.0; /* no -0 (a head that only flexes: extension 0 at t = 0) */
     v->t_ms = t_ms;
+    v->at_end = 0;
     snprintf(v->why, sizeof v->why, "%s", how);
+}
+
+/* v's time at the record of n samples' end: marked, and said in its text. */
+static void mark_end(hn_seat_value *v, size_t n, double dt, const char *what)
+{
+    if (!v->available || !hn_peak_at_end(v->t_ms, (double)(n - 1) * dt * 1e3))
+        return;
+    v->at_end = 1;
+    size_t len = strlen(v->why);
+    snprintf(v->why + len, sizeof v->why - len, "; AT THE RECORD'S END: %s", what);
 }
 
 static void none(hn_seat_value *v, const char *why)
@@ -35,11 +46,8 @@ static void extreme(const double *x, size_t n, double dt, int sign, hn_seat_valu
     for (size_t i = 1; i < n; i++)
         if (sign * x[i] > sign * x[k])
             k = i;
-    char text[200];
-    int at_end = hn_peak_at_end(k * dt * 1e3, (double)(n - 1) * dt * 1e3);
-    snprintf(text, sizeof text, "%s%s", how,
-             at_end ? "; AT THE RECORD'S END: not a peak, the curve may still be rising" : "");
-    set(v, x[k], k * dt * 1e3, text);
+    set(v, x[k], k * dt * 1e3, how);
+    mark_end(v, n, dt, "not a peak, the curve may still be rising");
 }
 
 /* T-HRC, the restraint's force and the rebound, from the contact force. */
@@ -68,6 +76,7 @@ static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
         "first instant of a restraint force above 1 N");
     set(&c->thrc_end, last * r->dt_s * 1e3, last * r->dt_s * 1e3,
         "last instant of a restraint force above 1 N");
+    mark_end(&c->thrc_end, r->n, r->dt_s, "the head is still on the restraint");
     extreme(r->contact_N, r->n, r->dt_s, 1, &c->hr_force, "the restraint's force on the head");
     *end = last + 1;
     if (r->head_vx_rel && last + 1 < r->n)
@@ -77,6 +86,7 @@ static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
         none(&c->rebound, "the head is still on the restraint at the record's end");
     if (c->rebound.available)
         c->rebound.t_ms += last * r->dt_s * 1e3;
+    /* extreme() saw the record from T-HRC(end) on: its end is the record's */
 }
 
 static hn_status nkm(const hn_seat_record *r, size_t end, const hn_nkm_intercepts *ic,
@@ -93,6 +103,7 @@ static hn_status nkm(const hn_seat_record *r, size_t end, const hn_nkm_intercept
              "a BioRID load cell",
              whose, ictext);
     set(v, max, i * r->dt_s * 1e3, how);
+    mark_end(v, r->n, r->dt_s, "not a peak, the curve may still be rising");
     snprintf(quadrant, 8, "%s", hn_nkm_quadrant_name(q));
     return HN_OK;
 }
@@ -109,6 +120,7 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
         c->thrc_end.available ? "over [0, T-HRC(end)], CFC 60 (UNECE GTR 7, Euro NCAP CP 005)"
                               : "over [0, 150 ms], CFC 60: no head-restraint contact, the "
                                 "project's window (docs/model.md §10.1)");
+    mark_end(&c->nic, r->n, r->dt_s, "not a peak, the curve may still be rising");
     hn_nkm_intercepts_male(&c->protocol_ic);
     c->model_ic = *model_ic;
     HN_TRY(nkm(r, end, &c->protocol_ic, &c->nkm_protocol, c->nkm_protocol_quadrant,

@@ -36,6 +36,9 @@ typedef struct hn_seat_record {
 typedef struct hn_seat_value {
     int available;
     double value, t_ms;
+    /* 1: t_ms lies at the record's end (hn_peak_at_end): a largest value,
+     * not a peak (the curve may go on), or a contact still on at the end */
+    int at_end;
     char why[200]; /* when not available, or how it was taken */
 } hn_seat_value;
 
@@ -45,6 +48,11 @@ typedef struct hn_seat_criteria {
     char nkm_protocol_quadrant[8], nkm_model_quadrant[8];
     hn_nkm_intercepts protocol_ic, model_ic;
 } hn_seat_criteria;
+
+/* The footnote of a table whose cells mark at_end values with '*'. */
+#define HN_SEAT_AT_END_NOTE                                                                        \
+    "* at the record's end: a largest value, not a peak (the curve may still be rising), or "      \
+    "T-HRC(end) with the head still on the restraint; a longer --duration-ms shows more"
 
 /* Contact: force above this (N) (docs/model.md §18's threshold). */
 #define HN_SEAT_CONTACT_N 1.0

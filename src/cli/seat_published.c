@@ -55,7 +55,8 @@ static void add_row(hn_seat_published *t, char **f, const hn_seatrun_result *con
     for (int k = 0; k < n; k++) {
         const hn_seat_value *v = strcmp(f[1], "-") ? hn_seatrun_value(r[k], f[1]) : NULL;
         if (v && v->available)
-            snprintf(cell, sizeof cell, "%.3g @ %.0f ms", v->value, v->t_ms);
+            snprintf(cell, sizeof cell, "%.3g @ %.0f ms%s", v->value, v->t_ms,
+                     v->at_end ? " (at the record's end)" : "");
         else
             snprintf(cell, sizeof cell, "%s", v ? "none" : "–");
         add_cell(t, cell);

@@ -951,6 +951,7 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
     for (int k = 0; k < n; k++)
         fprintf(fp, " %20.20s", names[k]);
     fprintf(fp, " %7s %7s %7s\n", "HPL", "LPL", "cap");
+    int marked = 0;
     for (size_t c = 0; c < sizeof CSV / sizeof CSV[0]; c++) {
         fprintf(fp, "%-30s", CSV[c].name);
         for (int k = 0; k < n; k++) {
@@ -958,7 +959,9 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
                 (const hn_seat_value *)((const char *)&r[k]->criteria + CSV[c].off);
             char cell[48] = "none";
             if (v->available)
-                snprintf(cell, sizeof cell, "%.4g @ %.1f", v->value, v->t_ms);
+                snprintf(cell, sizeof cell, "%.4g @ %.1f%s", v->value, v->t_ms,
+                         v->at_end ? "*" : "");
+            marked |= v->available && v->at_end;
             fprintf(fp, " %20s", cell);
         }
         double hpl, lpl, cap;
@@ -973,6 +976,8 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
         "(limits: Euro NCAP's for the %s pulse, if it has any, set for BioRID II, a male dummy; the "
         "seat, pulse and bodies are estimates or reconstructions, E)\n",
         n ? r[0]->pulse_name : "");
+    if (marked)
+        fprintf(fp, "%s\n", HN_SEAT_AT_END_NOTE);
 }
 
 const hn_seat_value *hn_seatrun_value(const hn_seatrun_result *r, const char *key)
