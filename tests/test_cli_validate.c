@@ -135,6 +135,40 @@ static void test_validate_bad_calls(void **state)
                      HN_CLI, corr);
     assert_int_equal(rc, 2);
     assert_non_null(strstr(out, "--out"));
+    /* --case and --all together (the last one won), a case twice: usage errors */
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --corridors %s --case 3 --all --case 4 "
+                     "--out %s/c --quiet",
+                     HN_CLI, corr, dir);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--case and --all: give one"));
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --corridors %s --case 3 --case 3 --out %s/c "
+                     "--quiet",
+                     HN_CLI, corr, dir);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--case 3: given twice"));
+    /* a window in whole ms: a fraction (dropped before) is refused */
+    rc =
+        hn_test_run(out, sizeof out,
+                    "%s validate models/female35.yaml --corridors %s --T-ms 0.5 --out %s/t --quiet",
+                    HN_CLI, corr, dir);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--T-ms '0.5': expected a whole number of ms"));
+    /* a run that fails after the folders were made leaves none of them behind
+     * (corridors covering under 1 ms fail at the scoring, after the run) */
+    char tiny[512], made[512];
+    snprintf(tiny, sizeof tiny, "%s/tiny.csv", dir);
+    hn_test_write(tiny, "time_ms,head_x_mm_lo,head_x_mm_hi\n0,-1,1\n0.5,-1,1\n");
+    snprintf(made, sizeof made, "%s/new", dir);
+    rc =
+        hn_test_run(out, sizeof out,
+                    "%s validate models/female35.yaml --case 3 --corridors %s --out %s/a/b --quiet",
+                    HN_CLI, tiny, made);
+    assert_int_equal(rc, 1);
+    assert_non_null(strstr(out, "less than 1 ms"));
+    if (hn_test_exists(made))
+        fail_msg("the failed run left %s: %s", made, out);
 }
 
 static int setup(void **state)

@@ -47,6 +47,18 @@ static int is_dir(const char *p)
     return stat(p, &sb) == 0 && S_ISDIR(sb.st_mode);
 }
 
+/* The folders hn_arg_make_dirs made (parents first), for a failed command
+ * to take back (hn_arg_unmake_dirs). */
+#define MADE_MAX 32
+static char made[MADE_MAX][PATH_MAX];
+static int nmade;
+
+void hn_arg_unmake_dirs(void)
+{
+    while (nmade > 0)
+        rmdir(made[--nmade]); /* only an empty one goes */
+}
+
 int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir)
 {
     char p[4096];
@@ -61,7 +73,10 @@ int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir)
             continue;
         char c = *s;
         *s = '\0';
-        if (mkdir(p, 0777) != 0 && errno != EEXIST)
+        if (mkdir(p, 0777) == 0) {
+            if (nmade < MADE_MAX && strlen(p) < PATH_MAX)
+                memcpy(made[nmade++], p, strlen(p) + 1);
+        } else if (errno != EEXIST)
             err = errno;
         else if (!is_dir(p))
             err = ENOTDIR;

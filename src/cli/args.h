@@ -15,6 +15,9 @@ char *hn_arg_command_line(int argc, char **argv);
  * print "headneck CMD: OPT DIR: cannot create the folder: <reason>" and
  * return 0. */
 int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir);
+/* Remove the folders hn_arg_make_dirs made that are still empty (a command
+ * that failed leaves no new empty folder; main() calls it on a non-zero exit). */
+void hn_arg_unmake_dirs(void);
 
 /* Output checks before the work: make the folder of output file FILE
  * (option opt) if missing and check that it can be written in; else print

@@ -54,6 +54,7 @@ typedef struct validate_args {
  * --help, 2 on bad usage (message printed). */
 static int parse_args(int argc, char **argv, validate_args *args)
 {
+    int case_given = 0, all_given = 0;
     memset(args, 0, sizeof *args);
     hn_run_options_default(&args->run);
     const hn_option opts[] = {
@@ -63,8 +64,9 @@ static int parse_args(int argc, char **argv, validate_args *args)
                          .default_text = "the load case's corridors"),
         HN_OPT_SOURCE(&args->source,
                       .default_text = "the load case's corridor_source, else the file's first"),
-        HN_OPT_CASES(args->cases, &args->ncase, 64),
-        HN_OPT_SET_INT("--all", &args->ncase, 0, "every case of the model (the default)"),
+        HN_OPT_CASES(args->cases, &args->ncase, 64, .given = &case_given),
+        HN_OPT_SET_INT("--all", &args->ncase, 0, "every case of the model (the default)",
+                       .given = &all_given),
         HN_OPT_T_MS(&args->T_ms),
         HN_OPT_OUT(&args->dir, "DIR", "output folder (created if missing; not '-')",
                    .flags = HN_OPT_REQUIRED),
@@ -76,6 +78,19 @@ static int parse_args(int argc, char **argv, validate_args *args)
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
     if (rc >= 0)
         return rc;
+    if (case_given && all_given) {
+        fprintf(stderr,
+                "headneck validate: " HN_OPT_NAME_CASE " and --all: give one (--all is every "
+                "case)\n");
+        return 2;
+    }
+    for (int i = 0; i < args->ncase; i++)
+        for (int j = 0; j < i; j++)
+            if (args->cases[i] == args->cases[j]) {
+                fprintf(stderr, "headneck validate: " HN_OPT_NAME_CASE " %d: given twice\n",
+                        args->cases[i]);
+                return 2;
+            }
     if (args->run.dt_ms != 1.0) {
         fprintf(stderr,
                 "headneck validate: the metrics are defined on a 1 ms grid (docs/model.md §9); "
@@ -193,10 +208,11 @@ static int plan(validate_plan *p, const validate_args *args)
 static int run_cases(validate_plan *p, const validate_args *args)
 {
     const hn_loadcase *lc = p->ctx.loadcase;
-    fprintf(stderr, "validate: %s, %d case(s), corridors %s%s%s%s\n", hn_model_name(p->ctx.model),
-            p->ncase, p->corridors,
-            lc && hn_loadcase_is_synthetic(lc) ? " (SYNTHETIC load case)" : "",
-            p->label[0] ? ": " : "", p->label);
+    if (!args->run.quiet)
+        fprintf(stderr, "validate: %s, %d case(s), corridors %s%s%s%s\n",
+                hn_model_name(p->ctx.model), p->ncase, p->corridors,
+                lc && hn_loadcase_is_synthetic(lc) ? " (SYNTHETIC load case)" : "",
+                p->label[0] ? ": " : "", p->label);
     for (int k = 0; k < p->ncase; k++) {
         hn_sim *sim = hn_run_case(&p->ctx, p->cases[k], &args->run, "validate");
         if (!sim)

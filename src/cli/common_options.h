@@ -144,7 +144,8 @@
     HN_OPT_STRING("--source", p, "NAME", "which source of an outline (polygon) corridor file",     \
                   __VA_ARGS__)
 #define HN_OPT_T_MS(p)                                                                             \
-    HN_OPT_POSITIVE("--T-ms", p, "T", "the scores' evaluation interval [0, T], ms",                \
+    HN_OPT_CALLBACK("--T-ms", p, hn_opt_whole_ms, "T", "a whole number of ms from 1 to 1e6",       \
+                    "the scores' evaluation interval [0, T], whole ms (the 1 ms rows)",            \
                     .default_text = "what the corridors cover")
 
 /* the studies' parameters, seeds and names */

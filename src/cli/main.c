@@ -1,5 +1,6 @@
 /* main.c - the headneck command-line program: dispatches to the commands
  * of the one table (commands.c). */
+#include "args.h"
 #include "cli.h"
 
 #include "base/base.h"
@@ -41,5 +42,7 @@ int main(int argc, char **argv)
     argv[1] = (char *)c->name;
     int rc = c->run(argc - 1, argv + 1);
     hn_tmp_remove_all(); /* anything still staged belongs to no finished output */
+    if (rc != 0)
+        hn_arg_unmake_dirs(); /* the folders made for outputs, if still empty */
     return rc;
 }

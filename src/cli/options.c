@@ -63,6 +63,16 @@ int hn_opt_nonempty(const char *value, void *dst, char *why, size_t len)
     return value[0] != '\0';
 }
 
+int hn_opt_whole_ms(const char *value, void *dst, char *why, size_t len)
+{
+    (void)why, (void)len;
+    double v;
+    if (!whole(value, &v) || v < 1 || v > HN_OPT_MAX_WINDOW_MS)
+        return 0;
+    *(double *)dst = v;
+    return 1;
+}
+
 /* " > 0", " from 1 to 256", ... (the bounds as words) */
 static void bounds_text(const hn_option *o, char *s, size_t len)
 {

@@ -121,6 +121,10 @@ void hn_opt_error(const char *cmd, const char *opt, const char *value, const cha
 
 /* s as a whole finite number (1), or 0. */
 int hn_opt_number(const char *s, double *out);
+/* A callback for a window in whole ms (double dst), 1 .. HN_OPT_MAX_WINDOW_MS:
+ * the scores are read on the 1 ms rows, so a fraction would be dropped. */
+#define HN_OPT_MAX_WINDOW_MS 1e6
+int hn_opt_whole_ms(const char *value, void *dst, char *why, size_t len);
 /* A callback for a text that must not be empty (const char *dst). */
 int hn_opt_nonempty(const char *value, void *dst, char *why, size_t len);
 
