@@ -73,7 +73,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p)
                       "published values set beside the models' on a page of the report "
                       "(models/volunteer2021/published_hr10.csv)"),
         HN_OPT_FLAG("--no-report", &p->no_report,
-                    "no report (DIR/report.pdf and DIR/report/*.png)"),
+                    "no report (DIR/report.pdf, one DIR/seat_test_*.png a page, DIR/index.txt)"),
         HN_OPT_THREADS(&p->threads, HN_PARALLEL_MAX_THREADS, .default_text = "the cores"),
         HN_OPT_OUT(&p->out, "DIR", "the output folder", .flags = HN_OPT_REQUIRED),
         HN_OPT_END(),
