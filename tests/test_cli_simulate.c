@@ -92,6 +92,52 @@ static void test_summary_of_a_run_that_barely_moves(void **state)
     assert_non_null(strstr(out, "T1 ≤ 0.00 deg (still falling at 1 ms)"));
 }
 
+/* synth-input makes the bundled input byte for byte (docs/examples.md), and
+ * refuses before writing what would end at another time than asked or
+ * what the simulator would not read: a duration not a whole number of
+ * intervals, an interval finer than 1e-9 ms steps can hold, a file beyond
+ * the reader's 32 MiB. A fine interval gets the digits it needs. */
+static void test_synth_input(void **state)
+{
+    (void)state;
+    char csv[512];
+    snprintf(csv, sizeof csv, "%s/synth.csv", dir);
+    int rc =
+        hn_test_run(out, sizeof out, "%s synth-input models/female35.yaml --out %s", HN_CLI, csv);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    char *made = hn_test_slurp(csv),
+         *bundled = hn_test_slurp("models/inputs/jari_synthetic_t1.csv");
+    assert_string_equal(made, bundled);
+    free(made), free(bundled);
+    static const struct {
+        const char *args, *why;
+    } refused[] = {
+        {"--duration-ms 100.05", "100.05 ms is not a whole number of 0.1 ms intervals"},
+        {"--dt-ms 7", "300 ms is not a whole number of 7 ms intervals"},
+        {"--dt-ms 1e-9", "more than an input may have"},
+        {"--dt-ms 0.0002", "take more than the 32 MiB an input file may hold"},
+    };
+    char bad[512];
+    snprintf(bad, sizeof bad, "%s/synth_bad.csv", dir);
+    for (size_t k = 0; k < sizeof refused / sizeof *refused; k++) {
+        rc = hn_test_run(out, sizeof out, "%s synth-input models/female35.yaml %s --out %s", HN_CLI,
+                         refused[k].args, bad);
+        if (rc == 0 || !strstr(out, refused[k].why) || hn_test_exists(bad))
+            fail_msg("%s: exit %d, %s", refused[k].args, rc, out);
+    }
+    rc = hn_test_run(out, sizeof out,
+                     "%s synth-input models/female35.yaml --dt-ms 0.00015 --duration-ms 0.003 "
+                     "--out %s",
+                     HN_CLI, csv);
+    assert_int_equal(rc, 0);
+    hn_table tab;
+    assert_int_equal(hn_table_read(csv, &tab), HN_OK);
+    assert_int_equal(tab.nrow, 21);
+    assert_true(fabs(tab.col[0][20] - 0.003) < 1e-12 && fabs(tab.col[0][1] - 0.00015) < 1e-12);
+    hn_table_free(&tab);
+}
+
 /* A peak before the run's end reads as a peak (the other case above). */
 static void test_summary_peak_before_the_end(void **state)
 {
@@ -422,6 +468,7 @@ int main(void)
         cmocka_unit_test(test_every_case_runs_and_writes_the_csv),
         cmocka_unit_test(test_summary_peak_before_the_end),
         cmocka_unit_test(test_summary_of_a_run_that_barely_moves),
+        cmocka_unit_test(test_synth_input),
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_short_run_leaves_nic_out),

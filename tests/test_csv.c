@@ -281,6 +281,47 @@ static void test_writer_refuses_nonfinite(void **state)
     assert_non_null(strstr(hn_last_error(), "nf.json: line 3: the value 'nan'"));
 }
 
+/* hn_input_write refuses, before writing anything, rows the input reader
+ * would refuse: times that do not increase as printed, a first time other
+ * than 0, a value beyond the plausible limits, too many rows; good rows read
+ * back. */
+static void test_input_writer_refuses_what_the_reader_would(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "in.csv");
+    enum { N = 11 };
+    double t[N], a[N];
+    for (int i = 0; i < N; i++)
+        t[i] = i * 0.1, a[i] = 10.0 * i;
+    hn_input_rows rows = {.n = N, .col = {t, a, a, NULL, NULL}, .time_format = "%.4f"};
+    assert_int_equal(hn_input_write(p, &rows, NULL, NULL), HN_OK);
+    hn_input *in = NULL;
+    assert_int_equal(hn_input_load(p, &in), HN_OK);
+    hn_input_free(in);
+    char *good = hn_test_slurp(p);
+    /* each bad set: refused, naming what, and the good file left as it was */
+    for (int i = 0; i < N; i++)
+        t[i] = i * 0.00004; /* 0.0000, 0.0000, 0.0001, ...: as printed they repeat */
+    assert_int_equal(hn_input_write(p, &rows, NULL, NULL), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "row 2: time_ms 0.0000 does not increase"));
+    for (int i = 0; i < N; i++)
+        t[i] = 1.0 + i * 0.1;
+    assert_int_equal(hn_input_write(p, &rows, NULL, NULL), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "the first time_ms is 1.0000, expected 0"));
+    for (int i = 0; i < N; i++)
+        t[i] = i * 0.1;
+    a[5] = 2030.02; /* a sled in mm/s², say */
+    assert_int_equal(hn_input_write(p, &rows, NULL, NULL), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "row 6 (time_ms 0.5000): sled_ax_mps2 = 2030.02 is "
+                                            "beyond the plausible ±2000"));
+    rows.n = 1;
+    assert_int_equal(hn_input_write(p, &rows, NULL, NULL), HN_ERR_INVALID);
+    char *after = hn_test_slurp(p);
+    assert_string_equal(after, good);
+    free(good), free(after);
+}
+
 /* hn_csv_write_columns leaves out a column with no finite value (naming it
  * and why) and writes the others; a column with some NaN is written and
  * then refused at commit. */
@@ -323,6 +364,7 @@ int main(void)
         cmocka_unit_test(test_rejects_nonincreasing_time),
         cmocka_unit_test(test_writer_is_atomic),
         cmocka_unit_test(test_writer_refuses_nonfinite),
+        cmocka_unit_test(test_input_writer_refuses_what_the_reader_would),
         cmocka_unit_test(test_write_columns_leaves_out_uncomputed),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);

@@ -113,6 +113,9 @@ hn_status hn_table_write(const char *path, const hn_table *t, const char *commen
  * import-curve, import-mme, digitised): the comment lines, the header row
  * of hn_input_columns, one row per time, through a temporary file
  * (hn_csv_open, hn_csv_commit: a value that is not finite refuses it). */
+/* The most rows hn_input_write writes (an input's file must also stay
+ * within HN_TEXT_MAX_BYTES, which the writer checks as it writes). */
+#define HN_INPUT_MAX_ROWS 2500000
 typedef struct hn_input_rows {
     size_t n;
     /* time_ms, sled_ax_mps2, t1_ax_mps2, t1_az_mps2, t1_alpha_radps2: n values

@@ -81,11 +81,29 @@ hn_status hn_synth_write_input(const char *path, double duration_s, double dt_s,
         return hn_error(HN_ERR_ARG, "synthetic input: need 0 < dt (%g s) < duration (%g s)", dt_s,
                         duration_s);
     const double rail = HN_SYNTH_RAIL_DEG * HN_DEG;
-    long n = lround(duration_s / dt_s);
+    double steps = duration_s / dt_s; /* a double first: a tiny interval must not overflow */
+    if (fabs(steps - nearbyint(steps)) > 1e-9 * fmax(1.0, steps))
+        return hn_error(HN_ERR_ARG,
+                        "synthetic input: %g ms is not a whole number of %g ms intervals (it "
+                        "would end at another time than asked)",
+                        duration_s * 1e3, dt_s * 1e3);
+    if (steps + 1 > HN_INPUT_MAX_ROWS)
+        return hn_error(HN_ERR_ARG,
+                        "synthetic input: %g ms every %g ms would be %.4g rows, more than an "
+                        "input may have (%d): a larger interval",
+                        duration_s * 1e3, dt_s * 1e3, steps + 1, HN_INPUT_MAX_ROWS);
+    long n = lround(steps);
     double *buf = malloc(HN_INPUT_NCOL * (size_t)(n + 1) * sizeof *buf);
     if (!buf)
         return hn_error(HN_ERR_NOMEM, "out of memory");
-    hn_input_rows rows = {.n = (size_t)(n + 1), .time_format = "%.4f"};
+    /* times with as many decimals as the interval needs (4 for 0.1 ms) */
+    int digits = 4;
+    while (digits < 9 &&
+           fabs(dt_s * 1e3 * pow(10, digits) - nearbyint(dt_s * 1e3 * pow(10, digits))) > 1e-6)
+        digits++;
+    char time_format[8];
+    snprintf(time_format, sizeof time_format, "%%.%df", digits);
+    hn_input_rows rows = {.n = (size_t)(n + 1), .time_format = time_format};
     for (int k = 0; k < HN_INPUT_NCOL; k++)
         rows.col[k] = buf + k * (n + 1);
     double *time_ms = buf, *sled = buf + (n + 1), *t1_ax = buf + 2 * (n + 1),
