@@ -357,6 +357,15 @@ static void test_output_that_is_an_input_is_refused(void **state)
                      m, hard);
     assert_int_equal(rc, 2);
     assert_non_null(strstr(out, "is the same file as SOURCE.yaml"));
+    /* a folder output on another output's path: refused before any run, no folder made */
+    char pdf[600];
+    snprintf(pdf, sizeof pdf, "%s/twice.pdf", dir);
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35.yaml --case 3 --out %s --png-dir %s", HN_CLI, pdf,
+                     pdf);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "are the same path; give each output its own"));
+    assert_false(hn_test_exists(pdf));
 }
 
 /* ---- row 5: output sets ---------------------------------------------------------------- */

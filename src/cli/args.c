@@ -252,6 +252,15 @@ int hn_arg_check_files(const char *cmd, const hn_arg_file *out, int nout, const 
                         cmd, o->opt);
                 return 2;
             }
+            for (int k = 0; k < nout; k++) /* a folder that is another output's path */
+                if (k != i && out[k].path && strcmp(out[k].path, "-") &&
+                    same_file(o->path, out[k].path)) {
+                    fprintf(stderr,
+                            "headneck %s: %s %s and %s %s are the same path; give each output "
+                            "its own\n",
+                            cmd, out[k].opt, out[k].path, o->opt, o->path);
+                    return 2;
+                }
             continue;
         }
         hn_out_target t;

@@ -147,7 +147,7 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
 {
     const hn_option opts[] = {
         HN_OPT_MODEL(&o->model_path),
-        HN_OPT_OUT(&o->out, "REPORT.pdf", HN_OPT_OUT_FILE_HELP("the report"),
+        HN_OPT_OUT(&o->out, "REPORT.pdf", "the report, a file whose name ends in .pdf (not '-')",
                    .flags = HN_OPT_REQUIRED),
         HN_OPT_PNG_DIR(&o->png_dir, "also one PNG per page, named after its content "
                                     "(case3_head_rel_t1.png, ...), DIR/index.txt listing them "
