@@ -262,6 +262,7 @@ HN_API void hn_sim_free(hn_sim *sim);
 HN_API hn_status hn_sim_set_loadcase(hn_sim *sim, const hn_loadcase *lc); /* not owned */
 HN_API hn_status hn_sim_set_input(hn_sim *sim,
                                   const hn_input *input); /* overrides the load case's */
+#define HN_SIM_MAX_DURATION_S 10.0 /* the longest run hn_sim_set_duration takes */
 HN_API hn_status hn_sim_set_duration(hn_sim *sim, double duration_s);  /* default 0.250 s */
 HN_API hn_status hn_sim_set_output_interval(hn_sim *sim, double dt_s); /* default 0.001 s */
 /* Bounded work. A run keeps every channel of every output row in memory,
@@ -308,6 +309,11 @@ HN_API hn_status hn_sim_set_dynamics(hn_sim *sim, hn_dynamics dynamics);
  * speed work allowed (0.01 deg, 0.01 mm). */
 #define HN_SIM_DEFAULT_RTOL 1e-5
 #define HN_SIM_DEFAULT_ATOL 1e-6
+/* What it (and the plugin's hnp_neck_set_tolerances) takes:
+ * HN_SIM_MIN_RTOL <= rtol <= HN_SIM_MAX_RTOL, 0 < atol <= HN_SIM_MAX_ATOL. */
+#define HN_SIM_MIN_RTOL 1e-14
+#define HN_SIM_MAX_RTOL 1e-2
+#define HN_SIM_MAX_ATOL 1e-2
 HN_API hn_status hn_sim_set_tolerances(hn_sim *sim, double rtol, double atol);
 HN_API hn_status hn_sim_set_gravity(hn_sim *sim, double g_mps2); /* default: the model's */
 /* Multiply every damping coefficient by factor (0 switches damping off). */

@@ -401,6 +401,22 @@ static void test_command(void **state)
                                  "%s/none.csv --quiet",
                                  HN_CLI, hn_test_dir),
                      2); /* no case */
+    /* what every run would fail on is refused once, before any run: a
+     * duration beyond the input, a tolerance hn_sim refuses; no file */
+    snprintf(path, sizeof path, "%s/never.csv", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 3 --duration-ms 400 --grid "
+                                 "'stiffness_scale=0.6,0.7' --threads 1 --out %s",
+                                 HN_CLI, path),
+                     1);
+    assert_non_null(strstr(out, "the input ends at 300.000 ms, shorter than the runs' 400.000 ms"));
+    assert_null(strstr(out, "runs failed"));
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 3 --rtol 1 --grid "
+                                 "'stiffness_scale=0.6,0.7' --out %s",
+                                 HN_CLI, path),
+                     2);
+    assert_false(hn_test_exists(path));
     snprintf(path, sizeof path, "%s/sweep.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,
                                  "%s sweep models/female35.yaml --case 3 --duration-ms 40 --grid "

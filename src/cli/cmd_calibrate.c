@@ -131,7 +131,7 @@ static int parse_args(int argc, char **argv, calib_args *a)
         HN_OPT_SOURCE(&a->source, .default_text = "the load case's"),
         HN_OPT_CASE(&a->case_number),
         HN_OPT_T_MS(&a->T_ms),
-        HN_OPT_DURATION_MS(&a->duration_ms, "simulated time; peaks are taken over it"),
+        HN_OPT_RUN_DURATION_MS(&a->duration_ms, "simulated time; peaks are taken over it"),
         HN_OPT_STRINGS("--validate-on", a->validate, &a->nvalidate, MAX_LIST, "FILE",
                        "a load case scored before and after only"),
         HN_OPT_GROUP("objective"),

@@ -73,7 +73,7 @@ static int parse_args(int argc, char **argv, sens_args *a)
         HN_OPT_LOADCASES(a->loadcase, &a->nloadcase, MAX_LIST, "the load case and its corridors",
                          .flags = HN_OPT_REQUIRED),
         HN_OPT_CASE(&a->case_number),
-        HN_OPT_DURATION_MS(&a->duration_ms, "simulated time"),
+        HN_OPT_RUN_DURATION_MS(&a->duration_ms, "simulated time"),
         HN_OPT_CHOICE("--method", &a->sobol, "NAME",
                       ((const char *const[]){"morris", "sobol", NULL}), NULL,
                       "morris (elementary effects) or sobol (first-order and total indices)"),

@@ -106,7 +106,7 @@ static int parse_args(int argc, char **argv, synth_args *args)
         HN_OPT_SEED(&args->seed, INFINITY),
         HN_OPT_THREADS(&args->pop.threads, 256),
         HN_OPT_LOADCASE(&args->pop.loadcase_path),
-        HN_OPT_DURATION_MS(&args->duration_ms, "simulated time per subject"),
+        HN_OPT_RUN_DURATION_MS(&args->duration_ms, "simulated time per subject"),
         HN_OPT_DT_MS(&args->dt_ms, "output interval"),
         HN_OPT_QUIET(&args->quiet),
         HN_OPT_END(),

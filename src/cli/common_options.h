@@ -65,6 +65,10 @@
 /* a time span and a step, ms; the help says of what */
 #define HN_OPT_DURATION_MS(p, h, ...)                                                              \
     HN_OPT_POSITIVE(HN_OPT_NAME_DURATION_MS, p, "MS", h, __VA_ARGS__)
+/* a run's simulated time: within what hn_sim_set_duration takes */
+#define HN_OPT_RUN_DURATION_MS(p, h, ...)                                                          \
+    HN_OPT_DOUBLE_IN(HN_OPT_NAME_DURATION_MS, p, "MS", 0, 1e3 * HN_SIM_MAX_DURATION_S, h,          \
+                     .lo_open = 1, __VA_ARGS__)
 #define HN_OPT_DT_MS(p, h, ...) HN_OPT_POSITIVE(HN_OPT_NAME_DT_MS, p, "MS", h, __VA_ARGS__)
 
 /* the integrator and the equations (hn_integrator, hn_dynamics) */
@@ -95,9 +99,11 @@
                 "a model is loaded, not the quick 2 (docs/model.md §13.5)",                        \
                 .default_text = "the quick check")
 #define HN_OPT_RTOL(p, g)                                                                          \
-    HN_OPT_DOUBLE("--rtol", p, "R", "the integrator's relative tolerance", .given = (g))
+    HN_OPT_DOUBLE_IN("--rtol", p, "R", HN_SIM_MIN_RTOL, HN_SIM_MAX_RTOL,                           \
+                     "the integrator's relative tolerance", .given = (g))
 #define HN_OPT_ATOL(p, g)                                                                          \
-    HN_OPT_DOUBLE("--atol", p, "A", "the integrator's absolute tolerance", .given = (g))
+    HN_OPT_DOUBLE_IN("--atol", p, "A", 0, HN_SIM_MAX_ATOL, "the integrator's absolute tolerance",  \
+                     .lo_open = 1, .given = (g))
 
 /* the injury criteria's options (docs/model.md §10.3, §10.5; runopts.c reads them) */
 #define HN_OPT_NKM_INTERCEPTS(p)                                                                   \

@@ -56,7 +56,7 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
     HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
         HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_NUMERICS(o)
 #define HN_OPT_RUN_NUMERICS(o)                                                                     \
-    HN_OPT_DURATION_MS(&(o)->duration_ms, "simulated time, a whole number of --dt-ms"),            \
+    HN_OPT_RUN_DURATION_MS(&(o)->duration_ms, "simulated time, a whole number of --dt-ms"),        \
         HN_OPT_DT_MS(&(o)->dt_ms, "output interval"), HN_OPT_INTEGRATOR(&(o)->integrator),         \
         HN_OPT_DYNAMICS(&(o)->dynamics), HN_OPT_CONTROL(&(o)->control),                            \
         HN_OPT_RTOL(&(o)->rtol, &(o)->tolerances_given),                                           \

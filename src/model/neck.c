@@ -277,7 +277,8 @@ static int control_mode(const hn_neck *n)
 hn_status hn_neck_set_tolerances(hn_neck *n, double rtol, double atol)
 {
     HN_TRY(not_started(n));
-    if (!(rtol >= 1e-14 && rtol <= 1e-2) || !(atol > 0.0 && atol <= 1e-2))
+    if (!(rtol >= HN_SIM_MIN_RTOL && rtol <= HN_SIM_MAX_RTOL) ||
+        !(atol > 0.0 && atol <= HN_SIM_MAX_ATOL))
         return hn_error(
             HN_ERR_ARG,
             "tolerances rtol %g, atol %g: expected 1e-14 <= rtol <= 1e-2, 0 < atol <= 1e-2", rtol,

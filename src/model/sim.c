@@ -281,7 +281,7 @@ hn_status hn_sim_set_input(hn_sim *s, const hn_input *in)
 hn_status hn_sim_set_duration(hn_sim *s, double d)
 {
     NEED_SIM(s, "hn_sim_set_duration");
-    if (!(d > 0.0 && d <= 10.0))
+    if (!(d > 0.0 && d <= HN_SIM_MAX_DURATION_S))
         return hn_error(HN_ERR_ARG, "duration %g s: expected 0 < duration <= 10 s", d);
     s->duration_s = d;
     return HN_OK;
@@ -304,7 +304,7 @@ static double output_rows(double duration_s, double dt_s)
 
 hn_status hn_sim_check_output(double duration_s, double dt_s)
 {
-    if (!(duration_s > 0.0 && duration_s <= 10.0))
+    if (!(duration_s > 0.0 && duration_s <= HN_SIM_MAX_DURATION_S))
         return hn_error(HN_ERR_ARG, "duration %g s: expected 0 < duration <= 10 s", duration_s);
     if (!(dt_s >= 1e-6 && dt_s <= 0.1))
         return hn_error(HN_ERR_ARG, "output interval %g s: expected 1e-6 .. 0.1 s", dt_s);
@@ -398,7 +398,8 @@ hn_status hn_sim_set_integrator(hn_sim *s, hn_integrator integ)
 hn_status hn_sim_set_tolerances(hn_sim *s, double rtol, double atol)
 {
     NEED_SIM(s, "hn_sim_set_tolerances");
-    if (!(rtol >= 1e-14 && rtol <= 1e-2) || !(atol > 0.0 && atol <= 1e-2))
+    if (!(rtol >= HN_SIM_MIN_RTOL && rtol <= HN_SIM_MAX_RTOL) ||
+        !(atol > 0.0 && atol <= HN_SIM_MAX_ATOL))
         return hn_error(
             HN_ERR_ARG,
             "tolerances rtol %g, atol %g: expected 1e-14 <= rtol <= 1e-2, 0 < atol <= 1e-2", rtol,

@@ -804,6 +804,13 @@ static hn_status open_loadcase(engine *e, int i)
         HN_TRY(hn_input_load(hn_loadcase_input_path(e->lc[i]), &e->in_own[i]));
         e->in[i] = e->in_own[i];
     }
+    /* every run on this input would fail as hn_sim_run does: say it once */
+    double run_s = o->duration_s > 0 ? o->duration_s : 0.25, have = hn_input_duration_s(e->in[i]);
+    if (have < run_s - 1e-9)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: the input ends at %.3f ms, shorter than the runs' %.3f ms (shorten "
+                        "them with --duration-ms or extend the input)",
+                        hn_input_path(e->in[i]), have * 1e3, run_s * 1e3);
     return HN_OK;
 }
 
