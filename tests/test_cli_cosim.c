@@ -190,6 +190,14 @@ static void test_cosim_usage(void **state)
                                  "%s cosim %s --case 3 --integrator rkm --out %s/x.csv", HN_CLI,
                                  MODEL, dir),
                      2);
+    /* run options the plugin has no use for are refused, not ignored */
+    static const char *const unused[] = {"--dynamics simbody", "--check-simbody"};
+    for (int k = 0; k < 2; k++) {
+        int rc = hn_test_run(out, sizeof out, "%s cosim %s --case 3 %s --out %s/x.csv", HN_CLI,
+                             MODEL, unused[k], dir);
+        if (rc != 2 || !strstr(out, "the plugin integrates the chain with cvode"))
+            fail_msg("%s: exit %d: %s", unused[k], rc, out);
+    }
     assert_int_equal(hn_test_run(out, sizeof out, "%s cosim %s --case 3 --bogus --out %s/x.csv",
                                  HN_CLI, MODEL, dir),
                      2);

@@ -38,10 +38,9 @@ static const hn_opt_command USAGE = {
              "x forward, z up, moment positive in flexion).\n"
              "\n"
              "The output interval --dt-ms must be a whole number of steps. The plugin integrates\n"
-             "with CVODE only (--integrator cvode), kept across the communication steps; its\n"
-             "tolerances are the plugin's; the posture is simulate's.\n",
-    .example = "example: headneck cosim models/female35.yaml " HN_OPT_NAME_CASE
-               " 3 --step-ms 0.1 --out c.csv\n",
+             "the chain with CVODE only (--integrator cvode, --dynamics chain), kept across the\n"
+             "communication steps; its tolerances are the plugin's; the posture is simulate's.\n",
+    .example = "example: headneck cosim models/female35.yaml " HN_OPT_NAME_CASE " 3 --out c.csv\n",
 };
 
 typedef struct cosim_opts {
@@ -73,16 +72,17 @@ static int parse_args(int argc, char **argv, cosim_opts *o)
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
     if (rc >= 0)
         return rc;
-    if (o->run.integrator != HN_INTEGRATOR_CVODE) {
-        fprintf(stderr, "headneck %s: --integrator: the plugin integrates with cvode only\n", CMD);
+    if (o->run.integrator != HN_INTEGRATOR_CVODE || o->run.dynamics != HN_DYNAMICS_CHAIN ||
+        o->run.check_simbody) { /* the plugin's own: never ignored in silence */
+        fprintf(stderr,
+                "headneck %s: --integrator, --dynamics, --check-simbody: the plugin "
+                "integrates the chain with cvode, its model loaded with the quick check\n",
+                CMD);
         return 2;
     }
-    if (!(o->run.duration_ms > 0.0 && o->run.duration_ms <= 10000.0) ||
-        !(o->run.dt_ms >= 0.01 && o->run.dt_ms <= 100.0)) {
-        fprintf(stderr,
-                "headneck %s: " HN_OPT_NAME_DURATION_MS " %g, " HN_OPT_NAME_DT_MS
-                " %g: expected 0 < duration <= 10000 ms, 0.01 <= dt <= 100 ms\n",
-                CMD, o->run.duration_ms, o->run.dt_ms);
+    if (!(o->run.dt_ms >= 0.01 && o->run.dt_ms <= 100.0)) {
+        fprintf(stderr, "headneck %s: " HN_OPT_NAME_DT_MS " %g: expected 0.01 <= dt <= 100 ms\n",
+                CMD, o->run.dt_ms);
         return 2;
     }
     double per = o->run.dt_ms / o->step_ms, steps = o->run.duration_ms / o->run.dt_ms;
