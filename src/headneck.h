@@ -456,6 +456,8 @@ HN_API hn_status hn_controller_create(const hn_model *model, hn_control_mode mod
 HN_API void hn_controller_free(hn_controller *c);
 /* The model file's control mode (control.mode; none without a control block). */
 HN_API hn_control_mode hn_model_control_mode(const hn_model *model);
+/* 1 if the model file has a control block (a control mode but none can run). */
+HN_API int hn_model_has_control(const hn_model *model);
 HN_API hn_control_mode hn_controller_mode(const hn_controller *c);
 /* The posture to hold: the n joint angles (rad; the head angle rel. T1 is
  * their sum) and the tone per joint (N·m on the upper body, flexion +)

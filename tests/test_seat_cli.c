@@ -40,6 +40,22 @@ static void test_bad_options_are_named(void **state)
                                  hn_test_dir),
                      2);
     assert_non_null(strstr(out, "--backset-mm '400'"));
+    /* too short for NIC's filter: refused at once, not after the settling */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/female35.yaml" SEAT
+                                        " --pulse medium --duration-ms 24 --out %s/x",
+                                 hn_test_dir),
+                     2);
+    assert_non_null(strstr(out, "--duration-ms '24': expected a number from 25"));
+    /* seat-study ran a control no model has as none, in silence: refused too */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT
+                                        " --pulse medium --control posture --grid backset_mm=20,40 "
+                                        "--out %s/x.csv",
+                                 hn_test_dir),
+                     2);
+    assert_non_null(strstr(out, "--control posture: no model has a control block"));
+    assert_false(exists(hn_test_dir, "x.csv"));
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-test models/female35.yaml" SEAT
                                         " --pulse nosuchpulse --out %s/x",
@@ -60,14 +76,16 @@ static void test_model_without_body_refused(void **state)
                      1);
     assert_non_null(strstr(out, "seated_body"));
     assert_false(exists(hn_test_dir, "nobody/criteria.json"));
-    /* --control with no model that has a control block */
+    /* --control with no model that has a control block: a usage error before
+     * any run (it was refused after every run), no folder made */
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-test models/female35.yaml" SEAT
                                         " --pulse medium" SHORT " --control posture --out %s/noctl",
                                  hn_test_dir),
-                     1);
-    assert_non_null(strstr(out, "--control posture: no model of the run has a control block"));
-    assert_false(exists(hn_test_dir, "noctl/criteria.json"));
+                     2);
+    assert_non_null(strstr(out, "--control posture: no model has a control block"));
+    assert_null(strstr(out, "%")); /* no progress: nothing ran */
+    assert_false(exists(hn_test_dir, "noctl"));
 }
 
 /* --compare: both models, each on its own body, as one set, the same on one

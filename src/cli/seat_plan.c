@@ -54,48 +54,6 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
 }
 #else
 
-/* The folder whose pulses/ holds the named pulses: --pulses, else the
- * first model file's folder. */
-void hn_seat_plan_pulses_dir(const hn_seat_plan *p, char *dir, size_t len)
-{
-    if (p->pulses_dir) {
-        snprintf(dir, len, "%s", p->pulses_dir);
-        return;
-    }
-    snprintf(dir, len, "%s", p->models[0]);
-    char *slash = strrchr(dir, '/');
-    if (slash)
-        *slash = '\0';
-    else
-        snprintf(dir, len, ".");
-}
-
-/* Model k's body and name (a file name: the model's, made unique). */
-int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char *body, size_t blen,
-                            char *name, size_t nlen)
-{
-    hn_model *m = NULL;
-    if (hn_model_load(p->models[k], &m) != HN_OK) {
-        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
-        return 1;
-    }
-    const char *sb = hn_model_seated_body(m);
-    int rc = 0;
-    if (k == 0 && p->body) {
-        snprintf(body, blen, "%s", p->body);
-    } else if (sb) {
-        snprintf(body, blen, "%s", sb);
-    } else {
-        fprintf(stderr,
-                "headneck %s: %s: the model file names no seated_body (docs/model_fields.md)%s\n",
-                cmd, p->models[k], k == 0 ? ": add one or give --body" : ": add one");
-        rc = 1;
-    }
-    snprintf(name, nlen, "%s", hn_model_name(m));
-    hn_model_free(m);
-    return rc;
-}
-
 typedef struct progress_line {
     char what[2 * HN_NAME_LEN + PATH_MAX + 64];
     int quarter; /* the last quarter said */
@@ -124,22 +82,7 @@ static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     char err[1600];
     progress_line pl = {.quarter = -1};
     hn_seatrun_opts o;
-    hn_seatrun_defaults(&o);
-    o.body = t->body;
-    o.seat_path = p->seat;
-    o.seat = seat;
-    o.pulse = pulse;
-    o.model = p->models[k];
-    o.control = p->control;
-    o.control_where_given = 1;
-    o.case_number = p->case_number;
-    o.no_restraint = p->no_restraint;
-    o.settle_ms = p->settle_ms;
-    o.duration_ms = p->duration_ms;
-    o.dt_ms = p->dt_ms;
-    o.settle_dt_ms = p->settle_dt_ms;
-    o.backset_mm = p->backset_mm;
-    o.hr_height_mm = p->hr_height_mm;
+    hn_seat_plan_run_opts(p, k, t->body, seat, pulse, &o);
     o.csv_path = t->csv;
     o.csv_title = "headneck seat-test";
     snprintf(pl.what, sizeof pl.what, "headneck %s: [%d/%d] %s on %s:", cmd, k + 1, p->nmodel,
@@ -197,9 +140,10 @@ static int write_criteria(const char *cmd, const hn_seat_plan *p, hn_outset *set
 /* Every model's body and a file name of its own. */
 static int plan_models(const char *cmd, const hn_seat_plan *p, test_run *t)
 {
+    int controlled = 0;
     for (int k = 0; k < p->nmodel; k++) {
         if (hn_seat_plan_model_body(cmd, p, k, t[k].body, sizeof t[k].body, t[k].name,
-                                    sizeof t[k].name))
+                                    sizeof t[k].name, &controlled))
             return 1;
         size_t l = strlen(t[k].name);
         for (int n = 2, taken = 1; taken; n++) { /* a name no earlier model has */
@@ -210,7 +154,7 @@ static int plan_models(const char *cmd, const hn_seat_plan *p, test_run *t)
                 snprintf(t[k].name + l, sizeof t[k].name - l, "_%d", n);
         }
     }
-    return 0;
+    return hn_seat_plan_check_control(cmd, p, controlled);
 }
 
 typedef struct all_runs {
@@ -249,14 +193,6 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
             return 1;
         r[k] = &t[k].r;
         names[k] = t[k].name;
-    }
-    int active = 0;
-    for (int k = 0; k < p->nmodel; k++)
-        active += strncmp(t[k].r.control, "none (", 6) != 0;
-    if (p->control && strcmp(p->control, "none") != 0 && !active) {
-        fprintf(stderr, "headneck %s: --control %s: no model of the run has a control block\n", cmd,
-                p->control);
-        return 1;
     }
     hn_seatrun_opts o;
     hn_seatrun_defaults(&o);
@@ -427,7 +363,7 @@ int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char
     int rc = 1;
     if (!t || !line)
         fprintf(stderr, "headneck %s: out of memory\n", cmd);
-    else if (plan_models(cmd, p, t) == 0) {
+    else if ((rc = plan_models(cmd, p, t)) == 0) {
         hn_arg_file out = {"--out", p->out, HN_ARG_FOLDER};
         if ((rc = hn_arg_check_files(cmd, &out, 1, NULL, 0)) == 0 &&
             (rc = hn_outset_begin(p->out, line, &set) != HN_OK) != 0)

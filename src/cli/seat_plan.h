@@ -59,8 +59,9 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
         HN_OPT_DOUBLE_IN("--settle-ms", &(p)->settle_ms, "MS", 200, 1e5,                           \
                          "settling before the pulse (the neck rigid, then live with control "      \
                          "posture for the last third if it has control: docs/model.md §19.4)"),    \
-        HN_OPT_DOUBLE_IN(HN_OPT_NAME_DURATION_MS, &(p)->duration_ms, "MS", 1, 1e4,                 \
-                         "time after the pulse's onset"),                                          \
+        HN_OPT_DOUBLE_IN(HN_OPT_NAME_DURATION_MS, &(p)->duration_ms, "MS", 25, 1e4,                \
+                         "time after the pulse's onset (25 ms or more: NIC's CFC 60 filter pads "  \
+                         "its record's ends by 24.1 ms)"),                                         \
         HN_OPT_DOUBLE_IN(HN_OPT_NAME_DT_MS, &(p)->dt_ms, "MS", 0.01, 1,                            \
                          "MuJoCo's timestep and the coupling step of the pulse"),                  \
         HN_OPT_DOUBLE_IN("--settle-dt-ms", &(p)->settle_dt_ms, "MS", 0.01, 1,                      \
@@ -85,9 +86,22 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
 /* Model k's body (p->body for the first if given, else its seated_body) and
  * its name; 1 with a message if it has none. */
 int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char *body, size_t blen,
-                            char *name, size_t nlen);
+                            char *name, size_t nlen, int *controlled);
+/* --control other than none with no model of the run (*controlled of the
+ * models' hn_seat_plan_model_body: how many have a control block) able to
+ * run it: 2 (message printed), before any run; else 0. */
+int hn_seat_plan_check_control(const char *cmd, const hn_seat_plan *p, int controlled);
 #ifdef HN_HAVE_SEAT_TEST
 struct hn_seatrun_result;
+struct hn_seatrun_opts;
+struct hn_seat;
+struct hn_pulse;
+/* The seat-test library's options of model k's run of plan p on body in
+ * seat with pulse (seat-test's run and each seat-study sample; the study
+ * sets its grid's values after). */
+void hn_seat_plan_run_opts(const hn_seat_plan *p, int k, const char *body,
+                           const struct hn_seat *seat, const struct hn_pulse *pulse,
+                           struct hn_seatrun_opts *o);
 /* Read --published FILE.csv into t, the runs' values beside (names: the
  * models'); 1 with a message naming file:line and what was expected. */
 int hn_seat_published_read(const char *cmd, const char *path,

@@ -138,20 +138,7 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     const hn_seat_plan *p = s->p;
     int m = (int)param(s, run, 0, 0);
     hn_seatrun_opts o;
-    hn_seatrun_defaults(&o);
-    o.body = s->body[m];
-    o.seat_path = p->seat;
-    o.seat = s->seat;
-    o.pulse = s->pulse;
-    o.model = p->models[m];
-    o.control = p->control;
-    o.control_where_given = 1;
-    o.case_number = p->case_number;
-    o.no_restraint = p->no_restraint;
-    o.settle_ms = p->settle_ms;
-    o.duration_ms = p->duration_ms;
-    o.dt_ms = p->dt_ms;
-    o.settle_dt_ms = p->settle_dt_ms;
+    hn_seat_plan_run_opts(p, m, s->body[m], s->seat, s->pulse, &o);
     o.backset_mm = param(s, run, 1, p->backset_mm);
     o.hr_height_mm = param(s, run, 2, p->hr_height_mm);
     o.seatback_stiffness_scale = param(s, run, 3, 1.0);
@@ -417,10 +404,12 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     }
     s.seat = &seat;
     s.pulse = &pulse;
-    int rc = 0;
+    int rc = 0, controlled = 0;
     for (int k = 0; k < p->nmodel && rc == 0; k++)
         rc = hn_seat_plan_model_body(cmd, p, k, s.body[k], sizeof s.body[k], s.name[k],
-                                     sizeof s.name[k]);
+                                     sizeof s.name[k], &controlled);
+    if (rc == 0)
+        rc = hn_seat_plan_check_control(cmd, p, controlled);
     hn_sweep *sw = NULL;
     char *line = hn_arg_command_line(argc, argv);
     if (rc == 0 && hn_sweep_create(&sw) != HN_OK)

@@ -50,6 +50,8 @@ hn_control_mode hn_model_control_mode(const hn_model *m)
     return m && m->control.present ? (hn_control_mode)m->control.mode : HN_CONTROL_NONE;
 }
 
+int hn_model_has_control(const hn_model *m) { return m && m->control.present; }
+
 hn_control_mode hn_controller_mode(const hn_controller *c)
 {
     return c ? (hn_control_mode)c->ctl.mode : HN_CONTROL_NONE;

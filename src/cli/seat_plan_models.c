@@ -1,0 +1,91 @@
+/*
+ * seat_plan_models.c - the seat-test commands' models (seat_plan.h): where
+ * the named pulses are, each model's seated body and name, whether any has
+ * the control --control asks for, and the seat-test library's options of a
+ * model's run, for seat-test and each seat-study sample alike.
+ */
+#include "seat_plan.h"
+
+#ifdef HN_HAVE_SEAT_TEST
+#include "base/base.h"
+#include "headneck.h"
+#include "model/pulse.h"
+#include "model/seat.h"
+#include "plugin/hosts/mujoco/seat_run.h"
+
+#include <stdio.h>
+#include <string.h>
+
+/* The folder whose pulses/ holds the named pulses: --pulses, else the
+ * first model file's folder. */
+void hn_seat_plan_pulses_dir(const hn_seat_plan *p, char *dir, size_t len)
+{
+    if (p->pulses_dir) {
+        snprintf(dir, len, "%s", p->pulses_dir);
+        return;
+    }
+    snprintf(dir, len, "%s", p->models[0]);
+    char *slash = strrchr(dir, '/');
+    if (slash)
+        *slash = '\0';
+    else
+        snprintf(dir, len, ".");
+}
+
+/* Model k's body and name (a file name: the model's, made unique). */
+int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char *body, size_t blen,
+                            char *name, size_t nlen, int *controlled)
+{
+    hn_model *m = NULL;
+    if (hn_model_load(p->models[k], &m) != HN_OK) {
+        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+        return 1;
+    }
+    const char *sb = hn_model_seated_body(m);
+    int rc = 0;
+    if (k == 0 && p->body) {
+        snprintf(body, blen, "%s", p->body);
+    } else if (sb) {
+        snprintf(body, blen, "%s", sb);
+    } else {
+        fprintf(stderr,
+                "headneck %s: %s: the model file names no seated_body (docs/model_fields.md)%s\n",
+                cmd, p->models[k], k == 0 ? ": add one or give --body" : ": add one");
+        rc = 1;
+    }
+    snprintf(name, nlen, "%s", hn_model_name(m));
+    *controlled += hn_model_has_control(m);
+    hn_model_free(m);
+    return rc;
+}
+
+int hn_seat_plan_check_control(const char *cmd, const hn_seat_plan *p, int controlled)
+{
+    int refused = p->control && strcmp(p->control, "none") && !controlled;
+    if (refused)
+        fprintf(stderr, "headneck %s: --control %s: no model has a control block\n", cmd,
+                p->control);
+    return refused ? 2 : 0;
+}
+
+void hn_seat_plan_run_opts(const hn_seat_plan *p, int k, const char *body, const hn_seat *seat,
+                           const hn_pulse *pulse, hn_seatrun_opts *o)
+{
+    hn_seatrun_defaults(o);
+    o->body = body;
+    o->seat_path = p->seat;
+    o->seat = seat;
+    o->pulse = pulse;
+    o->model = p->models[k];
+    o->control = p->control;
+    o->control_where_given = 1;
+    o->case_number = p->case_number;
+    o->no_restraint = p->no_restraint;
+    o->settle_ms = p->settle_ms;
+    o->duration_ms = p->duration_ms;
+    o->dt_ms = p->dt_ms;
+    o->settle_dt_ms = p->settle_dt_ms;
+    o->backset_mm = p->backset_mm;
+    o->hr_height_mm = p->hr_height_mm;
+}
+#endif
