@@ -213,6 +213,7 @@ static void test_null_arguments_are_refused(void **state)
     hn_controller_free(NULL);
     assert_int_equal(hn_controller_mode(NULL), HN_CONTROL_NONE);
     assert_int_equal(hn_model_control_mode(NULL), HN_CONTROL_NONE);
+    assert_int_equal(hn_model_has_control(NULL), 0);
     REFUSED(hn_controller_hold(NULL, y5, y5, 1));
     REFUSED(hn_controller_t1_acceleration(NULL, 0.0, 0.0));
     assert_true(isnan(hn_controller_reflex_start(NULL)));

@@ -461,6 +461,7 @@ static void test_public_controller(void **state)
     assert_int_equal(hn_controller_create(paper, HN_CONTROL_POSTURE, &pc), HN_ERR_INVALID);
     assert_non_null(strstr(hn_last_error(), "control block"));
     assert_int_equal(hn_model_control_mode(active), HN_CONTROL_POSTURE_REFLEX);
+    assert_true(hn_model_has_control(active) && !hn_model_has_control(paper));
     assert_int_equal(hn_controller_create(active, HN_CONTROL_DEFAULT, &pc), HN_OK);
     assert_int_equal(hn_controller_mode(pc), HN_CONTROL_POSTURE_REFLEX);
     const int n = hn_model_joint_count(active);
