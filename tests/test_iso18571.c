@@ -33,6 +33,14 @@ static void test_identical_signals_score_one(void **state)
         a[i] = sin(0.05 * i) + 0.01 * i * i;
     assert_int_equal(hn_iso18571_rate(a, a, 101, 1.0, &q), HN_OK);
     assert_near(q.R, 1, 1e-15);
+    /* straight lines, where every shift correlates perfectly and rounding
+     * alone decided (38 % of these two-sample ramps rated 0.894): shift 0 */
+    for (int k = 1; k <= 2000; k++) {
+        double ramp[2] = {0.0, -0.37e-6 * k};
+        assert_int_equal(hn_iso18571_rate(ramp, ramp, 2, 1.0, &q), HN_OK);
+        if (q.R != 1.0 || q.shift != 0)
+            fail_msg("ramp %d: R %.17g, shift %d", k, q.R, q.shift);
+    }
 }
 
 /* Worked example 1: the signal is the reference pulse 40 samples (4 ms)

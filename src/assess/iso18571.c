@@ -81,7 +81,11 @@ static double pearson(const double *a, const double *b, size_t m)
 
 /* Phase (clause 5.3): the shift k (|k| <= ε_P·N) maximising the
  * cross-correlation of the overlapping parts; zero shift wins ties, then
- * smaller |k|. k > 0: signal[i + k] is compared with reference[i]. */
+ * smaller |k|, a tie being within ISO_RHO_TIE: on a straight segment every
+ * shift correlates perfectly, and rounding alone must not pick one (two
+ * identical ramps rated 0.894, their phase 0.545, in 38 % of cases). k > 0:
+ * signal[i + k] is compared with reference[i]. */
+#define ISO_RHO_TIE 1e-12
 static int best_shift(const double *s, const double *r, size_t n)
 {
     int kmax = (int)floor(ISO_EPS_P * (double)n);
@@ -96,7 +100,7 @@ static int best_shift(const double *s, const double *r, size_t n)
             if (m < 2)
                 continue;
             double rho = k >= 0 ? pearson(s + k, r, m) : pearson(s, r - k, m);
-            if (isfinite(rho) && rho > rho_best) {
+            if (isfinite(rho) && (rho_best == -INFINITY || rho > rho_best + ISO_RHO_TIE)) {
                 rho_best = rho;
                 best = k;
             }
