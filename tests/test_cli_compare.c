@@ -253,6 +253,31 @@ static void test_self_comparison(void **state)
     assert_int_equal(ndiff, 3 * 2 * 18); /* 3 fields x 2 models x 18 channels */
     assert_int_equal(nR, 2 * 18);
     free(all);
+    /* 1 ms: curves of two samples (straight lines) still rate 1 against
+     * themselves; NIC and Nkm, too short for their filters, read n/a; no
+     * value reads -0.0 */
+    rc = hn_test_run(out, sizeof out,
+                     "%s compare models/female35.yaml models/female35.yaml --case 3 "
+                     "--duration-ms 1 --out %s --json %s",
+                     HN_CLI, pdf, json);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    all = hn_test_slurp(json);
+    for (const char *p = strstr(all, "\"R\": "); p; p = strstr(p + 1, "\"R\": "))
+        if (strtod(p + 5, NULL) != 1.0)
+            fail_msg("1 ms: ISO R != 1: %.60s", p);
+    free(all);
+    const char *m1 = strstr(out, "  M1 female35");
+    assert_non_null(m1);
+    if (!strstr(m1, " n/a ") || strstr(out, "nan"))
+        fail_msg("%s", out);
+    for (const char *p = strstr(out, "-0.0"); p; p = strstr(p + 1, "-0.0")) {
+        const char *q = p + 3;
+        while (*q == '0')
+            q++;
+        if (!(*q >= '1' && *q <= '9'))
+            fail_msg("a negative zero: %.40s", p);
+    }
 }
 
 static void no_output(const char *pdf, const char *json)

@@ -290,12 +290,17 @@ static void print_tables(const hn_compare *c)
                                      *cx = hx >= 0 ? &set->chan[hx] : NULL;
             peak_at(cr, k, a, sizeof a);
             peak_at(cx, k, b, sizeof b);
-            snprintf(nic, sizeof nic, "%.3f @%.0f", set->injury[k].nic_max_m2ps2,
-                     set->injury[k].nic_t_ms);
+            if (isfinite(set->injury[k].nic_max_m2ps2))
+                snprintf(nic, sizeof nic, "%.3f @%.0f", set->injury[k].nic_max_m2ps2,
+                         set->injury[k].nic_t_ms);
+            else /* a run too short for its filter: the JSON says why */
+                snprintf(nic, sizeof nic, "n/a");
             snprintf(q, sizeof q, "%.3f %s", set->injury[k].nkm_max,
                      set->injury[k].nkm_quadrant >= 0
                          ? hn_nkm_quadrant_name(set->injury[k].nkm_quadrant)
                          : "-");
+            if (!isfinite(set->injury[k].nkm_max))
+                snprintf(q, sizeof q, "n/a");
             printf("  %-28s %34s %34s %14s %13s %12.3f\n", name, a, b, nic, q,
                    cr && cr->iso_ok[k] ? cr->iso[k].R : NAN);
         }

@@ -205,11 +205,12 @@ static void peak_text(text *t, const hn_compare_set *s, int ci, int k, const cha
         return;
     }
     const hn_compare_channel *ch = &s->chan[ci];
+    double v = fabs(ch->peak[k]) < 0.05 ? 0.0 : ch->peak[k]; /* never "-0.0" */
     if (ch->at_end[k])
-        put(t, "%s %.1f%s (still %s at %.0f ms)", ch->peak[k] < 0 ? "≤" : "≥", ch->peak[k], unit,
+        put(t, "%s %.1f%s (still %s at %.0f ms)", ch->peak[k] < 0 ? "≤" : "≥", v, unit,
             ch->peak[k] < 0 ? "falling" : "rising", ch->peak_t_ms[k]);
     else
-        put(t, "%.1f%s at %.0f ms", ch->peak[k], unit, ch->peak_t_ms[k]);
+        put(t, "%.1f%s at %.0f ms", v, unit, ch->peak_t_ms[k]);
     if (ch->has_first_max[k] && ch->first_max_t_ms[k] < ch->peak_t_ms[k] - 0.5)
         put(t, " (first maximum %.1f%s at %.0f ms)", ch->first_max[k], unit, ch->first_max_t_ms[k]);
 }
