@@ -819,6 +819,8 @@ static void test_export_bad_calls_leave_no_output(void **state)
         {"%s --out %s", 1, "not empty", sim},
         {"%s", 2, "no --out DIR given", sim},
         {"%s --out %s --test-number 'a/b'", 2, "test number 'a/b'", sim},
+        {"%s --out %s --test-number .", 2, "test number '.': use letters", sim},
+        {"%s --out %s --test-number ..", 2, "'.', not first", sim},
         {"%s --out %s --bogus", 2, "--bogus: unknown option", sim},
         {"/nonexistent/sim.csv --out %s", 1, "/nonexistent/sim.csv", NULL},
     };

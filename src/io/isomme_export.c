@@ -15,7 +15,7 @@
 
 static int valid_number(const char *s)
 {
-    if (!*s)
+    if (!*s || *s == '.') /* '.', '..' or '.x' would name hidden files, or no file */
         return 0;
     for (; *s; s++)
         if (!(*s >= 'A' && *s <= 'Z') && !(*s >= 'a' && *s <= 'z') && !(*s >= '0' && *s <= '9') &&
@@ -305,9 +305,9 @@ hn_status hn_mme_export_number(const char *csv, const char *number, char *out, s
     }
     if (!valid_number(out) || strlen(out) > 200)
         return hn_error(HN_ERR_ARG,
-                        "test number '%s': use letters, digits, '_', '-' and '.' (it names the "
-                        "files)",
-                        out);
+                        "test number '%s': use letters, digits, '_', '-' and '.', not first (it "
+                        "names the files)%s",
+                        out, number ? "" : "; give one with --test-number");
     return HN_OK;
 }
 
