@@ -171,6 +171,10 @@ static void test_out_dash_is_standard_output(void **state)
         {"validate models/female35.yaml --case 3 --out -", "standard output takes a single file"},
         {"export-mme REF --out -", "standard output takes a single file"},
         {"simulate models/female35.yaml --case 3 --out - --format iso-mme", "not standard output"},
+        {"scale-corridors models/loadcases/stemper2004_passive.yaml --from-stature-cm 170 "
+         "--from-mass-kg 65 --from-source a --to-stature-cm 160 --to-mass-kg 50 --to-source b "
+         "--out-corridors - --out-input REF --out-loadcase x.yaml",
+         "--out-corridors -: the new load case names this file"},
     };
     for (size_t i = 0; i < sizeof refused / sizeof *refused; i++) {
         char args[1200];
@@ -185,6 +189,21 @@ static void test_out_dash_is_standard_output(void **state)
         if (rc != 2 || !strstr(out, refused[i].msg))
             fail_msg("'%s': exit %d, expected 2 and '%s' in: %s", args, rc, refused[i].msg, out);
     }
+    /* a model written to stdout names its files absolutely: no folder to be
+     * relative to, so it runs wherever the redirection put it */
+    char sub[512], piped[600];
+    path_of(sub, sizeof sub, "elsewhere");
+    snprintf(piped, sizeof piped, "%s/piped.yaml", sub);
+    rc = hn_test_run(out, sizeof out,
+                     "mkdir -p %s && %s scale models/male50.yaml --stature-cm 160 --mass-kg 50 "
+                     "--out - > %s && %s simulate %s --case 3 --duration-ms 5 --out %s/p.csv",
+                     sub, HN_CLI, piped, HN_CLI, piped, sub);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    char *y = hn_test_slurp(piped);
+    assert_non_null(strstr(y, "default_loadcase: /"));
+    assert_int_equal(strncmp(y, "# male50_to_160cm_50kg - male50 scaled", 38), 0);
+    free(y);
 }
 
 static void test_refused_targets_and_links(void **state)

@@ -77,6 +77,16 @@ int hn_cli_scale_corridors(int argc, char **argv)
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
     if (rc >= 0)
         return rc;
+    const char *named[2][2] = {{"--out-corridors", req.out_corridors},
+                               {"--out-input", req.out_input}};
+    for (int k = 0; k < 2; k++)
+        if (!strcmp(named[k][1], "-")) {
+            fprintf(stderr,
+                    "headneck scale-corridors: %s -: the new load case names this file; give it "
+                    "a path (only --out-loadcase may be standard output)\n",
+                    named[k][0]);
+            return 2;
+        }
     char *command = hn_arg_command_line(argc, argv);
     req.command = command;
     hn_scale_factors f;

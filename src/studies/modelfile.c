@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 /* ---- a growable string ---------------------------------------------------- */
@@ -375,6 +376,13 @@ static int relative_path(char *out, size_t len, const char *from_dir_abs, const 
 int hn_mfile_relative_to(char *out, size_t len, const char *resolved, const char *out_path)
 {
     char dir[PATH_MAX], dir_abs[PATH_MAX], lc_abs[PATH_MAX];
+    struct stat sb; /* standard output, a device or a FIFO: no folder to be relative to */
+    if (!strcmp(out_path, "-") ||
+        (stat(out_path, &sb) == 0 && (S_ISCHR(sb.st_mode) || S_ISFIFO(sb.st_mode)))) {
+        if (!realpath(resolved, lc_abs))
+            return snprintf(out, len, "%s", resolved) < (int)len ? 0 : -1;
+        return snprintf(out, len, "%s", lc_abs) < (int)len ? 0 : -1;
+    }
     if (snprintf(dir, sizeof dir, "%s", out_path) >= (int)sizeof dir)
         return -1; /* a cut folder would be another one */
     char *slash = strrchr(dir, '/');

@@ -107,7 +107,8 @@ void hn_mfile_format_number(char *out, size_t len, double v);
  * still well-formed scalar: a caller writing a path or a name refuses it). */
 int hn_mfile_yaml_string(char *out, size_t len, const char *s);
 /* A path resolved against the source (e.g. its default load case) written
- * relative to the folder of out_path, absolute if that fails. Returns 0, or
+ * relative to the folder of out_path, absolute if that fails or out_path
+ * is '-', a device or a FIFO (no folder to be relative to). Returns 0, or
  * -1 if the path does not fit in len bytes (never a cut path). */
 int hn_mfile_relative_to(char *out, size_t len, const char *resolved, const char *out_path);
 

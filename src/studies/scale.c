@@ -247,6 +247,8 @@ static void write_header(hn_sbuf *b, const scaler *S, const hn_model *src,
                          const char *out_path, const char *new_name)
 {
     const char *base = strrchr(out_path, '/') ? strrchr(out_path, '/') + 1 : out_path;
+    if (!strcmp(out_path, "-"))
+        base = new_name; /* standard output has no file name: the model's */
     hn_sbuf_printf(b, "# %s - %s scaled to %g cm, %g kg by dimensional analysis\n", base,
                    hn_model_name(src), req->stature_cm, req->body_mass_kg);
     hn_sbuf_printf(
