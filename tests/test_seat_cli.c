@@ -271,6 +271,10 @@ static void test_study_rows_and_shards(void **state)
     double ext[8];
     assert_int_equal(study_ext(w, "female35_active", ext, 8), 3);
     assert_true(ext[0] < ext[1] && ext[1] < ext[2]);
+    /* the height not swept: the seat file's 30 mm, as run (it read nan) */
+    double height[8];
+    assert_int_equal(study_col(w, "female35_active", 3, height, 8), 3);
+    assert_true(height[0] == 30.0 && height[1] == 30.0 && height[2] == 30.0);
     /* the header names the command line: compare the rows */
     const char *rw = strstr(w, "\n0,"), *ra = strstr(sa, "\n0,");
     assert_non_null(rw);

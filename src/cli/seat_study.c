@@ -63,6 +63,7 @@ typedef struct study {
     int axis; /* the plotted axis: 1 backset_mm, 2 hr_height_mm, 3 seatback_stiffness_scale */
     int *model, *ok;
     settled_cache *cache;
+    double seat_backset_mm, seat_height_mm; /* the seat file's (NaN: no restraint) */
 } study;
 
 /* This worker's slot (NULL if all are taken: it settles every run). */
@@ -160,7 +161,10 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     size_t len = 0;
     FILE *fp = open_memstream(&line, &len);
     if (fp) {
-        fprintf(fp, "%ld,%s,%.6g,%.6g,%.6g,", run->sample, s->name[m], o.backset_mm, o.hr_height_mm,
+        /* the values the run used: the seat file's where not swept or given */
+        fprintf(fp, "%ld,%s,%.6g,%.6g,%.6g,", run->sample, s->name[m],
+                isnan(o.backset_mm) ? s->seat_backset_mm : o.backset_mm,
+                isnan(o.hr_height_mm) ? s->seat_height_mm : o.hr_height_mm,
                 o.seatback_stiffness_scale);
         if (rc == 0) {
             hn_seatrun_csv_values(fp, &r);
@@ -404,6 +408,12 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     }
     s.seat = &seat;
     s.pulse = &pulse;
+    s.seat_backset_mm = s.seat_height_mm = NAN;
+    hn_head_restraint hr;
+    if (seat.has_head_restraint && !p->no_restraint &&
+        hn_head_restraint_load(p->seat, &hr) == HN_OK)
+        s.seat_backset_mm = 1e3 * hn_head_restraint_backset_m(&hr),
+        s.seat_height_mm = 1e3 * hn_head_restraint_height_m(&hr);
     int rc = 0, controlled = 0;
     for (int k = 0; k < p->nmodel && rc == 0; k++)
         rc = hn_seat_plan_model_body(cmd, p, k, s.body[k], sizeof s.body[k], s.name[k],
