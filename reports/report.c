@@ -55,6 +55,19 @@ static void footer(const pager *p, const hn_report_set *set, const char *cases, 
     footer_with(p, set, cases, NULL, out, len);
 }
 
+/* The cases set shows: "all cases" if it has every case of the model, else
+ * "case 3" or "cases 1, 3" (the title page and the summary name them). */
+static const char *cases_of(const pager *p, const hn_report_set *set, char *out, size_t len)
+{
+    if (!set || set->ncase >= hn_model_case_count(p->r->model))
+        return "all cases";
+    size_t o = 0;
+    hn_appendf(out, len, &o, "case%s ", set->ncase > 1 ? "s" : "");
+    for (int k = 0; k < set->ncase; k++)
+        hn_appendf(out, len, &o, "%s%d", k ? ", " : "", set->cases[k].number);
+    return out;
+}
+
 /* The footer; without a set, sources (if given) name what the page shows. */
 static void footer_with(const pager *p, const hn_report_set *set, const char *cases,
                         const char *sources, char *out, size_t len)
@@ -139,15 +152,17 @@ static hn_status page_title(pager *p)
     int synthetic = 0;
     for (int s = 0; s < r->nset; s++)
         synthetic |= r->sets[s].synthetic;
-    footer(p, r->nset ? &r->sets[0] : NULL, "all cases", foot, sizeof foot);
+    char shown[128];
+    const char *cases = cases_of(p, r->nset ? &r->sets[0] : NULL, shown, sizeof shown);
+    footer(p, r->nset ? &r->sets[0] : NULL, cases, foot, sizeof foot);
     if (r->nset > 1) { /* several sets: the page itself lists their sources */
         char esc[PATH_MAX + 64];
         size_t o = 0;
         hn_fig_escape(hn_model_path(r->model), esc, sizeof esc, 0);
         hn_appendf(foot, sizeof foot, &o,
-                   "model %s (%s) · all cases · load cases, inputs and "
+                   "model %s (%s) · %s · load cases, inputs and "
                    "corridors as listed above · headneck %s · page %d of %d",
-                   hn_model_name(r->model), esc, hn_version(), p->page + 1, p->npages);
+                   hn_model_name(r->model), esc, cases, hn_version(), p->page + 1, p->npages);
     }
     hn_fig_title_data d = {
         .model = r->model,
@@ -270,7 +285,9 @@ static hn_status page_summary(pager *p)
                        r->sets[s].corridors->source, r->sets[s].corridors->source[0] ? ", " : "",
                        esc);
         }
-    footer(p, r->nset ? &r->sets[0] : NULL, "all cases", foot, sizeof foot);
+    char shown[128];
+    footer(p, r->nset ? &r->sets[0] : NULL,
+           cases_of(p, r->nset ? &r->sets[0] : NULL, shown, sizeof shown), foot, sizeof foot);
     if (r->nset > 1)
         snprintf(foot + strlen(foot), sizeof foot - strlen(foot),
                  " · other sets: see the title page");

@@ -127,6 +127,11 @@ static void test_report_in_process(void **state)
             fail_msg("page %d's footer lacks model, case, input, corridors or its number:\n%s",
                      i + 1, t);
     }
+    /* the title page and the summary name the cases this report ran (it said "all cases") */
+    for (int pg = 0; pg < 2; pg++)
+        if (!strstr(text[pg], "model female35 (models/female35.yaml) · cases 3, 4 ·") ||
+            strstr(text[pg], "all cases"))
+            fail_msg("page %d's footer: %s", pg + 1, text[pg]);
     /* the synthetic set's pages are marked, the passive set's are not */
     const char *t = text[hn_test_page_of(index, "case3_head_rel_t1") - 1];
     assert_non_null(strstr(t, "SYNTHETIC DATA"));
