@@ -279,6 +279,13 @@ static void test_cli(void **state)
         "%s synth-corridors models/female35.yaml --out %s --subjects 1 --allow-few-subjects",
         HN_CLI, csv);
     assert_int_equal(rc, 2); /* an SD needs two */
+    assert_non_null(strstr(out, "--subjects 1: expected 2 to 100000"));
+    rc = hn_test_run(out, sizeof out,
+                     "%s synth-corridors models/female35.yaml --out %s --subjects 100001", HN_CLI,
+                     csv);
+    assert_int_equal(rc, 2); /* the upper bound, named (it said "at least 50") */
+    assert_non_null(strstr(out, "--subjects 100001: expected 50 to 100000"));
+    assert_null(strstr(out, "--allow-few-subjects accepts fewer"));
     rc = hn_test_run(
         out, sizeof out,
         "%s synth-corridors models/female35.yaml --out %s --subjects 3 --allow-few-subjects "

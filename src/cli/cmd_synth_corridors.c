@@ -65,15 +65,13 @@ typedef struct synth_args {
  * Returns -1 to go on, else 2 (message printed). */
 static int check_args(const synth_args *args)
 {
-    int n = args->nsubject;
-    if (n < 2 || (n < HN_POPULATION_MIN_SUBJECTS && !args->allow_few) || n > 100000) {
+    int n = args->nsubject, lo = args->allow_few ? 2 : HN_POPULATION_MIN_SUBJECTS;
+    if (n < lo || n > HN_POPULATION_MAX_SUBJECTS) {
         fprintf(stderr,
-                "headneck synth-corridors: --subjects %d: corridors need at least %d virtual "
-                "subjects (docs/model.md §12)%s\n",
-                n, HN_POPULATION_MIN_SUBJECTS,
-                n >= 2 && n < HN_POPULATION_MIN_SUBJECTS
-                    ? "; --allow-few-subjects accepts fewer, for tests"
-                    : "");
+                "headneck synth-corridors: --subjects %d: expected %d to %d (corridors need at "
+                "least %d virtual subjects, docs/model.md §12; a mean and SD at least 2)%s\n",
+                n, lo, HN_POPULATION_MAX_SUBJECTS, HN_POPULATION_MIN_SUBJECTS,
+                n >= 2 && n < lo ? "; --allow-few-subjects accepts fewer, for tests" : "");
         return 2;
     }
     if (args->dt_ms > args->duration_ms) {

@@ -60,9 +60,10 @@ void hn_mean_sd(const double *x, int n, size_t stride, double *mean, double *sd)
 #define HN_POPULATION_STIFFNESS_MAX 0.75
 #define HN_POPULATION_DAMPING_MIN 0.8
 #define HN_POPULATION_DAMPING_MAX 1.2
-#define HN_POPULATION_SD_FLOOR_MM 0.5  /* channels ending in _mm */
-#define HN_POPULATION_SD_FLOOR_DEG 0.5 /* channels ending in _deg */
-#define HN_POPULATION_MIN_SUBJECTS 50  /* for corridors meant to be used (docs/model.md §12) */
+#define HN_POPULATION_SD_FLOOR_MM 0.5     /* channels ending in _mm */
+#define HN_POPULATION_SD_FLOOR_DEG 0.5    /* channels ending in _deg */
+#define HN_POPULATION_MIN_SUBJECTS 50     /* for corridors meant to be used (docs/model.md §12) */
+#define HN_POPULATION_MAX_SUBJECTS 100000 /* the most synth-corridors --subjects runs */
 
 #define HN_POPULATION_SCHEME                                                                       \
     "for each subject in turn, from one splitmix64 stream: base case uniform over the model's "    \
