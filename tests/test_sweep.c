@@ -53,6 +53,20 @@ static void test_grid_plan(void **state)
         print_message("  '%s': %s\n", bad[k], hn_last_error());
         hn_sweep_free(sw);
     }
+    /* a range of one point would drop TO; a fractional N is a range's mistake */
+    const char *why[][2] = {{"a=0.5:1:1", "one point from 0.5 to 1"},
+                            {"a=0:150:2.5", "expected FROM:TO:N, N a whole number"}};
+    for (size_t k = 0; k < 2; k++) {
+        assert_int_equal(hn_sweep_create(&sw), HN_OK);
+        assert_int_equal(hn_sweep_add_grid(sw, why[k][0]), HN_ERR_ARG);
+        if (!strstr(hn_last_error(), why[k][1]))
+            fail_msg("'%s': %s", why[k][0], hn_last_error());
+        hn_sweep_free(sw);
+    }
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_int_equal(hn_sweep_add_grid(sw, "a=0.5:0.5:1"), HN_OK); /* one point, said once */
+    assert_int_equal(hn_sweep_count(sw), 1);
+    hn_sweep_free(sw);
 }
 
 static void test_sample_file(void **state)

@@ -209,6 +209,10 @@ static hn_status add_axis(hn_sweep *sw, char *text)
         if (n < 1 || n > HN_SWEEP_MAX_VALUES || !isfinite(from) || !isfinite(to))
             return hn_error(HN_ERR_ARG, "%s: FROM:TO:N with N in 1..%d and finite ends", where,
                             HN_SWEEP_MAX_VALUES);
+        if (n == 1 && from != to) /* it would drop TO */
+            return hn_error(HN_ERR_ARG,
+                            "%s: '%s': one point from %g to %g; give N >= 2, or the one value",
+                            where, values, from, to);
         if (!(a->value = malloc((size_t)n * sizeof *a->value)))
             return hn_error(HN_ERR_NOMEM, "sweep: out of memory");
         for (int i = 0; i < n; i++) /* both ends exact */
@@ -220,6 +224,9 @@ static hn_status add_axis(hn_sweep *sw, char *text)
                     return hn_error(HN_ERR_ARG, "%s: %g is not a case number", where, a->value[i]);
         return HN_OK;
     }
+    if (sw->kind[k] != HN_SWEEP_KIND_LOADCASE && strchr(values, ':'))
+        return hn_error(HN_ERR_ARG, "%s: '%s': expected FROM:TO:N, N a whole number of points",
+                        where, values);
     int cap = 1;
     for (const char *p = values; *p; p++)
         cap += *p == ',';
