@@ -431,6 +431,14 @@ static void test_command(void **state)
                                  HN_CLI, path),
                      2);
     assert_false(hn_test_exists(path));
+    /* more shards than runs: the empty one says so (it read "runs 0..-1") */
+    snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 3 --duration-ms 10 --grid "
+                                 "'stiffness_scale=0.6,0.7' --shard 1/3 --out %s",
+                                 HN_CLI, path),
+                     0);
+    assert_non_null(strstr(out, "no runs of 2 in shard 1/3 (more shards than runs)"));
     snprintf(path, sizeof path, "%s/sweep.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,
                                  "%s sweep models/female35.yaml --case 3 --duration-ms 40 --grid "

@@ -174,11 +174,15 @@ int hn_cli_sweep(int argc, char **argv)
         o.progress = show_progress;
         o.progress_user = &pr;
         int threads = hn_sweep_threads(sw, ctx.model, &o);
-        fprintf(stderr, "  sweep: %s: runs %ld..%ld of %ld on %d thread%s%s\n", a.model_path, first,
-                end - 1, hn_sweep_count(sw), threads, threads > 1 ? "s" : "",
-                threads < a.threads && threads < end - first
-                    ? " (fewer than --threads: their results must fit in memory)"
-                    : "");
+        if (end <= first) /* more shards than runs: this one has none */
+            fprintf(stderr, "  sweep: %s: no runs of %ld in shard %d/%d (more shards than runs)\n",
+                    a.model_path, hn_sweep_count(sw), a.shard, a.nshard);
+        else
+            fprintf(stderr, "  sweep: %s: runs %ld..%ld of %ld on %d thread%s%s\n", a.model_path,
+                    first, end - 1, hn_sweep_count(sw), threads, threads > 1 ? "s" : "",
+                    threads < a.threads && threads < end - first
+                        ? " (fewer than --threads: their results must fit in memory)"
+                        : "");
     }
     hn_sweep_table_options t = {.corridors_path = a.corridors, .header = a.shard <= 1};
     hn_csv_writer w;
