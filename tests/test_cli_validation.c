@@ -155,6 +155,14 @@ static void test_score(void **state)
     assert_non_null(strstr(out, "head_x_mm"));
     assert_non_null(strstr(out, "cor.csv"));
     assert_false(hn_test_exists(json2));
+    /* --source on a table of corridors (no sources): refused, not ignored */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s score --sim %s --corridors %s --source Humm --json %s", HN_CLI,
+                                 sim, cor, json2),
+                     2);
+    assert_non_null(strstr(out, "--source Humm: "));
+    assert_non_null(strstr(out, "is a table of corridors"));
+    assert_false(hn_test_exists(json2));
     /* corridors of channels the CSV does not have: nothing scored is an error, no JSON */
     fp = fopen(cor, "w");
     fprintf(fp, "time_ms,c2c3_deg_lo,c2c3_deg_hi\n0,0,10\n30,0,10\n");

@@ -39,6 +39,13 @@ int hn_cli_score(int argc, char **argv)
     int checked = hn_arg_check_files("score", out, 1, in, 2);
     if (checked)
         return checked;
+    if (source && hn_corridor_file_is_table(corr) == 1) { /* it would be ignored */
+        fprintf(stderr,
+                "headneck score: --source %s: %s is a table of corridors (lo/hi or mean/SD), "
+                "which has no sources; --source picks one of an outline file's\n",
+                source, corr);
+        return 2;
+    }
     hn_table t;
     if (hn_table_read(sim, &t)) {
         fprintf(stderr, "headneck score: %s\n", hn_last_error());
