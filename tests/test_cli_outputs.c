@@ -173,15 +173,14 @@ static void test_out_dash_is_standard_output(void **state)
         {"simulate models/female35.yaml --case 3 --out - --format iso-mme", "not standard output"},
         {"scale-corridors models/loadcases/stemper2004_passive.yaml --from-stature-cm 170 "
          "--from-mass-kg 65 --from-source a --to-stature-cm 160 --to-mass-kg 50 --to-source b "
-         "--out-corridors - --out-input REF --out-loadcase x.yaml",
+         "--out-corridors - --out-input REF --out-loadcase REF.yaml",
          "--out-corridors -: the new load case names this file"},
     };
     for (size_t i = 0; i < sizeof refused / sizeof *refused; i++) {
         char args[1200];
         snprintf(args, sizeof args, "%s", refused[i].args);
-        char *r = strstr(args, "REF");
-        if (r) {
-            char rest[600];
+        for (char *r = strstr(args, "REF"); r; r = strstr(r + strlen(ref), "REF")) {
+            char rest[600]; /* every REF: the test folder's, never the working folder */
             snprintf(rest, sizeof rest, "%s", r + 3);
             snprintf(r, sizeof args - (size_t)(r - args), "%s%s", ref, rest);
         }
