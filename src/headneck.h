@@ -262,8 +262,9 @@ HN_API void hn_sim_free(hn_sim *sim);
 HN_API hn_status hn_sim_set_loadcase(hn_sim *sim, const hn_loadcase *lc); /* not owned */
 HN_API hn_status hn_sim_set_input(hn_sim *sim,
                                   const hn_input *input); /* overrides the load case's */
-#define HN_SIM_MAX_DURATION_S 10.0 /* the longest run hn_sim_set_duration takes */
-HN_API hn_status hn_sim_set_duration(hn_sim *sim, double duration_s);  /* default 0.250 s */
+#define HN_SIM_MAX_DURATION_S 10.0      /* the longest run hn_sim_set_duration takes */
+#define HN_SIM_DEFAULT_DURATION_S 0.250 /* a run's simulated time unless set */
+HN_API hn_status hn_sim_set_duration(hn_sim *sim, double duration_s);
 HN_API hn_status hn_sim_set_output_interval(hn_sim *sim, double dt_s); /* default 0.001 s */
 /* Bounded work. A run keeps every channel of every output row in memory,
  * 8 bytes each (NIC and Nkm filter the whole record, corridor scoring reads

@@ -106,27 +106,6 @@ static int seat_test(settled_cache *c, const hn_seatrun_opts *o, hn_seatrun_resu
     return hn_seatrun_from(o, slot->st, r, err, len);
 }
 
-/* Count a failed run and keep its reason if it is among the first few in
- * sample order (whatever order the workers finish in). */
-static void count_failure(settled_cache *c, long sample, const char *err)
-{
-    pthread_mutex_lock(&c->lock);
-    hn_sweep_failures *f = &c->failed;
-    f->count++;
-    int at = f->nshown;
-    while (at > 0 && f->sample[at - 1] > sample)
-        at--;
-    if (at < HN_SWEEP_SHOWN_FAILURES) { /* the later ones move up, the last drops out */
-        f->nshown += f->nshown < HN_SWEEP_SHOWN_FAILURES;
-        size_t move = (size_t)(f->nshown - 1 - at);
-        memmove(&f->sample[at + 1], &f->sample[at], move * sizeof f->sample[0]);
-        memmove(f->reason[at + 1], f->reason[at], move * sizeof f->reason[0]);
-        f->sample[at] = sample;
-        snprintf(f->reason[at], sizeof f->reason[at], "%.1000s", err);
-    }
-    pthread_mutex_unlock(&c->lock);
-}
-
 static double param(const study *s, const hn_sweep_run *run, int k, double fallback)
 {
     return s->col[k] >= 0 ? run->values[s->col[k]] : fallback;
@@ -146,8 +125,11 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     hn_seatrun_result r;
     char err[1600];
     int rc = seat_test(s->cache, &o, &r, err, sizeof err);
-    if (rc != 0)
-        count_failure(s->cache, run->sample, err);
+    if (rc != 0) {
+        pthread_mutex_lock(&s->cache->lock);
+        hn_sweep_failures_add(&s->cache->failed, run->sample, err);
+        pthread_mutex_unlock(&s->cache->lock);
+    }
     if (s->crit) { /* each sample its own slot: no lock */
         long i = run->sample - s->first;
         s->crit[i] = r.criteria;
@@ -189,7 +171,6 @@ static void progress(long done, long total, double wall_s, void *user)
         fprintf(stderr, "headneck %s: %ld/%ld runs, %.1f s\n", s->cmd, done, total, wall_s);
 }
 
-/* The plan: the model axis, then the grids, each naming only the study's names. */
 /* 1 (message printed) if a grid value is one seat-test's options refuse
  * (--backset-mm -50..300, --hr-height-mm -200..200, a stiffness scale > 0). */
 static int grid_values_refused(const study *s, const hn_sweep *sw)
@@ -214,6 +195,7 @@ static int grid_values_refused(const study *s, const hn_sweep *sw)
     return 0;
 }
 
+/* The plan: the model axis, then the grids, each naming only the study's names. */
 static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
 {
     char axis[64 + 4 * HN_SEAT_PLAN_MAX_MODELS] = "model=";

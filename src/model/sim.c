@@ -122,7 +122,7 @@ static void set_defaults(hn_sim *s, const hn_model *model, const hn_case *c)
 {
     s->model = model;
     s->kase = c;
-    s->duration_s = 0.250;
+    s->duration_s = HN_SIM_DEFAULT_DURATION_S;
     s->dt_s = 0.001;
     s->rtol = HN_SIM_DEFAULT_RTOL;
     s->atol = HN_SIM_DEFAULT_ATOL;

@@ -379,9 +379,8 @@ int hn_mfile_relative_to(char *out, size_t len, const char *resolved, const char
     struct stat sb; /* standard output, a device or a FIFO: no folder to be relative to */
     if (!strcmp(out_path, "-") ||
         (stat(out_path, &sb) == 0 && (S_ISCHR(sb.st_mode) || S_ISFIFO(sb.st_mode)))) {
-        if (!realpath(resolved, lc_abs))
-            return snprintf(out, len, "%s", resolved) < (int)len ? 0 : -1;
-        return snprintf(out, len, "%s", lc_abs) < (int)len ? 0 : -1;
+        const char *abs = realpath(resolved, lc_abs) ? lc_abs : resolved;
+        return snprintf(out, len, "%s", abs) < (int)len ? 0 : -1;
     }
     if (snprintf(dir, sizeof dir, "%s", out_path) >= (int)sizeof dir)
         return -1; /* a cut folder would be another one */

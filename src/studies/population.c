@@ -85,7 +85,7 @@ hn_status hn_population_sample(const hn_model *model, uint64_t seed, int n, hn_s
 void hn_population_options_default(hn_population_options *o)
 {
     memset(o, 0, sizeof *o);
-    o->duration_s = 0.250;
+    o->duration_s = HN_SIM_DEFAULT_DURATION_S;
     o->dt_s = 0.001;
     o->threads = 1;
 }

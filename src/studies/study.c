@@ -342,7 +342,7 @@ hn_status hn_study_set_duration(hn_study *s, int t, double duration_ms)
 {
     hn_study_target *g = &s->target[t];
     double T = g->T_ms > 0 ? g->T_ms : floor(hn_corridor_set_common_end_ms(&g->cs) + 1e-9);
-    double run = duration_ms > 0 ? duration_ms : 250.0; /* the simulation's default */
+    double run = duration_ms > 0 ? duration_ms : 1e3 * HN_SIM_DEFAULT_DURATION_S;
     if (T > run + 1e-9)
         return hn_error(HN_ERR_ARG,
                         "%s: its scores' window is 0-%g ms (%s), longer than the %g ms "

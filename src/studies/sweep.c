@@ -488,7 +488,7 @@ void hn_sweep_options_default(hn_sweep_options *o)
 {
     memset(o, 0, sizeof *o);
     o->threads = 1;
-    o->duration_s = 0.250;
+    o->duration_s = HN_SIM_DEFAULT_DURATION_S;
     o->dt_s = 0.001;
     o->integrator = HN_INTEGRATOR_CVODE;
 }
@@ -720,11 +720,8 @@ static char *run_sample(engine *e, long k, char *error, size_t errlen, hn_sim **
     return line;
 }
 
-/* Count a failed run and keep its reason if it is among the first in
- * sample order (whatever order the threads finish in). Under e->mu. */
-static void note_failure(engine *e, long k, const char *error)
+void hn_sweep_failures_add(hn_sweep_failures *f, long k, const char *error)
 {
-    hn_sweep_failures *f = &e->failures;
     f->count++;
     int at = f->nshown;
     while (at > 0 && f->sample[at - 1] > k)
@@ -759,8 +756,8 @@ static void *worker(void *arg)
         char error[sizeof e->failures.reason[0]];
         char *line = run_sample(e, k, error, sizeof error, &spare);
         pthread_mutex_lock(&e->mu);
-        if (error[0])
-            note_failure(e, k, error);
+        if (error[0]) /* under e->mu */
+            hn_sweep_failures_add(&e->failures, k, error);
         e->line[k % e->window] = line;
         e->finished[k % e->window] = 1;
         while (e->next_write < e->end && e->finished[e->next_write % e->window]) {
@@ -812,7 +809,8 @@ static hn_status open_loadcase(engine *e, int i)
         e->in[i] = e->in_own[i];
     }
     /* every run on this input would fail as hn_sim_run does: say it once */
-    double run_s = o->duration_s > 0 ? o->duration_s : 0.25, have = hn_input_duration_s(e->in[i]);
+    double run_s = o->duration_s > 0 ? o->duration_s : HN_SIM_DEFAULT_DURATION_S;
+    double have = hn_input_duration_s(e->in[i]);
     if (have < run_s - 1e-9)
         return hn_error(HN_ERR_INVALID,
                         "%s: the input ends at %.3f ms, shorter than the runs' %.3f ms (shorten "

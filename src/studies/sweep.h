@@ -182,6 +182,12 @@ typedef struct hn_sweep_failures {
     char reason[HN_SWEEP_SHOWN_FAILURES][1024];
 } hn_sweep_failures;
 
+/* Count a failed run of sample and keep its reason if it is among the
+ * first HN_SWEEP_SHOWN_FAILURES in sample order, whatever order the runs
+ * finish in (the caller serialises the calls). For the engine's own runs
+ * and a run_model caller's. */
+void hn_sweep_failures_add(hn_sweep_failures *f, long sample, const char *reason);
+
 /* Run every sample of the shard. Lines are written to out (may be NULL) in
  * sample order. Returns HN_OK if the sweep ran, its failed runs included (a
  * run that fails is handed over with its reason and the sweep goes on:
