@@ -147,6 +147,41 @@ static void test_record_cut_short(void **state)
     make_record(1); /* the arrays as the other tests expect them */
 }
 
+/* One-sided peaks: a neck in compression throughout has a tension peak of 0,
+ * not its smallest compression, and a head never sheared rearward (or
+ * forward) a rearward (forward) peak of 0; each says where the curve came
+ * closest. */
+static void test_one_sided_peaks(void **state)
+{
+    (void)state;
+    hn_nkm_intercepts male;
+    hn_nkm_intercepts_male(&male);
+    hn_seat_record r = make_record(1);
+    for (int i = 0; i < N; i++) {
+        double t = i * DT * 1e3;
+        fz[i] = -25.0 - 100.0 * sin(M_PI * t / 300.0); /* compression, closest -25 N at 0 */
+        fx[i] = 2.0 + t / 100.0;                       /* forward only: 2 N to 5 N */
+    }
+    hn_seat_criteria c;
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    assert_true(c.fz.available && c.fz.value == 0.0 && !signbit(c.fz.value));
+    assert_non_null(strstr(c.fz.why, "never in tension (closest -25 at 0.0 ms)"));
+    assert_true(c.fx_neg.value == 0.0 && strstr(c.fx_neg.why, "never rearward (closest 2 at"));
+    assert_false(c.fx_neg.at_end);
+    assert_true(fabs(c.fx_pos.value - 5.0) < 1e-9 && c.fx_pos.at_end); /* still rising */
+    for (int i = 0; i < N; i++)
+        fx[i] = -fx[i]; /* rearward only, closest to forward at t = 0 */
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    assert_true(c.fx_pos.value == 0.0 && strstr(c.fx_pos.why, "never forward (closest -2 at"));
+    assert_true(fabs(c.fx_neg.value + 5.0) < 1e-9);
+    for (int i = 0; i < N; i++)
+        fz[i] = -100.0 + i * DT * 1e3 / 3.0; /* compression easing to 0 at the end */
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    assert_true(c.fz.value == 0.0 && c.fz.at_end);
+    assert_non_null(strstr(c.fz.why, "AT THE RECORD'S END: the curve may still cross"));
+    make_record(1);
+}
+
 static void test_criteria_json_has_the_limits(void **state)
 {
     (void)state;
@@ -180,6 +215,7 @@ int main(void)
         cmocka_unit_test(test_criteria_json_has_the_limits),
         cmocka_unit_test(test_extreme_at_the_record_end),
         cmocka_unit_test(test_record_cut_short),
+        cmocka_unit_test(test_one_sided_peaks),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -50,6 +50,23 @@ static void extreme(const double *x, size_t n, double dt, int sign, hn_seat_valu
     mark_end(v, n, dt, "not a peak, the curve may still be rising");
 }
 
+/* A one-sided peak: the largest value on sign's side of zero (+1: positive,
+ * -1: negative), as Euro NCAP reads Fz+ or Fx-. A curve that never crosses to
+ * that side peaks at 0 there; its closest approach is said, not passed off as
+ * a peak of the wrong sign (a neck in compression throughout has no tension). */
+static void one_sided(const double *x, size_t n, double dt, int sign, hn_seat_value *v,
+                      const char *how, const char *never)
+{
+    extreme(x, n, dt, sign, v, how);
+    if (sign * v->value > 0.0)
+        return;
+    char text[sizeof v->why];
+    snprintf(text, sizeof text, "%s: never %s (closest %.4g at %.1f ms), so 0", how, never,
+             v->value, v->t_ms);
+    set(v, 0.0, v->t_ms, text);
+    mark_end(v, n, dt, "the curve may still cross");
+}
+
 /* T-HRC, the restraint's force and the rebound, from the contact force. */
 static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
 {
@@ -126,9 +143,10 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     HN_TRY(nkm(r, end, &c->protocol_ic, &c->nkm_protocol, c->nkm_protocol_quadrant,
                "Euro NCAP's (Schmitt et al. 2002, BioRID II)"));
     HN_TRY(nkm(r, end, model_ic, &c->nkm_model, c->nkm_model_quadrant, "the neck model's"));
-    extreme(r->fx, r->n, r->dt_s, 1, &c->fx_pos, "upper neck shear, head forward on the neck");
-    extreme(r->fx, r->n, r->dt_s, -1, &c->fx_neg, "upper neck shear, head rearward");
-    extreme(r->fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension");
+    one_sided(r->fx, r->n, r->dt_s, 1, &c->fx_pos, "upper neck shear, head forward on the neck",
+              "forward");
+    one_sided(r->fx, r->n, r->dt_s, -1, &c->fx_neg, "upper neck shear, head rearward", "rearward");
+    one_sided(r->fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension", "in tension");
     double *a = malloc(r->n * sizeof *a);
     if (!a)
         return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
