@@ -159,8 +159,9 @@ static void test_memory_is_counted(void **state)
     assert_int_equal(hn_memory_held(), held0);
 }
 
-/* The command refuses the issue's run at once, before it loads the model
- * (a model that does not exist is not even looked at), with the message;
+/* The command refuses the issue's run at once as bad usage (exit 2), before
+ * it loads the model (a model that does not exist is not even looked at),
+ * with the message;
  * sweep (and every command that runs cases) shares it. */
 static void test_command_refuses_before_loading(void **state)
 {
@@ -173,7 +174,7 @@ static void test_command_refuses_before_loading(void **state)
             hn_test_run(out, sizeof out, "%s %s --duration-ms 10000 --dt-ms 0.001 --out %s/never",
                         HN_CLI, cmds[k], hn_test_dir);
         print_message("  %s: %d: %s", cmds[k], rc, out);
-        assert_int_equal(rc, 1);
+        assert_int_equal(rc, 2);
         assert_non_null(strstr(out, "(--duration-ms) with outputs every 0.001 ms (--dt-ms)"));
         assert_null(strstr(out, "no/such/model.yaml"));
     }

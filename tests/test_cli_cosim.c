@@ -202,8 +202,8 @@ static void test_cosim_usage(void **state)
                                  HN_CLI, MODEL, dir),
                      2);
     assert_int_equal(
-        hn_test_run(out, sizeof out, "%s cosim %s --case 9 --out %s/x.csv", HN_CLI, MODEL, dir), 1);
-    assert_non_null(strstr(out, "no case 9"));
+        hn_test_run(out, sizeof out, "%s cosim %s --case 9 --out %s/x.csv", HN_CLI, MODEL, dir), 2);
+    assert_non_null(strstr(out, "cosim: --case '9': expected one of"));
     assert_int_equal(hn_test_run(out, sizeof out,
                                  "%s cosim %s --case 3 --duration-ms 400 --out %s/x.csv", HN_CLI,
                                  MODEL, dir),

@@ -243,7 +243,10 @@ static void test_bad_calls(void **state)
     char csv[512];
     snprintf(csv, sizeof csv, "%s/call.csv", dir);
     const bad_call calls[] = {
-        {"simulate models/female35.yaml --case 9 --out %s", 1, "no case 9"},
+        {"simulate models/female35.yaml --case 9 --out %s", 2,
+         "--case '9': expected one of models/female35.yaml's cases (1, 2, 3, 4, 5)"},
+        {"simulate models/female35.yaml --case 1 --dt-ms 0.7 --out %s", 2,
+         "a run of 250 ms (--duration-ms) is not a whole number of output intervals of 0.7 ms"},
         {"simulate models/nope.yaml --case 1 --out %s", 1, "models/nope.yaml"},
         {"simulate models/female35.yaml --case 1 --integrator euler --out %s", 2,
          "expected cvode or rkm"},

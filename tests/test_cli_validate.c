@@ -148,6 +148,13 @@ static void test_validate_bad_calls(void **state)
                      HN_CLI, corr, dir);
     assert_int_equal(rc, 2);
     assert_non_null(strstr(out, "--case 3: given twice"));
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --corridors %s --case 3 --case 9 --out %s/c "
+                     "--quiet",
+                     HN_CLI, corr, dir);
+    assert_int_equal(rc, 2); /* before any run: case 3 is not run first */
+    assert_non_null(strstr(out, "--case '9': expected one of models/female35.yaml's cases"));
+    assert_null(strstr(out, "case 3:"));
     /* a window in whole ms: a fraction (dropped before) is refused */
     rc =
         hn_test_run(out, sizeof out,

@@ -322,18 +322,22 @@ static void test_table_marks_the_record_end(void **state)
 }
 
 /* seat-study's failed runs: every row written, the failed ones with their
- * error, and exit 3 with how many failed and why (as sweep); a grid value
- * seat-test's options refuse is refused before any run (exit 2, no file). */
+ * error, and exit 3 with how many failed and why (as sweep). Here a pulse
+ * of 100 g, beyond the plugin's T1 accelerations, fails each run. A case the
+ * model does not have, and a grid value seat-test's options refuse, are
+ * refused before any run (exit 2, no file). */
 static void test_study_failed_runs(void **state)
 {
     (void)state;
-    char csv[400];
+    char csv[400], pulse[400];
     snprintf(csv, sizeof csv, "%s/failed.csv", hn_test_dir);
+    snprintf(pulse, sizeof pulse, "%s/violent.yaml", hn_test_dir);
+    hn_test_write(pulse, "name: violent\nprotocol: a test's\nreconstructed: true\nshape: sin2\n"
+                         "delta_v_kmh: 100  # E a test's\npeak_g: 100  # E a test's\n");
     assert_int_equal(hn_test_run(out, sizeof out,
-                                 HN_CLI " seat-study models/female35.yaml" SEAT
-                                        " --pulse medium" SHORT
-                                        " --case 9 --grid backset_mm=20,40 --threads 1 --out %s",
-                                 csv),
+                                 HN_CLI " seat-study models/female35.yaml" SEAT " --pulse %s" SHORT
+                                        " --grid backset_mm=20,40 --threads 1 --out %s",
+                                 pulse, csv),
                      3);
     assert_non_null(strstr(out, "seat-study: 2 of 2 runs failed (their rows in"));
     assert_non_null(strstr(out, "  sample 0: "));
@@ -341,8 +345,17 @@ static void test_study_failed_runs(void **state)
     char *w = hn_test_slurp(csv);
     assert_non_null(strstr(w, "\n0,female35,20,"));
     assert_non_null(strstr(w, "\n1,female35,40,"));
-    assert_non_null(strstr(w, "case 9"));
+    assert_non_null(strstr(w, "T1's motion across the step"));
     free(w);
+    snprintf(csv, sizeof csv, "%s/nocase.csv", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT
+                                        " --pulse medium" SHORT
+                                        " --case 9 --grid backset_mm=20,40 --out %s",
+                                 csv),
+                     2);
+    assert_non_null(strstr(out, "--case '9': expected one of models/female35.yaml's cases"));
+    assert_false(hn_test_exists(csv));
     static const char *const refused[] = {"backset_mm=20,400", "hr_height_mm=-250",
                                           "seatback_stiffness_scale=0,1"};
     for (size_t k = 0; k < 3; k++) {

@@ -415,6 +415,13 @@ static void test_command(void **state)
                                  "%s/none.csv --quiet",
                                  HN_CLI, hn_test_dir),
                      2); /* no case */
+    assert_int_equal(
+        hn_test_run(out, sizeof out,
+                    "%s sweep models/female35.yaml --grid 'stiffness_scale=0.6' --case 9 "
+                    "--out %s/none.csv --quiet",
+                    HN_CLI, hn_test_dir),
+        2); /* not "no case": case 9 is not the model's */
+    assert_non_null(strstr(out, "sweep: --case '9': expected one of models/female35.yaml's cases"));
     /* what every run would fail on is refused once, before any run: a
      * duration beyond the input, a tolerance hn_sim refuses; no file */
     snprintf(path, sizeof path, "%s/never.csv", hn_test_dir);

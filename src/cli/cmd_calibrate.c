@@ -225,6 +225,9 @@ static int open_study(hn_study *s, const calib_args *a, const char *const *lcs, 
             fprintf(stderr, "headneck " CMD ": --param %s\n", hn_last_error());
             return 2;
         }
+    int rc = hn_run_check_case(CMD, HN_OPT_NAME_CASE, s->base, a->case_number);
+    if (rc)
+        return rc;
     for (int k = 0; k < nlc; k++) {
         if (hn_study_add_target(s, lcs[k], a->corridors, a->source, a->case_number, a->T_ms) !=
             HN_OK) {

@@ -138,11 +138,8 @@ static int check_args(const compare_opts *o)
                 o->json);
         return 0;
     }
-    if (o->run.dt_ms != 1.0) {
-        fprintf(stderr, "headneck " CMD ": peaks, ISO/TS 18571 and the scores are taken on a 1 ms "
-                        "grid; --dt-ms must be 1\n");
+    if (hn_run_options_check_scored(CMD, &o->run))
         return 0;
-    }
     int nset = o->nloadcase ? o->nloadcase : 1;
     if (o->ncorridors && o->ncorridors != nset) {
         fprintf(stderr,
@@ -183,25 +180,22 @@ static void job_free(compare_job *j)
         hn_model_free(j->model[k]);
 }
 
-/* Load the models and check that each has the case. */
+/* Load the models and check that each has the case: 0, or the exit status. */
 static int load_models(const compare_opts *o, compare_job *j)
 {
     hn_run_options_apply_check(&o->run);
     for (int k = 0; k < o->nmodel; k++) {
         if (hn_model_load(o->model_path[k], &j->model[k]) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
-            return 0;
+            return 1;
         }
-        if (!hn_model_has_case(j->model[k], o->case_number)) {
-            fprintf(stderr, "headneck " CMD ": " HN_OPT_NAME_CASE " %d: %s has no such case\n",
-                    o->case_number, o->model_path[k]);
-            return 0;
-        }
+        if (hn_run_check_case(CMD, HN_OPT_NAME_CASE, j->model[k], o->case_number))
+            return 2;
         j->cmp.model[k] = j->model[k];
     }
     j->cmp.nmodel = o->nmodel;
     j->cmp.case_number = o->case_number;
-    return 1;
+    return 0;
 }
 
 /* Each set's load case (the first model's default without --loadcase),
@@ -325,8 +319,11 @@ int hn_cli_compare(int argc, char **argv)
     if ((r = hn_arg_document_set(CMD, argc, argv, o.out, o.json, o.png_dir, &set, json,
                                  sizeof json)) != 0)
         return r;
-    int rc = 1, npages = 0;
-    if (!load_models(&o, &job) || !plan_sets(&o, &job) || !run_all(&o, &job))
+    int npages = 0, rc = load_models(&o, &job);
+    if (rc)
+        goto done;
+    rc = 1;
+    if (!plan_sets(&o, &job) || !run_all(&o, &job))
         goto done;
     if (hn_compare_evaluate(&job.cmp) != HN_OK ||
         (o.json && hn_compare_write_json(&job.cmp, json) != HN_OK)) { /* staged */

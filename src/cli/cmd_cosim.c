@@ -387,10 +387,12 @@ int hn_cli_cosim(int argc, char **argv)
         return 1;
     }
     hn_run_context ctx;
-    if (!hn_run_context_open(&ctx, CMD, o.model_path, &o.run))
-        return 1;
+    if ((rc = hn_run_options_check(CMD, &o.run)) ||
+        !hn_run_context_open(&ctx, CMD, o.model_path, &o.run))
+        return rc ? rc : 1;
     hn_arg_file in[HN_RUN_MAX_FILES], out[] = {{"--out", o.out, 0}};
-    if ((rc = hn_arg_check_files(CMD, out, 1, in, hn_run_context_files(&ctx, in))) != 0) {
+    if ((rc = hn_run_check_case(CMD, HN_OPT_NAME_CASE, ctx.model, o.case_number)) ||
+        (rc = hn_arg_check_files(CMD, out, 1, in, hn_run_context_files(&ctx, in))) != 0) {
         hn_run_context_close(&ctx);
         return rc;
     }
@@ -435,12 +437,10 @@ int hn_cli_cosim(int argc, char **argv)
             fprintf(stderr,
                     "  case %d: %.0f ms in %ld steps of %g ms through the C ABI, %.3f s wall "
                     "(%.1f us per step; %ld CVODE steps); peak head angle rel. T1 %s; peak "
-                    "load on T1 %.1f N at %.0f ms\n",
+                    "load on T1 %.1f N at %.0f ms\n  wrote %s (%zu rows, %d channels)\n",
                     o.case_number, o.run.duration_ms, steps, o.step_ms, hn_now_s() - wall0,
                     (hn_now_s() - wall0) / (double)(steps ? steps : 1) * 1e6, solver, pk,
-                    hypot(fx[ifz], fz[ifz]), tm[ifz]);
-            fprintf(stderr, "  wrote %s (%zu rows, %d channels)\n", hn_out_name(o.out), t.nrow,
-                    t.ncol);
+                    hypot(fx[ifz], fz[ifz]), tm[ifz], hn_out_name(o.out), t.nrow, t.ncol);
         }
         table_free(&t);
     }

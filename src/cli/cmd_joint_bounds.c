@@ -61,13 +61,18 @@ int hn_cli_joint_bounds(int argc, char **argv)
     int parsed = hn_opt_parse(&USAGE, opts, argc, argv);
     if (parsed >= 0)
         return parsed;
+    int rc = hn_run_options_check("joint-bounds", &o);
+    if (rc)
+        return rc;
     hn_run_context ctx;
     if (!hn_run_context_open(&ctx, "joint-bounds", model_path, &o))
         return 1;
     hn_arg_file in[HN_RUN_MAX_FILES];
     int nin = hn_run_context_files(&ctx, in);
     hn_arg_file outs[] = {{"--out", out, 0}};
-    int rc = out ? hn_arg_check_files("joint-bounds", outs, 1, in, nin) : 0;
+    rc = hn_run_check_case("joint-bounds", HN_OPT_NAME_CASE, ctx.model, case_number);
+    if (!rc && out)
+        rc = hn_arg_check_files("joint-bounds", outs, 1, in, nin);
     hn_case_info ci;
     if (!rc && hn_model_case_info(ctx.model, case_number, &ci) != HN_OK) {
         fprintf(stderr, "headneck joint-bounds: %s\n", hn_last_error());

@@ -211,12 +211,9 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
 /* What the options must agree on; returns 0 (a message printed) if not. */
 static int check_args(const report_opts *o, const set_job *J, const set_job *P)
 {
-    if (J->o.dt_ms != 1.0) {
-        fprintf(stderr,
-                "headneck " CMD ": the metrics are defined on a 1 ms grid (docs/model.md §9); "
-                "--dt-ms must be 1\n");
+    if (hn_run_options_check_scored(CMD, &J->o) ||
+        hn_run_check_cases_distinct(CMD, J->cases, J->ncase))
         return 0;
-    }
     if ((o->cal.log || o->cal.published || o->cal.nloadcase) && !o->cal.calibrated) {
         fprintf(stderr, "headneck " CMD ": --calibration-log, --published and --compare-loadcase "
                         "need --calibrated FILE\n");
@@ -242,23 +239,16 @@ static int check_args(const report_opts *o, const set_job *J, const set_job *P)
 
 /* ---- planning ----------------------------------------------------------------- */
 
-static int require_case(const hn_model *model, const char *opt, int n, const char *path)
-{
-    if (hn_model_has_case(model, n))
-        return 1;
-    fprintf(stderr, "headneck " CMD ": %s %d: %s has no such case\n", opt, n, path);
-    return 0;
-}
-
-/* Which cases each set runs (every case by default; a passive set one). */
+/* Which cases each set runs (every case by default; a passive set one): 0,
+ * or 2 for a case the model does not have. */
 static int plan_cases(const report_opts *o, const hn_model *model, set_job *J, set_job *Ps)
 {
     if (J->ncase == 0)
         for (int i = 0; i < hn_model_case_count(model) && J->ncase < HN_REPORT_MAX_CASES; i++)
             J->cases[J->ncase++] = hn_model_case_number(model, i);
     for (int k = 0; k < J->ncase; k++)
-        if (!require_case(model, HN_OPT_NAME_CASE, J->cases[k], o->model_path))
-            return 0;
+        if (hn_run_check_case(CMD, HN_OPT_NAME_CASE, model, J->cases[k]))
+            return 2;
     for (int k = 0; k < o->npassive; k++) {
         Ps[k].what = "passive case";
         Ps[k].o = J->o;
@@ -267,9 +257,9 @@ static int plan_cases(const report_opts *o, const hn_model *model, set_job *J, s
         Ps[k].cases[0] = o->passive_case;
         Ps[k].ncase = 1;
     }
-    if (o->npassive && !require_case(model, "--passive-case", o->passive_case, o->model_path))
-        return 0;
-    return o->no_sens || require_case(model, "--sensitivity-case", o->sens_case, o->model_path);
+    if (o->npassive && hn_run_check_case(CMD, "--passive-case", model, o->passive_case))
+        return 2;
+    return o->no_sens ? 0 : hn_run_check_case(CMD, "--sensitivity-case", model, o->sens_case);
 }
 
 /* ---- doing -------------------------------------------------------------------- */
@@ -402,8 +392,9 @@ int hn_cli_report(int argc, char **argv)
     hn_report_extras ex = {0};
     hn_report_sensitivity sens;
     hn_report_set sets[1 + MAX_PASSIVE];
-    if (!plan_cases(&o, model, J, P))
+    if ((rc = plan_cases(&o, model, J, P)) != 0)
         goto done;
+    rc = 1;
     if (!J->o.quiet)
         fprintf(stderr, "report: %s, %d case(s)%s%s\n", hn_model_name(model), J->ncase,
                 J->from ? " read from " : "", J->from ? J->from : "");

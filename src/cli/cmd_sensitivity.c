@@ -190,6 +190,9 @@ static int open_study(const sens_args *a, hn_study *s)
             fprintf(stderr, "headneck " CMD ": --param %s\n", hn_last_error());
             return 2;
         }
+    int rc = hn_run_check_case(CMD, HN_OPT_NAME_CASE, s->base, a->case_number);
+    if (rc)
+        return rc;
     for (int k = 0; k < a->nloadcase; k++) {
         if (hn_study_add_target(s, a->loadcase[k], NULL, NULL, a->case_number, 0) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());

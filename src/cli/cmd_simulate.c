@@ -67,10 +67,15 @@ int hn_cli_simulate(int argc, char **argv)
         snprintf(default_out, sizeof default_out, "case%d.csv", case_number);
         out = default_out;
     }
+    int rc = hn_run_options_check("simulate", &o);
+    if (rc)
+        return rc;
     hn_run_context ctx;
     if (!hn_run_context_open(&ctx, "simulate", model_path, &o))
         return 1;
-    int rc = check_outputs(&ctx, out, iso_mme);
+    rc = hn_run_check_case("simulate", HN_OPT_NAME_CASE, ctx.model, case_number);
+    if (!rc)
+        rc = check_outputs(&ctx, out, iso_mme);
     if (rc) {
         hn_run_context_close(&ctx);
         return rc;

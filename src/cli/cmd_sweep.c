@@ -148,15 +148,18 @@ int hn_cli_sweep(int argc, char **argv)
         return st == HN_ERR_ARG ? 2 : 1;
     }
     hn_run_context ctx;
-    if (!hn_run_context_open(&ctx, "sweep", a.model_path, &a.run)) {
+    if ((rc = hn_run_options_check("sweep", &a.run)) != 0 ||
+        !hn_run_context_open(&ctx, "sweep", a.model_path, &a.run)) {
         hn_sweep_free(sw);
-        return 1;
+        return rc ? rc : 1;
     }
     hn_arg_file in[HN_RUN_MAX_FILES + 2], out[] = {{"--out", a.out, 0}};
     int nin = hn_run_context_files(&ctx, in);
     in[nin++] = (hn_arg_file){"--samples", a.samples, 0};
     in[nin++] = (hn_arg_file){"--corridors", a.corridors, 0};
-    if ((rc = hn_arg_check_files("sweep", out, 1, in, nin)) != 0) {
+    if ((a.case_number &&
+         (rc = hn_run_check_case("sweep", HN_OPT_NAME_CASE, ctx.model, a.case_number)) != 0) ||
+        (rc = hn_arg_check_files("sweep", out, 1, in, nin)) != 0) {
         hn_run_context_close(&ctx);
         hn_sweep_free(sw);
         return rc;

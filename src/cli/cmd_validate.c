@@ -84,19 +84,9 @@ static int parse_args(int argc, char **argv, validate_args *args)
                 "case)\n");
         return 2;
     }
-    for (int i = 0; i < args->ncase; i++)
-        for (int j = 0; j < i; j++)
-            if (args->cases[i] == args->cases[j]) {
-                fprintf(stderr, "headneck validate: " HN_OPT_NAME_CASE " %d: given twice\n",
-                        args->cases[i]);
-                return 2;
-            }
-    if (args->run.dt_ms != 1.0) {
-        fprintf(stderr,
-                "headneck validate: the metrics are defined on a 1 ms grid (docs/model.md §9); "
-                "--dt-ms must be 1\n");
-        return 2;
-    }
+    if ((rc = hn_run_check_cases_distinct("validate", args->cases, args->ncase)) != 0 ||
+        (rc = hn_run_options_check_scored("validate", &args->run)) != 0)
+        return rc;
     return -1;
 }
 
@@ -320,6 +310,12 @@ int hn_cli_validate(int argc, char **argv)
     }
     if (!hn_run_context_open(&p.ctx, "validate", args.model_path, &args.run))
         return 1;
+    for (int k = 0; k < args.ncase; k++)
+        if ((rc = hn_run_check_case("validate", HN_OPT_NAME_CASE, p.ctx.model, args.cases[k])) !=
+            0) {
+            hn_run_context_close(&p.ctx);
+            return rc;
+        }
     p.command = hn_arg_command_line(argc, argv);
     int best;
     rc = p.command ? plan(&p, &args) : 1;

@@ -104,6 +104,47 @@ static int check_output(const char *cmd, const hn_run_options *o)
     return 0;
 }
 
+int hn_run_options_check(const char *cmd, const hn_run_options *o)
+{
+    return check_output(cmd, o) ? 0 : 2;
+}
+
+int hn_run_options_check_scored(const char *cmd, const hn_run_options *o)
+{
+    if (o->dt_ms == 1.0)
+        return hn_run_options_check(cmd, o);
+    fprintf(stderr,
+            "headneck %s: the metrics are defined on a 1 ms grid (docs/model.md §9); "
+            "--dt-ms must be 1\n",
+            cmd);
+    return 2;
+}
+
+int hn_run_check_cases_distinct(const char *cmd, const int *cases, int n)
+{
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < i; j++)
+            if (cases[i] == cases[j]) {
+                fprintf(stderr, "headneck %s: " HN_OPT_NAME_CASE " %d: given twice\n", cmd,
+                        cases[i]);
+                return 2;
+            }
+    return 0;
+}
+
+int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, int case_number)
+{
+    if (hn_model_has_case(model, case_number))
+        return 0;
+    char list[256] = "";
+    for (int i = 0; i < hn_model_case_count(model); i++)
+        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%d", i ? ", " : "",
+                 hn_model_case_number(model, i));
+    fprintf(stderr, "headneck %s: %s '%d': expected one of %s's cases (%s)\n", cmd, opt,
+            case_number, hn_model_path(model), list);
+    return 2;
+}
+
 void hn_run_options_apply_check(const hn_run_options *o)
 {
     if (o->check_simbody)

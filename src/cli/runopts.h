@@ -76,6 +76,18 @@ void hn_run_options_default(hn_run_options *o);
  * fully (model/chain_check.h); call before loading. */
 void hn_run_options_apply_check(const hn_run_options *o);
 
+/* Before anything is loaded: --duration-ms and --dt-ms agree and are within
+ * the run's caps (hn_sim_check_output). 0, or 2 (bad usage) with a message. */
+int hn_run_options_check(const char *cmd, const hn_run_options *o);
+/* The scoring commands' run options (validate, report): --dt-ms 1 (the
+ * metrics' grid, docs/model.md §9), and hn_run_options_check. 0, or 2. */
+int hn_run_options_check_scored(const char *cmd, const hn_run_options *o);
+/* Cases of a repeatable --case option given twice: 0, or 2 naming the first. */
+int hn_run_check_cases_distinct(const char *cmd, const int *cases, int n);
+/* After the model is loaded, before any run: the case option opt (--case,
+ * --passive-case, ...) names one of its cases. 0, or 2 with a message listing them. */
+int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, int case_number);
+
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {
     hn_model *model; /* owned, or borrowed (hn_run_context_borrow) */

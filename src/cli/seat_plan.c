@@ -140,11 +140,11 @@ static int write_criteria(const char *cmd, const hn_seat_plan *p, hn_outset *set
 /* Every model's body and a file name of its own. */
 static int plan_models(const char *cmd, const hn_seat_plan *p, test_run *t)
 {
-    int controlled = 0;
+    int controlled = 0, rc;
     for (int k = 0; k < p->nmodel; k++) {
-        if (hn_seat_plan_model_body(cmd, p, k, t[k].body, sizeof t[k].body, t[k].name,
-                                    sizeof t[k].name, &controlled))
-            return 1;
+        if ((rc = hn_seat_plan_model_body(cmd, p, k, t[k].body, sizeof t[k].body, t[k].name,
+                                          sizeof t[k].name, &controlled)) != 0)
+            return rc;
         size_t l = strlen(t[k].name);
         for (int n = 2, taken = 1; taken; n++) { /* a name no earlier model has */
             taken = 0;

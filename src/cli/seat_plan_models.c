@@ -12,6 +12,7 @@
 #include "model/pulse.h"
 #include "model/seat.h"
 #include "plugin/hosts/mujoco/seat_run.h"
+#include "runopts.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -32,7 +33,8 @@ void hn_seat_plan_pulses_dir(const hn_seat_plan *p, char *dir, size_t len)
         snprintf(dir, len, ".");
 }
 
-/* Model k's body and name (a file name: the model's, made unique). */
+/* Model k's body and name (a file name: the model's, made unique); its case
+ * (2 if it has none such). */
 int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char *body, size_t blen,
                             char *name, size_t nlen, int *controlled)
 {
@@ -42,8 +44,9 @@ int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char 
         return 1;
     }
     const char *sb = hn_model_seated_body(m);
-    int rc = 0;
-    if (k == 0 && p->body) {
+    int rc = hn_run_check_case(cmd, HN_OPT_NAME_CASE, m, p->case_number);
+    if (rc) {
+    } else if (k == 0 && p->body) {
         snprintf(body, blen, "%s", p->body);
     } else if (sb) {
         snprintf(body, blen, "%s", sb);
