@@ -55,14 +55,61 @@ static hn_status read_case(const char *dir, const char *path, const hn_model *m,
     return HN_OK;
 }
 
+/* The provenance line key's first word is want (or, want "", there is no
+ * such line); what names the options that set it. */
+static hn_status same_run(const hn_table *t, const char *key, const char *want, int first_word,
+                          const char *what)
+{
+    char v[PATH_MAX];
+    if (hn_table_comment_value(t, key, v, sizeof v) < 0)
+        return HN_ERR_INVALID;
+    if (first_word)
+        v[strcspn(v, " ")] = '\0';
+    if (!strcmp(v, want))
+        return HN_OK;
+    return hn_error(HN_ERR_INVALID,
+                    "%s: run with %s '%s', not the options' '%s' (%s): give the options it was run "
+                    "with, or run the cases (no --from)",
+                    t->path, key, *v ? v : "none", *want ? want : "none", what);
+}
+
+void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double atol, int dynamics,
+                         int control, double duration_ms)
+{
+    int rkm = integrator == HN_INTEGRATOR_RKM; /* always Simbody's system (sim.c) */
+    snprintf(r->integrator, sizeof r->integrator, "%s rtol %g atol %g", rkm ? "rkm" : "cvode", rtol,
+             atol);
+    r->dynamics = rkm || dynamics == HN_DYNAMICS_SIMBODY ? "simbody" : "chain";
+    r->control = control == HN_CONTROL_DEFAULT ? NULL
+               : control == HN_CONTROL_NONE    ? ""
+                                               : hn_control_mode_name((hn_control_mode)control);
+    r->duration_ms = duration_ms;
+}
+
+static hn_status run_as(const hn_table *t, const hn_report_runs *r)
+{
+    HN_TRY(same_run(t, "integrator", r->integrator, 0, "--integrator, --rtol, --atol"));
+    HN_TRY(same_run(t, "dynamics", r->dynamics, 1, "--dynamics"));
+    if (r->control)
+        HN_TRY(same_run(t, "control", r->control, 1, "--control"));
+    double end = t->nrow ? (double)(t->nrow - 1) : 0.0; /* 1 ms rows from 0 */
+    if (fabs(end - r->duration_ms) > 1e-6)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: a run of %g ms, not the options' %g ms (--duration-ms): give the "
+                        "options it was run with, or run the cases (no --from)",
+                        t->path, end, r->duration_ms);
+    return HN_OK;
+}
+
 hn_status hn_report_read_cases(const char *dir, const hn_model *m, const int *cases, int ncase,
-                               const char *loadcase, const char *input, hn_table *tables,
-                               char *lc_from, char *in_from)
+                               const hn_report_runs *runs, const char *loadcase, const char *input,
+                               hn_table *tables, char *lc_from, char *in_from)
 {
     for (int k = 0; k < ncase; k++) {
         char path[PATH_MAX + 32];
         snprintf(path, sizeof path, "%s/case%d.csv", dir, cases[k]);
         HN_TRY(read_case(dir, path, m, cases[k], &tables[k]));
+        HN_TRY(run_as(&tables[k], runs));
         char lc[PATH_MAX], in[PATH_MAX];
         if (hn_table_comment_value(&tables[k], "loadcase", lc, sizeof lc) < 0 ||
             hn_table_comment_value(&tables[k], "input", in, sizeof in) < 0)

@@ -19,14 +19,29 @@
 extern "C" {
 #endif
 
+/* How the runs read back must have been run, as the report's run options
+ * say (its stiffness study runs with them): their provenance lines and
+ * last row. */
+typedef struct hn_report_runs {
+    char integrator[96];  /* sim.c's integrator line: "cvode rtol 1e-05 atol 1e-06" */
+    const char *dynamics; /* the dynamics line's first word: "chain" or "simbody" */
+    const char *control;  /* the control line's first word, "" for none; NULL: the files' */
+    double duration_ms;   /* the last row's time */
+} hn_report_runs;
+
+/* What runs of these options write (hn_integrator, hn_dynamics, hn_control_mode). */
+void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double atol, int dynamics,
+                         int control, double duration_ms);
+
 /* DIR/case<N>.csv for each of the ncase cases into tables[]: 1 ms rows
- * from 0, provenance lines ("# model: ...", "# case: ...") naming model m
- * and the case, one load case and input for all, which go into
- * loadcase_from and input_from (PATH_MAX bytes each; "" if none). A load
- * case or input the options name (NULL: none) must be the same file. */
+ * from 0 to runs->duration_ms, provenance lines ("# model: ...", "# case:
+ * ...") naming model m and the case, run as runs says, one load case and
+ * input for all, which go into loadcase_from and input_from (PATH_MAX
+ * bytes each; "" if none). A load case or input the options name (NULL:
+ * none) must be the same file. */
 hn_status hn_report_read_cases(const char *dir, const hn_model *m, const int *cases, int ncase,
-                               const char *loadcase, const char *input, hn_table *tables,
-                               char *loadcase_from, char *input_from);
+                               const hn_report_runs *runs, const char *loadcase, const char *input,
+                               hn_table *tables, char *loadcase_from, char *input_from);
 
 /* A set's corridors: the file given (source NULL: its first), else the
  * load case's (its corridor_source); its name (the load case's, or "no

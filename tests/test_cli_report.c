@@ -295,7 +295,8 @@ static void test_report_from_validate(void **state)
     hn_test_free_texts(b, nb);
 }
 
-/* --from checks the CSVs' provenance against the model and the options. */
+/* --from checks the CSVs' provenance against the model and the options,
+ * the run options included. */
 static void test_from_provenance(void **state)
 {
     (void)state;
@@ -319,6 +320,17 @@ static void test_from_provenance(void **state)
          "was run with input"},
         {"sed '/^5,/d' '%s/case3.csv' > '%s/case3.csv'", "--case 3", "expected 1 ms rows from 0"},
         {"true '%s' '%s'", "--case 3", "case3.csv: No such file"},
+        /* run options the CSVs were not run with (the stiffness study would
+         * run with them, the pages would show the CSVs' runs) */
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --rtol 1e-8",
+         "run with integrator 'cvode rtol 1e-05 atol 1e-06', not the options' 'cvode rtol 1e-08 "
+         "atol 1e-06' (--integrator, --rtol, --atol)"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --dynamics simbody",
+         "run with dynamics 'chain', not the options' 'simbody'"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --control posture",
+         "run with control 'none', not the options' 'posture'"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --duration-ms 200",
+         "a run of 250 ms, not the options' 200 ms (--duration-ms)"},
     };
     for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
         hn_test_run(o, sizeof o, "rm -f '%s'/*.csv", bad);

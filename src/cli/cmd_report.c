@@ -110,7 +110,11 @@ static int cases_of_set(set_job *j)
 static int prepare_set(set_job *j, const hn_model *m)
 {
     if (j->from) {
-        if (hn_report_read_cases(j->from, m, j->cases, j->ncase, j->o.loadcase_path,
+        const hn_run_options *o = &j->o;
+        hn_report_runs runs;
+        hn_report_runs_make(&runs, o->integrator, o->rtol, o->atol, o->dynamics, o->control,
+                            o->duration_ms);
+        if (hn_report_read_cases(j->from, m, j->cases, j->ncase, &runs, j->o.loadcase_path,
                                  j->o.input_path, j->tables, j->lc_from, j->in_from) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 0;
@@ -162,7 +166,7 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
         HN_OPT_T_MS(&J->T_ms),
         HN_OPT_STRING("--from", &J->from, "DIR",
                       "read DIR/case<N>.csv written by `headneck validate` instead of running the "
-                      "cases (their provenance lines must match)"),
+                      "cases (their provenance must match the model and the run options)"),
         HN_OPT_STRING("--channels", &o->channels, "LIST",
                       "corridor pages for these channels only (comma-separated), or 'all'",
                       .default_text = "every scored channel except T1's own (t1_*, the prescribed "
