@@ -415,9 +415,9 @@ static void test_refused_before_any_run(void **state)
     for (int k = 0; k < cs->n; k++)
         snprintf(weights + strlen(weights), sizeof weights - strlen(weights), " --weight %s=0",
                  cs->c[k].channel);
-    assert_int_equal(hn_study_set_duration(&s, 0, 125), HN_ERR_ARG); /* the window: 0-126 ms */
-    assert_int_equal(hn_study_set_duration(&s, 0, 126), HN_OK);
-    assert_int_equal(hn_study_set_duration(&s, 0, 0), HN_OK); /* 250 ms */
+    assert_int_equal(hn_study_set_duration(&s, 0, 125, 1), HN_ERR_ARG); /* the window: 0-126 ms */
+    assert_int_equal(hn_study_set_duration(&s, 0, 126, 1), HN_OK);
+    assert_int_equal(hn_study_set_duration(&s, 0, 0, 1), HN_OK); /* 250 ms */
     hn_study_close(&s);
     const char *param = "--param 'stiffness.stop_torque_Nm=3:8' --budget 3";
     int rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s%s --out %s", HN_CLI,

@@ -449,8 +449,8 @@ static void test_concurrent_validates_leave_one_run(void **state)
     for (int k = 0; k < 4; k++) {
         char cmd[1200];
         snprintf(cmd, sizeof cmd,
-                 "%s validate models/female35.yaml --all --duration-ms %d --out %s", HN_CLI,
-                 durations[k], same);
+                 "%s validate models/female35.yaml --all --duration-ms %d --T-ms 150 --out %s",
+                 HN_CLI, durations[k], same);
         snprintf(log[k], sizeof log[k], "%s/validate%d.log", dir, k);
         pid[k] = start(log[k], cmd);
     }
@@ -514,10 +514,11 @@ static void test_interrupted_validate_leaves_the_earlier_set(void **state)
     assert_int_equal(rc, 0);
     char *before = hn_test_tree(d);
     path_of(log, sizeof log, "interrupted.log");
-    snprintf(cmd, sizeof cmd,
-             "exec %s validate models/female35.yaml --all --dynamics simbody --duration-ms 240 "
-             "--out %s",
-             HN_CLI, d);
+    snprintf(
+        cmd, sizeof cmd,
+        "exec %s validate models/female35.yaml --all --dynamics simbody --duration-ms 240 --T-ms 150 "
+        "--out %s",
+        HN_CLI, d);
     for (int when = 0; when < 2; when++) {
         pid_t pid = start(log, cmd);
         if (when == 0) { /* after 0.1 s */

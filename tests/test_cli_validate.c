@@ -162,6 +162,25 @@ static void test_validate_bad_calls(void **state)
                     HN_CLI, corr, dir);
     assert_int_equal(rc, 2);
     assert_non_null(strstr(out, "--T-ms '0.5': expected a whole number of ms"));
+    /* a run shorter than the corridors' window: refused, not scored over the
+     * run alone (Stemper's corridors end at 126 ms); with --T-ms it fits */
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --loadcase "
+                     "models/loadcases/stemper2004_passive.yaml --duration-ms 100 --out %s/w",
+                     HN_CLI, dir);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "stemper2004_passive: its scores' window is 0-126 ms (what its "
+                                "corridors cover), longer than the 100 ms simulated: give "
+                                "--duration-ms 126 or more, or --T-ms 100 or less"));
+    char w[600];
+    snprintf(w, sizeof w, "%s/w", dir);
+    assert_false(hn_test_exists(w));
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --loadcase "
+                     "models/loadcases/stemper2004_passive.yaml --duration-ms 100 --T-ms 100 "
+                     "--case 3 --out %s/w --quiet",
+                     HN_CLI, dir);
+    assert_int_equal(rc, 0);
     /* a run that fails after the folders were made leaves none of them behind
      * (corridors covering under 1 ms fail at the scoring, after the run) */
     char tiny[512], made[512];

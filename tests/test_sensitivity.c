@@ -209,6 +209,10 @@ static void test_model_study_is_thread_independent(void **state)
                              common, k + 1, k ? b : a);
         if (rc != 0)
             fail_msg("sensitivity: %d %s", rc, out);
+        /* 80 ms runs: the ratings over the run alone, and said */
+        assert_non_null(strstr(out, "sensitivity: note: stemper2004_passive: its scores' window "
+                                    "is 0-126 ms (what its corridors cover), longer than the 80 "
+                                    "ms simulated"));
     }
     /* the same rows (the first comment line has the wall time) */
     static char ta[1 << 15], tb[1 << 15];

@@ -25,6 +25,21 @@ static void note(hn_case_result *c, const char *what)
     snprintf(c->note + len, sizeof c->note - len, "%s%s", len ? "; " : "", what);
 }
 
+hn_status hn_score_window_fits(const char *what, const hn_corridor_set *cs, double T_ms,
+                               double duration_ms, int t_option)
+{
+    double T = T_ms > 0 ? T_ms : floor(hn_corridor_set_common_end_ms(cs) + 1e-9);
+    if (T <= duration_ms + 1e-9)
+        return HN_OK;
+    char alt[64] = "";
+    if (t_option)
+        snprintf(alt, sizeof alt, ", or --T-ms %g or less", duration_ms);
+    return hn_error(HN_ERR_ARG,
+                    "%s: its scores' window is 0-%g ms (%s), longer than the %g ms simulated: "
+                    "give --duration-ms %g or more%s",
+                    what, T, T_ms > 0 ? "--T-ms" : "what its corridors cover", duration_ms, T, alt);
+}
+
 /* The scores' window [0, T] in whole ms (T_ms 0: what the corridors cover). */
 static hn_status score_window(size_t nrow, const hn_corridor_set *cs, double *T_ms)
 {

@@ -129,6 +129,13 @@ typedef struct hn_case_result {
 hn_status hn_case_score(hn_channel_fn get, void *user_data, size_t nrow,
                         const hn_corridor_set *corridors, double T_ms, hn_case_result *out);
 
+/* Before a run of duration_ms: its scores' window, T_ms (> 0: --T-ms) or
+ * else what the corridors cover (hn_case_score's), lies within it; if not,
+ * HN_ERR_ARG naming what (the load case), the window and the options
+ * (--T-ms only if t_option: the command has it). */
+hn_status hn_score_window_fits(const char *what, const hn_corridor_set *corridors, double T_ms,
+                               double duration_ms, int t_option);
+
 /* Write the CASE object (max_abs_error, eps_T, eps_R, S_T, S_R, S,
  * iso18571, NIC_max, Nkm_max, ... ) at the given indent; NaN as null.
  * with_units adds the "units" member. */

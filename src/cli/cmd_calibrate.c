@@ -234,7 +234,7 @@ static int open_study(hn_study *s, const calib_args *a, const char *const *lcs, 
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 1;
         }
-        if (hn_study_set_duration(s, s->ntarget - 1, a->duration_ms) != HN_OK) {
+        if (hn_study_set_duration(s, s->ntarget - 1, a->duration_ms, 1) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 2;
         }

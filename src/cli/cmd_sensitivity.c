@@ -198,7 +198,15 @@ static int open_study(const sens_args *a, hn_study *s)
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 1;
         }
-        s->target[k].duration_ms = a->duration_ms;
+        /* the peaks, NIC and Nkm are over the run, whatever its length; only
+         * the ratings need the corridors' window, and they say it */
+        if (hn_study_set_duration(s, k, a->duration_ms, 0) != HN_OK) {
+            fprintf(stderr,
+                    "headneck " CMD ": note: %s; its ISO/TS 18571 ratings are taken "
+                    "over the run alone\n",
+                    hn_last_error());
+            s->target[k].duration_ms = a->duration_ms;
+        }
     }
     if (hn_study_check_bounds(s) != HN_OK) {
         fprintf(stderr, "headneck " CMD ": --param %s\n", hn_last_error());

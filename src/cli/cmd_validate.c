@@ -177,6 +177,11 @@ static int plan(validate_plan *p, const validate_args *args)
         fprintf(stderr, "headneck validate: %s\n", hn_last_error());
         return 1;
     }
+    if (hn_score_window_fits(p->ctx.loadcase ? hn_loadcase_name(p->ctx.loadcase) : p->corridors,
+                             &p->cs, args->T_ms, args->run.duration_ms, 1) != HN_OK) {
+        fprintf(stderr, "headneck validate: %s\n", hn_last_error());
+        return 2;
+    }
     /* the load case's statement covers its own corridors, read as it says */
     if (!args->corridors && !args->source)
         p->stated = p->ctx.loadcase;

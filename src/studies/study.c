@@ -338,17 +338,11 @@ hn_status hn_study_add_target(hn_study *s, const char *loadcase_path, const char
     return HN_OK;
 }
 
-hn_status hn_study_set_duration(hn_study *s, int t, double duration_ms)
+hn_status hn_study_set_duration(hn_study *s, int t, double duration_ms, int t_option)
 {
     hn_study_target *g = &s->target[t];
-    double T = g->T_ms > 0 ? g->T_ms : floor(hn_corridor_set_common_end_ms(&g->cs) + 1e-9);
     double run = duration_ms > 0 ? duration_ms : 1e3 * HN_SIM_DEFAULT_DURATION_S;
-    if (T > run + 1e-9)
-        return hn_error(HN_ERR_ARG,
-                        "%s: its scores' window is 0-%g ms (%s), longer than the %g ms "
-                        "simulated: give --duration-ms %g or more, or --T-ms %g or less",
-                        g->name, T, g->T_ms > 0 ? "--T-ms" : "what its corridors cover", run, T,
-                        run);
+    HN_TRY(hn_score_window_fits(g->name, &g->cs, g->T_ms, run, t_option));
     g->duration_ms = duration_ms;
     return HN_OK;
 }

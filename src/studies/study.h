@@ -151,8 +151,9 @@ hn_status hn_study_add_target(hn_study *s, const char *loadcase_path, const char
                               const char *source, int case_number, double T_ms);
 /* Target t's simulated time (0: the default, 250 ms), which must cover its
  * scores' window (T_ms, else what its corridors cover): HN_ERR_ARG naming
- * both otherwise, rather than scores quietly taken over a shorter window. */
-hn_status hn_study_set_duration(hn_study *s, int t, double duration_ms);
+ * both otherwise (--T-ms too if t_option: the command has it), rather
+ * than scores quietly taken over a shorter window. */
+hn_status hn_study_set_duration(hn_study *s, int t, double duration_ms, int t_option);
 /* Check that the model loads (hn_model_derive) with each parameter at each
  * of its bounds (the others at the file's values); the error names the
  * parameter and bound. */
