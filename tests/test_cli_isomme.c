@@ -749,6 +749,42 @@ static void test_export_a_simulation_run(void **state)
     hn_mme_free(t);
 }
 
+/* The written form is plain ASCII that says what the UTF-8 text said: N·m
+ * as N.m, § as Sec., ° as deg, any other character one '?' (each byte was
+ * a '?': "N??m"); a time of maximum or minimum in the digits of its sample
+ * (104 x 1 ms is 0.104, not 0.10400000000000001). */
+static void test_export_text_is_ascii(void **state)
+{
+    (void)state;
+    char sim[600], odir[600], path[700];
+    snprintf(sim, sizeof sim, "%s/utf8.csv", dir);
+    snprintf(odir, sizeof odir, "%s/utf8_mme", dir);
+    FILE *fp = fopen(sim, "w");
+    assert_non_null(fp);
+    fprintf(fp, "# model: female35\n# case: 3\n# note: 47.8 N·m (docs/model.md §10.4), "
+                "8° flexion, a star ★.\ntime_ms,head_x_mm\n");
+    for (int i = 0; i <= 200; i++)
+        fprintf(fp, "%d,%g\n", i, i == 104 ? 9.0 : i == 7 ? -3.0 : 0.0);
+    fclose(fp);
+    int rc = hn_test_run(out, sizeof out, "%s export-mme %s --out %s --test-number U", HN_CLI, sim,
+                         odir);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    snprintf(path, sizeof path, "%s/U.mme", odir);
+    char *mme = hn_test_slurp(path);
+    assert_non_null(
+        strstr(mme, "note: 47.8 N.m (docs/model.md Sec. 10.4), 8 deg flexion, a star ?.\r\n"));
+    for (const unsigned char *p = (const unsigned char *)mme; *p; p++)
+        if (*p > 126)
+            fail_msg("a byte 0x%02x in %s", *p, path);
+    free(mme);
+    snprintf(path, sizeof path, "%s/Channel/U.001", odir);
+    char *chn = hn_test_slurp(path);
+    assert_non_null(strstr(chn, "Time of maximum value       :0.104\r\n"));
+    assert_non_null(strstr(chn, "Time of minimum value       :0.007\r\n"));
+    free(chn);
+}
+
 /* Long values from the CSV stay whole: a 600-character model name in the
  * title, a 3000-character column without a channel in the comments (it
  * overflowed a 1200-byte buffer), the provenance line beyond 1000
@@ -856,6 +892,7 @@ int main(void)
         cmocka_unit_test(test_export_then_read_gives_the_signals),
         cmocka_unit_test(test_export_a_simulation_run),
         cmocka_unit_test(test_export_keeps_long_values_whole),
+        cmocka_unit_test(test_export_text_is_ascii),
         cmocka_unit_test(test_export_bad_calls_leave_no_output),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);

@@ -840,14 +840,44 @@ hn_status hn_mme_add_channel(hn_mme_test *t, const char *code, const char *name,
  * built for are written (MS-DOS text; see isomme.h, WRITTEN FORM). */
 #define MME_EOL "\r\n"
 
-/* "Name<pad to 28>:value" + CR LF. Line breaks in a value become blanks and
- * bytes outside 7-bit ASCII become '?': the files stay plain ASCII, which
- * every code page a reader may assume (ISO 8859-1, Windows-1252, UTF-8)
- * decodes alike. */
+/* The ASCII spelling of the UTF-8 characters the project's texts use. */
+static const struct {
+    const char *utf8, *ascii;
+} ASCII_OF[] = {
+    {"§", "Sec. "}, {"·", "."},      {"°", " deg"}, {"²", "^2"}, {"³", "^3"},    {"µ", "u"},
+    {"±", "+-"},    {"×", "x"},      {"–", "-"},    {"—", "-"},  {"−", "-"},     {"≤", "<="},
+    {"≥", ">="},    {"≈", "~"},      {"→", "->"},   {"’", "'"},  {"“", "\""},    {"”", "\""},
+    {"é", "e"},     {"ö", "o"},      {"ä", "a"},    {"ü", "u"},  {"θ", "theta"}, {"ω", "omega"},
+    {"α", "alpha"}, {"Δ", "delta "},
+};
+
+/* "Name<pad to 28>:value" + CR LF. Line breaks in a value become blanks,
+ * the characters above their ASCII spelling (N·m: N.m, §10.4: Sec. 10.4),
+ * and any other character outside 7-bit ASCII one '?' (not one a byte):
+ * the files stay plain ASCII, which every code page a reader may assume
+ * (ISO 8859-1, Windows-1252, UTF-8) decodes alike. */
 static void put_field_value(FILE *fp, const char *value)
 {
-    for (const unsigned char *p = (const unsigned char *)value; *p; p++)
-        fputc(*p == '\n' || *p == '\r' || *p == '\t' ? ' ' : *p > 126 || *p < 32 ? '?' : *p, fp);
+    for (const unsigned char *p = (const unsigned char *)value; *p; p++) {
+        if (*p < 128) {
+            fputc(*p == '\n' || *p == '\r' || *p == '\t' ? ' '
+                  : *p < 32 || *p > 126                  ? '?'
+                                                         : *p,
+                  fp);
+            continue;
+        }
+        size_t k = 0, nk = sizeof ASCII_OF / sizeof *ASCII_OF;
+        while (k < nk && strncmp((const char *)p, ASCII_OF[k].utf8, strlen(ASCII_OF[k].utf8)))
+            k++;
+        fputs(k < nk ? ASCII_OF[k].ascii : "?", fp);
+        size_t len = k < nk     ? strlen(ASCII_OF[k].utf8)
+                   : *p >= 0xf0 ? 4
+                   : *p >= 0xe0 ? 3
+                   : *p >= 0xc0 ? 2
+                                : 1;
+        for (size_t i = 1; i < len && p[1] >= 0x80 && p[1] < 0xc0; i++)
+            p++; /* the character's continuation bytes (a stray one is a '?' of its own) */
+    }
     fputs(MME_EOL, fp);
 }
 
@@ -865,6 +895,19 @@ static void format_exact(char *buf, size_t len, double v, int e_style)
     for (int p = e_style ? 0 : 1; p <= 17; p++) {
         snprintf(buf, len, e_style ? "%.*E" : "%.*G", p, v);
         if (strtod(buf, NULL) == v)
+            return;
+    }
+}
+
+/* Sample i's time, t0 + i dt, in the fewest digits within a millionth of a
+ * sampling interval of it: 104 x 0.001 s is 0.104, not the double's
+ * 0.10400000000000001. */
+static void format_sample_time(char *buf, size_t len, const hn_mme_channel *c, size_t i)
+{
+    double t = c->t0_s + (double)i * c->dt_s;
+    for (int p = 1; p <= 17; p++) {
+        snprintf(buf, len, "%.*G", p, t);
+        if (fabs(strtod(buf, NULL) - t) <= 1e-6 * c->dt_s)
             return;
     }
 }
@@ -1032,11 +1075,11 @@ static const char *channel_field_value(const hn_mme_channel *c, size_t k, char *
     else if (!strcmp(nm, "First global maximum value"))
         format_exact(buf, len, c->v[imax], 1);
     else if (!strcmp(nm, "Time of maximum value"))
-        format_exact(buf, len, c->t0_s + (double)imax * c->dt_s, 0);
+        format_sample_time(buf, len, c, imax);
     else if (!strcmp(nm, "First global minimum value"))
         format_exact(buf, len, c->v[imin], 1);
     else if (!strcmp(nm, "Time of minimum value"))
-        format_exact(buf, len, c->t0_s + (double)imin * c->dt_s, 0);
+        format_sample_time(buf, len, c, imin);
     else {
         const char *v = hn_mme_fields_get(&c->fields, nm);
         if (v && *v)

@@ -84,8 +84,9 @@
  * 10NKMC0000000000 (the quadrant the load lies in; EA/EP/FA/FP would code
  * one quadrant each).
  *
- * WRITTEN FORM (hn_mme_write): CR LF line ends and plain ASCII (bytes
- * outside it become '?'), as test archives are written for the readers
+ * WRITTEN FORM (hn_mme_write): CR LF line ends and plain ASCII (the
+ * project's UTF-8 characters spelt in ASCII, N·m as N.m, § as Sec.; any
+ * other character a '?'), as test archives are written for the readers
  * that read them (pyisomme's fixtures are CR LF; every reader met accepts
  * LF too); names padded with blanks to 28 columns then ':' (names of 28 or
  * more characters meet the ':' directly), as pyisomme's fixtures and
