@@ -405,9 +405,24 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     assert_non_null(fp);
     hn_joint_bounds_print(fp, &b, "stopped at 150 ms");
     fclose(fp);
-    assert_non_null(strstr(text, "(still rising at 150.0 ms, where the run stops)"));
+    assert_non_null(strstr(text, "at 150.0 ms, within 2 ms of the run's end at 150.0 ms: a "
+                                 "largest value, not a peak"));
     assert_null(strstr(text, "peak extension rel. T1 from neutral"));
+    assert_non_null(strstr(text, "over 0-126 ms (the corridors' window)"));
     assert_true(cells_as_in_the_run(m, s, &b, 126) > 6); /* the run's own ends too */
+    hn_sim_free(s);
+    /* a run shorter than the window: the table says the run's, not 0-126 ms;
+     * a head flexing at 0 ms with the run's end within 2 ms is no peak at the
+     * run's end either (it said "still rising at 0.0 ms") */
+    s = stemper_run_for(m, 1.0, 0.002);
+    assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126, &b), HN_OK);
+    fp = fmemopen(text, sizeof text - 1, "w");
+    assert_non_null(fp);
+    hn_joint_bounds_print(fp, &b, "stopped at 2 ms");
+    fclose(fp);
+    assert_non_null(strstr(text, "over 0-2 ms (the run, shorter than the 126 ms window)"));
+    assert_non_null(strstr(text, "within 2 ms of the run's end at 2.0 ms: a largest value"));
+    assert_null(strstr(text, "still rising"));
     hn_sim_free(s);
     hn_model_free(m);
 }

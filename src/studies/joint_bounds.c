@@ -82,6 +82,7 @@ hn_status hn_joint_bounds_of(const hn_model *m, const hn_sim *sim, double scale,
     b->head_peak_ms = t[at];
     b->head_peak_at_end = hn_peak_at_end(t[at], t[rows - 1]);
     b->window_ms = window_ms;
+    b->run_ms = t[rows - 1];
     b->n = n;
     b->share_ok = 1;
     for (int j = 0; j < n; j++) {
@@ -114,11 +115,12 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
     fprintf(fp,
             "joint angles extension positive from the neutral posture (deg); torques the moment "
             "holding the joint, extension positive (N m)\n");
-    if (b->head_peak_at_end) /* no peak: where the run stopped, still extending */
+    if (b->head_peak_at_end) /* no peak: within 2 ms of where the run stopped */
         fprintf(fp,
-                "the head's largest extension rel. T1 from neutral: >= %.2f deg (still rising at "
-                "%.1f ms, where the run stops)\n",
-                b->head_peak_deg, b->head_peak_ms);
+                "the head's largest extension rel. T1 from neutral: %.2f deg at %.1f ms, within "
+                "%.0f ms of the run's end at %.1f ms: a largest value, not a peak (a longer "
+                "--duration-ms shows more)\n",
+                b->head_peak_deg, b->head_peak_ms, HN_PEAK_AT_END_MS, b->run_ms);
     else
         fprintf(fp, "the head's peak extension rel. T1 from neutral: %.2f deg at %.1f ms\n",
                 b->head_peak_deg, b->head_peak_ms);
@@ -134,10 +136,16 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
                 r->stop_Nm + 0.0, 100.0 * r->stop_share);
         marked |= r->peak_ext_at_end || r->run_peak_at_end;
     }
+    char window[96];
+    if (b->window_ms > 0 && b->window_ms < b->run_ms + 1e-9)
+        snprintf(window, sizeof window, "0-%.0f ms (the corridors' window)", b->window_ms);
+    else /* the run ends first: the window is cut to it */
+        snprintf(window, sizeof window, "0-%.0f ms (the run, shorter than the %.0f ms window)",
+                 b->run_ms, b->window_ms);
     fprintf(fp,
-            "peak ext: the largest extension (value@ms) over 0-%.0f ms (the corridors' window); "
-            "run peak ext: over the run (0 at 0 ms: the joint only flexed)\n",
-            b->window_ms);
+            "peak ext: the largest extension (value@ms) over %s; run peak ext: over the run "
+            "(@0.0: the joint only flexed from its angle at t = 0)\n",
+            window);
     if (marked)
         fprintf(fp,
                 "*: within %.0f ms of the end of its window (run peak ext: of the run): the "

@@ -48,6 +48,7 @@ typedef struct hn_joint_bounds {
     int n; /* joints, C7/T1 first */
     hn_joint_bound j[HN_MAX_BODIES];
     double window_ms;     /* the segment peaks' window (the corridors'), or the run */
+    double run_ms;        /* the run's end: window_ms > run_ms is cut to it */
     double head_peak_deg; /* the head's largest extension rel. T1 from neutral (sum of joints) */
     double head_peak_ms;  /* when */
     int head_peak_at_end; /* within HN_PEAK_AT_END_MS of the run's end: still extending, no peak */
