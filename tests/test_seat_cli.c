@@ -456,6 +456,10 @@ static void test_report_pages(void **state)
     const char *bw = strstr(cj, "\"body_weight_N\": ");
     assert_non_null(bw);
     snprintf(w, sizeof w, "%.2f", strtod(bw + strlen("\"body_weight_N\": "), NULL));
+    /* settling 1000 ms, the neck live for its last third: the neck's rest is
+     * taken over those 333 ms, and said so (it said "the last 500 ms") */
+    assert_non_null(strstr(cj, "\"neck_window_ms\": 333.3"));
+    assert_non_null(strstr(out, "deg over the last 333 ms, joint rate"));
     free(cj);
     const char *page = pages[3];
     assert_non_null(strstr(page, "at rest before the pulse"));
@@ -465,6 +469,7 @@ static void test_report_pages(void **state)
     double share = strtod(cell + strlen("the residual's size, % of W"), NULL);
     assert_true(share > 0.0 && share < 1.0);
     assert_non_null(strstr(page, "live, control posture"));
+    assert_non_null(strstr(page, "(live 333 ms)"));
     assert_non_null(strstr(pages[4], "3.9"));
     hn_test_free_texts(pages, n);
     snprintf(pub, sizeof pub, "%s/bad.csv", hn_test_dir);

@@ -206,7 +206,7 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
         if (q->neck_live_settle)
             printf("live (control posture), at rest: head rel. T1 within %.2g deg over the last "
                    "%.0f ms, joint rate %.2g rad/s at t = 0\n",
-                   q->neck_rest_drift_deg, HN_SEATRUN_REST_WINDOW_S * 1e3, q->neck_rest_rate_radps);
+                   q->neck_rest_drift_deg, q->neck_rest_window_ms, q->neck_rest_rate_radps);
         else
             printf("held rigid\n");
     }
@@ -277,7 +277,8 @@ static hn_seat_report_table settled_page(const test_run *t, int n, settled_table
         "The loads on the body at the last exchange before t = 0 (world axes: x forward, z up; "
         "gravity along -z) and their sum plus the body's weight, zero at rest; the fastest "
         "contact sphere and joint; the neck's head angle relative to T1 over the last 500 ms "
-        "of settling, when it settled live with postural control (criteria.json's settled).";
+        "of settling (or the time it was live, if shorter), when it settled live with postural "
+        "control (criteria.json's settled).";
     return (hn_seat_report_table){.title =
                                       "Settled: the body and the neck at rest before the pulse",
                                   .note = NOTE_SETTLED,

@@ -178,7 +178,7 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
     if (r->neck_live_settle)
         printf("  the neck at rest (live, control posture, while settling): head angle rel. T1 "
                "within %.2e deg over the last %.0f ms, joint rate %.2e rad/s at t = 0\n",
-               r->neck_rest_drift_deg, HN_SEATRUN_REST_WINDOW_S * 1e3, r->neck_rest_rate_radps);
+               r->neck_rest_drift_deg, r->neck_rest_window_ms, r->neck_rest_rate_radps);
     else
         printf("  the neck held rigid in its case's posture while settling (%s)\n",
                o->rigid_settle ? "--rigid-settle" : "its model file has no control block");

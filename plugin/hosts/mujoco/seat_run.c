@@ -51,6 +51,7 @@ typedef struct neck_ctx {
     hnp_output settle_out;
     int rest_ref_set;
     double rest_ref_rad;    /* the settling head angle rel. T1 at the window's start */
+    double rest_from_s;     /* that start: the window's, or where the neck went live */
     double rest_drift_rad;  /* its largest change since */
     double rest_rate_radps; /* the settling neck's largest joint rate at t = 0 */
     hn_seathost *host;      /* for the seatback's motion (the head restraint's) */
@@ -117,6 +118,7 @@ static void settle_track(neck_ctx *c, double t)
     if (t < -HN_SEATRUN_REST_WINDOW_S - 1e-9 || !c->rest_ref_set) {
         /* before the window, or the window's start if the neck went live in it */
         c->rest_ref_rad = q->head_rel_t1_flexion_rad;
+        c->rest_from_s = t;
         c->rest_drift_rad = 0.0;
         c->rest_ref_set = 1;
         if (t < -HN_SEATRUN_REST_WINDOW_S - 1e-9)
@@ -408,7 +410,7 @@ struct hn_seatrun_settled {
     hn_seathost_sample settled; /* the last exchange before t = 0 */
     int live;                   /* the neck settled live (settle_out its posture at 0) */
     hnp_output settle_out;
-    double rest_drift_rad, rest_rate_radps;
+    double rest_drift_rad, rest_rate_radps, rest_window_s;
     long settle_steps, settle_cvode_steps;
     double cpu_settle_s;
     /* what it depends on (hn_seatrun_settled_fits): the options' numbers
@@ -622,7 +624,7 @@ static const char *const SETTLED_LABEL[HN_SEATRUN_SETTLED_ROWS] = {
     "fastest contact sphere (rel. to the sled), m/s",
     "fastest body joint or recliner, rad/s",
     "the neck while the body settled",
-    "head angle rel. T1: change over the last 500 ms, deg",
+    "head angle rel. T1: change over the last 500 ms (live), deg",
     "the neck's fastest joint at t = 0, rad/s",
 };
 
@@ -651,6 +653,8 @@ void hn_seatrun_settled_cell(const hn_seatrun_result *r, int row, char *out, siz
         snprintf(out, len, "%.2g", s->max_joint_rate_radps);
     else if (row == 10)
         snprintf(out, len, "%s", live ? "live, control posture" : "held rigid (its static load)");
+    else if (row == 11 && live && r->neck_rest_window_ms < HN_SEATRUN_REST_WINDOW_S * 1e3 - 1e-6)
+        snprintf(out, len, "%.3g (live %.0f ms)", r->neck_rest_drift_deg, r->neck_rest_window_ms);
     else if (row == 11 && live)
         snprintf(out, len, "%.3g", r->neck_rest_drift_deg);
     else if (row == 12 && live)
@@ -678,7 +682,7 @@ void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r)
         fprintf(fp,
                 "\"neck\": \"live, control posture\", \"neck_head_rel_t1_change_deg\": %.6g, "
                 "\"neck_window_ms\": %.6g, \"neck_max_joint_rate_radps_at_0\": %.6g}",
-                r->neck_rest_drift_deg, HN_SEATRUN_REST_WINDOW_S * 1e3, r->neck_rest_rate_radps);
+                r->neck_rest_drift_deg, r->neck_rest_window_ms, r->neck_rest_rate_radps);
     else
         fputs("\"neck\": \"held rigid in its case's posture (its static load)\", "
               "\"neck_head_rel_t1_change_deg\": null, \"neck_window_ms\": null, "
@@ -770,6 +774,7 @@ int hn_seatrun_settle(const hn_seatrun_opts *o, hn_seatrun_settled **out, char *
     st->settle_out = nc.settle_out;
     st->rest_drift_rad = nc.rest_drift_rad;
     st->rest_rate_radps = nc.rest_rate_radps;
+    st->rest_window_s = fmin(HN_SEATRUN_REST_WINDOW_S, -nc.rest_from_s); /* live for less? */
     long rhs;
     if (nc.settle_neck)
         hnp_neck_counts(nc.settle_neck, &st->settle_steps, &st->settle_cvode_steps, &rhs);
@@ -864,6 +869,7 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
     snprintf(r->control, sizeof r->control, "%s", nc.control_text);
     r->neck_rest_drift_deg = st->rest_drift_rad / DEG;
     r->neck_rest_rate_radps = st->rest_rate_radps;
+    r->neck_rest_window_ms = st->live ? st->rest_window_s * 1e3 : 0.0;
     if (rc == 0)
         rc = criteria(o, &nc, r, err, len);
     free_necks(&nc);

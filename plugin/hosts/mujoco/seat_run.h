@@ -134,6 +134,7 @@ typedef struct hn_seatrun_result {
     int neck_live_settle;
     char control[64]; /* the pulse neck's control as run ("posture+reflex", "none (no ...)") */
     double neck_rest_drift_deg, neck_rest_rate_radps;
+    double neck_rest_window_ms; /* that change's window: 500 ms, or the time live if shorter */
     hn_seatrun_peaks peaks;
     hnp_contact contact; /* at the end */
     size_t n;
