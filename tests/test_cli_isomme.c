@@ -370,6 +370,13 @@ static void test_several_candidates_ask_for_the_option(void **state)
     rc = hn_test_run(out, sizeof out, "%s import-mme %s --list", HN_CLI, mme);
     assert_int_equal(rc, 0);
     assert_non_null(strstr(out, "005  10THSP01LEBRAAYD"));
+    /* with --out it wrote nothing and said nothing of it: refused */
+    char listed[700];
+    snprintf(listed, sizeof listed, "%s/listed.csv", dir);
+    rc = hn_test_run(out, sizeof out, "%s import-mme %s --list --out %s", HN_CLI, mme, listed);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--list prints the test's channels and writes nothing"));
+    assert_false(hn_test_exists(listed));
     /* T1 coded as its own main location (??T1..) is found too */
     const spec u[] = {
         {"10SLED000000ACX0", "m/s**2", 1, 0, 1e-3, 51, sled},

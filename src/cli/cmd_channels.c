@@ -12,7 +12,8 @@ static const hn_opt_command USAGE = {
              "(S: the paper's scores, Eqs. 1-6; C: a corridor may name it; T1: prescribed\n"
              "input; cosim: written by `headneck cosim` only; lc: the load-cell set, written\n"
              "when a run names a load cell; ctl: the active neck's, written when a run's\n"
-             "control is not none), its SAE J211-1 filter class (CFC 60 .. 1000, or\n"
+             "control is not none; hr: the head restraint's, written when a run has one,\n"
+             "--seat or --backset-mm), its SAE J211-1 filter class (CFC 60 .. 1000, or\n"
              "none) and its frame and sign convention. With a model, per-joint columns are\n"
              "listed for each of its joints; without, once with <joint>.\n",
 };

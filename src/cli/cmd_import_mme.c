@@ -225,7 +225,7 @@ static int is_none(const char *value) { return value && !strcasecmp(value, "none
 
 typedef struct opts {
     const char *mme, *out, *code[NROLE], *omega;
-    int body_fixed, list, have_angle, have_g;
+    int body_fixed, list, have_angle, have_g, have_out;
     double dt_ms, angle_deg, g;
 } opts;
 
@@ -255,13 +255,19 @@ static int parse(int argc, char **argv, opts *o)
         HN_OPT_DOUBLE("--gravity", &o->g, "G", "gravity, m/s^2", .given = &o->have_g),
         HN_OPT_DT_MS(&o->dt_ms, "the output interval",
                      .default_text = "the finest sampling interval"),
-        HN_OPT_OUT(&o->out, "INPUT.csv", HN_OPT_OUT_FILE_HELP("the input to write")),
+        HN_OPT_OUT(&o->out, "INPUT.csv", HN_OPT_OUT_FILE_HELP("the input to write"),
+                   .given = &o->have_out),
         HN_OPT_FLAG("--list", &o->list, "list the test's channels and exit"),
         HN_OPT_END(),
     };
     int rc = hn_opt_parse(&USAGE, table, argc, argv);
     if (rc >= 0)
         return rc;
+    if (o->list && o->have_out) {
+        fprintf(stderr, "headneck " CMD ": --list prints the test's channels and writes "
+                        "nothing: give --list or --out\n");
+        return 2;
+    }
     if (o->omega && o->code[T1_ANG]) {
         fprintf(stderr, "headneck " CMD ": give --t1-omega or --t1-alpha, not both\n");
         return 2;
