@@ -220,7 +220,8 @@ static void test_female_against_scaled_male(void **state)
     free(index);
 }
 
-/* A model against itself: zero differences and R = 1 everywhere. */
+/* A model against itself (a check of the comparison): zero differences and
+ * R = 1 everywhere, and a note that the two are one file. */
 static void test_self_comparison(void **state)
 {
     (void)state;
@@ -228,11 +229,14 @@ static void test_self_comparison(void **state)
     snprintf(pdf, sizeof pdf, "%s/self.pdf", dir);
     snprintf(json, sizeof json, "%s/self.json", dir);
     int rc = hn_test_run(out, sizeof out,
-                         "%s compare models/female35.yaml models/female35.yaml --case 3 --out %s "
-                         "--json %s --quiet",
+                         "%s compare models/female35.yaml models/../models/female35.yaml --case 3 "
+                         "--out %s --json %s --quiet",
                          HN_CLI, pdf, json);
     if (rc != 0)
         fail_msg("exit %d: %s", rc, out);
+    /* said, even with --quiet: the same file by another name */
+    assert_non_null(strstr(out, "note: 'models/../models/female35.yaml' is the same model file as "
+                                "'models/female35.yaml'"));
     assert_int_equal(hn_test_pdf_pages(pdf), 2 + 8); /* no corridors: no scores page */
     char *all = hn_test_slurp(json), *js = strstr(all, "\"sets\"");
     assert_non_null(js); /* past the "units", which name the fields too */
