@@ -549,6 +549,23 @@ static void test_interrupted_validate_leaves_the_earlier_set(void **state)
         free(after);
     }
     free(before);
+    /* into folders it made (new/a/b): an interrupt takes them back, as a
+     * failed run does, once they are empty */
+    char made[600], top[512];
+    path_of(top, sizeof top, "new");
+    snprintf(made, sizeof made, "%s/a/b", top);
+    snprintf(cmd, sizeof cmd, "exec %s validate models/female35.yaml --all --out %s", HN_CLI, made);
+    pid_t pid = start(log, cmd);
+    for (int i = 0; i < 10000 && !hn_test_exists(made); i++) {
+        struct timespec ts = {0, 1000 * 1000};
+        nanosleep(&ts, NULL);
+    }
+    assert_true(hn_test_exists(made));
+    kill(pid, SIGTERM);
+    rc = finish(pid);
+    if (rc != 143)
+        fail_msg("SIGTERM: exit %d (expected 143):\n%s", rc, hn_test_slurp(log));
+    assert_false(hn_test_exists(top));
 }
 
 int main(void)

@@ -117,6 +117,9 @@ void hn_tmp_remove_tree(const char *path);
 void hn_tmp_on_signal(int sig);
 void hn_tmp_hold(void);
 void hn_tmp_unhold(void);
+/* Also run by that handler after the files are removed, before _exit:
+ * async-signal-safe work only (the CLI's: rmdir the output folders it made). */
+void hn_tmp_on_signal_also(void (*fn)(void));
 
 /* ---- writing outputs (outfile.c) ----------------------------------------------
  * Every output file of headneck is written through these (docs/formats.md

@@ -127,22 +127,31 @@ void hn_tmp_remove_all(void)
 static volatile sig_atomic_t held;    /* hn_tmp_hold depth */
 static volatile sig_atomic_t pending; /* a signal that came while held, or 0 */
 
+static void (*also)(void);
+
+void hn_tmp_on_signal_also(void (*fn)(void)) { also = fn; }
+
+static void remove_and_exit(int sig)
+{
+    hn_tmp_remove_all();
+    if (also)
+        also();
+    _exit(128 + sig);
+}
+
 void hn_tmp_on_signal(int sig)
 {
     if (__atomic_load_n(&held, __ATOMIC_SEQ_CST) > 0) {
         pending = sig;
         return;
     }
-    hn_tmp_remove_all();
-    _exit(128 + sig);
+    remove_and_exit(sig);
 }
 
 void hn_tmp_hold(void) { __atomic_add_fetch(&held, 1, __ATOMIC_SEQ_CST); }
 
 void hn_tmp_unhold(void)
 {
-    if (__atomic_sub_fetch(&held, 1, __ATOMIC_SEQ_CST) == 0 && pending) {
-        hn_tmp_remove_all();
-        _exit(128 + pending);
-    }
+    if (__atomic_sub_fetch(&held, 1, __ATOMIC_SEQ_CST) == 0 && pending)
+        remove_and_exit(pending);
 }

@@ -4,6 +4,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,12 +52,14 @@ static int is_dir(const char *p)
  * to take back (hn_arg_unmake_dirs). */
 #define MADE_MAX 32
 static char made[MADE_MAX][PATH_MAX];
-static int nmade;
+static volatile sig_atomic_t nmade; /* also read by the signal handler (main.c) */
 
 void hn_arg_unmake_dirs(void)
 {
-    while (nmade > 0)
-        rmdir(made[--nmade]); /* only an empty one goes */
+    while (nmade > 0) {
+        nmade = nmade - 1;
+        rmdir(made[nmade]); /* only an empty one goes; async-signal-safe */
+    }
 }
 
 int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir)
@@ -74,8 +77,10 @@ int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir)
         char c = *s;
         *s = '\0';
         if (mkdir(p, 0777) == 0) {
-            if (nmade < MADE_MAX && strlen(p) < PATH_MAX)
-                memcpy(made[nmade++], p, strlen(p) + 1);
+            if (nmade < MADE_MAX && strlen(p) < PATH_MAX) {
+                memcpy(made[nmade], p, strlen(p) + 1);
+                nmade = nmade + 1; /* counted once its name is whole */
+            }
         } else if (errno != EEXIST)
             err = errno;
         else if (!is_dir(p))

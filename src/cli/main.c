@@ -11,7 +11,8 @@
 #include <unistd.h>
 
 /* SIGINT, SIGTERM: remove this run's temporary and staged files (earlier
- * complete outputs stay as they were) and exit 128 + the signal's number,
+ * complete outputs stay as they were) and the output folders it made if
+ * still empty, and exit 128 + the signal's number,
  * as a shell reports a process a signal ended (130, 143); while an output
  * set moves into place the signal waits until it is in (base.h). */
 static void on_interrupt(int sig) { hn_tmp_on_signal(sig); }
@@ -24,6 +25,7 @@ int main(int argc, char **argv)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    hn_tmp_on_signal_also(hn_arg_unmake_dirs);
     if (argc < 2) {
         hn_cli_list(stderr);
         return 2;
