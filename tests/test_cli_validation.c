@@ -1,5 +1,6 @@
 /* test_cli_validation.c - `headneck filter`, `score` and `digitised` on small files. */
 #include "testutil.h"
+#include "io/csv.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -434,6 +435,52 @@ static void test_digitised_smoothing(void **state)
                      2);
 }
 
+/* T1 digitised as fixed to a sled on the JARI load case's rails, 10° below
+ * the horizontal toward the rear, its acceleration given in sled-frame axes
+ * (x and z): the run keeps T1 on the sled (it drifted 7 mm when the input's
+ * along-the-rails column took x alone, cos 10° of the pulse). */
+static void test_digitised_inclined_sled(void **state)
+{
+    (void)state;
+    char x[512], z[512], th[512], sled[512], in[512], sim[512];
+    path_of(x, sizeof x, "fx.csv");
+    path_of(z, sizeof z, "fz.csv");
+    path_of(th, sizeof th, "fth.csv");
+    path_of(sled, sizeof sled, "incl.csv");
+    path_of(in, sizeof in, "incl_in.csv");
+    path_of(sim, sizeof sim, "incl_sim.csv");
+    FILE *f[3] = {fopen(x, "w"), fopen(z, "w"), fopen(th, "w")};
+    for (int k = 0; k < 3; k++) {
+        fprintf(f[k], "x,y\n");
+        for (int t = 0; t <= 300; t += 10)
+            fprintf(f[k], "%d,0\n", t);
+        fclose(f[k]);
+    }
+    FILE *fs = fopen(sled, "w");
+    fprintf(fs, "time_ms,sled_ax_mps2,sled_az_mps2\n");
+    const double c = cos(10 * M_PI / 180), s = sin(10 * M_PI / 180);
+    for (int i = 0; i <= 3000; i++) {
+        double t = 0.1 * i, sn = t <= 150 ? sin(M_PI * t / 150) : 0, a = 37 * sn * sn;
+        fprintf(fs, "%.1f,%.12g,%.12g\n", t, a * c, -a * s); /* forward and up (z down) */
+    }
+    fclose(fs);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s digitised %s %s %s --sled %s --t1-point origin --out %s && "
+                                 "%s simulate models/female35.yaml --case 3 --input %s --out %s "
+                                 "--quiet",
+                                 HN_CLI, x, z, th, sled, in, HN_CLI, in, sim),
+                     0);
+    hn_table t;
+    assert_int_equal(hn_table_read(sim, &t), HN_OK);
+    const double *tx = hn_table_require(&t, "t1_x_mm"), *tz = hn_table_require(&t, "t1_z_mm");
+    double worst = 0;
+    for (size_t i = 0; i < t.nrow; i++)
+        worst = fmax(worst, hypot(tx[i], tz[i]));
+    print_message("  T1 relative to the sled: at most %.3g mm\n", worst);
+    assert_true(worst < 0.05);
+    hn_table_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -443,6 +490,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_digitised_t1_centre, hn_test_dir_setup,
                                         hn_test_dir_teardown),
         cmocka_unit_test_setup_teardown(test_digitised_smoothing, hn_test_dir_setup,
+                                        hn_test_dir_teardown),
+        cmocka_unit_test_setup_teardown(test_digitised_inclined_sled, hn_test_dir_setup,
                                         hn_test_dir_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

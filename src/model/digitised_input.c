@@ -220,7 +220,10 @@ static hn_status write_input(const hn_digitised_input_options *o, const digitise
             centre_to_origin(in->origin_m, rx, rz, (ang[0][i] - ang[0][0]) * HN_DEG,
                              ang[1][i] * HN_DEG * 1e3, al, &rx, &rz);
         buf[i] = t;
-        buf[in->n + i] = ax;
+        /* the input's sled column is along the rails, which the sled moves
+         * along: with its z too, the length of (ax, az) (rails at 10°: ax
+         * alone is cos 10° of it, and T1 drifts from a sled it rides) */
+        buf[in->n + i] = in->az ? copysign(hypot(ax, az), ax) : ax;
         buf[2 * in->n + i] = ax + rx;
         buf[3 * in->n + i] = az + rz;
         buf[4 * in->n + i] = al;
