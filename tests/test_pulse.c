@@ -62,6 +62,18 @@ static void check_pulse(const char *spec, double dv_kmh, double peak_g, double T
 static void test_bundled_pulses(void **state)
 {
     (void)state;
+    /* each bundled pulse lies in its own gates; one that does not is refused */
+    static const char *const names[] = {"low", "medium", "high", "volunteer2021"};
+    for (int k = 0; k < 4; k++) {
+        hn_pulse p;
+        assert_int_equal(hn_pulse_open(names[k], HN_SOURCE_DIR "/models", &p), HN_OK);
+        if (hn_pulse_check(&p, 0.3) != HN_OK)
+            fail_msg("%s: %s", names[k], hn_last_error());
+        p.gate_dv_mps[0] = p.delta_v_mps * 1.1, p.gate_dv_mps[1] = p.delta_v_mps * 1.2;
+        assert_int_equal(hn_pulse_check(&p, 0.3), HN_ERR_INVALID);
+        assert_non_null(strstr(hn_last_error(), "is outside its gate"));
+        hn_pulse_free(&p);
+    }
     /* T = 2 dv / A: 2 x 4.4444 / 98.0665 = 90.64 ms; 2 x 6.6667 / 127.49 = 104.58 ms */
     check_pulse("medium", 16.0, 10.0, 90.64);
     check_pulse("high", 24.0, 13.0, 104.58);
@@ -88,6 +100,18 @@ static void test_pulse_from_csv(void **state)
     hn_pulse_eval(&p, 0.3, &a, &v, &x);
     assert_true(a == 0.0 && fabs(v - 5.0) < 1e-12);
     assert_true(fabs(hn_pulse_peak(&p) - 100.0) < 1e-12 && fabs(p.delta_v_mps - 5.0) < 1e-12);
+    /* a measured pulse covers a run to its last sample, not beyond (after
+     * it nothing was measured: not taken as 0 quietly); its last sample is
+     * its value there, not 0 */
+    assert_int_equal(hn_pulse_check(&p, 0.100), HN_OK);
+    assert_int_equal(hn_pulse_check(&p, 0.150), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "the sled acceleration ends at 100.0 ms, before the "
+                                            "run's 150 ms (--duration-ms)"));
+    hn_pulse_free(&p);
+    hn_test_write(path, "time_ms,sled_ax_mps2\n0,0\n40,100\n60,80\n");
+    assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);
+    hn_pulse_eval(&p, 0.060, &a, NULL, NULL);
+    assert_true(a == 80.0);
     hn_pulse_free(&p);
     hn_test_write(path, "time_ms,t1_ax_mps2\n0,0\n40,100\n");
     assert_int_not_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);

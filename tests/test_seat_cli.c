@@ -356,6 +356,18 @@ static void test_study_failed_runs(void **state)
                      2);
     assert_non_null(strstr(out, "--case '9': expected one of models/female35.yaml's cases"));
     assert_false(hn_test_exists(csv));
+    /* a measured pulse that ends before the run: refused, not taken as 0 after its end */
+    char cut[400], dir[400];
+    snprintf(cut, sizeof cut, "%s/cut_pulse.csv", hn_test_dir);
+    snprintf(dir, sizeof dir, "%s/cut_run", hn_test_dir);
+    hn_test_write(cut, "time_ms,sled_ax_mps2\n0,0\n30,90\n60,75\n");
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/female35.yaml" SEAT " --pulse %s" SHORT
+                                        " --no-report --out %s",
+                                 cut, dir),
+                     1);
+    assert_non_null(strstr(out, "the sled acceleration ends at 60.0 ms, before the run's 200 ms"));
+    assert_false(hn_test_exists(dir));
     static const char *const refused[] = {"backset_mm=20,400", "hr_height_mm=-250",
                                           "seatback_stiffness_scale=0,1"};
     for (size_t k = 0; k < 3; k++) {

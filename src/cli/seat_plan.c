@@ -354,10 +354,8 @@ int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char
     hn_pulse pulse;
     char dir[PATH_MAX];
     hn_seat_plan_pulses_dir(p, dir, sizeof dir);
-    if (hn_seat_load(p->seat, &seat) != HN_OK || hn_pulse_open(p->pulse, dir, &pulse) != HN_OK) {
-        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+    if (hn_seat_plan_open(cmd, p, dir, &seat, &pulse))
         return 1;
-    }
     test_run *t = calloc((size_t)p->nmodel, sizeof *t);
     char *line = hn_arg_command_line(argc, argv);
     hn_outset *set = NULL;

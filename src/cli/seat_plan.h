@@ -96,6 +96,12 @@ struct hn_seatrun_result;
 struct hn_seatrun_opts;
 struct hn_seat;
 struct hn_pulse;
+/* The seat file and the pulse (in pulses_dir if named), and the pulse
+ * checked for the run (hn_pulse_check: a measured one covers
+ * --duration-ms, its Δv and peak within its gates): 0, or 1 with a message
+ * and nothing held. */
+int hn_seat_plan_open(const char *cmd, const hn_seat_plan *p, const char *pulses_dir,
+                      struct hn_seat *seat, struct hn_pulse *pulse);
 /* The seat-test library's options of model k's run of plan p on body in
  * seat with pulse (seat-test's run and each seat-study sample; the study
  * sets its grid's values after). */

@@ -62,6 +62,21 @@ int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char 
     return rc;
 }
 
+int hn_seat_plan_open(const char *cmd, const hn_seat_plan *p, const char *pulses_dir, hn_seat *seat,
+                      hn_pulse *pulse)
+{
+    if (hn_seat_load(p->seat, seat) != HN_OK ||
+        hn_pulse_open(p->pulse, pulses_dir, pulse) != HN_OK) {
+        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+        return 1;
+    }
+    if (hn_pulse_check(pulse, p->duration_ms * 1e-3) == HN_OK)
+        return 0;
+    fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+    hn_pulse_free(pulse);
+    return 1;
+}
+
 int hn_seat_plan_check_control(const char *cmd, const hn_seat_plan *p, int controlled)
 {
     int refused = p->control && strcmp(p->control, "none") && !controlled;

@@ -384,10 +384,8 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
         fprintf(stderr, "headneck %s: --png-dir: needs --plot\n", cmd);
         return 2;
     }
-    if (hn_seat_load(p->seat, &seat) != HN_OK || hn_pulse_open(p->pulse, dir, &pulse) != HN_OK) {
-        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+    if (hn_seat_plan_open(cmd, p, dir, &seat, &pulse))
         return 1;
-    }
     s.seat = &seat;
     s.pulse = &pulse;
     s.seat_backset_mm = s.seat_height_mm = NAN;

@@ -369,8 +369,8 @@ static void eval_linear(const double *tk, const double *ak, size_t n, double t, 
 static void eval_table(const hn_pulse *p, double t, double *a, double *v, double *x)
 {
     size_t n = p->n;
-    if (t >= p->t[n - 1]) {
-        *a = 0.0;
+    if (t >= p->t[n - 1]) { /* its last sample, then nothing measured (hn_pulse_check) */
+        *a = t > p->t[n - 1] ? 0.0 : p->a[n - 1];
         *v = p->v[n - 1];
         *x = p->x[n - 1] + p->v[n - 1] * (t - p->t[n - 1]);
         return;
@@ -409,6 +409,30 @@ void hn_pulse_eval(const hn_pulse *p, double t, double *a, double *v, double *x)
 }
 
 double hn_pulse_end(const hn_pulse *p) { return p->duration_s; }
+
+hn_status hn_pulse_check(const hn_pulse *p, double run_s)
+{
+    if (p->shape == HN_PULSE_TABLE && run_s > p->duration_s + 1e-9)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: the sled acceleration ends at %.1f ms, before the run's %g ms "
+                        "(--duration-ms): shorten the run or extend the pulse (after its last "
+                        "sample it would be taken as 0)",
+                        p->path, p->duration_s * 1e3, run_s * 1e3);
+    double dv, peak = hn_pulse_peak(p), kmh = 3.6, g = HN_G0;
+    hn_pulse_eval(p, p->duration_s, NULL, &dv, NULL);
+    const double *gd = p->gate_dv_mps, *gp = p->gate_peak_mps2;
+    if (!isnan(gd[0]) && !(dv >= gd[0] - 1e-9 && dv <= gd[1] + 1e-9))
+        return hn_error(HN_ERR_INVALID,
+                        "%s: its velocity change %.2f km/h is outside its gate [%g, %g] km/h "
+                        "(gate_delta_v_kmh): not the test it names",
+                        p->path, dv * kmh, gd[0] * kmh, gd[1] * kmh);
+    if (!isnan(gp[0]) && !(peak >= gp[0] - 1e-9 && peak <= gp[1] + 1e-9))
+        return hn_error(HN_ERR_INVALID,
+                        "%s: its peak %.2f g is outside its gate [%g, %g] g (gate_peak_g): not "
+                        "the test it names",
+                        p->path, peak / g, gp[0] / g, gp[1] / g);
+    return HN_OK;
+}
 
 double hn_pulse_peak(const hn_pulse *p)
 {

@@ -65,6 +65,10 @@ void hn_pulse_free(hn_pulse *p);
 
 /* a(t), v(t), x(t) (m/s², m/s, m); any output may be NULL. */
 void hn_pulse_eval(const hn_pulse *p, double t_s, double *a, double *v, double *x);
+/* Before a run of run_s from the onset: a measured pulse (a table) covers
+ * it, and the pulse's Δv and peak lie in its file's gates (the protocol's,
+ * gate_delta_v_kmh, gate_peak_g); HN_ERR_INVALID naming the file if not. */
+hn_status hn_pulse_check(const hn_pulse *p, double run_s);
 /* The pulse's end (s) and its peak acceleration (m/s²). */
 double hn_pulse_end(const hn_pulse *p);
 double hn_pulse_peak(const hn_pulse *p);

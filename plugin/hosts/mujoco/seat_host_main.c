@@ -248,6 +248,11 @@ int main(int argc, char **argv)
         fprintf(stderr, ME ": %s\n", hn_last_error());
         return 1;
     }
+    if (hn_pulse_check(&pulse, o.duration_ms * 1e-3) != HN_OK) {
+        fprintf(stderr, ME ": %s\n", hn_last_error());
+        hn_pulse_free(&pulse);
+        return 1;
+    }
     hn_seatrun_opts ro;
     hn_seatrun_defaults(&ro);
     ro.body = o.body;
