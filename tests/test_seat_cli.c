@@ -368,6 +368,22 @@ static void test_study_failed_runs(void **state)
                      1);
     assert_non_null(strstr(out, "the sled acceleration ends at 60.0 ms, before the run's 200 ms"));
     assert_false(hn_test_exists(dir));
+    /* a run MuJoCo finds unstable fails with its reason; MuJoCo's own
+     * warning goes to stderr, not into a MUJOCO_LOG.TXT in the user's
+     * working folder */
+    char cwd[400], log[500];
+    snprintf(cwd, sizeof cwd, "%s/elsewhere", hn_test_dir);
+    snprintf(log, sizeof log, "%s/MUJOCO_LOG.TXT", cwd);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "mkdir -p %s && cd %s && " HN_CLI " seat-study " HN_SOURCE_DIR
+                                 "/models/female35.yaml --seat " HN_SOURCE_DIR
+                                 "/models/seats/generic.yaml --pulse medium" SHORT
+                                 " --grid seatback_stiffness_scale=1e9 --out s.csv",
+                                 cwd, cwd),
+                     3);
+    assert_non_null(strstr(out, "headneck: MuJoCo: Nan, Inf or huge value in QACC"));
+    assert_non_null(strstr(out, "MuJoCo became unstable at t = "));
+    assert_false(hn_test_exists(log));
     static const char *const refused[] = {"backset_mm=20,400", "hr_height_mm=-250",
                                           "seatback_stiffness_scale=0,1"};
     for (size_t k = 0; k < 3; k++) {

@@ -89,6 +89,10 @@ struct hn_mjhost {
 
 /* ------------------------------------------------------------------------ */
 
+static void warning_to_stderr(const char *msg) { fprintf(stderr, "headneck: MuJoCo: %s\n", msg); }
+
+void hn_mujoco_warnings_to_stderr(void) { mju_user_warning = warning_to_stderr; }
+
 void hn_mjhost_moment_transfer(const double force[3], const double moment_at_p[3],
                                const double p[3], const double q[3], double moment_at_q[3])
 {
@@ -331,6 +335,7 @@ hn_mjhost *hn_mjhost_create(const char *sled_xml, double dt_s, char *err, size_t
     if (slot >= 0) {
         memcpy(vfs->filedata[slot], xml, len);
         char mjerr[1000] = "";
+        hn_mujoco_warnings_to_stderr();
         h->m = mj_loadXML("sled.xml", vfs, mjerr, sizeof mjerr);
         if (!h->m)
             snprintf(err, errlen, "%s: %s", sled_xml, mjerr);

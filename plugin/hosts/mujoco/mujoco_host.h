@@ -55,6 +55,12 @@ extern const double HN_MJHOST_T1_CENTRE[3];
 
 /* Moment about point q of a force applied at point p together with a couple:
  * m_q = m_p + (p - q) × f. All vectors world-frame, 3-D. */
+/* MuJoCo's warnings on stderr ("headneck: MuJoCo: ..."), not in a
+ * MUJOCO_LOG.TXT it would write into the user's working folder; the hosts
+ * call it before they load a scene (a run MuJoCo found unstable still
+ * fails, with its own message). */
+void hn_mujoco_warnings_to_stderr(void);
+
 void hn_mjhost_moment_transfer(const double force[3], const double moment_at_p[3],
                                const double p[3], const double q[3], double moment_at_q[3]);
 

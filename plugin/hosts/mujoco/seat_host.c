@@ -101,6 +101,7 @@ static mjModel *load_scene(const char *body_xml, const hn_seat *s, char *err, si
         slot = mj_findFileVFS(vfs, "seat_test.xml");
     if (slot >= 0) {
         memcpy(vfs->filedata[slot], xml, (size_t)len);
+        hn_mujoco_warnings_to_stderr();
         if (!(m = mj_loadXML("seat_test.xml", vfs, mjerr, sizeof mjerr)))
             snprintf(err, errlen, "%s (in the seat scene of %s): %s", body_xml, s->path, mjerr);
     } else {
