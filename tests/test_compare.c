@@ -211,6 +211,16 @@ static void test_hand_made_curves(void **state)
     contains(cmp.set[0].reading, "male50 (175 cm, 78 kg): ≥ 12.5° (still rising at 250 ms) (a "
                                  "run's end, not a peak: no difference of peaks)");
     contains(cmp.set[0].reading, "A value marked ≥ lies at the end of the run (250 ms)");
+    /* so is an Nkm still rising at the run's end: no percentage, and no
+     * "loads its upper neck less/more" (it read "Nkm -35.8 %") */
+    for (int i = 0; i < N; i++)
+        fb.col[6][i] = -0.2 * i;
+    set_up(f, m, &fa, &fb);
+    assert_int_equal(hn_compare_evaluate(&cmp), HN_OK);
+    assert_true(cmp.set[0].injury[1].r.nkm_at_end);
+    contains(cmp.set[0].reading, "Nkm not compared: a run's end, not a peak)");
+    if (strstr(cmp.set[0].reading, "it loads its upper neck"))
+        fail_msg("Nkm at the run's end compared: %s", cmp.set[0].reading);
     hn_model_free(f);
     hn_model_free(m);
 }

@@ -306,7 +306,8 @@ static void print_tables(const hn_compare *c)
                          set->injury[k].nic_t_ms);
             else /* a run too short for its filter: the JSON says why */
                 snprintf(nic, sizeof nic, "n/a");
-            snprintf(q, sizeof q, "%.3f %s", set->injury[k].nkm_max,
+            snprintf(q, sizeof q, "%s%.3f %s", set->injury[k].r.nkm_at_end ? "≥ " : "",
+                     set->injury[k].nkm_max,
                      set->injury[k].nkm_quadrant >= 0
                          ? hn_nkm_quadrant_name(set->injury[k].nkm_quadrant)
                          : "-");

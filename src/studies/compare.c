@@ -346,9 +346,12 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
                 : pct(magnitude_change(s, hx, k), p2, sizeof p2));
     put(t, ", ");
     criteria_text(t, ij);
+    /* Nkm at either run's end is no peak (§10.6): not compared */
+    int nkm_ends = ij->r.nkm_at_end || s->injury[0].r.nkm_at_end;
     put(t, " (NIC %s, Nkm %s)",
         pct(ratio(ij->nic_max_m2ps2, s->injury[0].nic_max_m2ps2), p3, sizeof p3),
-        pct(ratio(ij->nkm_max, s->injury[0].nkm_max), p4, sizeof p4));
+        nkm_ends ? "not compared: a run's end, not a peak"
+                 : pct(ratio(ij->nkm_max, s->injury[0].nkm_max), p4, sizeof p4));
     if (cr && cr->iso_ok[k]) {
         put(t, "; ISO/TS 18571 R of its head angle rel. T1 against ");
         model_text(t, c, 0);
@@ -360,7 +363,7 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
         put(t, "So that it turns its head %.1f° %s than %s%s follows from those factors",
             fabs(cr->diff[k]), cr->diff[k] < 0 ? "less" : "more", hn_model_name(c->model[0]),
             ends ? " by the run's end" : "");
-    if (isfinite(ij->nkm_max) && isfinite(s->injury[0].nkm_max))
+    if (isfinite(ij->nkm_max) && isfinite(s->injury[0].nkm_max) && !nkm_ends)
         put(t, "; it loads its upper neck %s (Nkm, each model with its own intercepts)",
             ij->nkm_max < s->injury[0].nkm_max ? "less" : "more");
     put(t, ". ");
