@@ -112,6 +112,23 @@ static void test_sample_file(void **state)
     snprintf(want, sizeof want, "%s:1: sweep: parameter 'case' given twice", path);
     assert_string_equal(hn_last_error(), want);
     hn_sweep_free(sw);
+
+    /* a stiffness scale of 0 is a neck without springs: refused in a sample
+     * file and in a grid (both ran), as the model file refuses it */
+    hn_test_write(path, "stiffness_scale\n0.5\n0\n");
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_int_equal(hn_sweep_read_samples(sw, path), HN_ERR_ARG);
+    snprintf(want, sizeof want, "%s:3: stiffness_scale: 0: expected a scale in (0, 10]", path);
+    assert_string_equal(hn_last_error(), want);
+    hn_sweep_free(sw);
+    static const char *const grids[] = {"stiffness_scale=0:1:3", "stiffness_scale=0.5,0",
+                                        "stiffness_scale=11"};
+    for (int g = 0; g < 3; g++) {
+        assert_int_equal(hn_sweep_create(&sw), HN_OK);
+        assert_int_equal(hn_sweep_add_grid(sw, grids[g]), HN_ERR_ARG);
+        assert_non_null(strstr(hn_last_error(), "expected a scale in (0, 10]"));
+        hn_sweep_free(sw);
+    }
 }
 
 /* A sweep's table in memory (fresh_tables: every sample a new simulation). */

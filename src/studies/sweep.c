@@ -145,6 +145,18 @@ static int loadcase_index(hn_sweep *sw, const char *path)
     return sw->nloadcase++;
 }
 
+/* A number parameter k may take: a whole case number; a stiffness scale in
+ * (0, 10] (0 is a neck without springs: a slip, refused as the model file's
+ * cases[].stiffness_scale refuses it; 10 is the run's own limit). */
+static hn_status check_value(const hn_sweep *sw, int k, double d, const char *where)
+{
+    if (sw->kind[k] == HN_SWEEP_KIND_CASE && d != floor(d))
+        return hn_error(HN_ERR_ARG, "%s: %g is not a case number", where, d);
+    if (sw->kind[k] == HN_SWEEP_KIND_STIFFNESS && !(d > 0.0 && d <= 10.0))
+        return hn_error(HN_ERR_ARG, "%s: %g: expected a scale in (0, 10]", where, d);
+    return HN_OK;
+}
+
 /* One value of parameter k from text (trimmed): a number, a whole case
  * number, or a load case path (its index). where names it in messages. */
 static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *where, double *v)
@@ -168,8 +180,9 @@ static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *
     if (*end || errno == ERANGE || !isfinite(d))
         return hn_error(HN_ERR_ARG, "%s: %s: '%s' is not a finite number", where, sw->name[k],
                         text);
-    if (sw->kind[k] == HN_SWEEP_KIND_CASE && d != floor(d))
-        return hn_error(HN_ERR_ARG, "%s: case: '%s' is not a case number", where, text);
+    char named[NAME_MAX_LEN + 600];
+    snprintf(named, sizeof named, "%s: %s", where, sw->name[k]);
+    HN_TRY(check_value(sw, k, d, named));
     *v = d;
     return HN_OK;
 }
@@ -218,10 +231,8 @@ static hn_status add_axis(hn_sweep *sw, char *text)
         for (int i = 0; i < n; i++) /* both ends exact */
             a->value[i] = n == 1 ? from : i == n - 1 ? to : from + (to - from) * i / (n - 1);
         a->nvalue = n;
-        if (sw->kind[k] == HN_SWEEP_KIND_CASE)
-            for (int i = 0; i < n; i++)
-                if (a->value[i] != floor(a->value[i]))
-                    return hn_error(HN_ERR_ARG, "%s: %g is not a case number", where, a->value[i]);
+        for (int i = 0; i < n; i++)
+            HN_TRY(check_value(sw, k, a->value[i], where));
         return HN_OK;
     }
     if (sw->kind[k] != HN_SWEEP_KIND_LOADCASE && strchr(values, ':'))
@@ -239,7 +250,7 @@ static hn_status add_axis(hn_sweep *sw, char *text)
         if (next)
             *next++ = '\0';
         trim(tok);
-        if ((st = parse_value(sw, k, tok, where, &a->value[a->nvalue])) != HN_OK)
+        if ((st = parse_value(sw, k, tok, "--grid", &a->value[a->nvalue])) != HN_OK)
             return st;
         a->nvalue++;
     }
