@@ -399,6 +399,29 @@ static void test_study_failed_runs(void **state)
     }
 }
 
+/* Without --control each model runs its file's mode, and every output names
+ * it (it said "the model file's"); male50's file says none: settled live
+ * under postural control, its pulse neck is passive, which the run says. */
+static void test_control_is_named(void **state)
+{
+    (void)state;
+    char dir[400], json[500];
+    snprintf(dir, sizeof dir, "%s/ctl_named", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/male50.yaml" SEAT " --pulse medium" SHORT
+                                        " --no-report --out %s",
+                                 dir),
+                     0);
+    assert_non_null(strstr(out, "male50: control none (the model file's); settling with the neck "
+                                "live"));
+    assert_non_null(strstr(out, "note: male50 settled under postural control but runs the pulse "
+                                "passive"));
+    snprintf(json, sizeof json, "%s/criteria.json", dir);
+    char *cj = hn_test_slurp(json);
+    assert_non_null(strstr(cj, "\"control\": \"none (the model file's)\""));
+    free(cj);
+}
+
 /* seat-study --plot over the restraint's height and the seatback's
  * stiffness: a page against that axis; a softer recliner turns further. */
 static void test_study_plot_other_axes(void **state)
@@ -639,6 +662,7 @@ int main(void)
         cmocka_unit_test(test_study_rows_and_shards),
         cmocka_unit_test(test_study_failed_runs),
         cmocka_unit_test(test_table_marks_the_record_end),
+        cmocka_unit_test(test_control_is_named),
         cmocka_unit_test(test_study_plot_other_axes),
         cmocka_unit_test(test_report_pages),
         cmocka_unit_test(test_same_run_as_the_host),

@@ -37,7 +37,7 @@ static const hn_opt_command USAGE = {
              "command prints how many and the first reasons); 1 nothing written; 2 bad usage.\n",
     .example = "example: headneck seat-study models/female35_active.yaml models/male50.yaml \\\n"
                "    --seat models/seats/generic.yaml --pulse medium --grid backset_mm=0:150:6 \\\n"
-               "    --threads 2 --out study.csv\n",
+               "    --control posture+reflex --threads 2 --out study.csv\n",
 };
 
 static int shard_option(const char *v, void *dst, char *why, size_t len)

@@ -49,8 +49,9 @@ static const hn_opt_command USAGE = {
              "\n"
              "Needs MuJoCo (Debian: libmujoco-dev) at build time; without it the command says so\n"
              "and exits 1. Exit status: 0 done, 1 a run failed (DIR as it was), 2 bad usage.\n",
-    .example = "example: headneck seat-test models/female35.yaml --seat models/seats/generic.yaml "
-               "\\\n    --pulse medium --backset-mm 60 --compare models/male50.yaml --out st\n",
+    .example = "example: headneck seat-test models/female35_active.yaml --seat "
+               "models/seats/generic.yaml \\\n    --pulse medium --backset-mm 60 --compare "
+               "models/male50.yaml --control posture+reflex --out st\n",
 };
 
 /* -1 to go on, 0 after --help, 2 bad usage */

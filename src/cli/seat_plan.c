@@ -209,6 +209,11 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    q->neck_rest_drift_deg, q->neck_rest_window_ms, q->neck_rest_rate_radps);
         else
             printf("held rigid\n");
+        if (q->neck_live_settle && !strncmp(q->control, "none", 4))
+            printf("  note: %s settled under postural control but runs the pulse passive (control "
+                   "none, the paper's model): from t = 0 its neck does not hold the head against "
+                   "gravity; --control posture holds it\n",
+                   t[k].name);
     }
     hn_seatrun_print_table(stdout, r, names, p->nmodel);
     return write_criteria(cmd, p, set, t, p->nmodel);
@@ -303,9 +308,13 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
     o.hr_height_mm = p->hr_height_mm;
     char steps[96];
     hn_seatrun_steps_text(p->dt_ms, p->settle_dt_ms, steps, sizeof steps);
+    char ctl[400] = "";
+    for (int k = 0; k < p->nmodel && !p->control; k++) /* each model's own: say which */
+        snprintf(ctl + strlen(ctl), sizeof ctl - strlen(ctl), "%s%s %s", k ? ", " : "", t[k].name,
+                 t[k].r.control);
     snprintf(run, sizeof run, "%s; case %d, control %s%s; %s",
              hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number,
-             p->control ? p->control : "the model's",
+             p->control ? p->control : ctl,
              p->control ? " (none for a model without a control block)" : "", steps);
     rep.title = title;
     rep.run_text = run;

@@ -270,8 +270,9 @@ static int plot(const study *s, const hn_seat_study *st, long n)
     snprintf(title, sizeof title, "Seat study: %s seat, %s pulse: criteria against %s",
              s->seat->name, s->p->pulse, WORD[s->axis]);
     hn_seatrun_steps_text(s->p->dt_ms, s->p->settle_dt_ms, steps, sizeof steps);
-    snprintf(run, sizeof run, "case %d; control %s; %s; the grid: %s", s->p->case_number,
-             s->p->control ? s->p->control : "the model's", steps, hn_sweep_describe(s->sw));
+    snprintf(run, sizeof run, "case %d; control %s; %s; %s", s->p->case_number,
+             s->p->control ? s->p->control : "each model file's own", steps,
+             hn_sweep_describe(s->sw));
     p.title = title;
     p.run_text = run;
     for (int k = 0; k < p.nmodel && k < HN_SEAT_REPORT_MAX_MODELS; k++)

@@ -253,10 +253,13 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
         return 0;
     } else {
-        snprintf(nc->control_text, sizeof nc->control_text, "%s",
-                 o->control ? o->control
-                 : block    ? "the model file's"
-                            : "none (no control block)");
+        if (o->control)
+            snprintf(nc->control_text, sizeof nc->control_text, "%s", o->control);
+        else if (block) /* say which: a file's none does not hold the head */
+            snprintf(nc->control_text, sizeof nc->control_text, "%s (the model file's)",
+                     hn_control_mode_name(hn_model_control_mode(nc->model)));
+        else
+            snprintf(nc->control_text, sizeof nc->control_text, "none (no control block)");
     }
     if (!settle && !pulse_tolerances(o, nc->neck)) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
