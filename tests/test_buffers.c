@@ -206,7 +206,7 @@ static void test_cli_name_and_sweep_path_too_long(void **state)
                      "%s sweep models/female35.yaml --case 3 --grid 'loadcase=%s' --out %s/s.csv",
                      HN_CLI, lc, dir);
     assert_int_not_equal(rc, 0);
-    if (!strstr(out, "--grid loadcase: loadcase: a path of 4100 bytes; at most 4095"))
+    if (!strstr(out, "--grid: loadcase: a path of 4100 bytes; at most 4095"))
         fail_msg("%s", out);
     free(name);
     free(lc);
