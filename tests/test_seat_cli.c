@@ -61,8 +61,26 @@ static void test_bad_options_are_named(void **state)
                                         " --pulse nosuchpulse --out %s/x",
                                  hn_test_dir),
                      1);
-    assert_non_null(strstr(out, "nosuchpulse"));
+    assert_non_null(strstr(out, "'nosuchpulse': not a pulse name (low, medium, high, "
+                                "volunteer2021)"));
     assert_false(exists(hn_test_dir, "x"));
+    /* a control word no neck has: bad usage before any run (it was exit 1
+     * after loading, and for seat-study exit 3 with every row failed); a
+     * restraint placed by a grid axis with --no-restraint likewise */
+    static const char *const usage[][2] = {
+        {"seat-test models/female35_active.yaml" SEAT " --pulse medium --control bogus --out",
+         "--control 'bogus': expected none, posture or posture+reflex"},
+        {"seat-study models/female35_active.yaml" SEAT " --pulse medium --control bogus "
+         "--grid backset_mm=20,40 --out",
+         "--control 'bogus': expected none, posture or posture+reflex"},
+        {"seat-study models/female35.yaml" SEAT " --pulse medium --no-restraint "
+         "--grid hr_height_mm=-20,0 --out",
+         "--grid hr_height_mm with --no-restraint: there is no restraint to place"}};
+    for (int k = 0; k < 3; k++) {
+        int rc = hn_test_run(out, sizeof out, HN_CLI " %s %s/u.csv", usage[k][0], hn_test_dir);
+        if (rc != 2 || !strstr(out, usage[k][1]) || exists(hn_test_dir, "u.csv"))
+            fail_msg("%s: exit %d: %s", usage[k][0], rc, out);
+    }
 }
 
 /* A model without a seated_body and no --body: refused, nothing written. */
@@ -185,23 +203,35 @@ static void test_compare_writes_one_set(void **state)
     free(j);
 }
 
-/* A run that fails (no head restraint but a backset asked for) after the
- * folder holds a set: the folder is as it was. */
+/* A run that fails (a 100 g pulse, beyond the plugin's T1 accelerations)
+ * after the folder holds a set: the folder is as it was. Options that
+ * contradict each other (--no-restraint with a backset) are refused before
+ * it (exit 2; the run used to fail on them). */
 static void test_failed_run_leaves_folder(void **state)
 {
     (void)state;
-    char dir[400];
+    char dir[400], pulse[400];
     snprintf(dir, sizeof dir, "%s/st", hn_test_dir);
+    snprintf(pulse, sizeof pulse, "%s/violent_st.yaml", hn_test_dir);
+    hn_test_write(pulse, "name: violent\nprotocol: a test's\nreconstructed: true\nshape: sin2\n"
+                         "delta_v_kmh: 100  # E a test's\npeak_g: 100  # E a test's\n");
     char p[512];
     snprintf(p, sizeof p, "%s/criteria.json", dir);
     char *before = hn_test_slurp(p);
-    assert_int_not_equal(hn_test_run(out, sizeof out,
-                                     HN_CLI " seat-test models/male50.yaml" SEAT
-                                            " --pulse high --no-restraint --backset-mm 20" SHORT
-                                            " --no-report --out %s",
-                                     dir),
-                         0);
-    assert_non_null(strstr(out, "no head restraint"));
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/male50.yaml" SEAT " --pulse %s" SHORT
+                                        " --no-report --out %s",
+                                 pulse, dir),
+                     1);
+    assert_non_null(strstr(out, "T1's motion across the step"));
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/male50.yaml" SEAT
+                                        " --pulse high --no-restraint --backset-mm 20" SHORT
+                                        " --no-report --out %s",
+                                 dir),
+                     2);
+    assert_non_null(
+        strstr(out, "--backset-mm with --no-restraint: there is no restraint to place"));
     char *after = hn_test_slurp(p);
     assert_string_equal(before, after);
     assert_false(exists(dir, "male50_2.csv"));

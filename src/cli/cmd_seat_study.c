@@ -16,7 +16,7 @@
 #define CMD "seat-study"
 
 static const hn_opt_command USAGE = {
-    .synopsis = "MODEL.yaml ... --seat SEAT.yaml --pulse NAME|FILE --grid SPEC ... --out "
+    .synopsis = "MODEL.yaml ... --seat SEAT.yaml --pulse NAME|FILE|DIR --grid SPEC ... --out "
                 "STUDY.csv [options]",
     .about = "The seat test (headneck seat-test, docs/model.md §19) over a grid of the head\n"
              "restraint's backset (backset_mm), its height (hr_height_mm) and the recliner's\n"
@@ -74,7 +74,8 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p, hn_seat_study *s)
         HN_OPT_OUT(&p->out, "STUDY.csv", "the study's CSV", .flags = HN_OPT_REQUIRED),
         HN_OPT_END(),
     };
-    return hn_opt_parse(&USAGE, opts, argc, argv);
+    int rc = hn_opt_parse(&USAGE, opts, argc, argv);
+    return rc >= 0 ? rc : hn_seat_plan_check(CMD, p) ? 2 : -1;
 }
 
 int hn_cli_seat_study(int argc, char **argv)

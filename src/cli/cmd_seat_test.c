@@ -25,7 +25,7 @@
 #define CMD "seat-test"
 
 static const hn_opt_command USAGE = {
-    .synopsis = "MODEL.yaml --seat SEAT.yaml --pulse NAME|FILE [--compare MODEL.yaml ...] "
+    .synopsis = "MODEL.yaml --seat SEAT.yaml --pulse NAME|FILE|DIR [--compare MODEL.yaml ...] "
                 "--out DIR [options]",
     .about = "The virtual whiplash seat test (docs/model.md §19): the model's neck on its seated\n"
              "body (MuJoCo, the model file's seated_body) in the seat (models/seats/), settled\n"
@@ -92,7 +92,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p)
     for (int k = 0; k < ncompare; k++)
         p->models[1 + k] = compare[k];
     p->nmodel = 1 + ncompare;
-    return -1;
+    return hn_seat_plan_check(CMD, p) ? 2 : -1;
 }
 
 int hn_cli_seat_test(int argc, char **argv)

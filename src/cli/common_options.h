@@ -32,9 +32,12 @@
                   "(docs/formats.md; the file's other blocks are not read here)",                  \
                   .default_text = "no head restraint")
 #define HN_OPT_BACKSET_MM(p)                                                                       \
+    HN_OPT_BACKSET_MM_SAYING(p, "; without --seat, the head_restraint block's defaults")
+/* The same for a command whose --seat is required: no word of its absence. */
+#define HN_OPT_BACKSET_MM_SAYING(p, more)                                                          \
     HN_OPT_DOUBLE_IN("--backset-mm", p, "MM", -50, 300,                                            \
                      "head-restraint backset, on the model's head at t = 0 (docs/model.md "        \
-                     "§18.2; not an HRMD backset); without --seat, the block's defaults",          \
+                     "§18.2; not an HRMD backset)" more,                                           \
                      .default_text = "the seat file's")
 #define HN_OPT_HR_HEIGHT_MM(p)                                                                     \
     HN_OPT_DOUBLE_IN("--hr-height-mm", p, "MM", -200, 200,                                         \

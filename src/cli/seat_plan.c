@@ -35,6 +35,27 @@ void hn_seat_plan_defaults(hn_seat_plan *p)
     p->case_number = 3;
 }
 
+int hn_seat_plan_parse_control(const char *value, void *dst, char *why, size_t len)
+{
+    (void)why, (void)len;
+    static const char *const words[] = {"none", "posture", "posture+reflex"};
+    for (int k = 0; k < 3; k++)
+        if (!strcmp(value, words[k])) {
+            *(const char **)dst = words[k];
+            return 1;
+        }
+    return 0;
+}
+
+int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p)
+{
+    if (!p->no_restraint || (isnan(p->backset_mm) && isnan(p->hr_height_mm)))
+        return 0;
+    fprintf(stderr, "headneck %s: %s with --no-restraint: there is no restraint to place\n", cmd,
+            isnan(p->backset_mm) ? "--hr-height-mm" : "--backset-mm");
+    return 2;
+}
+
 #ifndef HN_HAVE_SEAT_TEST
 int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char **argv)
 {

@@ -50,12 +50,13 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
         HN_OPT_STRING("--pulses", &(p)->pulses_dir, "DIR",                                         \
                       "the folder whose pulses/ holds the named pulses",                           \
                       .default_text = "the first model file's folder"),                            \
-        HN_OPT_BACKSET_MM(&(p)->backset_mm), HN_OPT_HR_HEIGHT_MM(&(p)->hr_height_mm),              \
+        HN_OPT_BACKSET_MM_SAYING(&(p)->backset_mm, ""), HN_OPT_HR_HEIGHT_MM(&(p)->hr_height_mm),   \
         HN_OPT_FLAG("--no-restraint", &(p)->no_restraint, "no head restraint"),                    \
         HN_OPT_CASE(&(p)->case_number),                                                            \
-        HN_OPT_STRING("--control", &(p)->control, "MODE",                                          \
-                      "the neck's control: none, posture, posture+reflex (docs/model.md §17)",     \
-                      .default_text = "the model's"),                                              \
+        HN_OPT_CALLBACK("--control", &(p)->control, hn_seat_plan_parse_control, "MODE",            \
+                        "none, posture or posture+reflex",                                         \
+                        "the neck's control: none, posture, posture+reflex (docs/model.md §17)",   \
+                        .default_text = "each model file's own"),                                  \
         HN_OPT_DOUBLE_IN("--settle-ms", &(p)->settle_ms, "MS", 200, 1e5,                           \
                          "settling before the pulse (the neck rigid, then live with control "      \
                          "posture for the last third if it has control: docs/model.md §19.4)"),    \
@@ -67,6 +68,13 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
         HN_OPT_DOUBLE_IN("--settle-dt-ms", &(p)->settle_dt_ms, "MS", 0.01, 1,                      \
                          "the settling's timestep and coupling step, whatever --dt-ms: runs at "   \
                          "different steps then start from one seated body (docs/model.md §19.4)")
+
+/* After parsing, before anything is loaded: options that contradict each
+ * other (--no-restraint with --backset-mm or --hr-height-mm). 0, or 2 with
+ * a message. */
+int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p);
+/* --control's reader: none, posture or posture+reflex (the word kept). */
+int hn_seat_plan_parse_control(const char *value, void *dst, char *why, size_t len);
 
 /* Run the seat test of plan p for command cmd (argv for the manifest):
  * every model, its files as one output set in p->out. The exit status. */

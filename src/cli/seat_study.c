@@ -237,6 +237,12 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
     for (int e = 1; e < NEXTERNAL; e++)
         if (s->col[e] >= 0)
             s->axis = e;
+    if (s->p->no_restraint && (s->col[1] >= 0 || s->col[2] >= 0)) {
+        fprintf(stderr,
+                "headneck %s: --grid %s with --no-restraint: there is no restraint to place\n",
+                s->cmd, s->col[1] >= 0 ? EXTERNAL[1] : EXTERNAL[2]);
+        return 2;
+    }
     if (grid_values_refused(s, sw))
         return 2;
     if (st->plot && st->nshard > 1) {

@@ -331,6 +331,12 @@ hn_status hn_pulse_open(const char *spec, const char *models_dir, hn_pulse *p)
         return hn_pulse_load(spec, p);
     if (is_mme(spec))
         return hn_pulse_from_mme(spec, p);
+    struct stat sb;
+    if (!strchr(spec, '/') && !strchr(spec, '.') && stat(spec, &sb) != 0) /* a mistyped name */
+        return hn_error(HN_ERR_IO,
+                        "'%s': not a pulse name (low, medium, high, volunteer2021), nor a "
+                        "pulse file, an input CSV or an ISO-MME test",
+                        spec);
     return hn_pulse_from_csv(spec, p);
 }
 
