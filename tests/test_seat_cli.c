@@ -75,8 +75,14 @@ static void test_bad_options_are_named(void **state)
          "--control 'bogus': expected none, posture or posture+reflex"},
         {"seat-study models/female35.yaml" SEAT " --pulse medium --no-restraint "
          "--grid hr_height_mm=-20,0 --out",
-         "--grid hr_height_mm with --no-restraint: there is no restraint to place"}};
-    for (int k = 0; k < 3; k++) {
+         "--grid hr_height_mm with --no-restraint: there is no restraint to place"},
+        /* its report drew six of eight models, unsaid */
+        {"seat-test models/female35.yaml" SEAT " --pulse medium --compare models/female35.yaml "
+         "--compare models/female35.yaml --compare models/female35.yaml --compare "
+         "models/female35.yaml --compare models/female35.yaml --compare models/female35.yaml "
+         "--out",
+         "7 models: the report draws at most 6; give fewer, or no report"}};
+    for (int k = 0; k < 4; k++) {
         int rc = hn_test_run(out, sizeof out, HN_CLI " %s %s/u.csv", usage[k][0], hn_test_dir);
         if (rc != 2 || !strstr(out, usage[k][1]) || exists(hn_test_dir, "u.csv"))
             fail_msg("%s: exit %d: %s", usage[k][0], rc, out);

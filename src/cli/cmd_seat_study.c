@@ -75,7 +75,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p, hn_seat_study *s)
         HN_OPT_END(),
     };
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
-    return rc >= 0 ? rc : hn_seat_plan_check(CMD, p) ? 2 : -1;
+    return rc >= 0 ? rc : hn_seat_plan_check(CMD, p, s->plot != NULL) ? 2 : -1;
 }
 
 int hn_cli_seat_study(int argc, char **argv)

@@ -92,7 +92,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p)
     for (int k = 0; k < ncompare; k++)
         p->models[1 + k] = compare[k];
     p->nmodel = 1 + ncompare;
-    return hn_seat_plan_check(CMD, p) ? 2 : -1;
+    return hn_seat_plan_check(CMD, p, !p->no_report) ? 2 : -1;
 }
 
 int hn_cli_seat_test(int argc, char **argv)

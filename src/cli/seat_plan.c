@@ -18,10 +18,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "reports/seat_report.h"
 #ifdef HN_HAVE_SEAT_TEST
 #include "plugin/hosts/mujoco/seat_run.h"
 #include "reports/document.h"
-#include "reports/seat_report.h"
 #endif
 
 void hn_seat_plan_defaults(hn_seat_plan *p)
@@ -47,8 +47,15 @@ int hn_seat_plan_parse_control(const char *value, void *dst, char *why, size_t l
     return 0;
 }
 
-int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p)
+int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p, int draws)
 {
+    if (draws && p->nmodel > HN_SEAT_REPORT_MAX_MODELS) { /* it dropped the others, unsaid */
+        fprintf(stderr,
+                "headneck %s: %d models: the report draws at most %d; give fewer, or no report "
+                "(seat-test --no-report; seat-study without --plot)\n",
+                cmd, p->nmodel, HN_SEAT_REPORT_MAX_MODELS);
+        return 2;
+    }
     if (!p->no_restraint || (isnan(p->backset_mm) && isnan(p->hr_height_mm)))
         return 0;
     fprintf(stderr, "headneck %s: %s with --no-restraint: there is no restraint to place\n", cmd,

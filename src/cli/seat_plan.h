@@ -70,9 +70,10 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
                          "different steps then start from one seated body (docs/model.md §19.4)")
 
 /* After parsing, before anything is loaded: options that contradict each
- * other (--no-restraint with --backset-mm or --hr-height-mm). 0, or 2 with
- * a message. */
-int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p);
+ * other (--no-restraint with --backset-mm or --hr-height-mm), and more
+ * models than a report draws when one is drawn (draws: seat-test's report,
+ * seat-study's --plot). 0, or 2 with a message. */
+int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p, int draws);
 /* --control's reader: none, posture or posture+reflex (the word kept). */
 int hn_seat_plan_parse_control(const char *value, void *dst, char *why, size_t len);
 
