@@ -66,6 +66,13 @@ static void test_criteria_by_hand(void **state)
     assert_true(fabs(c.seatback.value - 8.0) < 1e-9);
     /* rebound: the largest forward velocity after T-HRC(end): 1.5 m/s at 150 ms */
     assert_true(fabs(c.rebound.value - 1.5) < 1e-9 && fabs(c.rebound.t_ms - 150.0) < 0.05);
+    /* T-HRC at the seat file's threshold when the record gives it (it said
+     * "above 1 N" whatever the threshold): 200 sin(π(t - 60)/40) + 2 > 150
+     * from 60 + 40 asin(0.74)/π = 70.61 ms */
+    r.contact_threshold_N = 150.0;
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    assert_true(fabs(c.thrc_start.value - 70.61) <= 0.1); /* the next 0.1 ms sample */
+    assert_non_null(strstr(c.thrc_start.why, "above 150 N (the seat file's contact_threshold_N)"));
     /* without a restraint: NIC over the project's 150 ms, 2 + 1.5² = 4.25; no T-HRC */
     r = make_record(0);
     assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);

@@ -79,8 +79,9 @@ static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
         return;
     }
     size_t first = r->n, last = 0;
+    double thr = r->contact_threshold_N > 0 ? r->contact_threshold_N : HN_SEAT_CONTACT_N;
     for (size_t i = 0; i < r->n; i++)
-        if (r->contact_N[i] > HN_SEAT_CONTACT_N) {
+        if (r->contact_N[i] > thr) {
             first = first < r->n ? first : i;
             last = i;
         }
@@ -89,10 +90,13 @@ static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
         none(&c->rebound, no);
         return;
     }
-    set(&c->thrc_start, first * r->dt_s * 1e3, first * r->dt_s * 1e3,
-        "first instant of a restraint force above 1 N");
-    set(&c->thrc_end, last * r->dt_s * 1e3, last * r->dt_s * 1e3,
-        "last instant of a restraint force above 1 N");
+    char how[2][120];
+    for (int k = 0; k < 2; k++)
+        snprintf(how[k], sizeof how[k], "%s instant of a restraint force above %g N%s",
+                 k ? "last" : "first", thr,
+                 r->contact_threshold_N > 0 ? " (the seat file's contact_threshold_N)" : "");
+    set(&c->thrc_start, first * r->dt_s * 1e3, first * r->dt_s * 1e3, how[0]);
+    set(&c->thrc_end, last * r->dt_s * 1e3, last * r->dt_s * 1e3, how[1]);
     mark_end(&c->thrc_end, r->n, r->dt_s, "the head is still on the restraint");
     extreme(r->contact_N, r->n, r->dt_s, 1, &c->hr_force, "the restraint's force on the head");
     *end = last + 1;
@@ -135,8 +139,9 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     HN_TRY(hn_nic(r->t1_ax, r->head_ax, r->n, r->dt_s, HN_NIC_CFC, window, NULL, &nic, &t));
     set(&c->nic, nic, t,
         c->thrc_end.available ? "over [0, T-HRC(end)], CFC 60 (UNECE GTR 7, Euro NCAP CP 005)"
-                              : "over [0, 150 ms], CFC 60: no head-restraint contact, the "
-                                "project's window (docs/model.md §10.1)");
+                              : "over [0, 150 ms], CFC 60: no head-restraint contact, so the "
+                                "cap of docs/model.md §10.1's window (not its end at peak "
+                                "retraction, which simulate uses)");
     mark_end(&c->nic, r->n, r->dt_s, "not a peak, the curve may still be rising");
     hn_nkm_intercepts_male(&c->protocol_ic);
     c->model_ic = *model_ic;

@@ -29,7 +29,8 @@ typedef struct hn_seat_record {
     double dt_s;
     const double *t1_ax, *head_ax, *fx, *fz, *my, *ext_deg, *seatback_deg;
     const double *contact_N;
-    const double *head_vx_rel; /* head CG x velocity relative to the sled (m/s); may be NULL */
+    double contact_threshold_N; /* T-HRC's: the restraint's (seat file), 0: HN_SEAT_CONTACT_N */
+    const double *head_vx_rel;  /* head CG x velocity relative to the sled (m/s); may be NULL */
 } hn_seat_record;
 
 /* A criterion's value and time, or why there is none. */

@@ -6,6 +6,7 @@
 #include "mujoco_host.h"
 
 #include "base/base.h"
+#include "model/restraint.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -568,6 +569,9 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_res
         }
         rec.contact_N = r->x[HN_SR_HR];
         rec.head_vx_rel = vx;
+        hn_head_restraint hr; /* T-HRC's threshold: the contact's own (the record is 0 below it) */
+        if (hn_head_restraint_load(o->seat_path, &hr) == HN_OK)
+            rec.contact_threshold_N = hr.field[HN_HR_THRESHOLD].value; /* N (si 1) */
     }
     hn_injury_config cfg;
     hn_model_injury_config(nc->model, &cfg);
