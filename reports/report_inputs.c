@@ -84,6 +84,28 @@ void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double 
                : control == HN_CONTROL_NONE    ? ""
                                                : hn_control_mode_name((hn_control_mode)control);
     r->duration_ms = duration_ms;
+    r->nkm = r->load_cell_mm = NULL;
+}
+
+/* The numbers of provenance line key (its first n) are want's. */
+static hn_status same_numbers(const hn_table *t, const char *key, const double *want, int n,
+                              const char *what)
+{
+    char v[400], w[160] = "";
+    if (hn_table_comment_value(t, key, v, sizeof v) < 0)
+        return HN_ERR_INVALID;
+    double got[3] = {NAN, NAN, NAN};
+    int ok = sscanf(v, "%lf,%lf,%lf", &got[0], &got[1], &got[2]) >= n;
+    for (int k = 0; k < n; k++) {
+        ok = ok && fabs(got[k] - want[k]) <= 1e-9 * fabs(want[k]);
+        snprintf(w + strlen(w), sizeof w - strlen(w), "%s%.9g", k ? "," : "", want[k]);
+    }
+    if (ok)
+        return HN_OK;
+    return hn_error(HN_ERR_INVALID,
+                    "%s: run with %s '%s', not the options' '%s' (%s): give the options it was run "
+                    "with, or run the cases (no --from)",
+                    t->path, key, *v ? v : "none", w, what);
 }
 
 static hn_status run_as(const hn_table *t, const hn_report_runs *r)
@@ -92,6 +114,10 @@ static hn_status run_as(const hn_table *t, const hn_report_runs *r)
     HN_TRY(same_run(t, "dynamics", r->dynamics, 1, "--dynamics"));
     if (r->control)
         HN_TRY(same_run(t, "control", r->control, 1, "--control"));
+    if (r->nkm)
+        HN_TRY(same_numbers(t, "nkm_intercepts_N_Nm", r->nkm, 3, "--nkm-intercepts"));
+    if (r->load_cell_mm)
+        HN_TRY(same_numbers(t, "load_cell_offset_mm", r->load_cell_mm, 2, "--load-cell-offset-mm"));
     double end = t->nrow ? (double)(t->nrow - 1) : 0.0; /* 1 ms rows from 0 */
     if (fabs(end - r->duration_ms) > 1e-6)
         return hn_error(HN_ERR_INVALID,

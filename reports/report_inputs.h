@@ -27,6 +27,9 @@ typedef struct hn_report_runs {
     const char *dynamics; /* the dynamics line's first word: "chain" or "simbody" */
     const char *control;  /* the control line's first word, "" for none; NULL: the files' */
     double duration_ms;   /* the last row's time */
+    /* --nkm-intercepts (N, N·m, N·m) and --load-cell-offset-mm (mm) given:
+     * the CSVs' nkm_intercepts_N_Nm and load_cell_offset_mm lines; NULL: not checked */
+    const double *nkm, *load_cell_mm;
 } hn_report_runs;
 
 /* What runs of these options write (hn_integrator, hn_dynamics, hn_control_mode). */

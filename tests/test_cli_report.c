@@ -331,6 +331,10 @@ static void test_from_provenance(void **state)
          "run with control 'none', not the options' 'posture'"},
         {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --duration-ms 200",
          "a run of 250 ms, not the options' 200 ms (--duration-ms)"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --nkm-intercepts male",
+         "run with nkm_intercepts_N_Nm '562,47.8,25.8', not the options' '845,88.1,47.5'"},
+        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --load-cell-offset-mm 17.78,0",
+         "run with load_cell_offset_mm 'none', not the options' '17.78,0'"},
     };
     for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
         hn_test_run(o, sizeof o, "rm -f '%s'/*.csv", bad);
