@@ -112,18 +112,20 @@ static void test_synth_input(void **state)
     free(made), free(bundled);
     static const struct {
         const char *args, *why;
+        int rc; /* 2: options that contradict each other (it was 1) */
     } refused[] = {
-        {"--duration-ms 100.05", "100.05 ms is not a whole number of 0.1 ms intervals"},
-        {"--dt-ms 7", "300 ms is not a whole number of 7 ms intervals"},
-        {"--dt-ms 1e-9", "more than an input may have"},
-        {"--dt-ms 0.0002", "take more than the 32 MiB an input file may hold"},
+        {"--duration-ms 100.05",
+         "100.05 ms (--duration-ms) is not a whole number of 0.1 ms intervals (--dt-ms", 2},
+        {"--dt-ms 7", "300 ms (--duration-ms) is not a whole number of 7 ms intervals", 2},
+        {"--dt-ms 1e-9", "more than an input may have", 2},
+        {"--dt-ms 0.0002", "take more than the 32 MiB an input file may hold", 1},
     };
     char bad[512];
     snprintf(bad, sizeof bad, "%s/synth_bad.csv", dir);
     for (size_t k = 0; k < sizeof refused / sizeof *refused; k++) {
         rc = hn_test_run(out, sizeof out, "%s synth-input models/female35.yaml %s --out %s", HN_CLI,
                          refused[k].args, bad);
-        if (rc == 0 || !strstr(out, refused[k].why) || hn_test_exists(bad))
+        if (rc != refused[k].rc || !strstr(out, refused[k].why) || hn_test_exists(bad))
             fail_msg("%s: exit %d, %s", refused[k].args, rc, out);
     }
     rc = hn_test_run(out, sizeof out,

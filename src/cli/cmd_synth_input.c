@@ -42,9 +42,9 @@ int hn_cli_synth_input(int argc, char **argv)
     hn_model_t1_accelerometer(m, origin_m);
     hn_status st = hn_synth_write_input(out, duration_ms * 1e-3, dt_ms * 1e-3, origin_m);
     hn_model_free(m);
-    if (st != HN_OK) {
+    if (st != HN_OK) { /* options that contradict each other: bad usage */
         fprintf(stderr, "headneck synth-input: %s\n", hn_last_error());
-        return 1;
+        return st == HN_ERR_ARG ? 2 : 1;
     }
     return 0;
 }

@@ -78,14 +78,16 @@ static void synth_comments(FILE *fp, void *user)
 hn_status hn_synth_write_input(const char *path, double duration_s, double dt_s, const double p[2])
 {
     if (!(dt_s > 0.0) || !(duration_s > dt_s))
-        return hn_error(HN_ERR_ARG, "synthetic input: need 0 < dt (%g s) < duration (%g s)", dt_s,
-                        duration_s);
+        return hn_error(HN_ERR_ARG,
+                        "synthetic input: need 0 < the interval (%g ms, --dt-ms) < the duration "
+                        "(%g ms, --duration-ms)",
+                        dt_s * 1e3, duration_s * 1e3);
     const double rail = HN_SYNTH_RAIL_DEG * HN_DEG;
     double steps = duration_s / dt_s; /* a double first: a tiny interval must not overflow */
     if (fabs(steps - nearbyint(steps)) > 1e-9 * fmax(1.0, steps))
         return hn_error(HN_ERR_ARG,
-                        "synthetic input: %g ms is not a whole number of %g ms intervals (it "
-                        "would end at another time than asked)",
+                        "synthetic input: %g ms (--duration-ms) is not a whole number of %g ms "
+                        "intervals (--dt-ms; it would end at another time than asked)",
                         duration_s * 1e3, dt_s * 1e3);
     if (steps + 1 > HN_INPUT_MAX_ROWS)
         return hn_error(HN_ERR_ARG,
