@@ -13,7 +13,7 @@
 
 static const hn_opt_command USAGE = {
     .about = "Scores a simulation output against corridors (lo/hi or mean/sd CSV, or\n"
-             "outline polygons such as data/stemper2004-2.6ms/corridors.csv; --source\n"
+             "outline polygons such as models/stemper2004/corridors.csv; --source\n"
              "picks the polygon file's source, e.g. Humm). T defaults to the shorter of\n"
              "the simulation and the corridors' common coverage. Exit status: 0 scored;\n"
              "1 an unreadable input, or none of the corridors' channels in the CSV;\n"

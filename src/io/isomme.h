@@ -359,10 +359,10 @@ typedef struct hn_mme_import {
     const char *made_by; /* the command line, for the file's comments (NULL: the command) */
 } hn_mme_import;
 
-/* The most rows an import makes: an input file of 2.5 million rows of five
- * numbers (at most ~90 bytes a row) stays within HN_TEXT_MAX_BYTES (256
- * MiB), what the input reader accepts; 250 s every 0.1 ms. The grid's
- * arrays are then at most 8 x 2.5e6 doubles (160 MB). */
+/* The most rows an import makes (HN_INPUT_MAX_ROWS: 250 s every 0.1 ms);
+ * the file must also stay within HN_TEXT_MAX_BYTES (32 MiB), what the
+ * input reader accepts, which hn_input_write checks before writing. The
+ * grid's arrays are then at most 8 x 2.5e6 doubles (160 MB). */
 #define HN_MME_MAX_ROWS 2500000
 
 /* The input's columns on one grid from time zero to the end of the
