@@ -1,6 +1,7 @@
 /* sensitivity_pages.c - a sensitivity study's tornado pages (sensitivity_pages.h). */
 #include "reports/sensitivity_pages.h"
 #include "base/base.h"
+#include "io/csv.h"
 #include "reports/fig_calibration.h"
 #include "reports/fig_common.h"
 #include "reports/surface.h"
@@ -70,28 +71,62 @@ static void page(page_data *g, const hn_sensitivity *a, const hn_study *s, int t
                                  .estimated = 1};
 }
 
-/* Every page into pdf (and PNGs). */
+/* The text of a label without its markup (NIC<sub>max</sub>: NICmax). */
+static void plain(const char *in, char *out, size_t len)
+{
+    size_t n = 0;
+    for (int tag = 0; *in && n + 1 < len; in++) {
+        tag = *in == '<' ? 1 : tag;
+        if (!tag)
+            out[n++] = *in;
+        tag = *in == '>' ? 0 : tag;
+    }
+    out[n] = '\0';
+}
+
+/* Every page into pdf (and PNGs, listed in png_set's index.txt as the
+ * other reports list theirs: page, file and title, tab-separated). */
 static hn_status pages(hn_pdf *pdf, page_data *g, const hn_sensitivity *a, const hn_study *s,
                        hn_outset *png_set, int npage)
 {
     int pg = 0;
+    hn_csv_writer index = {0};
+    if (png_set) {
+        char path[PATH_MAX * 2];
+        HN_TRY(hn_outset_file(png_set, "index.txt", path, sizeof path));
+        HN_TRY(hn_csv_open(&index, path));
+        fprintf(index.fp, "# headneck %s sensitivity: one PNG per page (150 dpi, %.2f × %.2f in)\n",
+                hn_version(), HN_A4_LANDSCAPE_W_PT / 72.0, HN_A4_LANDSCAPE_H_PT / 72.0);
+        fprintf(index.fp, "page\tfile\ttitle\n");
+    }
+    hn_status st = HN_OK;
     for (int t = 0; t < s->ntarget; t++)
         for (int o = 0; o < HN_STUDY_NOUT; o++) {
             if (!hn_sensitivity_output_computed(a, &a->res[t * HN_STUDY_NOUT + o]))
                 continue; /* the CSV says "not computed" */
             page(g, a, s, t, o, pg, npage);
-            HN_TRY(hn_pdf_figure(pdf, hn_fig_tornado_fn, &g->d));
-            if (png_set) {
+            if (st == HN_OK)
+                st = hn_pdf_figure(pdf, hn_fig_tornado_fn, &g->d);
+            if (st == HN_OK && png_set) {
                 char name[PATH_MAX], png[PATH_MAX * 2];
                 snprintf(name, sizeof name, "sensitivity_%s_%s.png", s->target[t].name,
                          hn_study_output_name(o));
-                HN_TRY(hn_outset_file(png_set, name, png, sizeof png));
-                HN_TRY(hn_png_render(png, HN_A4_LANDSCAPE_W_PT / 72.0, HN_A4_LANDSCAPE_H_PT / 72.0,
-                                     150.0, hn_fig_tornado_fn, &g->d));
+                st = hn_outset_file(png_set, name, png, sizeof png);
+                if (st == HN_OK)
+                    st =
+                        hn_png_render(png, HN_A4_LANDSCAPE_W_PT / 72.0, HN_A4_LANDSCAPE_H_PT / 72.0,
+                                      150.0, hn_fig_tornado_fn, &g->d);
+                char title[sizeof g->title];
+                plain(g->title, title, sizeof title);
+                fprintf(index.fp, "%d\t%s\t%s (%s)\n", pg + 1, name, title, s->target[t].name);
             }
             pg++;
         }
-    return HN_OK;
+    if (png_set && st == HN_OK)
+        return hn_csv_commit(&index);
+    if (png_set)
+        hn_csv_abort(&index);
+    return st;
 }
 
 hn_status hn_sensitivity_pages_write(const hn_sensitivity *a, const hn_study *s,

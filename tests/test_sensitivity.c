@@ -256,16 +256,17 @@ static void test_uncomputable_output_is_named_not_written(void **state)
 {
     (void)state;
     static char out[1 << 16];
-    char dir[256], csv[512], pdf[512];
+    char dir[256], csv[512], pdf[512], png[512], index[600];
     hn_test_mkdtemp(dir, sizeof dir);
     snprintf(csv, sizeof csv, "%s/humm.csv", dir);
     snprintf(pdf, sizeof pdf, "%s/humm.pdf", dir);
+    snprintf(png, sizeof png, "%s/png", dir);
     int rc = hn_test_run(out, sizeof out,
                          "%s sensitivity %s/models/female35.yaml --loadcase %s/models/loadcases/"
                          "humm2021_female_passive.yaml --param stiffness.stop_torque_Nm=2:20 "
                          "--param stiffness.rom_extension_deg=-10:-6 --samples 2 --duration-ms 80 "
-                         "--quiet --out %s --report %s",
-                         HN_CLI, HN_SOURCE_DIR, HN_SOURCE_DIR, csv, pdf);
+                         "--quiet --out %s --report %s --png-dir %s",
+                         HN_CLI, HN_SOURCE_DIR, HN_SOURCE_DIR, csv, pdf, png);
     if (rc != 0)
         fail_msg("sensitivity: %d %s", rc, out);
     char *t = hn_test_slurp(csv);
@@ -278,6 +279,15 @@ static void test_uncomputable_output_is_named_not_written(void **state)
     free(t);
     assert_int_equal(hn_test_pdf_pages(pdf), HN_STUDY_NOUT - 1);
     assert_non_null(strstr(out, "(5 pages)"));
+    /* --png-dir's set has its index.txt, as report's and compare's do (it
+     * had none): a line a page, plain text */
+    snprintf(index, sizeof index, "%s/index.txt", png);
+    char *ix = hn_test_slurp(index);
+    assert_non_null(strstr(ix, "page\tfile\ttitle\n1\tsensitivity_humm2021_female_passive_"));
+    assert_non_null(strstr(ix, "\n5\tsensitivity_humm2021_female_passive_"));
+    assert_null(strstr(ix, "\n6\t"));
+    assert_null(strstr(ix, "<sub>"));
+    free(ix);
     hn_test_rmdir(dir);
 }
 
