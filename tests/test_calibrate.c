@@ -397,6 +397,14 @@ static void test_refusals_name_the_path(void **state)
     if (rc != 0)
         fail_msg("with --allow-paper-values: %d, %s", rc, out);
     assert_true(hn_test_exists(cal));
+    /* the summary's counts add up to the total: the start's evaluation is
+     * said (stage 1's count left it out, 8 + 3 of 12) */
+    assert_non_null(strstr(out, "; 2 evaluations in "));
+    assert_non_null(strstr(out, "\nthe start: 1 evaluation (the file's values"));
+    assert_non_null(strstr(out, "\nstage 1: 1 evaluations, "));
+    char *y = hn_test_slurp(cal);
+    assert_non_null(strstr(y, "; the start: 1 evaluation; stage 1: 1 evaluations, "));
+    free(y);
 }
 
 /* What cannot be fitted is refused before any evaluation, with no model

@@ -284,6 +284,7 @@ static void print_result(const calib_args *a, const hn_study *fit, const hn_stud
     printf("objective %s: start %.5f (penalty %.4f) -> %.5f (penalty %.4f) at evaluation %d\n",
            hn_calib_objective_name(a->o.objective), c->eval[0].J, c->eval[0].penalty, best->J,
            best->penalty, best->index);
+    printf("the start: 1 evaluation (the file's values; its log row is stage 1's)\n");
     for (int g = 0; g < c->nstage; g++)
         printf("stage %d: %d evaluations, %s\n", g + 1, c->stage_evals[g], c->stop[g]);
     printf("\n  %-44s %12s %12s %10s %10s\n", "parameter", "start", "calibrated", "lo", "hi");

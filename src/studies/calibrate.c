@@ -736,7 +736,8 @@ static void header_run(hn_sbuf *h, const hn_study *s, const hn_calib_options *o,
                    c->ended, c->neval, c->wall_s);
     if (rec && rec->threads > 0)
         hn_sbuf_printf(h, " (%d thread%s)", rec->threads, rec->threads == 1 ? "" : "s");
-    hn_sbuf_printf(h, ".\n# Algorithm: %s (NLopt %s", o->algorithm, c->nlopt_version);
+    hn_sbuf_printf(h, ".\n# Algorithm: %s (NLopt %s; the start: 1 evaluation", o->algorithm,
+                   c->nlopt_version);
     for (int g = 0; g < c->nstage; g++)
         hn_sbuf_printf(h, "; stage %d: %d evaluations, %s", g + 1, c->stage_evals[g], c->stop[g]);
     hn_sbuf_printf(h, "), budget %d, seed %lu, xtol_rel %g on the unit cube of the bounds.\n",
