@@ -570,6 +570,18 @@ static void test_report_pages(void **state)
                                  pub, dir),
                      1);
     assert_non_null(strstr(out, "bad.csv:3:"));
+    /* a value that is no number, a tag that is none of P, D, E: refused too
+     * (it was shown as 'abc (Q)') */
+    hn_test_write(pub, "quantity,criterion,value,tag,source\nNIC,nic_max_m2ps2,abc,Q,x\n");
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI
+                                 " seat-test models/female35_active.yaml --seat "
+                                 "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
+                                 " --published %s --out %s",
+                                 pub, dir),
+                     1);
+    assert_non_null(strstr(out, "bad.csv:2: expected a published value that is a number and a "
+                                "tag P, D or E (got 'abc', 'Q')"));
     char *after = hn_test_slurp(pdf);
     assert_true(strcmp(before, after) == 0);
     free(before);

@@ -11,6 +11,7 @@
 #include "base/base.h"
 #include "plugin/hosts/mujoco/seat_run.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,6 +38,14 @@ static int split(char *line, char **f, int max)
         *p++ = '\0';
     }
     return n;
+}
+
+/* A field that is one finite number, nothing else. */
+static int number(const char *s)
+{
+    char *end;
+    double v = strtod(s, &end);
+    return end != s && !*end && isfinite(v);
 }
 
 static void add_cell(hn_seat_published *t, const char *text)
@@ -99,6 +108,13 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
             rc = strcmp(line, "quantity") != 0;
         } else if (nf != 5 || (strcmp(f[1], "-") && !hn_seatrun_value(r[0], f[1]))) {
             rc = 1;
+        } else if (!number(f[2]) || strlen(f[3]) != 1 || !strchr("PDE", f[3][0])) {
+            fprintf(stderr,
+                    "headneck %s: %s:%d: expected a published value that is a number and a tag "
+                    "P, D or E (got '%s', '%s')\n",
+                    cmd, path, lineno, f[2], f[3]);
+            fclose(fp);
+            return 1;
         } else {
             add_row(t, f, r, n);
         }
