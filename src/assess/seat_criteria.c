@@ -148,10 +148,14 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     HN_TRY(nkm(r, end, &c->protocol_ic, &c->nkm_protocol, c->nkm_protocol_quadrant,
                "Euro NCAP's (Schmitt et al. 2002, BioRID II)"));
     HN_TRY(nkm(r, end, model_ic, &c->nkm_model, c->nkm_model_quadrant, "the neck model's"));
-    one_sided(r->fx, r->n, r->dt_s, 1, &c->fx_pos, "upper neck shear, head forward on the neck",
-              "forward");
-    one_sided(r->fx, r->n, r->dt_s, -1, &c->fx_neg, "upper neck shear, head rearward", "rearward");
-    one_sided(r->fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension", "in tension");
+    /* over the whole record, not cut at T-HRC(end) as NIC and Nkm are: a
+     * longer --duration-ms may find a later one (the rebound's), and says so */
+    one_sided(r->fx, r->n, r->dt_s, 1, &c->fx_pos,
+              "upper neck shear, head forward on the neck, over the whole record", "forward");
+    one_sided(r->fx, r->n, r->dt_s, -1, &c->fx_neg,
+              "upper neck shear, head rearward, over the whole record", "rearward");
+    one_sided(r->fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension, over the whole record",
+              "in tension");
     double *a = malloc(r->n * sizeof *a);
     if (!a)
         return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");

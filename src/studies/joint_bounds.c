@@ -114,7 +114,8 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
     fprintf(fp, "%s\n", title);
     fprintf(fp,
             "joint angles extension positive from the neutral posture (deg); torques the moment "
-            "holding the joint, extension positive (N m)\n");
+            "holding the joint, extension positive (N m; minus the CSV's <joint>_spring_Nm, the "
+            "spring's moment on the joint)\n");
     if (b->head_peak_at_end) /* no peak: within 2 ms of where the run stopped */
         fprintf(fp,
                 "the head's largest extension rel. T1 from neutral: %.2f deg at %.1f ms, within "
