@@ -580,8 +580,18 @@ static void test_report_pages(void **state)
                                  " --published %s --out %s",
                                  pub, dir),
                      1);
-    assert_non_null(strstr(out, "bad.csv:2: expected a published value that is a number and a "
-                                "tag P, D or E (got 'abc', 'Q')"));
+    assert_non_null(strstr(out, "bad.csv:2: expected a published value that is a number (or - "
+                                "for none given) and a tag P, D or E (got 'abc', 'Q')"));
+    /* the bundled HR15 file, with a value not given ('-'), is read */
+    char dir15[420];
+    snprintf(dir15, sizeof dir15, "%s/vol15", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI
+                                 " seat-test models/female35_active.yaml --seat "
+                                 "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
+                                 " --published models/volunteer2021/published_hr15.csv --out %s",
+                                 dir15),
+                     0);
     char *after = hn_test_slurp(pdf);
     assert_true(strcmp(before, after) == 0);
     free(before);

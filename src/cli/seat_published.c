@@ -3,6 +3,7 @@
  * beside the model's on a page of the report (seat_plan.h). The file: '#'
  * comment lines (the page's note), a header quantity,criterion,value,tag,
  * source, one row per value; criterion is a key of criteria.json or "-";
+ * value a number or "-" (none given), tag P, D or E;
  * fields with commas in double quotes.
  */
 #include "seat_plan.h"
@@ -108,10 +109,11 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
             rc = strcmp(line, "quantity") != 0;
         } else if (nf != 5 || (strcmp(f[1], "-") && !hn_seatrun_value(r[0], f[1]))) {
             rc = 1;
-        } else if (!number(f[2]) || strlen(f[3]) != 1 || !strchr("PDE", f[3][0])) {
+        } else if (!(number(f[2]) || !strcmp(f[2], "-")) || strlen(f[3]) != 1 ||
+                   !strchr("PDE", f[3][0])) {
             fprintf(stderr,
-                    "headneck %s: %s:%d: expected a published value that is a number and a tag "
-                    "P, D or E (got '%s', '%s')\n",
+                    "headneck %s: %s:%d: expected a published value that is a number (or - for "
+                    "none given) and a tag P, D or E (got '%s', '%s')\n",
                     cmd, path, lineno, f[2], f[3]);
             fclose(fp);
             return 1;
