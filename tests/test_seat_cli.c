@@ -209,6 +209,15 @@ static void test_compare_writes_one_set(void **state)
     free(j);
 }
 
+/* A pulse file of 100 g, 100 km/h, under the test folder: its T1 reaches
+ * more than the plugin's 2000 m/s², so each run with it fails mid-pulse. */
+static void violent_pulse(char *path, size_t len)
+{
+    snprintf(path, len, "%s/violent.yaml", hn_test_dir);
+    hn_test_write(path, "name: violent\nprotocol: a test's\nreconstructed: true\nshape: sin2\n"
+                        "delta_v_kmh: 100  # E a test's\npeak_g: 100  # E a test's\n");
+}
+
 /* A run that fails (a 100 g pulse, beyond the plugin's T1 accelerations)
  * after the folder holds a set: the folder is as it was. Options that
  * contradict each other (--no-restraint with a backset) are refused before
@@ -218,9 +227,7 @@ static void test_failed_run_leaves_folder(void **state)
     (void)state;
     char dir[400], pulse[400];
     snprintf(dir, sizeof dir, "%s/st", hn_test_dir);
-    snprintf(pulse, sizeof pulse, "%s/violent_st.yaml", hn_test_dir);
-    hn_test_write(pulse, "name: violent\nprotocol: a test's\nreconstructed: true\nshape: sin2\n"
-                         "delta_v_kmh: 100  # E a test's\npeak_g: 100  # E a test's\n");
+    violent_pulse(pulse, sizeof pulse);
     char p[512];
     snprintf(p, sizeof p, "%s/criteria.json", dir);
     char *before = hn_test_slurp(p);
@@ -367,9 +374,7 @@ static void test_study_failed_runs(void **state)
     (void)state;
     char csv[400], pulse[400];
     snprintf(csv, sizeof csv, "%s/failed.csv", hn_test_dir);
-    snprintf(pulse, sizeof pulse, "%s/violent.yaml", hn_test_dir);
-    hn_test_write(pulse, "name: violent\nprotocol: a test's\nreconstructed: true\nshape: sin2\n"
-                         "delta_v_kmh: 100  # E a test's\npeak_g: 100  # E a test's\n");
+    violent_pulse(pulse, sizeof pulse);
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-study models/female35.yaml" SEAT " --pulse %s" SHORT
                                         " --grid backset_mm=20,40 --threads 1 --out %s",
