@@ -43,14 +43,11 @@ int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char 
         fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         return 1;
     }
-    const char *sb = hn_model_seated_body(m);
+    const char *sb = k == 0 && p->body ? p->body : hn_model_seated_body(m);
     int rc = hn_run_check_case(cmd, HN_OPT_NAME_CASE, m, p->case_number);
-    if (rc) {
-    } else if (k == 0 && p->body) {
-        snprintf(body, blen, "%s", p->body);
-    } else if (sb) {
+    if (rc == 0 && sb) {
         snprintf(body, blen, "%s", sb);
-    } else {
+    } else if (rc == 0) {
         fprintf(stderr,
                 "headneck %s: %s: the model file names no seated_body (docs/model_fields.md)%s\n",
                 cmd, p->models[k], k == 0 ? ": add one or give --body" : ": add one");
