@@ -461,6 +461,18 @@ static void test_control_is_named(void **state)
     char *cj = hn_test_slurp(json);
     assert_non_null(strstr(cj, "\"control\": \"none (the model file's)\""));
     free(cj);
+    /* the settled neck's state is said as what it is before the pulse, not
+     * "at rest" (a short settling is not); a head placed on the restraint
+     * (a negative backset) is said to start there */
+    assert_non_null(strstr(out, "(control posture), before the pulse: head rel. T1 within"));
+    snprintf(dir, sizeof dir, "%s/on_restraint", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/female35.yaml" SEAT
+                                        " --pulse medium --backset-mm -50 --settle-ms 300 "
+                                        "--duration-ms 30 --no-report --out %s",
+                                 dir),
+                     0);
+    assert_non_null(strstr(out, "note: female35's head is on the restraint at t = 0"));
 }
 
 /* seat-study --plot over the restraint's height and the seatback's

@@ -232,11 +232,18 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
         const hn_seatrun_result *q = &t[k].r;
         printf("  %s: control %s; settling with the neck ", t[k].name, q->control);
         if (q->neck_live_settle)
-            printf("live (control posture), at rest: head rel. T1 within %.2g deg over the last "
-                   "%.0f ms, joint rate %.2g rad/s at t = 0\n",
-                   q->neck_rest_drift_deg, q->neck_rest_window_ms, q->neck_rest_rate_radps);
+            printf(
+                "live (control posture), before the pulse: head rel. T1 within %.2g deg over the "
+                "last "
+                "%.0f ms, joint rate %.2g rad/s at t = 0\n",
+                q->neck_rest_drift_deg, q->neck_rest_window_ms, q->neck_rest_rate_radps);
         else
             printf("held rigid\n");
+        const hn_seat_value *hrc = &q->criteria.thrc_start;
+        if (hrc->available && hrc->value == 0.0) /* a negative backset, or a restraint too close */
+            printf("  note: %s's head is on the restraint at t = 0 (T-HRC(start) 0 ms): the "
+                   "values at t = 0 are the placement's preload, not the pulse's\n",
+                   t[k].name);
         if (q->neck_live_settle && !strncmp(q->control, "none", 4))
             printf("  note: %s settled under postural control but runs the pulse passive (control "
                    "none, the paper's model): from t = 0 its neck does not hold the head against "

@@ -302,8 +302,9 @@ static void header(FILE *fp, const study *s, char *line)
 {
     fprintf(fp,
             "# %s\n# seat %s, pulse %s (RECONSTRUCTED pulses, estimated seat and bodies: E); "
-            "the criteria as criteria.json gives them (docs/model.md §19.5); the Euro NCAP "
-            "limits, set for BioRID II, are in criteria.json\n",
+            "the criteria as seat-test's criteria.json gives them (docs/model.md §19.5; its "
+            "Euro NCAP limits, set for BioRID II, beside them there, not here); a time within "
+            "2 ms of the run's end is a largest value, not a peak (seat-test marks it)\n",
             line ? line : "headneck seat-study", s->p->seat, s->p->pulse);
     for (int k = 0; k < s->p->nmodel; k++)
         fprintf(fp, "# model %s: %s on %s\n", s->name[k], s->p->models[k], s->body[k]);
