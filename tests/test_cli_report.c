@@ -525,8 +525,8 @@ static void test_bad_calls(void **state)
     rc =
         hn_test_run(out, sizeof out, "%s report models/female35.yaml --out %s --png-dir %s --quiet",
                     HN_CLI, pdf, file);
-    if (rc != 1 || !strstr(out, "--png-dir") || !strstr(out, "Not a directory"))
-        fail_msg("--png-dir a file: exit %d:\n%s", rc, out);
+    if (rc != 2 || !strstr(out, "--png-dir") || !strstr(out, "expected a folder; it is a file"))
+        fail_msg("--png-dir a file: exit %d:\n%s", rc, out); /* bad usage (it was exit 1) */
     assert_false(hn_test_exists(pdf));
     /* --help works and documents the options */
     assert_int_equal(hn_test_run(out, sizeof out, "%s report --help", HN_CLI), 0);

@@ -131,6 +131,19 @@ static void test_validate_bad_calls(void **state)
                      HN_CLI, corr);
     assert_int_equal(rc, 1);
     assert_non_null(strstr(out, "/proc/nope"));
+    /* a folder output that is a file: bad usage, the file as it was (exit 1,
+     * "cannot create the folder: Not a directory", before) */
+    char file[600];
+    snprintf(file, sizeof file, "%s/a_file", dir);
+    hn_test_write(file, "mine\n");
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --corridors %s --out %s --quiet", HN_CLI,
+                     corr, file);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "a_file: expected a folder; it is a file (left as it is)"));
+    char *kept = hn_test_slurp(file);
+    assert_string_equal(kept, "mine\n");
+    free(kept);
     rc = hn_test_run(out, sizeof out, "%s validate models/female35.yaml --corridors %s --quiet",
                      HN_CLI, corr);
     assert_int_equal(rc, 2);

@@ -289,6 +289,12 @@ int hn_arg_check_files(const char *cmd, const hn_arg_file *out, int nout, const 
         const hn_arg_file *o = &out[i];
         if (!o->path)
             continue;
+        struct stat sb; /* a folder output that is a file cannot be one: bad usage */
+        if (o->kind == HN_ARG_FOLDER && stat(o->path, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
+            fprintf(stderr, "headneck %s: %s %s: expected a folder; it is a file (left as it is)\n",
+                    cmd, o->opt, o->path);
+            return 2;
+        }
         if (o->kind == HN_ARG_FOLDER ? !hn_arg_output_dir(cmd, o->opt, o->path)
                                      : hn_out_resolve(o->path, &t) == HN_OK &&
                                            (t.kind == HN_OUT_NEW || t.kind == HN_OUT_REPLACE) &&
