@@ -185,8 +185,12 @@ hn_status hn_outset_begin(const char *dir, const char *command, hn_outset **out)
     if (stat(s->dir, &sb) != 0 || !S_ISDIR(sb.st_mode))
         st = hn_error(HN_ERR_IO, "%s: %s", s->dir,
                       errno == ENOENT ? "no such folder" : "not a folder");
-    if (st == HN_OK)
+    if (st == HN_OK) { /* no interrupt between creating the lock file and registering it */
+        hn_tmp_sigmask m;
+        hn_tmp_signals_hold(&m);
         st = take_lock(s);
+        hn_tmp_signals_release(&m);
+    }
     if (st == HN_OK)
         remove_leftovers(s);
     int n = snprintf(s->staging, sizeof s->staging, "%s/" STAGING_PREFIX "XXXXXX", s->dir);

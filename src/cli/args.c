@@ -76,15 +76,19 @@ int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir)
             continue;
         char c = *s;
         *s = '\0';
+        hn_tmp_sigmask m; /* no interrupt between making a folder and noting it */
+        hn_tmp_signals_hold(&m);
         if (mkdir(p, 0777) == 0) {
             if (nmade < MADE_MAX && strlen(p) < PATH_MAX) {
                 memcpy(made[nmade], p, strlen(p) + 1);
-                nmade = nmade + 1; /* counted once its name is whole */
+                nmade = nmade + 1;
             }
-        } else if (errno != EEXIST)
+        } else if (errno != EEXIST) {
             err = errno;
-        else if (!is_dir(p))
+        } else if (!is_dir(p)) {
             err = ENOTDIR;
+        }
+        hn_tmp_signals_release(&m);
         *s = c;
         if (err || c == '\0')
             break;
