@@ -55,6 +55,16 @@ static hn_status read_case(const char *dir, const char *path, const hn_model *m,
     return HN_OK;
 }
 
+/* The CSV t was run with key's got, not the options' want (what names them). */
+static hn_status not_as_run(const hn_table *t, const char *key, const char *got, const char *want,
+                            const char *what)
+{
+    return hn_error(HN_ERR_INVALID,
+                    "%s: run with %s '%s', not the options' '%s' (%s): give the options it was run "
+                    "with, or run the cases (no --from)",
+                    t->path, key, *got ? got : "none", *want ? want : "none", what);
+}
+
 /* The provenance line key's first word is want (or, want "", there is no
  * such line); what names the options that set it. */
 static hn_status same_run(const hn_table *t, const char *key, const char *want, int first_word,
@@ -65,16 +75,12 @@ static hn_status same_run(const hn_table *t, const char *key, const char *want, 
         return HN_ERR_INVALID;
     if (first_word)
         v[strcspn(v, " ")] = '\0';
-    if (!strcmp(v, want))
-        return HN_OK;
-    return hn_error(HN_ERR_INVALID,
-                    "%s: run with %s '%s', not the options' '%s' (%s): give the options it was run "
-                    "with, or run the cases (no --from)",
-                    t->path, key, *v ? v : "none", *want ? want : "none", what);
+    return strcmp(v, want) ? not_as_run(t, key, v, want, what) : HN_OK;
 }
 
 void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double atol, int dynamics,
-                         int control, double duration_ms)
+                         int control, double duration_ms, const hn_nkm_intercepts *nkm,
+                         const double *load_cell_m)
 {
     int rkm = integrator == HN_INTEGRATOR_RKM; /* always Simbody's system (sim.c) */
     snprintf(r->integrator, sizeof r->integrator, "%s rtol %g atol %g", rkm ? "rkm" : "cvode", rtol,
@@ -84,7 +90,11 @@ void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double 
                : control == HN_CONTROL_NONE    ? ""
                                                : hn_control_mode_name((hn_control_mode)control);
     r->duration_ms = duration_ms;
-    r->nkm = r->load_cell_mm = NULL;
+    r->check_nkm = nkm != NULL, r->check_load_cell = load_cell_m != NULL;
+    if (nkm)
+        r->nkm[0] = nkm->shear_N, r->nkm[1] = nkm->flexion_Nm, r->nkm[2] = nkm->extension_Nm;
+    for (int k = 0; k < 2 && load_cell_m; k++)
+        r->load_cell_mm[k] = load_cell_m[k] * 1e3;
 }
 
 /* The numbers of provenance line key (its first n) are want's. */
@@ -100,12 +110,7 @@ static hn_status same_numbers(const hn_table *t, const char *key, const double *
         ok = ok && fabs(got[k] - want[k]) <= 1e-9 * fabs(want[k]);
         snprintf(w + strlen(w), sizeof w - strlen(w), "%s%.9g", k ? "," : "", want[k]);
     }
-    if (ok)
-        return HN_OK;
-    return hn_error(HN_ERR_INVALID,
-                    "%s: run with %s '%s', not the options' '%s' (%s): give the options it was run "
-                    "with, or run the cases (no --from)",
-                    t->path, key, *v ? v : "none", w, what);
+    return ok ? HN_OK : not_as_run(t, key, v, w, what);
 }
 
 static hn_status run_as(const hn_table *t, const hn_report_runs *r)
@@ -114,9 +119,9 @@ static hn_status run_as(const hn_table *t, const hn_report_runs *r)
     HN_TRY(same_run(t, "dynamics", r->dynamics, 1, "--dynamics"));
     if (r->control)
         HN_TRY(same_run(t, "control", r->control, 1, "--control"));
-    if (r->nkm)
+    if (r->check_nkm)
         HN_TRY(same_numbers(t, "nkm_intercepts_N_Nm", r->nkm, 3, "--nkm-intercepts"));
-    if (r->load_cell_mm)
+    if (r->check_load_cell)
         HN_TRY(same_numbers(t, "load_cell_offset_mm", r->load_cell_mm, 2, "--load-cell-offset-mm"));
     double end = t->nrow ? (double)(t->nrow - 1) : 0.0; /* 1 ms rows from 0 */
     if (fabs(end - r->duration_ms) > 1e-6)

@@ -10,6 +10,7 @@
 #define HN_REPORTS_REPORT_INPUTS_H
 
 #include "io/csv.h"
+#include "model/injury.h"
 #include "reports/at_rest_page.h"
 #include "reports/calibration_pages.h"
 #include "reports/fig_hosts.h"
@@ -27,14 +28,17 @@ typedef struct hn_report_runs {
     const char *dynamics; /* the dynamics line's first word: "chain" or "simbody" */
     const char *control;  /* the control line's first word, "" for none; NULL: the files' */
     double duration_ms;   /* the last row's time */
-    /* --nkm-intercepts (N, N·m, N·m) and --load-cell-offset-mm (mm) given:
-     * the CSVs' nkm_intercepts_N_Nm and load_cell_offset_mm lines; NULL: not checked */
-    const double *nkm, *load_cell_mm;
+    /* --nkm-intercepts (N, N·m, N·m) and --load-cell-offset-mm (mm), when
+     * given: the CSVs' nkm_intercepts_N_Nm and load_cell_offset_mm lines */
+    int check_nkm, check_load_cell;
+    double nkm[3], load_cell_mm[2];
 } hn_report_runs;
 
-/* What runs of these options write (hn_integrator, hn_dynamics, hn_control_mode). */
+/* What runs of these options write (hn_integrator, hn_dynamics,
+ * hn_control_mode; nkm and load_cell_m, in m, NULL where not given). */
 void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double atol, int dynamics,
-                         int control, double duration_ms);
+                         int control, double duration_ms, const hn_nkm_intercepts *nkm,
+                         const double *load_cell_m);
 
 /* DIR/case<N>.csv for each of the ncase cases into tables[]: 1 ms rows
  * from 0 to runs->duration_ms, provenance lines ("# model: ...", "# case:

@@ -189,6 +189,8 @@ static int same_file(const char *a, const char *b)
     return !strcmp(pa.canon, pb.canon);
 }
 
+int hn_arg_same_file(const char *a, const char *b) { return same_file(a, b); }
+
 /* The folder of file output o (its target, file) exists (made first for
  * HN_ARG_FILE_MKDIR) and can be written in; else a message and 0. */
 static int writable_folder(const char *cmd, const hn_arg_file *o, const char *file)

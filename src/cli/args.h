@@ -15,6 +15,9 @@ char *hn_arg_command_line(int argc, char **argv);
  * print "headneck CMD: OPT DIR: cannot create the folder: <reason>" and
  * return 0. */
 int hn_arg_make_dirs(const char *cmd, const char *opt, const char *dir);
+/* a and b are one file: the same device and inode (through links and
+ * relative paths), or, neither there yet, the same folder and name. */
+int hn_arg_same_file(const char *a, const char *b);
 /* Remove the folders hn_arg_make_dirs made that are still empty (a command
  * that failed leaves no new empty folder; main() calls it on a non-zero exit). */
 void hn_arg_unmake_dirs(void);

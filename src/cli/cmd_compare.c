@@ -21,7 +21,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #define CMD "compare"
@@ -126,21 +125,12 @@ static int ends_with(const char *s, const char *suffix)
     return n > k && !strcmp(s + n - k, suffix);
 }
 
-/* Models a and b of the command line are one file (by name, or the same inode). */
-static int same_model(const compare_opts *o, int a, int b)
-{
-    struct stat sa, sb;
-    return !strcmp(o->model_path[a], o->model_path[b]) ||
-           (stat(o->model_path[a], &sa) == 0 && stat(o->model_path[b], &sb) == 0 &&
-            sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino);
-}
-
 /* What the options must agree on; 0 (message printed) if they do not. */
 static int check_args(const compare_opts *o)
 {
     for (int a = 1; a < o->nmodel; a++)
         for (int b = 0; b < a; b++)
-            if (same_model(o, a, b)) /* a check of the comparison itself, or a slip */
+            if (hn_arg_same_file(o->model_path[a], o->model_path[b])) /* a check, or a slip */
                 fprintf(stderr,
                         "headneck " CMD ": note: '%s' is the same model file as '%s': their "
                         "runs are the same (differences 0, ratings 1)\n",

@@ -113,12 +113,8 @@ static int prepare_set(set_job *j, const hn_model *m)
         const hn_run_options *o = &j->o;
         hn_report_runs runs;
         hn_report_runs_make(&runs, o->integrator, o->rtol, o->atol, o->dynamics, o->control,
-                            o->duration_ms);
-        const hn_nkm_intercepts *ic = &o->nkm.ic;
-        double nkm[3] = {ic->shear_N, ic->flexion_Nm, ic->extension_Nm},
-               cell[2] = {o->load_cell.m[0] * 1e3, o->load_cell.m[1] * 1e3};
-        runs.nkm = o->nkm.set ? nkm : NULL;
-        runs.load_cell_mm = o->load_cell.set ? cell : NULL;
+                            o->duration_ms, o->nkm.set ? &o->nkm.ic : NULL,
+                            o->load_cell.set ? o->load_cell.m : NULL);
         if (hn_report_read_cases(j->from, m, j->cases, j->ncase, &runs, j->o.loadcase_path,
                                  j->o.input_path, j->tables, j->lc_from, j->in_from) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());

@@ -38,13 +38,11 @@ void hn_seat_plan_defaults(hn_seat_plan *p)
 int hn_seat_plan_parse_control(const char *value, void *dst, char *why, size_t len)
 {
     (void)why, (void)len;
-    static const char *const words[] = {"none", "posture", "posture+reflex"};
-    for (int k = 0; k < 3; k++)
-        if (!strcmp(value, words[k])) {
-            *(const char **)dst = words[k];
-            return 1;
-        }
-    return 0;
+    hn_control_mode mode; /* the library's words, kept as its own name of the mode */
+    if (hn_control_mode_parse(value, &mode) != HN_OK)
+        return 0;
+    *(const char **)dst = hn_control_mode_name(mode);
+    return 1;
 }
 
 int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p, int draws)
@@ -232,11 +230,9 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
         const hn_seatrun_result *q = &t[k].r;
         printf("  %s: control %s; settling with the neck ", t[k].name, q->control);
         if (q->neck_live_settle)
-            printf(
-                "live (control posture), before the pulse: head rel. T1 within %.2g deg over the "
-                "last "
-                "%.0f ms, joint rate %.2g rad/s at t = 0\n",
-                q->neck_rest_drift_deg, q->neck_rest_window_ms, q->neck_rest_rate_radps);
+            printf("live (control posture), before the pulse: head rel. T1 within %.2g deg over "
+                   "the last %.0f ms, joint rate %.2g rad/s at t = 0\n",
+                   q->neck_rest_drift_deg, q->neck_rest_window_ms, q->neck_rest_rate_radps);
         else
             printf("held rigid\n");
         const hn_seat_value *hrc = &q->criteria.thrc_start;

@@ -15,6 +15,7 @@
 #include "io/csv.h"
 #include "model/channels.h"
 #include "model/injury.h"
+#include "model/neck.h"
 #include "model/sim_reuse.h"
 
 #include <ctype.h>
@@ -146,14 +147,16 @@ static int loadcase_index(hn_sweep *sw, const char *path)
 }
 
 /* A number parameter k may take: a whole case number; a stiffness scale in
- * (0, 10] (0 is a neck without springs: a slip, refused as the model file's
- * cases[].stiffness_scale refuses it; 10 is the run's own limit). */
+ * (0, HN_NECK_MAX_STIFFNESS_SCALE] (0 is a neck without springs: a slip,
+ * refused as the model file's cases[].stiffness_scale refuses it; the top is
+ * the run's own limit). */
 static hn_status check_value(const hn_sweep *sw, int k, double d, const char *where)
 {
     if (sw->kind[k] == HN_SWEEP_KIND_CASE && d != floor(d))
         return hn_error(HN_ERR_ARG, "%s: %g is not a case number", where, d);
-    if (sw->kind[k] == HN_SWEEP_KIND_STIFFNESS && !(d > 0.0 && d <= 10.0))
-        return hn_error(HN_ERR_ARG, "%s: %g: expected a scale in (0, 10]", where, d);
+    if (sw->kind[k] == HN_SWEEP_KIND_STIFFNESS && !(d > 0.0 && d <= HN_NECK_MAX_STIFFNESS_SCALE))
+        return hn_error(HN_ERR_ARG, "%s: %g: expected a scale in (0, %g]", where, d,
+                        HN_NECK_MAX_STIFFNESS_SCALE);
     return HN_OK;
 }
 
