@@ -132,15 +132,44 @@ static hn_status run_as(const hn_table *t, const hn_report_runs *r)
     return HN_OK;
 }
 
+/* The control mode of table t's runs (its control line's first word, none
+ * without one) into *mode. */
+static hn_status control_of(const hn_table *t, int *mode)
+{
+    char v[PATH_MAX];
+    if (hn_table_comment_value(t, "control", v, sizeof v) < 0)
+        return HN_ERR_INVALID;
+    v[strcspn(v, " ")] = '\0';
+    hn_control_mode cm = HN_CONTROL_NONE;
+    if (*v && hn_control_mode_parse(v, &cm) != HN_OK)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: control '%s': expected none, posture or "
+                        "posture+reflex",
+                        t->path, v);
+    *mode = (int)cm;
+    return HN_OK;
+}
+
 hn_status hn_report_read_cases(const char *dir, const hn_model *m, const int *cases, int ncase,
                                const hn_report_runs *runs, const char *loadcase, const char *input,
-                               hn_table *tables, char *lc_from, char *in_from)
+                               hn_table *tables, char *lc_from, char *in_from, int *control)
 {
+    int first = HN_CONTROL_NONE; /* the first CSV's control mode */
     for (int k = 0; k < ncase; k++) {
         char path[PATH_MAX + 32];
         snprintf(path, sizeof path, "%s/case%d.csv", dir, cases[k]);
         HN_TRY(read_case(dir, path, m, cases[k], &tables[k]));
         HN_TRY(run_as(&tables[k], runs));
+        int mode = HN_CONTROL_NONE;
+        HN_TRY(control_of(&tables[k], &mode));
+        if (k == 0)
+            first = mode;
+        else if (mode != first)
+            return hn_error(HN_ERR_INVALID, "%s: run with control '%s', but case%d.csv with '%s'",
+                            path, hn_control_mode_name((hn_control_mode)mode), cases[0],
+                            hn_control_mode_name((hn_control_mode)first));
+        if (k == 0 && *control == HN_CONTROL_DEFAULT) /* the options say none: the files' */
+            *control = mode;
         char lc[PATH_MAX], in[PATH_MAX];
         if (hn_table_comment_value(&tables[k], "loadcase", lc, sizeof lc) < 0 ||
             hn_table_comment_value(&tables[k], "input", in, sizeof in) < 0)

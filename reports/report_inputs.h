@@ -44,11 +44,14 @@ void hn_report_runs_make(hn_report_runs *r, int integrator, double rtol, double 
  * from 0 to runs->duration_ms, provenance lines ("# model: ...", "# case:
  * ...") naming model m and the case, run as runs says, one load case and
  * input for all, which go into loadcase_from and input_from (PATH_MAX
- * bytes each; "" if none). A load case or input the options name (NULL:
- * none) must be the same file. */
+ * bytes each; "" if none), and one control mode (none for files without
+ * a control line), which goes into *control if it is HN_CONTROL_DEFAULT
+ * (the options' hn_control_mode: none given). A load case or input the
+ * options name (NULL: none) must be the same file. */
 hn_status hn_report_read_cases(const char *dir, const hn_model *m, const int *cases, int ncase,
                                const hn_report_runs *runs, const char *loadcase, const char *input,
-                               hn_table *tables, char *loadcase_from, char *input_from);
+                               hn_table *tables, char *loadcase_from, char *input_from,
+                               int *control);
 
 /* A set's corridors: the file given (source NULL: its first), else the
  * load case's (its corridor_source); its name (the load case's, or "no

@@ -186,16 +186,24 @@ static void test_cosim_usage(void **state)
                                  dir),
                      2);
     assert_non_null(strstr(out, "whole number"));
-    assert_int_equal(hn_test_run(out, sizeof out,
-                                 "%s cosim %s --case 3 --integrator rkm --out %s/x.csv", HN_CLI,
-                                 MODEL, dir),
-                     2);
-    /* run options the plugin has no use for are refused, not ignored */
-    static const char *const unused[] = {"--dynamics simbody", "--check-simbody"};
-    for (int k = 0; k < 2; k++) {
+    /* run options the plugin has no use for are not its options: not in its
+     * help (they were, and were refused), refused as unknown */
+    assert_int_equal(hn_test_run(out, sizeof out, "%s cosim --help", HN_CLI), 0);
+    static const char *const unused[] = {"--integrator rkm", "--dynamics simbody",
+                                         "--check-simbody"};
+    for (int k = 0; k < 3; k++) {
+        char name[32];
+        snprintf(name, sizeof name, "%.*s", (int)strcspn(unused[k], " "), unused[k]);
+        if (strstr(out, name))
+            fail_msg("cosim --help lists %s", name);
+    }
+    for (int k = 0; k < 3; k++) {
+        char name[32], want[64];
+        snprintf(name, sizeof name, "%.*s", (int)strcspn(unused[k], " "), unused[k]);
+        snprintf(want, sizeof want, "%s: unknown option", name);
         int rc = hn_test_run(out, sizeof out, "%s cosim %s --case 3 %s --out %s/x.csv", HN_CLI,
                              MODEL, unused[k], dir);
-        if (rc != 2 || !strstr(out, "the plugin integrates the chain with cvode"))
+        if (rc != 2 || !strstr(out, want))
             fail_msg("%s: exit %d: %s", unused[k], rc, out);
     }
     assert_int_equal(hn_test_run(out, sizeof out, "%s cosim %s --case 3 --bogus --out %s/x.csv",

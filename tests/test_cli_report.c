@@ -327,8 +327,14 @@ static void test_from_provenance(void **state)
          "atol 1e-06' (--integrator, --rtol, --atol)"},
         {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --dynamics simbody",
          "run with dynamics 'chain', not the options' 'simbody'"},
-        {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --control posture",
-         "run with control 'none', not the options' 'posture'"},
+        {"sed '/^# dynamics/a # control: posture (edited)' '%s/case3.csv' > '%s/case3.csv'",
+         "--case 3 --control none", "run with control 'posture', not the options' 'none'"},
+        /* without --control, the CSVs' own, one for all of them */
+        {"d='%s' b='%s'; sed '/^# dynamics/a # control: posture (edited)' \"$d/case3.csv\" > "
+         "\"$b/case3.csv\" && cp \"$d/case5.csv\" \"$b/case5.csv\"",
+         "--case 3 --case 5", "case5.csv: run with control 'none', but case3.csv with 'posture'"},
+        {"sed '/^# dynamics/a # control: stiff (edited)' '%s/case3.csv' > '%s/case3.csv'",
+         "--case 3", "control 'stiff': expected none, posture or posture+reflex"},
         {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --duration-ms 200",
          "a run of 250 ms, not the options' 200 ms (--duration-ms)"},
         {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --nkm-intercepts male",
@@ -356,6 +362,48 @@ static void test_from_provenance(void **state)
 /* Failed runs leave neither the PDF nor its temporary, nor a page list:
  * one whose CSV lacks a joint channel the motion page needs (found while
  * planning), and one that fails half-way through drawing. */
+/* Without --control, report --from runs its stiffness study under the
+ * CSVs' control mode, as it takes their load case and input: female35_active
+ * validated with --control none gives the sensitivity pages of a report run
+ * with --control none, pixel for pixel (the model file's posture+reflex,
+ * before). */
+static void test_from_takes_the_csvs_control(void **state)
+{
+    (void)state;
+    char vd[512];
+    snprintf(vd, sizeof vd, "%s/val_none", dir);
+    int rc = hn_test_run(
+        out, sizeof out,
+        "%s validate models/female35_active.yaml --case 3 --control none --out %s --quiet", HN_CLI,
+        vd);
+    if (rc != 0)
+        fail_msg("validate: exit %d: %s", rc, out);
+    const char *common = "--case 3 --sensitivity-case 3 --scales 1 --date D --quiet";
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35_active.yaml --from %s %s --out %s/f.pdf "
+                     "--png-dir %s/f_png",
+                     HN_CLI, vd, common, dir, dir);
+    if (rc != 0)
+        fail_msg("report --from: exit %d: %s", rc, out);
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35_active.yaml --control none %s --out %s/n.pdf "
+                     "--png-dir %s/n_png",
+                     HN_CLI, common, dir, dir);
+    if (rc != 0)
+        fail_msg("report --control none: exit %d: %s", rc, out);
+    static const char *const pages[] = {"sensitivity_case3_head_rel_t1.png",
+                                        "sensitivity_case3_head_x.png"};
+    for (int k = 0; k < 2; k++) {
+        char a[700], b[700];
+        snprintf(a, sizeof a, "%s/f_png/%s", dir, pages[k]);
+        snprintf(b, sizeof b, "%s/n_png/%s", dir, pages[k]);
+        rc = hn_test_run(out, sizeof out, "cmp '%s' '%s'", a, b);
+        if (rc != 0)
+            fail_msg("%s: the study from the CSVs differs from --control none's: %s", pages[k],
+                     out);
+    }
+}
+
 static void test_failed_run_leaves_no_pdf(void **state)
 {
     (void)state;
@@ -542,6 +590,7 @@ int main(void)
         cmocka_unit_test(test_active_pages),
         cmocka_unit_test(test_report_from_validate),
         cmocka_unit_test(test_from_provenance),
+        cmocka_unit_test(test_from_takes_the_csvs_control),
         cmocka_unit_test(test_failed_run_leaves_no_pdf),
         cmocka_unit_test(test_interrupted_report_leaves_the_earlier_run),
         cmocka_unit_test(test_bad_calls),

@@ -472,6 +472,49 @@ static void test_injury_options(void **state)
     assert_non_null(strstr(out, "within 200"));
 }
 
+/* --control posture or posture+reflex on a model without a control block
+ * is bad usage in every command that takes it: exit 2 before any run,
+ * naming the option and the file, and no output (exit 1 after loading,
+ * or at the first run, before). */
+static void test_control_needs_the_control_block(void **state)
+{
+    (void)state;
+    static const char *const calls[] = {
+        "simulate models/female35.yaml --case 3 --out %s/c.csv",
+        "validate models/female35.yaml --out %s/c",
+        "cosim models/female35.yaml --case 3 --out %s/c.csv",
+        "sweep models/female35.yaml --case 3 --grid stiffness_scale=1 --out %s/c.csv",
+        "compare models/female35_active.yaml models/female35.yaml --case 3 --out %s/c.pdf",
+        "joint-bounds models/female35.yaml --case 3 --out %s/c.txt",
+        "report models/female35.yaml --case 3 --no-sensitivity --out %s/c.pdf",
+    };
+    const char *modes[] = {"posture", "posture+reflex"};
+    for (size_t i = 0; i < sizeof calls / sizeof *calls; i++)
+        for (int m = 0; m < 2; m++) {
+            char args[1024], want[256];
+            snprintf(args, sizeof args, calls[i], dir);
+            snprintf(want, sizeof want, "--control %s: models/female35.yaml has no control block",
+                     modes[m]);
+            int rc =
+                hn_test_run(out, sizeof out, "%s %s --control %s --quiet", HN_CLI, args, modes[m]);
+            if (rc != 2 || !strstr(out, want))
+                fail_msg("'%s --control %s': exit %d (expected 2), expected '%s' in:\n%s", args,
+                         modes[m], rc, want, out);
+            const char *ends[] = {"c.csv", "c", "c.pdf", "c.txt"};
+            for (size_t e = 0; e < 4; e++) {
+                char f[600];
+                snprintf(f, sizeof f, "%s/%s", dir, ends[e]);
+                assert_false(hn_test_exists(f));
+            }
+        }
+    /* the model that has one runs under it */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s simulate models/female35_active.yaml --case 3 --duration-ms "
+                                 "5 --control posture --quiet --out %s/c.csv",
+                                 HN_CLI, dir),
+                     0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -481,6 +524,7 @@ int main(void)
         cmocka_unit_test(test_synth_input),
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
+        cmocka_unit_test(test_control_needs_the_control_block),
         cmocka_unit_test(test_short_run_leaves_nic_out),
         cmocka_unit_test(test_dynamics_option),
         cmocka_unit_test(test_injury_options),

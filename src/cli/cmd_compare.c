@@ -196,7 +196,8 @@ static int load_models(const compare_opts *o, compare_job *j)
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 1;
         }
-        if (hn_run_check_case(CMD, HN_OPT_NAME_CASE, j->model[k], o->case_number))
+        if (hn_run_check_case(CMD, HN_OPT_NAME_CASE, j->model[k], o->case_number) ||
+            hn_run_check_control(CMD, j->model[k], o->run.control))
             return 2;
         j->cmp.model[k] = j->model[k];
     }

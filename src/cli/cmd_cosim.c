@@ -38,8 +38,9 @@ static const hn_opt_command USAGE = {
              "x forward, z up, moment positive in flexion).\n"
              "\n"
              "The output interval --dt-ms must be a whole number of steps. The plugin integrates\n"
-             "the chain with CVODE only (--integrator cvode, --dynamics chain), kept across the\n"
-             "communication steps; its tolerances are the plugin's; the posture is simulate's.\n",
+             "the planar chain with CVODE only (simulate's default integrator and dynamics), kept\n"
+             "across the communication steps, its model loaded with the quick Simbody check; its\n"
+             "tolerances are the plugin's; the posture is simulate's.\n",
     .example = "example: headneck cosim models/female35.yaml " HN_OPT_NAME_CASE " 3 --out c.csv\n",
 };
 
@@ -66,20 +67,12 @@ static int parse_args(int argc, char **argv, cosim_opts *o)
         HN_OPT_DOUBLE_IN("--step-ms", &o->step_ms, "H", 0.01, 100.0, "communication step"),
         HN_OPT_FLAG("--passive", &o->passive, "passive damping c = c(0)",
                     .default_text = "the load case's rule"),
-        HN_OPT_RUN(&o->run),
+        HN_OPT_RUN_PLUGIN(&o->run),
         HN_OPT_END(),
     };
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
     if (rc >= 0)
         return rc;
-    if (o->run.integrator != HN_INTEGRATOR_CVODE || o->run.dynamics != HN_DYNAMICS_CHAIN ||
-        o->run.check_simbody) { /* the plugin's own: never ignored in silence */
-        fprintf(stderr,
-                "headneck %s: --integrator, --dynamics, --check-simbody: the plugin "
-                "integrates the chain with cvode, its model loaded with the quick check\n",
-                CMD);
-        return 2;
-    }
     if (!(o->run.dt_ms >= 0.01 && o->run.dt_ms <= 100.0)) {
         fprintf(stderr, "headneck %s: " HN_OPT_NAME_DT_MS " %g: expected 0.01 <= dt <= 100 ms\n",
                 CMD, o->run.dt_ms);
@@ -392,6 +385,7 @@ int hn_cli_cosim(int argc, char **argv)
         return rc ? rc : 1;
     hn_arg_file in[HN_RUN_MAX_FILES], out[] = {{"--out", o.out, 0}};
     if ((rc = hn_run_check_case(CMD, HN_OPT_NAME_CASE, ctx.model, o.case_number)) ||
+        (rc = hn_run_check_control(CMD, ctx.model, o.run.control)) ||
         (rc = hn_arg_check_files(CMD, out, 1, in, hn_run_context_files(&ctx, in))) != 0) {
         hn_run_context_close(&ctx);
         return rc;

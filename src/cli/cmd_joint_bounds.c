@@ -71,6 +71,8 @@ int hn_cli_joint_bounds(int argc, char **argv)
     int nin = hn_run_context_files(&ctx, in);
     hn_arg_file outs[] = {{"--out", out, 0}};
     rc = hn_run_check_case("joint-bounds", HN_OPT_NAME_CASE, ctx.model, case_number);
+    if (!rc)
+        rc = hn_run_check_control("joint-bounds", ctx.model, o.control);
     if (!rc && out)
         rc = hn_arg_check_files("joint-bounds", outs, 1, in, nin);
     hn_case_info ci;

@@ -105,8 +105,8 @@ static int cases_of_set(set_job *j)
     return 1;
 }
 
-/* Load (or read back, taking the load case and input from the CSVs), score
- * and describe one set. */
+/* Load (or read back, taking the load case, the input and, without
+ * --control, the control mode from the CSVs), score and describe one set. */
 static int prepare_set(set_job *j, const hn_model *m)
 {
     if (j->from) {
@@ -116,7 +116,8 @@ static int prepare_set(set_job *j, const hn_model *m)
                             o->duration_ms, o->nkm.set ? &o->nkm.ic : NULL,
                             o->load_cell.set ? o->load_cell.m : NULL);
         if (hn_report_read_cases(j->from, m, j->cases, j->ncase, &runs, j->o.loadcase_path,
-                                 j->o.input_path, j->tables, j->lc_from, j->in_from) != HN_OK) {
+                                 j->o.input_path, j->tables, j->lc_from, j->in_from,
+                                 &j->o.control) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 0;
         }
@@ -167,7 +168,8 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
         HN_OPT_T_MS(&J->T_ms),
         HN_OPT_STRING("--from", &J->from, "DIR",
                       "read DIR/case<N>.csv written by `headneck validate` instead of running the "
-                      "cases (their provenance must match the model and the run options)"),
+                      "cases (their provenance must match the model and the run options; "
+                      "without --control, the study runs under theirs)"),
         HN_OPT_STRING("--channels", &o->channels, "LIST",
                       "corridor pages for these channels only (comma-separated), or 'all'",
                       .default_text = "every scored channel except T1's own (t1_*, the prescribed "
@@ -254,6 +256,8 @@ static int plan_cases(const report_opts *o, const hn_model *model, set_job *J, s
     for (int k = 0; k < J->ncase; k++)
         if (hn_run_check_case(CMD, HN_OPT_NAME_CASE, model, J->cases[k]))
             return 2;
+    if (hn_run_check_control(CMD, model, J->o.control))
+        return 2;
     for (int k = 0; k < o->npassive; k++) {
         Ps[k].what = "passive case";
         Ps[k].o = J->o;

@@ -75,6 +75,8 @@ int hn_cli_simulate(int argc, char **argv)
         return 1;
     rc = hn_run_check_case("simulate", HN_OPT_NAME_CASE, ctx.model, case_number);
     if (!rc)
+        rc = hn_run_check_control("simulate", ctx.model, o.control);
+    if (!rc)
         rc = check_outputs(&ctx, out, iso_mme);
     if (rc) {
         hn_run_context_close(&ctx);

@@ -160,6 +160,7 @@ int hn_cli_sweep(int argc, char **argv)
     in[nin++] = (hn_arg_file){"--corridors", a.corridors, 0};
     if ((a.case_number &&
          (rc = hn_run_check_case("sweep", HN_OPT_NAME_CASE, ctx.model, a.case_number)) != 0) ||
+        (rc = hn_run_check_control("sweep", ctx.model, a.run.control)) != 0 ||
         (rc = hn_arg_check_files("sweep", out, 1, in, nin)) != 0) {
         hn_run_context_close(&ctx);
         hn_sweep_free(sw);

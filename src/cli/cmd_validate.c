@@ -315,12 +315,13 @@ int hn_cli_validate(int argc, char **argv)
     }
     if (!hn_run_context_open(&p.ctx, "validate", args.model_path, &args.run))
         return 1;
-    for (int k = 0; k < args.ncase; k++)
-        if ((rc = hn_run_check_case("validate", HN_OPT_NAME_CASE, p.ctx.model, args.cases[k])) !=
-            0) {
-            hn_run_context_close(&p.ctx);
-            return rc;
-        }
+    rc = hn_run_check_control("validate", p.ctx.model, args.run.control);
+    for (int k = 0; !rc && k < args.ncase; k++)
+        rc = hn_run_check_case("validate", HN_OPT_NAME_CASE, p.ctx.model, args.cases[k]);
+    if (rc) {
+        hn_run_context_close(&p.ctx);
+        return rc;
+    }
     p.command = hn_arg_command_line(argc, argv);
     int best;
     rc = p.command ? plan(&p, &args) : 1;

@@ -145,6 +145,17 @@ int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, i
     return 2;
 }
 
+int hn_run_check_control(const char *cmd, const hn_model *model, hn_control_mode mode)
+{
+    if (mode == HN_CONTROL_DEFAULT || mode == HN_CONTROL_NONE || hn_model_has_control(model))
+        return 0;
+    fprintf(stderr,
+            "headneck %s: --control %s: %s has no control block (docs/model.md §17; "
+            "models/female35_active.yaml has one)\n",
+            cmd, hn_control_mode_name(mode), hn_model_path(model));
+    return 2;
+}
+
 void hn_run_options_apply_check(const hn_run_options *o)
 {
     if (o->check_simbody)

@@ -51,18 +51,25 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
 
 /* The run options' records for a command's table (options.h), filling *o:
  * all of them, or those but the load case and input (a command that takes
- * several load cases declares its own). */
+ * several load cases declares its own), or those the plugin takes (cosim:
+ * no integrator, dynamics or Simbody check to choose). */
 #define HN_OPT_RUN(o)                                                                              \
     HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
         HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_NUMERICS(o)
 #define HN_OPT_RUN_NUMERICS(o)                                                                     \
-    HN_OPT_RUN_DURATION_MS(&(o)->duration_ms, "simulated time, a whole number of --dt-ms"),        \
-        HN_OPT_DT_MS(&(o)->dt_ms, "output interval"), HN_OPT_INTEGRATOR(&(o)->integrator),         \
-        HN_OPT_DYNAMICS(&(o)->dynamics), HN_OPT_CONTROL(&(o)->control),                            \
-        HN_OPT_RTOL(&(o)->rtol, &(o)->tolerances_given),                                           \
-        HN_OPT_ATOL(&(o)->atol, &(o)->tolerances_given), HN_OPT_NKM_INTERCEPTS(&(o)->nkm),         \
-        HN_OPT_LOAD_CELL(&(o)->load_cell), HN_OPT_CHECK_SIMBODY(&(o)->check_simbody),              \
+    HN_OPT_RUN_TIMES(o), HN_OPT_INTEGRATOR(&(o)->integrator), HN_OPT_DYNAMICS(&(o)->dynamics),     \
+        HN_OPT_RUN_MODEL(o), HN_OPT_CHECK_SIMBODY(&(o)->check_simbody), HN_OPT_QUIET(&(o)->quiet)
+#define HN_OPT_RUN_PLUGIN(o)                                                                       \
+    HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
+        HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_TIMES(o), HN_OPT_RUN_MODEL(o),                  \
         HN_OPT_QUIET(&(o)->quiet)
+#define HN_OPT_RUN_TIMES(o)                                                                        \
+    HN_OPT_RUN_DURATION_MS(&(o)->duration_ms, "simulated time, a whole number of --dt-ms"),        \
+        HN_OPT_DT_MS(&(o)->dt_ms, "output interval")
+#define HN_OPT_RUN_MODEL(o)                                                                        \
+    HN_OPT_CONTROL(&(o)->control), HN_OPT_RTOL(&(o)->rtol, &(o)->tolerances_given),                \
+        HN_OPT_ATOL(&(o)->atol, &(o)->tolerances_given), HN_OPT_NKM_INTERCEPTS(&(o)->nkm),         \
+        HN_OPT_LOAD_CELL(&(o)->load_cell)
 
 /* The head restraint's options (simulate, validate). */
 #define HN_OPT_RESTRAINT(o)                                                                        \
@@ -87,6 +94,10 @@ int hn_run_check_cases_distinct(const char *cmd, const int *cases, int n);
 /* After the model is loaded, before any run: the case option opt (--case,
  * --passive-case, ...) names one of its cases. 0, or 2 with a message listing them. */
 int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, int case_number);
+/* --control MODE (posture or posture+reflex) needs the model file's control
+ * block (docs/model.md §17): 0, or 2 (bad usage) with the message printed,
+ * before any run rather than at the first. */
+int hn_run_check_control(const char *cmd, const hn_model *model, hn_control_mode mode);
 
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {
