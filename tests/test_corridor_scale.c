@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static char *const dir = hn_test_dir; /* testutil.h */
@@ -303,6 +304,66 @@ static void test_table_form_and_refusals(void **state)
         assert_int_equal(access(p[k], F_OK), -1);
 }
 
+/* The three outputs are one: a failure at the last leaves the earlier files
+ * and a FIFO as they were (it removed them: the new corridors and input
+ * were written over earlier files, then removed), and no output may be an
+ * input or another output by any spelling (the command replaced its own
+ * input and exited 0). */
+static void test_outputs_never_destroy_a_file(void **state)
+{
+    (void)state;
+    write_case("keep.yaml", OUTLINE, "keep_c.csv");
+    char p[3][600], fifo[600];
+    hn_corridor_scale_request r = request("keep.yaml", "k", S0, M0, S1, M1, p);
+    hn_test_write(p[0], "earlier corridors\n");
+    hn_test_write(p[1], "earlier input\n");
+    r.out_loadcase = "/dev/full"; /* the last to fail, at its commit */
+    assert_int_not_equal(hn_corridor_scale(&r, NULL), HN_OK);
+    assert_non_null(strstr(hn_last_error(), "/dev/full"));
+    for (int k = 0; k < 2; k++) {
+        char *kept = hn_test_slurp(p[k]);
+        assert_string_equal(kept, k ? "earlier input\n" : "earlier corridors\n");
+        free(kept);
+    }
+    snprintf(fifo, sizeof fifo, "%s/k_fifo", dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    r.out_corridors = fifo;
+    snprintf(p[2], sizeof p[2], "%s/no_such_folder/k.yaml", dir);
+    r.out_loadcase = p[2];
+    assert_int_not_equal(hn_corridor_scale(&r, NULL), HN_OK);
+    struct stat st;
+    assert_int_equal(stat(fifo, &st), 0);
+    assert_true(S_ISFIFO(st.st_mode));
+    char *kept = hn_test_slurp(p[1]);
+    assert_string_equal(kept, "earlier input\n");
+    free(kept);
+    /* the command: an output that is an input, two outputs one file */
+    char lcp[600], in[600], c[600];
+    snprintf(lcp, sizeof lcp, "%s/keep.yaml", dir);
+    snprintf(in, sizeof in, "%s/in.csv", dir);
+    char *before = hn_test_slurp(in);
+    const char *args = "--from-stature-cm 180 --from-mass-kg 80 --from-source a --to-stature-cm "
+                       "160 --to-mass-kg 50 --to-source b --quiet";
+    int rc = hn_test_run(out, sizeof out,
+                         "cd '%s' && %s scale-corridors keep.yaml %s --out-corridors x_c.csv "
+                         "--out-input ./in.csv --out-loadcase x.yaml",
+                         dir, HN_CLI, args);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--out-input ./in.csv is the same file as its input"));
+    char *after = hn_test_slurp(in);
+    assert_string_equal(after, before);
+    free(after);
+    free(before);
+    snprintf(c, sizeof c, "%s/x_c.csv", dir);
+    rc = hn_test_run(out, sizeof out,
+                     "%s scale-corridors %s %s --out-corridors %s --out-input %s/./x_c.csv "
+                     "--out-loadcase %s/x.yaml",
+                     HN_CLI, lcp, args, c, dir, dir);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "are the same file"));
+    assert_int_equal(access(c, F_OK), -1);
+}
+
 /* ---- the load case's corridor_scaling ------------------------------------------ */
 
 static hn_status load_with(const char *block, hn_loadcase **lc)
@@ -528,6 +589,7 @@ int main(void)
         cmocka_unit_test(test_there_and_back_is_the_identity),
         cmocka_unit_test(test_one_source_kept),
         cmocka_unit_test(test_table_form_and_refusals),
+        cmocka_unit_test(test_outputs_never_destroy_a_file),
         cmocka_unit_test(test_loadcase_field),
         cmocka_unit_test(test_label_in_scores_json),
         cmocka_unit_test(test_label_on_the_pages),

@@ -87,6 +87,22 @@ int hn_cli_scale_corridors(int argc, char **argv)
                     named[k][0]);
             return 2;
         }
+    /* no output is an input or another output (the same file by any path) */
+    hn_loadcase *lc = NULL;
+    if (hn_loadcase_load(req.loadcase, &lc) != HN_OK) {
+        fprintf(stderr, "headneck scale-corridors: %s\n", hn_last_error());
+        return 1;
+    }
+    hn_arg_file in[] = {{"LOADCASE.yaml", req.loadcase, 0},
+                        {"its input", hn_loadcase_input_path(lc), 0},
+                        {"its corridors", hn_loadcase_corridors_path(lc), 0}};
+    hn_arg_file outs[] = {{"--out-corridors", req.out_corridors, 0},
+                          {"--out-input", req.out_input, 0},
+                          {"--out-loadcase", req.out_loadcase, 0}};
+    rc = hn_arg_check_files("scale-corridors", outs, 3, in, 3);
+    hn_loadcase_free(lc);
+    if (rc)
+        return rc;
     char *command = hn_arg_command_line(argc, argv);
     req.command = command;
     hn_scale_factors f;

@@ -468,6 +468,13 @@ hn_status hn_csv_open(hn_csv_writer *w, const char *path)
 
 hn_status hn_csv_commit(hn_csv_writer *w)
 {
+    HN_TRY(hn_csv_check(w));
+    w->fp = NULL;
+    return hn_out_commit(&w->out);
+}
+
+hn_status hn_csv_check(hn_csv_writer *w)
+{
     FILE *fp = w->out.fp;
     const char *name = hn_out_name(w->out.path);
     if (fflush(fp) != 0 || ferror(fp)) {
@@ -495,8 +502,7 @@ hn_status hn_csv_commit(hn_csv_writer *w)
                         "%s: line %d: the value '%s' is not finite; nothing written", name, line,
                         tok);
     }
-    w->fp = NULL;
-    return hn_out_commit(&w->out);
+    return HN_OK;
 }
 
 void hn_csv_abort(hn_csv_writer *w)

@@ -103,6 +103,9 @@ hn_status hn_csv_open(hn_csv_writer *w, const char *path);
  * the line and, for a CSV, the column. On an error the temporary file is
  * removed and nothing at path changes. */
 hn_status hn_csv_commit(hn_csv_writer *w);
+/* hn_csv_commit's checks without the commit: HN_OK with w still open (to
+ * commit or abort with the other files of one output), else aborted. */
+hn_status hn_csv_check(hn_csv_writer *w);
 void hn_csv_abort(hn_csv_writer *w);
 /* A whole table written to path the same way: the comment line "# COMMENT"
  * (NULL: none), the header, the rows ("%.10g"). */
@@ -127,6 +130,10 @@ typedef struct hn_input_rows {
 typedef void (*hn_input_comments_fn)(FILE *fp, void *user);
 hn_status hn_input_write(const char *path, const hn_input_rows *rows, hn_input_comments_fn comments,
                          void *user);
+/* The same, written and checked but not committed: *w to hn_out_commit
+ * (w->out) or hn_csv_abort with the other files of one output. */
+hn_status hn_input_write_staged(hn_csv_writer *w, const char *path, const hn_input_rows *rows,
+                                hn_input_comments_fn comments, void *user);
 
 #ifdef __cplusplus
 }

@@ -57,6 +57,15 @@ static hn_status check_row(const char *path, const hn_input_rows *r, size_t i, c
 hn_status hn_input_write(const char *path, const hn_input_rows *rows, hn_input_comments_fn comments,
                          void *user)
 {
+    hn_csv_writer w;
+    HN_TRY(hn_input_write_staged(&w, path, rows, comments, user));
+    w.fp = NULL;
+    return hn_out_commit(&w.out);
+}
+
+hn_status hn_input_write_staged(hn_csv_writer *out, const char *path, const hn_input_rows *rows,
+                                hn_input_comments_fn comments, void *user)
+{
     HN_TRY(check_count(path, rows));
     hn_csv_writer w;
     HN_TRY(hn_csv_open(&w, path));
@@ -94,5 +103,7 @@ hn_status hn_input_write(const char *path, const hn_input_rows *rows, hn_input_c
                         "shorter duration",
                         path, rows->n, HN_TEXT_MAX_BYTES >> 20);
     }
-    return hn_csv_commit(&w);
+    HN_TRY(hn_csv_check(&w));
+    *out = w;
+    return HN_OK;
 }

@@ -72,7 +72,6 @@ typedef struct job {
     hn_scale_factors f;
     hn_sbuf header;       /* '#' lines, each ending in '\n' */
     const char *comments; /* the input's own comments, for its header */
-    int wrote[3];         /* which outputs this run has replaced */
 } job;
 
 static void header_lines(job *j)
@@ -339,7 +338,7 @@ static void outline_free(outline *o)
 
 /* The scaled corridor file, checked by the corridor loader (every source
  * kept) before it replaces anything. */
-static hn_status write_corridors(job *j)
+static hn_status write_corridors(job *j, hn_csv_writer *staged)
 {
     const char *in = hn_loadcase_corridors_path(j->lc), *out = j->req->out_corridors;
     if (!in)
@@ -372,7 +371,9 @@ static hn_status write_corridors(job *j)
         hn_csv_abort(&w);
         return st;
     }
-    return hn_csv_commit(&w);
+    HN_TRY(hn_csv_check(&w));
+    *staged = w;
+    return HN_OK;
 }
 
 /* ---- the input ---------------------------------------------------------------------- */
@@ -383,7 +384,7 @@ static void input_comments(FILE *fp, void *user)
     write_header(fp, j, j->comments);
 }
 
-static hn_status write_input(job *j)
+static hn_status write_input(job *j, hn_csv_writer *w)
 {
     const char *in = hn_loadcase_input_path(j->lc);
     hn_table t;
@@ -411,10 +412,10 @@ static hn_status write_input(job *j)
     }
     j->comments = t.comments;
     if (!st)
-        st = hn_input_write(j->req->out_input, &rows, input_comments, j);
+        st = hn_input_write_staged(w, j->req->out_input, &rows, input_comments, j);
     hn_input *check = NULL;
-    if (!st && (st = hn_input_load(j->req->out_input, &check)) != HN_OK)
-        remove(j->req->out_input);
+    if (!st && (st = hn_input_load(hn_out_staged(&w->out), &check)) != HN_OK)
+        hn_csv_abort(w);
     hn_input_free(check);
     for (int c = 0; c < HN_INPUT_NCOL; c++)
         free(col[c]);
@@ -519,7 +520,7 @@ static hn_status loadcase_body(job *j, hn_mfile *m, hn_sbuf *b)
     return HN_OK;
 }
 
-static hn_status write_loadcase(job *j)
+static hn_status write_loadcase(job *j, hn_outfile *f)
 {
     hn_mfile m;
     HN_TRY(hn_mfile_open(&m, j->req->loadcase));
@@ -529,8 +530,8 @@ static hn_status write_loadcase(job *j)
     hn_mfile_close(&m);
     if (st == HN_OK)
         st = b.failed ? hn_error(HN_ERR_NOMEM, "out of memory")
-                      : hn_mfile_write_checked_by(j->req->out_loadcase, b.s, b.len,
-                                                  "the scaled load case", loadcase_loads);
+                      : hn_mfile_write_staged(f, j->req->out_loadcase, b.s, b.len,
+                                              "the scaled load case", loadcase_loads);
     hn_sbuf_free(&b);
     return st;
 }
@@ -563,22 +564,45 @@ hn_status hn_corridor_scale(const hn_corridor_scale_request *req, hn_scale_facto
                                  req->to_body_mass_kg, &j.f));
     HN_TRY(hn_loadcase_load(req->loadcase, &j.lc));
     header_lines(&j);
+    /* The three are written and checked first, then committed together: a
+     * failure leaves every target as it was (no partial set passed off as
+     * complete, and nothing removed that was there before). */
+    hn_csv_writer cor, in;
+    hn_outfile lcf;
+    int staged = 0;
     hn_status st = j.header.failed ? hn_error(HN_ERR_NOMEM, "out of memory") : HN_OK;
-    if (!st && !(st = write_corridors(&j)))
-        j.wrote[0] = 1;
-    if (!st && !(st = write_input(&j)))
-        j.wrote[1] = 1;
-    if (!st)
-        st = write_loadcase(&j);
-    if (st) { /* no partial set passed off as complete */
-        char why[2048];
-        snprintf(why, sizeof why, "%s", hn_last_error());
-        if (j.wrote[0])
-            remove(req->out_corridors);
-        if (j.wrote[1])
-            remove(req->out_input);
-        hn_error(st, "%s", why);
-    }
+    if (!st && !(st = write_corridors(&j, &cor)))
+        staged = 1;
+    if (!st && !(st = write_input(&j, &in)))
+        staged = 2;
+    if (!st && !(st = write_loadcase(&j, &lcf)))
+        staged = 3;
+    hn_outfile *outs[3] = {&cor.out, &in.out, &lcf};
+    const char *names[3] = {req->out_corridors, req->out_input, req->out_loadcase};
+    for (int k = 0; k < staged && st; k++)
+        hn_out_abort(outs[k]);
+    /* a device or a stream first (where a write can still fail), then the
+     * files, renamed into place */
+    int committed[3] = {0, 0, 0};
+    for (int pass = 0; pass < 2 && !st; pass++)
+        for (int k = 0; k < 3 && !st; k++) {
+            int direct = outs[k]->t.kind == HN_OUT_DEVICE || outs[k]->t.kind == HN_OUT_STREAM;
+            if (direct != (pass == 0))
+                continue;
+            if ((st = hn_out_commit(outs[k])) != HN_OK) {
+                char done[PATH_MAX * 2 + 64] = "";
+                for (int i = 0; i < 3; i++)
+                    if (committed[i])
+                        snprintf(done + strlen(done), sizeof done - strlen(done), "%s%s",
+                                 *done ? " and " : "", names[i]);
+                for (int i = 0; i < 3; i++)
+                    if (i != k && !committed[i])
+                        hn_out_abort(outs[i]);
+                if (*done)
+                    hn_error(st, "%s (written: %s)", hn_last_error(), done);
+            }
+            committed[k] = 1;
+        }
     if (!st && f)
         *f = j.f;
     hn_sbuf_free(&j.header);

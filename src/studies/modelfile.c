@@ -296,6 +296,14 @@ hn_status hn_mfile_write_checked_by(const char *out_path, const char *text, size
                                     const char *what, hn_status (*loads)(const char *path))
 {
     hn_outfile f;
+    HN_TRY(hn_mfile_write_staged(&f, out_path, text, len, what, loads));
+    return hn_out_commit(&f);
+}
+
+hn_status hn_mfile_write_staged(hn_outfile *out, const char *out_path, const char *text, size_t len,
+                                const char *what, hn_status (*loads)(const char *path))
+{
+    hn_outfile f;
     HN_TRY(hn_out_open(&f, out_path));
     const char *name = hn_out_name(out_path);
     if (fwrite(text, 1, len, f.fp) != len || fflush(f.fp) != 0) {
@@ -311,7 +319,8 @@ hn_status hn_mfile_write_checked_by(const char *out_path, const char *text, size
         hn_out_abort(&f);
         return hn_error(HN_ERR_INVALID, "%s: %s does not load (%s)", name, what, why);
     }
-    return hn_out_commit(&f);
+    *out = f;
+    return HN_OK;
 }
 
 /* ---- small pieces --------------------------------------------------------------- */

@@ -99,6 +99,10 @@ hn_status hn_mfile_write_checked(const char *out_path, const char *text, size_t 
  * (e.g. as a load case). */
 hn_status hn_mfile_write_checked_by(const char *out_path, const char *text, size_t len,
                                     const char *what, hn_status (*loads)(const char *path));
+/* The same, written and checked but not committed: *f to hn_out_commit or
+ * hn_out_abort with the other files of one output. */
+hn_status hn_mfile_write_staged(hn_outfile *f, const char *out_path, const char *text, size_t len,
+                                const char *what, hn_status (*loads)(const char *path));
 
 /* A number as the rewrite writes it: %.10g, never "-0". */
 void hn_mfile_format_number(char *out, size_t len, double v);
