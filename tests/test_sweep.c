@@ -455,6 +455,16 @@ static void test_command(void **state)
                                  HN_CLI, path),
                      2);
     assert_false(hn_test_exists(path));
+    /* the results (NIC, Nkm and their times, ISO R) are on a 1 ms grid: any
+     * other --dt-ms is refused (at 0.5 ms they read NIC 9.14 at 115 ms for
+     * 6.09 at 39, an Nkm time of 339 ms in a 250 ms run) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 3 --dt-ms 0.5 --grid "
+                                 "'stiffness_scale=0.6' --out %s",
+                                 HN_CLI, path),
+                     2);
+    assert_non_null(strstr(out, "sweep: the metrics are defined on a 1 ms grid"));
+    assert_false(hn_test_exists(path));
     /* more shards than runs: the empty one says so (it read "runs 0..-1") */
     snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,

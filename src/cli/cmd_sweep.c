@@ -24,7 +24,7 @@ static const hn_opt_command USAGE = {
              "S and the ISO/TS 18571 rating R (head angle rel. T1, and the mean over the\n"
              "corridor channels); and the error message of a run that failed (its results\n"
              "are nan) or the results a finished run could not compute. The results are the\n"
-             "same for any number of threads.\n"
+             "same for any number of threads. They are defined on 1 ms rows: --dt-ms must be 1.\n"
              "\n"
              "A run that fails (a value the model refuses, a solver failure, a load case\n"
              "file it names that does not load) does not stop the sweep: its row says why,\n"
@@ -149,7 +149,7 @@ int hn_cli_sweep(int argc, char **argv)
         return st == HN_ERR_ARG ? 2 : 1;
     }
     hn_run_context ctx;
-    if ((rc = hn_run_options_check("sweep", &a.run)) != 0 ||
+    if ((rc = hn_run_options_check_scored("sweep", &a.run)) != 0 ||
         !hn_run_context_open(&ctx, "sweep", a.model_path, &a.run)) {
         hn_sweep_free(sw);
         return rc ? rc : 1;
