@@ -161,14 +161,14 @@ static void test_memory_is_counted(void **state)
 
 /* The command refuses the issue's run at once as bad usage (exit 2), before
  * it loads the model (a model that does not exist is not even looked at),
- * with the message;
- * sweep (and every command that runs cases) shares it. */
+ * with the message; joint-bounds (every command that runs cases at any
+ * --dt-ms) shares it (sweep refuses every --dt-ms but 1, before loading too). */
 static void test_command_refuses_before_loading(void **state)
 {
     (void)state;
     char out[8192];
     const char *cmds[] = {"simulate no/such/model.yaml --case 3",
-                          "sweep no/such/model.yaml --case 3 --grid stiffness_scale=0.6"};
+                          "joint-bounds no/such/model.yaml --case 3"};
     for (int k = 0; k < 2; k++) {
         int rc =
             hn_test_run(out, sizeof out, "%s %s --duration-ms 10000 --dt-ms 0.001 --out %s/never",
