@@ -4,6 +4,7 @@
  * conversion of statuses and structs. No physics here.
  */
 #include "headneck_plugin.h"
+#include "headneck_plugin_internal.h"
 #include "headneck.h"
 #include "model/neck.h"
 #include "model/restraint.h"
@@ -364,6 +365,14 @@ hnp_status hnp_neck_set_t1(hnp_neck *n, const hnp_t1 *t1)
 {
     AFTER_START(n, "hnp_neck_set_t1");
     return lib(n, "hnp_neck_set_t1", hn_neck_set_t1(n->neck, (const hn_neck_t1 *)t1));
+}
+
+hnp_status hn_plugin_neck_set_inputs(hnp_neck *n, const hnp_t1 *t1, const double gravity[2],
+                                     const double load[3])
+{
+    AFTER_START(n, "hn_plugin_neck_set_inputs");
+    return lib(n, "hn_plugin_neck_set_inputs",
+               hn_neck_set_inputs(n->neck, (const hn_neck_t1 *)t1, gravity, load));
 }
 
 hnp_status hnp_neck_output(const hnp_neck *n, hnp_output *out)

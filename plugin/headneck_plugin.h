@@ -343,7 +343,8 @@ HNP_API hnp_status hnp_neck_set_restraint_motion(hnp_neck *neck, const double po
 /* An external load on the head (host axes: fx, fz in N at the head's CG,
  * my in N·m flexion positive), held across the next step (and those after,
  * until set again; before start: from the start). It adds to the
- * restraint's contact, if any; t1_load and upper_neck include its effect. */
+ * restraint's contact, if any; t1_load and upper_neck include its effect,
+ * at once after the start (hnp_neck_output, as after hnp_neck_set_t1). */
 HNP_API hnp_status hnp_neck_set_head_load(hnp_neck *neck, const double load[3]);
 typedef struct hnp_contact {
     int in_contact;       /* 1 while the head touches the restraint (normal force above the

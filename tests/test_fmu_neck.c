@@ -355,6 +355,115 @@ static void test_archive_and_variables(void **state)
     assert_non_null(strstr(variable(md, "head_theta_flexion_rad"), "absolute"));
     assert_non_null(strstr(variable(md, "head_rel_t1_deg"), "from its value at the start"));
     assert_non_null(strstr(variable(md, "case_number"), "min=\"1\" max=\"5\""));
+    /* every unit a variable names is defined (mm, of backset_mm and
+     * hr_height_mm, was not) */
+    for (const char *p = strstr(md, " unit=\""); p; p = strstr(p + 1, " unit=\"")) {
+        char unit[64], def[96];
+        snprintf(unit, sizeof unit, "%.*s", (int)strcspn(p + 7, "\""), p + 7);
+        snprintf(def, sizeof def, "<Unit name=\"%s\"", unit);
+        if (!strstr(md, def))
+            fail_msg("unit \"%s\" is used but not in UnitDefinitions", unit);
+    }
+}
+
+/* The outputs follow the inputs as soon as they are set (direct
+ * feedthrough, as ModelStructure declares): gravity and the head load
+ * reached the outputs only at the next step (a head load once a T1 input
+ * was touched), so a read right after fmi2SetReal gave the old value; the
+ * value read is the one the next step starts from (a 10 µs step moves it
+ * by less than 1 N). In initialization, inputs set after an output was
+ * read start the neck again (it kept the start made at the read: the
+ * active neck's tone for the old posture drifted the head 4.9° in 1 s at
+ * rest). A jump of the acceleration input within its limits steps (the
+ * extrapolation doubled 0 -> 1200 m/s² and failed). NULL arrays are
+ * refused (the Integer and Boolean calls crashed). */
+static void test_inputs_reach_the_outputs_at_once(void **state)
+{
+    (void)state;
+    char err[1000];
+    fmi2ValueReference vr_load = (fmi2ValueReference)hn_fmi2_value_reference(&fmu, "head_load_fx");
+    fmi2ValueReference vr_control = (fmi2ValueReference)hn_fmi2_value_reference(&fmu, "control");
+    double u[NIN] = {0}, y[NOUT];
+    u[10] = -9.81;
+    /* step mode: gravity, then the head load */
+    hn_fmi2_instance *in = hn_fmi2_instantiate(&fmu, "feed", 0, err, sizeof err);
+    assert_non_null(in);
+    fmi2Integer c = 3;
+    assert_int_equal(fmu.SetupExperiment(in->c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(fmu.SetInteger(in->c, &vr_case, 1, &c), fmi2OK);
+    assert_int_equal(fmu.EnterInitializationMode(in->c), fmi2OK);
+    assert_int_equal(fmu.SetReal(in->c, vin, NIN, u), fmi2OK);
+    assert_int_equal(fmu.ExitInitializationMode(in->c), fmi2OK);
+    assert_int_equal(fmu.DoStep(in->c, 0.0, 1e-3, fmi2True), fmi2OK);
+    assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK);
+    double before = y[1];
+    double gz = -5.0;
+    assert_int_equal(fmu.SetReal(in->c, &vin[10], 1, &gz), fmi2OK);
+    assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK);
+    double now = y[1];
+    assert_int_equal(fmu.DoStep(in->c, 1e-3, 1e-5, fmi2True), fmi2OK);
+    assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK);
+    print_message("  gravity z -9.81 -> -5: t1_load_fz %.3f -> %.3f N at once, %.3f N 10 us on\n",
+                  before, now, y[1]);
+    assert_true(fabs(y[1] - before) > 5.0);
+    assert_true(fabs(now - y[1]) < 1.0);
+    before = y[0];
+    double fx = 100.0;
+    assert_int_equal(fmu.SetReal(in->c, &vr_load, 1, &fx), fmi2OK);
+    assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK);
+    now = y[0];
+    assert_int_equal(fmu.DoStep(in->c, 1e-3 + 1e-5, 1e-5, fmi2True), fmi2OK);
+    assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK);
+    print_message("  head load fx 0 -> 100 N: t1_load_fx %.3f -> %.3f N at once, %.3f N 10 us on\n",
+                  before, now, y[0]);
+    assert_true(fabs(y[0] - before) > 5.0);
+    assert_true(fabs(now - y[0]) < 1.0);
+    /* a jump of T1's acceleration within its limit */
+    double a = 1200.0;
+    assert_int_equal(fmu.SetReal(in->c, &vin[6], 1, &a), fmi2OK);
+    assert_int_equal(fmu.DoStep(in->c, 1e-3 + 2e-5, 1e-4, fmi2True), fmi2OK);
+    /* NULL arrays: refused, not a crash */
+    assert_int_equal(fmu.GetInteger(in->c, NULL, 1, NULL), fmi2Error);
+    assert_int_equal(fmu.GetBoolean(in->c, NULL, 1, NULL), fmi2Error);
+    assert_int_equal(fmu.GetString(in->c, NULL, 1, NULL), fmi2Error);
+    assert_int_equal(fmu.SetDebugLogging(in->c, fmi2True, 2, NULL), fmi2Error);
+    assert_true(hn_fmi2_logged(in, "fmi2SetDebugLogging: 2 categories, no array (NULL)"));
+    hn_fmi2_free_instance(in);
+    for (int k = 0; k < 2; k++) { /* an error ends an instance's calls: one each */
+        in = hn_fmi2_instantiate(&fmu, "null", 0, err, sizeof err);
+        assert_non_null(in);
+        assert_int_equal(k ? fmu.SetBoolean(in->c, NULL, 1, NULL)
+                           : fmu.SetInteger(in->c, NULL, 1, NULL),
+                         fmi2Error);
+        assert_true(
+            hn_fmi2_logged(in, k ? "fmi2SetBoolean: NULL arrays" : "fmi2SetInteger: NULL arrays"));
+        hn_fmi2_free_instance(in);
+    }
+    /* initialization: an output read, then T1's pitch set; the active neck
+     * holds the posture it starts from */
+    in = hn_fmi2_instantiate(&fmu, "init", 0, err, sizeof err);
+    assert_non_null(in);
+    fmi2Integer ctl = 1;
+    assert_int_equal(fmu.SetupExperiment(in->c, fmi2False, 0, 0.0, fmi2False, 0), fmi2OK);
+    assert_int_equal(fmu.SetInteger(in->c, &vr_case, 1, &c), fmi2OK);
+    assert_int_equal(fmu.SetInteger(in->c, &vr_control, 1, &ctl), fmi2OK);
+    assert_int_equal(fmu.EnterInitializationMode(in->c), fmi2OK);
+    assert_int_equal(fmu.SetReal(in->c, vin, NIN, u), fmi2OK);
+    assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK); /* starts the neck */
+    u[2] = -0.3;
+    assert_int_equal(fmu.SetReal(in->c, &vin[2], 1, &u[2]), fmi2OK);
+    assert_int_equal(fmu.ExitInitializationMode(in->c), fmi2OK);
+    double worst = 0.0;
+    for (int k = 0; k < 1000; k++) {
+        assert_int_equal(fmu.SetReal(in->c, vin, NIN, u), fmi2OK);
+        assert_int_equal(fmu.DoStep(in->c, k * 1e-3, 1e-3, fmi2True), fmi2OK);
+        assert_int_equal(fmu.GetReal(in->c, vout, NOUT, y), fmi2OK);
+        worst = fmax(worst, fabs(y[6]));
+    }
+    print_message("  T1 pitched after a read in initialization: the head moves %.3g deg in 1 s\n",
+                  worst);
+    assert_true(worst < 0.5);
+    hn_fmi2_free_instance(in);
 }
 
 /* The FMU at 0.1 ms steps against `headneck cosim` at 0.1 ms. */
@@ -897,6 +1006,7 @@ int main(void)
         cmocka_unit_test(test_outputs_carry_the_conventions_their_names_say),
         cmocka_unit_test(test_control_parameter_at_rest),
         cmocka_unit_test(test_model_parameter),
+        cmocka_unit_test(test_inputs_reach_the_outputs_at_once),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }

@@ -138,6 +138,35 @@ static void test_external_force_static_answer(void **state)
     assert_true(o.joint_angle_flexion_rad[o.njoint - 1] < 0.0); /* pushed back: extension */
 }
 
+/* A head load set after the start reaches the outputs at once, as T1's
+ * state does (hnp_neck_set_t1): at one state the outputs do not depend on
+ * the calls made (they kept the old load until a T1 call, and kept the new
+ * one after it was set back). */
+static void test_head_load_reaches_the_outputs_at_once(void **state)
+{
+    (void)state;
+    hnp_neck *n = neck_of_case(3);
+    const hnp_t1 t1 = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    const double g[2] = {0, -9.81}, none[3] = {0, 0, 0}, push[3] = {100, 0, 0};
+    hnp_output o0, a, b;
+    ok(n, hnp_neck_start(n, 0.0, &t1, g, NULL));
+    for (int k = 1; k <= 5; k++)
+        ok(n, hnp_neck_step(n, k * 1e-3, &t1, g, &o0));
+    ok(n, hnp_neck_set_head_load(n, push));
+    ok(n, hnp_neck_output(n, &a));
+    ok(n, hnp_neck_set_t1(n, &t1)); /* the same T1: nothing to change */
+    ok(n, hnp_neck_output(n, &b));
+    print_message("  head load fx 0 -> 100 N: t1_load_fx %.4f -> %.4f N (after a T1 call %.4f)\n",
+                  o0.t1_load[0], a.t1_load[0], b.t1_load[0]);
+    assert_true(fabs(a.t1_load[0] - o0.t1_load[0]) > 5.0);
+    assert_memory_equal(a.t1_load, b.t1_load, sizeof a.t1_load);
+    assert_memory_equal(a.upper_neck, b.upper_neck, sizeof a.upper_neck);
+    ok(n, hnp_neck_set_head_load(n, none)); /* back: the outputs of the state as they were */
+    ok(n, hnp_neck_output(n, &b));
+    assert_memory_equal(o0.t1_load, b.t1_load, sizeof b.t1_load);
+    hnp_neck_free(n);
+}
+
 /* A sled run of case 3, 0.1 ms steps to 250 ms, the restraint at backset
  * (mm) moving with T1 (or given as T1's rigid motion: host = 1). */
 typedef struct run_result {
@@ -321,6 +350,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_external_moment_static_answer),
         cmocka_unit_test(test_external_force_static_answer),
+        cmocka_unit_test(test_head_load_reaches_the_outputs_at_once),
         cmocka_unit_test(test_sled_run_contact_and_backset),
         cmocka_unit_test(test_host_motion_repeats_rigid_with_t1),
         cmocka_unit_test(test_state_with_contact_replays),

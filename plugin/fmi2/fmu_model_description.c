@@ -58,6 +58,7 @@ static void write_head(FILE *fp, const char *guid, const char *model_id)
             "  <UnitDefinitions>\n"
             "    <Unit name=\"1\"/>\n"
             "    <Unit name=\"m\"><BaseUnit m=\"1\"/></Unit>\n"
+            "    <Unit name=\"mm\"><BaseUnit m=\"1\" factor=\"0.001\"/></Unit>\n"
             "    <Unit name=\"m/s\"><BaseUnit m=\"1\" s=\"-1\"/></Unit>\n"
             "    <Unit name=\"m/s2\"><BaseUnit m=\"1\" s=\"-2\"/></Unit>\n"
             "    <Unit name=\"rad\"><BaseUnit rad=\"1\"/></Unit>\n"

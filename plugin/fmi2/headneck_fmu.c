@@ -33,6 +33,7 @@
 #include "base/hash.h"
 #include "hn_fmi2.h"
 #include "plugin/headneck_plugin.h"
+#include "plugin/headneck_plugin_internal.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -386,6 +387,8 @@ fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingOn, size_t nC
     fmu *f = c;
     if (!f)
         return fmi2Error;
+    if (nCategories && !categories)
+        return fail(f, "fmi2SetDebugLogging: %zu categories, no array (NULL)", nCategories);
     if (nCategories == 0) {
         f->log_calls = loggingOn != fmi2False;
         return fmi2OK;
@@ -464,9 +467,10 @@ static fmi2Status apply_inputs(fmu *f, const char *fn)
     hnp_t1 t1;
     double g[2];
     inputs_t1(f, &t1, g);
-    if (hnp_neck_set_t1(f->neck, &t1) != HNP_OK || hnp_neck_output(f->neck, &f->out) != HNP_OK ||
-        hnp_neck_set_head_load(f->neck, f->c.in2 + 6) != HNP_OK)
-        return fail(f, "%s: T1's inputs: %s", fn, abi_why(hnp_neck_error(f->neck)));
+    /* T1, gravity and the head load at once, then the outputs for them all */
+    if (hn_plugin_neck_set_inputs(f->neck, &t1, g, f->c.in2 + 6) != HNP_OK ||
+        hnp_neck_output(f->neck, &f->out) != HNP_OK)
+        return fail(f, "%s: the inputs: %s", fn, abi_why(hnp_neck_error(f->neck)));
     f->c.inputs_applied = 1;
     return fmi2OK;
 }
@@ -647,6 +651,10 @@ fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nv
         if (slot && *slot != value[i]) {
             *slot = value[i];
             f->c.inputs_applied = 0;
+            /* in initialization the neck starts from the inputs (its posture,
+             * its control's tone): a change starts it again, as a parameter's */
+            if (f->c.mode == MODE_INITIALIZATION)
+                f->c.started = 0;
         }
         if (param)
             f->c.started = 0; /* a parameter changed in initialization: start again */
@@ -669,6 +677,8 @@ fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     fmu *f = c;
     if (!f)
         return fmi2Error;
+    if (nvr && (!vr || !value))
+        return fail(f, "fmi2GetInteger: NULL arrays");
     for (size_t i = 0; i < nvr; i++) {
         int *v = integer_of(f, vr[i]);
         if (!v)
@@ -684,6 +694,8 @@ fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[], size_t
     fmu *f = c;
     if (!allowed(f, "fmi2SetInteger", IN(MODE_INSTANTIATED) | IN(MODE_INITIALIZATION)))
         return fmi2Error;
+    if (nvr && (!vr || !value))
+        return fail(f, "fmi2SetInteger: NULL arrays");
     for (size_t i = 0; i < nvr; i++) {
         if (!integer_of(f, vr[i]))
             return fail(f, "fmi2SetInteger: no Integer parameter has value reference %u", vr[i]);
@@ -717,6 +729,8 @@ fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     fmu *f = c;
     if (!f)
         return fmi2Error;
+    if (nvr && (!vr || !value))
+        return fail(f, "fmi2GetBoolean: NULL arrays");
     for (size_t i = 0; i < nvr; i++) {
         if (vr[i] == HN_FMU_PASSIVE)
             value[i] = f->c.passive ? fmi2True : fmi2False;
@@ -736,6 +750,8 @@ fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[], size_t
     fmu *f = c;
     if (!allowed(f, "fmi2SetBoolean", IN(MODE_INSTANTIATED) | IN(MODE_INITIALIZATION)))
         return fmi2Error;
+    if (nvr && (!vr || !value))
+        return fail(f, "fmi2SetBoolean: NULL arrays");
     for (size_t i = 0; i < nvr; i++)
         if (vr[i] != HN_FMU_PASSIVE && vr[i] != HN_FMU_HEAD_RESTRAINT)
             return fail(f, "fmi2SetBoolean: no Boolean parameter has value reference %u", vr[i]);
@@ -753,14 +769,22 @@ fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[], size_t 
                          fmi2String value[])
 {
     (void)value;
-    return nvr ? fail(c, "fmi2GetString: no String variables (value reference %u)", vr[0]) : fmi2OK;
+    return nvr ? fail(c,
+                      vr ? "fmi2GetString: no String variables (value reference %u)"
+                         : "fmi2GetString: NULL arrays",
+                      vr ? vr[0] : 0)
+               : fmi2OK;
 }
 
 fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                          const fmi2String value[])
 {
     (void)value;
-    return nvr ? fail(c, "fmi2SetString: no String variables (value reference %u)", vr[0]) : fmi2OK;
+    return nvr ? fail(c,
+                      vr ? "fmi2SetString: no String variables (value reference %u)"
+                         : "fmi2SetString: NULL arrays",
+                      vr ? vr[0] : 0)
+               : fmi2OK;
 }
 
 /* ---- §4.2.2: the step ----------------------------------------------- */
@@ -789,9 +813,14 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h,
     double g[2];
     inputs_t1(f, &now, g);
     /* T1 over the step: acceleration linear with the slope of the last
-     * step (0 on the first), pose and velocity its integrals */
+     * step (0 on the first), pose and velocity its integrals; the slope
+     * cut where it would carry the acceleration past the neck's limit (a
+     * jump of the input, 0 to 1200 m/s² in a step, made 2400 and failed) */
     for (int k = 0; k < 3; k++) {
         double a = now.acc[k], j = f->c.prev_h > 0 ? (a - f->c.prev_acc[k]) / f->c.prev_h : 0.0;
+        double lim = k < 2 ? HNP_MAX_T1_ACCEL_MPS2 : HNP_MAX_T1_ALPHA_RADPS2;
+        if (fabs(a + j * h) > lim)
+            j = ((a + j * h > 0 ? lim : -lim) - a) / h;
         end.acc[k] = a + j * h;
         end.vel[k] = now.vel[k] + a * h + 0.5 * j * h * h;
         end.pose[k] = now.pose[k] + now.vel[k] * h + 0.5 * a * h * h + j * h * h * h / 6.0;

@@ -105,6 +105,7 @@ struct hn_neck {
      * must join it (docs/model.md §14.3) */
     hn_neck_t1 joined_t1;
     double joined_load[3];
+    double joined_g[2]; /* gravity the last step ended with (hn_neck_set_inputs may change it) */
 };
 
 /* ---- the model's fingerprint ------------------------------------------- */
@@ -338,7 +339,8 @@ static int joins_last(const hn_neck *n)
     static const double tol[3] = {HN_NECK_JOIN_HEAD_FORCE_N, HN_NECK_JOIN_HEAD_FORCE_N,
                                   HN_NECK_JOIN_HEAD_MOMENT_NM};
     return hn_neck_t1_joins(&n->s.t1, &n->joined_t1) &&
-           within(n->s.head_load, n->joined_load, 3, tol);
+           within(n->s.head_load, n->joined_load, 3, tol) && n->s.g[0] == n->joined_g[0] &&
+           n->s.g[1] == n->joined_g[1];
 }
 
 int hn_neck_t1_joins(const hn_neck_t1 *a, const hn_neck_t1 *b)
@@ -451,7 +453,7 @@ hn_status hn_neck_set_restraint_motion(hn_neck *n, const double pose[3], const d
     return HN_OK;
 }
 
-hn_status hn_neck_set_head_load(hn_neck *n, const double load[3])
+static hn_status check_head_load(const double load[3])
 {
     if (!load)
         return hn_error(HN_ERR_ARG, "no head load given (NULL)");
@@ -464,6 +466,14 @@ hn_status hn_neck_set_head_load(hn_neck *n, const double load[3])
                                      : "my",
                             load[k], k < 2 ? "N" : "N·m", lim);
     }
+    return HN_OK;
+}
+
+hn_status hn_neck_set_head_load(hn_neck *n, const double load[3])
+{
+    if (n->s.started && load && memcmp(load, n->s.head_load, sizeof n->s.head_load))
+        return hn_neck_set_inputs(n, &n->s.t1, n->s.g, load); /* the outputs carry it at once */
+    HN_TRY(check_head_load(load));
     memcpy(n->s.head_load, load, sizeof n->s.head_load);
     return HN_OK;
 }
@@ -1285,25 +1295,47 @@ hn_status hn_neck_step(hn_neck *n, double t_end, const hn_neck_t1 *t1, const dou
     n->stats.jac_evals += os.jac_evals;
     n->joined_t1 = *t1;
     memcpy(n->joined_load, n->s.head_load, sizeof n->joined_load);
+    memcpy(n->joined_g, n->s.g, sizeof n->joined_g);
     return HN_OK;
 }
 
 hn_status hn_neck_set_t1(hn_neck *n, const hn_neck_t1 *t1)
 {
+    return hn_neck_set_inputs(n, t1, n->s.g, n->s.head_load);
+}
+
+hn_status hn_neck_set_inputs(hn_neck *n, const hn_neck_t1 *t1, const double g[2],
+                             const double load[3])
+{
     if (!n->s.started)
         return hn_error(HN_ERR_ARG, "the neck has not started");
-    hn_status st = check_t1(t1);
-    if (st != HN_OK)
+    hn_status st;
+    if ((st = check_t1(t1)) != HN_OK || (st = check_gravity(g)) != HN_OK ||
+        (st = check_head_load(load)) != HN_OK)
         return st;
-    hn_neck_t1 old = n->s.t1;
+    const hn_neck_t1 old_t1 = n->s.t1;
+    double old_g[2] = {n->s.g[0], n->s.g[1]}, old_load[3];
+    memcpy(old_load, n->s.head_load, sizeof old_load);
     n->s.t1 = *t1;
+    memcpy(n->s.head_load, load, sizeof n->s.head_load);
     hold_t1(n);
+    st = set_gravity(n, g);
+    n->s.g[0] = g[0];
+    n->s.g[1] = g[1];
     hn_neck_output out;
     hn_neck_contact ct;
-    if ((st = observe(n, &out, &ct)) != HN_OK) {
-        n->s.t1 = old;
+    if (st == HN_OK)
+        st = observe(n, &out, &ct);
+    if (st != HN_OK) { /* as before the call */
+        char msg[1024];
+        snprintf(msg, sizeof msg, "%s", hn_last_error());
+        n->s.t1 = old_t1;
+        memcpy(n->s.head_load, old_load, sizeof old_load);
+        n->s.g[0] = old_g[0];
+        n->s.g[1] = old_g[1];
         hold_t1(n);
-        return st;
+        hn_dyn_set_gravity(n->dyn, n->s.g);
+        return hn_error(st, "%s", msg);
     }
     n->out = out;
     n->contact = ct;

@@ -237,6 +237,12 @@ hn_status hn_neck_step(hn_neck *neck, double t_end_s, const hn_neck_t1 *t1_end,
 /* Replace T1's state at the neck's current time (the start of the next
  * step): for hosts whose inputs are values at the start of a step (FMI). */
 hn_status hn_neck_set_t1(hn_neck *neck, const hn_neck_t1 *t1);
+/* T1's state, gravity and the head load (hn_neck_set_head_load) at the
+ * neck's current time at once, the outputs for them (direct feedthrough:
+ * the FMU's inputs as a master sets them); the next step starts from them,
+ * the integrator afresh where they jump. Nothing changes on an error. */
+hn_status hn_neck_set_inputs(hn_neck *neck, const hn_neck_t1 *t1, const double g_mps2[2],
+                             const double load[3]);
 /* The outputs at the neck's current time (after hn_neck_start). */
 hn_status hn_neck_output_get(const hn_neck *neck, hn_neck_output *out);
 double hn_neck_time(const hn_neck *neck);
@@ -265,7 +271,8 @@ hn_status hn_neck_set_head_restraint(hn_neck *neck, const hn_hr_params *hr, doub
  * without a new call moves it on at the last velocity given. */
 hn_status hn_neck_set_restraint_motion(hn_neck *neck, const double pose[3], const double vel[3]);
 /* A host's external load on the head: fx, fz at the head CG (N, M axes),
- * my (N·m, flexion +), held from the next step on until set again. */
+ * my (N·m, flexion +), held from the next step on until set again; after
+ * the start the outputs at the neck's time carry it at once. */
 hn_status hn_neck_set_head_load(hn_neck *neck, const double load[3]);
 
 typedef struct hn_neck_contact {
