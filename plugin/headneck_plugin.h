@@ -98,7 +98,9 @@
  * (hnp_neck_set_head_restraint, hnp_neck_set_restraint_motion,
  * hnp_neck_set_head_load, hnp_neck_contact; §18), and
  * hnp_neck_set_passive also sets control none; the saved state's format is
- * 4 (the controller's states and the restraint's), earlier ones refused.
+ * 5 (the controller's states and the restraint's since 4, the integrator's
+ * tolerances since 5: a state saved at others is refused), earlier ones
+ * refused.
  */
 #ifndef HEADNECK_PLUGIN_H
 #define HEADNECK_PLUGIN_H
@@ -124,7 +126,8 @@ extern "C" {
 #define HNP_MIN_STEP_S 1e-5
 /* 1 s: several impacts long; a longer step cannot resolve one. */
 #define HNP_MAX_STEP_S 1.0
-/* Slack at both step limits, relative: times summed in floating point. */
+/* Slack at both step limits, relative: times summed in floating point (and
+ * the time's own rounding, a few units in the last place of |t|). */
 #define HNP_STEP_REL_TOL 1e-6
 /* |t|: 11.6 days; the time's rounding (1e-10 s) stays below a step's 1e-5. */
 #define HNP_MAX_TIME_S 1e6

@@ -578,6 +578,19 @@ static void test_each_limit_edge(void **state)
     expect_message(hnp_neck_error(n), "hnp_neck_start", "start time");
     assert_int_equal(hnp_neck_start(n, -HNP_MAX_TIME_S, &REST, g, NULL), HNP_OK);
     hnp_neck_free(n);
+    /* 10 µs steps far from t = 0: the time's rounding (an ulp of 9.9e5 s is
+     * 1.2e-10 s) is no step below the limit (refused at once, before) */
+    const double starts[] = {1e5, 9.9e5, -9.9e5};
+    for (int k = 0; k < 3; k++) {
+        n = neutral_neck();
+        assert_int_equal(hnp_neck_start(n, starts[k], &REST, g, NULL), HNP_OK);
+        for (int i = 1; i <= 20; i++)
+            if (hnp_neck_step(n, starts[k] + i * HNP_MIN_STEP_S, &REST, g, NULL) != HNP_OK)
+                fail_msg("start %g, step %d: %s", starts[k], i, hnp_neck_error(n));
+        assert_int_equal(hnp_neck_step(n, hnp_neck_time(n) + 0.5 * HNP_MIN_STEP_S, &REST, g, NULL),
+                         HNP_ERR_ARGUMENT);
+        hnp_neck_free(n);
+    }
 
     /* options: stiffness scale 0 .. 10, damping factor 0 .. 100 */
     n = abi_neck(3);
@@ -792,6 +805,13 @@ static void test_corrupted_truncated_or_foreign_state_refused(void **state)
     assert_int_equal(hnp_neck_set_initial_joints(same, zero, hnp_neck_joint_count(same)), HNP_OK);
     assert_int_equal(hnp_neck_restore_state(same, good, size), HNP_OK);
     hnp_neck_free(same);
+    /* another neck's tolerances: refused (restored, before format 5) */
+    hnp_neck *loose = NULL;
+    assert_int_equal(hnp_neck_create(MODEL, 3, &loose), HNP_OK);
+    assert_int_equal(hnp_neck_set_tolerances(loose, 1e-3, 1e-3), HNP_OK);
+    assert_int_equal(hnp_neck_restore_state(loose, good, size), HNP_ERR_ARGUMENT);
+    expect_message(hnp_neck_error(loose), "hnp_neck_restore_state", "integrating at rtol");
+    hnp_neck_free(loose);
     free(bad);
     free(good);
     hnp_neck_free(n);

@@ -34,6 +34,7 @@
 #include "hn_fmi2.h"
 #include "plugin/headneck_plugin.h"
 #include "plugin/headneck_plugin_internal.h"
+#include "model/neck.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -798,8 +799,7 @@ fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h,
         return fmi2Error;
     if (!(h > 0.0) || !isfinite(h))
         return fail(f, "fmi2DoStep: communicationStepSize = %g must be positive", h);
-    if (h < HNP_MIN_STEP_S * (1.0 - HNP_STEP_REL_TOL) ||
-        h > HNP_MAX_STEP_S * (1.0 + HNP_STEP_REL_TOL))
+    if (!hn_neck_step_within(t + h, h))
         return fail(f,
                     "fmi2DoStep: communicationStepSize = %g s: expected %g .. %g s (the neck's "
                     "limits; a master with smaller steps exchanges every few of them)",

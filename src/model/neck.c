@@ -54,6 +54,7 @@ typedef struct saved_state {
     uint32_t nbody;
     int32_t case_number, passive, control;
     double stiffness_scale, damping_factor;
+    double rtol, atol;       /* the integrator's tolerances (hn_neck_set_tolerances) */
     uint64_t restraint_hash; /* of the restraint's parameters (0: none) */
     int32_t restraint_mode, unused2;
     neck_state s;
@@ -61,8 +62,8 @@ typedef struct saved_state {
 } saved_state;
 static const char SAVED_MAGIC[8] = {'H', 'N', 'N', 'E', 'C', 'K', 'S', 'T'};
 #define SAVED_VERSION                                                                              \
-    4u /* 2: the fingerprint and the checksum; 3: the head restraint; 4: the
-                          * active neck's states */
+    5u /* 2: the fingerprint and the checksum; 3: the head restraint; 4: the
+                          * active neck's states; 5: the tolerances */
 
 struct hn_neck {
     const hn_model *model;
@@ -1211,8 +1212,7 @@ static hn_status check_step(const hn_neck *n, double t_end, const hn_neck_t1 *t1
                         "step to t = %.17g s from the neck's time %.17g s: the end must come "
                         "after it",
                         t_end, n->s.t);
-    if (h < HN_NECK_MIN_STEP_S * (1.0 - HN_NECK_STEP_REL_TOL) ||
-        h > HN_NECK_MAX_STEP_S * (1.0 + HN_NECK_STEP_REL_TOL))
+    if (!hn_neck_step_within(t_end, h))
         return hn_error(HN_ERR_ARG,
                         "step of %g s (to t = %.17g s): expected %g .. %g s (a host with "
                         "smaller steps exchanges with the neck every few of its own)",
@@ -1440,6 +1440,8 @@ hn_status hn_neck_state_save(const hn_neck *n, void *buf, size_t size)
     sv.control = n->s.control;
     sv.stiffness_scale = n->stiffness_scale;
     sv.damping_factor = n->damping_factor;
+    sv.rtol = n->rtol;
+    sv.atol = n->atol;
     sv.restraint_hash = restraint_hash(n);
     sv.restraint_mode = n->r_mode;
     sv.s = n->s;
@@ -1512,6 +1514,11 @@ static hn_status check_saved(const hn_neck *n, const saved_state *sv)
                         sv->case_number, sv->nbody, sv->stiffness_scale, sv->damping_factor,
                         sv->passive, n->kase->number, n->model->nbody, n->stiffness_scale,
                         n->damping_factor, n->passive);
+    if (sv->rtol != n->rtol || sv->atol != n->atol)
+        return hn_error(HN_ERR_ARG,
+                        "the state was saved by a neck integrating at rtol %g, atol %g, not this "
+                        "one's %g, %g (hnp_neck_set_tolerances)",
+                        sv->rtol, sv->atol, n->rtol, n->atol);
     if (sv->restraint_hash != restraint_hash(n) || sv->restraint_mode != n->r_mode)
         return hn_error(HN_ERR_ARG,
                         "the state was saved by a neck with %s head restraint (or its motion "

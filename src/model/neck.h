@@ -99,6 +99,15 @@ typedef struct hn_neck_output {
 #define HN_NECK_MAX_STEP_S 1.0    /* .. 1 s */
 #define HN_NECK_STEP_REL_TOL 1e-6 /* relative slack at both ends (times summed in floating point) */
 #define HN_NECK_MAX_TIME_S 1e6    /* |t| */
+/* 1 if a step of h from time t is within the limits: with the relative
+ * slack and the time's own rounding, a few units in the last place of |t|
+ * (1e-10 s at 1e6 s, more than 1e-6 of a 10 µs step beyond |t| = 1e5 s). */
+static inline int hn_neck_step_within(double t, double h)
+{
+    double round = 4.0 * 2.220446049250313e-16 * (t < 0 ? -t : t);
+    return h >= HN_NECK_MIN_STEP_S * (1.0 - HN_NECK_STEP_REL_TOL) - round &&
+           h <= HN_NECK_MAX_STEP_S * (1.0 + HN_NECK_STEP_REL_TOL) + round;
+}
 #define HN_NECK_MAX_T1_POSITION_M 1e4                         /* |x|, |z| of T1's centre */
 #define HN_NECK_MAX_T1_PITCH_RAD 6.283185307179586            /* |pitch|: one turn */
 #define HN_NECK_MAX_T1_SPEED_MPS 50.0                         /* |vx|, |vz| */
