@@ -2,6 +2,7 @@
 #include "reports/report_inputs.h"
 #include "assess/corridor_label.h"
 #include "base/base.h"
+#include "model/channels.h"
 
 #include <errno.h>
 #include <math.h>
@@ -19,7 +20,48 @@ static int same_file(const char *a, const char *b)
     return !strcmp(a, b);
 }
 
-/* One case's CSV: readable, 1 ms rows from 0, made with model m as case n. */
+/* 1 if the table says, on a "# not computed: NAME (why)" line, that its run
+ * could not compute column name (the CSV leaves it out, io/csv.h). */
+static int not_computed(const hn_table *t, const char *name)
+{
+    char key[HN_NAME_LEN + 32];
+    snprintf(key, sizeof key, "not computed: %s", name);
+    size_t k = strlen(key);
+    for (const char *p = t->comments; p && (p = strstr(p, key)) != NULL; p += k)
+        if (p[k] == ' ' || p[k] == '\n' || p[k] == '\0')
+            return 1;
+    return 0;
+}
+
+/* Every channel `validate` writes for model m (the optional ones aside: the
+ * control's, the restraint's, the load cell's, cosim's) is a column of t,
+ * or named not computed: a column missing dropped its page, or left a
+ * curve out beside a value drawn from another column, without a word. */
+static hn_status all_channels(const hn_table *t, const hn_model *m)
+{
+    const unsigned optional = HN_CH_COSIM | HN_CH_LOAD_CELL | HN_CH_CONTROL | HN_CH_RESTRAINT;
+    for (int id = 0; id < HN_CH_COUNT; id++) {
+        const hn_channel_info *c = hn_channel_get((hn_channel_id)id);
+        if (c->flags & optional)
+            continue;
+        int per_joint = (c->flags & HN_CH_PER_JOINT) != 0;
+        for (int j = 0; j < (per_joint ? hn_model_joint_count(m) : 1); j++) {
+            char name[HN_NAME_LEN];
+            hn_channel_name_of(c->id, per_joint ? hn_model_joint_name(m, j) : NULL, name,
+                               sizeof name);
+            if (hn_table_find(t, name) < 0 && !not_computed(t, name))
+                return hn_error(HN_ERR_INVALID,
+                                "%s: no column %s, which `headneck validate` writes (and no "
+                                "'# not computed: %s' line): re-run validate, or run the cases "
+                                "(no --from)",
+                                t->path, name, name);
+        }
+    }
+    return HN_OK;
+}
+
+/* One case's CSV: readable, 1 ms rows from 0, made with model m as case n,
+ * with every channel. */
 static hn_status read_case(const char *dir, const char *path, const hn_model *m, int n, hn_table *t)
 {
     char v[PATH_MAX];
@@ -52,7 +94,7 @@ static hn_status read_case(const char *dir, const char *path, const hn_model *m,
     if (atoi(v) != n)
         return hn_error(HN_ERR_INVALID, "%s: its provenance says case '%s', expected %d", path, v,
                         n);
-    return HN_OK;
+    return all_channels(t, m);
 }
 
 /* The CSV t was run with key's got, not the options' want (what names them). */

@@ -320,6 +320,11 @@ static void test_from_provenance(void **state)
          "was run with input"},
         {"sed '/^5,/d' '%s/case3.csv' > '%s/case3.csv'", "--case 3", "expected 1 ms rows from 0"},
         {"true '%s' '%s'", "--case 3", "case3.csv: No such file"},
+        /* a channel validate writes, missing: its page went without a word, the
+         * NIC curve left the injury page beside a NIC_max from another column */
+        {"awk -F, -v OFS=, '/^#/{print;next} !k{for(i=1;i<=NF;i++) if($i==\"nic_m2ps2\") k=i} "
+         "{for(i=k;i<NF;i++) $i=$(i+1); NF--; print}' '%s/case3.csv' > '%s/case3.csv'",
+         "--case 3", "case3.csv: no column nic_m2ps2, which `headneck validate` writes"},
         /* run options the CSVs were not run with (the stiffness study would
          * run with them, the pages would show the CSVs' runs) */
         {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --rtol 1e-8",
