@@ -434,6 +434,17 @@ static void test_refused_before_any_run(void **state)
         strstr(out, "calibrate:    1/"))
         fail_msg("every weight 0: exit %d: %s", rc, out);
     assert_false(hn_test_exists(cal));
+    /* S of corridors without the paper's four channels (Stemper's): every
+     * run's J was the failure value and the file said "C calibrated" */
+    for (int k = 0; k < 2; k++) {
+        rc =
+            hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s --objective %s --out %s",
+                        HN_CLI, FEMALE35, STEMPER_LC, param, k ? "weighted" : "S", cal);
+        if (rc == 0 || !strstr(out, "no fit set's corridors have the four channels S needs") ||
+            strstr(out, "calibrate:    1/"))
+            fail_msg("--objective %s on Stemper: exit %d: %s", k ? "weighted" : "S", rc, out);
+        assert_false(hn_test_exists(cal));
+    }
     rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s --duration-ms 50 --out %s",
                      HN_CLI, FEMALE35, STEMPER_LC, param, cal);
     if (rc != 2 || !strstr(out, "its scores' window is 0-126 ms (what its corridors cover), "

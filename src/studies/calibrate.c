@@ -1,6 +1,8 @@
 /* calibrate.c - fitting estimated parameters to corridors with NLopt (calibrate.h). */
 #include "studies/calibrate.h"
 #include "base/base.h"
+#include "assess/corridor.h"
+#include "assess/metrics.h"
 #include "io/csv.h"
 #include "model/channels.h"
 
@@ -174,6 +176,21 @@ hn_status hn_calib_limits(const hn_study *s, const hn_calib_options *o, hn_calib
                         "objective '%s' has no ISO term to fit (give a channel a weight > 0, or "
                         "--objective S)",
                         hn_calib_objective_name(o->objective));
+    /* S (and weighted's S term) needs a set with the paper's four channels */
+    int scored = 0;
+    for (int t = 0; t < s->ntarget && !scored; t++) {
+        int all = 1;
+        for (int k = 0; k < HN_SCORE_N; k++)
+            all &= hn_corridor_find(&s->target[t].cs, hn_score_channel(k)) != NULL;
+        scored = all;
+    }
+    if (!scored && o->objective != HN_CALIB_ISO)
+        return hn_error(HN_ERR_INVALID,
+                        "--objective %s: no fit set's corridors have the four channels S needs "
+                        "(%s, %s, %s, %s; docs/model.md §9), so every run would fail: "
+                        "--objective iso, or corridors with them",
+                        hn_calib_objective_name(o->objective), hn_score_channel(0),
+                        hn_score_channel(1), hn_score_channel(2), hn_score_channel(3));
     return HN_OK;
 }
 
