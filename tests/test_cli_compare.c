@@ -275,6 +275,12 @@ static void test_self_comparison(void **state)
     assert_non_null(m1);
     if (!strstr(m1, " n/a ") || strstr(out, "nan"))
         fail_msg("%s", out);
+    /* the reading says so too (it read "NIC_max stays below the proposed
+     * female 12 m²/s² ... for every model", n/a counted as below; and "0.0°
+     * more" of the same model) */
+    if (!strstr(out, "NIC_max is computed for no model (n/a above)") ||
+        strstr(out, "NIC_max stays below") || strstr(out, "0.0° more"))
+        fail_msg("1 ms reading: %s", out);
     for (const char *p = strstr(out, "-0.0"); p; p = strstr(p + 1, "-0.0")) {
         const char *q = p + 3;
         while (*q == '0')

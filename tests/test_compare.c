@@ -180,8 +180,10 @@ static void test_hand_made_curves(void **state)
     const char *rd = cmp.set[0].reading;
     contains(rd, "female35 (160 cm, 50 kg), the reference");
     contains(rd, "head angle rel. T1 10.0° at 100 ms");
-    contains(rd, "male50 (175 cm, 78 kg): 12.0° at 100 ms (+2.0°, +20.0 %)");
-    contains(rd, "head x -120.0 mm (+20.0 %)"); /* magnitudes */
+    contains(rd, "male50 (175 cm, 78 kg): 12.0° at 100 ms (+2.0°, |peak| +20.0 %)");
+    /* magnitudes, said so: the peaks table's Δ/|ref| of head x is -20 % (it
+     * read "(+20.0 %)" beside it) */
+    contains(rd, "head x -120.0 mm (|peak| +20.0 %)");
     contains(rd, "Nkm_max 0.700 (NEA; intercepts 845 N, 88.1, 47.5 N·m)");
     contains(rd, "Nkm +16.7 %");
     contains(rd, "From anthropometry: stature 175 against 160 cm, head 4.42 kg against 3.47");
@@ -201,6 +203,13 @@ static void test_hand_made_curves(void **state)
     assert_int_equal(hn_compare_evaluate(&cmp), HN_OK);
     contains(cmp.set[0].reading, "it turns its head 2.0° less than female35 follows from those "
                                  "factors; it loads its upper neck less");
+    /* the same response: neither more nor less (it read "0.0° more", "more") */
+    make_fake(&fb, 1.0, 0.0);
+    set_up(f, m, &fa, &fb);
+    assert_int_equal(hn_compare_evaluate(&cmp), HN_OK);
+    contains(cmp.set[0].reading, "it turns its head as far as female35 (within 0.05°) follows "
+                                 "from those factors; it loads its upper neck as much (within "
+                                 "0.05 %)");
     /* a response still rising at the run's end is no peak: ≥, no difference */
     for (int i = 0; i < N; i++)
         fb.col[1][i] = 0.05 * i;

@@ -336,11 +336,13 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
     put(t, ": ");
     peak_text(t, s, rel, k, "°");
     if (cr && cr->present[k] && !ends)
-        put(t, " (%+.1f°, %s)", cr->diff[k], pct(magnitude_change(s, rel, k), p1, sizeof p1));
+        put(t, " (%+.1f°, |peak| %s)", cr->diff[k],
+            pct(magnitude_change(s, rel, k), p1, sizeof p1));
     else if (cr && cr->present[k])
         put(t, " (a run's end, not a peak: no difference of peaks)");
     if (hx >= 0 && s->chan[hx].present[k])
-        put(t, ", head x %.1f mm (%s)", s->chan[hx].peak[k],
+        put(t, ", head x %.1f mm (%s%s)", s->chan[hx].peak[k],
+            s->chan[hx].at_end[k] || s->chan[hx].at_end[0] ? "" : "|peak| ",
             s->chan[hx].at_end[k] || s->chan[hx].at_end[0]
                 ? "at the run's end"
                 : pct(magnitude_change(s, hx, k), p2, sizeof p2));
@@ -359,27 +361,39 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
     }
     put(t, ". ");
     reading_origins(t, c, k);
-    if (cr && cr->present[k] && isfinite(cr->diff[k]))
+    /* a difference within the printed digits is no "more" or "less" */
+    if (cr && cr->present[k] && isfinite(cr->diff[k]) && fabs(cr->diff[k]) < 0.05)
+        put(t, "So that it turns its head as far as %s (within 0.05°)%s follows from those factors",
+            hn_model_name(c->model[0]), ends ? " by the run's end" : "");
+    else if (cr && cr->present[k] && isfinite(cr->diff[k]))
         put(t, "So that it turns its head %.1f° %s than %s%s follows from those factors",
             fabs(cr->diff[k]), cr->diff[k] < 0 ? "less" : "more", hn_model_name(c->model[0]),
             ends ? " by the run's end" : "");
-    if (isfinite(ij->nkm_max) && isfinite(s->injury[0].nkm_max) && !nkm_ends)
+    double dn = ratio(ij->nkm_max, s->injury[0].nkm_max);
+    if (isfinite(dn) && !nkm_ends)
         put(t, "; it loads its upper neck %s (Nkm, each model with its own intercepts)",
-            ij->nkm_max < s->injury[0].nkm_max ? "less" : "more");
+            fabs(dn) < 5e-4 ? "as much (within 0.05 %)"
+            : dn < 0        ? "less"
+                            : "more");
     put(t, ". ");
 }
 
 /* NIC_max against the female and the usual threshold, Nkm_max against 1. */
 static void reading_thresholds(text *t, const hn_compare *c, const hn_compare_set *s)
 {
-    int over12 = 0, over1 = 0;
+    int over12 = 0, over1 = 0, nic = 0, nkm = 0; /* nic, nkm: the models that have one */
     for (int k = 0; k < c->nmodel; k++) {
         over12 += s->injury[k].nic_max_m2ps2 >= HN_NIC_THRESHOLD_FEMALE;
         over1 += s->injury[k].nkm_max >= 1.0;
+        nic += isfinite(s->injury[k].nic_max_m2ps2) != 0;
+        nkm += isfinite(s->injury[k].nkm_max) != 0;
     }
-    if (!over12)
-        put(t, "NIC_max stays below the proposed female %.0f m²/s² (and %.0f) for every model",
-            HN_NIC_THRESHOLD_FEMALE, HN_NIC_THRESHOLD);
+    if (!nic)
+        put(t, "NIC_max is computed for no model (n/a above)");
+    else if (!over12)
+        put(t, "NIC_max stays below the proposed female %.0f m²/s² (and %.0f) for every model%s",
+            HN_NIC_THRESHOLD_FEMALE, HN_NIC_THRESHOLD,
+            nic < c->nmodel ? " that has one (n/a for the others)" : "");
     else {
         put(t, "NIC_max reaches the female %.0f m²/s² for", HN_NIC_THRESHOLD_FEMALE);
         for (int k = 0; k < c->nmodel; k++)
@@ -387,8 +401,11 @@ static void reading_thresholds(text *t, const hn_compare *c, const hn_compare_se
                 put(t, " %s%s", hn_model_name(c->model[k]),
                     s->injury[k].nic_max_m2ps2 >= HN_NIC_THRESHOLD ? " (also 15)" : "");
     }
-    if (!over1)
-        put(t, "; Nkm_max stays below 1 for every model. ");
+    if (!nkm)
+        put(t, "; Nkm_max is computed for no model (n/a above). ");
+    else if (!over1)
+        put(t, "; Nkm_max stays below 1 for every model%s. ",
+            nkm < c->nmodel ? " that has one (n/a for the others)" : "");
     else {
         put(t, "; Nkm_max reaches 1 for");
         for (int k = 0; k < c->nmodel; k++)
