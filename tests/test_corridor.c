@@ -120,10 +120,14 @@ static void test_stemper_file(void **state)
     assert_int_equal(hn_corridor_resample(&s, c, 1.0, 127, lo, hi), HN_OK);
     assert_true(hi[100] < 0 && lo[100] < hi[100]);
     assert_near(hn_corridor_set_common_end_ms(&s), 126.342, 1e-3);
-    /* not covering 130 ms */
-    double l2[131], h2[131];
+    /* not covering 130 ms; the advice is the whole set's end (c2c3's 132 ms,
+     * whose own end it gave, failed next on head_rel_t1's 126.5) */
+    double l2[201], h2[201];
     assert_int_not_equal(hn_corridor_resample(&s, c, 1.0, 131, l2, h2), HN_OK);
     assert_non_null(strstr(hn_last_error(), "head_x_rel_t1_mm"));
+    assert_int_not_equal(
+        hn_corridor_resample(&s, hn_corridor_find(&s, "c2c3_deg"), 1.0, 201, l2, h2), HN_OK);
+    assert_non_null(strstr(hn_last_error(), "(narrow the evaluation to at most 126 ms)"));
     hn_corridor_set_free(&s);
     /* the second set */
     assert_int_equal(hn_corridor_set_load(STEMPER, "Humm", &s), HN_OK);

@@ -778,12 +778,16 @@ hn_status hn_corridor_resample(const hn_corridor_set *set, const hn_corridor *c,
                         n);
     double T = dt_ms * (double)(n - 1);
     const double eps = 1e-9 * (1.0 + fabs(T));
-    if (c->t0_ms > HN_CORRIDOR_LEAD_IN_MS + eps || c->t1_ms < T - eps)
+    if (c->t0_ms > HN_CORRIDOR_LEAD_IN_MS + eps || c->t1_ms < T - eps) {
+        /* the advice is the set's: every corridor of it ends after it (the
+         * first short one's end was the advice, and the next one refused it) */
+        double end = set ? fmin(c->t1_ms, hn_corridor_set_common_end_ms(set)) : c->t1_ms;
         return hn_error(HN_ERR_INVALID,
                         "%s: corridor '%s' (%s) covers %.3f to %.3f ms, not [0, %g] ms "
                         "(narrow the evaluation to at most %.0f ms)",
                         path, c->channel, c->label, c->t0_ms, c->t1_ms, T,
-                        floor(c->t1_ms / dt_ms) * dt_ms);
+                        floor(end / dt_ms + 1e-9) * dt_ms);
+    }
     /* An outline's closing edge joins its first and last points. Before
      * the later of the two (when they lie at the start) the vertical cuts
      * only a sliver of the outline, so the limits there are held at that
