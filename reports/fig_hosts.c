@@ -3,6 +3,7 @@
  * figures, and reading the hosts' CSV files into them.
  */
 #include "reports/fig_hosts.h"
+#include "assess/score.h"
 #include "base/base.h"
 #include "fig_common.h"
 #include "io/csv.h"
@@ -334,6 +335,16 @@ static double peak_abs(const double *v, size_t n, size_t *at)
     return n ? v[k] : NAN;
 }
 
+/* "90.7° at 212 ms", or at the record's end "≥ 90.7° (still rising at 250
+ * ms)": a largest value there is no peak (hn_peak_when_text). */
+static const char *when(double v, int digits, const char *unit, const double *time_ms, size_t at,
+                        size_t n, char *out, size_t len)
+{
+    char value[64];
+    snprintf(value, sizeof value, "%.*f%s", digits, v, unit);
+    return hn_peak_when_text(value, v >= 0, time_ms[at], time_ms[n - 1], 0, out, len);
+}
+
 static double peak_force(const hn_host_series *s, size_t *at)
 {
     size_t k = 0;
@@ -412,16 +423,19 @@ static hn_status load_mujoco(hn_report_hosts *h, const char *dir)
     double Fh = peak_force(&h->mj_series[0], &fh), Fp = peak_force(&h->mj_series[1], &fp);
     double th = peak_abs(h->mj_theta, n, NULL),
            tp = peak_abs(h->mj_series[1].t1_theta_deg, h->mj_series[1].n, NULL);
+    char w[4][128];
+    const hn_host_series *m0 = &h->mj_series[0], *m1 = &h->mj_series[1];
     snprintf(h->mj_note, sizeof h->mj_note,
              "The neck through the plugin's C ABI inside MuJoCo's humanoid on a sled (SYNTHETIC "
              "37 m/s² sin² pulse, 150 ms), coupled both ways every MuJoCo step; grey: the same "
-             "neck with T1 prescribed by the load case's SYNTHETIC input. Peak head angle rel. "
-             "T1: %.1f° at %.0f ms in the humanoid, %.1f° at %.0f ms prescribed; peak load on T1 "
-             "|F|: %.0f N at %.0f ms, %.0f N at %.0f ms; T1 rotates %.1f° in the humanoid, %.1f° "
-             "prescribed. T1 and head angles in the sled frame (extension +), loads in the model "
-             "frame (x forward, z up).",
-             rh, h->mj_series[0].time_ms[ih], rp, h->mj_series[1].time_ms[ip], Fh,
-             h->mj_series[0].time_ms[fh], Fp, h->mj_series[1].time_ms[fp], th, tp);
+             "neck with T1 prescribed by the load case's SYNTHETIC input. Largest head angle "
+             "rel. T1: %s in the humanoid, %s prescribed; largest load on T1 |F|: %s, %s; T1 "
+             "rotates %.1f° in the humanoid, %.1f° prescribed. T1 and head angles in the sled "
+             "frame (extension +), loads in the model frame (x forward, z up).",
+             when(rh, 1, "°", m0->time_ms, ih, n, w[0], sizeof w[0]),
+             when(rp, 1, "°", m1->time_ms, ip, m1->n, w[1], sizeof w[1]),
+             when(Fh, 0, " N", m0->time_ms, fh, n, w[2], sizeof w[2]),
+             when(Fp, 0, " N", m1->time_ms, fp, m1->n, w[3], sizeof w[3]), th, tp);
     h->mj_fig = (hn_fig_host_data){
         .title = "The neck inside a full-body model: MuJoCo's humanoid (two-way) vs T1 "
                  "prescribed",
@@ -496,6 +510,7 @@ static void simbody_page(hn_report_hosts *h, const char *dir, size_t nr)
                      ? log(dr[nr - 1] / dr[nr - 2]) / log(H[nr - 1] / H[nr - 2])
                      : NAN;
     size_t at;
+    char sbw[128];
     double peak = peak_abs(h->sb_series[0].head_rel_t1_deg, h->sb_series[0].n, &at);
     snprintf(h->sb_note, sizeof h->sb_note,
              "A Simbody host (plugin/hosts/simbody: a made-up seated upper body, ESTIMATED "
@@ -503,9 +518,10 @@ static void simbody_page(hn_report_hosts *h, const char *dir, size_t nr)
              "two ways: attached to its own system (plugin/headneck_simbody.h, the same force "
              "laws, integrated with the host's RungeKuttaMerson) and through the C ABI, the "
              "neck's load on T1 held over each host step. The differences fall with the step at "
-             "order %.2f (first order expected for the held load). Monolithic peak head angle "
-             "rel. T1 %.1f° at %.0f ms.",
-             order, peak, h->sb_series[0].time_ms[at]);
+             "order %.2f (first order expected for the held load). Monolithic largest head "
+             "angle rel. T1 %s.",
+             order,
+             when(peak, 1, "°", h->sb_series[0].time_ms, at, h->sb_series[0].n, sbw, sizeof sbw));
     char kase[PATH_MAX] = "";
     hn_table_comment_value(&h->mono, "model", kase, sizeof kase);
     const char *c = strstr(kase, "case ");

@@ -81,7 +81,11 @@ static void test_pages_from_a_hosts_folder(void **state)
     assert_near(s->t1_theta_deg[2], 2.0, 1e-12); /* -(−2.5 − (−0.5)): extension */
     assert_near(s->load_fz_N[1], -60.0, 0.0);
     assert_near(mj->series[1].head_rel_t1_deg[2], 7.0, 0.0);
-    assert_non_null(strstr(mj->note, "9.0° at 2 ms in the humanoid, 7.0° at 2 ms prescribed"));
+    /* the records end at their largest values: no peaks (they read "Peak head
+     * angle rel. T1: 9.0° at 2 ms") */
+    if (!strstr(mj->note, "Largest head angle rel. T1: ≥ 9.0° (still rising at 2 ms) in the "
+                          "humanoid, ≥ 7.0° (still rising at 2 ms) prescribed"))
+        fail_msg("%s", mj->note);
 
     /* the Simbody page: the differences by hand, the table, the order */
     const hn_fig_host_steps_data *sb = pages[1].data;
@@ -94,6 +98,8 @@ static void test_pages_from_a_hosts_folder(void **state)
     assert_int_equal(sb->nrow, 3);
     assert_string_equal(sb->cell[6 + 1], "0.0100 °");
     assert_non_null(strstr(sb->note, "order 1.00"));
+    if (!strstr(sb->note, "largest head angle rel. T1 ≥ 4.0° (still rising at 2 ms)"))
+        fail_msg("%s", sb->note);
 
     /* both draw */
     cairo_surface_t *surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 842, 595);
