@@ -276,6 +276,13 @@ static void test_uncomputable_output_is_named_not_written(void **state)
     assert_non_null(strstr(t, "\nhumm2021_female_passive,iso_r_mean,stiffness.stop_torque_Nm,"));
     assert_non_null(
         strstr(t, "\nhumm2021_female_passive,peak_head_rel_t1_deg,stiffness.stop_torque_Nm,"));
+    /* what the numbers are: the peaks' magnitudes, the effects' units (unsaid
+     * before: sweep's signed head x peak of -124.9 mm is 124.9 here) */
+    assert_non_null(strstr(t, "# outputs: peak_head_rel_t1_deg and peak_head_x_mm are "
+                              "magnitudes, |value| of the run's value of largest magnitude"));
+    assert_non_null(strstr(t, "# mu, mu_star, sigma: mean, mean |.| and standard deviation of "
+                              "the elementary effects, in the output's units per the "
+                              "parameter's whole range"));
     free(t);
     assert_int_equal(hn_test_pdf_pages(pdf), HN_STUDY_NOUT - 1);
     assert_non_null(strstr(out, "(5 pages)"));

@@ -154,6 +154,17 @@ hn_status hn_sensitivity_write_csv(const hn_sensitivity *a, const hn_study *s, c
         fprintf(fp, "# parameter %s%s: %g..%g (file value %g, tag %c)\n", s->param[k].path,
                 s->param[k].column_factor ? " (factor)" : "", s->param[k].lo, s->param[k].hi,
                 s->param[k].start, s->param[k].tag);
+    fputs("# outputs: peak_head_rel_t1_deg and peak_head_x_mm are magnitudes, |value| of the "
+          "run's value of largest magnitude (the sign dropped: head x peaks rearward, negative; "
+          "sweep's peaks keep it), a run's end value if the curve had not turned; nic_max_m2ps2 "
+          "and nkm_max as the injury criteria; iso_r_* ISO/TS 18571 ratings\n",
+          fp);
+    fputs(a->o.sobol ? "# S1, ST: the shares of the output's variance (first order, total), "
+                       "with bootstrap standard errors\n"
+                     : "# mu, mu_star, sigma: mean, mean |.| and standard deviation of the "
+                       "elementary effects, in the output's units per the parameter's whole "
+                       "range (its range mapped onto [0, 1])\n",
+          fp);
     not_computed(fp, a, s);
     fprintf(fp, a->o.sobol ? "target,output,parameter,S1,S1_se,ST,ST_se,n\n"
                            : "target,output,parameter,mu,mu_star,sigma,n\n");

@@ -22,8 +22,8 @@
 static const struct {
     const char *name, *label;
 } OUTPUTS[HN_STUDY_NOUT] = {
-    {"peak_head_rel_t1_deg", "peak head angle rel. T1 (°)"},
-    {"peak_head_x_mm", "peak head x (mm)"},
+    {"peak_head_rel_t1_deg", "|peak head angle rel. T1| (°)"},
+    {"peak_head_x_mm", "|peak head x| (mm)"},
     {"nic_max_m2ps2", "NIC<sub>max</sub> (m²/s²)"},
     {"nkm_max", "N<sub>km,max</sub>"},
     {"iso_r_mean", "mean ISO/TS 18571 R"},

@@ -88,7 +88,7 @@ typedef enum hn_study_output {
     HN_STUDY_NOUT
 } hn_study_output;
 const char *hn_study_output_name(int k);  /* "peak_head_rel_t1_deg", ... */
-const char *hn_study_output_label(int k); /* "peak head angle rel. T1 (°)", ... (markup) */
+const char *hn_study_output_label(int k); /* "|peak head angle rel. T1| (°)", ... (markup) */
 
 /* One candidate's results. */
 typedef struct hn_study_run {
