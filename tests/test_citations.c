@@ -144,6 +144,57 @@ static void test_no_outside_citations(void **state)
     assert_int_equal(violations, 0);
 }
 
+/* Every data file under models/ that says it is under the Apache License
+ * (a copy or a derived work of a published dataset) has the licence beside
+ * it: LICENSE in its folder, or STEM.LICENSE for a file STEM.ext among
+ * others (models/inputs/stemper2004_t1.csv had none, only a pointer). */
+static int unlicensed;
+
+static void license_walk(const char *dir)
+{
+    DIR *d = opendir(dir);
+    assert_non_null(d);
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        const char *n = e->d_name;
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", dir, n);
+        struct stat st;
+        if (n[0] == '.' || lstat(path, &st) != 0)
+            continue;
+        if (S_ISDIR(st.st_mode)) {
+            license_walk(path);
+            continue;
+        }
+        if (!S_ISREG(st.st_mode) || strstr(n, "LICENSE") || strstr(n, "NOTICE") ||
+            strstr(n, "README"))
+            continue;
+        char *text = hn_test_slurp(path);
+        int apache = text && strstr(text, "Apache License") != NULL;
+        free(text);
+        if (!apache)
+            continue;
+        char lic[4200], own[4200];
+        snprintf(lic, sizeof lic, "%s/LICENSE", dir);
+        snprintf(own, sizeof own, "%s/%.*s.LICENSE", dir, (int)strcspn(n, "."), n);
+        if (!hn_test_exists(lic) && !hn_test_exists(own)) {
+            print_message("  %s: under the Apache License, no LICENSE beside it\n", path);
+            unlicensed++;
+        }
+    }
+    closedir(d);
+}
+
+static void test_licensed_data_has_its_license_beside_it(void **state)
+{
+    (void)state;
+    char models[4096];
+    snprintf(models, sizeof models, "%s/models", HN_SOURCE_DIR);
+    unlicensed = 0;
+    license_walk(models);
+    assert_int_equal(unlicensed, 0);
+}
+
 /* The check can fail: each kind of bad citation is caught. */
 static void test_check_catches_bad_citations(void **state)
 {
@@ -170,6 +221,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_no_outside_citations),
         cmocka_unit_test(test_check_catches_bad_citations),
+        cmocka_unit_test(test_licensed_data_has_its_license_beside_it),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
