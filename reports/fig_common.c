@@ -16,8 +16,8 @@ const hn_rgb HN_COLOR_GRADE[4] = {
 
 const char HN_NOTE_MODEL_ESTIMATES[] =
     "the model's response depends on parameters that are literature estimates (E-tagged: "
-    "damping levels, stiffness curve, ranges of motion and more; the title page lists every "
-    "parameter with its tag).";
+    "damping levels, stiffness curve, ranges of motion and more; the model file tags every "
+    "parameter, and the validation report's title page lists them).";
 
 int hn_fig_estimate_count(const hn_model *m) { return hn_model_param_tag_count(m, 'E'); }
 int hn_fig_calibrated_count(const hn_model *m) { return hn_model_param_tag_count(m, 'C'); }

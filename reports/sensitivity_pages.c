@@ -1,5 +1,6 @@
 /* sensitivity_pages.c - a sensitivity study's tornado pages (sensitivity_pages.h). */
 #include "reports/sensitivity_pages.h"
+#include "assess/corridor_label.h"
 #include "base/base.h"
 #include "io/csv.h"
 #include "reports/fig_calibration.h"
@@ -48,14 +49,22 @@ static void page(page_data *g, const hn_sensitivity *a, const hn_study *s, int t
              sobol ? "Sobol (Saltelli)" : "Morris");
     snprintf(g->sub + strlen(g->sub), sizeof g->sub - strlen(g->sub),
              sobol ? ", N = %d" : ", r = %d", a->o.samples);
+    /* the load case's statement of its corridors' scaling, as every report
+     * footer gives it (docs/corridors.md), when they are its own */
+    const hn_study_target *tg = &s->target[t];
+    const char *own = hn_loadcase_corridors_path(tg->lc);
+    char label[400] = "";
+    if (own && !strcmp(own, tg->cs.path))
+        hn_corridor_scaling_label(tg->lc, 0, label, sizeof label);
     snprintf(g->footer, sizeof g->footer,
-             "model %s · case %d · load case %s (%s) · corridors %s%s%s · %d parameters "
+             "model %s · case %d · load case %s (%s) · corridors %s%s%s%s%s%s · %d parameters "
              "varied over their ranges (the model file's E values; see the results CSV) "
              "· seed %lu · headneck %s · page %d of %d",
-             s->model_path, s->target[t].case_number, s->target[t].name,
-             hn_loadcase_path(s->target[t].lc), s->target[t].cs.path,
-             s->target[t].cs.source[0] ? " source " : "", s->target[t].cs.source, s->nparam,
-             a->o.seed, hn_version(), pg + 1, npage);
+             s->model_path, tg->case_number, tg->name, hn_loadcase_path(tg->lc), tg->cs.path,
+             tg->cs.source[0] || label[0] ? " (" : "", tg->cs.source,
+             tg->cs.source[0] && label[0] ? ", " : "", label,
+             tg->cs.source[0] || label[0] ? ")" : "", s->nparam, a->o.seed, hn_version(), pg + 1,
+             npage);
     hn_fig_escape(g->footer, g->esc, sizeof g->esc, 0);
     g->d = (hn_fig_tornado_data){.title = g->title,
                                  .subtitle = g->sub,

@@ -285,6 +285,18 @@ static void test_uncomputable_output_is_named_not_written(void **state)
                               "parameter's whole range"));
     free(t);
     assert_int_equal(hn_test_pdf_pages(pdf), HN_STUDY_NOUT - 1);
+    /* every footer says how the corridors relate to their specimens' size,
+     * as the report's do; the estimate note points at a page that exists
+     * (it named "the title page", which this PDF has none of) */
+    int np = 0;
+    char **pages = hn_test_pdf_page_texts(pdf, &np);
+    for (int k = 0; k < np; k++) {
+        if (!strstr(pages[k], "corridors.csv (Humm, scaling unknown)"))
+            fail_msg("page %d: no scaling label in\n%s", k + 1, pages[k]);
+        if (strstr(pages[k], "the title page lists"))
+            fail_msg("page %d points at a title page", k + 1);
+    }
+    hn_test_free_texts(pages, np);
     assert_non_null(strstr(out, "(5 pages)"));
     /* --png-dir's set has its index.txt, as report's and compare's do (it
      * had none): a line a page, plain text */
