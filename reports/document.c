@@ -12,8 +12,8 @@
 #include <unistd.h>
 
 typedef struct doc_page {
-    char name[96]; /* PNG stem */
-    char title[160];
+    char name[96];   /* PNG stem */
+    char title[512]; /* index.txt's: a longer one is cut at a character, with "…" */
 } doc_page;
 
 struct hn_document {
@@ -94,7 +94,17 @@ hn_status hn_doc_page(hn_document *d, const char *name, const char *title, hn_fi
     int k = d->npage++;
     doc_page *pg = &d->page[k];
     snprintf(pg->name, sizeof pg->name, "%s", name);
-    snprintf(pg->title, sizeof pg->title, "%s", title ? title : name);
+    const char *t = title ? title : name;
+    size_t n = strlen(t);
+    if (n < sizeof pg->title) {
+        memcpy(pg->title, t, n + 1);
+    } else { /* cut at a character's first byte, "…" after (it cut mid-word, unmarked) */
+        n = sizeof pg->title - 4;
+        while (n > 0 && ((unsigned char)t[n] & 0xC0) == 0x80)
+            n--;
+        memcpy(pg->title, t, n);
+        memcpy(pg->title + n, "\xe2\x80\xa6", 4);
+    }
     if (!d->o.quiet) {
         if (d->tty)
             fprintf(stderr, "\r%s: page %d/%d %-44s", d->progress, k + 1, d->o.npages, name);

@@ -928,11 +928,17 @@ void hn_figure_frame(cairo_t *cr, double w, double h, const char *title, const c
         const hn_font f = {HN_FONT_TITLE, 1};
         double tw, th;
         hn_text_size(cr, title, f, &tw, &th);
-        /* centred on the page if it clears the marker, else in what is left */
-        double cx = w / 2;
-        if (cx + tw / 2 > right)
-            cx = fmax(FIGURE_MARGIN + tw / 2, right - tw / 2);
-        hn_text_draw(cr, title, f, HN_COLOR_TEXT, cx, FIGURE_MARGIN / 2, HN_ANCHOR_TOP, 0.0);
+        /* centred on the page if it clears the marker, else in what is left;
+         * a title wider than that wraps there (it ran off the page, or
+         * over the SYNTHETIC marker) */
+        double cx = w / 2, room = right - FIGURE_MARGIN;
+        if (tw > room) {
+            th = hn_text_block(cr, title, f, HN_COLOR_TEXT, FIGURE_MARGIN, FIGURE_MARGIN / 2, room);
+        } else {
+            if (cx + tw / 2 > right)
+                cx = fmax(FIGURE_MARGIN + tw / 2, right - tw / 2);
+            hn_text_draw(cr, title, f, HN_COLOR_TEXT, cx, FIGURE_MARGIN / 2, HN_ANCHOR_TOP, 0.0);
+        }
         top = fmax(top, FIGURE_MARGIN / 2 + th + 2 * GAP);
     }
     double bottom = footer && *footer ? hn_footer_draw(cr, footer, w, h) : 0.0;

@@ -137,7 +137,7 @@ typedef struct hn_report_page {
     int channel;     /* corridor: index into the case's result.channel; sensitivity:
                          the score channel (assess/metrics.h); else -1 */
     char name[96];   /* the PNG's stem, e.g. "case3_head_rel_t1" */
-    char title[160]; /* a short title, as index.txt lists it */
+    char title[512]; /* the title as index.txt lists it (hn_doc: cut with "…" beyond) */
 } hn_report_page;
 
 typedef struct hn_report_plan {

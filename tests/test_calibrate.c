@@ -453,6 +453,37 @@ static void test_refused_before_any_run(void **state)
     assert_false(hn_test_exists(cal));
 }
 
+/* Scaled copies share what their origins share: the Humm set scaled to
+ * female35 uses Stemper's pulse and corridor file, in other units, as the
+ * scaled Stemper set does (it was called independent of it). */
+static void test_scaled_sets_are_not_independent(void **state)
+{
+    (void)state;
+    char held_p[600], fit_p[600], own_p[600];
+    snprintf(held_p, sizeof held_p, "%s/models/loadcases/humm2021_female_passive_female35.yaml",
+             HN_SOURCE_DIR);
+    snprintf(fit_p, sizeof fit_p, "%s/models/loadcases/stemper2004_passive_female35.yaml",
+             HN_SOURCE_DIR);
+    snprintf(own_p, sizeof own_p, "%s/models/loadcases/jari_synthetic.yaml", HN_SOURCE_DIR);
+    hn_loadcase *held, *fit, *own;
+    assert_int_equal(hn_loadcase_load(held_p, &held), HN_OK);
+    assert_int_equal(hn_loadcase_load(fit_p, &fit), HN_OK);
+    assert_int_equal(hn_loadcase_load(own_p, &own), HN_OK);
+    char dep[400];
+    const hn_loadcase *lc[1] = {fit};
+    const hn_corridor_set *cs[1] = {NULL};
+    hn_calib_dependence(held, lc, cs, 1, dep, sizeof dep);
+    if (!strstr(dep, "not independent: it shares stemper2004_passive_female35's laboratory and "
+                     "pulse, the same corridor file and T1 input (through the sets they were "
+                     "scaled from)"))
+        fail_msg("'%s'", dep);
+    hn_calib_dependence(own, lc, cs, 1, dep, sizeof dep); /* an unrelated set: independent */
+    assert_string_equal(dep, "");
+    hn_loadcase_free(held);
+    hn_loadcase_free(fit);
+    hn_loadcase_free(own);
+}
+
 /* headneck report --calibrated: the calibrated model's pages after the
  * report's own, each marked CALIBRATED, the fit and validation sets named,
  * the published ratings shown (text read back with poppler's pdftotext). */
@@ -488,6 +519,8 @@ static void test_report_pages_of_a_calibrated_model(void **state)
                                  "objective) (not independent: it shares Stemper's laboratory "
                                  "and pulse"));
     assert_non_null(strstr(text, "stemper2004_passive · FIT set"));
+    /* index.txt holds the whole title (it was cut at 160 bytes, mid-phrase) */
+    assert_non_null(strstr(text, "and pulse, the same corridor file and T1 input)"));
     rc = hn_test_run(out, sizeof out, "pdftotext -f %d %s - | tr -s ' \n' ' '",
                      hn_test_pdf_pages(pdf) - 4, pdf);
     assert_int_equal(rc, 0);
@@ -513,6 +546,7 @@ int main(void)
         cmocka_unit_test(test_refusals_name_the_path),
         cmocka_unit_test(test_refused_before_any_run),
         cmocka_unit_test(test_recovers_two_moved_parameters),
+        cmocka_unit_test(test_scaled_sets_are_not_independent),
         cmocka_unit_test(test_report_pages_of_a_calibrated_model),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);

@@ -401,6 +401,40 @@ static void test_footer_wraps(void **state)
     assert_near(hg.footer_h, lng.footer_h, 1e-9);
 }
 
+/* A title wider than the page (beside the SYNTHETIC marker) wraps onto a
+ * second line and the panels start below it (it ran off the page and over
+ * the marker on one line). */
+typedef struct title_probe {
+    const char *title;
+    double y0, y1;
+} title_probe;
+
+static hn_status title_figure(cairo_t *cr, double w, double h, void *user_data)
+{
+    title_probe *t = user_data;
+    hn_figure_frame(cr, w, h, t->title, "footer", 1, &t->y0, &t->y1);
+    return HN_OK;
+}
+
+static void test_long_title_wraps(void **state)
+{
+    (void)state;
+    title_probe shrt = {.title = "NIC and Nkm · jari_synthetic"},
+                lng = {.title = "NIC (UNECE GTR 7, window 0-150 ms, rule E: the lowest head "
+                                "x relative to T1, capped at 150 ms) and Nkm (Schmitt et al. "
+                                "2002, intercepts of each model) of every model · jari_synthetic "
+                                "· the synthetic JARI-like pulse"};
+    char p[512];
+    path_of(p, sizeof p, "title_short.png");
+    assert_int_equal(hn_png_render(p, 11.69, 8.27, 72.0, title_figure, &shrt), HN_OK);
+    path_of(p, sizeof p, "title_long.png");
+    assert_int_equal(hn_png_render(p, 11.69, 8.27, 72.0, title_figure, &lng), HN_OK);
+    print_message("  panels from %.1f pt under a short title, %.1f pt under a long one\n", shrt.y0,
+                  lng.y0);
+    assert_true(lng.y0 > shrt.y0 + 0.8 * HN_FONT_TITLE); /* a second line */
+    assert_near(shrt.y1, lng.y1, 1e-9);
+}
+
 /* ---- PDF ------------------------------------------------------------------ */
 static const char *const cases[5] = {"case 1", "case 2", "case 3", "case 4", "case 5"};
 static const char *const metrics[2] = {"ε<sub>T</sub> (mm/ms)", "ε<sub>R</sub> (°/ms)"};
@@ -661,6 +695,7 @@ int main(void)
         cmocka_unit_test(test_text_markup_measured),
         cmocka_unit_test(test_subscript_smaller_in_png),
         cmocka_unit_test(test_footer_wraps),
+        cmocka_unit_test(test_long_title_wraps),
         cmocka_unit_test(test_category_labels_wrap),
         cmocka_unit_test(test_axes_thin_ticks),
         cmocka_unit_test(test_pdf_three_pages),

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <time.h>
 
 void hn_calib_options_default(hn_calib_options *o)
@@ -664,27 +665,61 @@ static int same_path(const char *a, const char *b)
     return !strcmp(a, b);
 }
 
+/* The load case a scaled one was made from (corridor_scaling.derived_from,
+ * a load case of that name beside it), loaded into *origin; NULL if lc is
+ * not scaled or its origin is not there. */
+static const hn_loadcase *origin_of(const hn_loadcase *lc, hn_loadcase **origin)
+{
+    *origin = NULL;
+    const char *from = hn_loadcase_corridor_scaling_text(lc, "derived_from");
+    if (!from || !*from)
+        return NULL;
+    char dir[PATH_MAX], path[PATH_MAX + HN_NAME_LEN + 8];
+    snprintf(dir, sizeof dir, "%s", hn_loadcase_path(lc));
+    char *slash = strrchr(dir, '/');
+    if (slash)
+        *slash = '\0';
+    snprintf(path, sizeof path, "%s/%s.yaml", slash ? dir : ".", from);
+    if (access(path, R_OK) != 0 || hn_loadcase_load(path, origin) != HN_OK) {
+        hn_loadcase_free(*origin);
+        *origin = NULL;
+    }
+    return *origin;
+}
+
 void hn_calib_dependence(const hn_loadcase *held, const hn_loadcase *const *fit_lc,
                          const hn_corridor_set *const *fit_cs, int nfit, char *out, size_t len)
 {
     out[0] = '\0';
+    /* scaled copies share what their origins share: the same laboratory and
+     * pulse in other units (the scaled Humm set was called independent of
+     * the scaled Stemper set it shares both with) */
+    hn_loadcase *held_o = NULL;
+    const hn_loadcase *h = origin_of(held, &held_o) ? held_o : held;
     for (int f = 0; f < nfit && !out[0]; f++) {
-        int pulse = same_path(hn_loadcase_input_path(held), hn_loadcase_input_path(fit_lc[f]));
-        int file =
-            same_path(hn_loadcase_corridors_path(held), hn_loadcase_corridors_path(fit_lc[f]));
+        hn_loadcase *fit_o = NULL;
+        const hn_loadcase *g = origin_of(fit_lc[f], &fit_o) ? fit_o : fit_lc[f];
+        int pulse = same_path(hn_loadcase_input_path(h), hn_loadcase_input_path(g));
+        int file = same_path(hn_loadcase_corridors_path(h), hn_loadcase_corridors_path(g));
+        const char *via =
+            h != held || g != fit_lc[f] ? " (through the sets they were scaled from)" : "";
         const char *who =
             fit_cs[f] && fit_cs[f]->source[0] ? fit_cs[f]->source : hn_loadcase_name(fit_lc[f]);
         if (pulse && file)
             snprintf(out, len,
                      " (not independent: it shares %s's laboratory and pulse, the same corridor "
-                     "file and T1 input)",
-                     who);
+                     "file and T1 input%s)",
+                     who, via);
         else if (pulse)
-            snprintf(out, len, " (not independent: it shares %s's pulse, the same T1 input)", who);
+            snprintf(out, len, " (not independent: it shares %s's pulse, the same T1 input%s)", who,
+                     via);
         else if (file)
             snprintf(out, len,
-                     " (not independent: it shares %s's laboratory, the same corridor file)", who);
+                     " (not independent: it shares %s's laboratory, the same corridor file%s)", who,
+                     via);
+        hn_loadcase_free(fit_o);
     }
+    hn_loadcase_free(held_o);
 }
 
 void hn_calib_study_dependence(const hn_study *held, const hn_study *fit, char *out, size_t len)
