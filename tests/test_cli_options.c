@@ -222,6 +222,10 @@ static void test_refusals_name_command_option_and_expectation(void **state)
     REFUSED("headneck t: --n '0x3': expected a whole number from 1 to 10", "in.csv", "--n", "0x3");
     REFUSED("headneck t: --x 'abc': expected a number", "in.csv", "--n", "1", "--x", "abc");
     REFUSED("headneck t: --x 'inf': expected a number", "in.csv", "--n", "1", "--x", "inf");
+    /* decimal only: strtod read 0x10 as 16, 0xA0 as 160 (cm) */
+    REFUSED("headneck t: --x '0x10': expected a number", "in.csv", "--n", "1", "--x", "0x10");
+    REFUSED("headneck t: --pos '0xA0': expected a number > 0", "in.csv", "--n", "1", "--pos",
+            "0xA0");
     REFUSED("headneck t: --pos '0': expected a number > 0", "in.csv", "--n", "1", "--pos", "0");
     REFUSED("headneck t: --seed '-1': expected a whole number >= 0", "in.csv", "--n", "1", "--seed",
             "-1");

@@ -465,6 +465,14 @@ static void test_command(void **state)
                      2);
     assert_non_null(strstr(out, "sweep: the metrics are defined on a 1 ms grid"));
     assert_false(hn_test_exists(path));
+    /* a grid value in hexadecimal is no number (0x1 ran as 1) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 3 --grid "
+                                 "'stiffness_scale=0x1' --out %s",
+                                 HN_CLI, path),
+                     2);
+    assert_non_null(strstr(out, "'0x1' is not a finite decimal number"));
+    assert_false(hn_test_exists(path));
     /* more shards than runs: the empty one says so (it read "runs 0..-1") */
     snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,

@@ -26,6 +26,9 @@ int hn_opt_number(const char *s, double *out)
 {
     char *end;
     errno = 0;
+    /* decimal only: strtod's hexadecimal (0x10 read 16) is no number here */
+    if (strpbrk(s, "xX"))
+        return 0;
     double v = strtod(s, &end);
     if (*s == '\0' || *end != '\0' || errno || !isfinite(v))
         return 0;
@@ -36,8 +39,7 @@ int hn_opt_number(const char *s, double *out)
 /* A whole number: decimal (1e3 and 3.0 too), no hexadecimal. */
 static int whole(const char *s, double *out)
 {
-    return !strpbrk(s, "xX") && hn_opt_number(s, out) && *out == floor(*out) &&
-           fabs(*out) <= 2147483647.0;
+    return hn_opt_number(s, out) && *out == floor(*out) && fabs(*out) <= 2147483647.0;
 }
 
 static int in_bounds(const hn_option *o, double x)

@@ -119,7 +119,7 @@ int hn_opt_is_repeatable(const hn_option *o);
 void hn_opt_error(const char *cmd, const char *opt, const char *value, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
 
-/* s as a whole finite number (1), or 0. */
+/* s as a whole finite decimal number (1; hexadecimal is not one), or 0. */
 int hn_opt_number(const char *s, double *out);
 /* A callback for a window in whole ms (double dst), 1 .. HN_OPT_MAX_WINDOW_MS:
  * the scores are read on the 1 ms rows, so a fraction would be dropped. */

@@ -180,9 +180,9 @@ static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *
     char *end;
     errno = 0;
     double d = strtod(text, &end);
-    if (*end || errno == ERANGE || !isfinite(d))
-        return hn_error(HN_ERR_ARG, "%s: %s: '%s' is not a finite number", where, sw->name[k],
-                        text);
+    if (*end || errno == ERANGE || !isfinite(d) || strpbrk(text, "xX")) /* no 0x10 for 16 */
+        return hn_error(HN_ERR_ARG, "%s: %s: '%s' is not a finite decimal number", where,
+                        sw->name[k], text);
     char named[NAME_MAX_LEN + 600];
     snprintf(named, sizeof named, "%s: %s", where, sw->name[k]);
     HN_TRY(check_value(sw, k, d, named));
