@@ -410,6 +410,13 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     assert_null(strstr(text, "peak extension rel. T1 from neutral"));
     assert_non_null(strstr(text, "over 0-126 ms (the corridors' window)"));
     assert_true(cells_as_in_the_run(m, s, &b, 126) > 6); /* the run's own ends too */
+    /* a window of 126.5 ms is said as given (it read 0-126 ms) */
+    assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126.5, &b), HN_OK);
+    fp = fmemopen(text, sizeof text - 1, "w");
+    assert_non_null(fp);
+    hn_joint_bounds_print(fp, &b, "stopped at 150 ms");
+    fclose(fp);
+    assert_non_null(strstr(text, "over 0-126.5 ms (the corridors' window)"));
     hn_sim_free(s);
     /* a run shorter than the window: the table says the run's, not 0-126 ms;
      * a head flexing at 0 ms with the run's end within 2 ms is no peak at the

@@ -139,9 +139,9 @@ hn_status hn_joint_bounds_print(FILE *fp, const hn_joint_bounds *b, const char *
     }
     char window[96];
     if (b->window_ms > 0 && b->window_ms < b->run_ms + 1e-9)
-        snprintf(window, sizeof window, "0-%.0f ms (the corridors' window)", b->window_ms);
+        snprintf(window, sizeof window, "0-%g ms (the corridors' window)", b->window_ms);
     else /* the run ends first: the window is cut to it */
-        snprintf(window, sizeof window, "0-%.0f ms (the run, shorter than the %.0f ms window)",
+        snprintf(window, sizeof window, "0-%g ms (the run, shorter than the %g ms window)",
                  b->run_ms, b->window_ms);
     fprintf(fp,
             "peak ext: the largest extension (value@ms) over %s; run peak ext: over the run "
