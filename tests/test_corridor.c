@@ -134,6 +134,10 @@ static void test_stemper_file(void **state)
     assert_int_equal(s.n, 5);
     assert_null(hn_corridor_find(&s, "head_rel_t1_deg"));
     hn_corridor_set_free(&s);
+    /* a source it does not have: refused, naming those it has */
+    assert_int_not_equal(hn_corridor_set_load(STEMPER, "Nobody", &s), HN_OK);
+    assert_non_null(strstr(hn_last_error(),
+                           "no columns with source 'Nobody' (its sources: 'Stemper', 'Humm')"));
 }
 
 static void expect_bad(const char *name, const char *text, const char *needle)

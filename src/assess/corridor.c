@@ -418,8 +418,19 @@ static hn_status select_pairs(const char *path, const outline_header *h, const c
         }
         *nsel += !pairs[k].is_ref;
     }
-    if (!source_seen)
-        return hn_error(HN_ERR_INVALID, "%s: no columns with source '%s'", path, src);
+    if (!source_seen) { /* name the ones it has */
+        char list[400] = "";
+        for (int k = 0; k < h->ncol / 2; k++) {
+            const char *s = h->f[0][2 * k];
+            char quoted[HN_NAME_LEN + 4];
+            snprintf(quoted, sizeof quoted, "'%s'", s);
+            if (!strstr(list, quoted))
+                snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", *list ? ", " : "",
+                         quoted);
+        }
+        return hn_error(HN_ERR_INVALID, "%s: no columns with source '%s' (its sources: %s)", path,
+                        src, list);
+    }
     return HN_OK;
 }
 
