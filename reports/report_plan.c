@@ -29,10 +29,35 @@ void hn_report_channel_stem(const char *channel, char *out, size_t len)
     hn_channel_stem(channel, out, len);
 }
 
+/* Which way a kinematic channel counts, in words for an axis label (NULL:
+ * none to say, or its own convention, as the loads' J211 signs are). */
+static const char *sign_words(const char *channel)
+{
+    char joint[HN_NAME_LEN];
+    const hn_channel_info *c = hn_channel_lookup(channel, joint, sizeof joint);
+    const char *v = c ? c->convention : NULL;
+    if (!v)
+        return NULL;
+    int sled = strstr(v, HN_CONV_SLED) || !strncmp(v, HN_CONV_ACCEL, strlen(HN_CONV_ACCEL));
+    if (sled && c->axis == HN_AXIS_X)
+        return "positive forward";
+    if (sled && c->axis == HN_AXIS_Z)
+        return "positive down";
+    if (c->axis == HN_AXIS_PITCH && (!strncmp(v, HN_CONV_ANGLE, strlen(HN_CONV_ANGLE)) ||
+                                     !strncmp(v, HN_CONV_JOINT, strlen(HN_CONV_JOINT)) ||
+                                     !strncmp(v, HN_CONV_TORQUE, strlen(HN_CONV_TORQUE))))
+        return "positive extension";
+    return NULL;
+}
+
 void hn_report_channel_label(const char *channel, char *name, size_t name_len, char *unit,
                              size_t unit_len)
 {
-    snprintf(unit, unit_len, "%s", hn_channel_unit_label(channel));
+    /* the unit with the sign: "mm, positive down" (the sled frame's z points
+     * down, so +49 mm of head z is a drop; the pages said "(mm)" alone) */
+    const char *sign = sign_words(channel);
+    snprintf(unit, unit_len, "%s%s%s", hn_channel_unit_label(channel), sign ? ", " : "",
+             sign ? sign : "");
     if (!hn_channel_label(channel, name, name_len))
         hn_fig_escape(channel, name, name_len, 0);
 }

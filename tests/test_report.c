@@ -79,18 +79,19 @@ static void expect_label(const char *channel, const char *name, const char *unit
 static void test_channel_label(void **state)
 {
     (void)state;
-    expect_label("head_x_mm", "Head CG x displacement", "mm");
-    expect_label("head_z_mm", "Head CG z displacement", "mm");
-    expect_label("head_theta_deg", "Head angle", "°");
-    expect_label("head_rel_t1_deg", "Head angle rel. T1", "°");
-    expect_label("head_x_rel_t1_mm", "Head retraction rel. T1 (x)", "mm");
-    expect_label("t1_theta_deg", "T1 angle", "°");
-    expect_label("c2c3_deg", "C2–C3 segmental angle", "°");
-    expect_label("c0c1_deg", "C0–C1 segmental angle", "°");
-    expect_label("c7t1_deg", "C7–T1 segmental angle", "°");
-    expect_label("upper_neck_my_Nm", "Upper-neck moment M<sub>y</sub>", "N·m");
-    expect_label("t1_ax_mps2", "T1 x acceleration", "m/s²");
-    expect_label("c4c5_spring_Nm", "C4–C5 spring torque", "N·m");
+    expect_label("head_x_mm", "Head CG x displacement", "mm, positive forward");
+    /* the sled frame's z points down: +49 mm is a drop (the pages said "(mm)") */
+    expect_label("head_z_mm", "Head CG z displacement", "mm, positive down");
+    expect_label("head_theta_deg", "Head angle", "°, positive extension");
+    expect_label("head_rel_t1_deg", "Head angle rel. T1", "°, positive extension");
+    expect_label("head_x_rel_t1_mm", "Head retraction rel. T1 (x)", "mm, positive forward");
+    expect_label("t1_theta_deg", "T1 angle", "°, positive extension");
+    expect_label("c2c3_deg", "C2–C3 segmental angle", "°, positive extension");
+    expect_label("c0c1_deg", "C0–C1 segmental angle", "°, positive extension");
+    expect_label("c7t1_deg", "C7–T1 segmental angle", "°, positive extension");
+    expect_label("upper_neck_my_Nm", "Upper-neck moment M<sub>y</sub>", "N·m"); /* J211: its own */
+    expect_label("t1_ax_mps2", "T1 x acceleration", "m/s², positive forward");
+    expect_label("c4c5_spring_Nm", "C4–C5 spring torque", "N·m, positive extension");
     expect_label("nkm", "Nkm", ""); /* dimensionless */
     /* not a channel: the name itself, escaped for markup, and no unit */
     expect_label("spine<q>&r", "spine&lt;q&gt;&amp;r", "");
