@@ -144,9 +144,12 @@ static hn_status side_fn(cairo_t *cr, double width, double height, void *user)
     }
     hn_text_block(cr,
                   "Side view in the sled's frame (x forward, z up): pelvis to T1, T1 to the head's "
-                  "CG, the head (a 90 mm circle, filled while it touches the restraint, its x axis "
-                  "drawn); the seat's cushion and seatback lines as turned on the recliner; the "
-                  "head restraint drawn schematically above the seatback's top.",
+                  "CG, the head (a circle of 90 mm radius, filled while the run has it touching "
+                  "the restraint, its x axis drawn); the seat's cushion and seatback lines as "
+                  "turned on the recliner; the head restraint drawn schematically above the "
+                  "seatback's top, placed by neither the backset nor the height (the run's are in "
+                  "the summary and criteria.json): where the drawing shows the head on or in it, "
+                  "the filled circle, not the drawing, says whether they touch.",
                   (hn_font){HN_FONT_FOOTER, 0}, HN_COLOR_TEXT, SIDE_MARGIN, ly + 14.0,
                   width - 2 * SIDE_MARGIN);
     return HN_OK;

@@ -575,6 +575,14 @@ static void test_report_pages(void **state)
     assert_non_null(strstr(page, "live, control posture"));
     assert_non_null(strstr(page, "(live 333 ms)"));
     assert_non_null(strstr(pages[4], "3.9"));
+    /* the side view says its restraint is placed by neither the backset nor
+     * the height, and that the run, not the drawing, says contact */
+    char side[4096];
+    snprintf(side, sizeof side, "%s", pages[0]);
+    for (char *q = side; *q; q++)
+        if (*q == '\n')
+            *q = ' ';
+    assert_non_null(strstr(side, "placed by neither the backset nor the height"));
     hn_test_free_texts(pages, n);
     snprintf(pub, sizeof pub, "%s/bad.csv", hn_test_dir);
     hn_test_write(pub, "# x\nquantity,criterion,value,tag,source\nNIC,no_such_key,3,P,x\n");
