@@ -390,6 +390,15 @@ static void test_calibrated_bounds(void **state)
 
 /* A run stopped before the head turns (150 ms, its peak near 211 ms) has
  * no head peak: the table says where it stopped, still rising. */
+/* The table as the command prints it, into text. */
+static void print_bounds(const hn_joint_bounds *b, const char *note, char *text, size_t len)
+{
+    FILE *fp = fmemopen(text, len - 1, "w");
+    assert_non_null(fp);
+    hn_joint_bounds_print(fp, b, note);
+    fclose(fp);
+}
+
 static void test_bounds_of_a_run_ending_before_the_peak(void **state)
 {
     (void)state;
@@ -401,10 +410,7 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     assert_true(b.head_peak_at_end);
     assert_near(b.head_peak_ms, 150.0, 1e-9);
     char text[8192] = "";
-    FILE *fp = fmemopen(text, sizeof text - 1, "w");
-    assert_non_null(fp);
-    hn_joint_bounds_print(fp, &b, "stopped at 150 ms");
-    fclose(fp);
+    print_bounds(&b, "stopped at 150 ms", text, sizeof text);
     assert_non_null(strstr(text, "at 150.0 ms, within 2 ms of the run's end at 150.0 ms: a "
                                  "largest value, not a peak"));
     assert_null(strstr(text, "peak extension rel. T1 from neutral"));
@@ -412,10 +418,7 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
     assert_true(cells_as_in_the_run(m, s, &b, 126) > 6); /* the run's own ends too */
     /* a window of 126.5 ms is said as given (it read 0-126 ms) */
     assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126.5, &b), HN_OK);
-    fp = fmemopen(text, sizeof text - 1, "w");
-    assert_non_null(fp);
-    hn_joint_bounds_print(fp, &b, "stopped at 150 ms");
-    fclose(fp);
+    print_bounds(&b, "stopped at 150 ms", text, sizeof text);
     assert_non_null(strstr(text, "over 0-126.5 ms (the corridors' window)"));
     hn_sim_free(s);
     /* a run shorter than the window: the table says the run's, not 0-126 ms;
@@ -423,10 +426,7 @@ static void test_bounds_of_a_run_ending_before_the_peak(void **state)
      * run's end either (it said "still rising at 0.0 ms") */
     s = stemper_run_for(m, 1.0, 0.002);
     assert_int_equal(hn_joint_bounds_of(m, s, 0.65, 126, &b), HN_OK);
-    fp = fmemopen(text, sizeof text - 1, "w");
-    assert_non_null(fp);
-    hn_joint_bounds_print(fp, &b, "stopped at 2 ms");
-    fclose(fp);
+    print_bounds(&b, "stopped at 2 ms", text, sizeof text);
     assert_non_null(strstr(text, "over 0-2 ms (the run, shorter than the 126 ms window)"));
     assert_non_null(strstr(text, "within 2 ms of the run's end at 2.0 ms: a largest value"));
     assert_null(strstr(text, "still rising"));

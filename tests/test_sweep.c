@@ -457,22 +457,19 @@ static void test_command(void **state)
     assert_false(hn_test_exists(path));
     /* the results (NIC, Nkm and their times, ISO R) are on a 1 ms grid: any
      * other --dt-ms is refused (at 0.5 ms they read NIC 9.14 at 115 ms for
-     * 6.09 at 39, an Nkm time of 339 ms in a 250 ms run) */
-    assert_int_equal(hn_test_run(out, sizeof out,
-                                 "%s sweep models/female35.yaml --case 3 --dt-ms 0.5 --grid "
-                                 "'stiffness_scale=0.6' --out %s",
-                                 HN_CLI, path),
-                     2);
-    assert_non_null(strstr(out, "sweep: the metrics are defined on a 1 ms grid"));
-    assert_false(hn_test_exists(path));
-    /* a grid value in hexadecimal is no number (0x1 ran as 1) */
-    assert_int_equal(hn_test_run(out, sizeof out,
-                                 "%s sweep models/female35.yaml --case 3 --grid "
-                                 "'stiffness_scale=0x1' --out %s",
-                                 HN_CLI, path),
-                     2);
-    assert_non_null(strstr(out, "'0x1' is not a finite decimal number"));
-    assert_false(hn_test_exists(path));
+     * 6.09 at 39, an Nkm time of 339 ms in a 250 ms run); a grid value in
+     * hexadecimal is no number (0x1 ran as 1) */
+    static const char *const refused[2][2] = {
+        {"--dt-ms 0.5 --grid 'stiffness_scale=0.6'",
+         "sweep: the metrics are defined on a 1 ms grid"},
+        {"--grid 'stiffness_scale=0x1'", "'0x1' is not a finite decimal number"}};
+    for (int k = 0; k < 2; k++) {
+        int rc = hn_test_run(out, sizeof out, "%s sweep models/female35.yaml --case 3 %s --out %s",
+                             HN_CLI, refused[k][0], path);
+        if (rc != 2 || !strstr(out, refused[k][1]))
+            fail_msg("%s: exit %d: %s", refused[k][0], rc, out);
+        assert_false(hn_test_exists(path));
+    }
     /* more shards than runs: the empty one says so (it read "runs 0..-1") */
     snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,
