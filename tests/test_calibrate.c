@@ -474,7 +474,7 @@ static void test_scaled_sets_are_not_independent(void **state)
     const hn_corridor_set *cs[1] = {NULL};
     hn_calib_dependence(held, lc, cs, 1, dep, sizeof dep);
     if (!strstr(dep, "not independent: it shares stemper2004_passive_female35's laboratory and "
-                     "pulse, the same corridor file and T1 input (through the sets they were "
+                     "pulse, the same corridor file and T1 input, through the sets they were "
                      "scaled from)"))
         fail_msg("'%s'", dep);
     hn_calib_dependence(own, lc, cs, 1, dep, sizeof dep); /* an unrelated set: independent */

@@ -702,7 +702,7 @@ void hn_calib_dependence(const hn_loadcase *held, const hn_loadcase *const *fit_
         int pulse = same_path(hn_loadcase_input_path(h), hn_loadcase_input_path(g));
         int file = same_path(hn_loadcase_corridors_path(h), hn_loadcase_corridors_path(g));
         const char *via =
-            h != held || g != fit_lc[f] ? " (through the sets they were scaled from)" : "";
+            h != held || g != fit_lc[f] ? ", through the sets they were scaled from" : "";
         const char *who =
             fit_cs[f] && fit_cs[f]->source[0] ? fit_cs[f]->source : hn_loadcase_name(fit_lc[f]);
         if (pulse && file)
