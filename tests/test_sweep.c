@@ -102,6 +102,15 @@ static void test_sample_file(void **state)
     assert_non_null(strstr(hn_last_error(), "samples.csv:3: 1 values, expected 2"));
     hn_sweep_free(sw);
 
+    /* a quoted field: refused at its line (a quoted load case ran as a file
+     * named with its quotes, and its row's error cell read as a quoted one) */
+    hn_test_write(path, "loadcase\n\"models/loadcases/jari_synthetic.yaml\"\n");
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_true(hn_sweep_read_samples(sw, path) != HN_OK);
+    assert_non_null(strstr(hn_last_error(), "samples.csv:2: field 1"));
+    assert_non_null(strstr(hn_last_error(), "a quote; sample files are plain CSV, unquoted"));
+    hn_sweep_free(sw);
+
     /* a message that quotes the one before it reads whole (hn_error formats
      * apart from the message it quotes) */
     hn_test_write(path, "case,stiffness_scale,case\n3,0.5,3\n");

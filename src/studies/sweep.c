@@ -383,6 +383,14 @@ hn_status hn_sweep_read_samples(hn_sweep *sw, const char *path)
             continue;
         char *field[HN_SWEEP_MAX_PARAMS + 1];
         int nf = split(line, field, HN_SWEEP_MAX_PARAMS + 1);
+        for (int k = 0; k < nf && st == HN_OK; k++)
+            if (strchr(field[k], '"')) /* a quote was read as part of the name or value */
+                st = hn_error(HN_ERR_PARSE,
+                              "%s:%d: field %d (%s): a quote; sample files are plain CSV, "
+                              "unquoted (docs/formats.md)",
+                              path, lineno, k + 1, field[k]);
+        if (st != HN_OK)
+            break;
         if (!header) {
             if (nf > HN_SWEEP_MAX_PARAMS) {
                 st = hn_error(HN_ERR_PARSE, "%s:%d: more than %d parameters", path, lineno,
@@ -1155,9 +1163,9 @@ static void append_error(char **buf, size_t *len, size_t *cap, const char *error
 {
     char msg[1024];
     snprintf(msg, sizeof msg, "%s", error);
-    for (char *c = msg; *c; c++)
-        if (*c == ',' || *c == '\n' || *c == '\r')
-            *c = *c == ',' ? ';' : ' ';
+    for (char *c = msg; *c; c++) /* one plain CSV field: no separator, line end or quote */
+        if (*c == ',' || *c == '\n' || *c == '\r' || *c == '"')
+            *c = *c == ',' ? ';' : *c == '"' ? '\'' : ' ';
     append(buf, len, cap, ",%s\n", msg);
 }
 
