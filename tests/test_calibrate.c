@@ -445,6 +445,11 @@ static void test_refused_before_any_run(void **state)
             fail_msg("--objective %s on Stemper: exit %d: %s", k ? "weighted" : "S", rc, out);
         assert_false(hn_test_exists(cal));
     }
+    /* --out a folder: said so (it asked for --log first, as for a device) */
+    rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s --out %s", HN_CLI, FEMALE35,
+                     STEMPER_LC, param, dir);
+    if (rc != 2 || !strstr(out, "a folder") || strstr(out, "give --log FILE too"))
+        fail_msg("--out a folder: exit %d: %s", rc, out);
     rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s --duration-ms 50 --out %s",
                      HN_CLI, FEMALE35, STEMPER_LC, param, cal);
     if (rc != 2 || !strstr(out, "its scores' window is 0-126 ms (what its corridors cover), "

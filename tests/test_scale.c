@@ -465,6 +465,10 @@ static void test_bad_calls_fail_clearly_and_leave_no_file(void **state)
          "/nonexistent/male50.yaml: cannot open"},
         {"%s --stature-cm 160 --mass-kg 50 --out %s/x.yaml", 1, "head.mass_kg: expected a '# P'"},
         {MALE50 " --stature-cm 160 --mass-kg 50 --out %s/no/such/folder/x.yaml", 1, "cannot write"},
+        /* the line under the target's name, not the staged file's
+         * (x.yaml.XXXXXX.tmp:39) */
+        {MALE50 " --stature-cm 1600 --mass-kg 50 --out %s/x.yaml", 1,
+         "x.yaml: the scaled model does not load ("},
     };
     for (size_t i = 0; i < sizeof calls / sizeof calls[0]; i++) {
         char args[1024], out[4096];
@@ -473,7 +477,7 @@ static void test_bad_calls_fail_clearly_and_leave_no_file(void **state)
         else
             snprintf(args, sizeof args, calls[i].args, sub);
         int rc = hn_test_run(out, sizeof out, "%s scale %s", HN_CLI, args);
-        if (rc != calls[i].rc || !strstr(out, calls[i].message))
+        if (rc != calls[i].rc || !strstr(out, calls[i].message) || strstr(out, ".tmp:"))
             fail_msg("scale %s: rc %d (expected %d), output:\n%s\nexpected '%s'", args, rc,
                      calls[i].rc, out, calls[i].message);
         assert_int_equal(hn_test_dir_count(sub), 0); /* no file, no .tmp */

@@ -195,8 +195,11 @@ static int check_outputs(const calib_args *a, const hn_study *fit, const hn_stud
                          const char *log)
 {
     hn_out_target t;
-    if (!a->log && (hn_out_resolve(a->out, &t) != HN_OK ||
-                    (t.kind != HN_OUT_NEW && t.kind != HN_OUT_REPLACE))) {
+    if (hn_out_resolve(a->out, &t) != HN_OK) { /* a folder, a dangling link: that first */
+        fprintf(stderr, "headneck " CMD ": --out %s\n", hn_last_error());
+        return 2;
+    }
+    if (!a->log && t.kind != HN_OUT_NEW && t.kind != HN_OUT_REPLACE) {
         fprintf(stderr,
                 "headneck " CMD ": --out %s: give --log FILE too (its default is a file "
                 "beside --out)\n",

@@ -314,8 +314,16 @@ hn_status hn_mfile_write_staged(hn_outfile *out, const char *out_path, const cha
     /* the new file must load like any file of its kind before it replaces anything */
     hn_status st = loads(hn_out_staged(&f));
     if (st != HN_OK) {
-        char why[1024];
+        /* the loader names the staged file; the user knows the target: its
+         * line, under the target's name (it named "b.yaml.R6sQAY.tmp:39") */
+        char why[1024], *at;
+        const char *staged = hn_out_staged(&f);
         snprintf(why, sizeof why, "%s", hn_last_error());
+        if (*staged && (at = strstr(why, staged)) != NULL) {
+            char rest[1024];
+            snprintf(rest, sizeof rest, "%s", at + strlen(staged));
+            snprintf(at, sizeof why - (size_t)(at - why), "%s%s", name, rest);
+        }
         hn_out_abort(&f);
         return hn_error(HN_ERR_INVALID, "%s: %s does not load (%s)", name, what, why);
     }
