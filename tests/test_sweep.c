@@ -479,6 +479,19 @@ static void test_command(void **state)
             fail_msg("%s: exit %d: %s", refused[k][0], rc, out);
         assert_false(hn_test_exists(path));
     }
+    /* runs shorter than the corridors' window: scored over the run, and the
+     * table says so (it did not; sensitivity did) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 3 --loadcase "
+                                 "models/loadcases/stemper2004_passive.yaml --corridors "
+                                 "models/stemper2004/corridors.csv --grid stiffness_scale=0.65 "
+                                 "--duration-ms 80 --quiet --out %s",
+                                 HN_CLI, path),
+                     0);
+    char *short_run = hn_test_slurp(path);
+    assert_non_null(strstr(short_run, "# scores: over the run alone (0-80 ms), shorter than the "
+                                      "corridors' window (0-126 ms)"));
+    free(short_run);
     /* more shards than runs: the empty one says so (it read "runs 0..-1") */
     snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,

@@ -1217,9 +1217,18 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
     if (o->case_number > 0)
         fprintf(out, "; case %d unless a column says", o->case_number);
     fprintf(out, "%s\n", synthetic_note);
-    if (tb->corridors)
+    if (tb->corridors) {
         fprintf(out, "# corridors: %s%s\n", tb->corridors->path,
                 tb->corridors->synthetic ? " (SYNTHETIC)" : "");
+        /* a run shorter than the corridors' window is scored over the run
+         * alone: said (sensitivity says so; sweep did not) */
+        double end = hn_corridor_set_common_end_ms(tb->corridors), run = o->duration_s * 1e3;
+        if (end > run + 1e-9)
+            fprintf(out,
+                    "# scores: over the run alone (0-%g ms), shorter than the corridors' "
+                    "window (0-%.0f ms): S and R are not the full-window scores\n",
+                    run, floor(end + 1e-9));
+    }
     fprintf(out, "# peaks: the value of largest magnitude over the run and its time; NIC as "
                  "UNECE GTR 7 defines it over its window (docs/model.md §10.1); Nkm with each "
                  "run's intercepts; S: the paper's score; R: ISO/TS 18571\n");
