@@ -59,8 +59,7 @@ hn_status hn_input_write(const char *path, const hn_input_rows *rows, hn_input_c
 {
     hn_csv_writer w;
     HN_TRY(hn_input_write_staged(&w, path, rows, comments, user));
-    w.fp = NULL;
-    return hn_out_commit(&w.out);
+    return hn_out_commit(&w.out); /* checked as staged */
 }
 
 hn_status hn_input_write_staged(hn_csv_writer *out, const char *path, const hn_input_rows *rows,

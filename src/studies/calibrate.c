@@ -674,13 +674,10 @@ static const hn_loadcase *origin_of(const hn_loadcase *lc, hn_loadcase **origin)
     const char *from = hn_loadcase_corridor_scaling_text(lc, "derived_from");
     if (!from || !*from)
         return NULL;
-    char dir[PATH_MAX], path[PATH_MAX + HN_NAME_LEN + 8];
-    snprintf(dir, sizeof dir, "%s", hn_loadcase_path(lc));
-    char *slash = strrchr(dir, '/');
-    if (slash)
-        *slash = '\0';
-    snprintf(path, sizeof path, "%s/%s.yaml", slash ? dir : ".", from);
-    if (access(path, R_OK) != 0 || hn_loadcase_load(path, origin) != HN_OK) {
+    char name[HN_NAME_LEN + 8], path[PATH_MAX];
+    snprintf(name, sizeof name, "%s.yaml", from);
+    if (hn_path_resolve(path, sizeof path, hn_loadcase_path(lc), name) != 0 ||
+        access(path, R_OK) != 0 || hn_loadcase_load(path, origin) != HN_OK) {
         hn_loadcase_free(*origin);
         *origin = NULL;
     }

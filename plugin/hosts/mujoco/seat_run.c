@@ -424,6 +424,7 @@ struct hn_seatrun_settled {
     hn_seat seat; /* o.seat with the seatback's stiffness scaled */
     char body[PATH_MAX], seat_path[PATH_MAX], model[PATH_MAX], control[64];
     int has_control;
+    double contact_threshold_N; /* the seat file's, read once for every run (0: none) */
 };
 
 typedef struct run_ctx {
@@ -544,8 +545,8 @@ const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, c
 }
 
 /* The criteria from the records. */
-static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_result *r, char *err,
-                    size_t len)
+static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, double contact_threshold_N,
+                    hn_seatrun_result *r, char *err, size_t len)
 {
     hn_seat_record rec = {.n = r->n,
                           .dt_s = r->dt_s,
@@ -569,9 +570,7 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, hn_seatrun_res
         }
         rec.contact_N = r->x[HN_SR_HR];
         rec.head_vx_rel = vx;
-        hn_head_restraint hr; /* T-HRC's threshold: the contact's own (the record is 0 below it) */
-        if (hn_head_restraint_load(o->seat_path, &hr) == HN_OK)
-            rec.contact_threshold_N = hr.field[HN_HR_THRESHOLD].value; /* N (si 1) */
+        rec.contact_threshold_N = contact_threshold_N;
     }
     hn_injury_config cfg;
     hn_model_injury_config(nc->model, &cfg);
@@ -753,6 +752,10 @@ int hn_seatrun_settle(const hn_seatrun_opts *o, hn_seatrun_settled **out, char *
     st->seat.recliner_k_Nm_rad *= o->seatback_stiffness_scale;
     snprintf(st->body, sizeof st->body, "%s", o->body);
     snprintf(st->seat_path, sizeof st->seat_path, "%s", o->seat_path ? o->seat_path : "");
+    hn_head_restraint hr; /* T-HRC's threshold: the contact's own (the record is 0 below it) */
+    st->contact_threshold_N = hn_head_restraint_load(o->seat_path, &hr) == HN_OK
+                                ? hr.field[HN_HR_THRESHOLD].value /* N (si 1) */
+                                : 0.0;
     snprintf(st->control, sizeof st->control, "%s", o->control ? o->control : "");
     st->has_control = o->control != NULL;
     clock_t c0 = clock();
@@ -878,7 +881,7 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
     r->neck_rest_rate_radps = st->rest_rate_radps;
     r->neck_rest_window_ms = st->live ? st->rest_window_s * 1e3 : 0.0;
     if (rc == 0)
-        rc = criteria(o, &nc, r, err, len);
+        rc = criteria(o, &nc, st->contact_threshold_N, r, err, len);
     free_necks(&nc);
     hn_seathost_free(h);
     return rc;
