@@ -426,7 +426,7 @@ hn_status hn_fig_tornado(cairo_t *cr, double width, double height, const hn_fig_
     char title[400];
     snprintf(title, sizeof title, "%s%s%s", d->title ? d->title : "Sensitivity",
              d->subtitle ? " · " : "", d->subtitle ? d->subtitle : "");
-    frame(cr, width, height, title, d->footer, 0, d->estimated, 0, &y0, &y1);
+    frame(cr, width, height, title, d->footer, d->synthetic, d->estimated, 0, &y0, &y1);
     int n = d->nparam, *order = malloc((size_t)n * sizeof *order);
     if (!order)
         return hn_error(HN_ERR_NOMEM, "out of memory");

@@ -116,6 +116,7 @@ typedef struct hn_fig_tornado_data {
     const char *unit;                /* Morris: the output's unit per full range */
     const char *footer;
     int estimated;
+    int synthetic; /* the "SYNTHETIC DATA" marker: the load case, its input or corridors are */
 } hn_fig_tornado_data;
 hn_status hn_fig_tornado(cairo_t *cr, double width, double height, const hn_fig_tornado_data *d);
 hn_status hn_fig_tornado_fn(cairo_t *cr, double width, double height, void *user_data);

@@ -49,6 +49,10 @@ static void page(page_data *g, const hn_sensitivity *a, const hn_study *s, int t
              sobol ? "Sobol (Saltelli)" : "Morris");
     snprintf(g->sub + strlen(g->sub), sizeof g->sub - strlen(g->sub),
              sobol ? ", N = %d" : ", r = %d", a->o.samples);
+    int finished, at_end = hn_sensitivity_at_end_count(a, t, o, &finished);
+    if (at_end) /* then those runs' values are where they stopped, no peaks */
+        snprintf(g->sub + strlen(g->sub), sizeof g->sub - strlen(g->sub),
+                 "; in %d of %d runs at the run's end (still rising: no peak)", at_end, finished);
     /* the load case's statement of its corridors' scaling, as every report
      * footer gives it (docs/corridors.md), when they are its own */
     const hn_study_target *tg = &s->target[t];
@@ -77,7 +81,8 @@ static void page(page_data *g, const hn_sensitivity *a, const hn_study *s, int t
                                  .inner_err = sobol ? g->ierr : NULL,
                                  .unit = unit_of(o),
                                  .footer = g->esc,
-                                 .estimated = 1};
+                                 .estimated = 1,
+                                 .synthetic = hn_study_target_synthetic(tg)};
 }
 
 /* The text of a label without its markup (NIC<sub>max</sub>: NICmax). */

@@ -310,6 +310,64 @@ static void test_uncomputable_output_is_named_not_written(void **state)
     hn_test_rmdir(dir);
 }
 
+/* An output that runs give at their end (the curve still rising there, as
+ * case 1 at s <= 1 is at 300 ms) is no peak: the CSV, the ranking and the
+ * page say in how many runs (they said nothing). And a synthetic load case
+ * says so in the CSV, the ranking and on every page (the tornado pages had
+ * no SYNTHETIC DATA marker); the measured Humm set does not. */
+static void test_outputs_at_the_end_and_synthetic_targets(void **state)
+{
+    (void)state;
+    static char out[1 << 16];
+    char dir[256], csv[512], pdf[512];
+    hn_test_mkdtemp(dir, sizeof dir);
+    snprintf(csv, sizeof csv, "%s/end.csv", dir);
+    snprintf(pdf, sizeof pdf, "%s/end.pdf", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s sensitivity %s/models/female35.yaml --loadcase %s/models/loadcases/"
+                         "jari_synthetic.yaml --loadcase %s/models/loadcases/"
+                         "humm2021_female_passive.yaml --case 1 --allow-paper-values --param "
+                         "'cases[0].stiffness_scale=0.5:3' --samples 3 --duration-ms 300 "
+                         "--out %s --report %s",
+                         HN_CLI, HN_SOURCE_DIR, HN_SOURCE_DIR, HN_SOURCE_DIR, csv, pdf);
+    if (rc != 0)
+        fail_msg("sensitivity: %d %s", rc, out);
+    char *t = hn_test_slurp(csv);
+    print_message("%s", t);
+    assert_non_null(strstr(t, "# at the run's end: jari_synthetic,peak_head_rel_t1_deg in "));
+    const char *line = strstr(t, "# at the run's end: jari_synthetic,peak_head_x_mm in ");
+    assert_non_null(line);
+    int k = 0, n = 0;
+    assert_int_equal(
+        sscanf(line, "# at the run's end: jari_synthetic,peak_head_x_mm in %d of %d", &k, &n), 2);
+    assert_true(k > 0 && k < n && n == 6); /* s = 3 peaks before 300 ms */
+    assert_non_null(strstr(t, "# target jari_synthetic: load case "));
+    assert_non_null(strstr(t, "jari_synthetic_corridors.csv; SYNTHETIC input or corridors"));
+    const char *humm = strstr(t, "# target humm2021_female_passive: ");
+    assert_non_null(humm);
+    assert_null(strstr(humm, "SYNTHETIC"));
+    free(t);
+    assert_non_null(strstr(out, "\njari_synthetic (SYNTHETIC), peak_head_rel_t1_deg (ranked"));
+    assert_non_null(strstr(out, "\nhumm2021_female_passive, peak_head_rel_t1_deg (ranked"));
+    assert_non_null(
+        strstr(out, " runs at the run's end (still rising: where it stopped, no peak)"));
+    int np = 0, jari = 0, rising = 0;
+    char **pages = hn_test_pdf_page_texts(pdf, &np);
+    for (int p = 0; p < np; p++) {
+        int synthetic = strstr(pages[p], "SYNTHETIC DATA") != NULL;
+        int is_jari = strstr(pages[p], "load case jari_synthetic") != NULL;
+        if (synthetic != is_jari)
+            fail_msg("page %d: SYNTHETIC DATA %s\n%s", p + 1, synthetic ? "on" : "missing",
+                     pages[p]);
+        jari += is_jari;
+        rising += strstr(pages[p], "at the run's end (still rising: no peak)") != NULL;
+    }
+    hn_test_free_texts(pages, np);
+    assert_true(jari >= 5 && np > jari);
+    assert_true(rising >= 2);
+    hn_test_rmdir(dir);
+}
+
 /* Runs that fail do not stop the study (as a sweep's do not): two
  * parameters that load at their bounds alone but not together (the reflex's
  * onset after its peak) fail a few candidates; their effects are left out,
@@ -353,6 +411,7 @@ int main(void)
         cmocka_unit_test(test_model_study_is_thread_independent),
         cmocka_unit_test(test_uncomputable_output_is_named_not_written),
         cmocka_unit_test(test_failed_runs_are_counted_and_exit_3),
+        cmocka_unit_test(test_outputs_at_the_end_and_synthetic_targets),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -685,6 +685,53 @@ static void test_not_computed_results(void **state)
     free(tab);
 }
 
+/* The cell of column `name` in row k (a fresh copy, "" if empty). */
+static char *cell(const char *tab, long k, const char *name)
+{
+    const char *h = strstr(tab, "\nsample,");
+    assert_non_null(h);
+    int col = 0;
+    for (const char *p = h + 1; p < strstr(h, name); p++)
+        col += *p == ',';
+    char key[32];
+    snprintf(key, sizeof key, "\n%ld,", k);
+    const char *p = strstr(tab, key);
+    assert_non_null(p);
+    p++;
+    for (int c = 0; c < col; c++)
+        p = strchr(p, ',') + 1;
+    return strndup(p, strcspn(p, ",\n"));
+}
+
+/* A result at the run's end is no peak, and the row says so in its at_end
+ * column (simulate and score print "≥ X (still rising)"; the sweep's rows
+ * gave the end value as a peak with nothing to tell them apart). Case 1 at
+ * s = 1 still rises at 300 ms; at s = 3 every peak lies before the end. */
+static void test_results_at_the_end(void **state)
+{
+    (void)state;
+    char out[8192], path[512];
+    snprintf(path, sizeof path, "%s/at_end.csv", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/female35.yaml --case 1 --duration-ms 300 "
+                                 "--grid 'stiffness_scale=1,3' --quiet --out %s",
+                                 HN_CLI, path),
+                     0);
+    char *tab = hn_test_slurp(path);
+    assert_non_null(strstr(tab, "# at_end: "));
+    assert_non_null(strstr(tab, "_t_ms,at_end,error\n"));
+    char *t0 = cell(tab, 0, "head_rel_t1_deg_peak_t_ms"), *e0 = cell(tab, 0, "at_end");
+    char *t1 = cell(tab, 1, "head_rel_t1_deg_peak_t_ms"), *e1 = cell(tab, 1, "at_end");
+    print_message("  s = 1: peak at %s ms, at_end '%s'; s = 3: %s ms, '%s'\n", t0, e0, t1, e1);
+    assert_string_equal(t0, "300");
+    assert_non_null(strstr(e0, "head_rel_t1_deg_peak"));
+    assert_non_null(strstr(e0, "head_x_mm_peak"));
+    assert_true(strtod(t1, NULL) < 298);
+    assert_string_equal(e1, "");
+    free(t0), free(e0), free(t1), free(e1);
+    free(tab);
+}
+
 /* Run counts are computed with overflow checks and capped at
  * HN_SWEEP_MAX_RUNS (10^8): four axes of 100,000 values made
  * "7766279631452241920 runs" (the product wrapped around) and ran on. A grid
@@ -873,6 +920,7 @@ int main(void)
         cmocka_unit_test(test_command_dynamics),
         cmocka_unit_test(test_command_keeps_going),
         cmocka_unit_test(test_not_computed_results),
+        cmocka_unit_test(test_results_at_the_end),
         cmocka_unit_test(test_run_count_cap),
         cmocka_unit_test(test_parameter_must_be_a_number),
         cmocka_unit_test(test_unloadable_loadcase_fails_its_samples),

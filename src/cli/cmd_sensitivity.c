@@ -161,8 +161,14 @@ static void print_ranking(const sens_args *a, const hn_study *s, const hn_sensit
                 continue;
             int order[HN_STUDY_MAX_PARAMS];
             rank(a, r, k, order);
-            printf("\n%s, %s (ranked by %s):\n", s->target[t].name, hn_study_output_name(o),
-                   a->sobol ? "total index S_T" : "mu*");
+            printf("\n%s%s, %s (ranked by %s):\n", s->target[t].name,
+                   hn_study_target_synthetic(&s->target[t]) ? " (SYNTHETIC)" : "",
+                   hn_study_output_name(o), a->sobol ? "total index S_T" : "mu*");
+            int finished, at_end = hn_sensitivity_at_end_count(sa, t, o, &finished);
+            if (at_end)
+                printf("  in %d of %d runs at the run's end (still rising: where it stopped, "
+                       "no peak)\n",
+                       at_end, finished);
             printf(a->sobol ? "  %-44s %8s %8s %8s %8s\n" : "  %-44s %10s %10s %10s\n", "parameter",
                    a->sobol ? "S1" : "mu", a->sobol ? "+-" : "mu*", a->sobol ? "ST" : "sigma",
                    a->sobol ? "+-" : "");

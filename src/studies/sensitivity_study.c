@@ -94,11 +94,24 @@ int hn_sensitivity_output_computed(const hn_sensitivity *a, const hn_sensitivity
     return 0;
 }
 
+int hn_sensitivity_at_end_count(const hn_sensitivity *a, int t, int o, int *finished)
+{
+    int n = 0, ok = 0;
+    for (int p = 0; p < a->npoint; p++)
+        if (a->runs[p].ok && isfinite(a->runs[p].out[t][o])) {
+            ok++;
+            n += a->runs[p].at_end[t][o];
+        }
+    *finished = ok;
+    return n;
+}
+
 /* ---- the results CSV ---------------------------------------------------------------- */
 
 /* An output with no finite value in any run (ISO R without a corridor for
  * the head angle, S without the paper's channels) or a parameter with no
- * finite effect has no row: a comment says so (the CSV holds numbers). */
+ * finite effect has no row: a comment says so (the CSV holds numbers); so
+ * does an output that some runs give at their end (still rising). */
 static void not_computed(FILE *fp, const hn_sensitivity *a, const hn_study *s)
 {
     for (int t = 0; t < s->ntarget; t++)
@@ -109,6 +122,12 @@ static void not_computed(FILE *fp, const hn_sensitivity *a, const hn_study *s)
                         s->target[t].name, hn_study_output_name(o));
                 continue;
             }
+            int finished, at_end = hn_sensitivity_at_end_count(a, t, o, &finished);
+            if (at_end)
+                fprintf(fp,
+                        "# at the run's end: %s,%s in %d of %d runs (the curve still rising "
+                        "there: the value is where the run stopped, no peak)\n",
+                        s->target[t].name, hn_study_output_name(o), at_end, finished);
             for (int k = 0; k < s->nparam; k++)
                 if (!hn_sensitivity_row_finite(a, r, k))
                     fprintf(fp, "# not computed: %s,%s,%s (no finite %s)\n", s->target[t].name,
@@ -154,6 +173,12 @@ hn_status hn_sensitivity_write_csv(const hn_sensitivity *a, const hn_study *s, c
         fprintf(fp, "# parameter %s%s: %g..%g (file value %g, tag %c)\n", s->param[k].path,
                 s->param[k].column_factor ? " (factor)" : "", s->param[k].lo, s->param[k].hi,
                 s->param[k].start, s->param[k].tag);
+    for (int t = 0; t < s->ntarget; t++)
+        fprintf(fp, "# target %s: load case %s, corridors %s%s\n", s->target[t].name,
+                hn_loadcase_path(s->target[t].lc), s->target[t].cs.path,
+                hn_study_target_synthetic(&s->target[t])
+                    ? "; SYNTHETIC input or corridors (not measured data)"
+                    : "");
     fputs("# outputs: peak_head_rel_t1_deg and peak_head_x_mm are magnitudes, |value| of the "
           "run's value of largest magnitude (the sign dropped: head x peaks rearward, negative; "
           "sweep's peaks keep it), a run's end value if the curve had not turned; nic_max_m2ps2 "

@@ -63,6 +63,10 @@ int hn_sensitivity_row_finite(const hn_sensitivity *a, const hn_sensitivity_resu
 /* Whether any parameter of r has a finite row (else no run computed the
  * output: no row, no page). */
 int hn_sensitivity_output_computed(const hn_sensitivity *a, const hn_sensitivity_result *r);
+/* How many of the runs that finished give target t's output o at the run's
+ * end (hn_study_run.at_end: the curve still rising, the value where the run
+ * stopped, no peak); *finished gets how many finished. */
+int hn_sensitivity_at_end_count(const hn_sensitivity *a, int t, int o, int *finished);
 
 /* The results CSV (target, output, parameter, mu, mu_star, sigma, n or S1,
  * S1_se, ST, ST_se, n), its comments naming the method, the parameters and

@@ -30,6 +30,12 @@ static const struct {
     {"iso_r_head_rel_t1", "ISO/TS 18571 R, head rel. T1"},
 };
 
+int hn_study_target_synthetic(const hn_study_target *tg)
+{
+    return hn_loadcase_is_synthetic(tg->lc) || (tg->input && hn_input_is_synthetic(tg->input)) ||
+           tg->cs.synthetic;
+}
+
 const char *hn_study_output_name(int k)
 {
     return k >= 0 && k < HN_STUDY_NOUT ? OUTPUTS[k].name : "?";
@@ -473,11 +479,18 @@ static int run_target(const hn_study *s, const hn_model *m, int t, hn_study_run 
     size_t n = hn_sim_row_count(sim);
     const double *rel = hn_sim_channel(sim, hn_channel_name(HN_CH_HEAD_REL_T1));
     const double *hx = hn_sim_channel(sim, hn_channel_name(HN_CH_HEAD_X));
+    const double *tm = hn_sim_channel(sim, HN_TIME_COLUMN);
     double *o = run->out[t];
-    o[HN_OUT_PEAK_HEAD_REL_T1] = rel ? fabs(rel[hn_peak_index(rel, n)]) : NAN;
-    o[HN_OUT_PEAK_HEAD_X] = hx ? fabs(hx[hn_peak_index(hx, n)]) : NAN;
+    unsigned char *end = run->at_end[t];
+    size_t irel = rel ? hn_peak_index(rel, n) : 0, ihx = hx ? hn_peak_index(hx, n) : 0;
+    o[HN_OUT_PEAK_HEAD_REL_T1] = rel ? fabs(rel[irel]) : NAN;
+    o[HN_OUT_PEAK_HEAD_X] = hx ? fabs(hx[ihx]) : NAN;
     o[HN_OUT_NIC_MAX] = r->nic_max_m2ps2;
     o[HN_OUT_NKM_MAX] = r->nkm_max;
+    end[HN_OUT_PEAK_HEAD_REL_T1] = rel && n && hn_peak_at_end(tm[irel], tm[n - 1]);
+    end[HN_OUT_PEAK_HEAD_X] = hx && n && hn_peak_at_end(tm[ihx], tm[n - 1]);
+    end[HN_OUT_NIC_MAX] = isfinite(r->nic_max_m2ps2) && r->injury.nic_at_window_end;
+    end[HN_OUT_NKM_MAX] = isfinite(r->nkm_max) && r->injury.nkm_at_end;
     double sum = 0;
     for (int k = 0; k < r->nchan; k++) {
         const hn_corridor *c = hn_corridor_find(&tg->cs, r->channel[k]);

@@ -95,6 +95,9 @@ typedef struct hn_study_run {
     int ok;            /* 0: the candidate's model did not load or run (message) */
     char message[400]; /* why not */
     double out[HN_STUDY_MAX_TARGETS][HN_STUDY_NOUT];
+    /* 1: that output lies at the run's end (NIC: at its window's end), the
+     * curve still rising there: the value is where the run stopped, no peak */
+    unsigned char at_end[HN_STUDY_MAX_TARGETS][HN_STUDY_NOUT];
     /* per target and corridor (index in the target's set): ISO R, and the
      * model's peak |value| over the whole run (NaN: not scored) */
     double R[HN_STUDY_MAX_TARGETS][HN_CORRIDOR_MAX];
@@ -149,6 +152,9 @@ hn_status hn_study_add_param(hn_study *s, const char *spec);
  * time is the default (250 ms) unless target[].duration_ms is set after. */
 hn_status hn_study_add_target(hn_study *s, const char *loadcase_path, const char *corridors,
                               const char *source, int case_number, double T_ms);
+/* 1 if target tg's load case, its input or its corridors are synthetic
+ * (then every file and page that shows its runs says so). */
+int hn_study_target_synthetic(const hn_study_target *tg);
 /* Target t's simulated time (0: the default, 250 ms), which must cover its
  * scores' window (T_ms, else what its corridors cover): HN_ERR_ARG naming
  * both otherwise (--T-ms too if t_option: the command has it), rather

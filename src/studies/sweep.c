@@ -1113,15 +1113,26 @@ static void scores(const table *tb, hn_sim *sim, size_t n, double *v)
 }
 
 /* The results of one finished simulation into v (nresults values); why
- * gets the reason of any that could not be computed, or "". */
-static void results(const table *tb, hn_sim *sim, double *v, char *why, size_t whylen)
+ * gets the reason of any that could not be computed, or ""; at_end the
+ * names of the results that lie at the run's end (NIC: its window's end),
+ * space-separated, or "": there the curve had not turned, so the value is
+ * where the run stopped, no peak (as simulate and score say "≥ X (still
+ * rising)"; the sweep's rows did not say it). */
+static void results(const table *tb, hn_sim *sim, double *v, char *why, size_t whylen, char *at_end,
+                    size_t at_end_len)
 {
     size_t n = hn_sim_row_count(sim);
     const double *t = hn_sim_channel(sim, HN_TIME_COLUMN);
+    char names[NRESULT_MAX][64];
+    result_names(tb, names);
+    size_t used = 0;
     int k = 0;
-    why[0] = '\0';
-    for (int c = 0; c < NPEAK; c++, k += 2)
+    why[0] = at_end[0] = '\0';
+    for (int c = 0; c < NPEAK; c++, k += 2) {
         peak(hn_sim_channel(sim, hn_channel_name(PEAK_CHANNELS[c])), t, n, &v[k], &v[k + 1]);
+        if (n && hn_peak_at_end(v[k + 1], t[n - 1]))
+            hn_appendf(at_end, at_end_len, &used, "%s%s", used ? " " : "", names[k]);
+    }
     /* the criteria as the run was configured (docs/model.md §10) */
     hn_injury_config cfg;
     hn_injury_result ij;
@@ -1131,6 +1142,10 @@ static void results(const table *tb, hn_sim *sim, double *v, char *why, size_t w
     v[k + 1] = ij.nic_ok ? ij.nic_t_ms : NAN;
     v[k + 2] = ij.nkm_ok ? ij.nkm_max : NAN;
     v[k + 3] = ij.nkm_ok ? ij.nkm_t_ms : NAN;
+    if (ij.nic_ok && ij.nic_at_window_end)
+        hn_appendf(at_end, at_end_len, &used, "%s%s", used ? " " : "", names[k]);
+    if (ij.nkm_ok && ij.nkm_at_end)
+        hn_appendf(at_end, at_end_len, &used, "%s%s", used ? " " : "", names[k + 2]);
     k += 4;
     if (tb->corridors)
         scores(tb, sim, n, &v[k]);
@@ -1184,16 +1199,17 @@ static char *table_row(const hn_sweep_run *run, hn_sim *sim, int *keep, void *us
             append(&buf, &len, &cap, ",%.12g", run->values[p]);
     }
     double v[NRESULT_MAX];
-    char why[512] = "", note[1024] = "";
+    char why[512] = "", note[1024] = "", at_end[NRESULT_MAX * 64] = "";
     int n = nresults(tb);
     for (int k = 0; k < n; k++)
         v[k] = NAN;
     if (sim) {
-        results(tb, sim, v, why, sizeof why);
+        results(tb, sim, v, why, sizeof why, at_end, sizeof at_end);
         not_computed(tb, v, why, note, sizeof note);
     }
     for (int k = 0; k < n; k++)
         append(&buf, &len, &cap, ",%.9g", v[k]);
+    append(&buf, &len, &cap, ",%s", at_end);
     append_error(&buf, &len, &cap, sim ? note : run->error);
     return buf;
 }
@@ -1232,6 +1248,9 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
     fprintf(out, "# peaks: the value of largest magnitude over the run and its time; NIC as "
                  "UNECE GTR 7 defines it over its window (docs/model.md §10.1); Nkm with each "
                  "run's intercepts; S: the paper's score; R: ISO/TS 18571\n");
+    fprintf(out, "# at_end: the results of the row that lie at the end of the run (NIC: of "
+                 "its window), space-separated: there the curve had not turned, so the value "
+                 "is where the run stopped (>= it), not a peak; empty if none\n");
     fprintf(out, "# error: empty; or why the run failed (its results are nan); or which results "
                  "a finished run could not compute (nan) and why\n");
     fprintf(out, "sample");
@@ -1241,7 +1260,7 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
     int n = result_names(tb, names);
     for (int k = 0; k < n; k++)
         fprintf(out, ",%s", names[k]);
-    fprintf(out, ",error\n");
+    fprintf(out, ",at_end,error\n");
 }
 
 /* " (SYNTHETIC input)" if any load case or input of the plan is synthetic. */
