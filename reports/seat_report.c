@@ -247,7 +247,7 @@ static hn_status hist_fn(cairo_t *cr, double width, double height, void *user)
         {Q_FX, "Upper neck shear F<sub>x</sub>", "force (N, SAE J211-1)"},
         {Q_FZ, "Upper neck axial F<sub>z</sub>", "force (N, tension +)"},
         {Q_HR, "Head-restraint force on the head", "|F| (N)"},
-        {Q_T1AX, "T1 x acceleration", "a (g, world x forward)"},
+        {Q_T1AX, "T1 x acceleration (T1's own x axis)", "a (g, forward +)"},
     };
     const double gap = 12.0;
     double w3 = (width - 2 * SIDE_MARGIN - 2 * gap) / 3, h2 = (y1 - y0 - gap) / 2;

@@ -71,6 +71,50 @@ static void test_moment_transfer_by_hand(void **state)
     assert_near(mq[2], 1.0, 0.0);
 }
 
+/* A point fixed in a planar body: its acceleration from the frame's motion
+ * (hn_mjhost_point_acc, the seat test's T1 accelerometer origin) against
+ * the second central difference of the point's own position, placed by
+ * hand as origin + R(θ) r, in a motion with every term nonzero; and an
+ * accelerometer's reading along the body's x axis (cos θ, -sin θ). */
+static void place(double t, const double r[2], double p[2], double pose[3], double vel[3],
+                  double acc[3])
+{
+    pose[0] = 0.1 * t * t + 0.02 * t * t * t, vel[0] = 0.2 * t + 0.06 * t * t,
+    acc[0] = 0.2 + 0.12 * t;
+    pose[1] = -0.3 * t * t, vel[1] = -0.6 * t, acc[1] = -0.6;
+    pose[2] = 0.2 + 3 * t + 40 * t * t, vel[2] = 3 + 80 * t, acc[2] = 80;
+    double c = cos(pose[2]), s = sin(pose[2]);
+    p[0] = pose[0] + r[0] * c + r[1] * s;
+    p[1] = pose[1] - r[0] * s + r[1] * c;
+}
+
+static void test_point_acceleration_and_body_x(void **state)
+{
+    (void)state;
+    const double r[2] = {-0.06, 0.01}, t = 0.05, h = 1e-4;
+    double pose[3], vel[3], acc[3], pm[2], p0[2], pp[2], a[2];
+    place(t - h, r, pm, pose, vel, acc);
+    place(t + h, r, pp, pose, vel, acc);
+    place(t, r, p0, pose, vel, acc);
+    hn_mjhost_point_acc(pose, vel, acc, r, a);
+    for (int k = 0; k < 2; k++) {
+        double fd = (pp[k] - 2 * p0[k] + pm[k]) / (h * h);
+        print_message("  point acc %c: %.6f, by differences %.6f\n", "xz"[k], a[k], fd);
+        assert_near(a[k], fd, 1e-4 * fmax(1.0, fabs(fd)));
+    }
+    /* the origin itself: the frame's acceleration */
+    const double zero[2] = {0, 0};
+    hn_mjhost_point_acc(pose, vel, acc, zero, a);
+    assert_near(a[0], acc[0], 0.0);
+    assert_near(a[1], acc[1], 0.0);
+    /* along x: upright, x itself; pitched 90° forward (x pointing down), -z */
+    const double ax[2] = {1, 0}, down[2] = {0, -1}, v[2] = {3, 4};
+    assert_near(hn_mjhost_along_x(ax, 0.0), 1.0, 0.0);
+    assert_near(hn_mjhost_along_x(down, M_PI / 2), 1.0, 1e-15);
+    assert_near(hn_mjhost_along_x(ax, M_PI / 2), 0.0, 1e-15);
+    assert_near(hn_mjhost_along_x(v, 0.3), 3 * cos(0.3) - 4 * sin(0.3), 1e-15);
+}
+
 /* ---- planar state of a body in a known motion --------------------------- */
 
 /* A free body whose centre of mass is off its frame's origin, (0.1, 0, 0.05)
@@ -608,6 +652,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_moment_transfer_by_hand),
+        cmocka_unit_test(test_point_acceleration_and_body_x),
         cmocka_unit_test(test_smooth_pose),
         cmocka_unit_test(test_planar_state_of_a_spinning_free_body),
         cmocka_unit_test(test_pose_and_velocity_follow_stepped_motion),

@@ -10,6 +10,7 @@
 #include "seat_host.h"
 #include "seat_run.h"
 #include "io/csv.h"
+#include "model/injury.h"
 #include "model/pulse.h"
 #include "plugin/headneck_plugin.h"
 
@@ -465,6 +466,65 @@ static void test_reflex_onset_from_the_pulse(void **state)
     hn_test_rmdir(dir);
 }
 
+/* NIC's accelerations are body-fixed, as simulate's and GTR 7's are
+ * (docs/model.md §10.1, §19.5): the T1 accelerometer origin's along T1's
+ * own x and the head CG's along the head's own x. The seat test took both
+ * along the world's x, which put NIC_max about 10 % low (15.05 against
+ * 16.23 m²/s² for female35_active at 60 mm). The time histories carry both
+ * kinds; the head's body-x column is its world acceleration turned by its
+ * pitch row for row, T1's differs from the world x once the thorax turns,
+ * and criteria.json's NIC_max is the body-fixed columns' NIC, not the
+ * world's. */
+static void test_nic_from_body_fixed_accelerations(void **state)
+{
+    (void)state;
+    char dir[PATH_MAX], out[8192], path[PATH_MAX + 32];
+    hn_test_mkdtemp(dir, sizeof dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s --model models/female35_active.yaml --seat models/seats/generic.yaml "
+                         "--pulse medium --settle-ms 1500 --duration-ms 160 --dt-ms 0.1 "
+                         "--control posture+reflex --backset-mm 60 --out %s",
+                         HN_SEAT_HOST_CLI, dir);
+    if (rc != 0)
+        print_message("%s\n", out);
+    assert_int_equal(rc, 0);
+    snprintf(path, sizeof path, "%s/criteria.json", dir);
+    char *json = hn_test_slurp(path);
+    double nic = criterion(json, "nic_max_m2ps2"), end = criterion(json, "t_hrc_end_ms");
+    free(json);
+    snprintf(path, sizeof path, "%s/time_histories.csv", dir);
+    hn_table tab;
+    assert_int_equal(hn_table_read(path, &tab), HN_OK);
+    const double *t = hn_table_require(&tab, "time_ms"),
+                 *t1w = hn_table_require(&tab, "t1_ax_mps2"),
+                 *t1b = hn_table_require(&tab, "t1_ax_t1_mps2"),
+                 *hx = hn_table_require(&tab, "head_ax_mps2"),
+                 *hz = hn_table_require(&tab, "head_az_mps2"),
+                 *hb = hn_table_require(&tab, "head_ax_head_mps2"),
+                 *pitch = hn_table_require(&tab, "head_pitch_deg");
+    assert_true(t && t1w && t1b && hx && hz && hb && pitch);
+    double worst = 0, t1_diff = 0;
+    for (size_t i = 0; i < tab.nrow; i++) {
+        double p = pitch[i] * M_PI / 180, want = hx[i] * cos(p) - hz[i] * sin(p);
+        worst = fmax(worst, fabs(hb[i] - want) / (1.0 + fabs(want)));
+        t1_diff = fmax(t1_diff, fabs(t1b[i] - t1w[i]));
+    }
+    size_t n = tab.nrow;
+    double dt = (t[1] - t[0]) * 1e-3, nic_body, nic_world, tm;
+    assert_int_equal(hn_nic(t1b, hb, n, dt, HN_NIC_CFC, end, NULL, &nic_body, &tm), HN_OK);
+    assert_int_equal(hn_nic(t1w, hx, n, dt, HN_NIC_CFC, end, NULL, &nic_world, &tm), HN_OK);
+    print_message("head x along its own axis within %.2g (relative) of the turned world "
+                  "acceleration; T1's body-x and world-x differ by up to %.2f m/s²; NIC_max %.3f "
+                  "(criteria.json), %.3f from the body-fixed columns, %.3f from the world's\n",
+                  worst, t1_diff, nic, nic_body, nic_world);
+    assert_true(worst < 1e-4);
+    assert_true(t1_diff > 1.0);
+    assert_true(fabs(nic - nic_body) < 2e-3 * nic);
+    assert_true(fabs(nic - nic_world) > 0.03 * nic);
+    hn_table_free(&tab);
+    hn_test_rmdir(dir);
+}
+
 /* female35_active on its seated body in the generic seat, the medium pulse
  * (opened into *pulse: the caller frees it). */
 static void female_in_generic_seat(hn_seatrun_opts *o, hn_seat *seat, hn_pulse *pulse)
@@ -647,6 +707,7 @@ int main(void)
         cmocka_unit_test(test_settled_bodies_are_at_rest_and_balanced),
         cmocka_unit_test(test_settled_with_the_neck_live_is_at_rest),
         cmocka_unit_test(test_reflex_onset_from_the_pulse),
+        cmocka_unit_test(test_nic_from_body_fixed_accelerations),
         cmocka_unit_test(test_seat_test_with_and_without_the_restraint),
         cmocka_unit_test(test_settling_neck_smoothed_t1),
         cmocka_unit_test(test_settled_once_runs_as_settled_alone),

@@ -161,7 +161,9 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
         return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
     hn_status st = hn_cfc_filter(HN_NIC_CFC, r->dt_s, r->t1_ax, a, r->n);
     if (st == HN_OK)
-        extreme(a, r->n, r->dt_s, 1, &c->t1_ax, "T1 x acceleration, CFC 60, in g (9.80665 m/s²)");
+        extreme(
+            a, r->n, r->dt_s, 1, &c->t1_ax,
+            "the T1 accelerometer origin's acceleration along T1's own x axis, CFC 60, in g (9.80665 m/s²)");
     c->t1_ax.value /= 9.80665;
     free(a);
     extreme(r->ext_deg, r->n, r->dt_s, 1, &c->ext, "head extension relative to T1 from t = 0");

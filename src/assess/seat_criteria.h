@@ -19,7 +19,9 @@ extern "C" {
 #endif
 
 /* One run's records, every dt_s from the pulse's onset (t = 0), n samples.
- * Accelerations along the sled's x (m/s², gravity excluded); upper-neck
+ * Accelerations body-fixed as NIC takes them (docs/model.md §10.1): t1_ax
+ * the T1 accelerometer origin's along T1's own x axis, head_ax the head
+ * CG's along the head's own x axis (m/s², gravity excluded); upper-neck
  * loads SAE J211-1 (fx > 0 forward on the head, fz > 0 tension, my > 0
  * flexion; N, N·m); head extension relative to T1 in degrees (extension
  * +, from t = 0); seatback deflection in degrees (rearward +). contact_N is

@@ -103,6 +103,20 @@ void hn_mjhost_moment_transfer(const double force[3], const double moment_at_p[3
         moment_at_q[i] = moment_at_p[i] + rxf[i];
 }
 
+void hn_mjhost_point_acc(const double pose[3], const double vel[3], const double acc[3],
+                         const double local_m[2], double out[2])
+{
+    double c = cos(pose[2]), s = sin(pose[2]), w = vel[2], al = acc[2];
+    double r[2] = {local_m[0] * c + local_m[1] * s, -local_m[0] * s + local_m[1] * c};
+    out[0] = acc[0] + al * r[1] - w * w * r[0];
+    out[1] = acc[1] - al * r[0] - w * w * r[1];
+}
+
+double hn_mjhost_along_x(const double v[2], double pitch_rad)
+{
+    return v[0] * cos(pitch_rad) - v[1] * sin(pitch_rad);
+}
+
 void hn_mjhost_sled_pulse(double peak_mps2, double duration_s, double t_s, double *a_mps2,
                           double *v_mps, double *x_m)
 {

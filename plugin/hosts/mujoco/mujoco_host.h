@@ -64,6 +64,18 @@ void hn_mujoco_warnings_to_stderr(void);
 void hn_mjhost_moment_transfer(const double force[3], const double moment_at_p[3],
                                const double p[3], const double q[3], double moment_at_q[3]);
 
+/* The acceleration (world x, z; gravity excluded) of the point at local_m
+ * (x, z in the body's frame, m) of a planar body whose frame has pose, vel
+ * and acc (x, z, pitch as above: pitch turns x toward -z): the frame's
+ * origin's acceleration plus α × r - ω² r, r the point's offset turned by
+ * the pitch, the rotation about +y (ω × r = (ω r_z, -ω r_x)). */
+void hn_mjhost_point_acc(const double pose[3], const double vel[3], const double acc[3],
+                         const double local_m[2], double out[2]);
+/* A world (x, z) vector's component along the x axis of a body at pitch
+ * (that axis is (cos pitch, -sin pitch)): what an accelerometer fixed to
+ * the body along its x reads (gravity aside). */
+double hn_mjhost_along_x(const double v[2], double pitch_rad);
+
 /* The synthetic JARI-like sled pulse (docs/model.md §7): a(t) = A sin²(πt/T) for
  * 0 <= t <= T, 0 otherwise, and its exact integrals from rest at x = 0:
  * v(t) = A (t/2 - T sin(2πt/T)/(4π)), x(t) = A (t²/4 + T² (cos(2πt/T) - 1)/(8π²)),

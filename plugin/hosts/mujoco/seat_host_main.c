@@ -185,11 +185,12 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
     printf("pulse %s%s: sled dv %.3f m/s = %.2f km/h, peak %.2f g\n", p->name,
            p->reconstructed ? " (RECONSTRUCTED)" : "", pk->dv, pk->dv * 3.6,
            hn_pulse_peak(p) / HN_G0);
-    printf("  T1 x acceleration peak %.2f g at %.1f ms; head extension rel. T1 peak %.1f deg at "
-           "%.1f ms; upper neck Fx %+.0f / %+.0f N, tension peak %.0f N at %.1f ms; seatback "
-           "deflection peak %.2f deg at %.1f ms\n",
-           pk->t1_ax / HN_G0, pk->t1_ax_t * 1e3, pk->ext, pk->ext_t * 1e3, pk->fx_pos, pk->fx_neg,
-           pk->fz, pk->fz_t * 1e3, pk->sb / DEG, pk->sb_t * 1e3);
+    printf(
+        "  T1 x acceleration peak (unfiltered, along T1's own x) %.2f g at %.1f ms; head extension rel. T1 peak %.1f deg at "
+        "%.1f ms; upper neck Fx %+.0f / %+.0f N, tension peak %.0f N at %.1f ms; seatback "
+        "deflection peak %.2f deg at %.1f ms\n",
+        pk->t1_ax / HN_G0, pk->t1_ax_t * 1e3, pk->ext, pk->ext_t * 1e3, pk->fx_pos, pk->fx_neg,
+        pk->fz, pk->fz_t * 1e3, pk->sb / DEG, pk->sb_t * 1e3);
     if (r->restraint)
         printf("  head restraint: T-HRC %.1f .. %.1f ms (the neck's, NaN: no contact or not "
                "ended)\n",

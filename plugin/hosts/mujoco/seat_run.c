@@ -63,9 +63,26 @@ typedef struct neck_ctx {
     char error[1200];
     hnp_output out;
     double rel0_rad;
-    double cpu_s;          /* the neck's CPU time after the onset */
-    char control_text[64]; /* the pulse neck's control, as the run text says it */
+    double cpu_s;                /* the neck's CPU time after the onset */
+    char control_text[64];       /* the pulse neck's control, as the run text says it */
+    double t1_accel_origin_m[2]; /* the model's T1 accelerometer origin, T1's frame */
 } neck_ctx;
+
+/* NIC's accelerations as simulate takes them (docs/model.md §10.1, §19.5):
+ * the T1 accelerometer origin's along T1's own x axis and the head CG's
+ * along the head's own x axis, body-fixed like a dummy's sensors (the seat
+ * test took both along the world's x, about 10 % off NIC_max). */
+static double t1_ax_t1(const hn_seathost_sample *s, const neck_ctx *n)
+{
+    double a[2];
+    hn_mjhost_point_acc(s->t1_pose, s->t1_vel, s->t1_acc, n->t1_accel_origin_m, a);
+    return hn_mjhost_along_x(a, s->t1_pose[2]);
+}
+
+static double head_ax_head(const neck_ctx *n)
+{
+    return hn_mjhost_along_x(n->out.head_acc, n->out.head_pose[2]);
+}
 
 /* The restraint moves with the seatback: its frame at the recliner axis,
  * turned as the recliner turns from the neck's start. */
@@ -247,6 +264,10 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
         snprintf(err, len, "%s", nc->neck ? hnp_neck_error(nc->neck) : hnp_last_error());
         return 0;
     }
+    if (hn_model_t1_accelerometer(nc->model, nc->t1_accel_origin_m) != HN_OK) {
+        snprintf(err, len, "%s", hn_last_error());
+        return 0;
+    }
     int block = has_control_block(nc->model);
     if (o->control && !block && o->control_where_given && strcmp(o->control, "none") != 0) {
         snprintf(nc->control_text, sizeof nc->control_text, "none (no control block)");
@@ -299,14 +320,18 @@ static void write_header(FILE *fp, const hn_seatrun_opts *o, const char *model)
             p->reconstructed ? " (RECONSTRUCTED: not the protocol's own curve)" : "");
     fprintf(fp, "# frame: world (docs/model.md §1 M), x forward, z up, pitch flexion +; the seat "
                 "columns relative to the bight in the sled's axes; head_rel_t1_deg in the sled "
-                "frame S (extension +, from t = 0); upper_neck_* SAE J211-1\n");
+                "frame S (extension +, from t = 0); upper_neck_* SAE J211-1; t1_ax_mps2, "
+                "t1_az_mps2 T1's centre's, t1_ax_t1_mps2 the T1 accelerometer origin's along "
+                "T1's own x axis, head_ax_head_mps2 the head CG's along the head's own x axis "
+                "(body-fixed, as NIC takes them: docs/model.md §10.1); gravity excluded\n");
     fprintf(fp, "time_ms,sled_ax_mps2,sled_vx_mps,t1_x_rel_sled_mm,t1_z_mm,t1_pitch_deg,"
                 "t1_ax_mps2,t1_az_mps2,hpoint_x_mm,hpoint_z_mm,pelvis_pitch_deg,"
                 "thorax_pitch_deg,seatback_deflection_deg,cushion_fx_N,cushion_fz_N,back_fx_N,"
                 "back_fz_N,belt_N,neck_load_fx_N,neck_load_fz_N,neck_load_my_Nm,"
                 "head_rel_t1_deg,upper_neck_fx_N,upper_neck_fz_N,upper_neck_my_Nm,"
                 "head_x_rel_sled_mm,head_z_mm,head_ax_mps2,hr_contact,hr_fx_N,hr_fz_N,"
-                "hr_deflection_mm,reflex_activation\n");
+                "hr_deflection_mm,reflex_activation,head_pitch_deg,head_az_mps2,"
+                "t1_ax_t1_mps2,head_ax_head_mps2\n");
 }
 
 static void write_row(FILE *fp, const hn_seathost_sample *s, const neck_ctx *n)
@@ -327,8 +352,9 @@ static void write_row(FILE *fp, const hn_seathost_sample *s, const neck_ctx *n)
     double a = 0.0;
     if (hnp_neck_activation(n->neck, &a) != HNP_OK)
         a = NAN;
-    fprintf(fp, ",%d,%.6g,%.6g,%.5g,%.6g\n", n->contact.in_contact, n->contact.force_head[0],
-            n->contact.force_head[1], n->contact.deflection_m * 1e3, a);
+    fprintf(fp, ",%d,%.6g,%.6g,%.5g,%.6g,%.6g,%.6g,%.6g,%.6g\n", n->contact.in_contact,
+            n->contact.force_head[0], n->contact.force_head[1], n->contact.deflection_m * 1e3, a,
+            q->head_pose[2] / DEG, q->head_acc[1], t1_ax_t1(s, n), head_ax_head(n));
 }
 
 static int records_alloc(hn_seatrun_result *r, size_t cap)
@@ -352,8 +378,8 @@ static void record(hn_seatrun_result *r, size_t cap, const hn_seathost_sample *s
     if (r->n == cap)
         return;
     const double v[HN_SR_N] = {
-        s->t1_acc[0],
-        n->out.head_acc[0],
+        t1_ax_t1(s, n),
+        head_ax_head(n),
         n->out.upper_neck[0],
         n->out.upper_neck[1],
         n->out.upper_neck[2],
@@ -369,8 +395,9 @@ static void record(hn_seatrun_result *r, size_t cap, const hn_seathost_sample *s
 static void track(hn_seatrun_peaks *p, const hn_seathost_sample *s, const neck_ctx *n)
 {
     double ext = -(n->out.head_rel_t1_flexion_rad - n->rel0_rad) / DEG;
-    if (s->t1_acc[0] > p->t1_ax)
-        p->t1_ax = s->t1_acc[0], p->t1_ax_t = s->t_s;
+    double t1_ax = t1_ax_t1(s, n);
+    if (t1_ax > p->t1_ax)
+        p->t1_ax = t1_ax, p->t1_ax_t = s->t_s;
     if (ext > p->ext)
         p->ext = ext, p->ext_t = s->t_s;
     p->fx_pos = fmax(p->fx_pos, n->out.upper_neck[0]);

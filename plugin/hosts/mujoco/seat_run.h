@@ -96,8 +96,9 @@ void hn_seatrun_defaults(hn_seatrun_opts *o);
 
 /* Records after the onset, every dt (one per exchange). */
 enum {
-    HN_SR_T1AX,   /* T1's x acceleration, world axes, m/s² (gravity excluded) */
-    HN_SR_HEADAX, /* the head CG's x acceleration, m/s² */
+    HN_SR_T1AX,   /* the T1 accelerometer origin's acceleration along T1's own x axis, m/s²
+                     (gravity excluded; body-fixed, as NIC takes it: docs/model.md §10.1) */
+    HN_SR_HEADAX, /* the head CG's along the head's own x axis, m/s² */
     HN_SR_FX,     /* upper neck SAE J211-1 shear Fx, N */
     HN_SR_FZ,     /* tension Fz, N */
     HN_SR_MY,     /* moment My, N·m */
