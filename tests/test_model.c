@@ -346,6 +346,12 @@ static void test_rejects_bad_models(void **state)
         {"yaml_syntax.yaml", "cg_from_oc_mm: [12, 33]", "cg_from_oc_mm: [12, 33",
          "YAML syntax error", 0},
         {"tab_indent.yaml", "  mass_kg: 3.47 ", "\tmass_kg: 3.47 ", "YAML syntax error", 0},
+        /* a '---' line started a second document the loader never read:
+         * everything after it (here the female intercepts) was dropped and
+         * the run went on with the male defaults */
+        {"second_document.yaml", "\ninjury:", "\n---\ninjury:", "a second YAML document", 0},
+        {"after_document.yaml", "\ninjury:", "\n---\n: : [[\ninjury:",
+         "YAML syntax error after the file's first document", 0},
         {"short_chord.yaml", "c7t1_joint_mm: [-25, 20]", "c7t1_joint_mm: [-125, 20]", "chord", 0},
         {"sector_typo.yaml", "arc_sector_deg: 25.96 ", "arc_sector_deg: 259.6 ",
          "neck.arc_sector_deg", 1},
@@ -473,6 +479,8 @@ static void test_rejects_bad_loadcases(void **state)
         {"lc_duplicate.yaml", "rail_angle_deg: 10\n", "rail_angle_deg: 10\nrail_angle_deg: 12\n",
          "duplicate key 'rail_angle_deg'", 0},
         {"lc_syntax.yaml", "name: test\n", "name: [test\n", "YAML syntax error", 0},
+        {"lc_second_document.yaml", "name: test\n", "name: test\n---\n", "a second YAML document",
+         0},
         {"lc_input_list.yaml", "input: inputs/t1.csv", "input: [a, b]", "input: expected a string",
          1},
     };

@@ -140,8 +140,35 @@ hn_status hn_yaml_open(hn_yaml *y, const char *path)
         hn_yaml_close(y);
         return st;
     }
+    /* One document: a '---' line starts a second one, which the loader
+     * would never read, silently dropping the rest of the file (a control
+     * block, a head restraint, the intercepts), so it is refused, as is
+     * anything after the first document that does not parse. */
+    yaml_document_t next;
+    if (!yaml_parser_load(&parser, &next)) {
+        st = hn_error(HN_ERR_PARSE,
+                      "%s:%d:%d: YAML syntax error after the file's first document: %s%s%s", path,
+                      (int)parser.problem_mark.line + 1, (int)parser.problem_mark.column + 1,
+                      parser.problem ? parser.problem : "unknown problem",
+                      parser.context ? " " : "", parser.context ? parser.context : "");
+        yaml_parser_delete(&parser);
+        yaml_document_delete(&y->doc);
+        hn_yaml_close(y);
+        return st;
+    }
+    int second = yaml_document_get_root_node(&next) != NULL;
+    int line = (int)next.start_mark.line + 1;
+    yaml_document_delete(&next);
     yaml_parser_delete(&parser);
     y->loaded = 1;
+    if (second) {
+        hn_yaml_close(y);
+        return hn_error(HN_ERR_PARSE,
+                        "%s:%d: a second YAML document ('---' or '...' ends the first): the file "
+                        "must be one document, and everything after the first would be ignored; "
+                        "remove the separator",
+                        path, line);
+    }
     if (!yaml_document_get_root_node(&y->doc)) {
         hn_yaml_close(y);
         return hn_error(HN_ERR_PARSE, "%s:1: the file holds no YAML document", path);
