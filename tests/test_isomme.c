@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <sys/stat.h>
 
 static char *const dir = hn_test_dir;
@@ -377,6 +378,24 @@ static void test_written_test_reads_back(void **state)
     assert_int_equal(hn_mme_write(t, out_dir), HN_ERR_IO);
     assert_non_null(strstr(hn_last_error(), "not empty"));
     assert_int_equal(hn_test_dir_count(p), 4);
+    unlink(stray);
+    /* a folder holding test RUN7 that no headneck write made (a measured
+     * test of the same number: no manifest lists RUN7.mme) is never written
+     * over; it was, channel files and all */
+    char manifest[900], mme[900];
+    snprintf(manifest, sizeof manifest, "%s/manifest.json", p);
+    snprintf(mme, sizeof mme, "%s/RUN7.mme", p);
+    assert_int_equal(unlink(manifest), 0);
+    char *measured = hn_test_slurp(mme);
+    assert_int_equal(hn_mme_write(t, out_dir), HN_ERR_IO);
+    print_message("  %s\n", hn_last_error());
+    assert_non_null(strstr(hn_last_error(), "holds test RUN7, not written by headneck"));
+    char *after = hn_test_slurp(mme);
+    assert_string_equal(after, measured);
+    assert_false(hn_test_exists(manifest));
+    free(measured), free(after);
+    hn_test_write(manifest, "{\"files\": [{\"name\": \"RUN7.mme\"}]}\n"); /* not headneck's */
+    assert_int_equal(hn_mme_write(t, out_dir), HN_ERR_IO);
     /* an empty folder is filled */
     snprintf(p, sizeof p, "%s/emptydir", dir);
     assert_int_equal(mkdir(p, 0777), 0);

@@ -23,7 +23,9 @@ static void about(FILE *fp)
             "Writes a simulation CSV (headneck simulate/validate) as an ISO-MME test:\n"
             "DIR/N.mme, DIR/Channel/N.chn and one channel file per channel, DIR/Channel/N.001 ...\n"
             "(N: --test-number, default the CSV's name without .csv). DIR must be new, empty\n"
-            "or hold an earlier export of the same test; the files are one output set\n"
+            "or hold an earlier export of the same test (its manifest.json lists N.mme: a\n"
+            "test headneck did not write, a measured one, is never written over); the\n"
+            "files are one output set\n"
             "(docs/formats.md \"Output sets\"): staged, moved into place when all are\n"
             "complete, then DIR/manifest.json; another run writing DIR meanwhile is refused.\n"
             "Channels (SAE J211 axes; values in the CSV's own units; unfiltered unless noted):\n");

@@ -971,6 +971,49 @@ static int test_folder(const char *dir, const char *number, int sub, int remove_
     return ok;
 }
 
+/* 1 if dir (or dir/Channel) holds any file besides an output set's own. */
+static int holds_files(const char *dir, int sub)
+{
+    char p[PATH_MAX * 2];
+    if (sub) {
+        snprintf(p, sizeof p, "%s/Channel", dir);
+        if (is_dir(p) && holds_files(p, 0))
+            return 1;
+    }
+    DIR *d = opendir(dir);
+    if (!d)
+        return 0;
+    struct dirent *e;
+    int any = 0;
+    while (!any && (e = readdir(d))) {
+        const char *n = e->d_name;
+        any = !(!strcmp(n, ".") || !strcmp(n, "..") || (sub && !strcmp(n, "Channel")) ||
+                (sub && (!strcmp(n, HN_OUTSET_MANIFEST) || !strcmp(n, HN_OUTSET_LOCK) ||
+                         !strncmp(n, HN_OUTSET_STAGING, strlen(HN_OUTSET_STAGING)))));
+    }
+    closedir(d);
+    return any;
+}
+
+/* 1 if dir holds an earlier headneck write of test `number`: its output
+ * set's manifest lists NUMBER.mme. A measured test's folder has no such
+ * manifest, so it is never written over, even when its number is the
+ * simulation's (the default number is the CSV's name). */
+static int earlier_export(const char *dir, const char *number)
+{
+    char p[PATH_MAX * 2], want[300];
+    snprintf(p, sizeof p, "%s/%s", dir, HN_OUTSET_MANIFEST);
+    snprintf(want, sizeof want, "{\"name\": \"%s.mme\"", number);
+    FILE *fp = fopen(p, "rb");
+    if (!fp)
+        return 0;
+    char buf[1 << 16];
+    size_t n = fread(buf, 1, sizeof buf - 1, fp);
+    fclose(fp);
+    buf[n] = '\0';
+    return strstr(buf, "\"headneck_output_set\"") && strstr(buf, want);
+}
+
 int hn_mme_folder_holds_test(const char *dir, const char *number)
 {
     return test_folder(dir, number, 1, 0);
@@ -1196,6 +1239,12 @@ hn_status hn_mme_write_cmd(const hn_mme_test *t, const char *dir_in, const char 
                         "ISO-MME test is written into a new or empty folder, or over an earlier "
                         "write of the same test)",
                         dir, t->number);
+    if (existed && holds_files(dir, 1) && !earlier_export(dir, t->number))
+        return hn_error(HN_ERR_IO,
+                        "%s: holds test %s, not written by headneck (no manifest.json of an "
+                        "earlier export lists %s.mme): a test that may be measured data is never "
+                        "written over; give a new or empty folder",
+                        dir, t->number, t->number);
     if (!existed && mkdir(dir, 0777) != 0)
         return hn_error(HN_ERR_IO, "%s: cannot create the folder: %s", dir, strerror(errno));
     hn_outset *set = NULL;
