@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 static char *const dir = hn_test_dir; /* testutil.h */
 static char out[64 * 1024];
@@ -313,6 +314,31 @@ static void test_cli(void **state)
     assert_null(strstr(out, "subject 1/"));
     assert_int_equal(hn_test_exists(bad), 0);
     assert_int_equal(hn_test_dir_count(dir), before);
+    /* --out the load case's own input (which the runs read): refused, the
+     * input kept (it was replaced by corridors, and every later run on the
+     * load case failed); a copy of the bundled load case and its input */
+    char lcdir[600], indir[600], lc[700], input[700];
+    snprintf(lcdir, sizeof lcdir, "%s/loadcases", dir);
+    snprintf(indir, sizeof indir, "%s/inputs", dir);
+    assert_int_equal(mkdir(lcdir, 0777), 0);
+    assert_int_equal(mkdir(indir, 0777), 0);
+    snprintf(lc, sizeof lc, "%s/jari.yaml", lcdir);
+    snprintf(input, sizeof input, "%s/jari_synthetic_t1.csv", indir);
+    char *text = hn_test_slurp("models/loadcases/jari_synthetic.yaml");
+    hn_test_write(lc, text);
+    free(text);
+    char *in_text = hn_test_slurp("models/inputs/jari_synthetic_t1.csv");
+    hn_test_write(input, in_text);
+    rc = hn_test_run(out, sizeof out,
+                     "%s synth-corridors models/female35.yaml --loadcase %s --out %s --quiet "
+                     "--subjects 3 --allow-few-subjects --duration-ms 10",
+                     HN_CLI, lc, input);
+    print_message("%s", out);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "is the same file as the load case's input"));
+    char *kept = hn_test_slurp(input);
+    assert_string_equal(kept, in_text);
+    free(kept), free(in_text);
     rc = hn_test_run(out, sizeof out, "%s synth-corridors models/female35.yaml --out %s --seed -1",
                      HN_CLI, csv);
     assert_int_equal(rc, 2);

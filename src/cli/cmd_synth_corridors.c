@@ -130,9 +130,18 @@ static int check_out(synth_plan *p, const synth_args *args, const hn_model *m)
 {
     const char *lc =
         args->pop.loadcase_path ? args->pop.loadcase_path : hn_model_default_loadcase(m);
-    hn_arg_file in[] = {{"the model", args->model_path, 0}, {"the load case", lc, 0}};
+    /* and the input the load case names, which the runs read (it was written
+     * over; the load case's corridors are not read: the bundled ones are
+     * regenerated in place, docs/studies.md) */
+    hn_loadcase *l = NULL;
+    if (lc && hn_loadcase_load(lc, &l) != HN_OK)
+        hn_error_clear(); /* the run says why it does not load */
+    hn_arg_file in[] = {{"the model", args->model_path, 0},
+                        {"the load case", lc, 0},
+                        {"the load case's input", l ? hn_loadcase_input_path(l) : NULL, 0}};
     hn_arg_file out[] = {{"--out", args->out, 0}};
-    p->refused = hn_arg_check_files("synth-corridors", out, 1, in, 2);
+    p->refused = hn_arg_check_files("synth-corridors", out, 1, in, 3);
+    hn_loadcase_free(l);
     return p->refused == 0;
 }
 
