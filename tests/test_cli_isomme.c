@@ -620,6 +620,23 @@ static void test_bad_calls_leave_no_output(void **state)
                      calls[i].args, rc, calls[i].exit_code, out, calls[i].expect);
         assert_int_equal(hn_test_dir_count(outdir), 0); /* no input, no .tmp */
     }
+    /* --out one of the test's own files: refused, the file kept; the
+     * channel list was missing from those checked and was written over
+     * (the test then no longer read) */
+    char own[3][800];
+    snprintf(own[0], sizeof own[0], "%s", mme);
+    snprintf(own[1], sizeof own[1], "%s/OK/Channel/OK.chn", dir);
+    snprintf(own[2], sizeof own[2], "%s/OK/Channel/OK.001", dir);
+    for (int k = 0; k < 3; k++) {
+        char *before = hn_test_slurp(own[k]);
+        int rc = hn_test_run(out, sizeof out, "%s import-mme %s --out %s", HN_CLI, mme, own[k]);
+        print_message("  %s", out);
+        assert_int_equal(rc, 2);
+        assert_non_null(strstr(out, "an output never replaces an input"));
+        char *after = hn_test_slurp(own[k]);
+        assert_string_equal(after, before);
+        free(before), free(after);
+    }
     /* an output that cannot be written: its folder does not exist (one of
      * this test's own, so that no other program can have made it) */
     char nowhere[700];

@@ -383,13 +383,14 @@ static int import(const hn_mme_test *t, const opts *o, hn_mme_import *im)
 /* --out against the test's files (args.h); 0 or the exit code. */
 static int check_out(const hn_mme_test *t, const opts *o)
 {
-    hn_arg_file out[] = {{"--out", o->out, 0}}, *in = calloc((size_t)t->nchan + 1, sizeof *in);
+    hn_arg_file out[] = {{"--out", o->out, 0}}, *in = calloc((size_t)t->nchan + 2, sizeof *in);
     if (!in)
         return 1;
     in[0] = (hn_arg_file){"TEST.mme", o->mme, 0};
+    in[1] = (hn_arg_file){"the channel list", t->chn_path, 0}; /* was missing: overwritten */
     for (int i = 0; i < t->nchan; i++)
-        in[i + 1] = (hn_arg_file){"the channel file", t->chan[i].path, 0};
-    int rc = hn_arg_check_files(CMD, out, 1, in, t->nchan + 1);
+        in[i + 2] = (hn_arg_file){"the channel file", t->chan[i].path, 0};
+    int rc = hn_arg_check_files(CMD, out, 1, in, t->nchan + 2);
     free(in);
     return rc;
 }

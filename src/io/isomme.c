@@ -746,6 +746,7 @@ static hn_status read_test(hn_mme_test *t, const char *mme_path)
     hn_mme_fields list = {0};
     int nlisted = 0;
     hn_status st = read_channel_list(t, mme_path, chdir_, chn, sizeof chn, &list, &nlisted);
+    snprintf(t->chn_path, sizeof t->chn_path, "%s", chn);
     if (st == HN_OK && !(t->chan = calloc((size_t)(nlisted ? nlisted : 1), sizeof *t->chan)))
         st = hn_error(HN_ERR_NOMEM, "out of memory");
     for (int i = 0; i < list.n && st == HN_OK; i++) {

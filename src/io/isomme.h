@@ -202,6 +202,7 @@ typedef struct hn_mme_channel {
 /* A whole test. */
 typedef struct hn_mme_test {
     char path[4096];          /* the .mme file (when read) */
+    char chn_path[8600];      /* its channel list Channel/TEST.chn (when read) */
     char number[256];         /* test number: the .mme file's name without .mme */
     hn_mme_fields fields;     /* the test file's fields */
     hn_mme_fields chn_fields; /* the channel list's fields other than the names */
