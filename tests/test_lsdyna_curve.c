@@ -260,6 +260,24 @@ static void test_cli_errors(void **state)
     assert_near(hn_table_require(&t, "t1_alpha_radps2")[1], 4.0, 1e-12);
     assert_near(hn_table_require(&t, "sled_ax_mps2")[1], 0.0, 0);
     hn_table_free(&t);
+    /* without --scale, a curve in LS-DYNA's mm-ms units: an angular
+     * acceleration in rad/ms^2 is 1e6 rad/s^2 (t1_alpha took the linear
+     * channels' 1000, a thousandth of the curve's value); t1_az keeps 1000 */
+    snprintf(p, sizeof p, "%s/alpha.k", dir);
+    hn_test_write(p, "*DEFINE_CURVE\n1\n0 0\n10 0.002\n300 0\n");
+    const struct {
+        const char *channel, *column;
+        double want;
+    } units[] = {{"t1_alpha", "t1_alpha_radps2", 2000.0}, {"t1_az", "t1_az_mps2", 2.0}};
+    for (int k = 0; k < 2; k++) {
+        rc = hn_test_run(out, sizeof out, "%s import-curve %s --out %s --channel %s", HN_CLI, p,
+                         csv, units[k].channel);
+        if (rc != 0)
+            fail_msg("exit %d: %s", rc, out);
+        assert_int_equal(hn_table_read(csv, &t), HN_OK);
+        assert_near(hn_table_require(&t, units[k].column)[1], units[k].want, 1e-9);
+        hn_table_free(&t);
+    }
 }
 
 /* The passive Stemper load case: real data, resolves its files, and T1

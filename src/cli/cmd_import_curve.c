@@ -6,6 +6,7 @@
 #include "common_options.h"
 #include "io/lsdyna_curve.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,7 +23,7 @@ static const hn_opt_command USAGE = {
 /* What the command line asks for. */
 typedef struct import_args {
     const char *key, *out;
-    double scale;   /* --scale: ordinate -> SI (1000) */
+    double scale;   /* --scale: ordinate -> SI (NaN: the channel's, import_scale) */
     int lcid;       /* --lcid; 0: the first curve */
     int channel;    /* --channel, an hn_curve_channel (t1_ax) */
     char *comments; /* the --comment lines, each ending in a newline (malloc'd) */
@@ -51,7 +52,7 @@ static int comment_option(const char *v, void *dst, char *why, size_t len)
 static int parse_args(int argc, char **argv, import_args *args)
 {
     memset(args, 0, sizeof *args);
-    args->scale = 1000.0;
+    args->scale = NAN;
     args->channel = HN_CURVE_T1_AX;
     size_t clen = 1; /* room for every argument as a comment line */
     for (int i = 1; i < argc; i++)
@@ -66,7 +67,9 @@ static int parse_args(int argc, char **argv, import_args *args)
         HN_OPT_OUT(&args->out, "INPUT.csv", HN_OPT_OUT_FILE_HELP("the input file to write"),
                    .flags = HN_OPT_REQUIRED),
         HN_OPT_DOUBLE("--scale", &args->scale, "S",
-                      "ordinate -> SI factor (1000: mm/ms^2 -> m/s^2)"),
+                      "ordinate -> SI factor, for a curve in LS-DYNA's mm-ms units",
+                      .default_text = "1000 (mm/ms^2 -> m/s^2); 1e6 for t1_alpha (rad/ms^2 -> "
+                                      "rad/s^2)"),
         HN_OPT_CALLBACK("--channel", &args->channel, channel_option, "NAME",
                         "t1_ax, t1_az, t1_alpha or sled_ax",
                         "the input column the curve fills: t1_ax (T1 on a carriage, sled_ax = "
@@ -80,6 +83,17 @@ static int parse_args(int argc, char **argv, import_args *args)
         HN_OPT_END(),
     };
     return hn_opt_parse(&USAGE, opts, argc, argv);
+}
+
+/* The default scale of the channel's curve in LS-DYNA's mm-ms units: an
+ * acceleration in mm/ms^2 is 1000 m/s^2, an angular one in rad/ms^2 1e6
+ * rad/s^2 (t1_alpha took the 1000 too, a thousandth of the curve's value,
+ * far inside the plausible limits, so nothing caught it). */
+static double import_scale(const import_args *args)
+{
+    if (!isnan(args->scale))
+        return args->scale;
+    return args->channel == HN_CURVE_T1_ALPHA ? 1e6 : 1000.0;
 }
 
 /* Read the curve, write the input file and say what was done; returns the
@@ -99,7 +113,7 @@ static int import_curve(const import_args *args, int argc, char **argv)
     }
     int rc = 1;
     char *made_by = hn_arg_command_line(argc, argv);
-    if (hn_lsdyna_curve_write_input(&c, args->out, (hn_curve_channel)args->channel, args->scale,
+    if (hn_lsdyna_curve_write_input(&c, args->out, (hn_curve_channel)args->channel, import_scale(args),
                                     args->comments, made_by) != HN_OK) {
         fprintf(stderr, "headneck import-curve: %s\n", hn_last_error());
     } else {
