@@ -603,6 +603,11 @@ static void test_bad_calls_leave_no_output(void **state)
         {mme, "--t1-ax 10THSP01", 2, "16 characters"},
         {mme, "--t1-az 10THSP0100BRACZ9", 2, "no channel of"},
         {mme, "--initial-angle-deg 10", 2, "go with --body-fixed"},
+        /* z is down, so a 'negative' gravity added a 2 g offset, and 0 none */
+        {mme, "--body-fixed --gravity -9.80665", 2,
+         "--gravity '-9.80665': expected a number from "
+         "9.7 to 9.9"},
+        {mme, "--body-fixed --gravity 0", 2, "--gravity '0': expected"},
         {mme, "--dt-ms 0", 2, "--dt-ms '0': expected a number > 0"},
         /* 50 ms every 1 ns: 5e7 rows, beyond what an input file may hold
          * (HN_MME_MAX_ROWS), refused before memory is taken; every 1e-300

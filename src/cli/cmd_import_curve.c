@@ -113,8 +113,8 @@ static int import_curve(const import_args *args, int argc, char **argv)
     }
     int rc = 1;
     char *made_by = hn_arg_command_line(argc, argv);
-    if (hn_lsdyna_curve_write_input(&c, args->out, (hn_curve_channel)args->channel, import_scale(args),
-                                    args->comments, made_by) != HN_OK) {
+    if (hn_lsdyna_curve_write_input(&c, args->out, (hn_curve_channel)args->channel,
+                                    import_scale(args), args->comments, made_by) != HN_OK) {
         fprintf(stderr, "headneck import-curve: %s\n", hn_last_error());
     } else {
         rc = 0;
