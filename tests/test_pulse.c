@@ -116,6 +116,18 @@ static void test_pulse_from_csv(void **state)
     hn_test_write(path, "time_ms,t1_ax_mps2\n0,0\n40,100\n");
     assert_int_not_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);
     assert_non_null(strstr(hn_last_error(), "sled_ax_mps2"));
+    /* a pulse in mm/s² (or one spike) is refused as an input is, its line
+     * named, when the file is read: it ran the whole settling and failed at
+     * the onset with a message about the model and T1's velocity */
+    hn_test_write(path, "# in mm/s²\ntime_ms,sled_ax_mps2\n0,0\n40,98066.5\n100,0\n");
+    assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_ERR_INVALID);
+    print_message("  %s\n", hn_last_error());
+    assert_non_null(strstr(hn_last_error(), "pulse.csv:4: sample 2 (time_ms 40): the sled "
+                                            "acceleration 98066.5 m/s² is beyond the plausible "
+                                            "±2000 m/s²"));
+    hn_test_write(path, "time_ms,sled_ax_mps2\n0,0\n40,2000\n100,0\n"); /* the limit itself */
+    assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);
+    hn_pulse_free(&p);
     hn_test_rmdir(dir);
 }
 

@@ -163,6 +163,31 @@ static void integrate_table(hn_pulse *p)
     }
 }
 
+/* A measured pulse's samples within an input's plausibility limits
+ * (headneck.h HN_INPUT_MAX_*, docs/formats.md "Limits"): a pulse in mm/s²
+ * ran the whole settling and failed at the onset with a message naming the
+ * model and T1's velocity. line: each sample's line in path, or NULL. */
+static hn_status check_plausible(const char *path, const int *line, const double *t_s,
+                                 const double *a, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        char where[64] = "";
+        if (line)
+            snprintf(where, sizeof where, ":%d", line[i]);
+        if (t_s[i] * 1e3 > HN_INPUT_MAX_TIME_MS)
+            return hn_error(HN_ERR_INVALID,
+                            "%s%s: sample %zu: time %g ms is beyond the plausible %g ms (an hour)",
+                            path, where, i + 1, t_s[i] * 1e3, HN_INPUT_MAX_TIME_MS);
+        if (!(fabs(a[i]) <= HN_INPUT_MAX_ACCEL_MPS2))
+            return hn_error(HN_ERR_INVALID,
+                            "%s%s: sample %zu (time_ms %g): the sled acceleration %g m/s² is "
+                            "beyond the plausible ±%g m/s² (about 204 g, far above any sled or "
+                            "crash pulse: a unit mistake (mm/s², g)?)",
+                            path, where, i + 1, t_s[i] * 1e3, a[i], HN_INPUT_MAX_ACCEL_MPS2);
+    }
+    return HN_OK;
+}
+
 hn_status hn_pulse_from_csv(const char *path, hn_pulse *p)
 {
     memset(p, 0, sizeof *p);
@@ -186,6 +211,9 @@ hn_status hn_pulse_from_csv(const char *path, hn_pulse *p)
             p->t[i] = t[i] * 1e-3;
             p->a[i] = a[i];
         }
+        st = check_plausible(path, tab.line, p->t, p->a, n);
+    }
+    if (st == HN_OK) {
         integrate_table(p);
         p->shape = HN_PULSE_TABLE;
         p->duration_s = p->t[n - 1];
@@ -302,6 +330,8 @@ hn_status hn_pulse_from_mme(const char *path, hn_pulse *p)
     hn_status st = sled_channel(t, &c);
     if (st == HN_OK)
         st = pulse_of_channel(c, p);
+    if (st == HN_OK)
+        st = check_plausible(c->path, NULL, p->t, p->a, p->n);
     if (st == HN_OK) {
         table_finish(p);
         snprintf(p->protocol, sizeof p->protocol,
