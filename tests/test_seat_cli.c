@@ -607,15 +607,62 @@ static void test_report_pages(void **state)
                      1);
     assert_non_null(strstr(out, "bad.csv:2: expected a published value that is a number (or - "
                                 "for none given) and a tag P, D or E (got 'abc', 'Q')"));
-    /* the bundled HR15 file, with a value not given ('-'), is read */
-    char dir15[420];
+    assert_null(strstr(out, "%")); /* refused before any run (it was after all of them) */
+    /* a header that is not the five names (only the first was checked), a
+     * hexadecimal value, a FIFO (it was opened and waited on for ever) and a
+     * folder: refused before any run, named */
+    char fifo[420];
+    snprintf(fifo, sizeof fifo, "%s/fifo.csv", hn_test_dir);
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    const struct {
+        const char *text, *path, *want;
+    } bad[] = {
+        {"quantity,whatever\nNIC,nic_max_m2ps2,3,P,x\n", NULL,
+         "bad.csv:1: expected the header quantity,criterion,value,tag,source"},
+        {"quantity,criterion,value,tag,source\nNIC,nic_max_m2ps2,0x10,P,x\n", NULL,
+         "(got '0x10', 'P')"},
+        {NULL, fifo, "not a regular file: a FIFO (named pipe)"},
+        {NULL, hn_test_dir, "not a regular file: a directory"},
+    };
+    for (int k = 0; k < 4; k++) {
+        if (bad[k].text)
+            hn_test_write(pub, bad[k].text);
+        assert_int_equal(hn_test_run(out, sizeof out,
+                                     HN_CLI
+                                     " seat-test models/female35_active.yaml --seat "
+                                     "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
+                                     " --published %s --out %s",
+                                     bad[k].path ? bad[k].path : pub, dir),
+                         1);
+        if (!strstr(out, bad[k].want) || strstr(out, "%"))
+            fail_msg("case %d: expected '%s' before any run, got\n%s", k, bad[k].want, out);
+    }
+    /* --body a FIFO: refused, named (MuJoCo's loader waited on it) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/female35_active.yaml" SEAT
+                                        " --pulse medium" SHORT " --body %s --out %s/fifobody",
+                                 fifo, hn_test_dir),
+                     1);
+    assert_non_null(strstr(out, "fifo.csv: not a regular file: a FIFO (named pipe)"));
+    unlink(fifo);
+    /* the bundled HR15 file, with a value not given ('-'), is read, here
+     * with a byte order mark as a spreadsheet saves it (its first comment
+     * line was then taken for the header) */
+    char dir15[420], bom[420];
     snprintf(dir15, sizeof dir15, "%s/vol15", hn_test_dir);
+    snprintf(bom, sizeof bom, "%s/bom15.csv", hn_test_dir);
+    char *hr15 = hn_test_slurp("models/volunteer2021/published_hr15.csv");
+    char *with_bom = malloc(strlen(hr15) + 4);
+    assert_non_null(with_bom);
+    sprintf(with_bom, "\xEF\xBB\xBF%s", hr15);
+    hn_test_write(bom, with_bom);
+    free(hr15), free(with_bom);
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI
                                  " seat-test models/female35_active.yaml --seat "
                                  "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
-                                 " --published models/volunteer2021/published_hr15.csv --out %s",
-                                 dir15),
+                                 " --published %s --out %s",
+                                 bom, dir15),
                      0);
     char *after = hn_test_slurp(pdf);
     assert_true(strcmp(before, after) == 0);

@@ -396,6 +396,10 @@ int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char
     hn_seat_plan_pulses_dir(p, dir, sizeof dir);
     if (hn_seat_plan_open(cmd, p, dir, &seat, &pulse))
         return 1;
+    if (p->published && hn_seat_published_check(cmd, p->published)) { /* before the runs */
+        hn_pulse_free(&pulse);
+        return 1;
+    }
     test_run *t = calloc((size_t)p->nmodel, sizeof *t);
     char *line = hn_arg_command_line(argc, argv);
     hn_outset *set = NULL;

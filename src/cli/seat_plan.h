@@ -122,6 +122,9 @@ void hn_seat_plan_run_opts(const hn_seat_plan *p, int k, const char *body,
 int hn_seat_published_read(const char *cmd, const char *path,
                            const struct hn_seatrun_result *const *r, const char *const *names,
                            int n, hn_seat_published *t);
+/* The same before any run: the file reads and names known criteria (1
+ * with the message, else 0), so that a bad file is refused at once. */
+int hn_seat_published_check(const char *cmd, const char *path);
 #endif
 /* The folder whose pulses/ holds the named pulses. */
 void hn_seat_plan_pulses_dir(const hn_seat_plan *p, char *dir, size_t len);

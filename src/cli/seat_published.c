@@ -10,6 +10,7 @@
 
 #ifdef HN_HAVE_SEAT_TEST
 #include "base/base.h"
+#include "options.h"
 #include "plugin/hosts/mujoco/seat_run.h"
 
 #include <math.h>
@@ -41,12 +42,12 @@ static int split(char *line, char **f, int max)
     return n;
 }
 
-/* A field that is one finite number, nothing else. */
+/* A field that is one finite decimal number, nothing else (the options'
+ * rule: no hexadecimal, no inf). */
 static int number(const char *s)
 {
-    char *end;
-    double v = strtod(s, &end);
-    return end != s && !*end && isfinite(v);
+    double v;
+    return hn_opt_number(s, &v);
 }
 
 static void add_cell(hn_seat_published *t, const char *text)
@@ -74,12 +75,27 @@ static void add_row(hn_seat_published *t, char **f, const hn_seatrun_result *con
     add_cell(t, f[4]);
 }
 
+/* The header's five names, exactly. */
+static int is_header(char **f, int nf)
+{
+    static const char *const want[5] = {"quantity", "criterion", "value", "tag", "source"};
+    if (nf != 5)
+        return 0;
+    for (int k = 0; k < 5; k++)
+        if (strcmp(f[k], want[k]) != 0)
+            return 0;
+    return 1;
+}
+
 int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_result *const *r,
                            const char *const *names, int n, hn_seat_published *t)
 {
-    FILE *fp = fopen(path, "r");
+    /* a regular file within the text limits (a FIFO was opened and waited
+     * on; a byte order mark made the first comment a row) */
+    hn_status st;
+    FILE *fp = hn_open_bounded(path, HN_TEXT_MAX_BYTES, "a published-values file", &st);
     if (!fp) {
-        fprintf(stderr, "headneck %s: --published %s: cannot read it\n", cmd, path);
+        fprintf(stderr, "headneck %s: --published %s\n", cmd, hn_last_error());
         return 1;
     }
     memset(t, 0, sizeof *t);
@@ -92,9 +108,12 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
         add_cell(t, h);
     }
     add_cell(t, "<b>source</b>");
-    char line[2048];
+    char *line = NULL;
+    size_t cap = 0;
+    ssize_t len;
     int lineno = 0, header = 0, rc = 0;
-    while (rc == 0 && fgets(line, sizeof line, fp)) {
+    while (rc == 0 &&
+           (len = hn_getline_bounded(&line, &cap, fp, HN_TEXT_MAX_LINE, path, lineno + 1)) >= 0) {
         lineno++;
         line[strcspn(line, "\r\n")] = '\0';
         if (line[0] == '#') {
@@ -106,8 +125,24 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
         int nf = split(line, f, 6);
         if (!header) {
             header = 1;
-            rc = strcmp(line, "quantity") != 0;
-        } else if (nf != 5 || (strcmp(f[1], "-") && !hn_seatrun_value(r[0], f[1]))) {
+            if (!is_header(f, nf)) {
+                fprintf(stderr,
+                        "headneck %s: %s:%d: expected the header quantity,criterion,value,tag,"
+                        "source\n",
+                        cmd, path, lineno);
+                rc = 1;
+            }
+        } else if (nf != 5) {
+            fprintf(stderr,
+                    "headneck %s: %s:%d: expected 5 fields quantity,criterion,value,tag,source "
+                    "(got %d)\n",
+                    cmd, path, lineno, nf);
+            rc = 1;
+        } else if (strcmp(f[1], "-") && !hn_seatrun_value(r[0], f[1])) {
+            fprintf(stderr,
+                    "headneck %s: %s:%d: criterion '%s': expected a key of criteria.json's "
+                    "criteria (e.g. nic_max_m2ps2) or -\n",
+                    cmd, path, lineno, f[1]);
             rc = 1;
         } else if (!(number(f[2]) || !strcmp(f[2], "-")) || strlen(f[3]) != 1 ||
                    !strchr("PDE", f[3][0])) {
@@ -115,17 +150,16 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
                     "headneck %s: %s:%d: expected a published value that is a number (or - for "
                     "none given) and a tag P, D or E (got '%s', '%s')\n",
                     cmd, path, lineno, f[2], f[3]);
-            fclose(fp);
-            return 1;
+            rc = 1;
         } else {
             add_row(t, f, r, n);
         }
-        if (rc)
-            fprintf(stderr, "headneck %s: %s:%d: expected %s\n", cmd, path, lineno,
-                    nf == 5 || !header ? "the header quantity,criterion,value,tag,source, or a "
-                                         "criterion that is a key of criteria.json or -"
-                                       : "5 fields quantity,criterion,value,tag,source");
     }
+    if (rc == 0 && len == -2) { /* a line beyond the limit: named */
+        fprintf(stderr, "headneck %s: --published %s\n", cmd, hn_last_error());
+        rc = 1;
+    }
+    free(line);
     fclose(fp);
     t->nrow = t->ncell / t->ncol;
     if (rc == 0 && t->nrow < 2) {
@@ -135,5 +169,13 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
     for (int i = 0; i < t->ncell; i++)
         t->cell[i] = t->cells[i];
     return rc;
+}
+
+int hn_seat_published_check(const char *cmd, const char *path)
+{
+    static hn_seatrun_result none; /* for the criterion keys; no values */
+    static hn_seat_published t;
+    const hn_seatrun_result *r = &none;
+    return hn_seat_published_read(cmd, path, &r, NULL, 0, &t);
 }
 #endif

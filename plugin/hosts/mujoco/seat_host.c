@@ -9,6 +9,7 @@
  * neck through xfrc_applied, as mujoco_host.c does).
  */
 #include "seat_host.h"
+#include "base/base.h"
 
 #include <limits.h>
 #include <math.h>
@@ -88,6 +89,15 @@ static mjModel *load_scene(const char *body_xml, const hn_seat *s, char *err, si
         snprintf(err, errlen, "cannot read the body file %s", body_xml);
         return NULL;
     }
+    /* a regular file (a FIFO was opened and waited on; a folder gave
+     * TinyXML's read error) */
+    hn_status st;
+    FILE *fp = hn_open_bounded(abs, HN_TEXT_MAX_BYTES, "a body file (MuJoCo MJCF)", &st);
+    if (!fp) {
+        snprintf(err, errlen, "the body file %s", hn_last_error());
+        return NULL;
+    }
+    fclose(fp);
     scene_xml(abs, s, xml, sizeof xml);
     mjVFS *vfs = malloc(sizeof *vfs);
     if (!vfs) {
