@@ -381,6 +381,10 @@ typedef struct hn_sim_stats {
     long jac_rhs_evals;    /* of rhs_evals, those spent on difference-quotient Jacobians */
     long settle_rhs_evals; /* right-hand sides of the settling run, all of them */
     long settle_jac_evals; /* Jacobians of the settling run */
+    /* posture+reflex: when the reflex's excitation starts, s (INFINITY: T1's
+     * acceleration never reached the control block's onset threshold; past
+     * the duration: no reflex within the run); NaN without the reflex */
+    double reflex_start_s;
 } hn_sim_stats;
 HN_API hn_status hn_sim_stats_get(const hn_sim *sim, hn_sim_stats *stats);
 

@@ -515,6 +515,60 @@ static void test_control_needs_the_control_block(void **state)
                      0);
 }
 
+/* posture+reflex whose reflex never fires within the run (a threshold
+ * above every acceleration of the pulse, a delay past the run's end) runs
+ * as posture control alone: the header says "no reflex" and why, and a
+ * note says so (the header read "reflex excitation from inf ms", and
+ * nothing else did); the bundled model's reflex is stated as before. */
+static void test_reflex_that_never_fires_is_said(void **state)
+{
+    (void)state;
+    char *model = hn_test_slurp("models/female35_active.yaml");
+    const struct {
+        const char *find, *repl, *header, *note;
+    } cases[] = {
+        {"onset_threshold_mps2: 2.0 ", "onset_threshold_mps2: 100 ",
+         "no reflex: T1's acceleration never reached the onset threshold 100 m/s²)",
+         "the reflex never starts: T1's acceleration never reached its onset threshold"},
+        {"reflex_delay_ms: 50 ", "reflex_delay_ms: 500 ",
+         "after the run's end: no reflex within the run)", "the reflex starts after the run's end"},
+        {NULL, NULL, "reflex excitation from 61.2", NULL},
+    };
+    for (int k = 0; k < 3; k++) {
+        char path[600], csv[600];
+        snprintf(path, sizeof path, "%s/reflex%d.yaml", dir, k);
+        snprintf(csv, sizeof csv, "%s/reflex%d.csv", dir, k);
+        char *text = strdup(model);
+        if (cases[k].find) {
+            char *at = strstr(text, cases[k].find);
+            assert_non_null(at);
+            size_t pre = (size_t)(at - text);
+            char *edited = malloc(strlen(text) + 64);
+            sprintf(edited, "%.*s%s%s", (int)pre, text, cases[k].repl, at + strlen(cases[k].find));
+            free(text);
+            text = edited;
+        }
+        hn_test_write(path, text);
+        free(text);
+        int rc = hn_test_run(out, sizeof out,
+                             "%s simulate %s --case 3 --loadcase "
+                             "models/loadcases/jari_synthetic.yaml --out %s",
+                             HN_CLI, path, csv);
+        print_message("%s", out);
+        assert_int_equal(rc, 0);
+        char *t = hn_test_slurp(csv);
+        if (!strstr(t, cases[k].header))
+            fail_msg("case %d: no '%s' in the header", k, cases[k].header);
+        assert_null(strstr(t, "inf ms"));
+        free(t);
+        if (cases[k].note)
+            assert_non_null(strstr(out, cases[k].note));
+        else
+            assert_null(strstr(out, "the reflex"));
+    }
+    free(model);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -525,6 +579,7 @@ int main(void)
         cmocka_unit_test(test_bad_inputs_are_clear_errors),
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_control_needs_the_control_block),
+        cmocka_unit_test(test_reflex_that_never_fires_is_said),
         cmocka_unit_test(test_short_run_leaves_nic_out),
         cmocka_unit_test(test_dynamics_option),
         cmocka_unit_test(test_injury_options),

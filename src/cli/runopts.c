@@ -310,6 +310,17 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
                     ? " on Simbody's system"
                     : "",
                 st.settle_steps, st.settle_time_s * 1e3, peak);
+    /* posture+reflex asked for, no reflex had: said (the run's header only
+     * read "from inf ms") */
+    if (!o->quiet && !(st.reflex_start_s <= o->duration_ms * 1e-3))
+        if (!isnan(st.reflex_start_s))
+            fprintf(stderr,
+                    "headneck %s: note: case %d: the reflex %s: the run is posture control "
+                    "alone (the control block's onset_threshold_mps2 and reflex_delay_ms)\n",
+                    cmd, case_number,
+                    isfinite(st.reflex_start_s)
+                        ? "starts after the run's end"
+                        : "never starts: T1's acceleration never reached its onset threshold");
     return sim;
 }
 

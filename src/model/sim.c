@@ -845,6 +845,8 @@ static hn_status control_setup(hn_sim *s, const double *y)
             hold[j] - hn_force_joint_spring_torque(s->model, j, s->stiffness_scale, y[j]);
     }
     s->ctl.reflex_start_s = t1_onset(s) + s->ctl.p.reflex_delay_s;
+    if (s->ctl.mode == HN_CONTROL_POSTURE_REFLEX)
+        s->stats.reflex_start_s = s->ctl.reflex_start_s;
     return HN_OK;
 }
 
@@ -1282,6 +1284,7 @@ hn_status hn_sim_run(hn_sim *s)
     double wall0 = hn_now_s();
     free_results(s);
     memset(&s->stats, 0, sizeof s->stats);
+    s->stats.reflex_start_s = NAN;
     s->aborted = 0;
     s->hr_placed = 0;
     s->t_rhs = 0.0;
@@ -1443,12 +1446,24 @@ hn_status hn_sim_write_csv(const hn_sim *s, const char *path)
             run_dynamics(s) == HN_DYNAMICS_SIMBODY
                 ? "simbody"
                 : "chain (the planar recursion, checked against Simbody)");
-    if (s->control_on) /* control none: no line, the file as before */
+    if (s->control_on) { /* control none: no line, the file as before */
+        /* the reflex's start, or why there is none ("from inf ms" said it) */
+        char reflex[200];
+        double r = s->ctl.reflex_start_s;
+        if (s->ctl.mode != HN_CONTROL_POSTURE_REFLEX)
+            snprintf(reflex, sizeof reflex, "no reflex");
+        else if (!isfinite(r))
+            snprintf(reflex, sizeof reflex,
+                     "no reflex: T1's acceleration never reached the onset threshold %.6g m/s²",
+                     s->ctl.p.onset_threshold_mps2);
+        else
+            snprintf(reflex, sizeof reflex, "reflex excitation from %.6g ms%s", r * 1e3,
+                     r > s->duration_s ? ", after the run's end: no reflex within the run" : "");
         fprintf(fp,
                 "# control: %s (docs/model.md §17; posture held: %.6g deg head flexion rel. T1; "
-                "reflex excitation from %.6g ms)\n",
-                hn_control_mode_name(s->ctl.mode), s->ctl.phi0_rad / HN_DEG,
-                s->ctl.mode == HN_CONTROL_POSTURE_REFLEX ? s->ctl.reflex_start_s * 1e3 : INFINITY);
+                "%s)\n",
+                hn_control_mode_name(s->ctl.mode), s->ctl.phi0_rad / HN_DEG, reflex);
+    }
     if (s->has_hr)
         fprintf(fp,
                 "# head_restraint: %s; backset %.9g mm, height %.9g mm (on the model's head at t "
