@@ -411,7 +411,25 @@ static void test_digitised_smoothing(void **state)
                      0);
     char *text = hn_test_slurp(rs);
     assert_non_null(strstr(text, "by GCV"));
+    /* the smoothing spline's natural ends are said: its acceleration is 0 at
+     * the first and last points (they were not, in the file or the docs) */
+    assert_non_null(strstr(text, "natural ends: its second derivative, the acceleration relative "
+                                 "to the sled, is 0 at the first and last points (0, 250 ms)"));
     free(text);
+    /* without --duration-ms the input runs 1 ms past the curves' 250 ms,
+     * extrapolated, and says so (it did not) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s digitised %s %s %s --sled %s --out %s --dt-ms 0.5 "
+                                 "--origin-mm -60,10",
+                                 HN_CLI, cx, cz, cth, sled, rn),
+                     0);
+    text = hn_test_slurp(rn);
+    assert_non_null(strstr(text, "# the input ends at 251 ms, 1 ms past the curves' last common "
+                                 "point (250 ms): extrapolated"));
+    free(text);
+    assert_int_equal(hn_test_run(out, sizeof out, "%s digitised %s %s %s --sled %s --out %s %s",
+                                 HN_CLI, x, z, th, sled, rn, common),
+                     0);
     static double a[600][5], b[600][5], c[600][5];
     int n = read_rows(rs, a, 600);
     assert_int_equal(read_rows(rn, b, 600), n);

@@ -174,10 +174,22 @@ static void digitised_comments(FILE *fp, void *user)
         else
             fprintf(fp,
                     "# %s: cubic smoothing spline, lambda %.6g ms^3 (%s), %.2f effective degrees "
-                    "of freedom of %d points, residual rms %.6g\n",
+                    "of freedom of %d points, residual rms %.6g; natural ends: its second "
+                    "derivative, the acceleration relative to the sled, is 0 at the first and "
+                    "last points (%.6g, %.6g ms)\n",
                     o->file[k], in->fit[k].lambda, o->lambda < 0 ? "by GCV" : "given",
-                    in->fit[k].edf, in->d[k].n, sqrt(in->fit[k].rss / in->d[k].n));
+                    in->fit[k].edf, in->d[k].n, sqrt(in->fit[k].rss / in->d[k].n), in->d[k].x[0],
+                    in->d[k].x[in->d[k].n - 1]);
     }
+    /* the grid may run up to 1 ms past the curves' last point (read_inputs) */
+    double last = INFINITY, grid_end = (double)(in->n - 1) * o->dt_ms;
+    for (int k = 0; k < 3; k++)
+        last = fmin(last, in->d[k].x[in->d[k].n - 1]);
+    if (grid_end > last + 1e-9)
+        fprintf(fp,
+                "# the input ends at %.6g ms, %.6g ms past the curves' last common point (%.6g "
+                "ms): extrapolated by the splines' end cubics\n",
+                grid_end, grid_end - last, last);
     fprintf(fp,
             "# differentiated on a %g ms grid; sled acceleration from %s (linear "
             "interpolation) added.\n",
