@@ -869,6 +869,11 @@ static void test_export_bad_calls_leave_no_output(void **state)
     write_sim(sim);
     snprintf(bumpy, sizeof bumpy, "%s/bumpy.csv", dir);
     hn_test_write(bumpy, "time_ms,head_ax_mps2\n0,1\n1,2\n2.5,3\n");
+    /* a known channel in other units: refused, named (it was left out as a
+     * column without an ISO-MME channel, exit 0) */
+    char cm[600];
+    snprintf(cm, sizeof cm, "%s/cm.csv", dir);
+    hn_test_write(cm, "time_ms,head_x_cm,head_ax_mps2\n0,1,1\n1,2,2\n2,3,3\n");
     snprintf(odir, sizeof odir, "%s/never", dir);
     snprintf(full, sizeof full, "%s/full", dir);
     assert_int_equal(mkdir(full, 0777), 0);
@@ -882,6 +887,8 @@ static void test_export_bad_calls_leave_no_output(void **state)
     } calls[] = {
         {"%s --out %s", 1, "uniform sampling interval", bumpy},
         {"%s --out %s", 1, "not empty", sim},
+        {"%s --out %s", 1,
+         "cm.csv: column 2: channel 'head_x_cm' has units 'cm'; expected head_x_mm", cm},
         {"%s", 2, "no --out DIR given", sim},
         {"%s --out %s --test-number 'a/b'", 2, "test number 'a/b'", sim},
         {"%s --out %s --test-number .", 2, "test number '.': use letters", sim},

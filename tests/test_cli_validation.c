@@ -121,6 +121,16 @@ static void test_score(void **state)
     assert_non_null(strstr(text, "the CSV names no intercepts"));
     assert_non_null(strstr(text, "\"grade\""));
     free(text);
+    /* a corridor channel in other units: refused, named (it said only that
+     * no corridor channel is a column) */
+    char cm[512];
+    path_of(cm, sizeof cm, "sim_cm.csv");
+    assert_int_equal(hn_test_run(out, sizeof out, "sed 's/head_x_mm/head_x_cm/' %s > %s", sim, cm),
+                     0);
+    assert_int_equal(
+        hn_test_run(out, sizeof out, "%s score --sim %s --corridors %s", HN_CLI, cm, cor), 1);
+    assert_non_null(strstr(out, "sim_cm.csv: column 2: channel 'head_x_cm' has units 'cm'; "
+                                "expected head_x_mm"));
     /* a CSV that names them (as simulations write them): 845/422.5 + 88.1/44.05 = 4 */
     char sim2[512], json3[512];
     path_of(sim2, sizeof sim2, "sim2.csv");

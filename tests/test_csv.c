@@ -281,6 +281,47 @@ static void test_writer_refuses_nonfinite(void **state)
     assert_non_null(strstr(hn_last_error(), "nf.json: line 3: the value 'nan'"));
 }
 
+/* An input column that is an input's quantity in other units (t1_ax_g,
+ * time_s) or another known channel's (head_x_cm) is refused with the
+ * expected name; it was ignored (the input's own column then missing, or
+ * read as if the g column were not there). Another column passes. */
+static void test_input_columns_in_other_units(void **state)
+{
+    (void)state;
+    char p[512];
+    path_of(p, sizeof p, "units.csv");
+    const struct {
+        const char *header, *want;
+    } cases[] = {
+        {"time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2,t1_ax_g",
+         "column 6: 't1_ax_g' has units 'g'; expected t1_ax_mps2"},
+        {"time_s,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2",
+         "column 1: 'time_s' has units 's'; expected time_ms"},
+        {"time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2,head_x_cm",
+         "column 6: channel 'head_x_cm' has units 'cm'; expected head_x_mm"},
+        {"time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2,operator_note", NULL},
+    };
+    for (int k = 0; k < 4; k++) {
+        char text[512];
+        int extra = strchr(cases[k].header + strlen("time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,"
+                                                    "t1_alpha_radps2"),
+                           ',') != NULL;
+        snprintf(text, sizeof text, "%s\n0,0,0,0,0%s\n1,1,1,0,0%s\n", cases[k].header,
+                 extra ? ",0" : "", extra ? ",0" : "");
+        hn_test_write(p, text);
+        hn_input *in = NULL;
+        hn_status st = hn_input_load(p, &in);
+        hn_input_free(in);
+        if (!cases[k].want) {
+            assert_int_equal(st, HN_OK);
+            continue;
+        }
+        print_message("  %s\n", hn_last_error());
+        assert_int_equal(st, HN_ERR_INVALID);
+        assert_non_null(strstr(hn_last_error(), cases[k].want));
+    }
+}
+
 /* hn_input_write refuses, before writing anything, rows the input reader
  * would refuse: times that do not increase as printed, a first time other
  * than 0, a value beyond the plausible limits, too many rows; good rows read
@@ -365,6 +406,7 @@ int main(void)
         cmocka_unit_test(test_writer_is_atomic),
         cmocka_unit_test(test_writer_refuses_nonfinite),
         cmocka_unit_test(test_input_writer_refuses_what_the_reader_would),
+        cmocka_unit_test(test_input_columns_in_other_units),
         cmocka_unit_test(test_write_columns_leaves_out_uncomputed),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);

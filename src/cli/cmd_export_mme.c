@@ -10,6 +10,8 @@
 #include "mme_export.h"
 #include "common_options.h"
 #include "model/mme_channels.h"
+#include "runopts.h"
+#include "io/csv.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -60,6 +62,15 @@ int hn_cli_mme_export(const char *cmd, const char *csv, const char *out, const c
         fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         return 2;
     }
+    hn_table tab; /* a column in other units was left out as if unknown */
+    if (hn_table_read(csv, &tab) != HN_OK) {
+        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+        return 1;
+    }
+    int bad = hn_run_check_columns(cmd, &tab);
+    hn_table_free(&tab);
+    if (bad)
+        return 1;
     if (hn_mme_export_csv(csv, map, nmap, num, made_by, out, &sum) != HN_OK) {
         fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         return 1;

@@ -5,6 +5,7 @@
 #include "common_options.h"
 #include "io/csv.h"
 #include "assess/score.h"
+#include "runopts.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -49,6 +50,10 @@ int hn_cli_score(int argc, char **argv)
     hn_table t;
     if (hn_table_read(sim, &t)) {
         fprintf(stderr, "headneck score: %s\n", hn_last_error());
+        return 1;
+    }
+    if (hn_run_check_columns("score", &t)) {
+        hn_table_free(&t);
         return 1;
     }
     int rc = 1;

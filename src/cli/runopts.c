@@ -145,6 +145,19 @@ int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, i
     return 2;
 }
 
+int hn_run_check_columns(const char *cmd, const hn_table *t)
+{
+    for (int k = 0; k < t->ncol; k++) {
+        char what[PATH_MAX + 64];
+        snprintf(what, sizeof what, "%s: column %d", t->path, k + 1);
+        if (hn_channel_check_unit(t->names[k], what) != HN_OK) {
+            fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
+            return 1;
+        }
+    }
+    return 0;
+}
+
 int hn_run_check_control(const char *cmd, const hn_model *model, hn_control_mode mode)
 {
     if (mode == HN_CONTROL_DEFAULT || mode == HN_CONTROL_NONE || hn_model_has_control(model))

@@ -6,6 +6,7 @@
 
 #include "headneck.h"
 #include "args.h"
+#include "io/csv.h"
 #include "common_options.h"
 #include "model/injury.h"
 #include "model/restraint.h"
@@ -98,6 +99,10 @@ int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, i
  * block (docs/model.md §17): 0, or 2 (bad usage) with the message printed,
  * before any run rather than at the first. */
 int hn_run_check_control(const char *cmd, const hn_model *model, hn_control_mode mode);
+/* A simulation CSV read back: 1 (message printed) if a column is a known
+ * channel in other units ('head_x_cm': docs/formats.md, "Rules every file
+ * follows"), which would be left out as if unknown; else 0. */
+int hn_run_check_columns(const char *cmd, const hn_table *t);
 
 /* Everything a run needs, loaded once (the model is shared by the cases). */
 typedef struct hn_run_context {

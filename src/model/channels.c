@@ -135,21 +135,19 @@ static size_t stem_len(const hn_channel_info *c)
     return n;
 }
 
-hn_status hn_channel_check(const char *name, const char *what)
+/* The right quantity in other units (a table channel's name but for its
+ * last part): an error saying which units, else HN_OK. corridor_only: the
+ * corridor channels only. */
+static hn_status unit_mistake(const char *name, const char *what, int corridor_only)
 {
-    char example[HN_NAME_LEN];
-    const hn_channel_info *c = hn_channel_lookup(name, NULL, 0);
-    if (c && (c->flags & HN_CH_CORRIDOR))
-        return HN_OK;
-    /* the right quantity in other units: say which units */
     const char *us = strrchr(name, '_');
-    for (int i = 0; !c && us && i < HN_CH_COUNT; i++) {
+    for (int i = 0; us && i < HN_CH_COUNT; i++) {
         const hn_channel_info *r = &TABLE[i];
         /* expected: a table name (< HN_NAME_LEN) with a joint name (< HN_NAME_LEN)
          * in its "%s", which this buffer holds whole */
         char stem[HN_NAME_LEN], joint[HN_NAME_LEN], expected[2 * HN_NAME_LEN];
         size_t k = stem_len(r);
-        if (k == strlen(r->name) || !(r->flags & HN_CH_CORRIDOR))
+        if (k == strlen(r->name) || (corridor_only && !(r->flags & HN_CH_CORRIDOR)))
             continue;
         snprintf(stem, sizeof stem, "%.*s", (int)k, r->name);
         char have[HN_NAME_LEN];
@@ -159,6 +157,24 @@ hn_status hn_channel_check(const char *name, const char *what)
                             name, us + 1,
                             hn_channel_name_of(r->id, joint, expected, sizeof expected));
     }
+    return HN_OK;
+}
+
+hn_status hn_channel_check_unit(const char *name, const char *what)
+{
+    if (hn_channel_lookup(name, NULL, 0))
+        return HN_OK;
+    return unit_mistake(name, what, 0);
+}
+
+hn_status hn_channel_check(const char *name, const char *what)
+{
+    char example[HN_NAME_LEN];
+    const hn_channel_info *c = hn_channel_lookup(name, NULL, 0);
+    if (c && (c->flags & HN_CH_CORRIDOR))
+        return HN_OK;
+    if (!c)
+        HN_TRY(unit_mistake(name, what, 1));
     return hn_error(HN_ERR_INVALID,
                     "%s: unknown channel '%s' (expected a simulator output such as %s, %s, %s)",
                     what, name, TABLE[HN_CH_HEAD_X].name, TABLE[HN_CH_HEAD_REL_T1].name,

@@ -273,6 +273,10 @@ int hn_joint_display_name(const char *joint, char *out, size_t len);
  * message saying the expected units, or that the channel is unknown. what
  * names the context (e.g. "file.csv: column 'x_lo'"). */
 hn_status hn_channel_check(const char *name, const char *what);
+/* HN_OK unless name is a known channel's quantity in other units
+ * ("head_x_cm", "time_s"): then HN_ERR_INVALID saying the expected name.
+ * Any other name passes (a file may carry columns of its own). */
+hn_status hn_channel_check_unit(const char *name, const char *what);
 
 /* Labels for reports (Pango markup): the channel's label with the joint's
  * display name filled in ("Head angle rel. T1", "C2–C3 segmental angle"),

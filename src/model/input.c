@@ -163,6 +163,34 @@ static hn_status take_memory(const hn_table *tab, hn_input **out)
     return HN_OK;
 }
 
+/* A column that is an input's quantity in other units (t1_ax_g, time_s)
+ * or another known channel's: refused with the expected name (formats.md,
+ * "Rules every file follows"); it was ignored, the input's own column then
+ * missing or another one used. Other columns pass (ignored, as before). */
+static hn_status check_units(const hn_table *tab)
+{
+    for (int c = 0; c < tab->ncol; c++) {
+        const char *name = tab->names[c], *us = strrchr(name, '_');
+        int input = 0;
+        for (int k = 0; k < HN_INPUT_NCOL; k++)
+            input |= !strcmp(name, hn_input_columns[k]);
+        if (input || !us)
+            continue;
+        for (int k = 0; k < HN_INPUT_NCOL; k++) {
+            const char *want = hn_input_columns[k], *wus = strrchr(want, '_');
+            if (wus - want == us - name && !strncmp(want, name, (size_t)(us - name)))
+                return hn_error(HN_ERR_INVALID,
+                                "%s: column %d: '%s' has units '%s'; expected %s (an input's "
+                                "columns are in the units their names end in)",
+                                tab->path, c + 1, name, us + 1, want);
+        }
+        char what[PATH_MAX + 32];
+        snprintf(what, sizeof what, "%s: column %d", tab->path, c + 1);
+        HN_TRY(hn_channel_check_unit(name, what));
+    }
+    return HN_OK;
+}
+
 hn_status hn_input_load(const char *path, hn_input **out)
 {
     if (!out)
@@ -174,6 +202,10 @@ hn_status hn_input_load(const char *path, hn_input **out)
     hn_status st = hn_table_read(path, &tab);
     if (st != HN_OK)
         return st;
+    if ((st = check_units(&tab)) != HN_OK) {
+        hn_table_free(&tab);
+        return st;
+    }
     const double *col[HN_INPUT_NCOL];
     for (int i = 0; i < HN_INPUT_NCOL; i++) {
         if (!(col[i] = hn_table_require(&tab, hn_input_columns[i]))) {
