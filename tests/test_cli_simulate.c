@@ -197,7 +197,7 @@ static const bad_input BAD[] = {
     {"late_start.csv", HDR "5,0,0,0,0\n300,0,0,0,0\n", "expected 0"},
     {"one_row.csv", HDR "0,0,0,0,0\n", "at least two"},
     {"ragged.csv", HDR "0,0,0,0,0\n1,0,0\n300,0,0,0,0\n", ":3: 3 fields, expected 5"},
-    {"text.csv", HDR "0,0,0,0,0\n1,0,fast,0,0\n", "'fast' is not a finite number"},
+    {"text.csv", HDR "0,0,0,0,0\n1,0,fast,0,0\n", "'fast' is not a finite decimal number"},
     {"empty.csv", "", "no header"},
     {"inf.csv", HDR "0,0,0,0,0\n1,0,0,inf,0\n300,0,0,0,0\n", "column 't1_az_mps2'"},
     /* plausibility limits (headneck.h HN_INPUT_MAX_*): file:line:column, sample, limit */

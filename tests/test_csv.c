@@ -52,12 +52,28 @@ static void test_rejects_bad_tables(void **state)
 {
     (void)state;
     expect_error("nan.csv", "time_ms,a\n0,1\n1,nan\n", ":3:");
-    expect_error("empty_cell.csv", "time_ms,a\n0,\n", "not a finite number");
+    expect_error("empty_cell.csv", "time_ms,a\n0,\n", "not a finite decimal number");
+    /* hexadecimal is no number in a file (0x1p-8 was read as 0.0039) */
+    expect_error("hex.csv", "time_ms,a\n0,1\n1,0x1p-8\n", ":3: column 'a': '0x1p-8' is not");
+    expect_error("hex_fast.csv", "time_ms,a\n0,0x10\n", "'0x10' is not a finite decimal");
     expect_error("ragged.csv", "time_ms,a\n0,1,2\n", "3 fields, expected 2");
     expect_error("noheader.csv", "# only a comment\n", "no header");
     expect_error("nodata.csv", "time_ms,a\n", "no data rows");
     expect_error("dup.csv", "a,a\n1,2\n", "appears twice");
     expect_error("text.csv", "time_ms,a\n0,abc\n", "'abc'");
+    /* an underflow is a finite number, 0 (1e-400 was "not a finite number");
+     * an overflow is not */
+    char p[512];
+    path_of(p, sizeof p, "tiny.csv");
+    FILE *fp = fopen(p, "w");
+    assert_non_null(fp);
+    fputs("time_ms,a\n0,1e-400\n1, 1e-400 \n", fp);
+    fclose(fp);
+    hn_table t;
+    assert_int_equal(hn_table_read(p, &t), HN_OK);
+    assert_true(t.col[1][0] == 0.0 && t.col[1][1] == 0.0);
+    hn_table_free(&t);
+    expect_error("huge.csv", "time_ms,a\n0,1e400\n", "'1e400' is not a finite decimal number");
 }
 
 /* The rows are read in one pass (csv.c read_row_fast) unless a row is
@@ -68,7 +84,7 @@ static void test_one_pass_rows_as_split_ones(void **state)
     (void)state;
     char p[512];
     path_of(p, sizeof p, "blanks.csv");
-    hn_test_write(p, "time_ms;a;b\r\n0 ;\t1.5; -2e-3\r\n1;0x1p3 ; 0.12345678901234567890123\n"
+    hn_test_write(p, "time_ms;a;b\r\n0 ;\t1.5; -2e-3\r\n1;8e0 ; 0.12345678901234567890123\n"
                      "2;+7;\v4\n");
     hn_table t;
     assert_int_equal(hn_table_read(p, &t), HN_OK);
@@ -85,7 +101,7 @@ static void test_one_pass_rows_as_split_ones(void **state)
     hn_table_free(&t);
     expect_error("trailing.csv", "time_ms,a\n0,1\n1,1e5x\n", "'1e5x'");
     expect_error("short.csv", "time_ms,a,b\n0,1,2\n1,2\n", "2 fields, expected 3");
-    expect_error("tiny.csv", "time_ms,a\n0,1e-400\n", "'1e-400'");
+    expect_error("hex_split.csv", "time_ms,a\n0 , 0x1p3 \n", "'0x1p3'"); /* decimal only */
     expect_error("blank_cell.csv", "time_ms,a\n0,  \t\n", ":2: column 'a'");
 }
 

@@ -221,6 +221,8 @@ static const bad_test BAD[] = {
     {"dup", CHN2, HDR1 "Number of samples :1\n1\n", "dup.chn:3", "duplicate channel code"},
     {"nan", CHN1, HDR1 "Number of samples :3\n1\nabc\n3\n", "nan.001:7", "'abc' is not a number"},
     {"inf", CHN1, HDR1 "Number of samples :2\n1\ninf\n", "inf.001:7", "not a number"},
+    /* decimal only: 0x10 was read as 16 (g: 156.9 m/s²) */
+    {"hex", CHN1, HDR1 "Number of samples :2\n1\n0x10\n", "hex.001:7", "'0x10' is not a number"},
     {"novalue", CHN1, HDR1 "Number of samples :2\n1\nNOVALUE\n", "novalue.001:7", "NOVALUE"},
     {"empty", CHN1, HDR1 "Number of samples :0\n", "empty.001:5", "empty channel"},
     {"count", "Number of channels :2\nName of channel 001 :11HEAD0000H3ACXA\n",

@@ -257,6 +257,9 @@ char *hn_trim(char *s);
  * fast on the plain decimals of CSV tables (number.c): a number followed by
  * anything but its terminating '\0' is strtod's alone. */
 double hn_strtod(const char *s, char **end);
+/* The same, decimal only: a hexadecimal number ("0x10", "0x1p-8") is no
+ * number (*end = s), as every file's numbers are decimal. */
+double hn_strtod_decimal(const char *s, char **end);
 
 /* 1 if a file's comment text contains the word "synthetic" in any case:
  * how inputs and corridor files declare generated data (docs/model.md §12). */

@@ -3,11 +3,24 @@
 
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 /* The powers of ten that a double holds exactly. */
 static const double POW10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                  1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                  1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/* strtod, or for decimal_only a string holding an x (hexadecimal, which
+ * strtod reads: 0x10 is 16) read as no number (*end = s, 0). */
+static double fallback(const char *s, char **end, int decimal_only)
+{
+    if (decimal_only && strpbrk(s, "xX")) {
+        if (end)
+            *end = (char *)s;
+        return 0.0;
+    }
+    return strtod(s, end);
+}
 
 /* Clinger's fast path (Clinger 1990, "How to read floating point numbers
  * accurately"): a decimal m·10^e with m < 2^53 and |e| <= 22 is the one
@@ -15,7 +28,7 @@ static const double POW10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
  * what strtod returns under round-to-nearest. Everything else (more
  * digits, larger exponents, hexadecimal, inf, nan, spaces, trailing text)
  * goes to strtod itself, so the result and *end are strtod's always. */
-double hn_strtod(const char *s, char **end)
+static double read_number(const char *s, char **end, int decimal_only)
 {
     const char *p = s;
     int negative = *p == '-';
@@ -26,18 +39,18 @@ double hn_strtod(const char *s, char **end)
     for (; *p >= '0' && *p <= '9'; p++, any = 1)
         if (m || *p != '0') {
             if (++digits > 19)
-                return strtod(s, end);
+                return fallback(s, end, decimal_only);
             m = 10 * m + (uint64_t)(*p - '0');
         }
     if (*p == '.')
         for (p++; *p >= '0' && *p <= '9'; p++, any = 1, e--)
             if (m || *p != '0') {
                 if (++digits > 19)
-                    return strtod(s, end);
+                    return fallback(s, end, decimal_only);
                 m = 10 * m + (uint64_t)(*p - '0');
             }
     if (!any)
-        return strtod(s, end);
+        return fallback(s, end, decimal_only);
     if (*p == 'e' || *p == 'E') {
         const char *q = p + 1;
         int eneg = *q == '-', x = 0, xdigits = 0;
@@ -46,15 +59,19 @@ double hn_strtod(const char *s, char **end)
         for (; *q >= '0' && *q <= '9' && xdigits < 6; q++, xdigits++)
             x = 10 * x + (*q - '0');
         if (!xdigits || (*q >= '0' && *q <= '9'))
-            return strtod(s, end);
+            return fallback(s, end, decimal_only);
         e += eneg ? -x : x;
         p = q;
     }
     if (*p != '\0' || m > (UINT64_C(1) << 53) || e < -22 || e > 22)
-        return strtod(s, end);
+        return fallback(s, end, decimal_only);
     double v = (double)m;
     v = e < 0 ? v / POW10[-e] : v * POW10[e];
     if (end)
         *end = (char *)p;
     return negative ? -v : v;
 }
+
+double hn_strtod(const char *s, char **end) { return read_number(s, end, 0); }
+
+double hn_strtod_decimal(const char *s, char **end) { return read_number(s, end, 1); }

@@ -163,10 +163,11 @@ static hn_status read_row_split(hn_table *t, char *s, char sep, char **field, in
                         lineno, n, t->ncol);
     for (int i = 0; i < t->ncol; i++) {
         char *cell = hn_trim(field[i]), *end;
-        errno = 0;
-        double v = hn_strtod(cell, &end);
-        if (*cell == '\0' || *end != '\0' || errno == ERANGE || !isfinite(v))
-            return hn_error(HN_ERR_PARSE, "%s:%d: column '%s': '%s' is not a finite number",
+        /* decimal only (0x1p-8 was read); an underflow (1e-400) is a finite
+         * number, 0, an overflow inf, refused */
+        double v = hn_strtod_decimal(cell, &end);
+        if (*cell == '\0' || *end != '\0' || !isfinite(v))
+            return hn_error(HN_ERR_PARSE, "%s:%d: column '%s': '%s' is not a finite decimal number",
                             t->path, lineno, t->names[i], cell);
         t->col[i][t->nrow] = v;
     }
@@ -184,7 +185,6 @@ static int blank(char c) { return c == ' ' || c == '\t'; }
 static int read_row_fast(hn_table *t, char *s, char sep)
 {
     char *p = s;
-    errno = 0;
     for (int i = 0; i < t->ncol; i++) {
         while (blank(*p))
             p++;
@@ -199,14 +199,14 @@ static int read_row_fast(hn_table *t, char *s, char sep)
             e--;
         char saved = *e, *end;
         *e = '\0';
-        double v = hn_strtod(p, &end);
+        double v = hn_strtod_decimal(p, &end);
         *e = saved;
         if (e == p || end != e || !isfinite(v))
             return 0;
         t->col[i][t->nrow] = v;
         p = q + 1;
     }
-    return errno != ERANGE;
+    return 1;
 }
 
 /* A data row s: as many fields as the header, each a finite number. */

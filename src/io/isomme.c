@@ -374,12 +374,12 @@ static hn_status read_field_file(const char *path, hn_mme_fields *fs)
     return st;
 }
 
+/* A decimal number (0x10 was read as 16; 1e-400, an underflow, is 0). */
 static int parse_double(const char *s, double *v)
 {
     char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return *s && *end == '\0' && errno != ERANGE && isfinite(*v);
+    *v = hn_strtod_decimal(s, &end);
+    return *s && *end == '\0' && isfinite(*v);
 }
 
 /* A header field as a number, or an error naming file:line. */
