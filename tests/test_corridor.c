@@ -128,6 +128,15 @@ static void test_stemper_file(void **state)
     assert_int_not_equal(
         hn_corridor_resample(&s, hn_corridor_find(&s, "c2c3_deg"), 1.0, 201, l2, h2), HN_OK);
     assert_non_null(strstr(hn_last_error(), "(narrow the evaluation to at most 126 ms)"));
+    /* a corridor that starts late: no shorter window mends it, so the
+     * advice is not one (it said "narrow the evaluation to at most 126 ms"
+     * for any window, 126 ms included) */
+    hn_corridor late = *c;
+    late.t0_ms = 2.0;
+    assert_int_not_equal(hn_corridor_resample(&s, &late, 1.0, 100, l2, h2), HN_OK);
+    print_message("  %s\n", hn_last_error());
+    assert_non_null(strstr(hn_last_error(), "starts at 2.000 ms: a corridor must start at 0"));
+    assert_null(strstr(hn_last_error(), "narrow"));
     hn_corridor_set_free(&s);
     /* the second set */
     assert_int_equal(hn_corridor_set_load(STEMPER, "Humm", &s), HN_OK);
@@ -190,7 +199,7 @@ static void test_missing_channel_and_late_start(void **state)
     assert_null(hn_corridor_find(&s, "head_z_mm"));
     double lo[6], hi[6];
     assert_int_not_equal(hn_corridor_resample(&s, &s.c[0], 1.0, 6, lo, hi), HN_OK);
-    assert_non_null(strstr(hn_last_error(), "3.000 to 10.000"));
+    assert_non_null(strstr(hn_last_error(), "starts at 3.000 ms"));
     hn_corridor_set_free(&s);
 }
 

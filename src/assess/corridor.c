@@ -789,7 +789,13 @@ hn_status hn_corridor_resample(const hn_corridor_set *set, const hn_corridor *c,
                         n);
     double T = dt_ms * (double)(n - 1);
     const double eps = 1e-9 * (1.0 + fabs(T));
-    if (c->t0_ms > HN_CORRIDOR_LEAD_IN_MS + eps || c->t1_ms < T - eps) {
+    if (c->t0_ms > HN_CORRIDOR_LEAD_IN_MS + eps) /* a shorter window would not mend it */
+        return hn_error(HN_ERR_INVALID,
+                        "%s: corridor '%s' (%s) starts at %.3f ms: a corridor must start at 0 "
+                        "(within %g ms; the scores are taken from t = 0): give the corridor "
+                        "from 0, or leave the channel out of the set",
+                        path, c->channel, c->label, c->t0_ms, HN_CORRIDOR_LEAD_IN_MS);
+    if (c->t1_ms < T - eps) {
         /* the advice is the set's: every corridor of it ends after it (the
          * first short one's end was the advice, and the next one refused it) */
         double end = set ? fmin(c->t1_ms, hn_corridor_set_common_end_ms(set)) : c->t1_ms;
