@@ -349,6 +349,11 @@ static void test_rejects_bad_models(void **state)
         /* a '---' line started a second document the loader never read:
          * everything after it (here the female intercepts) was dropped and
          * the run went on with the male defaults */
+        /* flexion points only: extension was the end slope continued */
+        {"one_sided_table.yaml",
+         "    - [-8.6, -3.5]\n    - [-8.0, -3.0]\n    - [-7.4, -2.5]\n    - [-6.6, -2.0]\n"
+         "    - [-5.7, -1.5]\n    - [-4.5, -1.0]\n    - [-3.0, -0.5]\n",
+         "", "stiffness.table_deg_Nm: points in flexion only", 0},
         {"second_document.yaml", "\ninjury:", "\n---\ninjury:", "a second YAML document", 0},
         {"after_document.yaml", "\ninjury:", "\n---\n: : [[\ninjury:",
          "YAML syntax error after the file's first document", 0},

@@ -425,6 +425,13 @@ static hn_status load_curve(loader *L, const yaml_node_t *n, const char *prefix,
             HN_ERR_INVALID,
             "%s:%d: %s: the curve must pass through (0, 0) exactly (M(0) = 0, docs/model.md §4)",
             L->y.path, key_line, F);
+    /* points on both sides of 0: a curve of flexion only continued its end
+     * slope linearly through all of extension, silently */
+    if (!(x[0] < 0.0 && x[rows - 1] > 0.0))
+        return hn_error(HN_ERR_INVALID,
+                        "%s:%d: %s: points in %s only; the curve needs points on both sides of "
+                        "0 (extension negative, flexion positive, docs/model.md §4)",
+                        L->y.path, key_line, F, x[0] >= 0.0 ? "flexion" : "extension");
     double x_si = si_of(F, 0), y_si = si_of(F, 1);
     for (int i = 0; i < rows; i++) {
         x[i] *= x_si;
