@@ -140,6 +140,10 @@ HN_API hn_status hn_model_joint_range_of_motion(const hn_model *model, int joint
 HN_API int hn_model_per_level(const hn_model *model);
 /* The T1 accelerometer origin (x, z) in T1's anatomical frame, m (docs/model.md §3). */
 HN_API hn_status hn_model_t1_accelerometer(const hn_model *model, double origin_m[2]);
+/* The back of the head as a circle in the head's frame (the model file's
+ * head_contour, docs/model.md §18.1): centre (x, z) and radius, m;
+ * HN_ERR_INVALID if the file has none. */
+HN_API hn_status hn_model_head_contour(const hn_model *model, double centre_m[2], double *radius_m);
 
 /* Where a number of the model file came from (docs/model.md: P paper, D derived, E estimate). */
 typedef struct hn_param_info {
@@ -385,6 +389,11 @@ typedef struct hn_sim_stats {
      * acceleration never reached the control block's onset threshold; past
      * the duration: no reflex within the run); NaN without the reflex */
     double reflex_start_s;
+    /* with a head restraint: the largest foam deflection over the run and
+     * the head contour's radius, m (a deflection beyond the radius has the
+     * pad past the contour's centre: no bottoming is modelled, docs/model.md
+     * §18.3); NaN without one */
+    double hr_deflection_max_m, hr_contour_radius_m;
 } hn_sim_stats;
 HN_API hn_status hn_sim_stats_get(const hn_sim *sim, hn_sim_stats *stats);
 

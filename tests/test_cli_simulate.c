@@ -569,6 +569,39 @@ static void test_reflex_that_never_fires_is_said(void **state)
     free(model);
 }
 
+/* A head restraint whose foam deflects past the head contour's radius
+ * (the softest foam the loader takes, the restraint at the head) is noted:
+ * the pad has no bottoming and the contact there means nothing (the run
+ * said only "wrote"); the generic seat's foam is not. */
+static void test_restraint_past_the_contour_is_noted(void **state)
+{
+    (void)state;
+    char *seat = hn_test_slurp("models/seats/generic.yaml");
+    char *at = strstr(seat, "foam_k_N_per_m_n: 1.26e5");
+    assert_non_null(at);
+    char path[600], *soft = malloc(strlen(seat) + 16);
+    sprintf(soft, "%.*sfoam_k_N_per_m_n: 1000%s", (int)(at - seat), seat,
+            at + strlen("foam_k_N_per_m_n: 1.26e5"));
+    snprintf(path, sizeof path, "%s/soft.yaml", dir);
+    hn_test_write(path, soft);
+    free(soft), free(seat);
+    const char *seats[] = {path, "models/seats/generic.yaml"};
+    for (int k = 0; k < 2; k++) {
+        int rc = hn_test_run(out, sizeof out,
+                             "%s simulate models/female35.yaml --case 3 --loadcase "
+                             "models/loadcases/stemper2004_passive.yaml --seat %s --backset-mm 0 "
+                             "--out %s/hr%d.csv",
+                             HN_CLI, seats[k], dir, k);
+        print_message("%s", strstr(out, "note:") ? strstr(out, "note:") : "");
+        assert_int_equal(rc, 0);
+        if (k == 0)
+            assert_non_null(strstr(out, "the head restraint's foam deflected "));
+        else
+            assert_null(strstr(out, "foam deflected"));
+    }
+    assert_non_null(strstr(out, "wrote"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -580,6 +613,7 @@ int main(void)
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_control_needs_the_control_block),
         cmocka_unit_test(test_reflex_that_never_fires_is_said),
+        cmocka_unit_test(test_restraint_past_the_contour_is_noted),
         cmocka_unit_test(test_short_run_leaves_nic_out),
         cmocka_unit_test(test_dynamics_option),
         cmocka_unit_test(test_injury_options),

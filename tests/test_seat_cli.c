@@ -112,6 +112,39 @@ static void test_model_without_body_refused(void **state)
     assert_false(exists(hn_test_dir, "noctl"));
 }
 
+/* A head restraint whose foam deflects past the head contour's radius (the
+ * softest foam the loader takes, the restraint at the head) is noted: no
+ * bottoming is modelled, and the contact there means nothing (nothing said
+ * it); the generic seat's foam is not. */
+static void test_restraint_past_the_contour_is_noted(void **state)
+{
+    (void)state;
+    char *seat = hn_test_slurp("models/seats/generic.yaml");
+    char *at = strstr(seat, "foam_k_N_per_m_n: 1.26e5");
+    assert_non_null(at);
+    char path[600], *soft = malloc(strlen(seat) + 16);
+    assert_non_null(soft);
+    sprintf(soft, "%.*sfoam_k_N_per_m_n: 1000%s", (int)(at - seat), seat,
+            at + strlen("foam_k_N_per_m_n: 1.26e5"));
+    snprintf(path, sizeof path, "%s/soft.yaml", hn_test_dir);
+    hn_test_write(path, soft);
+    free(soft), free(seat);
+    const char *seats[] = {path, "models/seats/generic.yaml"};
+    for (int k = 0; k < 2; k++) {
+        int rc = hn_test_run(out, sizeof out,
+                             HN_CLI " seat-test models/female35_active.yaml --seat %s --pulse "
+                                    "medium" SHORT " --backset-mm 0 --no-report --out %s/soft%d",
+                             seats[k], hn_test_dir, k);
+        assert_int_equal(rc, 0);
+        const char *note = strstr(out, "head-restraint foam deflected ");
+        print_message("  %s: %.160s\n", seats[k], note ? note : "no note");
+        if (k == 0)
+            assert_non_null(strstr(out, "more than the head contour's 90 mm radius"));
+        else
+            assert_null(note);
+    }
+}
+
 /* --compare: both models, each on its own body, as one set, the same on one
  * thread as on two; the criteria with their limits and the note that they
  * were set for BioRID II. */
@@ -787,6 +820,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_options_are_named),
         cmocka_unit_test(test_model_without_body_refused),
+        cmocka_unit_test(test_restraint_past_the_contour_is_noted),
         cmocka_unit_test(test_compare_writes_one_set),
         cmocka_unit_test(test_failed_run_leaves_folder),
         cmocka_unit_test(test_study_rows_and_shards),

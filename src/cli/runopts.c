@@ -334,6 +334,14 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
                     isfinite(st.reflex_start_s)
                         ? "starts after the run's end"
                         : "never starts: T1's acceleration never reached its onset threshold");
+    if (!o->quiet && st.hr_deflection_max_m > st.hr_contour_radius_m)
+        fprintf(
+            stderr,
+            "headneck %s: note: case %d: the head restraint's foam deflected %.0f mm, more "
+            "than the head contour's %.0f mm radius: the pad has no bottoming (docs/model.md "
+            "§18.3), so the contact past that depth means nothing: give a stiffer foam (the seat "
+            "file's foam_k_N_per_m_n)\n",
+            cmd, case_number, st.hr_deflection_max_m * 1e3, st.hr_contour_radius_m * 1e3);
     return sim;
 }
 

@@ -240,6 +240,11 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
             printf("  note: %s's head is on the restraint at t = 0 (T-HRC(start) 0 ms): the "
                    "values at t = 0 are the placement's preload, not the pulse's\n",
                    t[k].name);
+        if (q->peaks.hr_deflection_m > q->hr_contour_radius_m)
+            printf("  note: %s's head-restraint foam deflected %.0f mm, more than the head "
+                   "contour's %.0f mm radius: the pad has no bottoming (docs/model.md §18.3), so "
+                   "the contact past that depth means nothing\n",
+                   t[k].name, q->peaks.hr_deflection_m * 1e3, q->hr_contour_radius_m * 1e3);
         if (q->neck_live_settle && !strncmp(q->control, "none", 4))
             printf("  note: %s settled under postural control but runs the pulse passive (control "
                    "none, the paper's model): from t = 0 its neck does not hold the head against "

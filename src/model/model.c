@@ -1143,6 +1143,19 @@ hn_status hn_model_joint_range_of_motion(const hn_model *m, int joint, double *f
 
 int hn_model_per_level(const hn_model *m) { return m ? m->per_level : 0; }
 
+hn_status hn_model_head_contour(const hn_model *m, double centre_m[2], double *radius_m)
+{
+    if (!m || !centre_m || !radius_m)
+        return hn_error(HN_ERR_ARG, "hn_model_head_contour: NULL argument");
+    if (!m->has_head_contour)
+        return hn_error(HN_ERR_INVALID, "%s: no head_contour section (docs/model.md §18.1)",
+                        m->path);
+    centre_m[0] = m->head_contour_centre_m[0];
+    centre_m[1] = m->head_contour_centre_m[1];
+    *radius_m = m->head_contour_radius_m;
+    return HN_OK;
+}
+
 hn_status hn_model_t1_accelerometer(const hn_model *m, double origin_m[2])
 {
     if (!m || !origin_m)

@@ -1285,6 +1285,7 @@ hn_status hn_sim_run(hn_sim *s)
     free_results(s);
     memset(&s->stats, 0, sizeof s->stats);
     s->stats.reflex_start_s = NAN;
+    s->stats.hr_deflection_max_m = s->stats.hr_contour_radius_m = NAN;
     s->aborted = 0;
     s->hr_placed = 0;
     s->t_rhs = 0.0;
@@ -1356,8 +1357,15 @@ hn_status hn_sim_run(hn_sim *s)
         st = hn_error(HN_ERR_SOLVER, "internal: %zu output rows, expected %zu", s->row, s->nrow);
         goto fail;
     }
-    if (s->has_hr)
+    if (s->has_hr) {
         find_t_hrc(s);
+        const double *d = column(s, HN_CH_HR_DEFLECTION);
+        double most = 0.0;
+        for (size_t i = 0; d && i < s->nrow; i++)
+            most = fmax(most, d[i] * 1e-3);
+        s->stats.hr_deflection_max_m = most;
+        s->stats.hr_contour_radius_m = s->model->head_contour_radius_m;
+    }
     injury_channels(s);
     s->stats.wall_s = hn_now_s() - wall0;
     return HN_OK;

@@ -407,6 +407,17 @@ static void track(hn_seatrun_peaks *p, const hn_seathost_sample *s, const neck_c
     if (s->seatback_deflection_rad > p->sb)
         p->sb = s->seatback_deflection_rad, p->sb_t = s->t_s;
     p->dv = s->sled_v_mps;
+    p->hr_deflection_m = fmax(p->hr_deflection_m, n->contact.deflection_m);
+}
+
+/* The model file's head contour radius in m, NaN without one. */
+static double contour_radius_m(const hn_model *m)
+{
+    double centre[2], r;
+    if (hn_model_head_contour(m, centre, &r) == HN_OK)
+        return r;
+    hn_error_clear();
+    return NAN;
 }
 
 /* A side view at the snapshot times. */
@@ -521,6 +532,7 @@ static int pulse_run(run_ctx *c, const hn_seatrun_settled *st, const hn_seat *se
     long settle = settle_steps_of(o);
     hn_seatrun_peaks *pk = &c->r->peaks;
     *pk = (hn_seatrun_peaks){.t1_ax = -INFINITY, .ext = -INFINITY, .fz = -INFINITY};
+    c->r->hr_contour_radius_m = contour_radius_m(c->nc->model);
     hn_seathost_sample s = st->at0;
     hn_seathost_set_timestep(c->h, o->dt_ms * 1e-3);
     for (long k = settle; k <= total_steps(o); k++) {

@@ -120,6 +120,7 @@ typedef struct hn_seatrun_snap {
 
 typedef struct hn_seatrun_peaks {
     double t1_ax, t1_ax_t, ext, ext_t, fx_pos, fx_neg, fz, fz_t, sb, sb_t, dv;
+    double hr_deflection_m; /* the head restraint foam's largest deflection (0: none) */
 } hn_seatrun_peaks;
 
 typedef struct hn_seatrun_result {
@@ -137,6 +138,9 @@ typedef struct hn_seatrun_result {
     double neck_rest_drift_deg, neck_rest_rate_radps;
     double neck_rest_window_ms; /* that change's window: 500 ms, or the time live if shorter */
     hn_seatrun_peaks peaks;
+    /* the head contour's radius (model file; NaN: none): a foam deflection
+     * beyond it has the pad past the contour's centre (no bottoming) */
+    double hr_contour_radius_m;
     hnp_contact contact; /* at the end */
     size_t n;
     double dt_s;
