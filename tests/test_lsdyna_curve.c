@@ -194,6 +194,12 @@ static const bad_key BAD[] = {
      "no_card.k:3: *DEFINE_CURVE (line 1) ends before its card"},
     {"no_param.k", "*DEFINE_CURVE\n1,0,&nope\n0 0\n1 1\n",
      "no_param.k:2: SFA: parameter 'nope' is not defined"},
+    /* in fixed columns, as the bundled Stemper file writes them: the field
+     * after SFO names it (it said "SFO: '1.&Offs' is not a number", from
+     * the blank-separated reading that runs the two fields together) */
+    {"fixed_param.k",
+     "*DEFINE_CURVE\n         1         0        1.        1.&Offs            0.\n0 0\n1 1\n",
+     "fixed_param.k:2: OFFA: parameter 'Offs' is not defined"},
     {"nan.k", "*DEFINE_CURVE\n1\n0 nan\n1 1\n", "nan.k:3: ordinate: 'nan' is not a number"},
     {"three.k", "*DEFINE_CURVE\n1\n0 0 0\n1 1\n", "three.k:3: abscissa: '0 0 0' is not a number"},
 };
@@ -253,6 +259,9 @@ static void test_cli_errors(void **state)
                      HN_CLI, p, csv);
     if (rc != 0)
         fail_msg("exit %d: %s", rc, out);
+    /* and says how many rows it wrote, the interpolated one counted (it
+     * said 2 points) */
+    assert_non_null(strstr(out, "(3 points from 0 ms, the one at 0 interpolated)"));
     hn_table t;
     assert_int_equal(hn_table_read(csv, &t), HN_OK);
     assert_int_equal(t.nrow, 3);

@@ -118,13 +118,18 @@ static int import_curve(const import_args *args, int argc, char **argv)
         fprintf(stderr, "headneck import-curve: %s\n", hn_last_error());
     } else {
         rc = 0;
-        int kept = 0;
-        for (int i = 0; i < c.n; i++)
+        int kept = 0, at0 = 0, before = 0;
+        for (int i = 0; i < c.n; i++) {
             kept += c.x[i] >= 0.0;
+            at0 |= c.x[i] == 0.0;
+            before |= c.x[i] < 0.0;
+        }
+        int made = before && !at0; /* the value at 0, interpolated, is a row too */
         fprintf(stderr,
-                "  read curve %d%s%s%s: %d points, %g .. %g ms; wrote %s (%d points from 0 ms)\n",
+                "  read curve %d%s%s%s: %d points, %g .. %g ms; wrote %s (%d points from 0 ms%s)\n",
                 c.lcid, c.title[0] ? " \"" : "", c.title, c.title[0] ? "\"" : "", c.n, c.x[0],
-                c.x[c.n - 1], hn_out_name(args->out), kept);
+                c.x[c.n - 1], hn_out_name(args->out), kept + made,
+                made ? ", the one at 0 interpolated" : "");
         if (c.x[c.n - 1] < 250.0)
             fprintf(stderr,
                     "headneck import-curve: warning: the curve ends at %g ms, before the 250 ms "

@@ -166,7 +166,10 @@ static hn_status parse_card(reader *r, const char *line, int width, int nf,
     hn_status st = HN_OK;
     for (int i = 0; i < nf && st == HN_OK; i++)
         st = i < n ? field_value(r, fields[i], names[i], dflt[i], &v[i]) : (v[i] = dflt[i], HN_OK);
-    if (st == HN_OK || strchr(line, ','))
+    /* a field read whole that names an undefined parameter (HN_ERR_INVALID)
+     * is the message: the blank-separated reading would run "1.&Offs"
+     * together and say SFO is not a number */
+    if (st == HN_OK || strchr(line, ',') || st == HN_ERR_INVALID)
         return st;
     /* Fixed columns failed: perhaps the numbers are blank separated. */
     char msg[2048];
