@@ -27,6 +27,15 @@ static void test_validate_two_cases(void **state)
     if (rc != 0)
         fail_msg("exit %d: %s", rc, out);
     assert_non_null(strstr(out, "<- best (lowest S)"));
+    /* Nkm_max at the run's end (cases 3 and 5 still rise at 250 ms) is
+     * marked in the summary table, as the case's own table says it (the
+     * table printed it as a peak) */
+    const char *row3 = strstr(out, "\n3 ");
+    assert_non_null(row3);
+    const char *end3 = strchr(row3 + 1, '\n');
+    assert_non_null(end3);
+    assert_non_null(memchr(row3, '*', (size_t)(end3 - row3)));
+    assert_non_null(strstr(out, "; * at the end of the run (Nkm) or of NIC's window"));
     /* these corridors are not synthetic: the best case is no pipeline check */
     assert_null(strstr(out, "pipeline check"));
     char p[700];

@@ -283,21 +283,31 @@ static void print_tables(const validate_plan *p, int best)
            "S", "NIC_max", "Nkm_max", "R(h/T1)");
     printf("%-5s %10s %10s %8s %8s %8s %10s %8s %10s\n", "", "mm/ms", "deg/ms", "-", "-", "-",
            "m2/s2", "-", "ISO18571");
+    int marked = 0;
     for (int k = 0; k < p->ncase; k++) {
         const hn_case_result *r = &p->res[k];
         double R = NAN;
         for (int c = 0; c < r->nchan; c++)
             if (!strcmp(r->channel[c], hn_channel_name(HN_CH_HEAD_REL_T1)))
                 R = r->iso[c].R;
-        printf("%-5d %10.4g %10.4g %8.4g %8.4g %8.4g %10.4g %8.4g %10.3f%s%s\n", p->cases[k],
+        /* a maximum at the run's or window's end is no peak: marked, as the
+         * case's own table says "(... at 250 ms, the run's end)" */
+        int nic_end = isfinite(r->nic_max_m2ps2) && r->injury.nic_at_window_end;
+        int nkm_end = isfinite(r->nkm_max) && r->injury.nkm_at_end;
+        marked |= nic_end || nkm_end;
+        printf("%-5d %10.4g %10.4g %8.4g %8.4g %8.4g %9.4g%s %7.4g%s %10.3f%s%s\n", p->cases[k],
                r->scores.eps_T, r->scores.eps_R, r->scores.S_T, r->scores.S_R, r->scores.S,
-               r->nic_max_m2ps2, r->nkm_max, R, k == best ? "  <- best (lowest S)" : "",
+               r->nic_max_m2ps2, nic_end ? "*" : " ", r->nkm_max, nkm_end ? "*" : " ", R,
+               k == best ? "  <- best (lowest S)" : "",
                k == best && p->cs.synthetic ? ": " HN_BEST_SYNTHETIC : "");
     }
     if (p->ncase)
         printf("(NIC_max: UNECE GTR 7 over each case's window; Nkm_max with the intercepts of "
-               "case %d's table above)\n",
-               p->cases[0]);
+               "case %d's table above%s)\n",
+               p->cases[0],
+               marked ? "; * at the end of the run (Nkm) or of NIC's window: the largest value "
+                        "there, the curve still rising, no peak"
+                      : "");
 }
 
 int hn_cli_validate(int argc, char **argv)
