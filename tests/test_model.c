@@ -354,6 +354,10 @@ static void test_rejects_bad_models(void **state)
          "    - [-8.6, -3.5]\n    - [-8.0, -3.0]\n    - [-7.4, -2.5]\n    - [-6.6, -2.0]\n"
          "    - [-5.7, -1.5]\n    - [-4.5, -1.0]\n    - [-3.0, -0.5]\n",
          "", "stiffness.table_deg_Nm: points in flexion only", 0},
+        /* classic Mac OS line ends (CR alone): named as such (the message was a
+         * missing provenance tag on a wrong line) */
+        {"cr_line_ends.yaml", "  mass_kg: 3.47 ", "  mass_kg: 3.47 \r", "a line ends in CR alone",
+         1},
         {"second_document.yaml", "\ninjury:", "\n---\ninjury:", "a second YAML document", 0},
         {"after_document.yaml", "\ninjury:", "\n---\n: : [[\ninjury:",
          "YAML syntax error after the file's first document", 0},

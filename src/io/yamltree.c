@@ -102,9 +102,18 @@ static hn_status read_file(hn_yaml *y, const char *path)
                         "nests a few)",
                         path, where, HN_YAML_MAX_DEPTH);
 
+    /* a CR that ends no CR LF: classic Mac OS line ends, which YAML reads
+     * as line breaks and this reader's provenance comments do not (the
+     * message was a missing '# P' tag on a wrong line) */
     int lines = 1;
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
+        if (buf[i] == '\r' && (i + 1 == n || buf[i + 1] != '\n'))
+            return hn_error(HN_ERR_INVALID,
+                            "%s:%d: a line ends in CR alone (classic Mac OS line ends): save the "
+                            "file with LF or CR LF line ends",
+                            path, lines);
         lines += buf[i] == '\n';
+    }
     y->line_start = malloc((size_t)lines * sizeof *y->line_start);
     if (!y->line_start)
         return hn_error(HN_ERR_NOMEM, "%s: out of memory", path);
