@@ -528,10 +528,12 @@ static void test_reflex_that_never_fires_is_said(void **state)
         const char *find, *repl, *header, *note;
     } cases[] = {
         {"onset_threshold_mps2: 2.0 ", "onset_threshold_mps2: 100 ",
-         "no reflex: T1's acceleration never reached the onset threshold 100 m/s²)",
+         "no reflex: T1's acceleration never reached the onset threshold 100 m/s², the dampers at "
+         "c(0) throughout)",
          "the reflex never starts: T1's acceleration never reached its onset threshold"},
         {"reflex_delay_ms: 50 ", "reflex_delay_ms: 500 ",
-         "after the run's end: no reflex within the run)", "the reflex starts after the run's end"},
+         "after the run's end: no reflex within the run, the dampers at c(0) throughout)",
+         "the reflex starts after the run's end"},
         {NULL, NULL, "reflex excitation from 61.2", NULL},
     };
     for (int k = 0; k < 3; k++) {

@@ -329,7 +329,9 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
         if (!isnan(st.reflex_start_s))
             fprintf(stderr,
                     "headneck %s: note: case %d: the reflex %s: the run is posture control "
-                    "alone (the control block's onset_threshold_mps2 and reflex_delay_ms)\n",
+                    "with the dampers at the case's c(0) throughout (posture+reflex's dampers "
+                    "follow the reflex, not c(t); --control posture keeps c(t)); see the control "
+                    "block's onset_threshold_mps2 and reflex_delay_ms\n",
                     cmd, case_number,
                     isfinite(st.reflex_start_s)
                         ? "starts after the run's end"

@@ -1462,11 +1462,14 @@ hn_status hn_sim_write_csv(const hn_sim *s, const char *path)
             snprintf(reflex, sizeof reflex, "no reflex");
         else if (!isfinite(r))
             snprintf(reflex, sizeof reflex,
-                     "no reflex: T1's acceleration never reached the onset threshold %.6g m/s²",
+                     "no reflex: T1's acceleration never reached the onset threshold %.6g m/s², "
+                     "the dampers at c(0) throughout",
                      s->ctl.p.onset_threshold_mps2);
         else
             snprintf(reflex, sizeof reflex, "reflex excitation from %.6g ms%s", r * 1e3,
-                     r > s->duration_s ? ", after the run's end: no reflex within the run" : "");
+                     r > s->duration_s ? ", after the run's end: no reflex within the run, the "
+                                         "dampers at c(0) throughout"
+                                       : "");
         fprintf(fp,
                 "# control: %s (docs/model.md §17; posture held: %.6g deg head flexion rel. T1; "
                 "%s)\n",
