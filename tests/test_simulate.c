@@ -192,6 +192,32 @@ static void test_settling_lands_on_the_target(void **state)
 }
 
 /* A neck ten times stiffer comes to rest before 16 deg: a clear error. */
+/* A loose --atol does not spoil the settled posture: the settling's atol
+ * is capped at HN_SIM_SETTLE_MAX_ATOL (it was 100 x the run's, 1 rad for
+ * --atol 1e-2, and case 3's joints started up to 1 deg off: C7/T1 -4.33
+ * against -5.34 deg, S 9.93 against 3.50). */
+static void test_loose_atol_keeps_the_posture(void **state)
+{
+    (void)state;
+    double q[2][HN_MAX_BODIES];
+    const double atol[2] = {1e-6, 1e-2};
+    for (int k = 0; k < 2; k++) {
+        hn_sim *s;
+        assert_int_equal(hn_sim_create(model, 3, &s), HN_OK);
+        assert_int_equal(hn_sim_set_tolerances(s, 1e-5, atol[k]), HN_OK);
+        hn_sim_set_duration(s, 0.005);
+        if (hn_sim_run(s) != HN_OK)
+            fail_msg("%s", hn_last_error());
+        assert_int_equal(hn_sim_initial_joints(s, q[k], HN_MAX_BODIES), HN_OK);
+        hn_sim_free(s);
+    }
+    double worst = 0;
+    for (int j = 0; j < model->nbody; j++)
+        worst = fmax(worst, fabs(q[1][j] - q[0][j]) / HN_DEG);
+    print_message("  --atol 1e-2: the settled joints within %.3g deg of --atol 1e-6's\n", worst);
+    assert_true(worst < 0.05);
+}
+
 static void test_unreachable_posture_is_an_error(void **state)
 {
     (void)state;
@@ -342,6 +368,7 @@ int main(void)
         cmocka_unit_test(test_rhs_counts_include_the_jacobians),
         cmocka_unit_test(test_cvode_and_rkm_agree_on_all_cases),
         cmocka_unit_test(test_settling_lands_on_the_target),
+        cmocka_unit_test(test_loose_atol_keeps_the_posture),
         cmocka_unit_test(test_unreachable_posture_is_an_error),
         cmocka_unit_test(test_solver_failure_names_input_time_and_cause),
         cmocka_unit_test(test_injury_channels_of_a_run),

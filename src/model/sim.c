@@ -873,7 +873,10 @@ static hn_status settle(hn_sim *s)
     }
     double y[2 * HN_MAX_BODIES] = {0};
     double f = s->solver.settle_tolerance_factor;
-    double rtol = fmin(f * s->rtol, 1e-2), atol = f * s->atol;
+    /* atol is absolute (rad, rad/s): capped at the production settling's
+     * 1e-4, since a run's --atol 1e-2 settled at 1 rad and started up to 1°
+     * off its posture (case 3's S 3.50 -> 9.93) */
+    double rtol = fmin(f * s->rtol, 1e-2), atol = fmin(f * s->atol, HN_SIM_SETTLE_MAX_ATOL);
     hn_ode ode = cvode_problem(s, rtol, atol);
     hn_ode_stats os;
     double t_end;

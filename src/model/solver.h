@@ -37,11 +37,13 @@ typedef struct hn_solver {
      * defaults (51 and 20). A cheap Jacobian pays for itself more often. */
     long jac_every;
     /* The settling run's tolerances are the run's (hn_sim_set_tolerances)
-     * times this (>= 1; rtol at most 1e-2): it only has to find where the
+     * times this (>= 1; rtol at most 1e-2, atol at most
+     * HN_SIM_SETTLE_MAX_ATOL): it only has to find where the
      * fall passes the case's flexion, and the velocities are set to zero
      * there (docs/model.md §6), so its error enters the run through the posture
      * alone (bench_speed measures how much). */
     double settle_tolerance_factor;
+#define HN_SIM_SETTLE_MAX_ATOL 1e-4 /* rad, rad/s: the production settling's */
     /* CVODE's step limit between two outputs (0: 1,000,000): a bound on
      * one run's cost; the tests set it low to make a run fail. */
     long max_steps;
