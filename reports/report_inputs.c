@@ -268,6 +268,14 @@ void hn_report_corridor_scaling(hn_report_set *set, const hn_loadcase *lc, char 
 
 hn_status hn_report_score_case(hn_report_case *c, const hn_corridor_set *cs, double T_ms)
 {
+    /* a run shorter than the scores' window is refused, as validate refuses
+     * it (the report scored [0, run] and called it S, the caption silent) */
+    double run_ms = c->nrow ? (double)(c->nrow - 1) : 0.0; /* 1 ms rows */
+    if (hn_score_window_fits(cs->path, cs, T_ms, run_ms, 1) != HN_OK) {
+        char msg[1800];
+        snprintf(msg, sizeof msg, "%s", hn_last_error());
+        return hn_error(HN_ERR_ARG, "case %d: %s", c->number, msg);
+    }
     if (hn_case_score(c->get, c->user_data, c->nrow, cs, T_ms, &c->result) != HN_OK) {
         char msg[1800];
         snprintf(msg, sizeof msg, "%s", hn_last_error());

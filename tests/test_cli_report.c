@@ -441,6 +441,17 @@ static void test_failed_run_leaves_no_pdf(void **state)
     assert_false(hn_test_exists(pdf));
     assert_false(hn_test_exists(tmp));
     assert_false(hn_test_exists(idx));
+    /* a run shorter than the corridors' window is refused, as validate
+     * refuses it (the report scored [0, 100 ms], called it S and did not
+     * say T); --T-ms within the run is the way */
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35.yaml --case 3 --no-sensitivity --duration-ms 100 "
+                     "--out %s --quiet",
+                     HN_CLI, pdf);
+    if (rc == 0 || !strstr(out, "its scores' window is 0-250 ms (what its corridors cover), "
+                                "longer than the 100 ms simulated"))
+        fail_msg("exit %d, expected the window refused:\n%s", rc, out);
+    assert_false(hn_test_exists(pdf));
 
     /* A failure after the pages are drawn: a folder where page 7's PNG goes
      * is found before any new PNG replaces an old one or the PDF is kept. */
