@@ -290,6 +290,40 @@ static void test_self_comparison(void **state)
     }
 }
 
+/* Models that run under different neck control (each its file's: the
+ * active female, the passive male) are compared with that said: the
+ * table names each model's control, the reading opens with it and the
+ * JSON lists it (the reading put the whole difference down to stiffness
+ * and damping); one --control for all says nothing of the kind. */
+static void test_mixed_control_is_said(void **state)
+{
+    (void)state;
+    char pdf[512], json[512];
+    snprintf(pdf, sizeof pdf, "%s/mixed.pdf", dir);
+    snprintf(json, sizeof json, "%s/mixed.json", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s compare models/female35_active.yaml models/male50.yaml --case 3 "
+                         "--duration-ms 120 --out %s --json %s --quiet",
+                         HN_CLI, pdf, json);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "M1 female35_active [posture+reflex]"));
+    assert_non_null(strstr(out, "M2 male50 [none]"));
+    assert_non_null(strstr(out, "reading: The models ran under different neck control "
+                                "(female35_active posture+reflex, male50 none:"));
+    char *j = hn_test_slurp(json);
+    assert_non_null(strstr(j, "\"control\": [\"posture+reflex\", \"none\"]"));
+    free(j);
+    rc = hn_test_run(out, sizeof out,
+                     "%s compare models/female35_active.yaml models/male50.yaml --case 3 "
+                     "--duration-ms 120 --control posture+reflex --out %s --quiet",
+                     HN_CLI, pdf);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "M2 male50 [posture+reflex]"));
+    assert_null(strstr(out, "different neck control"));
+}
+
 static void no_output(const char *pdf, const char *json)
 {
     char tmp[600];
@@ -397,9 +431,8 @@ static void test_failed_run_leaves_nothing(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_female_against_scaled_male),
-        cmocka_unit_test(test_self_comparison),
-        cmocka_unit_test(test_bad_calls),
+        cmocka_unit_test(test_female_against_scaled_male), cmocka_unit_test(test_self_comparison),
+        cmocka_unit_test(test_mixed_control_is_said),      cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_failed_run_leaves_nothing),
     };
     return cmocka_run_group_tests(tests, group_setup, hn_test_dir_teardown);

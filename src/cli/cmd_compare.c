@@ -260,6 +260,8 @@ static int run_all(const compare_opts *o, compare_job *j)
                 return 0;
             set->run[k] =
                 (hn_compare_run){hn_channel_of_sim, j->sim[s][k], hn_sim_row_count(j->sim[s][k])};
+            const char *mode = hn_control_mode_name(hn_sim_control(j->sim[s][k]));
+            snprintf(set->control[k], sizeof set->control[k], "%s", mode ? mode : "");
         }
     }
     return 1;
@@ -281,13 +283,14 @@ static void print_tables(const hn_compare *c)
                set->corridors ? set->corridors->path : "none",
                set->corridors && set->corridors->synthetic ? " [SYNTHETIC]" : "",
                lab[0] ? " (" : "", lab, lab[0] ? ")" : "");
-        printf("  %-28s %34s %34s %14s %13s %12s\n", "model", "head rel T1 (deg) @ms",
+        printf("  %-36s %34s %34s %14s %13s %12s\n", "model [control]", "head rel T1 (deg) @ms",
                "head x (mm) @ms", "NIC_max @ms", "Nkm_max", "ISO R vs M1");
         int rel = hn_compare_find_channel(set, hn_channel_name(HN_CH_HEAD_REL_T1));
         int hx = hn_compare_find_channel(set, hn_channel_name(HN_CH_HEAD_X));
         for (int k = 0; k < c->nmodel; k++) {
             char name[64], a[64], b[64], q[32], nic[32];
-            snprintf(name, sizeof name, "M%d %s", k + 1, hn_model_name(c->model[k]));
+            snprintf(name, sizeof name, "M%d %s [%s]", k + 1, hn_model_name(c->model[k]),
+                     set->control[k][0] ? set->control[k] : "?");
             const hn_compare_channel *cr = rel >= 0 ? &set->chan[rel] : NULL,
                                      *cx = hx >= 0 ? &set->chan[hx] : NULL;
             peak_at(cr, k, a, sizeof a);
@@ -304,7 +307,7 @@ static void print_tables(const hn_compare *c)
                          : "-");
             if (!isfinite(set->injury[k].nkm_max))
                 snprintf(q, sizeof q, "n/a");
-            printf("  %-28s %34s %34s %14s %13s %12.3f\n", name, a, b, nic, q,
+            printf("  %-36s %34s %34s %14s %13s %12.3f\n", name, a, b, nic, q,
                    cr && cr->iso_ok[k] ? cr->iso[k].R : NAN);
         }
         printf("  reading: %s\n", set->reading);

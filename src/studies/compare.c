@@ -453,6 +453,16 @@ static void write_reading(const hn_compare *c, hn_compare_set *s)
     s->reading[0] = '\0';
     int rel = hn_compare_find_channel(s, hn_channel_name(HN_CH_HEAD_REL_T1));
     int hx = hn_compare_find_channel(s, hn_channel_name(HN_CH_HEAD_X));
+    int mixed = 0; /* an active neck beside a passive one: its own factor */
+    for (int k = 1; k < c->nmodel; k++)
+        mixed |= s->control[k][0] && s->control[0][0] && strcmp(s->control[k], s->control[0]);
+    if (mixed) {
+        put(&t, "The models ran under different neck control (");
+        for (int k = 0; k < c->nmodel; k++)
+            put(&t, "%s%s %s", k ? ", " : "", hn_model_name(c->model[k]), s->control[k]);
+        put(&t, ": each its file's, --control sets one for all), so every difference below "
+                "includes the control, not only the factors named. ");
+    }
     reading_reference(&t, c, s, rel, hx);
     int at_end = 0;
     for (int k = 0; k < c->nmodel; k++)
@@ -659,7 +669,15 @@ static void json_set(FILE *fp, const hn_compare *c, int si)
         hn_json_str(fp, lab);
     else
         fputs("null", fp);
-    fprintf(fp, ",\n      \"T_ms\": %zu,\n", s->n ? s->n - 1 : 0);
+    fprintf(fp, ",\n      \"control\": [");
+    for (int k = 0; k < c->nmodel; k++) {
+        fputs(k ? ", " : "", fp);
+        if (s->control[k][0])
+            hn_json_str(fp, s->control[k]);
+        else
+            fputs("null", fp);
+    }
+    fprintf(fp, "],\n      \"T_ms\": %zu,\n", s->n ? s->n - 1 : 0);
     fprintf(fp, "      \"channels\": {\n");
     for (int j = 0; j < s->nchan; j++)
         json_channel(fp, c, &s->chan[j], j + 1 == s->nchan);

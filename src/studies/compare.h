@@ -97,6 +97,10 @@ typedef struct hn_compare_set {
     const hn_loadcase *scaling_of;    /* the load case whose corridor_scaling applies to
                                          corridors (the same file and source), or NULL */
     hn_compare_run run[HN_COMPARE_MAX_MODELS];
+    /* each model's neck control as run ("none", "posture", "posture+reflex";
+     * "" unknown): each model's file's own unless --control set one for all,
+     * so a comparison may mix an active and a passive neck, and says so */
+    char control[HN_COMPARE_MAX_MODELS][32];
     /* results of hn_compare_evaluate */
     size_t n; /* rows every run has (the comparison's interval: 0 .. n − 1 ms) */
     int nchan;
