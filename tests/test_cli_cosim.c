@@ -222,12 +222,45 @@ static void test_cosim_usage(void **state)
     assert_false(hn_test_exists(path)); /* no partial file */
 }
 
+/* The CSV says which neck control ran, as simulate's does (cosim's three
+ * files of none, posture and posture+reflex had the same '#' lines), and
+ * --passive beside posture+reflex, which would change nothing, is refused. */
+static void test_cosim_says_its_control(void **state)
+{
+    (void)state;
+    static char out[16384];
+    static const char *const mode[] = {"none", "posture", "posture+reflex"};
+    for (int k = 0; k < 3; k++) {
+        char csv[600];
+        snprintf(csv, sizeof csv, "%s/ctl%d.csv", dir, k);
+        assert_int_equal(hn_test_run(out, sizeof out,
+                                     "%s cosim models/female35_active.yaml --case 3 --control %s "
+                                     "--duration-ms 20 --out %s --quiet",
+                                     HN_CLI, mode[k], csv),
+                         0);
+        char *t = hn_test_slurp(csv), want[64];
+        snprintf(want, sizeof want, "# control: %s (", mode[k]);
+        if (k == 0)
+            assert_null(strstr(t, "# control:"));
+        else if (!strstr(t, want))
+            fail_msg("no '%s' in\n%.600s", want, t);
+        free(t);
+    }
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s cosim models/female35_active.yaml --case 3 --passive "
+                                 "--control posture+reflex --duration-ms 20 --out %s/pp.csv",
+                                 HN_CLI, dir),
+                     2);
+    assert_non_null(strstr(out, "--passive and control posture+reflex"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_cosim_matches_simulate),
         cmocka_unit_test(test_cosim_loads_at_rest_are_the_static_ones),
         cmocka_unit_test(test_cosim_usage),
+        cmocka_unit_test(test_cosim_says_its_control),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

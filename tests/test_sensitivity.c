@@ -342,7 +342,8 @@ static void test_outputs_at_the_end_and_synthetic_targets(void **state)
         sscanf(line, "# at the run's end: jari_synthetic,peak_head_x_mm in %d of %d", &k, &n), 2);
     assert_true(k > 0 && k < n && n == 6); /* s = 3 peaks before 300 ms */
     assert_non_null(strstr(t, "# target jari_synthetic: load case "));
-    assert_non_null(strstr(t, "jari_synthetic_corridors.csv; SYNTHETIC input or corridors"));
+    assert_non_null(strstr(t, "jari_synthetic_corridors.csv, control none;")); /* female35's */
+    assert_non_null(strstr(t, "control none; SYNTHETIC input or corridors"));
     const char *humm = strstr(t, "# target humm2021_female_passive: ");
     assert_non_null(humm);
     assert_null(strstr(humm, "SYNTHETIC"));

@@ -732,6 +732,38 @@ static void test_results_at_the_end(void **state)
     free(tab);
 }
 
+/* The header says the runs' neck control, and a plan that sweeps numbers
+ * of the control block under control none says that they never act (three
+ * identical rows for K_p 5, 13, 20 of male50, which runs passive unless
+ * asked, and nothing said why). */
+static void test_control_is_said(void **state)
+{
+    (void)state;
+    char out[8192], path[512];
+    snprintf(path, sizeof path, "%s/ctl.csv", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/male50.yaml --case 3 --duration-ms 20 --grid "
+                                 "'control.posture_kp_Nm_per_rad=5,13' --out %s",
+                                 HN_CLI, path),
+                     0);
+    assert_non_null(strstr(out, "note: the runs' control none (the model file's): the control "
+                                "block's numbers swept (control.*) never act"));
+    char *t = hn_test_slurp(path);
+    assert_non_null(strstr(t, "; control none (the model file's)"));
+    assert_non_null(strstr(t, "# note: the runs' control is none"));
+    free(t);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s sweep models/male50.yaml --case 3 --duration-ms 20 --grid "
+                                 "'control.posture_kp_Nm_per_rad=5,13' --control posture --out %s",
+                                 HN_CLI, path),
+                     0);
+    assert_null(strstr(out, "never act"));
+    t = hn_test_slurp(path);
+    assert_non_null(strstr(t, "; control posture (--control)"));
+    assert_null(strstr(t, "# note: the runs' control"));
+    free(t);
+}
+
 /* Run counts are computed with overflow checks and capped at
  * HN_SWEEP_MAX_RUNS (10^8): four axes of 100,000 values made
  * "7766279631452241920 runs" (the product wrapped around) and ran on. A grid
@@ -921,6 +953,7 @@ int main(void)
         cmocka_unit_test(test_command_keeps_going),
         cmocka_unit_test(test_not_computed_results),
         cmocka_unit_test(test_results_at_the_end),
+        cmocka_unit_test(test_control_is_said),
         cmocka_unit_test(test_run_count_cap),
         cmocka_unit_test(test_parameter_must_be_a_number),
         cmocka_unit_test(test_unloadable_loadcase_fails_its_samples),

@@ -250,6 +250,15 @@ static void injury(table *t, double dt_s)
     hn_injury_channels(&r, &t->injury, t->not_computed, sizeof t->not_computed);
 }
 
+/* The neck's control (docs/model.md §17): the option's, else (none after
+ * --passive) the load case's, else the model file's. */
+static hn_control_mode control_of(const cosim_opts *o, const hn_run_context *ctx)
+{
+    int mode =
+        o->run.control == HN_CONTROL_DEFAULT && o->passive ? HN_CONTROL_NONE : o->run.control;
+    return hn_run_control_of(ctx, o->case_number, (hn_control_mode)mode);
+}
+
 static int write_csv(const table *t, const cosim_opts *o, const hn_run_context *ctx)
 {
     hn_csv_writer w;
@@ -272,6 +281,9 @@ static int write_csv(const table *t, const cosim_opts *o, const hn_run_context *
             "# coupling: one-way, T1 prescribed; communication step %g ms; T1 interpolated by "
             "quintic Hermite polynomials%s\n",
             o->step_ms, o->passive ? "; passive damping" : "");
+    if (control_of(o, ctx) != HN_CONTROL_NONE) /* as simulate says it (it was not said) */
+        fprintf(fp, "# control: %s (docs/model.md §17)\n",
+                hn_control_mode_name(control_of(o, ctx)));
     hn_injury_write_header(fp, &t->injury, o->step_ms * 1e-3);
     hn_csv_write_columns(fp, t->names[0], sizeof t->names[0], t->col, t->ncol, t->nrow,
                          t->not_computed[0] ? t->not_computed : NULL);
@@ -301,21 +313,6 @@ static hnp_neck *make_neck(const cosim_opts *o, const hn_run_context *ctx)
         return NULL;
     }
     return neck;
-}
-
-/* Whether the neck's control is not none (docs/model.md §17): the option's,
- * else (none after --passive) the load case's, else the model file's. */
-static int controlled(const cosim_opts *o, const hn_run_context *ctx)
-{
-    hn_sim *s = NULL;
-    int mode =
-        o->run.control == HN_CONTROL_DEFAULT && o->passive ? HN_CONTROL_NONE : o->run.control;
-    int on = hn_sim_create(ctx->model, o->case_number, &s) == HN_OK &&
-             hn_sim_set_loadcase(s, ctx->loadcase) == HN_OK &&
-             hn_sim_set_control(s, (hn_control_mode)mode) == HN_OK &&
-             hn_sim_control(s) != HN_CONTROL_NONE;
-    hn_sim_free(s);
-    return on;
 }
 
 static void to_abi(const hn_neck_t1 *in, hnp_t1 *out)
@@ -403,10 +400,16 @@ int hn_cli_cosim(int argc, char **argv)
                 " %g (shorten the run or extend the input)\n",
                 CMD, hn_input_path(ctx.input), hn_input_duration_s(ctx.input) * 1e3,
                 o.run.duration_ms);
+    } else if (o.passive && control_of(&o, &ctx) == HN_CONTROL_POSTURE_REFLEX) {
+        fprintf(stderr,
+                "headneck %s: --passive and control posture+reflex: the reflex drives the "
+                "dampers, so --passive would change nothing; give one\n",
+                CMD);
+        rc = 2;
     } else if (!(neck = make_neck(&o, &ctx))) {
     } else if (!table_alloc(&t, ctx.model, (size_t)lround(o.run.duration_ms / o.run.dt_ms) + 1,
                             &o.run, lround(o.run.dt_ms / o.step_ms),
-                            controlled(&o, &ctx) ? neck : NULL)) {
+                            control_of(&o, &ctx) != HN_CONTROL_NONE ? neck : NULL)) {
         fprintf(stderr, "headneck %s: out of memory\n", CMD);
         table_free(&t);
     } else {

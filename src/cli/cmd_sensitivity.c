@@ -218,6 +218,10 @@ static int open_study(const sens_args *a, hn_study *s)
         fprintf(stderr, "headneck " CMD ": --param %s\n", hn_last_error());
         return 2;
     }
+    if (hn_study_control_idle(s)) /* said before minutes of runs give effects of 0 */
+        fprintf(stderr, "headneck " CMD ": note: a load case runs under control none (its own or "
+                        "the model file's), where the control block's numbers varied (control.*) "
+                        "never act: their effects there are 0\n");
     return 0;
 }
 

@@ -193,6 +193,13 @@ int hn_cli_sweep(int argc, char **argv)
     hn_sweep_table_options t = {.corridors_path = a.corridors, .header = a.shard <= 1};
     hn_csv_writer w;
     hn_sweep_failures failed = {0};
+    char control[160];
+    if (hn_sweep_control_text(sw, ctx.model, &o, control, sizeof control))
+        fprintf(stderr,
+                "headneck sweep: note: the runs' %s: the control block's numbers swept (control.*) "
+                "never act under it, so the results will not move with them; give --control "
+                "posture or posture+reflex\n",
+                control);
     if ((st = hn_csv_open(&w, a.out)) == HN_OK) {
         w.nonfinite_explained = 1; /* a failed run's nan results: its error column says why */
         st = hn_sweep_write_table(sw, ctx.model, &o, &t, w.fp, &failed);

@@ -173,12 +173,18 @@ hn_status hn_sensitivity_write_csv(const hn_sensitivity *a, const hn_study *s, c
         fprintf(fp, "# parameter %s%s: %g..%g (file value %g, tag %c)\n", s->param[k].path,
                 s->param[k].column_factor ? " (factor)" : "", s->param[k].lo, s->param[k].hi,
                 s->param[k].start, s->param[k].tag);
-    for (int t = 0; t < s->ntarget; t++)
-        fprintf(fp, "# target %s: load case %s, corridors %s%s\n", s->target[t].name,
-                hn_loadcase_path(s->target[t].lc), s->target[t].cs.path,
+    for (int t = 0; t < s->ntarget; t++) {
+        const char *mode = hn_control_mode_name(hn_study_target_control(s, t));
+        fprintf(fp, "# target %s: load case %s, corridors %s, control %s%s\n", s->target[t].name,
+                hn_loadcase_path(s->target[t].lc), s->target[t].cs.path, mode ? mode : "?",
                 hn_study_target_synthetic(&s->target[t])
                     ? "; SYNTHETIC input or corridors (not measured data)"
                     : "");
+    }
+    if (hn_study_control_idle(s))
+        fputs("# note: a target runs under control none, where the control block's numbers "
+              "varied here (control.*) never act: their effects there are 0\n",
+              fp);
     fputs("# outputs: peak_head_rel_t1_deg and peak_head_x_mm are magnitudes, |value| of the "
           "run's value of largest magnitude (the sign dropped: head x peaks rearward, negative; "
           "sweep's peaks keep it), a run's end value if the curve had not turned; nic_max_m2ps2 "

@@ -36,6 +36,29 @@ int hn_study_target_synthetic(const hn_study_target *tg)
            tg->cs.synthetic;
 }
 
+hn_control_mode hn_study_target_control(const hn_study *s, int t)
+{
+    const hn_study_target *tg = &s->target[t];
+    hn_sim *sim = NULL;
+    hn_control_mode mode = hn_model_control_mode(s->base);
+    if (hn_sim_create(s->base, tg->case_number, &sim) == HN_OK &&
+        hn_sim_set_loadcase(sim, tg->lc) == HN_OK)
+        mode = hn_sim_control(sim);
+    hn_error_clear();
+    hn_sim_free(sim);
+    return mode;
+}
+
+int hn_study_control_idle(const hn_study *s)
+{
+    int swept = 0, none = 0;
+    for (int k = 0; k < s->nparam; k++)
+        swept |= !strncmp(s->param[k].path, "control.", 8);
+    for (int t = 0; swept && t < s->ntarget; t++)
+        none |= hn_study_target_control(s, t) == HN_CONTROL_NONE;
+    return swept && none;
+}
+
 const char *hn_study_output_name(int k)
 {
     return k >= 0 && k < HN_STUDY_NOUT ? OUTPUTS[k].name : "?";

@@ -155,6 +155,12 @@ hn_status hn_study_add_target(hn_study *s, const char *loadcase_path, const char
 /* 1 if target tg's load case, its input or its corridors are synthetic
  * (then every file and page that shows its runs says so). */
 int hn_study_target_synthetic(const hn_study_target *tg);
+/* The neck control target t's runs have: its load case's control, else the
+ * model file's (the runs take no --control). */
+hn_control_mode hn_study_target_control(const hn_study *s, int t);
+/* 1 if a parameter is a number of the control block (control.*) and some
+ * target runs under control none, where it never acts. */
+int hn_study_control_idle(const hn_study *s);
 /* Target t's simulated time (0: the default, 250 ms), which must cover its
  * scores' window (T_ms, else what its corridors cover): HN_ERR_ARG naming
  * both otherwise (--T-ms too if t_option: the command has it), rather

@@ -1214,6 +1214,42 @@ static char *table_row(const hn_sweep_run *run, hn_sim *sim, int *keep, void *us
     return buf;
 }
 
+int hn_sweep_control_text(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o,
+                          char *text, size_t len)
+{
+    hn_control_mode mode = o->control;
+    const char *from = "--control";
+    if (!o->control_given) { /* the default load case's, else the model file's */
+        const hn_loadcase *lc = o->loadcase;
+        hn_loadcase *own = NULL;
+        const char *path = o->loadcase_path ? o->loadcase_path : hn_model_default_loadcase(model);
+        if (!lc && path && hn_loadcase_load(path, &own) == HN_OK)
+            lc = own;
+        hn_error_clear();
+        hn_sim *sim = NULL;
+        int c = o->case_number > 0 ? o->case_number : hn_model_case_number(model, 0);
+        mode = hn_model_control_mode(model);
+        from = "the model file's";
+        if (hn_sim_create(model, c, &sim) == HN_OK &&
+            (!lc || hn_sim_set_loadcase(sim, lc) == HN_OK)) {
+            hn_control_mode m = hn_sim_control(sim);
+            if (m != mode)
+                from = "the load case's";
+            mode = m;
+        }
+        hn_error_clear();
+        hn_sim_free(sim);
+        hn_loadcase_free(own);
+    }
+    const char *name = hn_control_mode_name(mode);
+    snprintf(text, len, "control %s (%s%s)", name ? name : "?", from,
+             sw->nloadcase && !o->control_given ? "; for the default load case" : "");
+    int swept = 0;
+    for (int k = 0; k < sw->nparam; k++)
+        swept |= !strncmp(sw->name[k], "control.", 8);
+    return swept && mode == HN_CONTROL_NONE;
+}
+
 static void write_header(const table *tb, const hn_model *model, const char *synthetic_note,
                          FILE *out)
 {
@@ -1232,7 +1268,13 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
         fprintf(out, " on Simbody's system");
     if (o->case_number > 0)
         fprintf(out, "; case %d unless a column says", o->case_number);
-    fprintf(out, "%s\n", synthetic_note);
+    char control[160];
+    int idle = hn_sweep_control_text(sw, model, o, control, sizeof control);
+    fprintf(out, "; %s%s\n", control, synthetic_note);
+    if (idle)
+        fprintf(out, "# note: the runs' control is none: the control block's numbers swept here "
+                     "(control.*) never act, so the results do not move with them; give "
+                     "--control posture or posture+reflex\n");
     if (tb->corridors) {
         fprintf(out, "# corridors: %s%s\n", tb->corridors->path,
                 tb->corridors->synthetic ? " (SYNTHETIC)" : "");

@@ -214,6 +214,13 @@ typedef struct hn_sweep_table_options {
 hn_status hn_sweep_write_table(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o,
                                const hn_sweep_table_options *t, FILE *out,
                                hn_sweep_failures *failed);
+/* The runs' neck control as the table's header says it, into text: "control
+ * none (the model file's)", "... (--control)", "... (the load case's)"; for
+ * the default load case when a loadcase column names others. Returns 1 if
+ * the plan sweeps numbers of the control block (control.*) that a control of
+ * none never uses (then a note is due: the results would not move). */
+int hn_sweep_control_text(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o,
+                          char *text, size_t len);
 
 /* The stiffness-scale study (the paper's Fig. A1; stiffness_scales.c): the
  * case o->case_number under o's load case and input again at each of the
