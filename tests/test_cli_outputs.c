@@ -298,6 +298,66 @@ static void test_planted_links_are_not_followed(void **state)
 
 /* ---- row 2: an output that is an input ------------------------------------------------ */
 
+/* Inputs no check saw: a swept load case's input (a loadcase column's),
+ * standard output appended to the input, a measured ISO-MME test in a run's
+ * folder, and a file output named as a PNG set's own files; each refused,
+ * the file as it was. */
+static void test_unchecked_inputs_are_refused(void **state)
+{
+    (void)state;
+    char m[512], in[700], *before, *after;
+    path_of(m, sizeof m, "mcopy");
+    assert_int_equal(hn_test_run(out, sizeof out, "cp -r models %s", m), 0);
+    snprintf(in, sizeof in, "%s/inputs/stemper2004_t1.csv", m);
+    before = hn_test_slurp(in);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s sweep %s/female35.yaml --case 3 --duration-ms 20 --grid "
+                         "'loadcase=%s/loadcases/jari_synthetic.yaml,%s/loadcases/"
+                         "stemper2004_passive.yaml' --out %s --quiet",
+                         HN_CLI, m, m, m, in);
+    if (rc != 2 || !strstr(out, "is the same file as a load case's input"))
+        fail_msg("sweep over a swept load case's input: exit %d: %s", rc, out);
+    after = hn_test_slurp(in);
+    assert_string_equal(after, before);
+    free(after);
+    /* filter IN - >> IN appended to its own input */
+    rc = hn_test_run(out, sizeof out, "%s filter --cfc 60 %s - >> %s", HN_CLI, in, in);
+    if (rc != 2 || !strstr(out, "is the same file as"))
+        fail_msg("filter onto its input through standard output: exit %d: %s", rc, out);
+    after = hn_test_slurp(in);
+    assert_string_equal(after, before);
+    free(after), free(before);
+    /* validate --format iso-mme over a measured test of its case's number */
+    char v[512], mme[700];
+    path_of(v, sizeof v, "measured");
+    snprintf(mme, sizeof mme, "%s/case3_mme/case3.mme", v);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "mkdir -p %s/case3_mme/Channel && echo measured > %s && echo 1 > "
+                                 "%s/case3_mme/Channel/case3.001 && echo chn > "
+                                 "%s/case3_mme/Channel/case3.chn",
+                                 v, mme, v, v),
+                     0);
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --case 3 --out %s --format iso-mme --quiet",
+                     HN_CLI, v);
+    if (rc == 0 || !strstr(out, "holds test case3, not written by headneck"))
+        fail_msg("validate over a measured test: exit %d: %s", rc, out);
+    char *kept = hn_test_slurp(mme);
+    assert_string_equal(kept, "measured\n");
+    free(kept);
+    /* a file output named as its PNG set's index.txt, in that folder */
+    char png[512];
+    path_of(png, sizeof png, "sens_png");
+    rc = hn_test_run(out, sizeof out,
+                     "%s sensitivity models/female35.yaml --loadcase "
+                     "models/loadcases/stemper2004_passive.yaml --param "
+                     "stiffness.stop_torque_Nm=3:8 --samples 2 --out %s/index.txt --report "
+                     "%s.pdf --png-dir %s",
+                     HN_CLI, png, png, png);
+    if (rc != 2 || !strstr(out, "under a name of that set's own files"))
+        fail_msg("an output named as the set's index.txt: exit %d: %s", rc, out);
+}
+
 static void test_output_that_is_an_input_is_refused(void **state)
 {
     (void)state;
@@ -363,7 +423,10 @@ static void test_output_that_is_an_input_is_refused(void **state)
     rc = hn_test_run(out, sizeof out,
                      "%s validate models/female35.yaml --case 3 --corridors %s --out %s", HN_CLI, c,
                      v);
-    if (rc != 2 || !strstr(out, "the same file as the corridors"))
+    /* refused as an input inside the output set's folder (hn_arg_check_files,
+     * for every command), before validate's own list of the names it writes */
+    if (rc != 2 || !strstr(out, "the corridors") ||
+        !strstr(out, "which the run writes as one output set"))
         fail_msg("validate over its corridors: exit %d: %s", rc, out);
     char *c_after = hn_test_slurp(c);
     assert_string_equal(c_after, c_before);
@@ -576,6 +639,7 @@ int main(void)
         cmocka_unit_test(test_refused_targets_and_links),
         cmocka_unit_test(test_planted_links_are_not_followed),
         cmocka_unit_test(test_output_that_is_an_input_is_refused),
+        cmocka_unit_test(test_unchecked_inputs_are_refused),
         cmocka_unit_test(test_concurrent_validates_leave_one_run),
         cmocka_unit_test(test_interrupted_validate_leaves_the_earlier_set),
     };

@@ -145,6 +145,47 @@ static void test_restraint_past_the_contour_is_noted(void **state)
     }
 }
 
+/* seat-test and seat-study check every file they read: a pulse CSV in the
+ * output folder (seat-test wrote NAME.csv over it, exit 0), the model and
+ * a named pulse's file as seat-study's --out (it wrote its CSV over
+ * them). Each refused before any run, the file as it was. */
+static void test_inputs_never_replaced(void **state)
+{
+    (void)state;
+    char d[512], pulse[600], m[600], *before, *after;
+    snprintf(d, sizeof d, "%s/stp", hn_test_dir);
+    snprintf(pulse, sizeof pulse, "%s/female35_active.csv", d);
+    assert_int_equal(hn_test_run(out, sizeof out, "mkdir -p %s", d), 0);
+    hn_test_write(pulse, "time_ms,sled_ax_mps2\n0,0\n50,100\n300,0\n");
+    before = hn_test_slurp(pulse);
+    int rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-test models/female35_active.yaml" SEAT " --pulse %s" SHORT
+                                " --no-report --out %s",
+                         pulse, d);
+    if (rc != 2 || !strstr(out, "which the run writes as one output set") || strstr(out, "%"))
+        fail_msg("seat-test over its pulse: exit %d: %s", rc, out);
+    after = hn_test_slurp(pulse);
+    assert_string_equal(after, before);
+    free(after), free(before);
+    snprintf(m, sizeof m, "%s/mcopy", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out, "cp -r models %s", m), 0);
+    const char *targets[] = {"female35_active.yaml", "pulses/euroncap_medium.yaml"};
+    for (int k = 0; k < 2; k++) {
+        char target[700];
+        snprintf(target, sizeof target, "%s/%s", m, targets[k]);
+        before = hn_test_slurp(target);
+        rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-study %s/female35_active.yaml --seat %s/seats/generic.yaml "
+                                "--pulse medium --grid backset_mm=20" SHORT " --out %s",
+                         m, m, target);
+        if (rc != 2 || !strstr(out, "an output never replaces an input"))
+            fail_msg("seat-study over %s: exit %d: %s", targets[k], rc, out);
+        after = hn_test_slurp(target);
+        assert_string_equal(after, before);
+        free(after), free(before);
+    }
+}
+
 /* --compare: both models, each on its own body, as one set, the same on one
  * thread as on two; the criteria with their limits and the note that they
  * were set for BioRID II. */
@@ -821,6 +862,7 @@ int main(void)
         cmocka_unit_test(test_bad_options_are_named),
         cmocka_unit_test(test_model_without_body_refused),
         cmocka_unit_test(test_restraint_past_the_contour_is_noted),
+        cmocka_unit_test(test_inputs_never_replaced),
         cmocka_unit_test(test_compare_writes_one_set),
         cmocka_unit_test(test_failed_run_leaves_folder),
         cmocka_unit_test(test_study_rows_and_shards),

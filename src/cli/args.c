@@ -247,6 +247,79 @@ static int check_identity(const char *cmd, const hn_arg_file *out, int i, const 
     return 0;
 }
 
+/* Standard output, or a device path that is a regular file after all
+ * (/dev/fd/N, /proc/self/fd/N): the same file as an input? `filter IN - >>
+ * IN` appended to its own input. 2 with a message, else 0. */
+static int stream_is_input(const char *cmd, const hn_arg_file *o, const hn_arg_file *in, int nin)
+{
+    struct stat so, si;
+    int got = hn_out_is_stdout(o->path) ? fstat(STDOUT_FILENO, &so) : stat(o->path, &so);
+    if (got != 0 || !S_ISREG(so.st_mode))
+        return 0;
+    for (int j = 0; j < nin; j++)
+        if (in[j].path && stat(in[j].path, &si) == 0 && si.st_dev == so.st_dev &&
+            si.st_ino == so.st_ino) {
+            fprintf(stderr,
+                    "headneck %s: %s %s is the same file as %s %s: an output never replaces an "
+                    "input; nothing was written\n",
+                    cmd, o->opt, o->path, in[j].opt, in[j].path);
+            return 2;
+        }
+    return 0;
+}
+
+/* The folder that holds path (realpath), into dir; 0 if it cannot be had. */
+static int parent_of(const char *path, char *dir)
+{
+    char copy[PATH_MAX];
+    if (snprintf(copy, sizeof copy, "%s", path) >= (int)sizeof copy)
+        return 0;
+    char *slash = strrchr(copy, '/');
+    const char *parent = !slash ? "." : slash == copy ? "/" : (*slash = '\0', copy);
+    return realpath(parent, dir) != NULL;
+}
+
+/* A folder output (an output set) against the files beside it: an input
+ * in it may be replaced by one of the set's files (seat-test wrote
+ * NAME.csv over a pulse CSV of that name); a file output in it named as
+ * the set's own files are (index.txt, manifest.json, *.png) is replaced
+ * by them. 2 with a message, else 0. */
+static int inside_folder(const char *cmd, const hn_arg_file *f, const hn_arg_file *out, int nout,
+                         const hn_arg_file *in, int nin)
+{
+    char dir[PATH_MAX], at[PATH_MAX];
+    for (int j = 0, there = realpath(f->path, dir) != NULL; there && j < nin; j++)
+        if (in[j].path && strcmp(in[j].path, "-") && parent_of(in[j].path, at) &&
+            !strcmp(at, dir)) {
+            fprintf(stderr,
+                    "headneck %s: %s %s is in %s %s, which the run writes as one output set: "
+                    "its files may replace it; keep the inputs outside the folder\n",
+                    cmd, in[j].opt, in[j].path, f->opt, f->path);
+            return 2;
+        }
+    for (int k = 0; k < nout; k++) {
+        const char *p = out[k].path, *base = p ? strrchr(p, '/') : NULL;
+        base = base ? base + 1 : p;
+        size_t l = base ? strlen(base) : 0;
+        int own = base && (!strcmp(base, "index.txt") || !strcmp(base, HN_OUTSET_MANIFEST) ||
+                           (l > 4 && !strcmp(base + l - 4, ".png")));
+        char parent[PATH_MAX]; /* as written: the folder may not be there yet */
+        int plen = base && base > p ? (int)(base - p - 1) : 0;
+        snprintf(parent, sizeof parent, "%.*s", plen ? plen : 1,
+                 plen               ? p
+                 : base && base > p ? "/"
+                                    : ".");
+        if (out[k].kind != HN_ARG_FOLDER && own && same_file(parent, f->path)) {
+            fprintf(stderr,
+                    "headneck %s: %s %s is in %s %s under a name of that set's own files "
+                    "(index.txt, manifest.json, the PNGs): give it another name or folder\n",
+                    cmd, out[k].opt, p, f->opt, f->path);
+            return 2;
+        }
+    }
+    return 0;
+}
+
 int hn_arg_check_files(const char *cmd, const hn_arg_file *out, int nout, const hn_arg_file *in,
                        int nin)
 {
@@ -272,6 +345,8 @@ int hn_arg_check_files(const char *cmd, const hn_arg_file *out, int nout, const 
                             cmd, out[k].opt, out[k].path, o->opt, o->path);
                     return 2;
                 }
+            if (inside_folder(cmd, o, out, nout, in, nin))
+                return 2;
             continue;
         }
         hn_out_target t;
@@ -285,7 +360,7 @@ int hn_arg_check_files(const char *cmd, const hn_arg_file *out, int nout, const 
             return 2;
         }
         int rc = t.kind == HN_OUT_DEVICE || t.kind == HN_OUT_STREAM
-                   ? 0
+                   ? stream_is_input(cmd, o, in, nin)
                    : check_identity(cmd, out, i, in, nin);
         if (rc)
             return rc;
@@ -330,6 +405,22 @@ static int argv_inputs(int argc, char **argv, const hn_arg_file *out, int nout, 
                 in[n++] = (hn_arg_file){"the input", w, 0};
         }
     return n;
+}
+
+int hn_arg_check_with_argv(const char *cmd, int argc, char **argv, const hn_arg_file *out, int nout,
+                           const hn_arg_file *extra, int nextra)
+{
+    hn_arg_file *in = calloc((size_t)argc * 2 + (size_t)nextra + 1, sizeof *in);
+    if (!in) {
+        fprintf(stderr, "headneck %s: out of memory\n", cmd);
+        return 1;
+    }
+    int n = argv_inputs(argc, argv, out, nout, in, 2 * argc);
+    for (int k = 0; k < nextra; k++)
+        in[n++] = extra[k];
+    int rc = hn_arg_check_files(cmd, out, nout, in, n);
+    free(in);
+    return rc;
 }
 
 int hn_arg_document_set(const char *cmd, int argc, char **argv, const char *pdf, const char *json,

@@ -63,6 +63,13 @@ typedef struct hn_arg_file {
 int hn_arg_check_files(const char *cmd, const hn_arg_file *out, int nout, const hn_arg_file *in,
                        int nin);
 
+/* hn_arg_check_files against every file the command line names (a word of
+ * argv, or the value of --opt=value, that is an existing regular file and
+ * not an output) and the extra files the command reads that it does not
+ * name (a seated body, a named pulse, a swept load case's input). */
+int hn_arg_check_with_argv(const char *cmd, int argc, char **argv, const hn_arg_file *out, int nout,
+                           const hn_arg_file *extra, int nextra);
+
 /* A document's outputs (report, compare): the PDF (--out), the JSON
  * (--json, or NULL) and the PNG folder (--png-dir, or NULL) checked as
  * hn_arg_check_files does against every file the command line names (a

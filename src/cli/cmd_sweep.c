@@ -132,6 +132,30 @@ static void show_progress(long done, long total, double wall, void *user)
         fputc('\n', stderr);
 }
 
+/* --out against in[0 .. nin) and the plan's load cases and the files they
+ * name (a loadcase column's were not checked: --out over one's input
+ * replaced it). Returns 0 or the exit code (message printed). */
+static int check_plan_files(const hn_sweep *sw, const hn_arg_file *out, hn_arg_file *in, int nin)
+{
+    static hn_loadcase *lc[HN_SWEEP_MAX_LOADCASES];
+    int nlc = 0;
+    for (const char *lp; nlc < HN_SWEEP_MAX_LOADCASES && (lp = hn_sweep_loadcase_path(sw, nlc));
+         nlc++) {
+        in[nin++] = (hn_arg_file){"the load case", lp, 0};
+        if (hn_loadcase_load(lp, &lc[nlc]) != HN_OK) {
+            hn_error_clear(); /* its samples fail, saying why */
+            continue;
+        }
+        in[nin++] = (hn_arg_file){"a load case's input", hn_loadcase_input_path(lc[nlc]), 0};
+        in[nin++] =
+            (hn_arg_file){"a load case's corridors", hn_loadcase_corridors_path(lc[nlc]), 0};
+    }
+    int rc = hn_arg_check_files("sweep", out, 1, in, nin);
+    for (int k = 0; k < nlc; k++)
+        hn_loadcase_free(lc[k]);
+    return rc;
+}
+
 int hn_cli_sweep(int argc, char **argv)
 {
     sweep_args a;
@@ -155,14 +179,19 @@ int hn_cli_sweep(int argc, char **argv)
         hn_sweep_free(sw);
         return rc ? rc : 1;
     }
-    hn_arg_file in[HN_RUN_MAX_FILES + 2], out[] = {{"--out", a.out, 0}};
+    static hn_arg_file in[HN_RUN_MAX_FILES + 2 + 3 * HN_SWEEP_MAX_LOADCASES];
+    hn_arg_file out[] = {{"--out", a.out, 0}};
     int nin = hn_run_context_files(&ctx, in);
     in[nin++] = (hn_arg_file){"--samples", a.samples, 0};
     in[nin++] = (hn_arg_file){"--corridors", a.corridors, 0};
+    if ((rc = check_plan_files(sw, out, in, nin)) != 0) {
+        hn_run_context_close(&ctx);
+        hn_sweep_free(sw);
+        return rc;
+    }
     if ((a.case_number &&
          (rc = hn_run_check_case("sweep", HN_OPT_NAME_CASE, ctx.model, a.case_number)) != 0) ||
-        (rc = hn_run_check_control("sweep", ctx.model, a.run.control)) != 0 ||
-        (rc = hn_arg_check_files("sweep", out, 1, in, nin)) != 0) {
+        (rc = hn_run_check_control("sweep", ctx.model, a.run.control)) != 0) {
         hn_run_context_close(&ctx);
         hn_sweep_free(sw);
         return rc;

@@ -412,8 +412,15 @@ int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char
     if (!t || !line)
         fprintf(stderr, "headneck %s: out of memory\n", cmd);
     else if ((rc = plan_models(cmd, p, t)) == 0) {
-        hn_arg_file out = {"--out", p->out, HN_ARG_FOLDER};
-        if ((rc = hn_arg_check_files(cmd, &out, 1, NULL, 0)) == 0 &&
+        /* against every file it reads (the command line's, the bodies, a
+         * named pulse's): none was checked, and a pulse CSV in DIR named as a
+         * model was replaced by its time histories */
+        hn_arg_file out = {"--out", p->out, HN_ARG_FOLDER}, extra[HN_SEAT_PLAN_MAX_MODELS + 1];
+        int nx = 0;
+        extra[nx++] = (hn_arg_file){"the pulse", pulse.path[0] ? pulse.path : NULL, 0};
+        for (int k = 0; k < p->nmodel; k++)
+            extra[nx++] = (hn_arg_file){"the seated body", t[k].body, 0};
+        if ((rc = hn_arg_check_with_argv(cmd, argc, argv, &out, 1, extra, nx)) == 0 &&
             (rc = hn_outset_begin(p->out, line, &set) != HN_OK) != 0)
             fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         if (rc == 0 && (rc = run_all(cmd, p, &seat, &pulse, set, t)) != 0)

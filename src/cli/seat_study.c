@@ -384,8 +384,8 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     hn_arg_file out[3] = {{"--out", p->out, HN_ARG_FILE_MKDIR},
                           {"--plot", st->plot, HN_ARG_FILE_MKDIR},
                           {"--png-dir", st->png_dir, HN_ARG_FOLDER}};
-    hn_arg_file in[2] = {{"--seat", p->seat, 0}, {"--pulse", p->pulse, 0}};
-    int checked = hn_arg_check_files(cmd, out, 3, in, 2);
+    /* against every file the command line names (the models were not) */
+    int checked = hn_arg_check_with_argv(cmd, argc, argv, out, 3, NULL, 0);
     if (checked)
         return checked;
     if (st->png_dir && !st->plot) {
@@ -408,6 +408,11 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
                                      sizeof s.name[k], &controlled);
     if (rc == 0)
         rc = hn_seat_plan_check_control(cmd, p, controlled);
+    hn_arg_file extra[HN_SEAT_PLAN_MAX_MODELS + 1] = {{"the pulse", pulse.path, 0}};
+    for (int k = 0; k < p->nmodel; k++) /* and the bodies and a named pulse's file */
+        extra[k + 1] = (hn_arg_file){"the seated body", s.body[k], 0};
+    if (rc == 0)
+        rc = hn_arg_check_with_argv(cmd, argc, argv, out, 3, extra, p->nmodel + 1);
     hn_sweep *sw = NULL;
     char *line = hn_arg_command_line(argc, argv);
     if (rc == 0 && hn_sweep_create(&sw) != HN_OK)

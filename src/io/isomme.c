@@ -973,12 +973,12 @@ static int test_folder(const char *dir, const char *number, int sub, int remove_
 }
 
 /* 1 if dir (or dir/Channel) holds any file besides an output set's own. */
-static int holds_files(const char *dir, int sub)
+int hn_mme_holds_files(const char *dir, int sub)
 {
     char p[PATH_MAX * 2];
     if (sub) {
         snprintf(p, sizeof p, "%s/Channel", dir);
-        if (is_dir(p) && holds_files(p, 0))
+        if (is_dir(p) && hn_mme_holds_files(p, 0))
             return 1;
     }
     DIR *d = opendir(dir);
@@ -996,23 +996,41 @@ static int holds_files(const char *dir, int sub)
     return any;
 }
 
-/* 1 if dir holds an earlier headneck write of test `number`: its output
- * set's manifest lists NUMBER.mme. A measured test's folder has no such
- * manifest, so it is never written over, even when its number is the
- * simulation's (the default number is the CSV's name). */
-static int earlier_export(const char *dir, const char *number)
+/* 1 if manifest (an output set's manifest.json) is headneck's and lists
+ * the file name. */
+static int manifest_lists(const char *manifest, const char *name)
 {
-    char p[PATH_MAX * 2], want[300];
-    snprintf(p, sizeof p, "%s/%s", dir, HN_OUTSET_MANIFEST);
-    snprintf(want, sizeof want, "{\"name\": \"%s.mme\"", number);
-    FILE *fp = fopen(p, "rb");
+    char want[PATH_MAX + 16];
+    snprintf(want, sizeof want, "{\"name\": \"%s\"", name);
+    FILE *fp = fopen(manifest, "rb");
     if (!fp)
         return 0;
-    char buf[1 << 16];
+    static char buf[1 << 20]; /* the CLI checks on one thread */
     size_t n = fread(buf, 1, sizeof buf - 1, fp);
     fclose(fp);
     buf[n] = '\0';
     return strstr(buf, "\"headneck_output_set\"") && strstr(buf, want);
+}
+
+int hn_mme_written_by_headneck(const char *dir, const char *number)
+{
+    char p[PATH_MAX * 2], name[PATH_MAX];
+    snprintf(p, sizeof p, "%s/%s", dir, HN_OUTSET_MANIFEST);
+    snprintf(name, sizeof name, "%s.mme", number);
+    if (manifest_lists(p, name)) /* export-mme's own set */
+        return 1;
+    /* a run's set that holds the test's folder (simulate, validate --format iso-mme) */
+    char d[PATH_MAX];
+    snprintf(d, sizeof d, "%s", dir);
+    for (size_t l = strlen(d); l > 1 && d[l - 1] == '/'; l--)
+        d[l - 1] = '\0';
+    char *slash = strrchr(d, '/');
+    const char *base = slash ? slash + 1 : d;
+    snprintf(name, sizeof name, "%s/%s.mme", base, number);
+    if (slash)
+        *slash = '\0';
+    snprintf(p, sizeof p, "%s/%s", slash ? (d[0] ? d : "/") : ".", HN_OUTSET_MANIFEST);
+    return manifest_lists(p, name);
 }
 
 int hn_mme_folder_holds_test(const char *dir, const char *number)
@@ -1240,7 +1258,7 @@ hn_status hn_mme_write_cmd(const hn_mme_test *t, const char *dir_in, const char 
                         "ISO-MME test is written into a new or empty folder, or over an earlier "
                         "write of the same test)",
                         dir, t->number);
-    if (existed && holds_files(dir, 1) && !earlier_export(dir, t->number))
+    if (existed && hn_mme_holds_files(dir, 1) && !hn_mme_written_by_headneck(dir, t->number))
         return hn_error(HN_ERR_IO,
                         "%s: holds test %s, not written by headneck (no manifest.json of an "
                         "earlier export lists %s.mme): a test that may be measured data is never "

@@ -210,6 +210,15 @@ typedef struct hn_mme_test {
     hn_mme_channel *chan;
 } hn_mme_test;
 
+/* 1 if dir (or sub: dir/Channel too) holds any file besides an output
+ * set's own. */
+int hn_mme_holds_files(const char *dir, int sub);
+/* 1 if dir's test `number` is an earlier headneck write: export-mme's set
+ * (dir/manifest.json lists NUMBER.mme) or a run's set that holds the folder
+ * (its manifest lists FOLDER/NUMBER.mme). A measured test is neither, and
+ * is never written over. */
+int hn_mme_written_by_headneck(const char *dir, const char *number);
+
 /* Read TEST.mme, Channel/TEST.chn and every channel file. */
 hn_status hn_mme_read(const char *mme_path, hn_mme_test **out);
 void hn_mme_free(hn_mme_test *t);

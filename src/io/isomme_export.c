@@ -377,5 +377,11 @@ hn_status hn_mme_replace_beside(const char *csv, char *dir, size_t len)
                         "%s: holds files other than test %s's; not replaced (remove it or choose "
                         "another --out)",
                         dir, number);
+    if (hn_mme_holds_files(dir, 1) && !hn_mme_written_by_headneck(dir, number))
+        return hn_error(HN_ERR_IO,
+                        "%s: holds test %s, not written by headneck (no manifest.json of an "
+                        "earlier run lists it): a test that may be measured data is never written "
+                        "over; choose another --out",
+                        dir, number);
     return HN_OK;
 }
