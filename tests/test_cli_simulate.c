@@ -540,18 +540,10 @@ static void test_reflex_that_never_fires_is_said(void **state)
         char path[600], csv[600];
         snprintf(path, sizeof path, "%s/reflex%d.yaml", dir, k);
         snprintf(csv, sizeof csv, "%s/reflex%d.csv", dir, k);
-        char *text = strdup(model);
-        if (cases[k].find) {
-            char *at = strstr(text, cases[k].find);
-            assert_non_null(at);
-            size_t pre = (size_t)(at - text);
-            char *edited = malloc(strlen(text) + 64);
-            sprintf(edited, "%.*s%s%s", (int)pre, text, cases[k].repl, at + strlen(cases[k].find));
-            free(text);
-            text = edited;
-        }
-        hn_test_write(path, text);
-        free(text);
+        if (cases[k].find)
+            hn_test_write_edited("models/female35_active.yaml", path, cases[k].find, cases[k].repl);
+        else
+            hn_test_write(path, model);
         int rc = hn_test_run(out, sizeof out,
                              "%s simulate %s --case 3 --loadcase "
                              "models/loadcases/jari_synthetic.yaml --out %s",
@@ -578,15 +570,10 @@ static void test_reflex_that_never_fires_is_said(void **state)
 static void test_restraint_past_the_contour_is_noted(void **state)
 {
     (void)state;
-    char *seat = hn_test_slurp("models/seats/generic.yaml");
-    char *at = strstr(seat, "foam_k_N_per_m_n: 1.26e5");
-    assert_non_null(at);
-    char path[600], *soft = malloc(strlen(seat) + 16);
-    sprintf(soft, "%.*sfoam_k_N_per_m_n: 1000%s", (int)(at - seat), seat,
-            at + strlen("foam_k_N_per_m_n: 1.26e5"));
+    char path[600];
     snprintf(path, sizeof path, "%s/soft.yaml", dir);
-    hn_test_write(path, soft);
-    free(soft), free(seat);
+    hn_test_write_edited("models/seats/generic.yaml", path, "foam_k_N_per_m_n: 1.26e5",
+                         "foam_k_N_per_m_n: 1000");
     const char *seats[] = {path, "models/seats/generic.yaml"};
     for (int k = 0; k < 2; k++) {
         int rc = hn_test_run(out, sizeof out,

@@ -119,16 +119,10 @@ static void test_model_without_body_refused(void **state)
 static void test_restraint_past_the_contour_is_noted(void **state)
 {
     (void)state;
-    char *seat = hn_test_slurp("models/seats/generic.yaml");
-    char *at = strstr(seat, "foam_k_N_per_m_n: 1.26e5");
-    assert_non_null(at);
-    char path[600], *soft = malloc(strlen(seat) + 16);
-    assert_non_null(soft);
-    sprintf(soft, "%.*sfoam_k_N_per_m_n: 1000%s", (int)(at - seat), seat,
-            at + strlen("foam_k_N_per_m_n: 1.26e5"));
+    char path[600];
     snprintf(path, sizeof path, "%s/soft.yaml", hn_test_dir);
-    hn_test_write(path, soft);
-    free(soft), free(seat);
+    hn_test_write_edited("models/seats/generic.yaml", path, "foam_k_N_per_m_n: 1.26e5",
+                         "foam_k_N_per_m_n: 1000");
     const char *seats[] = {path, "models/seats/generic.yaml"};
     for (int k = 0; k < 2; k++) {
         int rc = hn_test_run(out, sizeof out,

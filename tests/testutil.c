@@ -63,6 +63,19 @@ void hn_test_write(const char *path, const char *text)
     assert_int_equal(fclose(fp), 0);
 }
 
+void hn_test_write_edited(const char *from, const char *to, const char *find, const char *repl)
+{
+    char *text = hn_test_slurp(from), *at = strstr(text, find);
+    if (!at)
+        fail_msg("%s: no '%s' to replace", from, find);
+    char *edited = malloc(strlen(text) + strlen(repl) + 1);
+    assert_non_null(edited);
+    sprintf(edited, "%.*s%s%s", (int)(at - text), text, repl, at + strlen(find));
+    hn_test_write(to, edited);
+    free(edited);
+    free(text);
+}
+
 int hn_test_exists(const char *path)
 {
     struct stat sb;

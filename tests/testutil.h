@@ -19,6 +19,9 @@ void hn_test_mkdtemp(char *dir, size_t len);
 void hn_test_rmdir(const char *dir);
 /* Write text to a file; fails the test on error. */
 void hn_test_write(const char *path, const char *text);
+/* Write file from to file to with the first find replaced by repl; fails
+ * the test if from has no find. */
+void hn_test_write_edited(const char *from, const char *to, const char *find, const char *repl);
 /* The scratch folder of a test program: made by hn_test_dir_setup and
  * removed by hn_test_dir_teardown, the cmocka fixtures (group or per test). */
 extern char hn_test_dir[256];
