@@ -408,7 +408,8 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
                                      sizeof s.name[k], &controlled);
     if (rc == 0)
         rc = hn_seat_plan_check_control(cmd, p, controlled);
-    hn_arg_file extra[HN_SEAT_PLAN_MAX_MODELS + 1] = {{"the pulse", pulse.path, 0}};
+    hn_arg_file extra[HN_SEAT_PLAN_MAX_MODELS + 1] = {
+        {"the pulse", pulse.path[0] ? pulse.path : NULL, 0}};
     for (int k = 0; k < p->nmodel; k++) /* and the bodies and a named pulse's file */
         extra[k + 1] = (hn_arg_file){"the seated body", s.body[k], 0};
     if (rc == 0)

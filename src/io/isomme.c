@@ -746,7 +746,8 @@ static hn_status read_test(hn_mme_test *t, const char *mme_path)
     hn_mme_fields list = {0};
     int nlisted = 0;
     hn_status st = read_channel_list(t, mme_path, chdir_, chn, sizeof chn, &list, &nlisted);
-    snprintf(t->chn_path, sizeof t->chn_path, "%s", chn);
+    if (st == HN_OK)
+        snprintf(t->chn_path, sizeof t->chn_path, "%s", chn);
     if (st == HN_OK && !(t->chan = calloc((size_t)(nlisted ? nlisted : 1), sizeof *t->chan)))
         st = hn_error(HN_ERR_NOMEM, "out of memory");
     for (int i = 0; i < list.n && st == HN_OK; i++) {
@@ -1002,14 +1003,23 @@ static int manifest_lists(const char *manifest, const char *name)
 {
     char want[PATH_MAX + 16];
     snprintf(want, sizeof want, "{\"name\": \"%s\"", name);
-    FILE *fp = fopen(manifest, "rb");
-    if (!fp)
+    hn_status st;
+    FILE *fp = hn_open_bounded(manifest, HN_TEXT_MAX_BYTES, "a manifest", &st);
+    if (!fp) {
+        hn_error_clear();
         return 0;
-    static char buf[1 << 20]; /* the CLI checks on one thread */
-    size_t n = fread(buf, 1, sizeof buf - 1, fp);
+    }
+    struct stat sb;
+    size_t cap = fstat(fileno(fp), &sb) == 0 && sb.st_size > 0 ? (size_t)sb.st_size + 1 : 1;
+    char *buf = malloc(cap);
+    size_t n = buf ? fread(buf, 1, cap - 1, fp) : 0;
     fclose(fp);
+    if (!buf)
+        return 0;
     buf[n] = '\0';
-    return strstr(buf, "\"headneck_output_set\"") && strstr(buf, want);
+    int listed = strstr(buf, "\"headneck_output_set\"") && strstr(buf, want);
+    free(buf);
+    return listed;
 }
 
 int hn_mme_written_by_headneck(const char *dir, const char *number)
