@@ -319,9 +319,10 @@ static void test_input_columns_in_other_units(void **state)
     };
     for (int k = 0; k < 4; k++) {
         char text[512];
-        int extra = strchr(cases[k].header + strlen("time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,"
-                                                    "t1_alpha_radps2"),
-                           ',') != NULL;
+        int commas = 0;
+        for (const char *c = cases[k].header; *c; c++)
+            commas += *c == ',';
+        int extra = commas > 4; /* a sixth column */
         snprintf(text, sizeof text, "%s\n0,0,0,0,0%s\n1,1,1,0,0%s\n", cases[k].header,
                  extra ? ",0" : "", extra ? ",0" : "");
         hn_test_write(p, text);
