@@ -336,6 +336,11 @@ HN_API hn_status hn_sim_set_stiffness_scale(hn_sim *sim, double scale);
 HN_API hn_status hn_sim_set_control(hn_sim *sim, hn_control_mode mode);
 /* The mode a run used (after hn_sim_run), or would use. */
 HN_API hn_control_mode hn_sim_control(const hn_sim *sim);
+/* The control a run of model under load case lc (NULL: none) has, asked
+ * for requested (HN_CONTROL_DEFAULT: the load case's, else the model
+ * file's), as hn_sim_control says it of a simulation set up so. */
+HN_API hn_control_mode hn_control_of_run(const hn_model *model, const hn_loadcase *lc,
+                                         hn_control_mode requested);
 /* Replace the initial posture: n joint angles (rad, flexion positive, from
  * the neutral posture) and n joint rates (rad/s), bottom joint first, n =
  * hn_model_joint_count; the settling run is skipped. NULL rates mean zero;

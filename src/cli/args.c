@@ -216,6 +216,16 @@ static int writable_folder(const char *cmd, const hn_arg_file *o, const char *fi
     return 1;
 }
 
+/* Output o is input in: refused, 2. */
+static int refuse_input(const char *cmd, const hn_arg_file *o, const hn_arg_file *in)
+{
+    fprintf(stderr,
+            "headneck %s: %s %s is the same file as %s %s: an output never replaces an input; "
+            "nothing was written\n",
+            cmd, o->opt, o->path, in->opt, in->path);
+    return 2;
+}
+
 /* Output i against the inputs and the outputs before it; 2 (message
  * printed) if it is one of them. */
 static int check_identity(const char *cmd, const hn_arg_file *out, int i, const hn_arg_file *in,
@@ -223,13 +233,8 @@ static int check_identity(const char *cmd, const hn_arg_file *out, int i, const 
 {
     const hn_arg_file *o = &out[i];
     for (int j = 0; j < nin; j++)
-        if (in[j].path && same_file(o->path, in[j].path)) {
-            fprintf(stderr,
-                    "headneck %s: %s %s is the same file as %s %s: an output never replaces an "
-                    "input; nothing was written\n",
-                    cmd, o->opt, o->path, in[j].opt, in[j].path);
-            return 2;
-        }
+        if (in[j].path && same_file(o->path, in[j].path))
+            return refuse_input(cmd, o, &in[j]);
     for (int k = 0; k < i; k++) {
         hn_out_target t;
         if (!out[k].path || out[k].kind == HN_ARG_FOLDER ||
@@ -258,13 +263,8 @@ static int stream_is_input(const char *cmd, const hn_arg_file *o, const hn_arg_f
         return 0;
     for (int j = 0; j < nin; j++)
         if (in[j].path && stat(in[j].path, &si) == 0 && si.st_dev == so.st_dev &&
-            si.st_ino == so.st_ino) {
-            fprintf(stderr,
-                    "headneck %s: %s %s is the same file as %s %s: an output never replaces an "
-                    "input; nothing was written\n",
-                    cmd, o->opt, o->path, in[j].opt, in[j].path);
-            return 2;
-        }
+            si.st_ino == so.st_ino)
+            return refuse_input(cmd, o, &in[j]);
     return 0;
 }
 

@@ -256,7 +256,7 @@ static hn_control_mode control_of(const cosim_opts *o, const hn_run_context *ctx
 {
     int mode =
         o->run.control == HN_CONTROL_DEFAULT && o->passive ? HN_CONTROL_NONE : o->run.control;
-    return hn_run_control_of(ctx, o->case_number, (hn_control_mode)mode);
+    return hn_control_of_run(ctx->model, ctx->loadcase, (hn_control_mode)mode);
 }
 
 static int write_csv(const table *t, const cosim_opts *o, const hn_run_context *ctx)

@@ -145,20 +145,6 @@ int hn_run_check_case(const char *cmd, const char *opt, const hn_model *model, i
     return 2;
 }
 
-hn_control_mode hn_run_control_of(const hn_run_context *ctx, int case_number, hn_control_mode mode)
-{
-    hn_sim *s = NULL;
-    hn_control_mode on =
-        hn_sim_create(ctx->model, case_number, &s) == HN_OK &&
-                (!ctx->loadcase || hn_sim_set_loadcase(s, ctx->loadcase) == HN_OK) &&
-                hn_sim_set_control(s, mode) == HN_OK
-            ? hn_sim_control(s)
-            : HN_CONTROL_NONE;
-    hn_sim_free(s);
-    hn_error_clear();
-    return on;
-}
-
 int hn_run_check_columns(const char *cmd, const hn_table *t)
 {
     for (int k = 0; k < t->ncol; k++) {

@@ -159,8 +159,4 @@ long hn_run_report_failures(const char *cmd, const hn_sweep_failures *f, long ru
 void hn_run_sweep_options(const hn_run_context *ctx, int case_number, const hn_run_options *o,
                           hn_sweep_options *so);
 
-/* The neck control a run of case_number under ctx's load case has: mode
- * (HN_CONTROL_DEFAULT: the load case's, else the model file's). */
-hn_control_mode hn_run_control_of(const hn_run_context *ctx, int case_number, hn_control_mode mode);
-
 #endif

@@ -42,14 +42,6 @@ static int split(char *line, char **f, int max)
     return n;
 }
 
-/* A field that is one finite decimal number, nothing else (the options'
- * rule: no hexadecimal, no inf). */
-static int number(const char *s)
-{
-    double v;
-    return hn_opt_number(s, &v);
-}
-
 static void add_cell(hn_seat_published *t, const char *text)
 {
     if (t->ncell < HN_SEAT_PUBLISHED_MAX_CELLS)
@@ -144,8 +136,8 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
                     "criteria (e.g. nic_max_m2ps2) or -\n",
                     cmd, path, lineno, f[1]);
             rc = 1;
-        } else if (!(number(f[2]) || !strcmp(f[2], "-")) || strlen(f[3]) != 1 ||
-                   !strchr("PDE", f[3][0])) {
+        } else if (!(hn_opt_number(f[2], &(double){0}) || !strcmp(f[2], "-")) ||
+                   strlen(f[3]) != 1 || !strchr("PDE", f[3][0])) {
             fprintf(stderr,
                     "headneck %s: %s:%d: expected a published value that is a number (or - for "
                     "none given) and a tag P, D or E (got '%s', '%s')\n",

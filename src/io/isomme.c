@@ -941,6 +941,17 @@ static int test_file_name(const char *name, const char *number, int *channel)
     return 1;
 }
 
+/* An entry of a test's folder (sub: the folder itself, else its Channel/)
+ * that is none of the test's files: ".", "..", Channel/ and the output
+ * set's manifest, lock and staging folder. */
+static int not_the_tests(const char *n, int sub)
+{
+    return !strcmp(n, ".") || !strcmp(n, "..") ||
+           (sub && (!strcmp(n, "Channel") || !strcmp(n, HN_OUTSET_MANIFEST) ||
+                    !strcmp(n, HN_OUTSET_LOCK) ||
+                    !strncmp(n, HN_OUTSET_STAGING, strlen(HN_OUTSET_STAGING))));
+}
+
 /* Whether folder dir (and dir/Channel) holds nothing but test NUMBER's files
  * and an output set's manifest, lock and staging folders; with
  * remove_above > 0, channel files numbered above it are removed. */
@@ -959,9 +970,7 @@ static int test_folder(const char *dir, const char *number, int sub, int remove_
     int ok = 1, ch;
     while (ok && (e = readdir(d))) {
         const char *n = e->d_name;
-        if (!strcmp(n, ".") || !strcmp(n, "..") || (sub && !strcmp(n, "Channel")) ||
-            (sub && (!strcmp(n, HN_OUTSET_MANIFEST) || !strcmp(n, HN_OUTSET_LOCK) ||
-                     !strncmp(n, HN_OUTSET_STAGING, strlen(HN_OUTSET_STAGING)))))
+        if (not_the_tests(n, sub))
             continue;
         ok = test_file_name(n, number, &ch);
         if (ok && remove_above > 0 && ch > remove_above) {
@@ -989,9 +998,7 @@ int hn_mme_holds_files(const char *dir, int sub)
     int any = 0;
     while (!any && (e = readdir(d))) {
         const char *n = e->d_name;
-        any = !(!strcmp(n, ".") || !strcmp(n, "..") || (sub && !strcmp(n, "Channel")) ||
-                (sub && (!strcmp(n, HN_OUTSET_MANIFEST) || !strcmp(n, HN_OUTSET_LOCK) ||
-                         !strncmp(n, HN_OUTSET_STAGING, strlen(HN_OUTSET_STAGING)))));
+        any = !not_the_tests(n, sub);
     }
     closedir(d);
     return any;

@@ -116,28 +116,47 @@ void hn_input_free(hn_input *in)
     free(in);
 }
 
-/* Every sample within the plausibility limits (headneck.h HN_INPUT_MAX_*). */
+/* Channel k's plausibility limit (headneck.h HN_INPUT_MAX_*). */
+static double limit_of(int k)
+{
+    return k == HN_INPUT_TIME     ? HN_INPUT_MAX_TIME_MS
+         : k == HN_INPUT_T1_ALPHA ? HN_INPUT_MAX_ALPHA_RADPS2
+                                  : HN_INPUT_MAX_ACCEL_MPS2;
+}
+
+hn_status hn_input_check_plausible(int k, double value, const char *where, size_t sample,
+                                   double t_ms, const char *what)
+{
+    double limit = limit_of(k);
+    if (fabs(value) <= limit)
+        return HN_OK;
+    const char *unit = k == HN_INPUT_TIME ? "ms" : k == HN_INPUT_T1_ALPHA ? "rad/s²" : "m/s²";
+    const char *why = k == HN_INPUT_TIME     ? "an hour"
+                    : k == HN_INPUT_T1_ALPHA ? "far above any measured torso angular "
+                                               "acceleration: a unit or sign mistake?"
+                                             : "about 204 g, far above any sled or crash "
+                                               "pulse: a unit mistake (mm/s², g)?";
+    return hn_error(HN_ERR_INVALID,
+                    "%s: sample %zu (time_ms %g): %s %g %s is beyond the plausible %s%g %s (%s)",
+                    where, sample, t_ms, what, value, unit, k == HN_INPUT_TIME ? "" : "±", limit,
+                    unit, why);
+}
+
+/* Every sample within the plausibility limits; the message formatted only
+ * for the one beyond them. */
 static hn_status check_plausible(const hn_table *tab, const double *const *col)
 {
     for (int k = 0; k < HN_INPUT_NCOL; k++) {
-        double limit = k == HN_INPUT_TIME     ? HN_INPUT_MAX_TIME_MS
-                     : k == HN_INPUT_T1_ALPHA ? HN_INPUT_MAX_ALPHA_RADPS2
-                                              : HN_INPUT_MAX_ACCEL_MPS2;
-        const char *unit = k == HN_INPUT_TIME ? "ms" : k == HN_INPUT_T1_ALPHA ? "rad/s²" : "m/s²";
-        const char *why = k == HN_INPUT_TIME     ? "an hour"
-                        : k == HN_INPUT_T1_ALPHA ? "far above any measured torso angular "
-                                                   "acceleration: a unit or sign mistake?"
-                                                 : "about 204 g, far above any sled or crash "
-                                                   "pulse: a unit mistake (mm/s², g)?";
+        double limit = limit_of(k);
         for (size_t i = 0; i < tab->nrow; i++)
-            if (fabs(col[k][i]) > limit)
-                return hn_error(HN_ERR_INVALID,
-                                "%s:%d:%d: sample %zu (time_ms %g): column '%s' = %g %s is "
-                                "beyond the plausible %s%g %s (%s)",
-                                tab->path, tab->line[i],
-                                hn_table_find(tab, hn_input_columns[k]) + 1, i + 1,
-                                col[HN_INPUT_TIME][i], hn_input_columns[k], col[k][i], unit,
-                                k == HN_INPUT_TIME ? "" : "±", limit, unit, why);
+            if (fabs(col[k][i]) > limit) {
+                char where[PATH_MAX + 32], what[64];
+                snprintf(where, sizeof where, "%s:%d:%d", tab->path, tab->line[i],
+                         hn_table_find(tab, hn_input_columns[k]) + 1);
+                snprintf(what, sizeof what, "column '%s' =", hn_input_columns[k]);
+                return hn_input_check_plausible(k, col[k][i], where, i + 1, col[HN_INPUT_TIME][i],
+                                                what);
+            }
     }
     return HN_OK;
 }

@@ -63,6 +63,12 @@ typedef struct hn_t1_state {
     double sled_rail_acc_mps2; /* the sled's acceleration along its rails, forward + */
 } hn_t1_state;
 
+/* A sample of input channel k (HN_INPUT_TIME, _SLED_AX, ...) within the
+ * plausibility limits (headneck.h HN_INPUT_MAX_*): HN_OK, else an error
+ * "WHERE: sample N (time_ms T): WHAT V unit is beyond the plausible ±L
+ * unit (why)" (the input reader's, and a measured seat pulse's). */
+hn_status hn_input_check_plausible(int k, double value, const char *where, size_t sample,
+                                   double t_ms, const char *what);
 void hn_input_t1_state(const hn_input *in, double t, double v0_mps, double rail_angle_rad,
                        const double accel_origin_m[2], hn_t1_state *s);
 /* A run's place in the input: the sample interval of its previous call

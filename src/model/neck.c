@@ -269,11 +269,7 @@ hn_status hn_neck_set_control(hn_neck *n, hn_control_mode mode)
  * file's, else none (docs/model.md §17). */
 static int control_mode(const hn_neck *n)
 {
-    if (n->control_req != HN_CONTROL_DEFAULT)
-        return n->control_req;
-    if (n->loadcase && n->loadcase->control != HN_CONTROL_DEFAULT)
-        return n->loadcase->control;
-    return n->model->control.present ? n->model->control.mode : HN_CONTROL_NONE;
+    return hn_control_of_run(n->model, n->loadcase, (hn_control_mode)n->control_req);
 }
 
 hn_status hn_neck_set_tolerances(hn_neck *n, double rtol, double atol)

@@ -5,6 +5,7 @@
 #include "io/csv.h"
 #include "io/isomme.h"
 #include "io/yamltree.h"
+#include "model/input.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -164,26 +165,24 @@ static void integrate_table(hn_pulse *p)
 }
 
 /* A measured pulse's samples within an input's plausibility limits
- * (headneck.h HN_INPUT_MAX_*, docs/formats.md "Limits"): a pulse in mm/s²
- * ran the whole settling and failed at the onset with a message naming the
- * model and T1's velocity. line: each sample's line in path, or NULL. */
+ * (model/input.h, docs/formats.md "Limits"): a pulse in mm/s² ran the whole
+ * settling and failed at the onset with a message naming the model and T1's
+ * velocity. line: each sample's line in path, or NULL. */
 static hn_status check_plausible(const char *path, const int *line, const double *t_s,
                                  const double *a, size_t n)
 {
     for (size_t i = 0; i < n; i++) {
-        char where[64] = "";
+        char where[PATH_MAX + 16];
+        if (fabs(a[i]) <= HN_INPUT_MAX_ACCEL_MPS2 && t_s[i] * 1e3 <= HN_INPUT_MAX_TIME_MS)
+            continue;
         if (line)
-            snprintf(where, sizeof where, ":%d", line[i]);
-        if (t_s[i] * 1e3 > HN_INPUT_MAX_TIME_MS)
-            return hn_error(HN_ERR_INVALID,
-                            "%s%s: sample %zu: time %g ms is beyond the plausible %g ms (an hour)",
-                            path, where, i + 1, t_s[i] * 1e3, HN_INPUT_MAX_TIME_MS);
-        if (!(fabs(a[i]) <= HN_INPUT_MAX_ACCEL_MPS2))
-            return hn_error(HN_ERR_INVALID,
-                            "%s%s: sample %zu (time_ms %g): the sled acceleration %g m/s² is "
-                            "beyond the plausible ±%g m/s² (about 204 g, far above any sled or "
-                            "crash pulse: a unit mistake (mm/s², g)?)",
-                            path, where, i + 1, t_s[i] * 1e3, a[i], HN_INPUT_MAX_ACCEL_MPS2);
+            snprintf(where, sizeof where, "%s:%d", path, line[i]);
+        else
+            snprintf(where, sizeof where, "%s", path);
+        HN_TRY(hn_input_check_plausible(HN_INPUT_TIME, t_s[i] * 1e3, where, i + 1, t_s[i] * 1e3,
+                                        "the time"));
+        HN_TRY(hn_input_check_plausible(HN_INPUT_SLED_AX, a[i], where, i + 1, t_s[i] * 1e3,
+                                        "the sled acceleration"));
     }
     return HN_OK;
 }

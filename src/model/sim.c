@@ -459,13 +459,19 @@ hn_status hn_sim_set_control(hn_sim *s, hn_control_mode mode)
 
 /* The mode a run uses: the caller's, else the load case's, else the model
  * file's, else none (docs/model.md §17). */
+hn_control_mode hn_control_of_run(const hn_model *m, const hn_loadcase *lc,
+                                  hn_control_mode requested)
+{
+    if (requested != HN_CONTROL_DEFAULT)
+        return requested;
+    if (lc && lc->control != HN_CONTROL_DEFAULT)
+        return (hn_control_mode)lc->control;
+    return hn_model_control_mode(m);
+}
+
 static hn_control_mode control_mode(const hn_sim *s)
 {
-    if (s->control_req != HN_CONTROL_DEFAULT)
-        return (hn_control_mode)s->control_req;
-    if (s->loadcase && s->loadcase->control != HN_CONTROL_DEFAULT)
-        return (hn_control_mode)s->loadcase->control;
-    return s->model->control.present ? (hn_control_mode)s->model->control.mode : HN_CONTROL_NONE;
+    return hn_control_of_run(s->model, s->loadcase, (hn_control_mode)s->control_req);
 }
 
 hn_control_mode hn_sim_control(const hn_sim *s) { return s ? control_mode(s) : HN_CONTROL_NONE; }

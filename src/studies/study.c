@@ -38,15 +38,7 @@ int hn_study_target_synthetic(const hn_study_target *tg)
 
 hn_control_mode hn_study_target_control(const hn_study *s, int t)
 {
-    const hn_study_target *tg = &s->target[t];
-    hn_sim *sim = NULL;
-    hn_control_mode mode = hn_model_control_mode(s->base);
-    if (hn_sim_create(s->base, tg->case_number, &sim) == HN_OK &&
-        hn_sim_set_loadcase(sim, tg->lc) == HN_OK)
-        mode = hn_sim_control(sim);
-    hn_error_clear();
-    hn_sim_free(sim);
-    return mode;
+    return hn_control_of_run(s->base, s->target[t].lc, HN_CONTROL_DEFAULT);
 }
 
 int hn_study_control_idle(const hn_study *s)

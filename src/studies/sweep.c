@@ -1226,19 +1226,9 @@ int hn_sweep_control_text(const hn_sweep *sw, const hn_model *model, const hn_sw
         if (!lc && path && hn_loadcase_load(path, &own) == HN_OK)
             lc = own;
         hn_error_clear();
-        hn_sim *sim = NULL;
-        int c = o->case_number > 0 ? o->case_number : hn_model_case_number(model, 0);
-        mode = hn_model_control_mode(model);
-        from = "the model file's";
-        if (hn_sim_create(model, c, &sim) == HN_OK &&
-            (!lc || hn_sim_set_loadcase(sim, lc) == HN_OK)) {
-            hn_control_mode m = hn_sim_control(sim);
-            if (m != mode)
-                from = "the load case's";
-            mode = m;
-        }
-        hn_error_clear();
-        hn_sim_free(sim);
+        mode = hn_control_of_run(model, lc, HN_CONTROL_DEFAULT);
+        from = mode != hn_control_of_run(model, NULL, HN_CONTROL_DEFAULT) ? "the load case's"
+                                                                          : "the model file's";
         hn_loadcase_free(own);
     }
     const char *name = hn_control_mode_name(mode);
