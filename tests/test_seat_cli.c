@@ -13,7 +13,7 @@
 #include <sys/stat.h>
 
 #define SEAT " --seat models/seats/generic.yaml"
-#define SHORT " --settle-ms 1000 --duration-ms 200"
+#define SHORT " --settle-ms 1500 --duration-ms 200"
 
 static char out[16384];
 
@@ -602,7 +602,8 @@ static void test_report_pages(void **state)
     snprintf(dir, sizeof dir, "%s/vol", hn_test_dir);
     int rc = hn_test_run(out, sizeof out,
                          HN_CLI " seat-test models/female35_active.yaml --seat "
-                                "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
+                                "models/seats/volunteer2021.yaml --pulse volunteer2021"
+                                " --settle-ms 1000 --duration-ms 200" /* at rest in this seat */
                                 " --published models/volunteer2021/published_hr10.csv --out %s",
                          dir);
     if (rc)

@@ -5,7 +5,8 @@
  * neck: at rest, the seat's and the belt's forces balancing the weight of
  * body, head and neck; the same with the neck live under postural control
  * (the neck at rest too); the reflex's onset taken from the pulse, not from
- * the settling; the settling neck's smoothed T1 pose (seat_run.c). */
+ * the settling (and a reflex refused on a body not at rest); the settling
+ * neck's smoothed T1 pose (seat_run.c). */
 #include "testutil.h"
 #include "seat_host.h"
 #include "seat_run.h"
@@ -18,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define G 9.81
 #define DEG (M_PI / 180.0)
@@ -648,7 +650,7 @@ static void test_settled_once_runs_as_settled_alone(void **state)
     hn_seatrun_opts o;
     female_in_generic_seat(&o, &seat, &pulse);
     o.control = "posture+reflex";
-    o.settle_ms = 1000;
+    o.settle_ms = 1500; /* at 1000 ms the body is not at rest: see the next test */
     o.duration_ms = 150;
     char err[1600];
     hn_seatrun_settled *st = NULL;
@@ -697,6 +699,44 @@ static void test_settled_once_runs_as_settled_alone(void **state)
     hn_pulse_free(&pulse);
 }
 
+/* The reflex looks for T1's onset from t = 0 on, and the settling's motion
+ * cannot fire it (docs/model.md §19.4): a body that has not come to rest,
+ * its T1 still accelerating past the onset threshold at t = 0 (1 s of
+ * settling: 2.01 m/s² against 2), would fire the reflex at once, some
+ * 23 ms before the pulse's own onset. Such a run is refused, naming why
+ * and what to do, and the CSV is not written; the same settling with
+ * control posture (no reflex) runs. */
+static void test_reflex_refused_on_a_body_not_at_rest(void **state)
+{
+    (void)state;
+    hn_seat seat;
+    hn_pulse pulse;
+    hn_seatrun_opts o;
+    female_in_generic_seat(&o, &seat, &pulse);
+    char dir[PATH_MAX], csv[PATH_MAX + 16], err[1600];
+    hn_test_mkdtemp(dir, sizeof dir);
+    snprintf(csv, sizeof csv, "%s/run.csv", dir);
+    o.control = "posture+reflex";
+    o.settle_ms = 1000;
+    o.duration_ms = 30;
+    o.csv_path = csv;
+    hn_seatrun_result r;
+    assert_int_equal(hn_seatrun(&o, &r, err, sizeof err), 1);
+    print_message("%s\n", err);
+    assert_non_null(strstr(err, "the body has not settled: T1 accelerates at "));
+    assert_non_null(strstr(err, "at or above the reflex's onset threshold (2.0 m/s^2)"));
+    assert_non_null(strstr(err, "--settle-ms"));
+    assert_int_equal(access(csv, F_OK), -1);
+    hn_seatrun_free(&r);
+    o.control = "posture";
+    if (hn_seatrun(&o, &r, err, sizeof err))
+        fail_msg("%s", err);
+    assert_int_equal(access(csv, F_OK), 0);
+    hn_seatrun_free(&r);
+    hn_test_rmdir(dir);
+    hn_pulse_free(&pulse);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -711,6 +751,7 @@ int main(void)
         cmocka_unit_test(test_seat_test_with_and_without_the_restraint),
         cmocka_unit_test(test_settling_neck_smoothed_t1),
         cmocka_unit_test(test_settled_once_runs_as_settled_alone),
+        cmocka_unit_test(test_reflex_refused_on_a_body_not_at_rest),
         cmocka_unit_test(test_pulse_neck_tolerances),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

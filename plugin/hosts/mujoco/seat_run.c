@@ -65,6 +65,7 @@ typedef struct neck_ctx {
     double rel0_rad;
     double cpu_s;                /* the neck's CPU time after the onset */
     char control_text[64];       /* the pulse neck's control, as the run text says it */
+    int reflex;                  /* 1: the pulse neck's control is posture+reflex */
     double t1_accel_origin_m[2]; /* the model's T1 accelerometer origin, T1's frame */
 } neck_ctx;
 
@@ -107,10 +108,49 @@ static hnp_status restraint_reaction(neck_ctx *c)
     return st;
 }
 
+/* 1 if T1's acceleration when the pulse's neck starts (t = 0, the sled
+ * still at rest) already reaches the reflex's onset threshold: the
+ * reflex would fire on the settling's motion, not the pulse's, against
+ * docs/model.md §19.4 (a body not at rest: a --settle-ms too short). The
+ * library's controller judges it, as the neck's own does; a the magnitude. */
+static int reflex_fires_at_start(const neck_ctx *c, const double acc[3], double *a)
+{
+    *a = hypot(acc[0], acc[1]);
+    hn_controller *ctl = NULL;
+    if (!c->reflex || hn_controller_create(c->model, HN_CONTROL_POSTURE_REFLEX, &ctl) != HN_OK)
+        return 0;
+    int fires = hn_controller_t1_acceleration(ctl, 0.0, *a) == HN_OK &&
+                isfinite(hn_controller_reflex_start(ctl));
+    hn_controller_free(ctl);
+    return fires;
+}
+
+/* The model's reflex onset threshold as its file writes it ("?" if absent). */
+static const char *onset_threshold_text(const hn_model *m)
+{
+    for (int i = 0; i < hn_model_param_count(m); i++) {
+        hn_param_info p;
+        if (hn_model_param(m, i, &p) == HN_OK && !strcmp(p.name, "control.onset_threshold_mps2"))
+            return p.value;
+    }
+    return "?";
+}
+
 static hnp_status neck_pulse_step(neck_ctx *c, double t, const double pose[3], const double vel[3],
                                   const double acc[3], const double gravity[2])
 {
     clock_t c0 = clock();
+    double a;
+    if (!c->started && reflex_fires_at_start(c, acc, &a)) {
+        snprintf(c->error, sizeof c->error,
+                 "the body has not settled: T1 accelerates at %.3g m/s^2 at t = 0 (the sled "
+                 "still at rest), at or above the reflex's onset threshold (%s m/s^2), so the "
+                 "settling's motion, not the pulse, would fire the reflex (docs/model.md "
+                 "§19.4); settle longer (--settle-ms, 3000 ms by default) or run control "
+                 "posture",
+                 a, onset_threshold_text(c->model));
+        return HNP_ERR_ARGUMENT;
+    }
     hnp_t1 t1;
     memcpy(t1.pose, pose, sizeof t1.pose);
     memcpy(t1.vel, vel, sizeof t1.vel);
@@ -210,8 +250,9 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
     }
     if (st != HNP_OK) {
         c->failed = 1;
-        snprintf(c->error, sizeof c->error, "the %sneck at t = %.4f s: %s",
-                 which == c->settle_neck ? "settling " : "", t, hnp_neck_error(which));
+        if (!c->error[0])
+            snprintf(c->error, sizeof c->error, "the %sneck at t = %.4f s: %s",
+                     which == c->settle_neck ? "settling " : "", t, hnp_neck_error(which));
     }
 }
 
@@ -283,6 +324,10 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
         else
             snprintf(nc->control_text, sizeof nc->control_text, "none (no control block)");
     }
+    hn_control_mode mode = hn_model_control_mode(nc->model);
+    if (!block || (o->control && hn_control_mode_parse(o->control, &mode) != HN_OK))
+        mode = HN_CONTROL_NONE;
+    nc->reflex = mode == HN_CONTROL_POSTURE_REFLEX;
     if (!settle && !pulse_tolerances(o, nc->neck)) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
         return 0;
