@@ -120,6 +120,24 @@ static void test_nic_window(void **state)
     assert_int_equal(rule, HN_NIC_END_CAP);
     assert_int_equal(hn_nic_window_end(mono, n, 1e-3, 20.0, NAN, &end, &rule), HN_OK);
     assert_near(end, 170.0, 1e-12);
+    /* a record shorter than the retraction: the head first a little forward
+     * of its start (as in a 40 ms case, 0.38 mm) and back by the record's
+     * end: the least is at T0, no retraction seen, and the window runs to
+     * the record's end, not [T0, T0] (which gave NIC_max at T0) */
+    double fwd[41];
+    for (int i = 0; i < 41; i++)
+        fwd[i] = 0.4 * sin(HN_PI * i / 40.0) + 1e-3;
+    fwd[0] = 0.0;
+    assert_int_equal(hn_nic_window_end(fwd, 41, 1e-3, 0.0, NAN, &end, &rule), HN_OK);
+    assert_near(end, 40.0, 1e-12);
+    assert_int_equal(rule, HN_NIC_END_CAP);
+    assert_int_equal(hn_nic_window_end(fwd, 41, 1e-3, 10.0, NAN, &end, &rule), HN_OK);
+    assert_near(end, 40.0, 1e-12); /* its least after T0 = 10 is at the end */
+    assert_int_equal(rule, HN_NIC_END_CAP);
+    fwd[5] = -0.1; /* behind its start at 5 ms: a retraction's end */
+    assert_int_equal(hn_nic_window_end(fwd, 41, 1e-3, 0.0, NAN, &end, &rule), HN_OK);
+    assert_near(end, 5.0, 1e-12);
+    assert_int_equal(rule, HN_NIC_END_RETRACTION);
     /* T0: the onset is t = 0; the 1 g rule on a 37 m/s² sin² pulse of 150 ms
      * crosses 9.81 m/s² at (150/π) asin(√(9.81/37)) ms, within the CFC 60
      * filter's effect on this slow pulse */

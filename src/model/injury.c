@@ -232,8 +232,9 @@ const char *hn_nic_end_rule_text(hn_nic_end_rule rule)
         return "no head-restraint contact: the instant of peak head retraction, the most rearward "
                "head CG x relative to T1 (the project's rule: E)";
     case HN_NIC_END_CAP:
-        return "no head-restraint contact and the head still moving rearward: 150 ms after T0 "
-               "(the project's cap: E)";
+        return "no head-restraint contact and no end of head retraction seen (the head still "
+               "moving rearward, or not yet behind where it started): 150 ms after T0 or the "
+               "record's end (the project's cap: E)";
     }
     return "?";
 }
@@ -259,7 +260,10 @@ hn_status hn_nic_window_end(const double *x_rel, size_t n, double dt_s, double t
         if (t >= t0_ms - 1e-9 && t <= cap + 1e-9 && x_rel[i] < least)
             least = x_rel[i], t_least = t;
     }
-    int at_cap = t_least >= cap - 1e-9;
+    /* the least at T0 itself: the head not yet behind where it started
+     * within the record (a run shorter than the retraction), no end of
+     * retraction seen, as at the cap */
+    int at_cap = t_least >= cap - 1e-9 || t_least <= t0_ms + 1e-9;
     *end_ms = at_cap ? cap : t_least;
     *rule = at_cap ? HN_NIC_END_CAP : HN_NIC_END_RETRACTION;
     return HN_OK;

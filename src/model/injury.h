@@ -154,7 +154,8 @@ hn_status hn_nic_t0(const double *sled_mps2, size_t n, double dt_s, hn_nic_t0_ru
 typedef enum hn_nic_end_rule {
     HN_NIC_END_CONTACT = 0,    /* the end of head-restraint contact, T-HRC(end) */
     HN_NIC_END_RETRACTION = 1, /* the most rearward head x relative to T1 */
-    HN_NIC_END_CAP = 2         /* HN_NIC_CAP_MS after T0, or the record's end */
+    HN_NIC_END_CAP = 2         /* HN_NIC_CAP_MS after T0, or the record's end: no end of
+                                  retraction seen */
 } hn_nic_end_rule;
 
 /* What a window end rule is, for files and pages (with its source or tag). */
@@ -166,7 +167,9 @@ const char *hn_nic_end_rule_text(hn_nic_end_rule rule);
  * instant; otherwise the instant of peak head retraction, the most rearward
  * (least) head x relative to T1 (x_rel_mm, sled frame, every dt_s) over [T0,
  * T0 + HN_NIC_CAP_MS], unless that is the cap itself or the record's end
- * (the head still moving rearward), which then ends the window. x_rel_mm
+ * (the head still moving rearward) or T0 itself (the head not yet behind
+ * where it started: a record shorter than the retraction), and then the
+ * cap or the record's end ends the window. x_rel_mm
  * may be NULL with contact. *rule says which.
  */
 hn_status hn_nic_window_end(const double *x_rel_mm, size_t n, double dt_s, double t0_ms,
