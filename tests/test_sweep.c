@@ -666,7 +666,8 @@ static void test_command_keeps_going(void **state)
 /* A finished run whose results cannot all be computed (S against corridors
  * without the paper's four channels, NIC of a record too short for its CFC
  * 60 filter) is a row with those results nan and the error column saying
- * which and why; the sweep still succeeds (it used to write nothing). */
+ * which and why (the channel the run did not compute, and the filter's
+ * reason); the sweep still succeeds (it used to write nothing). */
 static void test_not_computed_results(void **state)
 {
     (void)state;
@@ -682,6 +683,13 @@ static void test_not_computed_results(void **state)
     assert_true(isnan(field(tab, 0, 8)));
     assert_non_null(
         strstr(tab, "not computed: nic_m2ps2_max; nic_m2ps2_max_t_ms (NIC not computed: "));
+    /* why: its filtered input channel was not computed (not "sample 0 is
+     * not a finite number", the filter's view of that channel), and the
+     * filter's own reason beside it */
+    assert_non_null(strstr(tab, "NIC not computed: its t1_ax_t1_cfc60_mps2 channel has no finite "
+                                "sample (the run did not compute it)"));
+    assert_null(strstr(tab, "not a finite number"));
+    assert_non_null(strstr(tab, "fewer than the 26 needed"));
     free(tab);
 }
 

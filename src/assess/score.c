@@ -172,15 +172,28 @@ static void note_to(char *note, size_t len, const char *fmt, ...)
     va_end(ap);
 }
 
-/* The channels a criterion needs, or a note naming the first one missing. */
-static int need(hn_channel_fn get, void *ud, const char *what, const hn_channel_id *ids,
-                const double **v, int n, char *note, size_t len)
+/* The channels a criterion needs, or a note naming the first one missing
+ * or with no finite sample in its nrow (a channel the run could not
+ * compute, e.g. a filter on too short a run: its own reason is the run's). */
+static int need(hn_channel_fn get, void *ud, size_t nrow, const char *what,
+                const hn_channel_id *ids, const double **v, int n, char *note, size_t len)
 {
-    for (int k = 0; k < n; k++)
+    for (int k = 0; k < n; k++) {
         if (!(v[k] = get(ud, hn_channel_name(ids[k])))) {
             note_to(note, len, "%s not computed: no %s channel", what, hn_channel_name(ids[k]));
             return 0;
         }
+        size_t i = 0;
+        while (i < nrow && !isfinite(v[k][i]))
+            i++;
+        if (nrow > 0 && i == nrow) {
+            note_to(note, len,
+                    "%s not computed: its %s channel has no finite sample (the run "
+                    "did not compute it)",
+                    what, hn_channel_name(ids[k]));
+            return 0;
+        }
+    }
     return 1;
 }
 
@@ -191,7 +204,7 @@ static void assess_nic(hn_channel_fn get, void *ud, size_t nrow, const hn_injury
     static const hn_channel_id ids[4] = {HN_CH_T1_AX_T1_CFC60, HN_CH_HEAD_AX_HEAD_CFC60,
                                          HN_CH_SLED_AX, HN_CH_HEAD_X_REL_T1};
     const double *v[4];
-    if (!need(get, ud, "NIC", ids, v, 4, note, len))
+    if (!need(get, ud, nrow, "NIC", ids, v, 4, note, len))
         return;
     double *nic = malloc(nrow * sizeof *nic);
     hn_status st = nic ? HN_OK : hn_error(HN_ERR_NOMEM, "out of memory");
@@ -222,7 +235,7 @@ static void assess_restraint(hn_channel_fn get, void *ud, size_t nrow, const hn_
     static const hn_channel_id ids[5] = {HN_CH_T1_AX_T1_CFC60, HN_CH_HEAD_AX_HEAD_CFC60,
                                          HN_CH_SLED_AX, HN_CH_HEAD_X_REL_T1, HN_CH_HEAD_X};
     const double *v[5];
-    if (!cfg->restraint || !need(get, ud, "the restraint's criteria", ids, v, 5, note, len))
+    if (!cfg->restraint || !need(get, ud, nrow, "the restraint's criteria", ids, v, 5, note, len))
         return;
     double *nic = malloc(nrow * sizeof *nic), t0;
     hn_nic_end_rule rule;
@@ -260,14 +273,14 @@ static void assess_bostrom_nkm(hn_channel_fn get, void *ud, size_t nrow,
     static const hn_channel_id bos[2] = {HN_CH_T1_AX, HN_CH_OC_AX};
     static const hn_channel_id nkm[2] = {HN_CH_UPPER_NECK_FX_CFC1000, HN_CH_UPPER_NECK_MY_CFC600};
     const double *v[2];
-    if (need(get, ud, "NIC (Boström, OC)", bos, v, 2, note, len)) {
+    if (need(get, ud, nrow, "NIC (Boström, OC)", bos, v, 2, note, len)) {
         if (hn_nic(v[0], v[1], nrow, 1e-3, HN_NIC_CFC, HN_NIC_BOSTROM_WINDOW_MS, NULL,
                    &r->bostrom_max, &r->bostrom_t_ms) == HN_OK)
             r->bostrom_ok = 1;
         else
             note_to(note, len, "NIC (Boström, OC) not computed: %s", hn_last_error());
     }
-    if (need(get, ud, "Nkm", nkm, v, 2, note, len)) {
+    if (need(get, ud, nrow, "Nkm", nkm, v, 2, note, len)) {
         size_t imax;
         if (hn_nkm(v[0], v[1], nrow, &cfg->nkm, NULL, &r->nkm_max, &r->nkm_quadrant, &imax) ==
             HN_OK) {
