@@ -438,9 +438,11 @@ static void test_command(void **state)
                      2);
     assert_int_equal(hn_test_run(out, sizeof out,
                                  "%s sweep models/female35.yaml --grid 'stiffness_scale=0.6' --out "
-                                 "%s/none.csv --quiet",
+                                 "%s/none.csv",
                                  HN_CLI, hn_test_dir),
-                     2); /* no case */
+                     2); /* no case, said before any line announces the runs */
+    assert_non_null(strstr(out, "sweep: no case: give one (--case N)"));
+    assert_null(strstr(out, "runs 0..0"));
     assert_int_equal(
         hn_test_run(out, sizeof out,
                     "%s sweep models/female35.yaml --grid 'stiffness_scale=0.6' --case 9 "

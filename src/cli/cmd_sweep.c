@@ -201,7 +201,13 @@ int hn_cli_sweep(int argc, char **argv)
     o.threads = a.threads;
     o.shard = a.shard;
     o.nshard = a.nshard;
-    o.input = a.run.input_path ? ctx.input : NULL; /* else each load case's own */
+    o.input = a.run.input_path ? ctx.input : NULL;                /* else each load case's own */
+    if ((st = hn_sweep_check_plan(sw, ctx.model, &o)) != HN_OK) { /* before the progress line */
+        fprintf(stderr, "headneck sweep: %s\n", hn_last_error());
+        hn_run_context_close(&ctx);
+        hn_sweep_free(sw);
+        return st == HN_ERR_ARG ? 2 : 1;
+    }
     progress pr = {isatty(2), 0.0};
     long first, end;
     hn_sweep_shard_range(sw, &o, &first, &end);

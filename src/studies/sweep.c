@@ -910,7 +910,7 @@ static hn_status check_model_params(const hn_sweep *sw, const hn_model *model, l
                     HN_SWEEP_DAMPING_FACTOR);
 }
 
-static hn_status check_plan(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o)
+hn_status hn_sweep_check_plan(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o)
 {
     if (hn_sweep_count(sw) < 1)
         return hn_error(HN_ERR_ARG, "sweep: the plan has no samples (give --grid or --samples)");
@@ -962,7 +962,7 @@ hn_status hn_sweep_execute(const hn_sweep *sw, const hn_model *model, const hn_s
         memset(failed, 0, sizeof *failed);
     if (!sw || !model || !o)
         return hn_error(HN_ERR_ARG, "hn_sweep_execute: NULL argument");
-    hn_status st = check_plan(sw, model, o);
+    hn_status st = hn_sweep_check_plan(sw, model, o);
     if (st != HN_OK)
         return st;
     engine *e = calloc(1, sizeof *e);
@@ -1330,7 +1330,7 @@ hn_status hn_sweep_write_table(const hn_sweep *sw, const hn_model *model, const 
             return st;
         tb.corridors = &cs;
     }
-    if ((st = check_plan(sw, model, o)) == HN_OK && t->header) {
+    if ((st = hn_sweep_check_plan(sw, model, o)) == HN_OK && t->header) {
         char note[128];
         synthetic_note(sw, model, o, note, sizeof note);
         write_header(&tb, model, note, out);

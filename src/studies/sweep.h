@@ -145,6 +145,11 @@ void hn_sweep_options_default(hn_sweep_options *o);
 /* The samples shard o->shard of o->nshard runs: [*first, *end). */
 void hn_sweep_shard_range(const hn_sweep *sw, const hn_sweep_options *o, long *first, long *end);
 
+/* What hn_sweep_execute and hn_sweep_write_table check of the plan before
+ * any run (samples, threads, shard, a case, the output step, the
+ * parameters against the model): the message names what is wrong. */
+hn_status hn_sweep_check_plan(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o);
+
 /* The threads hn_sweep_execute runs on: o->threads, but no more than the
  * shard's samples, nor more simulations at once than their results fit in
  * what HN_MEMORY_MAX_BYTES leaves after the inputs held (long runs at fine
