@@ -851,6 +851,47 @@ static void test_coupling_step_converged(void **state)
     assert_true(fabs(ext[0] - ext[1]) <= 0.01 * fabs(ext[1]));
 }
 
+/* seat-study's CSV names each model's control and settling, as seat-test
+ * prints them, and notes (in the CSV and on stderr) a model that settles
+ * under postural control but runs the pulse passive: it said neither. */
+static void test_study_names_each_model_s_control(void **state)
+{
+    (void)state;
+    char path[512];
+    snprintf(path, sizeof path, "%s/study_control.csv", hn_test_dir);
+    int rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-study models/female35_active.yaml models/female35.yaml" SEAT
+                                " --pulse medium --settle-ms 1500 --duration-ms 30 --grid "
+                                "backset_mm=60 --control none --out %s",
+                         path);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "headneck seat-study: note: female35_active settled under "
+                                "postural control but runs the pulse passive (control none"));
+    assert_null(strstr(out, "note: female35 settled"));
+    char *csv = hn_test_slurp(path);
+    assert_non_null(strstr(csv, "# model female35_active: models/female35_active.yaml on "
+                                "models/hosts/female35_seated.xml; control none; settling with "
+                                "the neck live (control posture)\n# note: female35_active settled "
+                                "under postural control but runs the pulse passive"));
+    assert_non_null(strstr(csv, "# model female35: models/female35.yaml on "
+                                "models/hosts/female35_seated.xml; control none; settling with "
+                                "the neck held rigid\n"));
+    free(csv);
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-study models/female35_active.yaml" SEAT
+                            " --pulse medium --settle-ms 1500 --duration-ms 30 --grid "
+                            "backset_mm=60 --out %s",
+                     path);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    assert_null(strstr(out, "note:"));
+    csv = hn_test_slurp(path);
+    assert_non_null(strstr(csv, "; control posture+reflex (the model file's); settling with the "
+                                "neck live (control posture)\n"));
+    free(csv);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -868,6 +909,7 @@ int main(void)
         cmocka_unit_test(test_report_pages),
         cmocka_unit_test(test_same_run_as_the_host),
         cmocka_unit_test(test_coupling_step_converged),
+        cmocka_unit_test(test_study_names_each_model_s_control),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -246,10 +246,7 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    "the contact past that depth means nothing\n",
                    t[k].name, q->peaks.hr_deflection_m * 1e3, q->hr_contour_radius_m * 1e3);
         if (q->neck_live_settle && !strncmp(q->control, "none", 4))
-            printf("  note: %s settled under postural control but runs the pulse passive (control "
-                   "none, the paper's model): from t = 0 its neck does not hold the head against "
-                   "gravity; --control posture holds it\n",
-                   t[k].name);
+            hn_seat_plan_note_passive(stdout, "  note: ", t[k].name);
     }
     hn_seatrun_print_table(stdout, r, names, p->nmodel);
     return write_criteria(cmd, p, set, t, p->nmodel);

@@ -2,7 +2,8 @@
  * seat_plan_models.c - the seat-test commands' models (seat_plan.h): where
  * the named pulses are, each model's seated body and name, whether any has
  * the control --control asks for, and the seat-test library's options of a
- * model's run, for seat-test and each seat-study sample alike.
+ * model's run, for seat-test and each seat-study sample alike; a model's
+ * control and settling as its runs have them.
  */
 #include "seat_plan.h"
 
@@ -102,5 +103,33 @@ void hn_seat_plan_run_opts(const hn_seat_plan *p, int k, const char *body, const
     o->settle_dt_ms = p->settle_dt_ms;
     o->backset_mm = p->backset_mm;
     o->hr_height_mm = p->hr_height_mm;
+}
+
+int hn_seat_plan_model_control(const hn_seat_plan *p, int k, const char *body, const hn_seat *seat,
+                               const hn_pulse *pulse, char *text, size_t len)
+{
+    hn_seatrun_opts o;
+    hn_seat_plan_run_opts(p, k, body, seat, pulse, &o);
+    hn_model *m = NULL;
+    char ctl[64];
+    if (hn_model_load(p->models[k], &m) != HN_OK) { /* its runs will say why */
+        snprintf(text, len, "control ?");
+        return 0;
+    }
+    hn_control_mode mode = hn_seatrun_control(m, &o, ctl, sizeof ctl);
+    int live = hn_seatrun_settles_live(m, &o);
+    hn_model_free(m);
+    snprintf(text, len, "control %s; settling with the neck %s", ctl,
+             live ? "live (control posture)" : "held rigid");
+    return live && mode == HN_CONTROL_NONE;
+}
+
+void hn_seat_plan_note_passive(FILE *fp, const char *lead, const char *name)
+{
+    fprintf(fp,
+            "%s%s settled under postural control but runs the pulse passive (control none, the "
+            "paper's model): from t = 0 its neck does not hold the head against gravity; "
+            "--control posture holds it\n",
+            lead, name);
 }
 #endif

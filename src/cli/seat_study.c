@@ -222,9 +222,8 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
         }
     if (st->plot && hn_sweep_param_count(sw) != 2) {
         fprintf(stderr,
-                "headneck %s: --plot: not yet: it draws the criteria against one axis "
-                "(give one --grid of backset_mm, hr_height_mm or "
-                "seatback_stiffness_scale)\n",
+                "headneck %s: --plot: not yet: it draws the criteria against one axis (give one "
+                "--grid of backset_mm, hr_height_mm or seatback_stiffness_scale)\n",
                 s->cmd);
         return 2;
     }
@@ -246,9 +245,7 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
     if (grid_values_refused(s, sw))
         return 2;
     if (st->plot && st->nshard > 1) {
-        fprintf(stderr,
-                "headneck %s: --plot: a shard has part of the study; plot the "
-                "whole\n",
+        fprintf(stderr, "headneck %s: --plot: a shard has part of the study; plot the whole\n",
                 s->cmd);
         return 2;
     }
@@ -298,19 +295,34 @@ static int plot(const study *s, const hn_seat_study *st, long n)
     return rc != HN_OK;
 }
 
+/* The CSV's header on fp (NULL: none, a later shard's); each model's
+ * control, and on stderr the models that settle live but run passive. */
 static void header(FILE *fp, const study *s, char *line)
 {
-    fprintf(fp,
-            "# %s\n# seat %s, pulse %s (RECONSTRUCTED pulses, estimated seat and bodies: E); "
-            "the criteria as seat-test's criteria.json gives them (docs/model.md §19.5; its "
-            "Euro NCAP limits, set for BioRID II, beside them there, not here); a time within "
-            "2 ms of the run's end is a largest value, not a peak (seat-test marks it)\n",
-            line ? line : "headneck seat-study", s->p->seat, s->p->pulse);
-    for (int k = 0; k < s->p->nmodel; k++)
-        fprintf(fp, "# model %s: %s on %s\n", s->name[k], s->p->models[k], s->body[k]);
-    fputs("sample,model,backset_mm,hr_height_mm,seatback_stiffness_scale,", fp);
-    hn_seatrun_csv_names(fp);
-    fputs(",error\n", fp);
+    if (fp)
+        fprintf(fp,
+                "# %s\n# seat %s, pulse %s (RECONSTRUCTED pulses, estimated seat and bodies: E); "
+                "the criteria as seat-test's criteria.json gives them (docs/model.md §19.5; its "
+                "Euro NCAP limits, set for BioRID II, beside them there, not here); a time within "
+                "2 ms of the run's end is a largest value, not a peak (seat-test marks it)\n",
+                line ? line : "headneck seat-study", s->p->seat, s->p->pulse);
+    for (int k = 0; k < s->p->nmodel; k++) {
+        char ctl[160], lead[80];
+        int passive =
+            hn_seat_plan_model_control(s->p, k, s->body[k], s->seat, s->pulse, ctl, sizeof ctl);
+        snprintf(lead, sizeof lead, "headneck %s: note: ", s->cmd);
+        if (passive)
+            hn_seat_plan_note_passive(stderr, lead, s->name[k]);
+        if (fp)
+            fprintf(fp, "# model %s: %s on %s; %s\n", s->name[k], s->p->models[k], s->body[k], ctl);
+        if (fp && passive)
+            hn_seat_plan_note_passive(fp, "# note: ", s->name[k]);
+    }
+    if (fp) {
+        fputs("sample,model,backset_mm,hr_height_mm,seatback_stiffness_scale,", fp);
+        hn_seatrun_csv_names(fp);
+        fputs(",error\n", fp);
+    }
 }
 
 static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
@@ -330,8 +342,7 @@ static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
     o.run_model = run_sample;
     o.progress = progress;
     o.progress_user = s;
-    if (st->shard <= 1)
-        header(f.fp, s, line);
+    header(st->shard <= 1 ? f.fp : NULL, s, line);
     long end;
     hn_sweep_shard_range(sw, &o, &s->first, &end);
     if (st->plot && !(s->crit = calloc((size_t)(end - s->first), sizeof *s->crit))) {

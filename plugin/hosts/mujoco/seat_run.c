@@ -267,10 +267,33 @@ static int has_control_block(const hn_model *m)
     return 0;
 }
 
+hn_control_mode hn_seatrun_control(const hn_model *m, const hn_seatrun_opts *o, char *text,
+                                   size_t len)
+{
+    int block = has_control_block(m);
+    hn_control_mode mode = block ? hn_model_control_mode(m) : HN_CONTROL_NONE;
+    if (o->control && !block && o->control_where_given && strcmp(o->control, "none") != 0)
+        snprintf(text, len, "none (no control block)");
+    else if (o->control)
+        snprintf(text, len, "%s", o->control);
+    else if (block) /* say which: a file's none does not hold the head */
+        snprintf(text, len, "%s (the model file's)", hn_control_mode_name(mode));
+    else
+        snprintf(text, len, "none (no control block)");
+    if (o->control && block && hn_control_mode_parse(o->control, &mode) != HN_OK)
+        mode = HN_CONTROL_NONE;
+    return mode;
+}
+
+int hn_seatrun_settles_live(const hn_model *m, const hn_seatrun_opts *o)
+{
+    return !o->rigid_settle && has_control_block(m);
+}
+
 /* The settling neck: posture control, no reflex, no restraint. */
 static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, size_t len)
 {
-    if (o->rigid_settle || !has_control_block(nc->model))
+    if (!hn_seatrun_settles_live(nc->model, o))
         return 1;
     if (hnp_neck_create_shared(nc->model, o->case_number, &nc->settle_neck) != HNP_OK ||
         hnp_neck_set_control(nc->settle_neck, "posture") != HNP_OK) {
@@ -310,24 +333,13 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
         return 0;
     }
     int block = has_control_block(nc->model);
-    if (o->control && !block && o->control_where_given && strcmp(o->control, "none") != 0) {
-        snprintf(nc->control_text, sizeof nc->control_text, "none (no control block)");
-    } else if (o->control && hnp_neck_set_control(nc->neck, o->control) != HNP_OK) {
+    if (o->control && (block || !o->control_where_given || !strcmp(o->control, "none")) &&
+        hnp_neck_set_control(nc->neck, o->control) != HNP_OK) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
         return 0;
-    } else {
-        if (o->control)
-            snprintf(nc->control_text, sizeof nc->control_text, "%s", o->control);
-        else if (block) /* say which: a file's none does not hold the head */
-            snprintf(nc->control_text, sizeof nc->control_text, "%s (the model file's)",
-                     hn_control_mode_name(hn_model_control_mode(nc->model)));
-        else
-            snprintf(nc->control_text, sizeof nc->control_text, "none (no control block)");
     }
-    hn_control_mode mode = hn_model_control_mode(nc->model);
-    if (!block || (o->control && hn_control_mode_parse(o->control, &mode) != HN_OK))
-        mode = HN_CONTROL_NONE;
-    nc->reflex = mode == HN_CONTROL_POSTURE_REFLEX;
+    nc->reflex = hn_seatrun_control(nc->model, o, nc->control_text, sizeof nc->control_text) ==
+                 HN_CONTROL_POSTURE_REFLEX;
     if (!settle && !pulse_tolerances(o, nc->neck)) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
         return 0;

@@ -25,6 +25,7 @@
 #define HN_SEAT_RUN_H
 
 #include "assess/seat_criteria.h"
+#include "headneck.h"
 #include "model/pulse.h"
 #include "plugin/headneck_plugin.h"
 #include "seat_host.h"
@@ -209,6 +210,16 @@ const hn_seat_value *hn_seatrun_value(const hn_seatrun_result *r, const char *ke
  * for BioRID II). */
 void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const char *const *names,
                             int n);
+
+/* The control the pulse's neck of model m runs under o (o->control, else
+ * the model file's; none without a control block), and into text how the
+ * run says it ("posture+reflex (the model file's)", "none (no control
+ * block)"). */
+hn_control_mode hn_seatrun_control(const hn_model *m, const hn_seatrun_opts *o, char *text,
+                                   size_t len);
+/* 1 if model m's neck settles live under postural control (a control
+ * block and no rigid_settle), 0 if held rigid. */
+int hn_seatrun_settles_live(const hn_model *m, const hn_seatrun_opts *o);
 
 /* "head restraint ... backset ..., height ..." or "no head restraint". */
 const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, char *buf,
