@@ -61,6 +61,27 @@ static void test_validate_two_cases(void **state)
     assert_non_null(e);
     double eps = strtod(strchr(e, ':') + 1, NULL);
     assert_true(eps > 0.0 && isfinite(eps));
+    /* how the cases ran, as each case's CSV header says it (scores.json
+     * did not say the control, the integrator or its tolerances) */
+    assert_non_null(strstr(j, "\"run\": {\"model_file\": \"models/female35.yaml\", \"control\": "
+                              "\"none\", \"integrator\": \"cvode\", \"rtol\": 1e-05, \"atol\": "
+                              "1e-06, \"dynamics\": \"chain\"}"));
+    free(j);
+    snprintf(od, sizeof od, "%s/val_active", dir);
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35_active.yaml --corridors %s --case 3 --rtol 1e-6 "
+                     "--out %s --quiet",
+                     HN_CLI, corr, od);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    snprintf(p, sizeof p, "%s/scores.json", od);
+    j = hn_test_slurp(p);
+    assert_non_null(strstr(j, "\"control\": \"posture+reflex\", \"integrator\": \"cvode\", "
+                              "\"rtol\": 1e-06, \"atol\": 1e-06,"));
+    free(j);
+    snprintf(p, sizeof p, "%s/case3.csv", od);
+    j = hn_test_slurp(p);
+    assert_non_null(strstr(j, "# integrator: cvode rtol 1e-06 atol 1e-06\n"));
     free(j);
 }
 

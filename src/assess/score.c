@@ -699,8 +699,8 @@ hn_status hn_json_write_case_file(const char *path, const hn_case_result *c)
 
 hn_status hn_json_write_validation(const char *path, const hn_case_result *cases,
                                    const int *case_number, int ncase, int best_case,
-                                   const char *best_note, const hn_corridor_set *corridors,
-                                   const hn_loadcase *lc)
+                                   const char *best_note, const hn_json_run *run,
+                                   const hn_corridor_set *corridors, const hn_loadcase *lc)
 {
     hn_csv_writer w;
     hn_status st = hn_csv_open(&w, path);
@@ -717,6 +717,17 @@ hn_status hn_json_write_validation(const char *path, const hn_case_result *cases
     if (best_note) {
         fputs(",\n  \"best_case_note\": ", fp);
         hn_json_str(fp, best_note);
+    }
+    if (run) {
+        fputs(",\n  \"run\": {\"model_file\": ", fp);
+        hn_json_str(fp, run->model_file);
+        fputs(", \"control\": ", fp);
+        hn_json_str(fp, run->control);
+        fputs(", \"integrator\": ", fp);
+        hn_json_str(fp, run->integrator);
+        fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", run->rtol, run->atol);
+        hn_json_str(fp, run->dynamics);
+        fputc('}', fp);
     }
     if (corridors) { /* what the cases were scored against (assess/corridor_label.h) */
         fputs(",\n  \"corridors\": ", fp);

@@ -147,17 +147,27 @@ void hn_json_write_iso18571(FILE *fp, const hn_iso18571 *r, int mean_reference);
 void hn_json_write_units(FILE *fp, int indent);
 /* A file holding one CASE object with units (`headneck score --json`). */
 hn_status hn_json_write_case_file(const char *path, const hn_case_result *c);
-/* {"units":…, "best_case":N, "best_case_note":…, "corridors":…, "cases":{"1":CASE,…}}
+/* How the cases were run, for scores.json's "run" member. */
+typedef struct hn_json_run {
+    const char *model_file;
+    const char *control;    /* "none", "posture", "posture+reflex" */
+    const char *integrator; /* "cvode" or "rkm" */
+    const char *dynamics;   /* "chain" or "simbody" */
+    double rtol, atol;
+} hn_json_run;
+
+/* {"units":…, "best_case":N, "best_case_note":…, "run":…, "corridors":…, "cases":{"1":CASE,…}}
  * (`headneck validate`); case_number[i] labels cases[i]; best_case < 0 writes
  * null; best_note (NULL: none) becomes "best_case_note" (what the best case
  * means, e.g. against synthetic corridors). "corridors" names the set scored
  * against and, from lc (the load case whose statement applies to that file, or
  * NULL), its scaling (assess/corridor_label.h); corridors NULL leaves the member
- * out. Written via a temporary file renamed on success. */
+ * out; run (NULL: left out) says how the cases ran. Written via a temporary
+ * file renamed on success. */
 hn_status hn_json_write_validation(const char *path, const hn_case_result *cases,
                                    const int *case_number, int ncase, int best_case,
-                                   const char *best_note, const hn_corridor_set *corridors,
-                                   const hn_loadcase *lc);
+                                   const char *best_note, const hn_json_run *run,
+                                   const hn_corridor_set *corridors, const hn_loadcase *lc);
 /* The label of a best case against synthetic corridors (docs/model.md §12.1). */
 #define HN_BEST_SYNTHETIC "a pipeline check against the model's own virtual population"
 

@@ -23,7 +23,7 @@ static const hn_opt_command USAGE = {
              "signals, max |e|, eps_T, eps_R, S_T, S_R, S; ISO/TS 18571; NIC, Nkm) and writes\n"
              "  DIR/case<N>.csv          the simulation\n"
              "  DIR/case<N>_errors.csv   per corridor channel: model, lo, hi and error e(t)\n"
-             "  DIR/scores.json          {\"units\", \"best_case\", \"cases\": {\"N\": …}}\n"
+             "  DIR/scores.json          {\"units\", \"best_case\", \"run\", \"cases\": …}\n"
              "and prints a table of the scores. With --format iso-mme also DIR/case<N>_mme/,\n"
              "each case's simulation as an ISO-MME test (test number case<N>); the scores use\n"
              "the run itself. The metrics are defined on a 1 ms grid: --dt-ms must be 1.\n"
@@ -243,8 +243,16 @@ static int run_cases(validate_plan *p, const validate_args *args)
 }
 
 /* DIR/scores.json, naming the best case (lowest S); *best is its index or -1. */
-static int write_scores(validate_plan *p, int *best)
+static int write_scores(validate_plan *p, const validate_args *a, int *best)
 {
+    int rkm = a->run.integrator == HN_INTEGRATOR_RKM; /* always on Simbody's system */
+    hn_json_run run = {
+        hn_model_path(p->ctx.model),
+        hn_control_mode_name(hn_control_of_run(p->ctx.model, p->ctx.loadcase, a->run.control)),
+        rkm ? "rkm" : "cvode",
+        rkm || a->run.dynamics == HN_DYNAMICS_SIMBODY ? "simbody" : "chain",
+        a->run.rtol,
+        a->run.atol};
     double S[64];
     for (int k = 0; k < p->ncase; k++)
         S[k] = p->res[k].scores.S;
@@ -257,7 +265,7 @@ static int write_scores(validate_plan *p, int *best)
             p->cs.synthetic ? "lowest S against SYNTHETIC corridors: " HN_BEST_SYNTHETIC
                               ", not a validation"
                             : NULL,
-            &p->cs, p->stated);
+            &run, &p->cs, p->stated);
     if (st == HN_OK) { /* every file moves in, then the manifest */
         st = hn_outset_commit(p->set);
         p->set = NULL;
@@ -335,7 +343,7 @@ int hn_cli_validate(int argc, char **argv)
     p.command = hn_arg_command_line(argc, argv);
     int best;
     rc = p.command ? plan(&p, &args) : 1;
-    if (rc == 0 && (!run_cases(&p, &args) || !write_scores(&p, &best)))
+    if (rc == 0 && (!run_cases(&p, &args) || !write_scores(&p, &args, &best)))
         rc = 1;
     if (rc == 0) {
         print_tables(&p, best);
