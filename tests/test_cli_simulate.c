@@ -266,6 +266,12 @@ static void test_bad_calls(void **state)
         {"simulate models/female35.yaml --case 1 --bogus --out %s", 2, "--bogus: unknown option"},
         {"simulate models/female35.yaml --case 1 --duration-ms 400 --out %s", 1,
          "shorter than the requested"},
+        /* RKM runs Simbody's system only: an explicit chain was run there */
+        {"simulate models/female35.yaml --case 1 --integrator rkm --dynamics chain --out %s", 2,
+         "--integrator rkm --dynamics chain: RKM integrates Simbody's system only"},
+        /* the output step's range in the option's unit (it said 1e-08 s) */
+        {"simulate models/female35.yaml --case 1 --dt-ms 0.00001 --out %s", 2,
+         "an output interval of 1e-05 ms (--dt-ms): expected 0.001 .. 100 ms"},
     };
     for (size_t i = 0; i < sizeof calls / sizeof *calls; i++) {
         char args[1024], cmd[1200];

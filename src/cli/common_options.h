@@ -79,11 +79,12 @@
     HN_OPT_CHOICE("--integrator", p, "NAME", ((const char *const[]){"cvode", "rkm", NULL}),        \
                   ((const int[]){HN_INTEGRATOR_CVODE, HN_INTEGRATOR_RKM}),                         \
                   "cvode (SUNDIALS CVODE, BDF) or rkm (Simbody RungeKuttaMerson)")
-#define HN_OPT_DYNAMICS(p)                                                                         \
+#define HN_OPT_DYNAMICS(p, g)                                                                      \
     HN_OPT_CHOICE("--dynamics", p, "NAME", ((const char *const[]){"chain", "simbody", NULL}),      \
                   ((const int[]){HN_DYNAMICS_CHAIN, HN_DYNAMICS_SIMBODY}),                         \
-                  "chain (the planar recursion) or simbody (Simbody's system every "               \
-                  "right-hand side; slower, the same equations)")
+                  "chain (the planar recursion; CVODE only) or simbody (Simbody's system every "   \
+                  "right-hand side; slower, the same equations; rkm always)",                      \
+                  .given = (g))
 /* the active neck (docs/model.md §17; hn_control_mode); not given: the
  * load case's control, else the model file's, else none */
 #define HN_OPT_CONTROL(p)                                                                          \

@@ -98,6 +98,15 @@ static int open_rest(hn_run_context *ctx, const char *cmd, const hn_run_options 
  * (a run too long for its output step is refused naming both options). */
 static int check_output(const char *cmd, const hn_run_options *o)
 {
+    if (o->integrator == HN_INTEGRATOR_RKM && o->dynamics_given &&
+        o->dynamics == HN_DYNAMICS_CHAIN) { /* it ran Simbody's system, the header said so */
+        fprintf(stderr,
+                "headneck %s: --integrator rkm --dynamics chain: RKM integrates Simbody's "
+                "system only (the planar chain is CVODE's); give --integrator cvode, or no "
+                "--dynamics\n",
+                cmd);
+        return 0;
+    }
     if (hn_sim_check_output(o->duration_ms * 1e-3, o->dt_ms * 1e-3) == HN_OK)
         return 1;
     fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());

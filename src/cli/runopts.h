@@ -32,6 +32,7 @@ typedef struct hn_run_options {
     double dt_ms;               /* 1 */
     int integrator;             /* an hn_integrator: CVODE */
     int dynamics;               /* an hn_dynamics: the chain */
+    int dynamics_given;         /* --dynamics was given */
     int control;                /* an hn_control_mode: HN_CONTROL_DEFAULT (the files') */
     double rtol, atol;          /* HN_SIM_DEFAULT_RTOL, HN_SIM_DEFAULT_ATOL (headneck.h) */
     int tolerances_given;       /* --rtol or --atol was given */
@@ -58,8 +59,9 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
     HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
         HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_NUMERICS(o)
 #define HN_OPT_RUN_NUMERICS(o)                                                                     \
-    HN_OPT_RUN_TIMES(o), HN_OPT_INTEGRATOR(&(o)->integrator), HN_OPT_DYNAMICS(&(o)->dynamics),     \
-        HN_OPT_RUN_MODEL(o), HN_OPT_CHECK_SIMBODY(&(o)->check_simbody), HN_OPT_QUIET(&(o)->quiet)
+    HN_OPT_RUN_TIMES(o), HN_OPT_INTEGRATOR(&(o)->integrator),                                      \
+        HN_OPT_DYNAMICS(&(o)->dynamics, &(o)->dynamics_given), HN_OPT_RUN_MODEL(o),                \
+        HN_OPT_CHECK_SIMBODY(&(o)->check_simbody), HN_OPT_QUIET(&(o)->quiet)
 #define HN_OPT_RUN_PLUGIN(o)                                                                       \
     HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
         HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_TIMES(o), HN_OPT_RUN_MODEL(o),                  \

@@ -304,10 +304,15 @@ static double output_rows(double duration_s, double dt_s)
 
 hn_status hn_sim_check_output(double duration_s, double dt_s)
 {
+    /* in ms, as the commands' --duration-ms and --dt-ms take them */
     if (!(duration_s > 0.0 && duration_s <= HN_SIM_MAX_DURATION_S))
-        return hn_error(HN_ERR_ARG, "duration %g s: expected 0 < duration <= 10 s", duration_s);
+        return hn_error(HN_ERR_ARG,
+                        "a run of %g ms (--duration-ms): expected more than 0 and at most %g ms",
+                        duration_s * 1e3, HN_SIM_MAX_DURATION_S * 1e3);
     if (!(dt_s >= 1e-6 && dt_s <= 0.1))
-        return hn_error(HN_ERR_ARG, "output interval %g s: expected 1e-6 .. 0.1 s", dt_s);
+        return hn_error(HN_ERR_ARG,
+                        "an output interval of %g ms (--dt-ms): expected 0.001 .. 100 ms",
+                        dt_s * 1e3);
     /* the last row is the run's end: a duration that is not a whole number
      * of intervals would end a part of one early or late */
     double intervals = duration_s / dt_s, whole = floor(intervals + 0.5);
