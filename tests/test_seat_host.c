@@ -737,6 +737,51 @@ static void test_reflex_refused_on_a_body_not_at_rest(void **state)
     hn_pulse_free(&pulse);
 }
 
+/* headneck_seat_host's own words: --help lists every option it takes
+ * (--no-restraint was missing); --live-from-ms for a neck that never
+ * settles live, or before the settling's start, is refused (it was
+ * ignored); the summary calls a largest value at the record's end no peak
+ * and a largest Fz below 0 no tension (it printed "tension peak -26 N"). */
+static void test_seat_host_says_what_it_does(void **state)
+{
+    (void)state;
+    char out[8192];
+    assert_int_equal(hn_test_run(out, sizeof out, "%s --help", HN_SEAT_HOST_CLI), 0);
+    assert_non_null(strstr(out, "--no-restraint"));
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --model models/female35.yaml --seat models/seats/generic.yaml "
+                                 "--pulse medium --live-from-ms -500 --duration-ms 30",
+                                 HN_SEAT_HOST_CLI),
+                     1);
+    assert_non_null(strstr(out, "--live-from-ms -500: the neck is held rigid through the "
+                                "settling (its model file has no control block), never live"));
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --model models/female35_active.yaml --seat "
+                                 "models/seats/generic.yaml --pulse medium --rigid-settle "
+                                 "--live-from-ms -500 --duration-ms 30",
+                                 HN_SEAT_HOST_CLI),
+                     1);
+    assert_non_null(strstr(out, "held rigid through the settling (--rigid-settle)"));
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --model models/female35_active.yaml --seat "
+                                 "models/seats/generic.yaml --pulse medium --settle-ms 1500 "
+                                 "--live-from-ms -2000 --duration-ms 30",
+                                 HN_SEAT_HOST_CLI),
+                     1);
+    assert_non_null(strstr(out, "expected a time within the settling, from -1500 ms"));
+    int rc = hn_test_run(out, sizeof out,
+                         "%s --seat models/seats/generic.yaml --pulse medium --settle-ms 1500 "
+                         "--duration-ms 60",
+                         HN_SEAT_HOST_CLI);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    print_message("%s", strstr(out, "  T1 x") ? strstr(out, "  T1 x") : out);
+    /* 60 ms: T1 still accelerating, the head not yet on the restraint */
+    assert_non_null(strstr(out, "T1 x acceleration largest (at the record's end, no peak)"));
+    assert_non_null(strstr(out, "no tension (Fz at most -"));
+    assert_null(strstr(out, "tension peak -"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -752,6 +797,7 @@ int main(void)
         cmocka_unit_test(test_settling_neck_smoothed_t1),
         cmocka_unit_test(test_settled_once_runs_as_settled_alone),
         cmocka_unit_test(test_reflex_refused_on_a_body_not_at_rest),
+        cmocka_unit_test(test_seat_host_says_what_it_does),
         cmocka_unit_test(test_pulse_neck_tolerances),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

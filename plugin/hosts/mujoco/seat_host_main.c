@@ -14,6 +14,7 @@
  */
 #include "assess/seat_criteria.h"
 #include "base/base.h"
+#include "model/injury.h"
 #include "model/pulse.h"
 #include "plugin/headneck_plugin.h"
 #include "seat_run.h"
@@ -50,10 +51,11 @@ static void usage(FILE *fp)
         "                     (default the model file's; needs its control block)\n"
         "  --rigid-settle     hold the neck rigid while settling (default: live with\n"
         "                     postural control when the model has a control block)\n"
-        "  --live-from-ms T   the live neck's start (T < 0; default the settling's last\n"
-        "                     third; rigid before)\n"
+        "  --live-from-ms T   the live neck's start (-settle-ms <= T < 0; default the\n"
+        "                     settling's last third; rigid before; a live-settling neck only)\n"
         "  --backset-mm B     the head restraint's backset (needs the head restraint)\n"
         "  --hr-height-mm H   its height (likewise)\n"
+        "  --no-restraint     no head restraint, whatever the seat file has\n"
         "  --settle-ms MS     settling before the pulse (default 3000; belt buckled halfway)\n"
         "  --duration-ms MS   time after the pulse's onset (default 300)\n"
         "  --dt-ms MS         MuJoCo timestep and communication step of the pulse\n"
@@ -150,6 +152,14 @@ static int parse_args(int argc, char **argv, options *o)
     return 0;
 }
 
+/* "peak", or for a value at the record's end (within HN_PEAK_AT_END_MS of
+ * it) what it is: the largest there, the curve may still be rising. */
+static const char *peak_word(double t_s, const options *o)
+{
+    return hn_peak_at_end(t_s * 1e3, o->duration_ms) ? "largest (at the record's end, no peak)"
+                                                     : "peak";
+}
+
 static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_seat *seat,
                           const hn_pulse *p, const hn_seatrun_result *r)
 {
@@ -185,12 +195,18 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
     printf("pulse %s%s: sled dv %.3f m/s = %.2f km/h, peak %.2f g\n", p->name,
            p->reconstructed ? " (RECONSTRUCTED)" : "", pk->dv, pk->dv * 3.6,
            hn_pulse_peak(p) / HN_G0);
-    printf(
-        "  T1 x acceleration peak (unfiltered, along T1's own x) %.2f g at %.1f ms; head extension rel. T1 peak %.1f deg at "
-        "%.1f ms; upper neck Fx %+.0f / %+.0f N, tension peak %.0f N at %.1f ms; seatback "
-        "deflection peak %.2f deg at %.1f ms\n",
-        pk->t1_ax / HN_G0, pk->t1_ax_t * 1e3, pk->ext, pk->ext_t * 1e3, pk->fx_pos, pk->fx_neg,
-        pk->fz, pk->fz_t * 1e3, pk->sb / DEG, pk->sb_t * 1e3);
+    char fz[96]; /* the largest Fz: a tension, or none (it said "tension peak -26 N") */
+    if (pk->fz > 0.0)
+        snprintf(fz, sizeof fz, "tension %s %.0f N at %.1f ms", peak_word(pk->fz_t, o), pk->fz,
+                 pk->fz_t * 1e3);
+    else
+        snprintf(fz, sizeof fz, "no tension (Fz at most %.0f N, compression)", pk->fz);
+    printf("  T1 x acceleration %s (unfiltered, along T1's own x) %.2f g at %.1f ms; head "
+           "extension rel. T1 %s %.1f deg at %.1f ms; upper neck Fx %+.0f / %+.0f N, %s; "
+           "seatback deflection %s %.2f deg at %.1f ms\n",
+           peak_word(pk->t1_ax_t, o), pk->t1_ax / HN_G0, pk->t1_ax_t * 1e3, peak_word(pk->ext_t, o),
+           pk->ext, pk->ext_t * 1e3, pk->fx_pos, pk->fx_neg, fz, peak_word(pk->sb_t, o),
+           pk->sb / DEG, pk->sb_t * 1e3);
     if (r->restraint)
         printf("  head restraint: T-HRC %.1f .. %.1f ms (the neck's, NaN: no contact or not "
                "ended)\n",

@@ -293,8 +293,24 @@ int hn_seatrun_settles_live(const hn_model *m, const hn_seatrun_opts *o)
 /* The settling neck: posture control, no reflex, no restraint. */
 static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, size_t len)
 {
-    if (!hn_seatrun_settles_live(nc->model, o))
+    if (!hn_seatrun_settles_live(nc->model, o)) {
+        if (!isnan(o->live_from_ms)) { /* it was ignored without a word */
+            snprintf(err, len,
+                     "--live-from-ms %g: the neck is held rigid through the settling (%s), never "
+                     "live",
+                     o->live_from_ms,
+                     o->rigid_settle ? "--rigid-settle" : "its model file has no control block");
+            return 0;
+        }
         return 1;
+    }
+    if (!(isnan(o->live_from_ms) || (o->live_from_ms >= -o->settle_ms && o->live_from_ms < 0))) {
+        snprintf(err, len,
+                 "--live-from-ms %g: expected a time within the settling, from -%g ms (its "
+                 "start, --settle-ms) to below 0",
+                 o->live_from_ms, o->settle_ms);
+        return 0;
+    }
     if (hnp_neck_create_shared(nc->model, o->case_number, &nc->settle_neck) != HNP_OK ||
         hnp_neck_set_control(nc->settle_neck, "posture") != HNP_OK) {
         snprintf(err, len, "the settling neck: %s",
