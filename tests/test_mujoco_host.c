@@ -527,13 +527,39 @@ static void test_program_writes_the_csv_and_summary(void **state)
     assert_true(times_read_against_the_end(out, 20.0) >= 5); /* three of T1, two of the neck */
     assert_non_null(strstr(out, "the plugin's neck through its C ABI"));
     /* the default neck is the active one (issue 23); --model chooses */
-    assert_non_null(strstr(out, "neck (female35_active case 3, C ABI)"));
+    assert_non_null(
+        strstr(out, "neck (female35_active case 3, control posture+reflex (the model file's), "
+                    "C ABI)"));
     static char out2[8192];
     assert_int_equal(hn_test_run(out2, sizeof out2,
                                  "%s --duration-ms 5 --dt-ms 0.5 --settle-ms 10 --model %s",
                                  HN_MJHOST_CLI, HN_SOURCE_DIR "/models/female35.yaml"),
                      0);
-    assert_non_null(strstr(out2, "neck (female35 case 3, C ABI)"));
+    assert_non_null(strstr(out2, "neck (female35 case 3, control none (the model file's), C ABI)"));
+    /* --control chooses the neck's control, and the CSV's header names it
+     * (the host had no --control, and named none); --passive is control
+     * none, and refused beside the reflex, which drives the dampers */
+    char csv2[128];
+    snprintf(csv2, sizeof csv2, "%s/posture.csv", dir);
+    assert_int_equal(hn_test_run(out2, sizeof out2,
+                                 "%s --duration-ms 5 --dt-ms 0.5 --settle-ms 10 --control posture "
+                                 "--out %s",
+                                 HN_MJHOST_CLI, csv2),
+                     0);
+    assert_non_null(strstr(out2, "neck (female35_active case 3, control posture, C ABI)"));
+    char *posture = hn_test_slurp(csv2);
+    assert_non_null(strstr(posture, "/models/female35_active.yaml, case 3, control posture;"));
+    free(posture);
+    assert_int_equal(hn_test_run(out2, sizeof out2,
+                                 "%s --duration-ms 5 --dt-ms 0.5 --settle-ms 10 --passive",
+                                 HN_MJHOST_CLI),
+                     0);
+    assert_non_null(strstr(out2, "control none (--passive), C ABI)"));
+    assert_int_equal(
+        hn_test_run(out2, sizeof out2, "%s --passive --control posture+reflex", HN_MJHOST_CLI), 2);
+    assert_non_null(strstr(out2, "--passive and --control posture+reflex"));
+    assert_int_equal(hn_test_run(out2, sizeof out2, "%s --control fast", HN_MJHOST_CLI), 2);
+    assert_non_null(strstr(out2, "unknown control mode 'fast'"));
     char path[128];
     snprintf(path, sizeof path, "%s/run.csv", dir);
     FILE *fp = fopen(path, "r");

@@ -12,6 +12,7 @@
  * Exit status: 0 ok, 1 failed run, 2 bad usage.
  */
 #include "base/base.h"
+#include "headneck.h"
 #include "model/channels.h"
 #include "assess/score.h"
 #include "mujoco_host.h"
@@ -38,6 +39,8 @@ typedef enum { NECK_REAL, NECK_STANDIN, NECK_NONE } neck_kind;
 typedef struct options {
     double duration_ms, dt_ms, settle_ms, peak_mps2, pulse_ms;
     const char *out, *sled, *model;
+    const char *control;   /* --control, NULL: none after --passive, else the model file's */
+    char control_text[64]; /* the neck's control as the CSV and the summary name it */
     int case_number, passive, quiet;
     neck_kind neck;
 } options;
@@ -55,7 +58,9 @@ static void usage(FILE *fp)
         "                     head and neck above T1: coupling test only) or none\n"
         "  --model FILE       the neck's model (default %s)\n"
         "  --case N           its case (default %d)\n"
-        "  --passive          passive neck damping c = c(0)\n"
+        "  --passive          the paper's passive neck: damping c = c(0), control none\n"
+        "  --control MODE     the neck's control: none, posture, posture+reflex\n"
+        "                     (default the model file's; posture needs its control block)\n"
         "  --duration-ms MS   time after the pulse's onset (default 250)\n"
         "  --dt-ms MS         MuJoCo timestep, 0.01..10 (default 0.1)\n"
         "  --settle-ms MS     settling on the seat before the pulse (default 500)\n"
@@ -142,7 +147,14 @@ static int parse_args(int argc, char **argv, options *o)
             o->case_number = (int)c;
         } else if (strcmp(a, "--model") == 0 && i + 1 < argc)
             o->model = argv[++i];
-        else if (strcmp(a, "--quiet") == 0)
+        else if (strcmp(a, "--control") == 0 && i + 1 < argc) {
+            hn_control_mode m;
+            if (hn_control_mode_parse(argv[++i], &m) != HN_OK) {
+                fprintf(stderr, "headneck_mujoco_host: --control: %s\n", hn_last_error());
+                return 2;
+            }
+            o->control = argv[i];
+        } else if (strcmp(a, "--quiet") == 0)
             o->quiet = 1;
         else if ((strcmp(a, "--out") == 0 || strcmp(a, "--sled") == 0) && i + 1 < argc)
             *(a[2] == 'o' ? &o->out : &o->sled) = argv[++i];
@@ -153,6 +165,37 @@ static int parse_args(int argc, char **argv, options *o)
         }
     }
     return 0;
+}
+
+/* The neck's control as the run has it into o->control_text: --control's,
+ * none after --passive, else the model file's (hnp_neck_create sets no
+ * load case); 0 (message printed) for --passive with the reflex, which
+ * drives the dampers (cosim refuses it too) or an unreadable model. */
+static int name_control(options *o)
+{
+    hn_control_mode mode = HN_CONTROL_NONE;
+    if (o->control)
+        hn_control_mode_parse(o->control, &mode);
+    if (o->passive && mode == HN_CONTROL_POSTURE_REFLEX) {
+        fprintf(stderr, "headneck_mujoco_host: --passive and --control posture+reflex: the "
+                        "reflex drives the dampers, so --passive would change nothing; give "
+                        "one\n");
+        return 0;
+    }
+    if (o->control || o->passive) {
+        snprintf(o->control_text, sizeof o->control_text, "%s%s", hn_control_mode_name(mode),
+                 o->control ? "" : " (--passive)");
+        return 1;
+    }
+    hn_model *m = NULL;
+    if (hn_model_load(o->model, &m) != HN_OK) {
+        fprintf(stderr, "headneck_mujoco_host: %s\n", hn_last_error());
+        return 0;
+    }
+    snprintf(o->control_text, sizeof o->control_text, "%s (the model file's)",
+             hn_control_mode_name(hn_control_of_run(m, NULL, HN_CONTROL_DEFAULT)));
+    hn_model_free(m);
+    return 1;
 }
 
 /* The real neck through the C ABI, as the host's callback. */
@@ -214,9 +257,10 @@ static void write_header(FILE *fp, const options *o, const hn_mjhost *h)
     fprintf(fp, "# neck: %s", neck_text(o));
     if (o->neck == NECK_REAL)
         fprintf(fp,
-                "; model %s, case %d%s; two-way, its load on T1 applied to the torso over the "
-                "next step; started at t = 0 (rigid in its posture while settling)",
-                o->model, o->case_number, o->passive ? ", passive damping" : "");
+                "; model %s, case %d, control %s%s; two-way, its load on T1 applied to the "
+                "torso over the next step; started at t = 0 (rigid in its posture while "
+                "settling)",
+                o->model, o->case_number, o->control_text, o->passive ? ", passive damping" : "");
     fprintf(fp, "\n");
     fprintf(fp,
             "# T1: body 'torso', centre (%.3f, %.3f, %.3f) m in its frame, axes turned %.0f deg "
@@ -296,7 +340,8 @@ static int open_neck(const options *o, neck_ctx *nc)
 {
     if (hnp_abi_version() != HNP_ABI_VERSION ||
         hnp_neck_create(o->model, o->case_number, &nc->neck) != HNP_OK ||
-        (o->passive && hnp_neck_set_passive(nc->neck, 1) != HNP_OK)) {
+        (o->passive && hnp_neck_set_passive(nc->neck, 1) != HNP_OK) ||
+        (o->control && hnp_neck_set_control(nc->neck, o->control) != HNP_OK)) {
         fprintf(stderr, "headneck_mujoco_host: %s\n",
                 nc->neck ? hnp_neck_error(nc->neck) : hnp_last_error());
         hnp_neck_free(nc->neck);
@@ -392,13 +437,14 @@ static void print_summary(const options *o, const hn_mjhost *h, const neck_ctx *
         snprintf(v, sizeof v, "%+.2f deg", np->rel_deg);
         char load[48], load_when[96];
         snprintf(load, sizeof load, "%.1f N", np->load_N);
-        printf("neck (%s case %d, C ABI): peak head angle rel. T1 (positive = extension) %s; "
-               "peak load on T1 %s (fx %.1f N, fz %.1f N, my %.2f N.m); peak upper neck Fx "
-               "%.1f N, Fz %.1f N, My %.2f N.m; %ld neck steps\n",
-               model_stem(o->model, stem, sizeof stem), o->case_number,
-               peak_at(pk, v, np->rel_deg >= 0, np->rel_t, when, sizeof when),
-               peak_at(pk, load, 1, np->load_t, load_when, sizeof load_when), np->load[0],
-               np->load[1], np->load[2], np->fx, np->fz, np->my, steps);
+        printf(
+            "neck (%s case %d, control %s, C ABI): peak head angle rel. T1 (positive = extension) %s; "
+            "peak load on T1 %s (fx %.1f N, fz %.1f N, my %.2f N.m); peak upper neck Fx "
+            "%.1f N, Fz %.1f N, My %.2f N.m; %ld neck steps\n",
+            model_stem(o->model, stem, sizeof stem), o->case_number, o->control_text,
+            peak_at(pk, v, np->rel_deg >= 0, np->rel_t, when, sizeof when),
+            peak_at(pk, load, 1, np->load_t, load_when, sizeof load_when), np->load[0], np->load[1],
+            np->load[2], np->fx, np->fz, np->my, steps);
     }
     printf("%ld steps of %g ms (%g ms settling) in %.2f s CPU\n", settle_steps + run_steps,
            o->dt_ms, o->settle_ms, wall);
@@ -418,6 +464,8 @@ int main(int argc, char **argv)
         return 2;
     char err[1200];
     neck_ctx nc = {0};
+    if (o.neck == NECK_REAL && !name_control(&o))
+        return o.passive && o.control ? 2 : 1;
     if (o.neck == NECK_REAL && !open_neck(&o, &nc))
         return 1;
     hn_mjhost *h = hn_mjhost_create(o.sled, o.dt_ms * 1e-3, err, sizeof err);
