@@ -433,6 +433,32 @@ static void test_set_refuses_bad_members(void **state)
     assert_int_equal(leftovers(d), 0);
 }
 
+/* The command line a manifest and a file header record: plain arguments as
+ * they are, the rest single-quoted so that a shell runs the line again, and
+ * room for an argument of nothing but quotes (each one becomes 4 bytes, the
+ * buffer allowed 2 a byte: 100 quotes ran past its end). */
+static void test_command_line_is_quoted_and_fits(void **state)
+{
+    (void)state;
+    char quotes[101], want[800];
+    memset(quotes, 0x27, 100);
+    quotes[100] = 0;
+    char *argv[] = {"simulate", "models/female35.yaml", "--out", "a b.csv", "", "it's", quotes};
+    char *line = hn_command_line("headneck", 7, argv);
+    assert_non_null(line);
+    size_t n = (size_t)snprintf(want, sizeof want,
+                                "headneck simulate models/female35.yaml --out 'a b.csv' '' "
+                                "'it'\\''s' '");
+    for (int k = 0; k < 100; k++)
+        n += (size_t)snprintf(want + n, sizeof want - n, "'\\''");
+    snprintf(want + n, sizeof want - n, "'");
+    assert_string_equal(line, want);
+    free(line);
+    char *host = hn_command_line("headneck_simbody_host", 2, (char *[]){"--out-dir", "x"});
+    assert_string_equal(host, "headneck_simbody_host --out-dir x");
+    free(host);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -445,6 +471,7 @@ int main(void)
         cmocka_unit_test(test_set_abort_leaves_the_folder_as_it_was),
         cmocka_unit_test(test_set_lock_refuses_a_second_writer),
         cmocka_unit_test(test_set_refuses_bad_members),
+        cmocka_unit_test(test_command_line_is_quoted_and_fits),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -249,6 +249,11 @@ void hn_vappendf(char *buf, size_t len, size_t *used, const char *fmt, va_list a
  * but without its cost: the copy's length (strlen(out)). */
 size_t hn_strcut(char *out, size_t len, const char *s);
 
+/* "PROGRAM <argv...>" as one line, arguments with blanks or shell
+ * characters single-quoted (a line a shell runs again), for file headers
+ * and manifests; malloc'd (NULL: no memory). */
+char *hn_command_line(const char *program, int argc, char **argv);
+
 /* s without its leading blanks (space, tab) and, cut in place, its trailing
  * blanks and line end (space, tab, CR, LF): a field or line of a text file. */
 char *hn_trim(char *s);

@@ -2,6 +2,7 @@
 #include "base/base.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void hn_vappendf(char *buf, size_t len, size_t *used, const char *fmt, va_list ap)
@@ -35,5 +36,36 @@ char *hn_trim(char *s)
     char *e = s + strlen(s);
     while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n'))
         *--e = '\0';
+    return s;
+}
+
+char *hn_command_line(const char *program, int argc, char **argv)
+{
+    size_t len = strlen(program) + 16;
+    for (int i = 0; i < argc; i++)
+        len += 4 * strlen(argv[i]) + 4; /* a quote becomes 4 bytes; its quotes, a blank */
+    char *s = malloc(len), *p = s;
+    if (!s)
+        return NULL;
+    p += sprintf(p, "%s", program);
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        int quote = !*a || strpbrk(a, " \t'\"$`\\;&|<>()*?") != NULL;
+        *p++ = ' ';
+        if (!quote) {
+            p += sprintf(p, "%s", a);
+            continue;
+        }
+        *p++ = '\'';
+        for (; *a; a++) {
+            if (*a == '\'') {
+                memcpy(p, "'\\''", 4);
+                p += 4;
+            } else
+                *p++ = *a;
+        }
+        *p++ = '\'';
+        *p = '\0';
+    }
     return s;
 }

@@ -11,36 +11,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-char *hn_arg_command_line(int argc, char **argv)
-{
-    size_t len = 16;
-    for (int i = 0; i < argc; i++)
-        len += 2 * strlen(argv[i]) + 4;
-    char *s = malloc(len), *p = s;
-    if (!s)
-        return NULL;
-    p += sprintf(p, "headneck");
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        int quote = !*a || strpbrk(a, " \t'\"$`\\;&|<>()*?") != NULL;
-        *p++ = ' ';
-        if (!quote) {
-            p += sprintf(p, "%s", a);
-            continue;
-        }
-        *p++ = '\'';
-        for (; *a; a++) {
-            if (*a == '\'') {
-                memcpy(p, "'\\''", 4);
-                p += 4;
-            } else
-                *p++ = *a;
-        }
-        *p++ = '\'';
-        *p = '\0';
-    }
-    return s;
-}
+char *hn_arg_command_line(int argc, char **argv) { return hn_command_line("headneck", argc, argv); }
 
 static int is_dir(const char *p)
 {
