@@ -261,8 +261,20 @@ static void test_out_dir_is_one_output_set(void **state)
     assert_non_null(strstr(manifest, "\"simbody_monolithic.csv\""));
     assert_non_null(strstr(manifest, "\"simbody_cosim_1ms.csv\""));
     assert_non_null(strstr(manifest, "\"simbody_steps.csv\""));
+    /* the command as given (it was "--out-dir DIR" alone, whatever ran) */
+    char want[600];
+    snprintf(want, sizeof want,
+             "\"command\": \"headneck_simbody_host --model %s --out-dir %s --steps-ms 1 "
+             "--duration-ms 20 --quiet\"",
+             MODEL, sub);
+    assert_non_null(strstr(manifest, want));
     free(manifest);
     snprintf(path, sizeof path, "%s/simbody_monolithic.csv", sub);
+    char *csv = hn_test_slurp(path); /* the columns' conventions, as the channels' */
+    assert_non_null(strstr(csv, "# frame: t1_x_mm, t1_z_mm T1's centre in the sled frame S (x "
+                                "forward, z down)"));
+    assert_non_null(strstr(csv, "t1_load_* the neck's load on T1 at its centre, model frame M"));
+    free(csv);
     static double v[300];
     assert_int_equal(column(path, "time_ms", v, 300), 21);
     assert_int_equal(hn_test_run(out, sizeof out, "mkdir %s/simbody_cosim_0.5ms.csv", sub), 0);

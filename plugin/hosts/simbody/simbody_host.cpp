@@ -167,6 +167,7 @@ struct Options {
     hn_control_mode control = HN_CONTROL_DEFAULT; /* --control; the model file's */
     double duration_ms = 250, accuracy = 1e-7;
     std::vector<double> steps_ms{0.05, 0.1, 0.2, 0.5, 1.0, 2.0};
+    std::string command; /* the command line, for the manifest */
 };
 
 void usage(FILE *fp)
@@ -182,7 +183,8 @@ void usage(FILE *fp)
         "  DIR/simbody_cosim_<H>ms.csv and DIR/simbody_steps.csv (the differences).\n"
         "  --prescribed: T1 follows the load case (as `headneck simulate`), the neck\n"
         "  attached; writes FILE.csv.\n"
-        "  --model FILE         the model (default models/female35_active.yaml: the per-level\n"
+        "  --model FILE         the model (default models/female35_active.yaml, from the\n"
+        "                       current folder: the per-level\n"
         "                       neck with its postural control and reflex; its control\n"
         "                       block's mode runs in both couplings, docs/model.md §17)\n"
         "  --control MODE       none, posture or posture+reflex (default: the model file's)\n"
@@ -533,6 +535,13 @@ bool run_cosim(const hn_model *model, const Options &o, double H, double g,
 
 /* The files' line naming the active neck's mode (none: no line, the files
  * as before the controller). */
+/* The columns' conventions, as `headneck channels` gives them. */
+const char FRAME_LINE[] =
+    "# frame: t1_x_mm, t1_z_mm T1's centre in the sled frame S (x forward, z down), relative to "
+    "the sled and to t = 0; t1_theta_deg, head_rel_t1_deg about y of S, extension positive, "
+    "relative to t = 0 (head minus T1); t1_load_* the neck's load on T1 at its centre, model "
+    "frame M (x forward, z up, moment flexion positive)\n";
+
 std::string control_line(const hn_model *model, hn_control_mode m)
 {
     if (m == HN_CONTROL_DEFAULT)
@@ -647,7 +656,7 @@ int run_prescribed(const hn_model *model, const Options &o)
         std::string("# headneck_simbody_host --prescribed: the neck attached to a Simbody system "
                     "(plugin/headneck_simbody.h), T1 prescribed by ") +
         hn_loadcase_path(lc) + " (" + (hn_loadcase_is_synthetic(lc) ? "SYNTHETIC" : "measured") +
-        ")\n# model: " + hn_model_path(model) + tail + control_line(model, o.control);
+        ")\n# model: " + hn_model_path(model) + tail + control_line(model, o.control) + FRAME_LINE;
     bool ok = write_rows(o.out, rows, header);
     if (ok && !o.quiet)
         std::printf("prescribed T1: %.0f ms in %.2f s wall (%d RungeKuttaMerson steps); head rel. "
@@ -752,8 +761,7 @@ int run_hosts(const hn_model *model, const Options &o)
     /* every file of DIR is one output set (base.h): staged, and moved into
      * place together with DIR/manifest.json only when all are complete */
     hn_outset *set = nullptr;
-    const std::string command = std::string("headneck_simbody_host --out-dir ") + o.out_dir;
-    if (hn_outset_begin(o.out_dir, command.c_str(), &set) != HN_OK) {
+    if (hn_outset_begin(o.out_dir, o.command.c_str(), &set) != HN_OK) {
         std::fprintf(stderr, "headneck_simbody_host: %s\n", hn_last_error());
         return 1;
     }
@@ -769,7 +777,7 @@ int run_hosts(const hn_model *model, const Options &o)
         std::string("# headneck_simbody_host: made-up seated upper body (ESTIMATED) on a sled, "
                     "SYNTHETIC pulse 37 m/s^2 sin^2, 150 ms\n# model: ") +
         hn_model_path(model) + ", case " + std::to_string(o.case_number) + "\n" +
-        control_line(model, o.control);
+        control_line(model, o.control) + FRAME_LINE;
     std::string path = member(set, "simbody_monolithic.csv");
     if (path.empty() ||
         !write_rows(path.c_str(), mono, header + "# monolithic: the neck attached, RungeKuttaMerson\n")) {
@@ -808,6 +816,10 @@ int main(int argc, char **argv)
 {
     Options o;
     int rc = parse(argc, argv, o);
+    if (char *line = hn_command_line("headneck_simbody_host", argc - 1, argv + 1)) {
+        o.command = line; /* the manifest's: it was "--out-dir DIR" whatever was given */
+        std::free(line);
+    }
     if (rc == 1) {
         usage(stdout);
         return 0;
