@@ -131,6 +131,8 @@ hn_status hn_fig_title(cairo_t *cr, double width, double height, const hn_fig_ti
     info_line(cr, x, &y, w, "Load case", d->loadcase);
     info_line(cr, x, &y, w, "Input", d->input_source);
     info_line(cr, x, &y, w, "Corridors", d->corridor_source);
+    if (d->run && d->run[0])
+        info_line(cr, x, &y, w, "Run", d->run);
     char ver[128];
     snprintf(ver, sizeof ver, "headneck %s · generated %s", hn_version(), date);
     info_line(cr, x, &y, w, "Software", ver);

@@ -285,6 +285,7 @@ typedef struct hn_fig_title_data {
     const char *loadcase;     /* plain text (escaped here), or NULL */
     const char *input_source; /* e.g. the input file and "SYNTHETIC JARI-like" */
     const char *corridor_source;
+    const char *run;  /* how the cases ran, or NULL */
     const char *date; /* NULL: now, UTC */
     const char *footer;
     int synthetic;

@@ -130,8 +130,8 @@ static void fmt_value(char *out, size_t len, double v, const char *fmt)
 static hn_status page_title(pager *p)
 {
     const hn_report *r = p->r;
-    char lc[2048] = "", in[2048] = "", cor[4096] = "", foot[FOOTER_LEN];
-    size_t a = 0, b = 0, c = 0;
+    char lc[2048] = "", in[2048] = "", cor[4096] = "", run[1024] = "", foot[FOOTER_LEN];
+    size_t a = 0, b = 0, c = 0, u = 0;
     for (int s = 0; s < r->nset; s++) {
         const hn_report_set *set = &r->sets[s];
         const char *sep = s ? "; " : "";
@@ -148,6 +148,8 @@ static hn_status page_title(pager *p)
                        : "");
         if (set->corridor_scaling_full)
             hn_appendf(cor, sizeof cor, &c, " — %s", set->corridor_scaling_full);
+        if (set->run)
+            hn_appendf(run, sizeof run, &u, "%s%s: %s", u ? "; " : "", set->name, set->run);
     }
     int synthetic = 0;
     for (int s = 0; s < r->nset; s++)
@@ -169,6 +171,7 @@ static hn_status page_title(pager *p)
         .loadcase = lc,
         .input_source = in,
         .corridor_source = cor,
+        .run = run,
         .date = r->date,
         .footer = foot,
         .synthetic = synthetic,

@@ -57,12 +57,13 @@ typedef struct hn_report_set {
                                           label on every footer, or NULL: not stated */
     const char *corridor_scaling_full; /* the long one (title page), or NULL */
     int synthetic;                     /* the load case, input or corridors are synthetic */
-    const hn_report_case *cases;       /* ncase, in the order shown */
-    int ncase;                         /* 1 .. HN_REPORT_MAX_CASES */
-    const char *channels; /* corridor pages for these channels (comma-separated), "all",
+    const char *run; /* how the cases ran (control, integrator, tolerances, dynamics), or NULL */
+    const hn_report_case *cases; /* ncase, in the order shown */
+    int ncase;                   /* 1 .. HN_REPORT_MAX_CASES */
+    const char *channels;        /* corridor pages for these channels (comma-separated), "all",
                                     or NULL: every scored channel but T1's own (t1_*: the
                                     prescribed input, shown on the input page) */
-    int motion_case[2];   /* motion sequence: case numbers, [1] in grey; 0: none */
+    int motion_case[2];          /* motion sequence: case numbers, [1] in grey; 0: none */
     hn_report_sensitivity sensitivity; /* nscale 0: none */
 } hn_report_set;
 

@@ -163,10 +163,16 @@ static void test_female_against_scaled_male(void **state)
     assert_null(strstr(text[1], "SYNTHETIC DATA")); /* the anthropometry: the files only */
     contains(text[0], "2026-01-01", "title");
     contains(text[0], "SYNTHETIC: a virtual population", "title");
+    /* how every run integrated, on the title page, stdout and the JSON (it
+     * was said nowhere) */
+    contains(text[0], "Runs: cvode rtol 1e-05 atol 1e-06, dynamics chain.", "title");
+    contains(out, "every run cvode rtol 1e-05 atol 1e-06, dynamics chain, its control in [ ]",
+             "stdout");
 
     /* the tables and the reading show the JSON's numbers */
     char *js = hn_test_slurp(json);
     assert_null(strstr(js, "nan"));
+    contains(js, "\"run\": \"cvode rtol 1e-05 atol 1e-06, dynamics chain\",", "JSON");
     for (int s = 0; s < 2; s++) {
         const char *set =
             s == 0 ? "\"loadcase\": \"jari_synthetic\"" : "\"loadcase\": \"stemper2004_passive\"";

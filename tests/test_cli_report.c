@@ -158,6 +158,9 @@ static void test_report_in_process(void **state)
     assert_non_null(strstr(t, "head.mass_kg"));
     assert_non_null(strstr(t, "stemper2004_passive (models/loadcases/stemper2004_passive.yaml)"));
     assert_non_null(strstr(t, "SYNTHETIC: a virtual population of the model"));
+    /* how the cases ran, for each set (it was said nowhere in the report) */
+    assert_non_null(strstr(t, "Run"));
+    assert_non_null(strstr(t, "control none · cvode rtol 1e-05 atol 1e-06 · dynamics chain"));
     /* the summary: both sets, the synthetic best case marked as what it is,
      * and the intercepts Nkm used */
     t = text[1];

@@ -11,6 +11,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+int hn_arg_suffix(const char *cmd, const char *opt, const char *path, const char *suffix,
+                  int stdout_ok)
+{
+    size_t n = strlen(path), k = strlen(suffix);
+    if ((n > k && !strcmp(path + n - k, suffix)) || (stdout_ok && hn_out_is_stdout(path)))
+        return 1;
+    fprintf(stderr, "headneck %s: %s %s: expected a file name ending in %s\n", cmd, opt, path,
+            suffix);
+    return 0;
+}
+
 char *hn_arg_command_line(int argc, char **argv) { return hn_command_line("headneck", argc, argv); }
 
 static int is_dir(const char *p)

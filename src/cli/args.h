@@ -7,6 +7,12 @@
 
 #include <stdio.h>
 
+/* 1 if path's name ends in suffix (".pdf", longer than it) or, with
+ * stdout_ok, is "-"; else 0 with "headneck CMD: OPT PATH: expected a file
+ * name ending in SUFFIX" printed. */
+int hn_arg_suffix(const char *cmd, const char *opt, const char *path, const char *suffix,
+                  int stdout_ok);
+
 /* "headneck <argv...>" as one line, arguments with blanks or shell
  * characters single-quoted, for file headers; malloc'd (NULL: no memory). */
 char *hn_arg_command_line(int argc, char **argv);

@@ -119,12 +119,6 @@ static int parse_args(int argc, char **argv, compare_opts *o)
     return hn_opt_parse(&USAGE, opts, argc, argv);
 }
 
-static int ends_with(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), k = strlen(suffix);
-    return n > k && !strcmp(s + n - k, suffix);
-}
-
 /* What the options must agree on; 0 (message printed) if they do not. */
 static int check_args(const compare_opts *o)
 {
@@ -135,16 +129,9 @@ static int check_args(const compare_opts *o)
                         "headneck " CMD ": note: '%s' is the same model file as '%s': their "
                         "runs are the same (differences 0, ratings 1)\n",
                         o->model_path[a], o->model_path[b]);
-    if (!ends_with(o->out, ".pdf") && !hn_out_is_stdout(o->out)) {
-        fprintf(stderr, "headneck " CMD ": --out %s: expected a file name ending in .pdf\n",
-                o->out);
+    if (!hn_arg_suffix(CMD, "--out", o->out, ".pdf", 1) ||
+        (o->json && !hn_arg_suffix(CMD, "--json", o->json, ".json", 1)))
         return 0;
-    }
-    if (o->json && !ends_with(o->json, ".json") && !hn_out_is_stdout(o->json)) {
-        fprintf(stderr, "headneck " CMD ": --json %s: expected a file name ending in .json\n",
-                o->json);
-        return 0;
-    }
     if (hn_run_options_check_scored(CMD, &o->run))
         return 0;
     int nset = o->nloadcase ? o->nloadcase : 1;
@@ -242,6 +229,10 @@ static int plan_sets(const compare_opts *o, compare_job *j)
             set->scaling_of = lc;
     }
     j->cmp.nset = nset;
+    hn_run_how how; /* the models' controls are theirs: each set names them */
+    hn_run_how_of(&o->run, &j->ctx[0], &how);
+    snprintf(j->cmp.run, sizeof j->cmp.run, "%s rtol %g atol %g, dynamics %s", how.integrator,
+             o->run.rtol, o->run.atol, how.dynamics);
     return 1;
 }
 
@@ -270,8 +261,9 @@ static int run_all(const compare_opts *o, compare_job *j)
 /* The measured numbers the closing notes quote, per set and model. */
 static void print_tables(const hn_compare *c)
 {
-    printf("compare: case %d; M1 = %s (%s) is the reference\n", c->case_number,
-           hn_model_name(c->model[0]), hn_model_path(c->model[0]));
+    printf("compare: case %d; M1 = %s (%s) is the reference; every run %s, its control in "
+           "[ ]\n",
+           c->case_number, hn_model_name(c->model[0]), hn_model_path(c->model[0]), c->run);
     for (int s = 0; s < c->nset; s++) {
         const hn_compare_set *set = &c->set[s];
         char lab[256];

@@ -66,6 +66,7 @@ typedef struct set_job {
     hn_report_case rc[HN_REPORT_MAX_CASES];
     char name[HN_NAME_LEN + 16], corridor_label[160], scaling[256], scaling_full[2048];
     char lc_from[PATH_MAX], in_from[PATH_MAX]; /* the CSVs' provenance */
+    char run[160];                             /* how the cases ran (hn_run_how_text) */
 } set_job;
 
 static void set_job_free(set_job *j)
@@ -235,13 +236,7 @@ static int check_args(const report_opts *o, const set_job *J, const set_job *P)
                 P->from ? "--from-passive" : "--passive-corridors", o->npassive);
         return 0;
     }
-    size_t ol = strlen(o->out);
-    if (ol < 5 || strcmp(o->out + ol - 4, ".pdf")) {
-        fprintf(stderr, "headneck " CMD ": --out %s: expected a file name ending in .pdf\n",
-                o->out);
-        return 0;
-    }
-    return 1;
+    return hn_arg_suffix(CMD, "--out", o->out, ".pdf", 0);
 }
 
 /* ---- planning ----------------------------------------------------------------- */
@@ -322,6 +317,7 @@ static int describe_set(const report_opts *o, set_job *j, int s, const hn_report
                                    sizeof j->scaling_full);
     set->synthetic = (lc && hn_loadcase_is_synthetic(lc)) ||
                      (j->ctx.input && hn_input_is_synthetic(j->ctx.input)) || j->cs.synthetic;
+    set->run = hn_run_how_text(&j->o, &j->ctx, j->run, sizeof j->run);
     set->cases = j->rc;
     set->ncase = j->ncase;
     if (s > 0) { /* the passive set has its own channels and no study */

@@ -245,14 +245,14 @@ static int run_cases(validate_plan *p, const validate_args *args)
 /* DIR/scores.json, naming the best case (lowest S); *best is its index or -1. */
 static int write_scores(validate_plan *p, const validate_args *a, int *best)
 {
-    int rkm = a->run.integrator == HN_INTEGRATOR_RKM; /* always on Simbody's system */
-    hn_json_run run = {
-        hn_model_path(p->ctx.model),
-        hn_control_mode_name(hn_control_of_run(p->ctx.model, p->ctx.loadcase, a->run.control)),
-        rkm ? "rkm" : "cvode",
-        rkm || a->run.dynamics == HN_DYNAMICS_SIMBODY ? "simbody" : "chain",
-        a->run.rtol,
-        a->run.atol};
+    hn_run_how how;
+    hn_run_how_of(&a->run, &p->ctx, &how);
+    hn_json_run run = {hn_model_path(p->ctx.model),
+                       how.control,
+                       how.integrator,
+                       how.dynamics,
+                       a->run.rtol,
+                       a->run.atol};
     double S[64];
     for (int k = 0; k < p->ncase; k++)
         S[k] = p->res[k].scores.S;

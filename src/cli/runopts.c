@@ -275,6 +275,25 @@ static int show_progress(double t, double duration, void *data)
     return 0;
 }
 
+void hn_run_how_of(const hn_run_options *o, const hn_run_context *ctx, hn_run_how *h)
+{
+    int rkm = o->integrator == HN_INTEGRATOR_RKM;
+    h->control = hn_control_mode_name(
+        hn_control_of_run(ctx->model, ctx->loadcase, (hn_control_mode)o->control));
+    h->integrator = rkm ? "rkm" : "cvode";
+    h->dynamics = rkm || o->dynamics == HN_DYNAMICS_SIMBODY ? "simbody" : "chain";
+}
+
+const char *hn_run_how_text(const hn_run_options *o, const hn_run_context *ctx, char *buf,
+                            size_t len)
+{
+    hn_run_how h;
+    hn_run_how_of(o, ctx, &h);
+    snprintf(buf, len, "control %s · %s rtol %g atol %g · dynamics %s", h.control, h.integrator,
+             o->rtol, o->atol, h.dynamics);
+    return buf;
+}
+
 const char *hn_run_peak_text(double deg, double t_ms, double end_ms, char *out, size_t len)
 {
     char value[48];

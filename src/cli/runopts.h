@@ -140,6 +140,19 @@ int hn_run_study_files(const hn_study *s, const char *model_path, hn_arg_file *i
  * Returns 0, or 2 with the message printed. */
 int hn_run_check_study_duration(const char *cmd, double duration_ms);
 
+/* How runs under o in ctx integrate, as their CSV headers say it. */
+typedef struct hn_run_how {
+    const char *control;    /* "none", "posture", "posture+reflex": --control, else the
+                               load case's, else the model file's */
+    const char *integrator; /* "cvode" or "rkm" */
+    const char *dynamics;   /* "chain" or "simbody" (rkm runs Simbody's system always) */
+} hn_run_how;
+void hn_run_how_of(const hn_run_options *o, const hn_run_context *ctx, hn_run_how *h);
+/* The same as one line: "control none · cvode rtol 1e-05 atol 1e-06 ·
+ * dynamics chain"; buf. */
+const char *hn_run_how_text(const hn_run_options *o, const hn_run_context *ctx, char *buf,
+                            size_t len);
+
 /* A summary's peak of a head angle (deg) at t_ms of a record ending at
  * end_ms: hn_peak_when_text's "80.04 deg at 175 ms" or, at the record's end,
  * "≥ 80.04 deg (still rising at 250 ms)" (≤ … falling below zero; a value

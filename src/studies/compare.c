@@ -741,8 +741,10 @@ hn_status hn_compare_write_json(const hn_compare *c, const char *path)
             "truncations\"},\n");
     fprintf(fp,
             "  \"reference\": \"the first model: every diff and ISO/TS 18571 rating is "
-            "against it\",\n  \"case\": %d,\n  \"models\": [\n",
+            "against it\",\n  \"case\": %d,\n  \"run\": ",
             c->case_number);
+    hn_json_str(fp, c->run);
+    fprintf(fp, ",\n  \"models\": [\n");
     for (int k = 0; k < c->nmodel; k++)
         json_model(fp, c, k);
     fprintf(fp, "  ],\n  \"sets\": [\n");

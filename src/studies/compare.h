@@ -116,6 +116,8 @@ typedef struct hn_compare {
     int case_number;
     int nset; /* 1 .. HN_COMPARE_MAX_SETS */
     hn_compare_set set[HN_COMPARE_MAX_SETS];
+    char run[160]; /* how every run integrated ("cvode rtol 1e-05 atol 1e-06, dynamics chain";
+                      each model's control is its set's), or "" */
     /* results of hn_compare_evaluate */
     hn_compare_anthropometry anthro[HN_COMPARE_MAX_MODELS];
 } hn_compare;
@@ -136,7 +138,7 @@ hn_status hn_compare_evaluate(hn_compare *c);
 int hn_compare_find_channel(const hn_compare_set *s, const char *name);
 
 /* Write the comparison as JSON (via a temporary file renamed on success):
- * {"case", "models": [{name, file, anthropometry…}], "sets": [{loadcase,
+ * {"case", "run", "models": [{name, file, anthropometry…}], "sets": [{loadcase,
  * input, corridors, channels: {name: {peak, t_ms, diff, diff_rel, iso18571}},
  * injury, scores, reading}]}; NaN as null. */
 hn_status hn_compare_write_json(const hn_compare *c, const char *path);
