@@ -269,6 +269,9 @@ static void test_bad_calls(void **state)
         /* RKM runs Simbody's system only: an explicit chain was run there */
         {"simulate models/female35.yaml --case 1 --integrator rkm --dynamics chain --out %s", 2,
          "--integrator rkm --dynamics chain: RKM integrates Simbody's system only"},
+        /* a line break in an argument would split the outputs' '#' lines */
+        {"simulate models/female35.yaml --case 1 --out '%s\nx.csv'", 2,
+         "argument 5 contains a line break"},
         /* the output step's range in the option's unit (it said 1e-08 s) */
         {"simulate models/female35.yaml --case 1 --dt-ms 0.00001 --out %s", 2,
          "an output interval of 1e-05 ms (--dt-ms): expected 0.001 .. 100 ms"},

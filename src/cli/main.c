@@ -41,6 +41,15 @@ int main(int argc, char **argv)
                 name);
         return 2;
     }
+    for (int i = 2; i < argc; i++) /* files' '#' lines and manifests record the arguments */
+        if (strpbrk(argv[i], "\n\r")) {
+            fprintf(stderr,
+                    "headneck %s: argument %d contains a line break: the outputs record their "
+                    "command line and file names on '#' header lines, which it would split "
+                    "(and headneck could not read its own output back); rename the file\n",
+                    c->name, i - 1);
+            return 2;
+        }
     argv[1] = (char *)c->name;
     int rc = c->run(argc - 1, argv + 1);
     hn_tmp_remove_all(); /* anything still staged belongs to no finished output */
