@@ -24,6 +24,7 @@
  * It writes about 1 GB of scratch files in a temporary folder and removes
  * them; it takes a minute or two.
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "base/base.h"
 
@@ -179,6 +180,8 @@ static void runs_on(const char *cli, const char *model, const char *input)
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv,
+               "usage: bench_limits [HEADNECK] [MODEL.yaml]   (from the source tree)\n");
     const char *cli = argc > 1 ? argv[1] : "build/headneck";
     const char *model = argc > 2 ? argv[2] : "models/female35.yaml";
     if (access(cli, X_OK) != 0) {

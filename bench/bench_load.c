@@ -338,8 +338,11 @@ int main(int argc, char **argv)
 {
     if (argc == 4 && !strcmp(argv[1], "--child"))
         return child(argv[2], atoi(argv[3]));
+    bench_help(argc, argv,
+               "usage: bench_load [MODEL.yaml] [SAMPLES] [REPEATS]   (from the source tree)\n");
     const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
-    int samples = argc > 2 ? atoi(argv[2]) : 21, repeats = argc > 3 ? atoi(argv[3]) : 21;
+    int samples = argc > 2 ? (int)bench_count("bench_load", "SAMPLES", argv[2], 1, 1000) : 21,
+        repeats = argc > 3 ? (int)bench_count("bench_load", "REPEATS", argv[3], 1, 1000) : 21;
     if (samples < 1 || samples > 1001)
         samples = 21;
     if (repeats < 1 || repeats > 1001)

@@ -33,6 +33,7 @@
  * --stop replaces the model's end stop (stiffness.stop_torque_Nm, stop_depth_deg,
  * stop_exponent, stop_dissipation_s_per_rad) for a sensitivity study.
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "assess/score.h"
 #include "model/injury.h"
@@ -230,6 +231,9 @@ static int report(const hn_model *m, int number, const hn_loadcase *lc, const ch
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv,
+               "usage: bench_loads [--stop T_Nm,DEPTH_DEG,EXPONENT,ALPHA_S_PER_RAD] [MODEL.yaml] "
+               "[PASSIVE_LOADCASE.yaml]\n");
     int a = 1, override = 0;
     hn_stop_law stop;
     if (a + 1 < argc && !strcmp(argv[a], "--stop")) {

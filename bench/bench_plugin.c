@@ -282,11 +282,13 @@ static int simulate(const bench *b, reference *ref, int repeats)
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv, "usage: bench_plugin MODEL.yaml [CASE] [REPEATS] [LOADCASE.yaml]\n");
     if (argc < 2) {
         fprintf(stderr, "usage: bench_plugin MODEL.yaml [CASE] [REPEATS] [LOADCASE.yaml]\n");
         return 2;
     }
-    int case_number = argc > 2 ? atoi(argv[2]) : 3, repeats = argc > 3 ? atoi(argv[3]) : 3;
+    int case_number = argc > 2 ? (int)bench_count("bench_plugin", "CASE", argv[2], 1, 99) : 3,
+        repeats = argc > 3 ? (int)bench_count("bench_plugin", "REPEATS", argv[3], 1, 1000) : 3;
     if (repeats < 1 || repeats > MAX_REPEATS)
         repeats = 3;
     hn_model *m;

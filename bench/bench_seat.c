@@ -20,6 +20,7 @@
  *     (default models/female35_active.yaml on models/hosts/female35_seated.xml,
  *      the generic seat, the medium pulse, backset 60 mm, dt 0.1 ms, 3 repeats)
  */
+#include "bench_target.h"
 #include "base/base.h"
 #include "model/pulse.h"
 #include "model/seat.h"
@@ -62,9 +63,11 @@ static double study(hn_seatrun_opts *o, int shared, hn_seat_criteria crit[NSTUDY
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv,
+               "usage: bench_seat [MODEL.yaml [BODY.xml [REPEATS]]]   (from the source tree)\n");
     const char *model = argc > 1 ? argv[1] : "models/female35_active.yaml";
     const char *body = argc > 2 ? argv[2] : "models/hosts/female35_seated.xml";
-    int repeats = argc > 3 ? atoi(argv[3]) : 3;
+    int repeats = argc > 3 ? (int)bench_count("bench_seat", "REPEATS", argv[3], 1, 100) : 3;
     hn_seat seat;
     hn_pulse pulse;
     if (hn_seat_load("models/seats/generic.yaml", &seat) != HN_OK ||

@@ -12,6 +12,7 @@
  *
  * usage: bench_simulate [MODEL.yaml] [REPEATS]   (run from the source tree)
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "model/channels.h"
 #include "model/solver.h"
@@ -71,8 +72,10 @@ static void fine_cost(const hn_model *m, int repeats)
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv,
+               "usage: bench_simulate [MODEL.yaml] [REPEATS]   (from the source tree)\n");
     const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
-    int repeats = argc > 2 ? atoi(argv[2]) : 5;
+    int repeats = argc > 2 ? (int)bench_count("bench_simulate", "REPEATS", argv[2], 1, 1000) : 5;
     if (repeats < 1 || repeats > 1000)
         repeats = 5;
     hn_model *m;

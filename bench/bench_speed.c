@@ -591,17 +591,23 @@ static void parts_block(const bench *b, int repeats)
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv,
+               "usage: bench_speed [MODEL.yaml] [CASE] [REPEATS [--case]]   (from the source "
+               "tree)\n       bench_speed MODEL.yaml --accuracy [RTOL ATOL]\n"
+               "       bench_speed MODEL.yaml --production [REPEATS]\n"
+               "       bench_speed MODEL.yaml CASE --tolerances\n");
     const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
-    bench b = {.case_number = argc > 2 ? atoi(argv[2]) : 3};
     int grid = argc > 3 && !strcmp(argv[3], "--tolerances");
     int case_only = argc > 4 && !strcmp(argv[4], "--case");
     int acc = argc > 2 && !strcmp(argv[2], "--accuracy");
     int production = argc > 2 && !strcmp(argv[2], "--production");
-    if (acc || production)
-        b.case_number = 3;
-    int repeats = argc > 3 && !grid ? atoi(argv[3]) : 21;
-    if (repeats < 1 || repeats > 1001)
-        repeats = 21;
+    bench b = {.case_number = argc > 2 && !acc && !production
+                                ? (int)bench_count("bench_speed", "CASE", argv[2], 1, 99)
+                                : 3};
+    int repeats = argc > 3 && !grid && !acc
+                    ? (int)bench_count("bench_speed", "REPEATS", argv[3], 1, 1001)
+                : production ? 15
+                             : 21;
 
     double t0 = hn_now_s();
     hn_model *m;
@@ -628,7 +634,7 @@ int main(int argc, char **argv)
         return 0;
     }
     if (production) {
-        production_block(&b, argc > 3 && atoi(argv[3]) > 0 ? atoi(argv[3]) : 15);
+        production_block(&b, repeats);
         return 0;
     }
     reference(&b);

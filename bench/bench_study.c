@@ -15,6 +15,7 @@
  *
  * usage: bench_study [REPEATS]   (run from the source tree; default 5 for (a))
  */
+#include "bench_target.h"
 #include "headneck.h"
 #include "base/base.h"
 #include "studies/sensitivity.h"
@@ -80,7 +81,8 @@ static int build_from_file(hn_study *s, const double *x, const char *path)
 
 int main(int argc, char **argv)
 {
-    int repeats = argc > 1 ? atoi(argv[1]) : 5;
+    bench_help(argc, argv, "usage: bench_study [REPEATS]   (from the source tree; default 5)\n");
+    int repeats = argc > 1 ? (int)bench_count("bench_study", "REPEATS", argv[1], 1, 1000) : 5;
     static hn_study s;
     double *u = NULL;
     int *factor = NULL;

@@ -205,8 +205,11 @@ static void mem_sweep(const char *path, long runs)
 
 int main(int argc, char **argv)
 {
+    bench_help(argc, argv,
+               "usage: bench_sweep [MODEL.yaml] [RUNS] [MEMRUNS]   (from the source tree)\n");
     const char *path = argc > 1 ? argv[1] : "models/female35.yaml";
-    long runs = argc > 2 ? atol(argv[2]) : 400, memruns = argc > 3 ? atol(argv[3]) : 10000;
+    long runs = argc > 2 ? bench_count("bench_sweep", "RUNS", argv[2], 1, 10000000) : 400,
+         memruns = argc > 3 ? bench_count("bench_sweep", "MEMRUNS", argv[3], 1, 10000000) : 10000;
     if (runs < 2)
         runs = 400;
     if (memruns < 10)
