@@ -403,6 +403,24 @@ static void test_written_test_reads_back(void **state)
     assert_int_equal(mkdir(p, 0777), 0);
     assert_int_equal(hn_mme_write(t, p), HN_OK);
     assert_int_equal(hn_test_dir_count(p), 3);
+    /* the same test with one channel fewer over it: the earlier write's
+     * second channel goes (at the set's commit, under its lock), the
+     * listed ones stay */
+    char ch2[900], ch1[900];
+    snprintf(ch1, sizeof ch1, "%s/Channel/RUN7.001", p);
+    snprintf(ch2, sizeof ch2, "%s/Channel/RUN7.002", p);
+    assert_true(hn_test_exists(ch2));
+    t->nchan = 1;
+    assert_int_equal(hn_mme_write(t, p), HN_OK);
+    t->nchan = 2;
+    assert_false(hn_test_exists(ch2));
+    assert_true(hn_test_exists(ch1));
+    hn_mme_test *one = NULL;
+    char onemme[900];
+    snprintf(onemme, sizeof onemme, "%s/RUN7.mme", p);
+    assert_int_equal(hn_mme_read(onemme, &one), HN_OK);
+    assert_int_equal(one->nchan, 1);
+    hn_mme_free(one);
     /* a folder that cannot be made (its parent is missing: one of this
      * test's own, which no other program makes) leaves nothing */
     snprintf(p, sizeof p, "%s/no-such-folder/out", dir);

@@ -433,6 +433,43 @@ static void test_set_refuses_bad_members(void **state)
     assert_int_equal(leftovers(d), 0);
 }
 
+/* hn_outset_remove: a file of the folder an earlier write left (an ISO-MME
+ * test's surplus channel) goes at commit, under the set's lock and before
+ * its manifest (export-mme removed them after the lock was released, where
+ * another writer could be at work); an aborted set removes nothing; a
+ * name no set may touch is refused. */
+static void test_set_removes_at_commit_only(void **state)
+{
+    (void)state;
+    char d[512], old[PATH_MAX], p[PATH_MAX * 2];
+    path_of(d, sizeof d, "set5");
+    assert_int_equal(mkdir(d, 0777), 0);
+    snprintf(old, sizeof old, "%s/old.001", d);
+    hn_test_write(old, "an earlier channel\n");
+    hn_outset *s;
+    assert_int_equal(hn_outset_begin(d, "t", &s), HN_OK);
+    assert_int_equal(hn_outset_remove(s, "old.001"), HN_OK);
+    assert_int_equal(hn_outset_remove(s, "../x"), HN_ERR_ARG);
+    assert_int_equal(hn_outset_remove(s, HN_OUTSET_MANIFEST), HN_ERR_ARG);
+    hn_outset_abort(s);
+    assert_true(hn_test_exists(old)); /* aborted: as it was */
+    assert_int_equal(hn_outset_begin(d, "t", &s), HN_OK);
+    assert_int_equal(hn_outset_file(s, "new.001", p, sizeof p), HN_OK);
+    hn_test_write(p, "this write's channel\n");
+    assert_int_equal(hn_outset_remove(s, "old.001"), HN_OK);
+    assert_int_equal(hn_outset_remove(s, "never-there.002"), HN_OK); /* nothing to remove */
+    assert_int_equal(hn_outset_commit(s), HN_OK);
+    assert_false(hn_test_exists(old));
+    snprintf(p, sizeof p, "%s/new.001", d);
+    assert_true(hn_test_exists(p));
+    snprintf(p, sizeof p, "%s/" HN_OUTSET_MANIFEST, d);
+    char *m = hn_test_slurp(p);
+    assert_non_null(strstr(m, "\"new.001\""));
+    assert_null(strstr(m, "old.001"));
+    free(m);
+    assert_int_equal(leftovers(d), 0);
+}
+
 /* The command line a manifest and a file header record: plain arguments as
  * they are, the rest single-quoted so that a shell runs the line again, and
  * room for an argument of nothing but quotes (each one becomes 4 bytes, the
@@ -472,6 +509,7 @@ int main(void)
         cmocka_unit_test(test_set_lock_refuses_a_second_writer),
         cmocka_unit_test(test_set_refuses_bad_members),
         cmocka_unit_test(test_command_line_is_quoted_and_fits),
+        cmocka_unit_test(test_set_removes_at_commit_only),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -207,7 +207,8 @@ void hn_out_claim_stdout(void);
  * DIR/manifest.json (the command, version, time and the files with their
  * sizes) last and releases the lock. Abort, a failure or an interrupt
  * leaves the folder as it was: no new file among the old ones. Files of
- * the folder that are no member are never touched. Members outside the
+ * the folder that are no member are never touched (but those named by
+ * hn_outset_remove, at commit). Members outside the
  * folder (hn_outset_extra: a report's PDF beside its PNG folder) move in
  * after the manifest. dir NULL: no folder, no lock, no manifest, only
  * extras committed together. */
@@ -228,6 +229,11 @@ hn_status hn_outset_file(hn_outset *s, const char *name, char *path, size_t len)
 /* A member folder NAME replaced whole at commit (an ISO-MME test beside a
  * CSV): its staged path, which the writer creates. */
 hn_status hn_outset_folder(hn_outset *s, const char *name, char *path, size_t len);
+/* A regular file NAME of the folder, not a member, that commit removes
+ * (after the members are in place, before the manifest, under the lock):
+ * what an earlier write of the set left that this one has not (an ISO-MME
+ * test's surplus channels). A failed or aborted set removes nothing. */
+hn_status hn_outset_remove(hn_outset *s, const char *name);
 /* A file outside the folder, committed with the set after its manifest;
  * target is any single-file output (hn_out_resolve). */
 hn_status hn_outset_extra(hn_outset *s, const char *target, char *path, size_t len);

@@ -42,6 +42,8 @@ struct hn_outset {
     int nm, capm;
     extra *x;
     int nx, capx;
+    char **rm; /* files of the folder removed at commit (hn_outset_remove) */
+    int nrm, caprm;
 };
 
 const char *hn_outset_dir(const hn_outset *s) { return s && s->dir[0] ? s->dir : NULL; }
@@ -147,6 +149,9 @@ static void free_set(hn_outset *s)
     }
     for (int i = 0; i < s->nm; i++)
         free(s->m[i].name);
+    for (int i = 0; i < s->nrm; i++)
+        free(s->rm[i]);
+    free(s->rm);
     if (s->lock_fd >= 0) { /* removed while held (see take_lock), then released */
         unlink(s->lock_path);
         close(s->lock_fd);
@@ -336,6 +341,27 @@ hn_status hn_outset_file(hn_outset *s, const char *name, char *path, size_t len)
 hn_status hn_outset_folder(hn_outset *s, const char *name, char *path, size_t len)
 {
     return add_member(s, name, 1, path, len);
+}
+
+hn_status hn_outset_remove(hn_outset *s, const char *name)
+{
+    if (!s->dir[0])
+        return hn_error(HN_ERR_ARG, "%s: this output set has no folder", name);
+    if (!plain_name(name))
+        return hn_error(HN_ERR_ARG, "%s/%s: not a name an output set can remove", s->dir,
+                        name ? name : "");
+    if (s->nrm == s->caprm) {
+        int cap = s->caprm ? 2 * s->caprm : 8;
+        char **rm = realloc(s->rm, (size_t)cap * sizeof *rm);
+        if (!rm)
+            return hn_error(HN_ERR_NOMEM, "out of memory");
+        s->rm = rm;
+        s->caprm = cap;
+    }
+    if (!(s->rm[s->nrm] = strdup(name)))
+        return hn_error(HN_ERR_NOMEM, "out of memory");
+    s->nrm++;
+    return HN_OK;
 }
 
 hn_status hn_outset_extra(hn_outset *s, const char *target, char *path, size_t len)
@@ -587,6 +613,14 @@ static hn_status commit_folder(hn_outset *s)
             return hn_error(st, "%s; the folder now holds files of two runs and no %s", why,
                             HN_OUTSET_MANIFEST);
         }
+    }
+    for (int i = 0; i < s->nrm; i++) { /* still under the lock, before the manifest */
+        char p[PATH_MAX * 2];
+        struct stat rb;
+        snprintf(p, sizeof p, "%s/%s", s->dir, s->rm[i]);
+        if (lstat(p, &rb) == 0 && S_ISREG(rb.st_mode) && unlink(p) != 0)
+            return hn_error(HN_ERR_IO, "%s: cannot remove it: %s; the folder has no %s", p,
+                            strerror(errno), HN_OUTSET_MANIFEST);
     }
     HN_TRY(write_manifest(s));
     sync_dir_of(s->dir);

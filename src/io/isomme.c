@@ -954,13 +954,16 @@ static int not_the_tests(const char *n, int sub)
 
 /* Whether folder dir (and dir/Channel) holds nothing but test NUMBER's files
  * and an output set's manifest, lock and staging folders; with
- * remove_above > 0, channel files numbered above it are removed. */
-static int test_folder(const char *dir, const char *number, int sub, int remove_above)
+ * remove_above > 0, channel files numbered above it are given to set
+ * (hn_outset_remove: removed at its commit, under its lock), their names
+ * after prefix. */
+static int test_folder(const char *dir, const char *number, int sub, int remove_above,
+                       hn_outset *set, const char *prefix)
 {
     char p[PATH_MAX * 2];
     if (sub) {
         snprintf(p, sizeof p, "%s/Channel", dir);
-        if (is_dir(p) && !test_folder(p, number, 0, remove_above))
+        if (is_dir(p) && !test_folder(p, number, 0, remove_above, set, "Channel/"))
             return 0;
     }
     DIR *d = opendir(dir);
@@ -973,9 +976,9 @@ static int test_folder(const char *dir, const char *number, int sub, int remove_
         if (not_the_tests(n, sub))
             continue;
         ok = test_file_name(n, number, &ch);
-        if (ok && remove_above > 0 && ch > remove_above) {
-            snprintf(p, sizeof p, "%s/%s", dir, n);
-            unlink(p); /* a channel of an earlier write that this one has not */
+        if (ok && remove_above > 0 && ch > remove_above) { /* an earlier, longer test's */
+            snprintf(p, sizeof p, "%s%s", prefix, n);
+            ok = hn_outset_remove(set, p) == HN_OK;
         }
     }
     closedir(d);
@@ -1052,7 +1055,7 @@ int hn_mme_written_by_headneck(const char *dir, const char *number)
 
 int hn_mme_folder_holds_test(const char *dir, const char *number)
 {
-    return test_folder(dir, number, 1, 0);
+    return test_folder(dir, number, 1, 0, NULL, "");
 }
 
 hn_status hn_mme_find_test_file(const char *dir, char *out, size_t len)
@@ -1269,7 +1272,7 @@ hn_status hn_mme_write_cmd(const hn_mme_test *t, const char *dir_in, const char 
     int existed = is_dir(dir);
     if (!existed && access(dir, F_OK) == 0)
         return hn_error(HN_ERR_IO, "%s: exists and is not a folder", dir);
-    if (existed && !test_folder(dir, t->number, 1, 0))
+    if (existed && !test_folder(dir, t->number, 1, 0, NULL, ""))
         return hn_error(HN_ERR_IO,
                         "%s: the folder is not empty: it holds files other than test %s's (an "
                         "ISO-MME test is written into a new or empty folder, or over an earlier "
@@ -1285,13 +1288,14 @@ hn_status hn_mme_write_cmd(const hn_mme_test *t, const char *dir_in, const char 
         return hn_error(HN_ERR_IO, "%s: cannot create the folder: %s", dir, strerror(errno));
     hn_outset *set = NULL;
     hn_status st = hn_outset_begin(dir, command ? command : "headneck (an ISO-MME test)", &set);
-    if (st == HN_OK && (st = hn_mme_write_set(t, set, "")) != HN_OK)
+    if (st == HN_OK && (st = hn_mme_write_set(t, set, "")) == HN_OK && existed &&
+        !test_folder(dir, t->number, 1, t->nchan, set, "")) /* an earlier, longer test's */
+        st = hn_error(HN_ERR_IO, "%s: %s", dir, hn_last_error());
+    if (st != HN_OK)
         hn_outset_abort(set);
-    else if (st == HN_OK)
+    else
         st = hn_outset_commit(set);
-    if (st == HN_OK)
-        test_folder(dir, t->number, 1, t->nchan); /* channels of an earlier, longer test */
-    else if (!existed) {                          /* leave no folder behind */
+    if (st != HN_OK && !existed) { /* leave no folder behind */
         char lock[PATH_MAX];
         int n = snprintf(lock, sizeof lock, "%s/%s", dir, HN_OUTSET_LOCK);
         if (n > 0 && (size_t)n < sizeof lock) /* never a cut name: it would be another file */
