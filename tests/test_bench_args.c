@@ -18,9 +18,9 @@ typedef struct bad_count {
 static void test_help_and_bad_counts(void **state)
 {
     (void)state;
-    static const char *const programs[] = {"bench_speed",  "bench_load",  "bench_plugin",
-                                           "bench_seat",   "bench_simulate", "bench_study",
-                                           "bench_sweep",  "bench_limits", "bench_loads"};
+    static const char *const programs[] = {"bench_speed", "bench_load",     "bench_plugin",
+                                           "bench_seat",  "bench_simulate", "bench_study",
+                                           "bench_sweep", "bench_limits",   "bench_loads"};
     char out[4096], path[600];
     for (size_t i = 0; i < sizeof programs / sizeof *programs; i++) {
         snprintf(path, sizeof path, "%s/%s", HN_BENCH_DIR, programs[i]);
@@ -48,8 +48,8 @@ static void test_help_and_bad_counts(void **state)
         snprintf(path, sizeof path, "%s/%s", HN_BENCH_DIR, bad[i].program);
         int rc = hn_test_run(out, sizeof out, "%s %s", path, bad[i].args);
         if (rc != 2 || !strstr(out, bad[i].expect))
-            fail_msg("%s %s: exit %d, '%s' (expected 2 and '%s')", bad[i].program, bad[i].args,
-                     rc, out, bad[i].expect);
+            fail_msg("%s %s: exit %d, '%s' (expected 2 and '%s')", bad[i].program, bad[i].args, rc,
+                     out, bad[i].expect);
     }
 }
 
