@@ -700,12 +700,16 @@ static void test_settled_once_runs_as_settled_alone(void **state)
 }
 
 /* The reflex looks for T1's onset from t = 0 on, and the settling's motion
- * cannot fire it (docs/model.md §19.4): a body that has not come to rest,
- * its T1 still accelerating past the onset threshold at t = 0 (1 s of
- * settling: 2.01 m/s² against 2), would fire the reflex at once, some
- * 23 ms before the pulse's own onset. Such a run is refused, naming why
- * and what to do, and the CSV is not written; the same settling with
- * control posture (no reflex) runs. */
+ * cannot fire it (docs/model.md §19.4): a body that has not come to rest
+ * would fire it at once, some 23 ms before the pulse's own onset, its T1
+ * still accelerating past the threshold at t = 0 (1 s of settling: 2.01
+ * m/s² against 2) or one exchange later (1.1 s: 1.59 m/s² at t = 0, 2.65
+ * at 0.1 ms: a check of t = 0 alone let it through), and so would a head
+ * restraint pressed onto the head at t = 0 (backset -30 mm). An onset
+ * while the sled's own acceleration is still below the threshold is not
+ * the pulse's: such a run is refused, naming why and what to do, and no
+ * CSV is written; the same settling with control posture runs, and so
+ * does a settled body (1.5 s). */
 static void test_reflex_refused_on_a_body_not_at_rest(void **state)
 {
     (void)state;
@@ -717,21 +721,39 @@ static void test_reflex_refused_on_a_body_not_at_rest(void **state)
     hn_test_mkdtemp(dir, sizeof dir);
     snprintf(csv, sizeof csv, "%s/run.csv", dir);
     o.control = "posture+reflex";
-    o.settle_ms = 1000;
     o.duration_ms = 30;
     o.csv_path = csv;
+    const struct {
+        double settle_ms, backset_mm;
+        const char *at;
+    } bad[] = {{1000, NAN, "onset at 0.0 ms"},
+               {1100, NAN, "onset at 0.1 ms"},
+               {1500, -30, "onset at 0.1 ms"}};
     hn_seatrun_result r;
-    assert_int_equal(hn_seatrun(&o, &r, err, sizeof err), 1);
-    print_message("%s\n", err);
-    assert_non_null(strstr(err, "the body has not settled: T1 accelerates at "));
-    assert_non_null(strstr(err, "at or above the reflex's onset threshold (2.0 m/s^2)"));
-    assert_non_null(strstr(err, "--settle-ms"));
-    assert_int_equal(access(csv, F_OK), -1);
-    hn_seatrun_free(&r);
+    for (int k = 0; k < 3; k++) {
+        o.settle_ms = bad[k].settle_ms;
+        o.backset_mm = bad[k].backset_mm;
+        assert_int_equal(hn_seatrun(&o, &r, err, sizeof err), 1);
+        print_message("%s\n", err);
+        assert_non_null(strstr(err, bad[k].at));
+        assert_non_null(strstr(err, "is not the pulse's: T1 accelerates at "));
+        assert_non_null(strstr(err, "at or above the onset threshold (2.0 m/s^2), while the "
+                                    "sled's acceleration is "));
+        assert_non_null(strstr(err, "--settle-ms"));
+        assert_int_equal(access(csv, F_OK), -1);
+        hn_seatrun_free(&r);
+    }
+    o.settle_ms = 1100;
+    o.backset_mm = NAN;
     o.control = "posture";
     if (hn_seatrun(&o, &r, err, sizeof err))
         fail_msg("%s", err);
     assert_int_equal(access(csv, F_OK), 0);
+    hn_seatrun_free(&r);
+    o.control = "posture+reflex";
+    o.settle_ms = 1500;
+    if (hn_seatrun(&o, &r, err, sizeof err))
+        fail_msg("%s", err);
     hn_seatrun_free(&r);
     hn_test_rmdir(dir);
     hn_pulse_free(&pulse);

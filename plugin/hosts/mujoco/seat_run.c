@@ -63,9 +63,15 @@ typedef struct neck_ctx {
     char error[1200];
     hnp_output out;
     double rel0_rad;
-    double cpu_s;                /* the neck's CPU time after the onset */
-    char control_text[64];       /* the pulse neck's control, as the run text says it */
-    int reflex;                  /* 1: the pulse neck's control is posture+reflex */
+    double cpu_s;          /* the neck's CPU time after the onset */
+    char control_text[64]; /* the pulse neck's control, as the run text says it */
+    int reflex;            /* 1: the pulse neck's control is posture+reflex */
+    /* the reflex's onset as the pulse's neck sees it, found again beside it
+     * (the library's controller fed the same T1 samples), and the sled */
+    hn_controller *onset;
+    int onset_seen;
+    double onset_threshold_mps2;
+    const hn_pulse *pulse;
     double t1_accel_origin_m[2]; /* the model's T1 accelerometer origin, T1's frame */
 } neck_ctx;
 
@@ -108,23 +114,6 @@ static hnp_status restraint_reaction(neck_ctx *c)
     return st;
 }
 
-/* 1 if T1's acceleration when the pulse's neck starts (t = 0, the sled
- * still at rest) already reaches the reflex's onset threshold: the
- * reflex would fire on the settling's motion, not the pulse's, against
- * docs/model.md §19.4 (a body not at rest: a --settle-ms too short). The
- * library's controller judges it, as the neck's own does; a the magnitude. */
-static int reflex_fires_at_start(const neck_ctx *c, const double acc[3], double *a)
-{
-    *a = hypot(acc[0], acc[1]);
-    hn_controller *ctl = NULL;
-    if (!c->reflex || hn_controller_create(c->model, HN_CONTROL_POSTURE_REFLEX, &ctl) != HN_OK)
-        return 0;
-    int fires = hn_controller_t1_acceleration(ctl, 0.0, *a) == HN_OK &&
-                isfinite(hn_controller_reflex_start(ctl));
-    hn_controller_free(ctl);
-    return fires;
-}
-
 /* The model's reflex onset threshold as its file writes it ("?" if absent). */
 static const char *onset_threshold_text(const hn_model *m)
 {
@@ -136,19 +125,40 @@ static const char *onset_threshold_text(const hn_model *m)
     return "?";
 }
 
+/* 1 if the reflex's onset, seen at this step (T1's acceleration a reaching
+ * the threshold, as the neck's controller judges it), is not the pulse's:
+ * the sled's own acceleration there (*sled) is still below the threshold,
+ * so T1's comes from the settling's motion (a body not at rest) or a head
+ * restraint pressed onto the head at t = 0, and the reflex would fire
+ * from it, against docs/model.md §19.4. */
+static int onset_not_from_pulse(neck_ctx *c, double t, const double acc[3], double *a, double *sled)
+{
+    if (!c->onset || c->onset_seen)
+        return 0;
+    *a = hypot(acc[0], acc[1]);
+    if (hn_controller_t1_acceleration(c->onset, t, *a) != HN_OK ||
+        !isfinite(hn_controller_reflex_start(c->onset)))
+        return 0;
+    c->onset_seen = 1;
+    double v, x;
+    hn_pulse_eval(c->pulse, t, sled, &v, &x);
+    return fabs(*sled) < c->onset_threshold_mps2;
+}
+
 static hnp_status neck_pulse_step(neck_ctx *c, double t, const double pose[3], const double vel[3],
                                   const double acc[3], const double gravity[2])
 {
     clock_t c0 = clock();
-    double a;
-    if (!c->started && reflex_fires_at_start(c, acc, &a)) {
+    double a, sled;
+    if (onset_not_from_pulse(c, t, acc, &a, &sled)) {
         snprintf(c->error, sizeof c->error,
-                 "the body has not settled: T1 accelerates at %.3g m/s^2 at t = 0 (the sled "
-                 "still at rest), at or above the reflex's onset threshold (%s m/s^2), so the "
-                 "settling's motion, not the pulse, would fire the reflex (docs/model.md "
-                 "§19.4); settle longer (--settle-ms, 3000 ms by default) or run control "
-                 "posture",
-                 a, onset_threshold_text(c->model));
+                 "the reflex's onset at %.1f ms is not the pulse's: T1 accelerates at %.3g "
+                 "m/s^2, at or above the onset threshold (%s m/s^2), while the sled's "
+                 "acceleration is %.3g m/s^2, below it; the settling's motion (the body not at "
+                 "rest: settle longer, --settle-ms, 3000 ms by default) or a head restraint "
+                 "pressed onto the head at t = 0 (a backset below 0) would fire the reflex "
+                 "(docs/model.md §19.4); or run control posture",
+                 t * 1e3, a, onset_threshold_text(c->model), sled);
         return HNP_ERR_ARGUMENT;
     }
     hnp_t1 t1;
@@ -356,6 +366,14 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
     }
     nc->reflex = hn_seatrun_control(nc->model, o, nc->control_text, sizeof nc->control_text) ==
                  HN_CONTROL_POSTURE_REFLEX;
+    if (!settle && nc->reflex) { /* the onset found again beside the neck's own */
+        if (hn_controller_create(nc->model, HN_CONTROL_POSTURE_REFLEX, &nc->onset) != HN_OK) {
+            snprintf(err, len, "%s", hn_last_error());
+            return 0;
+        }
+        nc->onset_threshold_mps2 = strtod(onset_threshold_text(nc->model), NULL);
+        nc->pulse = o->pulse;
+    }
     if (!settle && !pulse_tolerances(o, nc->neck)) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
         return 0;
@@ -839,6 +857,8 @@ static int checked(const hn_seatrun_opts *o, char *err, size_t len)
 
 static void free_necks(neck_ctx *nc)
 {
+    hn_controller_free(nc->onset);
+    nc->onset = NULL;
     hnp_neck_free(nc->neck);
     hnp_neck_free(nc->settle_neck);
     hnp_model_free(nc->model);
