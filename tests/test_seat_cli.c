@@ -197,6 +197,15 @@ static void test_compare_writes_one_set(void **state)
     if (rc)
         print_message("%s\n", out);
     assert_int_equal(rc, 0);
+    /* 1.5 s of settling leaves female35's body moving: noted on stdout and in
+     * criteria.json (it passed in silence, the report's page saying "at
+     * rest") */
+    assert_non_null(strstr(out, "note: female35's body is not at rest at t = 0: "));
+    char cj[500];
+    snprintf(cj, sizeof cj, "%s/criteria.json", dir);
+    char *crit = hn_test_slurp(cj);
+    assert_non_null(strstr(crit, "\"settled\": {\"at_rest\": false, \"not_at_rest\": \""));
+    free(crit);
     /* the two models side by side on two threads, or one after the other:
      * the same files, byte for byte */
     char one[400];
@@ -885,8 +894,14 @@ static void test_study_names_each_model_s_control(void **state)
                      path);
     if (rc)
         fail_msg("exit %d: %s", rc, out);
-    assert_null(strstr(out, "note:"));
+    assert_null(strstr(out, "settled under postural control"));
+    /* 1.5 s of settling leaves the body moving: said on stderr, and the
+     * rows' at_rest column is 0 */
+    assert_non_null(strstr(out, "note: 1 of 1 runs' bodies were not at rest at t = 0 (their "
+                                "at_rest column 0; the first, sample 0: "));
     csv = hn_test_slurp(path);
+    assert_non_null(strstr(csv, ",rebound_velocity_mps_t_ms,at_rest,error\n"));
+    assert_non_null(strstr(csv, ",0,\n"));
     assert_non_null(strstr(csv, "; control posture+reflex (the model file's); settling with the "
                                 "neck live (control posture)\n"));
     free(csv);

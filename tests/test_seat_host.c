@@ -804,6 +804,50 @@ static void test_seat_host_says_what_it_does(void **state)
     assert_null(strstr(out, "tension peak -"));
 }
 
+/* The at-rest judgement of a settled run (hn_seatrun_at_rest, seat_run.h):
+ * the loads on the body meet its weight within 1 % of it, contacts slower
+ * than 10 mm/s, body joints slower than 0.02 rad/s, a live neck's head
+ * angle within 1°; each limit alone makes a run not at rest, and the reason
+ * names it with its value. Runs not at rest passed in silence, the report
+ * titling their page "at rest". */
+static void test_at_rest_judgement(void **state)
+{
+    (void)state;
+    hn_seatrun_result r;
+    memset(&r, 0, sizeof r);
+    r.body_mass_kg = 100.0 / 9.81; /* W = 100 N */
+    r.settled.cushion_force[1] = 70.0;
+    r.settled.back_force[1] = 25.0;
+    r.settled.neck_load[1] = 4.5; /* sum 99.5 N: 0.5 % short */
+    r.settled.max_body_speed_mps = 0.009;
+    r.settled.max_joint_rate_radps = 0.019;
+    r.neck_live_settle = 1;
+    r.neck_rest_drift_deg = 0.99;
+    r.neck_rest_window_ms = 500;
+    char why[400];
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 1);
+    assert_string_equal(why, "");
+    r.settled.back_force[1] = 23.0; /* 2.5 % short */
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 0);
+    assert_string_equal(why, "the loads on it miss its weight by 2.5 % (at rest: 1 %)");
+    r.settled.back_force[1] = 25.0;
+    r.settled.max_body_speed_mps = 0.027;
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 0);
+    assert_string_equal(why, "a contact sphere moves at 0.027 m/s (0.01)");
+    r.settled.max_body_speed_mps = 0.0;
+    r.settled.max_joint_rate_radps = 0.066;
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 0);
+    assert_string_equal(why, "a body joint turns at 0.066 rad/s (0.02)");
+    r.settled.max_joint_rate_radps = 0.0;
+    r.neck_rest_drift_deg = 1.8;
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 0);
+    assert_string_equal(why, "its neck's head angle moved 1.8° over 500 ms (1°)");
+    r.neck_live_settle = 0; /* a rigid neck has no drift to judge */
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 1);
+    r.settled.max_body_speed_mps = NAN; /* not a number is no rest */
+    assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -820,6 +864,7 @@ int main(void)
         cmocka_unit_test(test_settled_once_runs_as_settled_alone),
         cmocka_unit_test(test_reflex_refused_on_a_body_not_at_rest),
         cmocka_unit_test(test_seat_host_says_what_it_does),
+        cmocka_unit_test(test_at_rest_judgement),
         cmocka_unit_test(test_pulse_neck_tolerances),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

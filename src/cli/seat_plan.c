@@ -247,6 +247,11 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    t[k].name, q->peaks.hr_deflection_m * 1e3, q->hr_contour_radius_m * 1e3);
         if (q->neck_live_settle && !strncmp(q->control, "none", 4))
             hn_seat_plan_note_passive(stdout, "  note: ", t[k].name);
+        char why[400];
+        if (!hn_seatrun_at_rest(q, why, sizeof why)) /* it passed in silence */
+            printf("  note: %s's body is not at rest at t = 0: %s; its criteria depend on when "
+                   "the pulse met it: settle longer (--settle-ms, 3000 ms by default)\n",
+                   t[k].name, why);
     }
     hn_seatrun_print_table(stdout, r, names, p->nmodel);
     return write_criteria(cmd, p, set, t, p->nmodel);
@@ -309,16 +314,23 @@ static hn_seat_report_table settled_page(const test_run *t, int n, settled_table
             hn_seatrun_settled_cell(&t[k].r, row, s->cells[(row + 1) * ncol + 1 + k],
                                     sizeof s->cells[0]);
     }
+    int rest = 1;
     for (int i = 0; i < nrow * ncol; i++)
         s->cell[i] = s->cells[i];
+    for (int k = 0; k < n; k++) {
+        char why[400];
+        rest &= hn_seatrun_at_rest(&t[k].r, why, sizeof why);
+    }
     static const char NOTE_SETTLED[] =
         "The loads on the body at the last exchange before t = 0 (world axes: x forward, z up; "
         "gravity along -z) and their sum plus the body's weight, zero at rest; the fastest "
         "contact sphere and joint; the neck's head angle relative to T1 over the last 500 ms "
         "of settling (or the time it was live, if shorter), when it settled live with postural "
         "control (criteria.json's settled).";
-    return (hn_seat_report_table){.title =
-                                      "Settled: the body and the neck at rest before the pulse",
+    return (hn_seat_report_table){.title = rest ? "Settled: the body and the neck at rest "
+                                                  "before the pulse"
+                                                : "Settled: NOT AT REST before the pulse (the "
+                                                  "last row: settle longer)",
                                   .note = NOTE_SETTLED,
                                   .cell = s->cell,
                                   .nrow = nrow,

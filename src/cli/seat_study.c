@@ -18,6 +18,7 @@
 #include "plugin/hosts/mujoco/seat_run.h"
 #include "reports/document.h"
 #include "reports/seat_report.h"
+#include "seat_study_cache.h"
 #include "studies/sweep.h"
 
 #include <limits.h>
@@ -30,23 +31,6 @@
 static const char *const EXTERNAL[] = {"model", "backset_mm", "hr_height_mm",
                                        "seatback_stiffness_scale"};
 #define NEXTERNAL 4
-
-/* Each worker keeps the settled state it made last (hn_seatrun_settle): the
- * study's samples that differ only in backset or head-restraint height
- * settle once per worker, and run their pulses from copies of it, bit for
- * bit the rows they would have settled alone (seat_run.h). */
-typedef struct settled_slot {
-    pthread_t owner;
-    int used;
-    hn_seatrun_settled *st;
-} settled_slot;
-
-typedef struct settled_cache {
-    pthread_mutex_t lock;
-    settled_slot slot[HN_SWEEP_MAX_THREADS];
-    long settlings, runs;
-    hn_sweep_failures failed; /* the runs that failed, the first in sample order */
-} settled_cache;
 
 typedef struct study {
     const char *cmd;
@@ -62,49 +46,9 @@ typedef struct study {
     double *backset; /* the plotted axis's value (backset, height or stiffness scale) */
     int axis; /* the plotted axis: 1 backset_mm, 2 hr_height_mm, 3 seatback_stiffness_scale */
     int *model, *ok;
-    settled_cache *cache;
+    hn_seat_study_cache *cache;
     double seat_backset_mm, seat_height_mm; /* the seat file's (NaN: no restraint) */
 } study;
-
-/* This worker's slot (NULL if all are taken: it settles every run). */
-static settled_slot *worker_slot(settled_cache *c)
-{
-    settled_slot *mine = NULL;
-    pthread_mutex_lock(&c->lock);
-    for (int k = 0; k < HN_SWEEP_MAX_THREADS && !mine; k++)
-        if (c->slot[k].used && pthread_equal(c->slot[k].owner, pthread_self()))
-            mine = &c->slot[k];
-    for (int k = 0; k < HN_SWEEP_MAX_THREADS && !mine; k++)
-        if (!c->slot[k].used) {
-            mine = &c->slot[k];
-            mine->used = 1;
-            mine->owner = pthread_self();
-        }
-    c->runs++;
-    pthread_mutex_unlock(&c->lock);
-    return mine;
-}
-
-/* One seat test, settled from the worker's last settled state if it fits. */
-static int seat_test(settled_cache *c, const hn_seatrun_opts *o, hn_seatrun_result *r, char *err,
-                     size_t len)
-{
-    settled_slot *slot = worker_slot(c);
-    if (!slot)
-        return hn_seatrun(o, r, err, len);
-    if (!slot->st || !hn_seatrun_settled_fits(slot->st, o)) {
-        hn_seatrun_settled_free(slot->st);
-        slot->st = NULL;
-        if (hn_seatrun_settle(o, &slot->st, err, len) != 0) {
-            memset(r, 0, sizeof *r);
-            return 1;
-        }
-        pthread_mutex_lock(&c->lock);
-        c->settlings++;
-        pthread_mutex_unlock(&c->lock);
-    }
-    return hn_seatrun_from(o, slot->st, r, err, len);
-}
 
 static double param(const study *s, const hn_sweep_run *run, int k, double fallback)
 {
@@ -124,7 +68,7 @@ static char *run_sample(const hn_sweep_run *run, void *user)
     o.seatback_stiffness_scale = param(s, run, 3, 1.0);
     hn_seatrun_result r;
     char err[1600];
-    int rc = seat_test(s->cache, &o, &r, err, sizeof err);
+    int rc = hn_seat_study_test(s->cache, run->sample, &o, &r, err, sizeof err);
     if (rc != 0) {
         pthread_mutex_lock(&s->cache->lock);
         hn_sweep_failures_add(&s->cache->failed, run->sample, err);
@@ -372,6 +316,7 @@ static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
         return 1;
     }
     int plotted = st->plot ? plot(s, st, end - s->first) : 0;
+    hn_seat_study_note_rest(s->cache, s->cmd, end - s->first);
     if (!hn_run_report_failures(s->cmd, &s->cache->failed, end - s->first, s->p->out))
         return plotted;
     return plotted ? plotted : HN_EXIT_SOME_RUNS_FAILED;
@@ -381,7 +326,7 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
                            int argc, char **argv)
 {
     static study s;
-    static settled_cache cache = {.lock = PTHREAD_MUTEX_INITIALIZER};
+    static hn_seat_study_cache cache = {.lock = PTHREAD_MUTEX_INITIALIZER};
     hn_seat seat;
     hn_pulse pulse;
     char dir[PATH_MAX];
@@ -389,8 +334,7 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     s.cmd = cmd;
     s.p = p;
     s.cache = &cache;
-    cache.settlings = cache.runs = 0;
-    cache.failed = (hn_sweep_failures){0};
+    hn_seat_study_cache_clear(&cache);
     hn_seat_plan_pulses_dir(p, dir, sizeof dir);
     hn_arg_file out[3] = {{"--out", p->out, HN_ARG_FILE_MKDIR},
                           {"--plot", st->plot, HN_ARG_FILE_MKDIR},
@@ -435,10 +379,7 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     if (rc == 0)
         rc = execute(&s, st, sw, line);
     hn_sweep_free(sw);
-    for (int k = 0; k < HN_SWEEP_MAX_THREADS; k++) {
-        hn_seatrun_settled_free(cache.slot[k].st);
-        cache.slot[k] = (settled_slot){0};
-    }
+    hn_seat_study_cache_clear(&cache);
     free(s.crit);
     free(s.backset);
     free(s.model);

@@ -185,6 +185,11 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
            s->cushion_force[0] + s->back_force[0] + s->belt_force[0] + s->neck_load[0],
            s->cushion_force[1] + s->back_force[1] + s->belt_force[1] + s->neck_load[1] - W,
            s->max_body_speed_mps, s->max_joint_rate_radps);
+    char why[400];
+    if (!hn_seatrun_at_rest(r, why, sizeof why))
+        printf("  NOT AT REST at t = 0: %s; the criteria depend on when the pulse met the body: "
+               "settle longer (--settle-ms)\n",
+               why);
     if (r->neck_live_settle)
         printf("  the neck at rest (live, control posture, while settling): head angle rel. T1 "
                "within %.2e deg over the last %.0f ms, joint rate %.2e rad/s at t = 0\n",

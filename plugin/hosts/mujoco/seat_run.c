@@ -6,6 +6,7 @@
 #include "mujoco_host.h"
 
 #include "base/base.h"
+#include "io/json.h"
 #include "model/restraint.h"
 
 #include <math.h>
@@ -762,7 +763,30 @@ static const char *const SETTLED_LABEL[HN_SEATRUN_SETTLED_ROWS] = {
     "the neck while the body settled",
     "head angle rel. T1: change over the last 500 ms (live), deg",
     "the neck's fastest joint at t = 0, rad/s",
+    "at rest (within 1 % of W, 10 mm/s, 0.02 rad/s, 1°)",
 };
+
+int hn_seatrun_at_rest(const hn_seatrun_result *r, char *why, size_t len)
+{
+    const hn_seathost_sample *s = &r->settled;
+    double sum[2], W = settled_residual(r, sum), res = hypot(sum[0], sum[1]) / W;
+    size_t used = 0;
+    why[0] = '\0';
+    if (!(res <= HN_SEATRUN_REST_RESIDUAL))
+        hn_appendf(why, len, &used, "the loads on it miss its weight by %.2g %% (at rest: %g %%)",
+                   100.0 * res, 100.0 * HN_SEATRUN_REST_RESIDUAL);
+    if (!(s->max_body_speed_mps <= HN_SEATRUN_REST_SPEED_MPS))
+        hn_appendf(why, len, &used, "%sa contact sphere moves at %.2g m/s (%g)", used ? ", " : "",
+                   s->max_body_speed_mps, HN_SEATRUN_REST_SPEED_MPS);
+    if (!(s->max_joint_rate_radps <= HN_SEATRUN_REST_JOINT_RADPS))
+        hn_appendf(why, len, &used, "%sa body joint turns at %.2g rad/s (%g)", used ? ", " : "",
+                   s->max_joint_rate_radps, HN_SEATRUN_REST_JOINT_RADPS);
+    if (r->neck_live_settle && !(r->neck_rest_drift_deg <= HN_SEATRUN_REST_NECK_DEG))
+        hn_appendf(why, len, &used, "%sits neck's head angle moved %.2g° over %.0f ms (%g°)",
+                   used ? ", " : "", r->neck_rest_drift_deg, r->neck_rest_window_ms,
+                   HN_SEATRUN_REST_NECK_DEG);
+    return used == 0;
+}
 
 const char *hn_seatrun_settled_label(int row)
 {
@@ -795,7 +819,10 @@ void hn_seatrun_settled_cell(const hn_seatrun_result *r, int row, char *out, siz
         snprintf(out, len, "%.3g", r->neck_rest_drift_deg);
     else if (row == 12 && live)
         snprintf(out, len, "%.2g", r->neck_rest_rate_radps);
-    else
+    else if (row == 13) {
+        char why[400];
+        snprintf(out, len, "%s", hn_seatrun_at_rest(r, why, sizeof why) ? "yes" : "NO");
+    } else
         snprintf(out, len, "-");
 }
 
@@ -803,8 +830,15 @@ void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r)
 {
     const hn_seathost_sample *s = &r->settled;
     double sum[2], W = settled_residual(r, sum);
+    char why[400];
+    int rest = hn_seatrun_at_rest(r, why, sizeof why);
+    fprintf(fp, "{\"at_rest\": %s, \"not_at_rest\": ", rest ? "true" : "false");
+    if (rest)
+        fputs("null", fp);
+    else
+        hn_json_str(fp, why);
     fprintf(fp,
-            "{\"t_ms\": %.6g, \"frame\": \"world (docs/model.md §1 M), x forward, z up; N\", "
+            ", \"t_ms\": %.6g, \"frame\": \"world (docs/model.md §1 M), x forward, z up; N\", "
             "\"body_weight_N\": %.6g, \"loads_on_body_N\": {",
             s->t_s * 1e3, W);
     pair(fp, "cushion", s->cushion_force, ", ");
@@ -1071,6 +1105,7 @@ void hn_seatrun_csv_names(FILE *fp)
 {
     for (size_t k = 0; k < sizeof CSV / sizeof CSV[0]; k++)
         fprintf(fp, "%s%s,%s_t_ms", k ? "," : "", CSV[k].name, CSV[k].name);
+    fputs(",at_rest", fp);
 }
 
 void hn_seatrun_csv_values(FILE *fp, const hn_seatrun_result *r)
@@ -1082,6 +1117,8 @@ void hn_seatrun_csv_values(FILE *fp, const hn_seatrun_result *r)
         else
             fprintf(fp, "%snan,nan", k ? "," : "");
     }
+    char why[400];
+    fprintf(fp, ",%d", hn_seatrun_at_rest(r, why, sizeof why));
 }
 
 static void limit_cell(FILE *fp, double x)

@@ -89,6 +89,17 @@ const char *hn_seatrun_steps_text(double dt_ms, double settle_dt_ms, char *buf, 
 
 /* The window of the neck's at-rest check before t = 0, s. */
 #define HN_SEATRUN_REST_WINDOW_S 0.5
+/* At rest at t = 0 (hn_seatrun_at_rest): the loads on the body meet its
+ * weight within 1 % of it, no contact sphere moves faster than 10 mm/s nor
+ * a body joint or the recliner faster than 0.02 rad/s, and a neck live
+ * while settling kept its head angle relative to T1 within 1° over the
+ * window. The defaults (3 s) meet each with a margin of 4 to 13 times; a
+ * settling of 1.5 s does not (female35_active in the generic seat: its
+ * contacts at 0.027 m/s, its neck 1.8°). */
+#define HN_SEATRUN_REST_RESIDUAL 0.01
+#define HN_SEATRUN_REST_SPEED_MPS 0.01
+#define HN_SEATRUN_REST_JOINT_RADPS 0.02
+#define HN_SEATRUN_REST_NECK_DEG 1.0
 
 /* The defaults of headneck_seat_host: settle 3000 ms, 300 ms of pulse, dt
  * 0.1 ms and the settling's 0.1 ms, case 3, the seat file's backset and
@@ -189,20 +200,25 @@ double hn_seatrun_snap_time_ms(int k);
  * (world axes, N) and their sum plus the weight, the fastest contact and
  * body joint, and the neck's rest (live settling) or that it was rigid. */
 void hn_seatrun_settled_json(FILE *fp, const hn_seatrun_result *r);
+/* 1 if the settled body and neck were at rest at t = 0 (the limits above);
+ * else 0, and what was not into why ("the loads on it miss its weight by
+ * 2.9 % (at rest: 1 %), its contacts move at 0.027 m/s (0.01)"). */
+int hn_seatrun_at_rest(const hn_seatrun_result *r, char *why, size_t len);
 /* The same check as a table (the report's "settled" page): row labels and
  * one run's cells, HN_SEATRUN_SETTLED_ROWS rows ("-" where a row does not
  * apply: the neck's rows of a neck held rigid). */
-#define HN_SEATRUN_SETTLED_ROWS 13
+#define HN_SEATRUN_SETTLED_ROWS 14
 const char *hn_seatrun_settled_label(int row);
 void hn_seatrun_settled_cell(const hn_seatrun_result *r, int row, char *out, size_t len);
 /* r's criteria as hn_seat_criteria_json writes them. */
 void hn_seatrun_criteria_json(FILE *fp, const hn_seatrun_result *r);
 
 /* The criteria as CSV columns (seat-study's rows): names, then one row's
- * values (value and time of each; nan where there is none), no newline. */
+ * values (value and time of each; nan where there is none), then at_rest
+ * (1 or 0: hn_seatrun_at_rest), no newline. */
 void hn_seatrun_csv_names(FILE *fp);
 void hn_seatrun_csv_values(FILE *fp, const hn_seatrun_result *r);
-#define HN_SEATRUN_CSV_COLUMNS 26
+#define HN_SEATRUN_CSV_COLUMNS 27
 /* The criterion of criteria.json's key (NULL: no such key). */
 const hn_seat_value *hn_seatrun_value(const hn_seatrun_result *r, const char *key);
 /* The criteria of n runs as a text table (a row per criterion: each run's
