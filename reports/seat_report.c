@@ -109,7 +109,7 @@ static hn_status side_fn(cairo_t *cr, double width, double height, void *user)
     const side_data *d = user;
     const hn_seat_report *r = d->r;
     double y0, y1;
-    hn_fig_frame(cr, width, height, d->title, r->run_text, 0, NOTE, &y0, &y1);
+    hn_fig_frame(cr, width, height, d->title, r->run_text, r->synthetic, NOTE, &y0, &y1);
     int ns = r->model[0].nsnap;
     for (int k = 1; k < r->nmodel; k++)
         ns = r->model[k].nsnap < ns ? r->model[k].nsnap : ns;
@@ -237,7 +237,7 @@ static hn_status hist_fn(cairo_t *cr, double width, double height, void *user)
 {
     const hist_data *h = user;
     double y0, y1;
-    hn_fig_frame(cr, width, height, h->title, h->r->run_text, 0, NOTE, &y0, &y1);
+    hn_fig_frame(cr, width, height, h->title, h->r->run_text, h->r->synthetic, NOTE, &y0, &y1);
     static const struct {
         int q;
         const char *title, *ylab;
@@ -367,7 +367,8 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
                                .ncol = ncol,
                                .note = c->note,
                                .footer = r->run_text,
-                               .estimate_note = NOTE};
+                               .estimate_note = NOTE,
+                               .synthetic = r->synthetic};
 }
 
 static hn_status extra_fn(cairo_t *cr, double width, double height, void *user)
@@ -378,7 +379,8 @@ static hn_status extra_fn(cairo_t *cr, double width, double height, void *user)
                            .nrow = x->nrow,
                            .ncol = x->ncol,
                            .note = x->note,
-                           .estimate_note = NOTE};
+                           .estimate_note = NOTE,
+                           .synthetic = x->synthetic};
     return hn_fig_table(cr, width, height, &t);
 }
 
@@ -417,7 +419,9 @@ hn_status hn_seat_report_pages(struct hn_document *d, const hn_seat_report *r)
         else
             snprintf(name, sizeof name, "%s_published_%d", pre, k + 1);
         snprintf(title, sizeof title, "%s", r->extra[k].title);
-        st = hn_doc_page(d, name, title, extra_fn, (void *)&r->extra[k]);
+        hn_seat_report_table x = r->extra[k]; /* marked as the report is */
+        x.synthetic |= r->synthetic;
+        st = hn_doc_page(d, name, title, extra_fn, &x);
     }
     return st;
 }
@@ -475,7 +479,7 @@ static hn_status study_fn(cairo_t *cr, double width, double height, void *user)
 {
     const hn_seat_study_plot *p = user;
     double y0, y1;
-    hn_fig_frame(cr, width, height, p->title, p->run_text, 0, NOTE, &y0, &y1);
+    hn_fig_frame(cr, width, height, p->title, p->run_text, p->synthetic, NOTE, &y0, &y1);
     static const struct {
         size_t off;
         const char *title, *ylab;

@@ -58,12 +58,14 @@ typedef struct hn_seat_report_table {
     const char *const *cell;
     int nrow, ncol;
     const char *page; /* the PNG's name after the prefix; NULL: published_K (K from 1) */
+    int synthetic;    /* 1: marked SYNTHETIC DATA (the report sets it from its own) */
 } hn_seat_report_table;
 
 typedef struct hn_seat_report {
     const char *title;      /* "Seat test: generic seat, medium pulse, backset 60 mm" */
     const char *pulse_name; /* the limits' key: low, medium, high (others: no limits) */
     const char *run_text;   /* one line under the title: pulse, restraint, case */
+    int synthetic;          /* 1: a synthetic pulse: every page marked SYNTHETIC DATA */
     hn_seat_report_seat seat;
     hn_seat_report_model model[HN_SEAT_REPORT_MAX_MODELS];
     int nmodel;
@@ -85,6 +87,7 @@ hn_status hn_seat_report_pages(struct hn_document *d, const hn_seat_report *r);
  * 0: a failed run, left out). */
 typedef struct hn_seat_study_plot {
     const char *title, *run_text;
+    int synthetic; /* 1: a synthetic pulse: the page marked SYNTHETIC DATA */
     int nmodel;
     const char *names[HN_SEAT_REPORT_MAX_MODELS];
     size_t n;

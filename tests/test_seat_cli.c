@@ -902,9 +902,61 @@ static void test_study_names_each_model_s_control(void **state)
     csv = hn_test_slurp(path);
     assert_non_null(strstr(csv, ",rebound_velocity_mps_t_ms,at_rest,error\n"));
     assert_non_null(strstr(csv, ",0,\n"));
+    free(csv);
+    /* two models of one file name: rows and header lines tell them apart, as
+     * seat-test's files do (both were 'female35_active') */
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI
+                     " seat-study models/female35_active.yaml models/female35_active.yaml" SEAT
+                     " --pulse medium --settle-ms 1500 --duration-ms 30 --grid "
+                     "backset_mm=60 --out %s",
+                     path);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    csv = hn_test_slurp(path);
+    assert_non_null(strstr(csv, "# model female35_active: "));
+    assert_non_null(strstr(csv, "# model female35_active_2: "));
+    assert_non_null(strstr(csv, "\n0,female35_active,"));
+    assert_non_null(strstr(csv, "\n1,female35_active_2,"));
     assert_non_null(strstr(csv, "; control posture+reflex (the model file's); settling with the "
                                 "neck live (control posture)\n"));
     free(csv);
+}
+
+/* A pulse CSV whose comments say its data are synthetic (the bundled JARI
+ * input) is named so, not "measured", in the time histories' header, the
+ * run text of criteria.json and every report page (SYNTHETIC DATA): the
+ * pulse reader never looked for the marker. */
+static void test_synthetic_pulse_is_marked(void **state)
+{
+    (void)state;
+    char dir[400], p[500];
+    snprintf(dir, sizeof dir, "%s/synthpulse", hn_test_dir);
+    int rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-test models/female35.yaml" SEAT
+                                " --pulse models/inputs/jari_synthetic_t1.csv --settle-ms 1500 "
+                                "--duration-ms 60 --out %s",
+                         dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    snprintf(p, sizeof p, "%s/female35.csv", dir);
+    char *csv = hn_test_slurp(p);
+    assert_non_null(strstr(csv, "# pulse synthetic: sled acceleration of "
+                                "models/inputs/jari_synthetic_t1.csv (SYNTHETIC: its file says so; "
+                                "not measured)\n"));
+    assert_null(strstr(csv, "measured:"));
+    free(csv);
+    snprintf(p, sizeof p, "%s/criteria.json", dir);
+    char *cj = hn_test_slurp(p);
+    assert_non_null(strstr(cj, "pulse synthetic (sled acceleration of"));
+    free(cj);
+    snprintf(p, sizeof p, "%s/report.pdf", dir);
+    for (int page = 1; page <= 4; page++) {
+        assert_int_equal(hn_test_run(out, sizeof out, "pdftotext -f %d -l %d %s -", page, page, p),
+                         0);
+        if (!strstr(out, "SYNTHETIC DATA"))
+            fail_msg("page %d is not marked SYNTHETIC DATA", page);
+    }
 }
 
 int main(void)
@@ -925,6 +977,7 @@ int main(void)
         cmocka_unit_test(test_same_run_as_the_host),
         cmocka_unit_test(test_coupling_step_converged),
         cmocka_unit_test(test_study_names_each_model_s_control),
+        cmocka_unit_test(test_synthetic_pulse_is_marked),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

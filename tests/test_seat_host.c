@@ -791,6 +791,30 @@ static void test_seat_host_says_what_it_does(void **state)
                                  HN_SEAT_HOST_CLI),
                      1);
     assert_non_null(strstr(out, "expected a time within the settling, from -1500 ms"));
+    /* a start less than one settling step before 0 was never live, and said live */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --model models/female35_active.yaml --seat "
+                                 "models/seats/generic.yaml --pulse medium --settle-ms 1500 "
+                                 "--live-from-ms -0.01 --duration-ms 30",
+                                 HN_SEAT_HOST_CLI),
+                     1);
+    assert_non_null(strstr(out, "to -0.1 ms (one settling step before 0)"));
+    /* too short for NIC's filter: refused before the run (it settled, replaced
+     * DIR's time histories, then failed, leaving the earlier criteria.json) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --seat models/seats/generic.yaml --pulse medium --duration-ms "
+                                 "10",
+                                 HN_SEAT_HOST_CLI),
+                     2);
+    assert_non_null(strstr(out, "--duration-ms needs a number in [25, "));
+    /* --no-restraint with a placement: the message names the option, not the seat */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --seat models/seats/generic.yaml --pulse medium "
+                                 "--no-restraint --backset-mm 20 --duration-ms 30",
+                                 HN_SEAT_HOST_CLI),
+                     1);
+    assert_non_null(strstr(out, "no head restraint in this run (--no-restraint)"));
+    assert_null(strstr(out, "generic.yaml has no head restraint"));
     int rc = hn_test_run(out, sizeof out,
                          "%s --seat models/seats/generic.yaml --pulse medium --settle-ms 1500 "
                          "--duration-ms 60",

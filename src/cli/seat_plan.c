@@ -171,14 +171,7 @@ static int plan_models(const char *cmd, const hn_seat_plan *p, test_run *t)
         if ((rc = hn_seat_plan_model_body(cmd, p, k, t[k].body, sizeof t[k].body, t[k].name,
                                           sizeof t[k].name, &controlled)) != 0)
             return rc;
-        size_t l = strlen(t[k].name);
-        for (int n = 2, taken = 1; taken; n++) { /* a name no earlier model has */
-            taken = 0;
-            for (int j = 0; j < k; j++)
-                taken |= !strcmp(t[j].name, t[k].name);
-            if (taken)
-                snprintf(t[k].name + l, sizeof t[k].name - l, "_%d", n);
-        }
+        hn_seat_plan_unique_name(t[k].name, sizeof t[k].name, t[0].name, sizeof *t, k);
     }
     return hn_seat_plan_check_control(cmd, p, controlled);
 }
@@ -265,6 +258,7 @@ static void report_of(const hn_seat_plan *p, const hn_seat *seat, const test_run
         seat->name,        seat->bight_height_m, seat->cushion_angle_rad, seat->cushion.length_m,
         seat->recline_rad, seat->back.length_m,  seat->recliner_x_m,      seat->recliner_z_m};
     rep->pulse_name = t[0].r.pulse_name;
+    rep->synthetic = t[0].r.pulse_synthetic;
     rep->nmodel = p->nmodel < HN_SEAT_REPORT_MAX_MODELS ? p->nmodel : HN_SEAT_REPORT_MAX_MODELS;
     for (int k = 0; k < rep->nmodel; k++) {
         const hn_seatrun_result *r = &t[k].r;

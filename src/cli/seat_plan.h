@@ -100,6 +100,10 @@ int hn_seat_plan_model_body(const char *cmd, const hn_seat_plan *p, int k, char 
  * models' hn_seat_plan_model_body: how many have a control block) able to
  * run it: 2 (message printed), before any run; else 0. */
 int hn_seat_plan_check_control(const char *cmd, const hn_seat_plan *p, int controlled);
+/* Model k's name made one no earlier model has ("_2", "_3" added): the k
+ * earlier names at names, stride bytes apart (seat-test's files and
+ * seat-study's rows tell two models of one file name apart). */
+void hn_seat_plan_unique_name(char *name, size_t len, const char *names, size_t stride, int k);
 #ifdef HN_HAVE_SEAT_TEST
 struct hn_seatrun_result;
 struct hn_seatrun_opts;

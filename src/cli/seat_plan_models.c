@@ -75,6 +75,18 @@ int hn_seat_plan_open(const char *cmd, const hn_seat_plan *p, const char *pulses
     return 1;
 }
 
+void hn_seat_plan_unique_name(char *name, size_t len, const char *names, size_t stride, int k)
+{
+    size_t l = strlen(name);
+    for (int n = 2, taken = 1; taken; n++) {
+        taken = 0;
+        for (int j = 0; j < k; j++)
+            taken |= !strcmp(names + (size_t)j * stride, name);
+        if (taken)
+            snprintf(name + l, len - l, "_%d", n);
+    }
+}
+
 int hn_seat_plan_check_control(const char *cmd, const hn_seat_plan *p, int controlled)
 {
     int refused = p->control && strcmp(p->control, "none") && !controlled;

@@ -205,7 +205,8 @@ static int plot(const study *s, const hn_seat_study *st, long n)
                                               "seatback stiffness"},
                              *const PAGE[] = {"", "seat_study_backset", "seat_study_hr_height",
                                               "seat_study_seatback_stiffness"};
-    hn_seat_study_plot p = {.nmodel = s->p->nmodel,
+    hn_seat_study_plot p = {.synthetic = s->pulse->synthetic,
+                            .nmodel = s->p->nmodel,
                             .n = (size_t)n,
                             .model = s->model,
                             .ok = s->ok,
@@ -358,9 +359,11 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
         s.seat_backset_mm = 1e3 * hn_head_restraint_backset_m(&hr),
         s.seat_height_mm = 1e3 * hn_head_restraint_height_m(&hr);
     int rc = 0, controlled = 0;
-    for (int k = 0; k < p->nmodel && rc == 0; k++)
+    for (int k = 0; k < p->nmodel && rc == 0; k++) {
         rc = hn_seat_plan_model_body(cmd, p, k, s.body[k], sizeof s.body[k], s.name[k],
                                      sizeof s.name[k], &controlled);
+        hn_seat_plan_unique_name(s.name[k], sizeof s.name[k], s.name[0], sizeof s.name[0], k);
+    }
     if (rc == 0)
         rc = hn_seat_plan_check_control(cmd, p, controlled);
     hn_arg_file extra[HN_SEAT_PLAN_MAX_MODELS + 1] = {

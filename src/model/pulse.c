@@ -220,8 +220,10 @@ hn_status hn_pulse_from_csv(const char *path, hn_pulse *p)
         p->delta_v_mps = p->v[n - 1];
         p->gate_dv_mps[0] = p->gate_dv_mps[1] = NAN;
         p->gate_peak_mps2[0] = p->gate_peak_mps2[1] = NAN;
-        snprintf(p->name, sizeof p->name, "measured");
-        snprintf(p->protocol, sizeof p->protocol, "sled acceleration of %s", path);
+        p->synthetic = hn_text_says_synthetic(tab.comments);
+        snprintf(p->name, sizeof p->name, "%s", p->synthetic ? "synthetic" : "measured");
+        snprintf(p->protocol, sizeof p->protocol, "sled acceleration of %s%s", path,
+                 p->synthetic ? " (SYNTHETIC: its file says so; not measured)" : "");
     }
     hn_table_free(&tab);
     if (st != HN_OK)

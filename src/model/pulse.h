@@ -33,6 +33,8 @@ typedef struct hn_pulse {
     char name[HN_NAME_LEN];
     char protocol[512]; /* the protocol (version) or study it follows */
     int reconstructed;  /* 1: a reconstruction, not the protocol's own curve */
+    int synthetic;      /* 1: a CSV whose comments say its data are synthetic (named
+                           "synthetic", not "measured"; every output marks it) */
     hn_pulse_shape shape;
     double peak_mps2, duration_s, rise_s, fall_s;
     double delta_v_mps;       /* the nominal Δv the file states */

@@ -57,7 +57,8 @@ static void usage(FILE *fp)
         "  --hr-height-mm H   its height (likewise)\n"
         "  --no-restraint     no head restraint, whatever the seat file has\n"
         "  --settle-ms MS     settling before the pulse (default 3000; belt buckled halfway)\n"
-        "  --duration-ms MS   time after the pulse's onset (default 300)\n"
+        "  --duration-ms MS   time after the pulse's onset, 25 or more: NIC's CFC 60\n"
+        "                     filter pads its record's ends by 24.1 ms (default 300)\n"
         "  --dt-ms MS         MuJoCo timestep and communication step of the pulse\n"
         "                     (default 0.1)\n"
         "  --settle-dt-ms MS  the settling's (default 0.1, whatever --dt-ms: runs at\n"
@@ -99,7 +100,7 @@ static int parse_args(int argc, char **argv, options *o)
         size_t off;
         double lo, hi;
     } nums[] = {{"--settle-ms", offsetof(options, settle_ms), 200, 1e5},
-                {"--duration-ms", offsetof(options, duration_ms), 1, 1e5},
+                {"--duration-ms", offsetof(options, duration_ms), 25, 1e5}, /* CFC 60's pad */
                 {"--dt-ms", offsetof(options, dt_ms), 0.01, 1},
                 {"--settle-dt-ms", offsetof(options, settle_dt_ms), 0.01, 1},
                 {"--backset-mm", offsetof(options, backset_mm), -50, 300},

@@ -315,11 +315,12 @@ static int open_settle_neck(const hn_seatrun_opts *o, neck_ctx *nc, char *err, s
         }
         return 1;
     }
-    if (!(isnan(o->live_from_ms) || (o->live_from_ms >= -o->settle_ms && o->live_from_ms < 0))) {
-        snprintf(err, len,
+    if (!(isnan(o->live_from_ms) ||
+          (o->live_from_ms >= -o->settle_ms && o->live_from_ms <= -o->settle_dt_ms))) {
+        snprintf(err, len, /* later than one step before 0 it was never live, said live */
                  "--live-from-ms %g: expected a time within the settling, from -%g ms (its "
-                 "start, --settle-ms) to below 0",
-                 o->live_from_ms, o->settle_ms);
+                 "start, --settle-ms) to -%g ms (one settling step before 0)",
+                 o->live_from_ms, o->settle_ms, o->settle_dt_ms);
         return 0;
     }
     if (hnp_neck_create_shared(nc->model, o->case_number, &nc->settle_neck) != HNP_OK ||
@@ -383,8 +384,13 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
         return 0;
     if (o->no_restraint || !o->seat->has_head_restraint) {
         if (isfinite(o->backset_mm) || isfinite(o->hr_height_mm)) {
-            snprintf(err, len, "--backset-mm, --hr-height-mm: %s has no head restraint%s",
-                     o->seat_path, o->no_restraint ? " (--no-restraint)" : "");
+            if (o->no_restraint) /* it said the seat file had none */
+                snprintf(err, len,
+                         "--backset-mm, --hr-height-mm: no head restraint in this run "
+                         "(--no-restraint)");
+            else
+                snprintf(err, len, "--backset-mm, --hr-height-mm: %s has no head restraint",
+                         o->seat_path);
             return 0;
         }
         return 1;
@@ -997,6 +1003,7 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
 {
     r->dt_s = o->dt_ms * 1e-3;
     r->pulse_name = pulse_key(o->pulse);
+    r->pulse_synthetic = o->pulse->synthetic;
     r->settled = st->settled;
     r->cpu_settle_s = st->cpu_settle_s;
     if (records_alloc(r, (size_t)lround(o->duration_ms / o->dt_ms) + 2) != 0) {

@@ -139,6 +139,7 @@ typedef struct hn_seatrun_result {
     char model[PATH_MAX]; /* the neck's model file run */
     char run_text[PATH_MAX * 2];
     const char *pulse_name; /* low, medium, high or the pulse file's name (the limits' key) */
+    int pulse_synthetic;    /* 1: the pulse's file says its data are synthetic */
     int restraint;          /* 1: the run had a head restraint */
     double body_mass_kg;
     hn_seathost_sample settled; /* the last exchange before the neck starts */
