@@ -289,7 +289,7 @@ if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   target_include_directories(hn_mujoco_host PUBLIC ${CMAKE_SOURCE_DIR}/plugin/hosts/mujoco
     ${CMAKE_SOURCE_DIR})
   target_include_directories(hn_mujoco_host SYSTEM PUBLIC ${MUJOCO_INCLUDE_DIR})
-  target_link_libraries(hn_mujoco_host PUBLIC ${MUJOCO_LIBRARY} m)
+  target_link_libraries(hn_mujoco_host PUBLIC ${MUJOCO_LIBRARY} Threads::Threads m)
   target_compile_options(hn_mujoco_host PRIVATE ${HN_WARNINGS})
 
   add_executable(headneck_mujoco_host plugin/hosts/mujoco/mujoco_host_main.c)

@@ -24,6 +24,7 @@
 #include "mujoco_host.h"
 #include "plugin/hosts/sled_pulse.h"
 
+#include <pthread.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -91,7 +92,15 @@ struct hn_mjhost {
 
 static void warning_to_stderr(const char *msg) { fprintf(stderr, "headneck: MuJoCo: %s\n", msg); }
 
-void hn_mujoco_warnings_to_stderr(void) { mju_user_warning = warning_to_stderr; }
+static void set_warning_hook(void) { mju_user_warning = warning_to_stderr; }
+
+/* MuJoCo's hook is one global: set once, whatever threads load scenes (each
+ * set it, a data race that helgrind named, if a harmless one). */
+void hn_mujoco_warnings_to_stderr(void)
+{
+    static pthread_once_t once = PTHREAD_ONCE_INIT;
+    pthread_once(&once, set_warning_hook);
+}
 
 void hn_mjhost_moment_transfer(const double force[3], const double moment_at_p[3],
                                const double p[3], const double q[3], double moment_at_q[3])
