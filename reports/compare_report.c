@@ -382,8 +382,8 @@ static hn_status page_anthropometry(pager *p)
                                            "head-to-neck mass ratio",
                                            "neck circumference (cm)",
                                            "case stiffness scale s",
-                                           "spring torque at +5° (N·m)",
-                                           "spring torque at −5° (N·m)",
+                                           "spring torque at +5° (N·m; joints' mean)",
+                                           "spring torque at −5° (N·m; joints' mean)",
                                            "head mass ÷ torque at +5° (kg/(N·m))",
                                            "damping c(0) (N·m·s/rad)",
                                            "damping max c(t) (N·m·s/rad)",
@@ -750,11 +750,16 @@ static void injury_row(const pager *p, const hn_compare_set *s, table *t, int k)
     int r = k + 1;
     snprintf(at(t, r, 0), CELL, "M%d", r);
     snprintf(at(t, r, 1), CELL, "%s", p->label[k]);
-    fmt(at(t, r, 2), CELL, "%.3g", ij->nic_max_m2ps2);
+    /* ≥: a largest value at the run's or its window's end, no peak (it
+     * marked none, though its help says so) */
+    fmt(at(t, r, 2), CELL, x->nic_at_window_end ? "≥ %.3g" : "%.3g", ij->nic_max_m2ps2);
     fmt(at(t, r, 3), CELL, "%.0f", ij->nic_t_ms);
+    int record_end =
+        x->nic_end_rule == HN_NIC_END_CAP && x->nic_end_ms < x->nic_t0_ms + HN_NIC_CAP_MS - 1e-6;
     if (x->nic_ok)
         snprintf(at(t, r, 4), CELL, "%.0f–%.0f%s", x->nic_t0_ms, x->nic_end_ms,
                  x->nic_end_rule == HN_NIC_END_RETRACTION ? " (retraction)"
+                 : record_end                             ? " (the run's end)"
                  : x->nic_end_rule == HN_NIC_END_CAP      ? " (cap)"
                                                           : " (contact)");
     else
@@ -771,7 +776,8 @@ static void injury_row(const pager *p, const hn_compare_set *s, table *t, int k)
     else
         snprintf(at(t, r, 6), CELL, "n/a");
     if (x->nkm_ok)
-        snprintf(at(t, r, 7), CELL, "%.3f %s", ij->nkm_max, hn_nkm_quadrant_name(ij->nkm_quadrant));
+        snprintf(at(t, r, 7), CELL, "%s%.3f %s", x->nkm_at_end ? "≥ " : "", ij->nkm_max,
+                 hn_nkm_quadrant_name(ij->nkm_quadrant));
     else
         snprintf(at(t, r, 7), CELL, "n/a");
     fmt(at(t, r, 8), CELL, "%.0f", ij->nkm_t_ms);
@@ -788,8 +794,8 @@ static void injury_row(const pager *p, const hn_compare_set *s, table *t, int k)
     for (int q = 0; q < 3; q++) {
         int ci = hn_compare_find_channel(s, load[q]);
         if (ci >= 0 && s->chan[ci].present[k])
-            snprintf(at(t, r, 11 + q), CELL, "%.4g at %.0f", s->chan[ci].peak[k],
-                     s->chan[ci].peak_t_ms[k]);
+            snprintf(at(t, r, 11 + q), CELL, "%s%.4g at %.0f", s->chan[ci].at_end[k] ? "≥ " : "",
+                     s->chan[ci].peak[k], s->chan[ci].peak_t_ms[k]);
         else
             snprintf(at(t, r, 11 + q), CELL, "n/a");
     }
@@ -841,7 +847,8 @@ static hn_status page_injury_table(pager *p, int si)
          "at CFC 1000 and moment at CFC 600 (SAE J211-1's neck classes) at OC, with each model "
          "file's own intercepts (shear / flexion / extension and their tag: P published, D "
          "derived, E estimate), against 1; quadrant N(F|E)(A|P). Upper-neck peaks over the "
-         "whole run (SAE J211-1 polarity).",
+         "whole run (SAE J211-1 polarity). ≥ X: the largest value lies at the end of the run "
+         "(or of NIC's window), where the curve may still be rising: no peak.",
          key, HN_NIC_CAP_MS, HN_NIC_THRESHOLD, HN_NIC_THRESHOLD_FEMALE, HN_NIC_BOSTROM_WINDOW_MS);
     setf(title, sizeof title, "Injury criteria against their thresholds · %s · case %d",
          esc(loadcase_of(s), e, sizeof e), c->case_number);

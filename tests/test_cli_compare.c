@@ -434,12 +434,67 @@ static void test_failed_run_leaves_nothing(void **state)
     assert_int_equal(hn_test_run(o, sizeof o, "ls -a '%s' | grep 'new$\\|tmp$'", png), 1);
 }
 
+/* The reading and the tables say what each model's numbers are:
+ * - a per-level model's joints have curves of their own (it said
+ *   female35_active's curve was female35's times 1.000, the reference law
+ *   no joint of it uses), and the head's pitch inertia is among the
+ *   factors;
+ * - "a run's end, not a peak" only of the model whose value lies there (it
+ *   said so of female35_active's real peak when the reference's was at the
+ *   end);
+ * - "more" or "less" of the head's turn by magnitude (-4.9° against -9.6°
+ *   read "4.7° more");
+ * - NIC at its window's end marked ≥ on stdout and in the PDF's injury
+ *   table, and not compared, as Nkm at the run's end. */
+static void test_reading_says_what_values_are(void **state)
+{
+    (void)state;
+    char pdf[512];
+    snprintf(pdf, sizeof pdf, "%s/reading.pdf", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s compare models/female35.yaml models/female35_active.yaml --case 3 "
+                         "--out %s --quiet",
+                         HN_CLI, pdf);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    contains(out, "its joints have curves of their own (stiffness.levels", "reading");
+    assert_null(strstr(out, "times 1.000 at every angle"));
+    contains(out, "head pitch inertia 0.02 against 0.0157 kg·m²", "reading");
+    contains(out,
+             "49.7° at 197 ms (a peak; the reference's is a run's end: no difference of peaks)",
+             "reading");
+    contains(out, "Nkm not compared: the reference's is a run's end", "reading");
+    rc = hn_test_run(out, sizeof out,
+                     "%s compare models/female35.yaml models/female35_active.yaml --case 3 "
+                     "--duration-ms 80 --out %s --quiet",
+                     HN_CLI, pdf);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    contains(out, "turns its head 4.7° less than female35", "reading");
+    contains(out, "≥ 6.097 @80", "table");
+    contains(out, "NIC not compared: at its window's end", "reading");
+    char text[1 << 16];
+    int page = 0;
+    for (int p = 1; p <= 12 && !page; p++) {
+        hn_test_run(text, sizeof text, "pdftotext -f %d -l %d '%s' -", p, p, pdf);
+        if (strstr(text, "Injury criteria against their thresholds"))
+            page = p;
+    }
+    assert_true(page > 0);
+    contains(text, "≥ 6.1", "injury table");
+    contains(text, "(the run's end)", "injury table");
+    contains(text, "≥ X: the largest value lies at the", "injury table");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_female_against_scaled_male), cmocka_unit_test(test_self_comparison),
-        cmocka_unit_test(test_mixed_control_is_said),      cmocka_unit_test(test_bad_calls),
+        cmocka_unit_test(test_female_against_scaled_male),
+        cmocka_unit_test(test_self_comparison),
+        cmocka_unit_test(test_mixed_control_is_said),
+        cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_failed_run_leaves_nothing),
+        cmocka_unit_test(test_reading_says_what_values_are),
     };
     return cmocka_run_group_tests(tests, group_setup, hn_test_dir_teardown);
 }

@@ -287,9 +287,10 @@ static void print_tables(const hn_compare *c)
                                      *cx = hx >= 0 ? &set->chan[hx] : NULL;
             peak_at(cr, k, a, sizeof a);
             peak_at(cx, k, b, sizeof b);
-            if (isfinite(set->injury[k].nic_max_m2ps2))
-                snprintf(nic, sizeof nic, "%.3f @%.0f", set->injury[k].nic_max_m2ps2,
-                         set->injury[k].nic_t_ms);
+            if (isfinite(set->injury[k].nic_max_m2ps2)) /* ≥ at its window's end, as Nkm */
+                snprintf(nic, sizeof nic, "%s%.3f @%.0f",
+                         set->injury[k].r.nic_at_window_end ? "≥ " : "",
+                         set->injury[k].nic_max_m2ps2, set->injury[k].nic_t_ms);
             else /* a run too short for its filter: the JSON says why */
                 snprintf(nic, sizeof nic, "n/a");
             snprintf(q, sizeof q, "%s%.3f %s", set->injury[k].r.nkm_at_end ? "≥ " : "",

@@ -47,6 +47,19 @@ static int estimate_count(const hn_model *m)
     return n;
 }
 
+/* The spring's torque at angle: the model's one law, or a per-level
+ * model's joints' mean. */
+static double joints_torque(const hn_model *m, double scale, double angle_rad)
+{
+    if (!hn_model_per_level(m))
+        return hn_force_spring_torque(m, scale, angle_rad);
+    int n = hn_model_joint_count(m);
+    double sum = 0.0;
+    for (int j = 0; j < n; j++)
+        sum += hn_force_joint_spring_torque(m, j, scale, angle_rad);
+    return sum / n;
+}
+
 hn_status hn_compare_anthropometry_of(const hn_model *m, int case_number,
                                       hn_compare_anthropometry *out)
 {
@@ -76,11 +89,12 @@ hn_status hn_compare_anthropometry_of(const hn_model *m, int case_number,
     out->head_neck_mass_ratio = neck > 0 ? out->head_mass_kg / neck : NAN;
     out->neck_circumference_cm = 2.0 * HN_PI * radius * 100.0;
     out->stiffness_scale = ci.stiffness_scale;
-    /* the curve's moment s·M(±θ): minus the spring's torque on the upper body */
-    out->torque_flex_Nm =
-        -hn_force_spring_torque(m, ci.stiffness_scale, HN_COMPARE_STIFFNESS_DEG * HN_DEG);
-    out->torque_ext_Nm =
-        -hn_force_spring_torque(m, ci.stiffness_scale, -HN_COMPARE_STIFFNESS_DEG * HN_DEG);
+    /* the curve's moment s·M(±θ): minus the spring's torque on the upper body;
+     * a per-level model's joints each have their own: their mean (the
+     * reference law, which no joint of it uses, said 1.000 times a uniform
+     * model's) */
+    out->torque_flex_Nm = -joints_torque(m, ci.stiffness_scale, HN_COMPARE_STIFFNESS_DEG * HN_DEG);
+    out->torque_ext_Nm = -joints_torque(m, ci.stiffness_scale, -HN_COMPARE_STIFFNESS_DEG * HN_DEG);
     out->damping_cmax = -INFINITY;
     for (int i = 0; i <= 250; i++) {
         double c = hn_force_damping(m, case_number, 0, 1.0, 1e-3 * i);
@@ -273,11 +287,18 @@ static double curve_ratio(const hn_model *mk, const hn_model *m0)
 {
     double lo = INFINITY, hi = -INFINITY;
     static const double deg[6] = {-5, -3, -1, 1, 3, 5};
-    for (int i = 0; i < 6; i++) {
-        double q = hn_force_spring_torque(mk, 1.0, deg[i] * HN_DEG) /
-                   hn_force_spring_torque(m0, 1.0, deg[i] * HN_DEG);
-        lo = fmin(lo, q), hi = fmax(hi, q);
-    }
+    /* joint by joint where either is per-level (its reference law is no
+     * joint's) */
+    int levels = hn_model_per_level(mk) || hn_model_per_level(m0);
+    int n = levels ? hn_model_joint_count(mk) : 1;
+    if (levels && n != hn_model_joint_count(m0))
+        return NAN;
+    for (int j = 0; j < n; j++)
+        for (int i = 0; i < 6; i++) {
+            double q = hn_force_joint_spring_torque(mk, levels ? j : -1, 1.0, deg[i] * HN_DEG) /
+                       hn_force_joint_spring_torque(m0, levels ? j : -1, 1.0, deg[i] * HN_DEG);
+            lo = fmin(lo, q), hi = fmax(hi, q);
+        }
     return isfinite(lo) && hi - lo <= 1e-3 * fabs(hi) ? 0.5 * (lo + hi) : NAN;
 }
 
@@ -291,11 +312,16 @@ static void reading_origins(text *t, const hn_compare *c, int k)
     const char *m0 = hn_model_name(c->model[0]);
     put(t,
         "From anthropometry: stature %.4g against %.4g cm, head %.2f kg against %.2f (%s), "
-        "neck circumference %.1f against %.1f cm (%s). ",
+        "neck circumference %.1f against %.1f cm (%s)",
         a->stature_cm, a0->stature_cm, a->head_mass_kg, a0->head_mass_kg,
         pct(ratio(a->head_mass_kg, a0->head_mass_kg), p1, sizeof p1), a->neck_circumference_cm,
         a0->neck_circumference_cm,
         pct(ratio(a->neck_circumference_cm, a0->neck_circumference_cm), p2, sizeof p2));
+    if (a->head_inertia_kgm2 != a0->head_inertia_kgm2) /* it left this one out */
+        put(t, ", head pitch inertia %.4g against %.4g kg·m² (%s)", a->head_inertia_kgm2,
+            a0->head_inertia_kgm2,
+            pct(ratio(a->head_inertia_kgm2, a0->head_inertia_kgm2), p1, sizeof p1));
+    put(t, ". ");
     double u = curve_ratio(c->model[k], c->model[0]);
     double r = ratio(a->torque_flex_Nm, a0->torque_flex_Nm) + 1.0;
     put(t, "Built into the model files: ");
@@ -312,6 +338,13 @@ static void reading_origins(text *t, const hn_compare *c, int k)
             "curve being the paper's choice, not a result of this run",
             m0, r, u, m0, a->stiffness_scale, a0->stiffness_scale,
             a->stiffness_scale / a0->stiffness_scale, m0, a0->stiffness_scale);
+    else if (hn_model_per_level(c->model[k]) || hn_model_per_level(c->model[0]))
+        put(t,
+            "%s joints have curves of their own (stiffness.levels, docs/model.md §4.6) against "
+            "%s's %s, of other shapes (the joints' mean moment at +5° %.3f against %.3f N·m)",
+            hn_model_per_level(c->model[k]) ? "its" : "its joints share one curve; the", m0,
+            hn_model_per_level(c->model[0]) ? "joints' own" : "one curve", a->torque_flex_Nm,
+            a0->torque_flex_Nm);
     else
         put(t, "its joint curve has another shape (torque at +5° %.3f against %.3f N·m)",
             a->torque_flex_Nm, a0->torque_flex_Nm);
@@ -338,21 +371,30 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
     if (cr && cr->present[k] && !ends)
         put(t, " (%+.1f°, |peak| %s)", cr->diff[k],
             pct(magnitude_change(s, rel, k), p1, sizeof p1));
-    else if (cr && cr->present[k])
-        put(t, " (a run's end, not a peak: no difference of peaks)");
-    if (hx >= 0 && s->chan[hx].present[k])
-        put(t, ", head x %.1f mm (%s%s)", s->chan[hx].peak[k],
-            s->chan[hx].at_end[k] || s->chan[hx].at_end[0] ? "" : "|peak| ",
-            s->chan[hx].at_end[k] || s->chan[hx].at_end[0]
-                ? "at the run's end"
-                : pct(magnitude_change(s, hx, k), p2, sizeof p2));
+    else if (cr && cr->present[k]) /* say whose value lies at the run's end */
+        put(t, cr->at_end[k] ? " (a run's end, not a peak: no difference of peaks)"
+                             : " (a peak; the reference's is a run's end: no difference of "
+                               "peaks)");
+    if (hx >= 0 && s->chan[hx].present[k]) {
+        const hn_compare_channel *x = &s->chan[hx];
+        put(t, ", head x %.1f mm (%s%s)", x->peak[k], x->at_end[k] || x->at_end[0] ? "" : "|peak| ",
+            x->at_end[k]   ? "at the run's end"
+            : x->at_end[0] ? "a peak; the reference's at the run's end"
+                           : pct(magnitude_change(s, hx, k), p2, sizeof p2));
+    }
     put(t, ", ");
     criteria_text(t, ij);
     /* Nkm at either run's end is no peak (§10.6): not compared */
     int nkm_ends = ij->r.nkm_at_end || s->injury[0].r.nkm_at_end;
+    /* NIC at either window's end likewise (it compared NIC there, not Nkm) */
+    int nic_ends = ij->r.nic_at_window_end || s->injury[0].r.nic_at_window_end;
     put(t, " (NIC %s, Nkm %s)",
-        pct(ratio(ij->nic_max_m2ps2, s->injury[0].nic_max_m2ps2), p3, sizeof p3),
-        nkm_ends ? "not compared: a run's end, not a peak"
+        nic_ends ? (ij->r.nic_at_window_end ? "not compared: at its window's end, not a peak"
+                                            : "not compared: the reference's is at its window's "
+                                              "end")
+                 : pct(ratio(ij->nic_max_m2ps2, s->injury[0].nic_max_m2ps2), p3, sizeof p3),
+        nkm_ends ? (ij->r.nkm_at_end ? "not compared: a run's end, not a peak"
+                                     : "not compared: the reference's is a run's end")
                  : pct(ratio(ij->nkm_max, s->injury[0].nkm_max), p4, sizeof p4));
     if (cr && cr->iso_ok[k]) {
         put(t, "; ISO/TS 18571 R of its head angle rel. T1 against ");
@@ -361,13 +403,16 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
     }
     put(t, ". ");
     reading_origins(t, c, k);
-    /* a difference within the printed digits is no "more" or "less" */
-    if (cr && cr->present[k] && isfinite(cr->diff[k]) && fabs(cr->diff[k]) < 0.05)
+    /* a difference within the printed digits is no "more" or "less"; more
+     * or less is of the head's turn, a magnitude (the sign of the signed
+     * difference said "more" for -4.9° against -9.6°) */
+    double turn = cr && cr->present[k] ? fabs(cr->peak[k]) - fabs(cr->peak[0]) : NAN;
+    if (isfinite(turn) && fabs(turn) < 0.05)
         put(t, "So that it turns its head as far as %s (within 0.05°)%s follows from those factors",
             hn_model_name(c->model[0]), ends ? " by the run's end" : "");
-    else if (cr && cr->present[k] && isfinite(cr->diff[k]))
+    else if (isfinite(turn))
         put(t, "So that it turns its head %.1f° %s than %s%s follows from those factors",
-            fabs(cr->diff[k]), cr->diff[k] < 0 ? "less" : "more", hn_model_name(c->model[0]),
+            fabs(turn), turn < 0 ? "less" : "more", hn_model_name(c->model[0]),
             ends ? " by the run's end" : "");
     double dn = ratio(ij->nkm_max, s->injury[0].nkm_max);
     if (isfinite(dn) && !nkm_ends)
