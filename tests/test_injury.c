@@ -298,6 +298,21 @@ static void test_peak_flags(void **state)
     assert_true(p.at_end);
     assert_near(p.value, 80.0, 1e-12);
     assert_false(p.has_first_max);
+    /* a flat top whose larger sample comes second, within the plateau's 1e-6
+     * (female35_active on the Stemper pulse: 79.2243115 at 210 ms, 79.2243253
+     * at 211): the peak where the plateau begins, by hn_peak_index too (which
+     * simulate's summary, sweep and cosim use: they said 211, validate 210),
+     * and the first maximum no later than it (it was 211, after the peak) */
+    static double top[300];
+    for (int i = 0; i < n; i++)
+        top[i] = 79.0 - 1e-3 * (i - 210.0) * (i - 210.0);
+    top[210] = 79.2243115, top[211] = 79.2243253;
+    hn_peak_find(top, n, 1e-3, &p);
+    assert_int_equal(p.index, 210);
+    assert_int_equal(hn_peak_index(top, n), 210);
+    assert_true(p.has_first_max);
+    assert_near(p.first_max_t_ms, 210.0, 0);
+    assert_true(p.first_max == top[210]);
     hn_peak_find(noisy, n, 1e-3, &p);
     assert_true(p.has_first_max);
     assert_near(p.first_max_t_ms, 120.0, 1e-12);

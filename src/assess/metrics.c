@@ -31,15 +31,6 @@ double hn_max_abs(const double *e, size_t n)
     return v;
 }
 
-size_t hn_peak_index(const double *x, size_t n)
-{
-    size_t k = 0;
-    for (size_t i = 1; i < n; i++)
-        if (fabs(x[i]) > fabs(x[k]))
-            k = i;
-    return k;
-}
-
 static void add_note(hn_scores *s, const char *what)
 {
     size_t len = strlen(s->note);

@@ -5,6 +5,7 @@
 #ifndef HN_METRICS_H
 #define HN_METRICS_H
 
+#include "model/injury.h"
 #include "headneck.h"
 
 #include <stddef.h>
@@ -18,8 +19,7 @@ extern "C" {
 void hn_corridor_error(const double *m, const double *lo, const double *hi, size_t n, double *e);
 /* max_i |e_i| (0 for n = 0). */
 double hn_max_abs(const double *e, size_t n);
-/* The index of the first sample of largest |x_i| (0 for n = 0): a signal's peak. */
-size_t hn_peak_index(const double *x, size_t n);
+/* A signal's peak index: hn_peak_index (model/injury.h), one rule for every command. */
 
 /* The four channels of Eqs. (1)-(6), in this order: head CG x and z, head
  * angle, head angle relative to T1 (the channel table's score column,

@@ -421,11 +421,9 @@ int hn_cli_cosim(int argc, char **argv)
         if (rc == 0 && !o.run.quiet) {
             const double *rel = column(&t, HN_CH_HEAD_REL_T1);
             const double *fx = column(&t, HN_CH_T1_LOAD_FX), *fz = column(&t, HN_CH_T1_LOAD_FZ);
-            size_t ir = 0, ifz = 0;
-            for (size_t i = 1; i < t.nrow; i++) { /* the largest |angle| and |load| */
-                ir = fabs(rel[i]) > fabs(rel[ir]) ? i : ir;
+            size_t ir = hn_peak_index(rel, t.nrow), ifz = 0; /* simulate's peak */
+            for (size_t i = 1; i < t.nrow; i++)              /* the largest |load| */
                 ifz = hypot(fx[i], fz[i]) > hypot(fx[ifz], fz[ifz]) ? i : ifz;
-            }
             long steps, solver, rhs;
             hnp_neck_counts(neck, &steps, &solver, &rhs);
             char pk[96];

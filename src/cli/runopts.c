@@ -335,10 +335,7 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
     hn_sim_stats_get(sim, &st);
     const double *rel = hn_sim_channel(sim, hn_channel_name(HN_CH_HEAD_REL_T1));
     const double *t = hn_sim_channel(sim, HN_TIME_COLUMN);
-    size_t n = hn_sim_row_count(sim), imax = 0;
-    for (size_t i = 1; i < n; i++)
-        if (fabs(rel[i]) > fabs(rel[imax]))
-            imax = i;
+    size_t n = hn_sim_row_count(sim), imax = hn_peak_index(rel, n); /* validate's peak */
     char peak[96];
     hn_run_peak_text(rel[imax], t[imax], t[n - 1], peak, sizeof peak);
     if (!o->quiet)

@@ -271,21 +271,25 @@ hn_status hn_nic_window_end(const double *x_rel, size_t n, double dt_s, double t
 
 /* ---- peaks ------------------------------------------------------------------------ */
 
-void hn_peak_find(const double *x, size_t n, double dt_s, hn_peak *out)
+size_t hn_peak_index(const double *x, size_t n)
 {
-    memset(out, 0, sizeof *out);
-    if (n == 0)
-        return;
     size_t ip = 0;
     for (size_t i = 1; i < n; i++)
         if (fabs(x[i]) > fabs(x[ip]))
             ip = i;
     /* a plateau peaks where it begins (rounding must not move it to the end) */
     for (size_t i = 0; i < ip; i++)
-        if (fabs(x[i]) >= fabs(x[ip]) * (1.0 - 1e-6)) {
-            ip = i;
-            break;
-        }
+        if (fabs(x[i]) >= fabs(x[ip]) * (1.0 - 1e-6))
+            return i;
+    return ip;
+}
+
+void hn_peak_find(const double *x, size_t n, double dt_s, hn_peak *out)
+{
+    memset(out, 0, sizeof *out);
+    if (n == 0)
+        return;
+    size_t ip = hn_peak_index(x, n);
     double t_last = 1e3 * dt_s * (double)(n - 1);
     out->index = ip;
     out->value = x[ip];
@@ -304,10 +308,10 @@ void hn_peak_find(const double *x, size_t n, double dt_s, hn_peak *out)
         size_t j = i + 1; /* a plateau: the first sample after it must be lower */
         while (j + 1 < n && sgn * x[j] == a)
             j++;
-        if (sgn * x[j] < a) {
+        if (sgn * x[j] < a) { /* none after the peak: the plateau's start is both */
             out->has_first_max = 1;
-            out->first_max = x[i];
-            out->first_max_t_ms = t;
+            out->first_max = x[i < ip ? i : ip];
+            out->first_max_t_ms = i < ip ? t : out->t_ms;
             break;
         }
     }

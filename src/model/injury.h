@@ -196,6 +196,9 @@ typedef struct hn_peak {
  * a run's first milliseconds are no maximum). A plateau at the largest
  * |value| (to 1e-6 relative) peaks where it begins. */
 void hn_peak_find(const double *x, size_t n, double dt_s, hn_peak *out);
+/* The index of that peak (the plateau rule), 0 for n = 0: every command's
+ * peak (simulate's summary, sweep's rows, cosim's) is this one. */
+size_t hn_peak_index(const double *x, size_t n);
 
 /* ---- the recorded channels --------------------------------------------------------- */
 

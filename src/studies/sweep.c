@@ -1047,10 +1047,7 @@ static void append(char **buf, size_t *len, size_t *cap, const char *fmt, ...)
 /* The value of largest magnitude (signed) and its time. */
 static void peak(const double *v, const double *t, size_t n, double *value, double *t_ms)
 {
-    size_t imax = 0;
-    for (size_t i = 1; i < n; i++)
-        if (fabs(v[i]) > fabs(v[imax]))
-            imax = i;
+    size_t imax = hn_peak_index(v, n); /* validate's, score's and compare's peak */
     *value = n ? v[imax] : NAN;
     *t_ms = n ? t[imax] : NAN;
 }
