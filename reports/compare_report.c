@@ -772,7 +772,8 @@ static void injury_row(const pager *p, const hn_compare_set *s, table *t, int k)
              : ij->nic_max_m2ps2 >= HN_NIC_THRESHOLD_FEMALE ? "<b>exceeds</b>"
                                                             : "below");
     if (x->bostrom_ok)
-        snprintf(at(t, r, 6), CELL, "%.3g at %.0f", x->bostrom_max, x->bostrom_t_ms);
+        snprintf(at(t, r, 6), CELL, "%s%.3g at %.0f", x->bostrom_at_end ? "≥ " : "", x->bostrom_max,
+                 x->bostrom_t_ms);
     else
         snprintf(at(t, r, 6), CELL, "n/a");
     if (x->nkm_ok)

@@ -255,10 +255,36 @@ static int setup(void **state)
     return 0;
 }
 
+/* A run shorter than NIC's 150 ms cap says where its windows end: at the
+ * run's end (it said "150 ms cap"), Boström's form over 0-80 ms (it said
+ * 0-150, in the table and scores.json) with its maximum at the run's end
+ * marked. */
+static void test_short_run_windows_named(void **state)
+{
+    (void)state;
+    char od[512], p[700];
+    snprintf(od, sizeof od, "%s/short80", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s validate models/female35.yaml --corridors %s --case 3 --duration-ms "
+                         "80 --T-ms 80 --out %s --quiet",
+                         HN_CLI, corr, od);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "window 0-80 ms: the run's end, rule E"));
+    assert_null(strstr(out, "150 ms cap"));
+    assert_non_null(strstr(out, "NIC Bostrom (OC, sled x, 0-80 ms)"));
+    assert_non_null(strstr(out, "at 80 ms (at the run's end)"));
+    snprintf(p, sizeof p, "%s/scores.json", od);
+    char *j = hn_test_slurp(p);
+    assert_non_null(strstr(j, "\"window_ms\": [0, 80], \"at_window_end\": true"));
+    free(j);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_validate_two_cases),
+        cmocka_unit_test(test_short_run_windows_named),
         cmocka_unit_test(test_peaks_cover_the_whole_simulation),
         cmocka_unit_test(test_validate_bad_calls),
     };

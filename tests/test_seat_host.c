@@ -815,12 +815,21 @@ static void test_seat_host_says_what_it_does(void **state)
                      1);
     assert_non_null(strstr(out, "no head restraint in this run (--no-restraint)"));
     assert_null(strstr(out, "generic.yaml has no head restraint"));
+    char dir[PATH_MAX], path[PATH_MAX + 32];
+    hn_test_mkdtemp(dir, sizeof dir);
     int rc = hn_test_run(out, sizeof out,
                          "%s --seat models/seats/generic.yaml --pulse medium --settle-ms 1500 "
-                         "--duration-ms 60",
-                         HN_SEAT_HOST_CLI);
+                         "--duration-ms 60 --out %s",
+                         HN_SEAT_HOST_CLI, dir);
     if (rc)
         fail_msg("exit %d: %s", rc, out);
+    /* NIC's window on a 60 ms record, no contact yet: the record's end, not
+     * "[0, 150 ms]" */
+    snprintf(path, sizeof path, "%s/criteria.json", dir);
+    char *cj = hn_test_slurp(path);
+    assert_non_null(strstr(cj, "over [0, the record's end] (shorter than the 150 ms cap)"));
+    free(cj);
+    hn_test_rmdir(dir);
     print_message("%s", strstr(out, "  T1 x") ? strstr(out, "  T1 x") : out);
     /* 60 ms: T1 still accelerating, the head not yet on the restraint */
     assert_non_null(strstr(out, "T1 x acceleration largest (at the record's end, no peak)"));

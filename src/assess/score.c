@@ -275,9 +275,12 @@ static void assess_bostrom_nkm(hn_channel_fn get, void *ud, size_t nrow,
     const double *v[2];
     if (need(get, ud, nrow, "NIC (Boström, OC)", bos, v, 2, note, len)) {
         if (hn_nic(v[0], v[1], nrow, 1e-3, HN_NIC_CFC, HN_NIC_BOSTROM_WINDOW_MS, NULL,
-                   &r->bostrom_max, &r->bostrom_t_ms) == HN_OK)
-            r->bostrom_ok = 1;
-        else
+                   &r->bostrom_max, &r->bostrom_t_ms) == HN_OK) {
+            r->bostrom_ok = 1; /* its window as far as the record goes (it said 0-150 ms) */
+            r->bostrom_end_ms = fmin(HN_NIC_BOSTROM_WINDOW_MS, (double)(nrow - 1));
+            r->bostrom_at_end = r->bostrom_end_ms < HN_NIC_BOSTROM_WINDOW_MS &&
+                                hn_peak_at_end(r->bostrom_t_ms, r->bostrom_end_ms);
+        } else
             note_to(note, len, "NIC (Boström, OC) not computed: %s", hn_last_error());
     }
     if (need(get, ud, nrow, "Nkm", nkm, v, 2, note, len)) {
@@ -475,8 +478,10 @@ static void json_bostrom(FILE *fp, const hn_injury_result *r, int ind)
     json_key_num(fp, "max", r->bostrom_ok ? r->bostrom_max : NAN);
     json_key_num(fp, "t_ms", r->bostrom_ok ? r->bostrom_t_ms : NAN);
     fprintf(fp,
-            ", \"window_ms\": [0, %g], \"filters\": {\"%s\": \"CFC %d\", \"%s\": \"CFC %d\"}},\n",
-            HN_NIC_BOSTROM_WINDOW_MS, hn_channel_name(HN_CH_T1_AX), HN_NIC_CFC,
+            ", \"window_ms\": [0, %g], \"at_window_end\": %s, \"filters\": {\"%s\": \"CFC %d\", "
+            "\"%s\": \"CFC %d\"}},\n",
+            r->bostrom_ok ? r->bostrom_end_ms : HN_NIC_BOSTROM_WINDOW_MS,
+            r->bostrom_at_end ? "true" : "false", hn_channel_name(HN_CH_T1_AX), HN_NIC_CFC,
             hn_channel_name(HN_CH_OC_AX), HN_NIC_CFC);
 }
 
@@ -762,13 +767,15 @@ static void print_injury(FILE *fp, const hn_case_result *r)
                 ij->nic_t0_ms, ij->nic_end_ms,
                 ij->nic_end_rule == HN_NIC_END_CONTACT      ? "head-restraint contact"
                 : ij->nic_end_rule == HN_NIC_END_RETRACTION ? "peak retraction, rule E"
-                                                            : "150 ms cap, rule E",
+                : ij->nic_end_ms < ij->nic_t0_ms + HN_NIC_CAP_MS - 1e-6
+                    ? "the run's end, rule E" /* a shorter run: no cap */
+                    : "150 ms cap, rule E",
                 ij->nic_max, ij->nic_t_ms, ij->nic_at_window_end ? " (at the window's end)" : "");
     else
         fprintf(fp, "\n NIC_max (m^2/s^2)        n/a");
     if (ij->bostrom_ok)
-        fprintf(fp, "\n NIC Bostrom (OC, sled x, 0-%.0f ms)  %.4g at %.0f ms",
-                HN_NIC_BOSTROM_WINDOW_MS, ij->bostrom_max, ij->bostrom_t_ms);
+        fprintf(fp, "\n NIC Bostrom (OC, sled x, 0-%.0f ms)  %.4g at %.0f ms%s", ij->bostrom_end_ms,
+                ij->bostrom_max, ij->bostrom_t_ms, ij->bostrom_at_end ? " (at the run's end)" : "");
     fprintf(fp, "\n Nkm_max       ");
     print_num(fp, r->nkm_max, "%10.4g");
     if (r->nkm_quadrant >= 0)

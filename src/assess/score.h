@@ -36,6 +36,8 @@ typedef struct hn_injury_result {
     /* Boström's form at the occipital condyles, sled-horizontal (nic_bostrom_oc_m2ps2) */
     int bostrom_ok;
     double bostrom_max, bostrom_t_ms; /* over 0 .. HN_NIC_BOSTROM_WINDOW_MS */
+    double bostrom_end_ms;            /* that window's end: 150 ms or the record's end */
+    int bostrom_at_end;               /* the maximum lies at that end of a shorter record */
     /* Nkm from the CFC 1000 shear force and CFC 600 moment */
     int nkm_ok;
     double nkm_max, nkm_t_ms;

@@ -136,12 +136,17 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     size_t end;
     contact(r, c, &end);
     double window = c->thrc_end.available ? c->thrc_end.value : HN_NIC_CAP_MS, nic, t;
+    double last_ms = 1e3 * r->dt_s * (double)(r->n ? r->n - 1 : 0);
     HN_TRY(hn_nic(r->t1_ax, r->head_ax, r->n, r->dt_s, HN_NIC_CFC, window, NULL, &nic, &t));
     set(&c->nic, nic, t,
         c->thrc_end.available ? "over [0, T-HRC(end)], CFC 60 (UNECE GTR 7, Euro NCAP CP 005)"
-                              : "over [0, 150 ms], CFC 60: no head-restraint contact, so the "
-                                "cap of docs/model.md §10.1's window (not its end at peak "
-                                "retraction, which simulate uses)");
+        : last_ms < HN_NIC_CAP_MS /* it claimed 150 ms of a shorter record */
+            ? "over [0, the record's end] (shorter than the 150 ms cap), CFC 60: no "
+              "head-restraint contact, so the cap of docs/model.md §10.1's window (not its end "
+              "at peak retraction, which simulate uses)"
+            : "over [0, 150 ms], CFC 60: no head-restraint contact, so the "
+              "cap of docs/model.md §10.1's window (not its end at peak "
+              "retraction, which simulate uses)");
     mark_end(&c->nic, r->n, r->dt_s, "not a peak, the curve may still be rising");
     hn_nkm_intercepts_male(&c->protocol_ic);
     c->model_ic = *model_ic;
