@@ -172,7 +172,10 @@ static void test_female_against_scaled_male(void **state)
     /* the tables and the reading show the JSON's numbers */
     char *js = hn_test_slurp(json);
     assert_null(strstr(js, "nan"));
-    contains(js, "\"run\": \"cvode rtol 1e-05 atol 1e-06, dynamics chain\",", "JSON");
+    contains(js,
+             "\"run\": {\"integrator\": \"cvode\", \"rtol\": 1e-05, \"atol\": 1e-06, "
+             "\"dynamics\": \"chain\", \"control\": \"each model's: sets[].control\"},",
+             "JSON (scores.json's shape)");
     for (int s = 0; s < 2; s++) {
         const char *set =
             s == 0 ? "\"loadcase\": \"jari_synthetic\"" : "\"loadcase\": \"stemper2004_passive\"";
@@ -482,6 +485,15 @@ static void test_reading_says_what_values_are(void **state)
     }
     assert_true(page > 0);
     contains(text, "≥ 6.1", "injury table");
+    /* scored over a run shorter than the corridors: said in the reading */
+    rc = hn_test_run(out, sizeof out,
+                     "%s compare models/female35.yaml models/male50.yaml --case 3 --duration-ms "
+                     "150 --corridors " JARI_COR " --out %s --quiet",
+                     HN_CLI, pdf);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    contains(out, "over the run alone (0-150 ms), shorter than the corridors' window (0-250 ms)",
+             "reading");
     contains(text, "(the run's end)", "injury table");
     contains(text, "≥ X: the largest value lies at the", "injury table");
 }

@@ -233,6 +233,8 @@ static int plan_sets(const compare_opts *o, compare_job *j)
     hn_run_how_of(&o->run, &j->ctx[0], &how);
     snprintf(j->cmp.run, sizeof j->cmp.run, "%s rtol %g atol %g, dynamics %s", how.integrator,
              o->run.rtol, o->run.atol, how.dynamics);
+    j->cmp.integrator = how.integrator, j->cmp.dynamics = how.dynamics;
+    j->cmp.rtol = o->run.rtol, j->cmp.atol = o->run.atol;
     return 1;
 }
 

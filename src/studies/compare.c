@@ -483,6 +483,14 @@ static void reading_corridors(text *t, const hn_compare *c, const hn_compare_set
                                 : "");
     for (int k = 0; k < c->nmodel; k++)
         put(t, "%s %s %.3f", k ? "," : "", hn_model_name(c->model[k]), R[k]);
+    /* a run shorter than the corridors is scored over the run alone: said (as
+     * sweep's header says it; only the scores page's footnote did) */
+    double end = hn_corridor_set_common_end_ms(s->corridors), run = (double)(s->n ? s->n - 1 : 0);
+    if (end > run + 1e-9)
+        put(t,
+            ", over the run alone (0-%.0f ms), shorter than the corridors' window (0-%.0f "
+            "ms): not the full-window scores",
+            run, floor(end + 1e-9));
     if (best >= 0)
         put(t, " (highest: %s%s)", hn_model_name(c->model[best]),
             s->corridors->synthetic
@@ -788,7 +796,15 @@ hn_status hn_compare_write_json(const hn_compare *c, const char *path)
             "  \"reference\": \"the first model: every diff and ISO/TS 18571 rating is "
             "against it\",\n  \"case\": %d,\n  \"run\": ",
             c->case_number);
-    hn_json_str(fp, c->run);
+    if (c->integrator) { /* scores.json's shape; each model's control is its set's */
+        fputs("{\"integrator\": ", fp);
+        hn_json_str(fp, c->integrator);
+        fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", c->rtol, c->atol);
+        hn_json_str(fp, c->dynamics);
+        fputs(", \"control\": \"each model's: sets[].control\"}", fp);
+    } else {
+        fputs("null", fp);
+    }
     fprintf(fp, ",\n  \"models\": [\n");
     for (int k = 0; k < c->nmodel; k++)
         json_model(fp, c, k);
