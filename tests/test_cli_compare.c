@@ -173,8 +173,8 @@ static void test_female_against_scaled_male(void **state)
     char *js = hn_test_slurp(json);
     assert_null(strstr(js, "nan"));
     contains(js,
-             "\"run\": {\"integrator\": \"cvode\", \"rtol\": 1e-05, \"atol\": 1e-06, "
-             "\"dynamics\": \"chain\", \"control\": \"each model's: sets[].control\"},",
+             "\"run\": {\"control\": \"each model's: sets[].control\", \"integrator\": "
+             "\"cvode\", \"rtol\": 1e-05, \"atol\": 1e-06, \"dynamics\": \"chain\"},",
              "JSON (scores.json's shape)");
     for (int s = 0; s < 2; s++) {
         const char *set =

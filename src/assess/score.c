@@ -702,6 +702,23 @@ hn_status hn_json_write_case_file(const char *path, const hn_case_result *c)
     return hn_csv_commit(&w);
 }
 
+void hn_json_write_run(FILE *fp, const hn_json_run *run)
+{
+    fputc('{', fp);
+    if (run->model_file) {
+        fputs("\"model_file\": ", fp);
+        hn_json_str(fp, run->model_file);
+        fputs(", ", fp);
+    }
+    fputs("\"control\": ", fp);
+    hn_json_str(fp, run->control);
+    fputs(", \"integrator\": ", fp);
+    hn_json_str(fp, run->integrator);
+    fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", run->rtol, run->atol);
+    hn_json_str(fp, run->dynamics);
+    fputc('}', fp);
+}
+
 hn_status hn_json_write_validation(const char *path, const hn_case_result *cases,
                                    const int *case_number, int ncase, int best_case,
                                    const char *best_note, const hn_json_run *run,
@@ -724,15 +741,8 @@ hn_status hn_json_write_validation(const char *path, const hn_case_result *cases
         hn_json_str(fp, best_note);
     }
     if (run) {
-        fputs(",\n  \"run\": {\"model_file\": ", fp);
-        hn_json_str(fp, run->model_file);
-        fputs(", \"control\": ", fp);
-        hn_json_str(fp, run->control);
-        fputs(", \"integrator\": ", fp);
-        hn_json_str(fp, run->integrator);
-        fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", run->rtol, run->atol);
-        hn_json_str(fp, run->dynamics);
-        fputc('}', fp);
+        fputs(",\n  \"run\": ", fp);
+        hn_json_write_run(fp, run);
     }
     if (corridors) { /* what the cases were scored against (assess/corridor_label.h) */
         fputs(",\n  \"corridors\": ", fp);

@@ -151,12 +151,16 @@ void hn_json_write_units(FILE *fp, int indent);
 hn_status hn_json_write_case_file(const char *path, const hn_case_result *c);
 /* How the cases were run, for scores.json's "run" member. */
 typedef struct hn_json_run {
-    const char *model_file;
+    const char *model_file; /* NULL: left out (compare's runs have several) */
     const char *control;    /* "none", "posture", "posture+reflex" */
     const char *integrator; /* "cvode" or "rkm" */
     const char *dynamics;   /* "chain" or "simbody" */
     double rtol, atol;
 } hn_json_run;
+
+/* run as {"model_file" (left out if NULL), "control", "integrator", "rtol",
+ * "atol", "dynamics"}: scores.json's and compare.json's "run". */
+void hn_json_write_run(FILE *fp, const hn_json_run *run);
 
 /* {"units":…, "best_case":N, "best_case_note":…, "run":…, "corridors":…, "cases":{"1":CASE,…}}
  * (`headneck validate`); case_number[i] labels cases[i]; best_case < 0 writes

@@ -233,8 +233,9 @@ static int plan_sets(const compare_opts *o, compare_job *j)
     hn_run_how_of(&o->run, &j->ctx[0], &how);
     snprintf(j->cmp.run, sizeof j->cmp.run, "%s rtol %g atol %g, dynamics %s", how.integrator,
              o->run.rtol, o->run.atol, how.dynamics);
-    j->cmp.integrator = how.integrator, j->cmp.dynamics = how.dynamics;
-    j->cmp.rtol = o->run.rtol, j->cmp.atol = o->run.atol;
+    j->cmp.how = (hn_json_run){NULL,           "each model's: sets[].control",
+                               how.integrator, how.dynamics,
+                               o->run.rtol,    o->run.atol};
     return 1;
 }
 

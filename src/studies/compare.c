@@ -796,15 +796,10 @@ hn_status hn_compare_write_json(const hn_compare *c, const char *path)
             "  \"reference\": \"the first model: every diff and ISO/TS 18571 rating is "
             "against it\",\n  \"case\": %d,\n  \"run\": ",
             c->case_number);
-    if (c->integrator) { /* scores.json's shape; each model's control is its set's */
-        fputs("{\"integrator\": ", fp);
-        hn_json_str(fp, c->integrator);
-        fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", c->rtol, c->atol);
-        hn_json_str(fp, c->dynamics);
-        fputs(", \"control\": \"each model's: sets[].control\"}", fp);
-    } else {
+    if (c->how.integrator) /* scores.json's shape; each model's control is its set's */
+        hn_json_write_run(fp, &c->how);
+    else
         fputs("null", fp);
-    }
     fprintf(fp, ",\n  \"models\": [\n");
     for (int k = 0; k < c->nmodel; k++)
         json_model(fp, c, k);

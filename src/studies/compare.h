@@ -116,10 +116,9 @@ typedef struct hn_compare {
     int case_number;
     int nset; /* 1 .. HN_COMPARE_MAX_SETS */
     hn_compare_set set[HN_COMPARE_MAX_SETS];
-    char run[160]; /* how every run integrated ("cvode rtol 1e-05 atol 1e-06, dynamics chain";
+    char run[160];   /* how every run integrated ("cvode rtol 1e-05 atol 1e-06, dynamics chain";
                       each model's control is its set's), or "" */
-    const char *integrator, *dynamics; /* the same for the JSON's run object (NULL: none) */
-    double rtol, atol;
+    hn_json_run how; /* the same for the JSON's run object (how.integrator NULL: none) */
     /* results of hn_compare_evaluate */
     hn_compare_anthropometry anthro[HN_COMPARE_MAX_MODELS];
 } hn_compare;
