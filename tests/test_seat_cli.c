@@ -47,6 +47,14 @@ static void test_bad_options_are_named(void **state)
                                  hn_test_dir),
                      2);
     assert_non_null(strstr(out, "--duration-ms '24': expected a number from 25"));
+    /* a duration that is no whole number of steps: refused (it rounded the
+     * record's end: 100 ms at 0.07 ms ended at 100.03) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-test models/female35.yaml" SEAT
+                                        " --pulse medium --duration-ms 100 --dt-ms 0.07 --out %s/x",
+                                 hn_test_dir),
+                     2);
+    assert_non_null(strstr(out, "--duration-ms 100 is not a whole number of --dt-ms 0.07 steps"));
     /* seat-study ran a control no model has as none, in silence: refused too */
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-study models/female35.yaml" SEAT
@@ -950,6 +958,20 @@ static void test_synthetic_pulse_is_marked(void **state)
     char *cj = hn_test_slurp(p);
     assert_non_null(strstr(cj, "pulse synthetic (sled acceleration of"));
     free(cj);
+    /* seat-study's header says so too (it called every pulse RECONSTRUCTED) */
+    char study[500];
+    snprintf(study, sizeof study, "%s/synth_study.csv", hn_test_dir);
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-study models/female35.yaml" SEAT
+                            " --pulse models/inputs/jari_synthetic_t1.csv --settle-ms 1500 "
+                            "--duration-ms 30 --grid backset_mm=60 --out %s",
+                     study);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    char *sc = hn_test_slurp(study);
+    assert_non_null(strstr(sc, "jari_synthetic_t1.csv (SYNTHETIC: its file says so; "));
+    assert_null(strstr(sc, "RECONSTRUCTED"));
+    free(sc);
     snprintf(p, sizeof p, "%s/report.pdf", dir);
     for (int page = 1; page <= 4; page++) {
         assert_int_equal(hn_test_run(out, sizeof out, "pdftotext -f %d -l %d %s -", page, page, p),
@@ -957,6 +979,34 @@ static void test_synthetic_pulse_is_marked(void **state)
         if (!strstr(out, "SYNTHETIC DATA"))
             fail_msg("page %d is not marked SYNTHETIC DATA", page);
     }
+}
+
+/* A run past the rebound: T1's pitch passes 180° (the torso folding over
+ * the lap belt) and the host hands the neck a continuous angle (it wrapped
+ * at ±180°, a 2π jump the neck refused: every run past about 0.6 s failed);
+ * and the fold, T1 90° forward of its seated pitch, is noted and given in
+ * criteria.json, values after it being no seat test's. */
+static void test_long_run_past_the_fold(void **state)
+{
+    (void)state;
+    char dir[400], p[500];
+    snprintf(dir, sizeof dir, "%s/long700", hn_test_dir);
+    int rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-test models/female35_active.yaml" SEAT
+                                " --pulse medium --duration-ms 700 --no-report --out %s",
+                         dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "note: female35_active's T1 pitched 90° forward of its seated "
+                                "pitch at "));
+    snprintf(p, sizeof p, "%s/criteria.json", dir);
+    char *cj = hn_test_slurp(p);
+    const char *f = strstr(cj, "\"t1_folded_forward_ms\": ");
+    assert_non_null(f);
+    double t = strtod(f + strlen("\"t1_folded_forward_ms\": "), NULL);
+    print_message("  T1 90° forward at %.1f ms\n", t);
+    assert_true(t > 300.0 && t < 700.0);
+    free(cj);
 }
 
 int main(void)
@@ -978,6 +1028,7 @@ int main(void)
         cmocka_unit_test(test_coupling_step_converged),
         cmocka_unit_test(test_study_names_each_model_s_control),
         cmocka_unit_test(test_synthetic_pulse_is_marked),
+        cmocka_unit_test(test_long_run_past_the_fold),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -436,7 +436,7 @@ static void test_reflex_onset_from_the_pulse(void **state)
     if (rc != 0)
         print_message("%s\n", out);
     assert_int_equal(rc, 0);
-    assert_non_null(strstr(out, "the neck at rest (live, control posture, while settling)"));
+    assert_non_null(strstr(out, "the neck (live, control posture, while settling)"));
     snprintf(path, sizeof path, "%s/time_histories.csv", dir);
     hn_table tab;
     assert_int_equal(hn_table_read(path, &tab), HN_OK);

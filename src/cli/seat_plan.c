@@ -45,22 +45,6 @@ int hn_seat_plan_parse_control(const char *value, void *dst, char *why, size_t l
     return 1;
 }
 
-int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p, int draws)
-{
-    if (draws && p->nmodel > HN_SEAT_REPORT_MAX_MODELS) { /* it dropped the others, unsaid */
-        fprintf(stderr,
-                "headneck %s: %d models: the report draws at most %d; give fewer, or no report "
-                "(seat-test --no-report; seat-study without --plot)\n",
-                cmd, p->nmodel, HN_SEAT_REPORT_MAX_MODELS);
-        return 2;
-    }
-    if (!p->no_restraint || (isnan(p->backset_mm) && isnan(p->hr_height_mm)))
-        return 0;
-    fprintf(stderr, "headneck %s: %s with --no-restraint: there is no restraint to place\n", cmd,
-            isnan(p->backset_mm) ? "--hr-height-mm" : "--backset-mm");
-    return 2;
-}
-
 #ifndef HN_HAVE_SEAT_TEST
 int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char **argv)
 {
@@ -151,6 +135,8 @@ static int write_criteria(const char *cmd, const hn_seat_plan *p, hn_outset *set
         hn_json_str(f.fp, t[k].r.control);
         fputs(",\n\"settled\": ", f.fp);
         hn_seatrun_settled_json(f.fp, &t[k].r);
+        fputs(", \"t1_folded_forward_ms\": ", f.fp); /* HN_SEATRUN_FOLD_DEG, null: never */
+        hn_json_num(f.fp, t[k].r.peaks.fold_t * 1e3);
         fputs(", \"result\":\n", f.fp);
         hn_seatrun_criteria_json(f.fp, &t[k].r);
         fprintf(f.fp, "}%s\n", k + 1 < n ? "," : "");
@@ -240,6 +226,11 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    t[k].name, q->peaks.hr_deflection_m * 1e3, q->hr_contour_radius_m * 1e3);
         if (q->neck_live_settle && !strncmp(q->control, "none", 4))
             hn_seat_plan_note_passive(stdout, "  note: ", t[k].name);
+        if (isfinite(q->peaks.fold_t)) /* a body turning over: no seat test's values */
+            printf("  note: %s's T1 pitched %.0f° forward of its seated pitch at %.0f ms: the "
+                   "torso folds over the lap belt (no shoulder belt), and values after it are "
+                   "not a seat test's (a shorter --duration-ms)\n",
+                   t[k].name, HN_SEATRUN_FOLD_DEG, q->peaks.fold_t * 1e3);
         char why[400];
         if (!hn_seatrun_at_rest(q, why, sizeof why)) /* it passed in silence */
             printf("  note: %s's body is not at rest at t = 0: %s; its criteria depend on when "

@@ -3,9 +3,40 @@
  * the named pulses are, each model's seated body and name, whether any has
  * the control --control asks for, and the seat-test library's options of a
  * model's run, for seat-test and each seat-study sample alike; a model's
- * control and settling as its runs have them.
+ * control and settling as its runs have them; the plan's checks before any
+ * run.
  */
 #include "seat_plan.h"
+#include "reports/seat_report.h"
+
+#include <math.h>
+#include <stdio.h>
+
+int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p, int draws)
+{
+    if (draws && p->nmodel > HN_SEAT_REPORT_MAX_MODELS) { /* it dropped the others, unsaid */
+        fprintf(stderr,
+                "headneck %s: %d models: the report draws at most %d; give fewer, or no report "
+                "(seat-test --no-report; seat-study without --plot)\n",
+                cmd, p->nmodel, HN_SEAT_REPORT_MAX_MODELS);
+        return 2;
+    }
+    /* the record ends where it was asked to (it rounded to the nearest
+     * step: 100 ms at 0.07 ms steps ended at 100.03), as simulate refuses */
+    double steps = p->duration_ms / p->dt_ms;
+    if (fabs(steps - round(steps)) > 1e-9 * steps) {
+        fprintf(stderr,
+                "headneck %s: --duration-ms %g is not a whole number of --dt-ms %g steps: the "
+                "record would not end at it; give a duration that is a multiple of the step\n",
+                cmd, p->duration_ms, p->dt_ms);
+        return 2;
+    }
+    if (!p->no_restraint || (isnan(p->backset_mm) && isnan(p->hr_height_mm)))
+        return 0;
+    fprintf(stderr, "headneck %s: %s with --no-restraint: there is no restraint to place\n", cmd,
+            isnan(p->backset_mm) ? "--hr-height-mm" : "--backset-mm");
+    return 2;
+}
 
 #ifdef HN_HAVE_SEAT_TEST
 #include "base/base.h"
@@ -15,6 +46,7 @@
 #include "plugin/hosts/mujoco/seat_run.h"
 #include "runopts.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 

@@ -43,6 +43,10 @@ struct hn_seathost {
     void *sled_user;
     long step;
     int badqacc_seen;
+    /* T1's pitch as handed to the neck, unwrapped across exchanges (atan2
+     * wraps at ±180°, a 2π jump in one step the neck refuses) */
+    double t1_pitch_rad;
+    int t1_pitch_set;
 };
 
 /* ---- the scene ------------------------------------------------------------ */
@@ -475,7 +479,12 @@ static void exchange_to_neck(hn_seathost *h, hn_seathost_sample *s)
     mj_rnePostConstraint(m, d);
     const double *t1p = m->site_pos + 3 * h->t1_site;
     hn_mjhost_planar_state(m, d, h->thorax, t1p, s->t1_pose, s->t1_vel, s->t1_acc);
-    s->t1_pose[2] = site_pitch(d, h->t1_site);
+    double pitch = site_pitch(d, h->t1_site);
+    if (h->t1_pitch_set) /* the turn nearest the last: a body turning over is not a jump */
+        pitch += 2.0 * M_PI * round((h->t1_pitch_rad - pitch) / (2.0 * M_PI));
+    h->t1_pitch_rad = pitch;
+    h->t1_pitch_set = 1;
+    s->t1_pose[2] = pitch;
     s->gravity[0] = m->opt.gravity[0];
     s->gravity[1] = m->opt.gravity[2];
 }

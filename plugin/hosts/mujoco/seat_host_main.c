@@ -51,8 +51,8 @@ static void usage(FILE *fp)
         "                     (default the model file's; needs its control block)\n"
         "  --rigid-settle     hold the neck rigid while settling (default: live with\n"
         "                     postural control when the model has a control block)\n"
-        "  --live-from-ms T   the live neck's start (-settle-ms <= T < 0; default the\n"
-        "                     settling's last third; rigid before; a live-settling neck only)\n"
+        "  --live-from-ms T   the live neck's start (-settle-ms <= T <= -settle-dt-ms; default\n"
+        "                     the settling's last third; rigid before; a live-settling neck only)\n"
         "  --backset-mm B     the head restraint's backset (needs the head restraint)\n"
         "  --hr-height-mm H   its height (likewise)\n"
         "  --no-restraint     no head restraint, whatever the seat file has\n"
@@ -192,7 +192,7 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
                "settle longer (--settle-ms)\n",
                why);
     if (r->neck_live_settle)
-        printf("  the neck at rest (live, control posture, while settling): head angle rel. T1 "
+        printf("  the neck (live, control posture, while settling): head angle rel. T1 "
                "within %.2e deg over the last %.0f ms, joint rate %.2e rad/s at t = 0\n",
                r->neck_rest_drift_deg, r->neck_rest_window_ms, r->neck_rest_rate_radps);
     else

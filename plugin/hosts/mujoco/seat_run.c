@@ -506,6 +506,10 @@ static void track(hn_seatrun_peaks *p, const hn_seathost_sample *s, const neck_c
         p->sb = s->seatback_deflection_rad, p->sb_t = s->t_s;
     p->dv = s->sled_v_mps;
     p->hr_deflection_m = fmax(p->hr_deflection_m, n->contact.deflection_m);
+    if (!p->pitch0_set)
+        p->pitch0 = s->t1_pose[2], p->pitch0_set = 1, p->fold_t = NAN;
+    if (isnan(p->fold_t) && s->t1_pose[2] - p->pitch0 > HN_SEATRUN_FOLD_DEG * DEG)
+        p->fold_t = s->t_s;
 }
 
 /* The model file's head contour radius in m, NaN without one. */

@@ -133,7 +133,13 @@ typedef struct hn_seatrun_snap {
 typedef struct hn_seatrun_peaks {
     double t1_ax, t1_ax_t, ext, ext_t, fx_pos, fx_neg, fz, fz_t, sb, sb_t, dv;
     double hr_deflection_m; /* the head restraint foam's largest deflection (0: none) */
+    /* when T1 first pitched HN_SEATRUN_FOLD_DEG forward of its pitch at t =
+     * 0 (NaN: never): the torso folding over the lap belt (no shoulder
+     * belt), after which the record is no seat test's */
+    double fold_t, pitch0;
+    int pitch0_set;
 } hn_seatrun_peaks;
+#define HN_SEATRUN_FOLD_DEG 90.0 /* T1 lying forward: no seated body */
 
 typedef struct hn_seatrun_result {
     char model[PATH_MAX]; /* the neck's model file run */
