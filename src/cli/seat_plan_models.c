@@ -7,6 +7,7 @@
  * run.
  */
 #include "seat_plan.h"
+#include "common_options.h"
 #include "reports/seat_report.h"
 
 #include <math.h>
@@ -26,8 +27,10 @@ int hn_seat_plan_check(const char *cmd, const hn_seat_plan *p, int draws)
     double steps = p->duration_ms / p->dt_ms;
     if (fabs(steps - round(steps)) > 1e-9 * steps) {
         fprintf(stderr,
-                "headneck %s: --duration-ms %g is not a whole number of --dt-ms %g steps: the "
-                "record would not end at it; give a duration that is a multiple of the step\n",
+                "headneck %s: " HN_OPT_NAME_DURATION_MS
+                " %g is not a whole number of " HN_OPT_NAME_DT_MS
+                " %g steps: the record would not end at it; give a duration that is a multiple "
+                "of the step\n",
                 cmd, p->duration_ms, p->dt_ms);
         return 2;
     }
