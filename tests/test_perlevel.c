@@ -10,6 +10,7 @@
  * ordered as in the corridors.
  */
 #include "testutil.h"
+#include "model/injury.h"
 #include "io/csv.h"
 #include "model/channels.h"
 #include "model/dynamics.h"
@@ -381,6 +382,10 @@ static void test_calibrated_bounds(void **state)
     assert_true(b.extension_ok);
     assert_true(peaks_as_in_the_data(&b));
     assert_false(b.head_peak_at_end); /* a peak before 250 ms */
+    /* the head's peak where simulate's and validate's is (hn_peak_index's
+     * plateau rule: 210 ms; its strict maximum said 211) */
+    const double *rel = hn_sim_channel(s, hn_channel_name(HN_CH_HEAD_REL_T1));
+    assert_near(b.head_peak_ms, t[hn_peak_index(rel, rows)], 0);
     /* the six lower joints' (c2c3 .. c7t1) largest extensions over 0-126 ms lie at 126
      * ms, still rising; none of the run's lies at its end */
     assert_int_equal(cells_as_in_the_run(m, s, &b, 126), 6);
@@ -388,7 +393,7 @@ static void test_calibrated_bounds(void **state)
     hn_model_free(m);
 }
 
-/* A run stopped before the head turns (150 ms, its peak near 211 ms) has
+/* A run stopped before the head turns (150 ms, its peak near 210 ms) has
  * no head peak: the table says where it stopped, still rising. */
 /* The table as the command prints it, into text. */
 static void print_bounds(const hn_joint_bounds *b, const char *note, char *text, size_t len)

@@ -14,17 +14,32 @@
 /* The row of the head's largest extension from neutral: the sum of the
  * joint angles (extension +), which is the head's angle relative to T1
  * measured from the neutral posture. */
+static double head_angle(const double *const *ang, int n, size_t i)
+{
+    double s = 0.0;
+    for (int j = 0; j < n; j++)
+        s += ang[j][i];
+    return s;
+}
+
 static size_t head_peak(const double *const *ang, int n, size_t rows, double *peak)
 {
     size_t best = 0;
     *peak = -INFINITY;
     for (size_t i = 0; i < rows; i++) {
-        double s = 0.0;
-        for (int j = 0; j < n; j++)
-            s += ang[j][i];
+        double s = head_angle(ang, n, i);
         if (s > *peak) {
             *peak = s;
             best = i;
+        }
+    }
+    /* a flat top peaks where it begins, as hn_peak_index's (simulate's and
+     * validate's: it said 211 ms where they say 210) */
+    for (size_t i = 0; i < best; i++) {
+        double s = head_angle(ang, n, i);
+        if (*peak > 0 && s >= *peak * (1.0 - 1e-6)) {
+            *peak = s;
+            return i;
         }
     }
     return best;
