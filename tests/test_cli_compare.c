@@ -467,6 +467,10 @@ static void test_reading_says_what_values_are(void **state)
              "49.7° at 197 ms (a peak; the reference's is a run's end: no difference of peaks)",
              "reading");
     contains(out, "Nkm not compared: the reference's is a run's end", "reading");
+    /* nor the head's turn (it said "30.3° less ... by the run's end": a peak
+     * against the reference's value at 250 ms) */
+    contains(out, "Its head's turn and female35's are not compared", "reading");
+    assert_null(strstr(out, "30.3° less"));
     rc = hn_test_run(out, sizeof out,
                      "%s compare models/female35.yaml models/female35_active.yaml --case 3 "
                      "--duration-ms 80 --out %s --quiet",

@@ -407,7 +407,12 @@ static void reading_model(text *t, const hn_compare *c, const hn_compare_set *s,
      * or less is of the head's turn, a magnitude (the sign of the signed
      * difference said "more" for -4.9° against -9.6°) */
     double turn = cr && cr->present[k] ? fabs(cr->peak[k]) - fabs(cr->peak[0]) : NAN;
-    if (isfinite(turn) && fabs(turn) < 0.05)
+    if (ends && !(cr->at_end[k] && cr->at_end[0])) /* a peak and a run's end: no difference */
+        put(t,
+            "Its head's turn and %s's are not compared: one is a peak, the other where the run "
+            "stopped",
+            hn_model_name(c->model[0]));
+    else if (isfinite(turn) && fabs(turn) < 0.05)
         put(t, "So that it turns its head as far as %s (within 0.05°)%s follows from those factors",
             hn_model_name(c->model[0]), ends ? " by the run's end" : "");
     else if (isfinite(turn))
