@@ -560,6 +560,12 @@ static void test_program_writes_the_csv_and_summary(void **state)
     assert_non_null(strstr(out2, "--passive and --control posture+reflex"));
     assert_int_equal(hn_test_run(out2, sizeof out2, "%s --control fast", HN_MJHOST_CLI), 2);
     assert_non_null(strstr(out2, "unknown control mode 'fast'"));
+    /* the real neck's options with another neck: refused (it ran without them, exit 0) */
+    assert_int_equal(
+        hn_test_run(out2, sizeof out2, "%s --neck standin --control posture", HN_MJHOST_CLI), 2);
+    assert_non_null(strstr(out2, "--control: an option of the real neck (--neck real)"));
+    assert_int_equal(hn_test_run(out2, sizeof out2, "%s --case 9 --neck none", HN_MJHOST_CLI), 2);
+    assert_non_null(strstr(out2, "--case: an option of the real neck"));
     char path[128];
     snprintf(path, sizeof path, "%s/run.csv", dir);
     FILE *fp = fopen(path, "r");

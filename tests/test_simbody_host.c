@@ -261,6 +261,14 @@ static void test_out_dir_is_one_output_set(void **state)
     assert_non_null(strstr(manifest, "\"simbody_monolithic.csv\""));
     assert_non_null(strstr(manifest, "\"simbody_cosim_1ms.csv\""));
     assert_non_null(strstr(manifest, "\"simbody_steps.csv\""));
+    /* --loadcase belongs to --prescribed: refused beside --out-dir (it was
+     * ignored, the hosts running their own pulse, and recorded) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s --model %s --out-dir %s --loadcase "
+                                 "models/loadcases/at_rest.yaml --quiet",
+                                 HN_SIMBODY_HOST, MODEL, sub),
+                     2);
+    assert_non_null(strstr(out, "--loadcase is for --prescribed"));
     /* the command as given (it was "--out-dir DIR" alone, whatever ran) */
     char want[600];
     snprintf(want, sizeof want,

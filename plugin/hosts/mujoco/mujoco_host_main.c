@@ -42,6 +42,7 @@ typedef struct options {
     const char *control;   /* --control, NULL: none after --passive, else the model file's */
     char control_text[64]; /* the neck's control as the CSV and the summary name it */
     int case_number, passive, quiet;
+    const char *neck_option; /* the last of --model, --case, --control, --passive given */
     neck_kind neck;
 } options;
 
@@ -129,7 +130,7 @@ static int parse_args(int argc, char **argv, options *o)
         else if (strcmp(a, "--no-neck") == 0)
             o->neck = NECK_NONE;
         else if (strcmp(a, "--passive") == 0)
-            o->passive = 1;
+            o->passive = 1, o->neck_option = a;
         else if (strcmp(a, "--neck") == 0 && i + 1 < argc) {
             const char *v = argv[++i];
             if (!strcmp(v, "real") || !strcmp(v, "standin") || !strcmp(v, "none"))
@@ -146,8 +147,9 @@ static int parse_args(int argc, char **argv, options *o)
                 return 2;
             }
             o->case_number = (int)c;
+            o->neck_option = a;
         } else if (strcmp(a, "--model") == 0 && i + 1 < argc)
-            o->model = argv[++i];
+            o->model = argv[++i], o->neck_option = a;
         else if (strcmp(a, "--control") == 0 && i + 1 < argc) {
             hn_control_mode m;
             if (hn_control_mode_parse(argv[++i], &m) != HN_OK) {
@@ -155,6 +157,7 @@ static int parse_args(int argc, char **argv, options *o)
                 return 2;
             }
             o->control = argv[i];
+            o->neck_option = a;
         } else if (strcmp(a, "--quiet") == 0)
             o->quiet = 1;
         else if ((strcmp(a, "--out") == 0 || strcmp(a, "--sled") == 0) && i + 1 < argc)
@@ -164,6 +167,13 @@ static int parse_args(int argc, char **argv, options *o)
                     "headneck_mujoco_host: unknown or incomplete option '%s' (see --help)\n", a);
             return 2;
         }
+    }
+    if (o->neck != NECK_REAL && o->neck_option) { /* it ran without them, exit 0 */
+        fprintf(stderr,
+                "headneck_mujoco_host: %s: an option of the real neck (--neck real), not "
+                "of --neck %s\n",
+                o->neck_option, o->neck == NECK_STANDIN ? "standin" : "none");
+        return 2;
     }
     return 0;
 }

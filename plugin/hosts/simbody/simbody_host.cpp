@@ -277,6 +277,11 @@ int parse(int argc, char **argv, Options &o)
                      o.prescribed ? "--prescribed needs --out" : "no --out-dir given");
         return 2;
     }
+    if (!o.prescribed && o.loadcase) { /* the hosts run their own sled pulse: it was ignored */
+        std::fprintf(stderr, "headneck_simbody_host: --loadcase is for --prescribed; the hosts "
+                             "of --out-dir run their own sled pulse\n");
+        return 2;
+    }
     return 0;
 }
 
