@@ -608,7 +608,8 @@ static void test_command_keeps_going(void **state)
     print_message("%s", out);
     assert_int_equal(rc, 3);
     assert_non_null(strstr(out, "1 of 3 runs failed"));
-    assert_non_null(strstr(out, "sample 0: models/female35.yaml:"));
+    assert_non_null(strstr(out, "sample 0: the sample's cases[2].stiffness_scale = -1 (the "
+                                "sweep's, in place of the model file's): models/female35.yaml:"));
     assert_non_null(strstr(out, "cases[2].stiffness_scale: expected a scale in (0, 5]"));
     char *tab = hn_test_slurp(path);
     int rows = 0;
@@ -692,6 +693,28 @@ static void test_not_computed_results(void **state)
                                 "sample (the run did not compute it)"));
     assert_null(strstr(tab, "not a finite number"));
     assert_non_null(strstr(tab, "fewer than the 26 needed"));
+    free(tab);
+}
+
+/* A sample whose value makes the model invalid says the value is the
+ * sample's: the loader's message names the model file's line, where the
+ * file has another value (it read "models/female35.yaml:33: head.mass_kg:
+ * 20 ...", and line 33 says 3.47). */
+static void test_sample_value_named_as_the_sample_s(void **state)
+{
+    (void)state;
+    char out[8192], samples[512], path[512];
+    snprintf(samples, sizeof samples, "%s/bad_mass.csv", hn_test_dir);
+    snprintf(path, sizeof path, "%s/bad_mass_out.csv", hn_test_dir);
+    hn_test_write(samples, "head.mass_kg\n3.5\n20\n");
+    int rc = hn_test_run(out, sizeof out,
+                         "%s sweep models/female35.yaml --case 3 --samples %s "
+                         "--duration-ms 20 --quiet --out %s",
+                         HN_CLI, samples, path);
+    assert_int_equal(rc, 3); /* one run failed, its row written */
+    char *tab = hn_test_slurp(path);
+    assert_non_null(strstr(tab, "the sample's head.mass_kg = 20 (the sweep's; in place of the "
+                                "model file's): models/female35.yaml:"));
     free(tab);
 }
 
@@ -962,6 +985,7 @@ int main(void)
         cmocka_unit_test(test_command_dynamics),
         cmocka_unit_test(test_command_keeps_going),
         cmocka_unit_test(test_not_computed_results),
+        cmocka_unit_test(test_sample_value_named_as_the_sample_s),
         cmocka_unit_test(test_results_at_the_end),
         cmocka_unit_test(test_control_is_said),
         cmocka_unit_test(test_run_count_cap),

@@ -707,13 +707,22 @@ static char *run_sample(engine *e, long k, char *error, size_t errlen, hn_sim **
     hn_model *derived = NULL;
     hn_sim *sim = NULL;
     hn_status st = HN_OK;
-    if (sp.nover > 0)
-        st = hn_model_derive(e->model, sp.nover, sp.paths, sp.values, &derived);
+    error[0] = '\0';
+    if (sp.nover > 0 &&
+        (st = hn_model_derive(e->model, sp.nover, sp.paths, sp.values, &derived)) != HN_OK) {
+        /* the value is the sample's, not the file's line the message names */
+        size_t used = 0;
+        hn_appendf(error, errlen, &used, "the sample's");
+        for (int i = 0; i < sp.nover; i++)
+            hn_appendf(error, errlen, &used, "%s %s = %.9g", i ? "," : "", sp.paths[i],
+                       sp.values[i]);
+        hn_appendf(error, errlen, &used, " (the sweep's, in place of the model file's): %s",
+                   hn_last_error());
+    }
     const hn_model *m = derived ? derived : e->model;
     if (st == HN_OK && !o->run_model)
         st = simulate_sample(e, &sp, m, &sim, spare);
-    error[0] = '\0';
-    if (st != HN_OK) {
+    if (st != HN_OK && !error[0]) {
         snprintf(error, errlen, "%s", hn_last_error());
         if (!error[0])
             snprintf(error, errlen, "the run failed (status %d) without a message", (int)st);
