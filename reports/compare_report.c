@@ -340,8 +340,9 @@ static hn_status page_title(pager *p)
         else
             hn_appendf(note, sizeof note, &o, "none (the models are not scored).");
     }
-    if (c->run[0]) /* how every run integrated; each model's control is on its tables */
-        hn_appendf(note, sizeof note, &o, " <b>Runs</b>: %s.", esc(c->run, e, sizeof e));
+    char run[160]; /* how every run integrated; each model's control is on its tables */
+    if (hn_compare_run_text(c, run, sizeof run)[0])
+        hn_appendf(note, sizeof note, &o, " <b>Runs</b>: %s.", esc(run, e, sizeof e));
     hn_appendf(
         note, sizeof note, &o,
         " <b>Reading the comparison</b>: M1 is the reference. Every difference is a model's "

@@ -231,8 +231,6 @@ static int plan_sets(const compare_opts *o, compare_job *j)
     j->cmp.nset = nset;
     hn_run_how how; /* the models' controls are theirs: each set names them */
     hn_run_how_of(&o->run, &j->ctx[0], &how);
-    snprintf(j->cmp.run, sizeof j->cmp.run, "%s rtol %g atol %g, dynamics %s", how.integrator,
-             o->run.rtol, o->run.atol, how.dynamics);
     j->cmp.how = (hn_json_run){NULL,           "each model's: sets[].control",
                                how.integrator, how.dynamics,
                                o->run.rtol,    o->run.atol};
@@ -264,9 +262,11 @@ static int run_all(const compare_opts *o, compare_job *j)
 /* The measured numbers the closing notes quote, per set and model. */
 static void print_tables(const hn_compare *c)
 {
+    char run[160];
     printf("compare: case %d; M1 = %s (%s) is the reference; every run %s, its control in "
            "[ ]\n",
-           c->case_number, hn_model_name(c->model[0]), hn_model_path(c->model[0]), c->run);
+           c->case_number, hn_model_name(c->model[0]), hn_model_path(c->model[0]),
+           hn_compare_run_text(c, run, sizeof run));
     for (int s = 0; s < c->nset; s++) {
         const hn_compare_set *set = &c->set[s];
         char lab[256];

@@ -779,6 +779,17 @@ static void json_set(FILE *fp, const hn_compare *c, int si)
     fprintf(fp, "\n    }%s\n", si + 1 < c->nset ? "," : "");
 }
 
+const char *hn_compare_run_text(const hn_compare *c, char *buf, size_t len)
+{
+    const hn_json_run *h = &c->how;
+    if (h->integrator)
+        snprintf(buf, len, "%s rtol %g atol %g, dynamics %s", h->integrator, h->rtol, h->atol,
+                 h->dynamics);
+    else if (len)
+        buf[0] = '\0';
+    return buf;
+}
+
 hn_status hn_compare_write_json(const hn_compare *c, const char *path)
 {
     hn_csv_writer w;

@@ -116,9 +116,8 @@ typedef struct hn_compare {
     int case_number;
     int nset; /* 1 .. HN_COMPARE_MAX_SETS */
     hn_compare_set set[HN_COMPARE_MAX_SETS];
-    char run[160];   /* how every run integrated ("cvode rtol 1e-05 atol 1e-06, dynamics chain";
-                      each model's control is its set's), or "" */
-    hn_json_run how; /* the same for the JSON's run object (how.integrator NULL: none) */
+    hn_json_run how; /* how every run integrated (each model's control is its set's;
+                        how.integrator NULL: not said) */
     /* results of hn_compare_evaluate */
     hn_compare_anthropometry anthro[HN_COMPARE_MAX_MODELS];
 } hn_compare;
@@ -137,6 +136,10 @@ hn_status hn_compare_evaluate(hn_compare *c);
 
 /* The index of channel name in set s's results, or -1. */
 int hn_compare_find_channel(const hn_compare_set *s, const char *name);
+
+/* How every run integrated as text: "cvode rtol 1e-05 atol 1e-06, dynamics
+ * chain" ("" if not said); buf. */
+const char *hn_compare_run_text(const hn_compare *c, char *buf, size_t len);
 
 /* Write the comparison as JSON (via a temporary file renamed on success):
  * {"case", "run", "models": [{name, file, anthropometry…}], "sets": [{loadcase,

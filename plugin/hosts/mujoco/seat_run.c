@@ -267,21 +267,10 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
     }
 }
 
-/* 1: the model file has a control block (postural control can run). */
-static int has_control_block(const hn_model *m)
-{
-    for (int i = 0; i < hn_model_param_count(m); i++) {
-        hn_param_info p;
-        if (hn_model_param(m, i, &p) == HN_OK && !strncmp(p.name, "control.", 8))
-            return 1;
-    }
-    return 0;
-}
-
 hn_control_mode hn_seatrun_control(const hn_model *m, const hn_seatrun_opts *o, char *text,
                                    size_t len)
 {
-    int block = has_control_block(m);
+    int block = hn_model_has_control(m);
     hn_control_mode mode = block ? hn_model_control_mode(m) : HN_CONTROL_NONE;
     if (o->control && !block && o->control_where_given && strcmp(o->control, "none") != 0)
         snprintf(text, len, "none (no control block)");
@@ -298,7 +287,7 @@ hn_control_mode hn_seatrun_control(const hn_model *m, const hn_seatrun_opts *o, 
 
 int hn_seatrun_settles_live(const hn_model *m, const hn_seatrun_opts *o)
 {
-    return !o->rigid_settle && has_control_block(m);
+    return !o->rigid_settle && hn_model_has_control(m);
 }
 
 /* The settling neck: posture control, no reflex, no restraint. */
@@ -360,7 +349,7 @@ static int open_neck(const hn_seatrun_opts *o, const char *model, int settle, ne
         snprintf(err, len, "%s", hn_last_error());
         return 0;
     }
-    int block = has_control_block(nc->model);
+    int block = hn_model_has_control(nc->model);
     if (o->control && (block || !o->control_where_given || !strcmp(o->control, "none")) &&
         hnp_neck_set_control(nc->neck, o->control) != HNP_OK) {
         snprintf(err, len, "%s", hnp_neck_error(nc->neck));
