@@ -55,12 +55,17 @@ static void test_criteria_by_hand(void **state)
     assert_true(fabs(c.hr_force.value - 202.0) < 1e-9 && fabs(c.hr_force.t_ms - 80.0) < 0.05);
     /* NIC over [0, T-HRC(end)]: 2 + (0.01 x 100)² = 3 at 100 ms */
     assert_true(fabs(c.nic.value - 3.0) < 1e-6 && fabs(c.nic.t_ms - 100.0) < 0.05);
-    /* Nkm to T-HRC(end): 300/845 + 23.75/47.5 at 50 ms (extension, anterior shear) */
-    assert_true(fabs(c.nkm_protocol.value - (300.0 / 845.0 + 0.5)) < 1e-9);
+    /* Nkm to T-HRC(end): 300/845 + 23.75/47.5 at 50 ms (extension, anterior
+     * shear); the loads at CFC 1000 (My constant passes CFC 600) round the
+     * shear's tent top by 0.30 N (299.70: the filter alone, by hand) */
+    assert_true(fabs(c.nkm_protocol.value - (299.70 / 845.0 + 0.5)) < 1e-5);
     assert_true(fabs(c.nkm_protocol.t_ms - 50.0) < 0.05);
     assert_string_equal(c.nkm_protocol_quadrant, "NEA");
-    assert_true(fabs(c.fx_pos.value - 300.0) < 1e-9 && fabs(c.fx_neg.value + 50.0) < 1e-9);
-    assert_true(fabs(c.fz.value - 100.0) < 1e-9 && fabs(c.fz.t_ms - 150.0) < 0.05);
+    assert_non_null(strstr(c.nkm_protocol.why, "over [0, T-HRC(end)] as NIC, Fx CFC 1000"));
+    /* the -50 N step at 200 ms overshoots to -52.67 N (the filter alone) */
+    assert_true(fabs(c.fx_pos.value - 299.70) < 5e-3 && fabs(c.fx_neg.value + 52.67) < 5e-3);
+    assert_non_null(strstr(c.fx_pos.why, "CFC 1000"));
+    assert_true(fabs(c.fz.value - 100.0) < 1e-6 && fabs(c.fz.t_ms - 150.0) < 0.05);
     assert_true(fabs(c.t1_ax.value - 10.0 / 9.80665) < 1e-6); /* a constant passes CFC 60 */
     assert_true(fabs(c.ext.value - 60.0) < 1e-9 && fabs(c.ext.t_ms - 120.0) < 0.05);
     assert_true(fabs(c.seatback.value - 8.0) < 1e-9);
@@ -175,17 +180,63 @@ static void test_one_sided_peaks(void **state)
     assert_non_null(strstr(c.fz.why, "never in tension (closest -25 at 0.0 ms)"));
     assert_true(c.fx_neg.value == 0.0 && strstr(c.fx_neg.why, "never rearward (closest 2 at"));
     assert_false(c.fx_neg.at_end);
-    assert_true(fabs(c.fx_pos.value - 5.0) < 1e-9 && c.fx_pos.at_end); /* still rising */
+    assert_true(fabs(c.fx_pos.value - 5.0) < 1e-6 && c.fx_pos.at_end); /* still rising */
     for (int i = 0; i < N; i++)
         fx[i] = -fx[i]; /* rearward only, closest to forward at t = 0 */
     assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
     assert_true(c.fx_pos.value == 0.0 && strstr(c.fx_pos.why, "never forward (closest -2 at"));
-    assert_true(fabs(c.fx_neg.value + 5.0) < 1e-9);
+    assert_true(fabs(c.fx_neg.value + 5.0) < 1e-6);
     for (int i = 0; i < N; i++)
         fz[i] = -100.0 + i * DT * 1e3 / 3.0; /* compression easing to 0 at the end */
     assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
     assert_true(c.fz.value == 0.0 && c.fz.at_end);
     assert_non_null(strstr(c.fz.why, "AT THE RECORD'S END: the curve may still cross"));
+    make_record(1);
+}
+
+/* Without head-restraint contact Nkm is taken over NIC's window, [0, 150
+ * ms] (docs/model.md §19.5), not the whole record: a larger shear at 250 ms
+ * is not its peak (it took the record's 2.5 (1000/845 + 0.5) at 250 ms). */
+static void test_nkm_window_without_contact(void **state)
+{
+    (void)state;
+    hn_nkm_intercepts male;
+    hn_nkm_intercepts_male(&male);
+    hn_seat_record r = make_record(0);
+    for (int i = 0; i < N; i++) {
+        double t = i * DT * 1e3;
+        if (t > 200)
+            fx[i] = 1000.0 * exp(-pow((t - 250) / 10.0, 2));
+    }
+    hn_seat_criteria c;
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    if (!(fabs(c.nkm_protocol.value - (299.70 / 845.0 + 0.5)) < 1e-5) ||
+        !(fabs(c.nkm_protocol.t_ms - 50.0) < 0.05))
+        fail_msg("Nkm %g at %g ms: expected %g at 50 ms (%s)", c.nkm_protocol.value,
+                 c.nkm_protocol.t_ms, 299.70 / 845.0 + 0.5, c.nkm_protocol.why);
+    assert_non_null(strstr(c.nkm_protocol.why, "over [0, 150 ms] as NIC"));
+    assert_true(fabs(c.nkm_model.t_ms - 50.0) < 0.05);
+    assert_true(fabs(c.fx_pos.value - 1000.0) < 0.5); /* the shear peak: the whole record */
+    make_record(1);
+}
+
+/* The loads are filtered before their peaks are read (Fx, Fz at CFC 1000, My
+ * at CFC 600, as simulate's): a one-sample spike of 100 N on a 50 N tension
+ * counts 42 N of it (CFC 1000 at 10 kHz, by the filter alone), not 100; the
+ * raw peak was 150 N. */
+static void test_loads_filtered(void **state)
+{
+    (void)state;
+    hn_nkm_intercepts male;
+    hn_nkm_intercepts_male(&male);
+    hn_seat_record r = make_record(1);
+    for (int i = 0; i < N; i++)
+        fz[i] = 50.0 + (i == 1200 ? 100.0 : 0.0);
+    hn_seat_criteria c;
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    if (!(fabs(c.fz.value - 92.2) < 0.1) || !(fabs(c.fz.t_ms - 120.0) < 0.05))
+        fail_msg("tension %g N at %g ms: expected 92.2 N at 120 ms", c.fz.value, c.fz.t_ms);
+    assert_non_null(strstr(c.fz.why, "CFC 1000"));
     make_record(1);
 }
 
@@ -223,6 +274,8 @@ int main(void)
         cmocka_unit_test(test_extreme_at_the_record_end),
         cmocka_unit_test(test_record_cut_short),
         cmocka_unit_test(test_one_sided_peaks),
+        cmocka_unit_test(test_nkm_window_without_contact),
+        cmocka_unit_test(test_loads_filtered),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -110,23 +110,72 @@ static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
     /* extreme() saw the record from T-HRC(end) on: its end is the record's */
 }
 
-static hn_status nkm(const hn_seat_record *r, size_t end, const hn_nkm_intercepts *ic,
-                     hn_seat_value *v, char quadrant[8], const char *whose)
+static hn_status nkm(const hn_seat_record *r, size_t end, const char *window,
+                     const hn_nkm_intercepts *ic, hn_seat_value *v, char quadrant[8],
+                     const char *whose)
 {
     double max;
     int q;
     size_t i;
     HN_TRY(hn_nkm(r->fx, r->my, end, ic, NULL, &max, &q, &i));
-    char how[200], ictext[96];
+    char how[sizeof v->why], ictext[96];
     hn_nkm_intercepts_text(ic, ictext, sizeof ictext);
     snprintf(how, sizeof how,
-             "%s intercepts %s; loads at the occipital condyles, not moved to "
-             "a BioRID load cell",
-             whose, ictext);
+             "%s, Fx CFC 1000, My CFC 600; %s intercepts %s; loads at the occipital condyles, "
+             "not moved to a BioRID load cell",
+             window, whose, ictext);
     set(v, max, i * r->dt_s * 1e3, how);
     mark_end(v, r->n, r->dt_s, "not a peak, the curve may still be rising");
     snprintf(quadrant, 8, "%s", hn_nkm_quadrant_name(q));
     return HN_OK;
+}
+
+/* The upper-neck loads as the criteria read them: Fx and Fz at CFC 1000, My
+ * at CFC 600 (SAE J211-1's classes for a dummy's upper-neck load cell, as
+ * simulate's do, docs/model.md §10.4), into buf (3 n); f gets them. */
+static hn_status filtered_loads(const hn_seat_record *r, double *buf, hn_seat_record *f)
+{
+    *f = *r;
+    HN_TRY(hn_cfc_filter(HN_NKM_FORCE_CFC, r->dt_s, r->fx, buf, r->n));
+    HN_TRY(hn_cfc_filter(HN_NKM_FORCE_CFC, r->dt_s, r->fz, buf + r->n, r->n));
+    HN_TRY(hn_cfc_filter(HN_NKM_MOMENT_CFC, r->dt_s, r->my, buf + 2 * r->n, r->n));
+    f->fx = buf, f->fz = buf + r->n, f->my = buf + 2 * r->n;
+    return HN_OK;
+}
+
+/* NIC_max and, over the same window, Nkm_max (docs/model.md §19.5): [0,
+ * T-HRC(end)], or without contact [0, 150 ms] (the record's end if
+ * shorter). f holds the filtered loads. */
+static hn_status nic_and_nkm(const hn_seat_record *r, const hn_seat_record *f, size_t end,
+                             const hn_nkm_intercepts *model_ic, hn_seat_criteria *c)
+{
+    double window = c->thrc_end.available ? c->thrc_end.value : HN_NIC_CAP_MS, nic, t;
+    double last_ms = 1e3 * r->dt_s * (double)(r->n ? r->n - 1 : 0);
+    const char *over = c->thrc_end.available ? "over [0, T-HRC(end)]"
+                     : last_ms < HN_NIC_CAP_MS
+                         ? "over [0, the record's end] (shorter than the 150 ms cap)"
+                         : "over [0, 150 ms]";
+    HN_TRY(hn_nic(r->t1_ax, r->head_ax, r->n, r->dt_s, HN_NIC_CFC, window, NULL, &nic, &t));
+    char how[sizeof c->nic.why];
+    snprintf(how, sizeof how, "%s, CFC 60%s", over,
+             c->thrc_end.available
+                 ? " (UNECE GTR 7, Euro NCAP CP 005)"
+                 : ": no head-restraint contact, so the cap of docs/model.md §10.1's window (not "
+                   "its end at peak retraction, which simulate uses)");
+    set(&c->nic, nic, t, how);
+    mark_end(&c->nic, r->n, r->dt_s, "not a peak, the curve may still be rising");
+    if (!c->thrc_end.available) { /* the samples up to 150 ms, as NIC's window */
+        size_t cap = (size_t)lround(HN_NIC_CAP_MS * 1e-3 / r->dt_s) + 1;
+        end = cap < r->n ? cap : r->n;
+    }
+    char nkm_over[80];
+    snprintf(nkm_over, sizeof nkm_over, "%s as NIC", over);
+    hn_nkm_intercepts_male(&c->protocol_ic);
+    c->model_ic = *model_ic;
+    HN_TRY(nkm(f, end, nkm_over, &c->protocol_ic, &c->nkm_protocol, c->nkm_protocol_quadrant,
+               "Euro NCAP's (Schmitt et al. 2002, BioRID II)"));
+    return nkm(f, end, nkm_over, model_ic, &c->nkm_model, c->nkm_model_quadrant,
+               "the neck model's");
 }
 
 hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_intercepts *model_ic,
@@ -135,42 +184,33 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     memset(c, 0, sizeof *c);
     size_t end;
     contact(r, c, &end);
-    double window = c->thrc_end.available ? c->thrc_end.value : HN_NIC_CAP_MS, nic, t;
-    double last_ms = 1e3 * r->dt_s * (double)(r->n ? r->n - 1 : 0);
-    HN_TRY(hn_nic(r->t1_ax, r->head_ax, r->n, r->dt_s, HN_NIC_CFC, window, NULL, &nic, &t));
-    set(&c->nic, nic, t,
-        c->thrc_end.available ? "over [0, T-HRC(end)], CFC 60 (UNECE GTR 7, Euro NCAP CP 005)"
-        : last_ms < HN_NIC_CAP_MS /* it claimed 150 ms of a shorter record */
-            ? "over [0, the record's end] (shorter than the 150 ms cap), CFC 60: no "
-              "head-restraint contact, so the cap of docs/model.md §10.1's window (not its end "
-              "at peak retraction, which simulate uses)"
-            : "over [0, 150 ms], CFC 60: no head-restraint contact, so the "
-              "cap of docs/model.md §10.1's window (not its end at peak "
-              "retraction, which simulate uses)");
-    mark_end(&c->nic, r->n, r->dt_s, "not a peak, the curve may still be rising");
-    hn_nkm_intercepts_male(&c->protocol_ic);
-    c->model_ic = *model_ic;
-    HN_TRY(nkm(r, end, &c->protocol_ic, &c->nkm_protocol, c->nkm_protocol_quadrant,
-               "Euro NCAP's (Schmitt et al. 2002, BioRID II)"));
-    HN_TRY(nkm(r, end, model_ic, &c->nkm_model, c->nkm_model_quadrant, "the neck model's"));
+    double *buf = malloc(4 * r->n * sizeof *buf), *a = buf + 3 * r->n;
+    if (!buf)
+        return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
+    hn_seat_record f;
+    hn_status st = filtered_loads(r, buf, &f);
+    if (st == HN_OK)
+        st = nic_and_nkm(r, &f, end, model_ic, c);
+    if (st != HN_OK) {
+        free(buf);
+        return st;
+    }
     /* over the whole record, not cut at T-HRC(end) as NIC and Nkm are: a
      * longer --duration-ms may find a later one (the rebound's), and says so */
-    one_sided(r->fx, r->n, r->dt_s, 1, &c->fx_pos,
-              "upper neck shear, head forward on the neck, over the whole record", "forward");
-    one_sided(r->fx, r->n, r->dt_s, -1, &c->fx_neg,
-              "upper neck shear, head rearward, over the whole record", "rearward");
-    one_sided(r->fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension, over the whole record",
+    one_sided(f.fx, r->n, r->dt_s, 1, &c->fx_pos,
+              "upper neck shear, head forward on the neck, CFC 1000, over the whole record",
+              "forward");
+    one_sided(f.fx, r->n, r->dt_s, -1, &c->fx_neg,
+              "upper neck shear, head rearward, CFC 1000, over the whole record", "rearward");
+    one_sided(f.fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension, CFC 1000, over the whole record",
               "in tension");
-    double *a = malloc(r->n * sizeof *a);
-    if (!a)
-        return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
-    hn_status st = hn_cfc_filter(HN_NIC_CFC, r->dt_s, r->t1_ax, a, r->n);
+    st = hn_cfc_filter(HN_NIC_CFC, r->dt_s, r->t1_ax, a, r->n);
     if (st == HN_OK)
         extreme(
             a, r->n, r->dt_s, 1, &c->t1_ax,
             "the T1 accelerometer origin's acceleration along T1's own x axis, CFC 60, in g (9.80665 m/s²)");
     c->t1_ax.value /= 9.80665;
-    free(a);
+    free(buf);
     extreme(r->ext_deg, r->n, r->dt_s, 1, &c->ext, "head extension relative to T1 from t = 0");
     extreme(r->seatback_deg, r->n, r->dt_s, 1, &c->seatback, "seatback rotation, rearward");
     return st;

@@ -42,7 +42,7 @@ typedef struct hn_seat_value {
     /* 1: t_ms lies at the record's end (hn_peak_at_end): a largest value,
      * not a peak (the curve may go on), or a contact still on at the end */
     int at_end;
-    char why[200]; /* when not available, or how it was taken */
+    char why[400]; /* when not available, or how it was taken */
 } hn_seat_value;
 
 typedef struct hn_seat_criteria {

@@ -207,12 +207,13 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
                  pk->fz_t * 1e3);
     else
         snprintf(fz, sizeof fz, "no tension (Fz at most %.0f N, compression)", pk->fz);
-    printf("  T1 x acceleration %s (unfiltered, along T1's own x) %.2f g at %.1f ms; head "
-           "extension rel. T1 %s %.1f deg at %.1f ms; upper neck Fx %+.0f / %+.0f N, %s; "
-           "seatback deflection %s %.2f deg at %.1f ms\n",
-           peak_word(pk->t1_ax_t, o), pk->t1_ax / HN_G0, pk->t1_ax_t * 1e3, peak_word(pk->ext_t, o),
-           pk->ext, pk->ext_t * 1e3, pk->fx_pos, pk->fx_neg, fz, peak_word(pk->sb_t, o),
-           pk->sb / DEG, pk->sb_t * 1e3);
+    printf(
+        "  T1 x acceleration %s (unfiltered, along T1's own x) %.2f g at %.1f ms; head "
+        "extension rel. T1 %s %.1f deg at %.1f ms; upper neck (unfiltered) Fx %+.0f / %+.0f N, %s; "
+        "seatback deflection %s %.2f deg at %.1f ms\n",
+        peak_word(pk->t1_ax_t, o), pk->t1_ax / HN_G0, pk->t1_ax_t * 1e3, peak_word(pk->ext_t, o),
+        pk->ext, pk->ext_t * 1e3, pk->fx_pos, pk->fx_neg, fz, peak_word(pk->sb_t, o), pk->sb / DEG,
+        pk->sb_t * 1e3);
     if (r->restraint)
         printf("  head restraint: T-HRC %.1f .. %.1f ms (the neck's, NaN: no contact or not "
                "ended)\n",
