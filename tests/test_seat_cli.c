@@ -213,6 +213,17 @@ static void test_compare_writes_one_set(void **state)
     snprintf(cj, sizeof cj, "%s/criteria.json", dir);
     char *crit = hn_test_slurp(cj);
     assert_non_null(strstr(crit, "\"settled\": {\"at_rest\": false, \"not_at_rest\": \""));
+    /* the placement's numbers and whose they are, here and in each time
+     * history's header (it said "height the seat file's"; the CSV nothing) */
+    const char *placed = "backset 60 mm (--backset-mm), height 30 mm (the seat file's)";
+    assert_non_null(strstr(crit, placed));
+    free(crit);
+    snprintf(cj, sizeof cj, "%s/male50.csv", dir);
+    crit = hn_test_slurp(cj);
+    char *row = strstr(crit, "\ntime_ms,");
+    assert_non_null(row);
+    *row = '\0';
+    assert_non_null(strstr(crit, placed)); /* a '#' line, before the column names */
     free(crit);
     /* the two models side by side on two threads, or one after the other:
      * the same files, byte for byte */

@@ -881,6 +881,47 @@ static void test_at_rest_judgement(void **state)
     assert_int_equal(hn_seatrun_at_rest(&r, why, sizeof why), 0);
 }
 
+/* The run's words for the restraint's placement give the numbers it used
+ * and whose they are: an option's, the seat file's, or the head_restraint
+ * block's default where the file gives none (they said "the seat file's" of
+ * a default, and named no number). */
+static void test_restraint_text_names_the_placement(void **state)
+{
+    (void)state;
+    char dir[PATH_MAX], bare[PATH_MAX + 16], text[512];
+    hn_test_mkdtemp(dir, sizeof dir);
+    snprintf(bare, sizeof bare, "%s/bare.yaml", dir);
+    hn_test_write_edited(HN_SOURCE_DIR "/models/seats/generic.yaml", bare, "  backset_mm: 40 ",
+                         "  # backset_mm: 40 "); /* the backset's line a comment */
+    char *t = hn_test_slurp(bare);
+    char *h = strstr(t, "  height_mm: 30 ");
+    assert_non_null(h);
+    h[1] = '#'; /* the height's line a comment */
+    hn_test_write(bare, t);
+    free(t);
+    hn_seatrun_opts o;
+    hn_seatrun_defaults(&o);
+    o.seat_path = HN_SOURCE_DIR "/models/seats/generic.yaml";
+    hn_seatrun_restraint_text(&o, 1, text, sizeof text);
+    assert_non_null(
+        strstr(text, "backset 40 mm (the seat file's), height 30 mm (the seat file's)"));
+    o.backset_mm = 60.0;
+    hn_seatrun_restraint_text(&o, 1, text, sizeof text);
+    assert_non_null(strstr(text, "backset 60 mm (--backset-mm), height 30 mm (the seat file's)"));
+    o.seat_path = bare;
+    o.backset_mm = NAN;
+    o.hr_height_mm = -10.0;
+    hn_seatrun_restraint_text(&o, 1, text, sizeof text);
+    if (!strstr(text, "backset 40 mm (the head_restraint block's default), height -10 mm "
+                      "(--hr-height-mm)"))
+        fail_msg("'%s'", text);
+    o.hr_height_mm = NAN;
+    hn_seatrun_restraint_text(&o, 1, text, sizeof text);
+    assert_non_null(strstr(text, "height 30 mm (the head_restraint block's default)"));
+    assert_string_equal(hn_seatrun_restraint_text(&o, 0, text, sizeof text), "no head restraint");
+    hn_test_rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -899,6 +940,7 @@ int main(void)
         cmocka_unit_test(test_seat_host_says_what_it_does),
         cmocka_unit_test(test_at_rest_judgement),
         cmocka_unit_test(test_pulse_neck_tolerances),
+        cmocka_unit_test(test_restraint_text_names_the_placement),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

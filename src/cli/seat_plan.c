@@ -201,6 +201,7 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     }
     hn_seatrun_opts o;
     hn_seatrun_defaults(&o);
+    o.seat_path = p->seat;
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
     printf("seat test: seat %s, pulse %s; %s; case %d\n", p->seat, p->pulse,
@@ -334,6 +335,7 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
     snprintf(title, sizeof title, "Seat test: %s seat, %s pulse", seat->name, p->pulse);
     hn_seatrun_opts o;
     hn_seatrun_defaults(&o);
+    o.seat_path = p->seat;
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
     char steps[96];

@@ -86,6 +86,7 @@ static hn_status read_number(hn_yaml *y, const yaml_node_t *v, int i, hn_hr_fiel
                         y->path, hn_yaml_line(v), field, len, sizeof f->source - 1);
     f->value = x;
     f->tag = tag;
+    f->given = 1;
     memcpy(f->source, source, len);
     f->source[len] = '\0';
     return HN_OK;

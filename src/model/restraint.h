@@ -30,6 +30,7 @@ typedef struct hn_hr_field {
     const char *key; /* the block's key */
     double value;    /* in the file's unit (the key says it) */
     char tag;        /* P, D or E */
+    int given;       /* 1: the file gives it; 0: the default */
     char source[HN_RESTRAINT_SOURCE_LEN];
 } hn_hr_field;
 

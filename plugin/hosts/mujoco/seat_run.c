@@ -398,11 +398,13 @@ static void sled_fn(double t, double *a, double *v, double *x, void *user)
     hn_pulse_eval(user, t, a, v, x);
 }
 
-static void write_header(FILE *fp, const hn_seatrun_opts *o, const char *model)
+static void write_header(FILE *fp, const hn_seatrun_opts *o, const char *model, int restraint)
 {
     const hn_pulse *p = o->pulse;
+    char rt[512];
     fprintf(fp, "# %s: body %s, seat %s, neck %s case %d\n", o->csv_title ? o->csv_title : "",
             o->body, o->seat_path, model, o->case_number);
+    fprintf(fp, "# %s\n", hn_seatrun_restraint_text(o, restraint, rt, sizeof rt));
     fprintf(fp, "# pulse %s: %s%s\n", p->name, p->protocol,
             p->reconstructed ? " (RECONSTRUCTED: not the protocol's own curve)" : "");
     fprintf(fp, "# frame: world (docs/model.md §1 M), x forward, z up, pitch flexion +; the seat "
@@ -655,6 +657,21 @@ static const char *pulse_key(const hn_pulse *p)
                                                : p->name;
 }
 
+/* One of the placement's numbers as the run uses it: the option's, else
+ * the seat file's head_restraint block's, else the block's default (hr
+ * NULL: the block could not be read again). */
+static void placement_text(double option_mm, const char *option, const hn_head_restraint *hr,
+                           int field, char *text, size_t len)
+{
+    if (isfinite(option_mm))
+        snprintf(text, len, "%g mm (%s)", option_mm, option);
+    else if (!hr)
+        snprintf(text, len, "the seat file's");
+    else
+        snprintf(text, len, "%g mm (%s)", hr->field[field].value,
+                 hr->field[field].given ? "the seat file's" : "the head_restraint block's default");
+}
+
 const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, char *text,
                                       size_t len)
 {
@@ -662,11 +679,12 @@ const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, c
         snprintf(text, len, "no head restraint");
         return text;
     }
-    char b[32] = "the seat file's", hh[32] = "the seat file's";
-    if (isfinite(o->backset_mm))
-        snprintf(b, sizeof b, "%g mm", o->backset_mm);
-    if (isfinite(o->hr_height_mm))
-        snprintf(hh, sizeof hh, "%g mm", o->hr_height_mm);
+    hn_head_restraint hr; /* the block the neck read, read again for its numbers */
+    int read = o->seat_path && hn_head_restraint_load(o->seat_path, &hr) == HN_OK;
+    char b[80], hh[80];
+    placement_text(o->backset_mm, "--backset-mm", read ? &hr : NULL, HN_HR_BACKSET, b, sizeof b);
+    placement_text(o->hr_height_mm, "--hr-height-mm", read ? &hr : NULL, HN_HR_HEIGHT, hh,
+                   sizeof hh);
     snprintf(text, len,
              "head restraint of the seat file (docs/model.md §18) on the seatback, backset %s, "
              "height %s",
@@ -1018,7 +1036,7 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
     }
     if (ok) {
         if (o->csv_path)
-            write_header(fp = out.fp, o, model);
+            write_header(fp = out.fp, o, model, nc.restraint);
         nc.host = h;
         hn_seathost_set_neck(h, neck_fn, &nc);
         hn_seathost_set_sled(h, sled_fn, (void *)o->pulse);
