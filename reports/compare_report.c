@@ -796,7 +796,10 @@ static void injury_row(const pager *p, const hn_compare_set *s, table *t, int k)
     for (int q = 0; q < 3; q++) {
         int ci = hn_compare_find_channel(s, load[q]);
         if (ci >= 0 && s->chan[ci].present[k])
-            snprintf(at(t, r, 11 + q), CELL, "%s%.4g at %.0f", s->chan[ci].at_end[k] ? "≥ " : "",
+            snprintf(at(t, r, 11 + q), CELL, "%s%.4g at %.0f", /* at the end: a bound */
+                     !s->chan[ci].at_end[k]      ? ""
+                     : s->chan[ci].peak[k] < 0.0 ? "≤ " /* still falling */
+                                                 : "≥ ",
                      s->chan[ci].peak[k], s->chan[ci].peak_t_ms[k]);
         else
             snprintf(at(t, r, 11 + q), CELL, "n/a");

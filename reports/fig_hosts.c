@@ -509,6 +509,17 @@ static void simbody_page(hn_report_hosts *h, const char *dir, size_t nr)
     double order = nr >= 2 && dr[nr - 2] > 0 && H[nr - 1] > H[nr - 2]
                      ? log(dr[nr - 1] / dr[nr - 2]) / log(H[nr - 1] / H[nr - 2])
                      : NAN;
+    /* the smallest step down to which they keep falling, and what the
+     * smaller steps gave (the order of two steps was said of all of them) */
+    size_t lo = nr ? nr - 1 : 0;
+    while (lo > 0 && dr[lo - 1] < dr[lo])
+        lo--;
+    char floor_text[240] = "";
+    if (lo > 0)
+        snprintf(floor_text, sizeof floor_text,
+                 " down to %g ms; below it they no longer fall (%.2g° at %g ms against %.2g° "
+                 "at %g ms): a smaller step gains nothing there",
+                 H[lo], dr[lo - 1], H[lo - 1], dr[lo], H[lo]);
     size_t at;
     char sbw[128];
     double peak = peak_abs(h->sb_series[0].head_rel_t1_deg, h->sb_series[0].n, &at);
@@ -518,9 +529,9 @@ static void simbody_page(hn_report_hosts *h, const char *dir, size_t nr)
              "two ways: attached to its own system (plugin/headneck_simbody.h, the same force "
              "laws, integrated with the host's RungeKuttaMerson) and through the C ABI, the "
              "neck's load on T1 held over each host step. The differences fall with the step at "
-             "order %.2f (first order expected for the held load). Monolithic largest head "
-             "angle rel. T1 %s.",
-             order,
+             "order %.2f between the two largest steps (first order expected for the held "
+             "load)%s. Monolithic largest head angle rel. T1 %s.",
+             order, floor_text,
              when(peak, 1, "°", h->sb_series[0].time_ms, at, h->sb_series[0].n, sbw, sizeof sbw));
     char kase[PATH_MAX] = "";
     hn_table_comment_value(&h->mono, "model", kase, sizeof kase);

@@ -141,11 +141,12 @@ static hn_status page_title(pager *p)
         hn_appendf(in, sizeof in, &b, "%s%s: %s%s", sep, set->name,
                    set->input ? hn_input_path(set->input) : "—",
                    set->input && hn_input_is_synthetic(set->input) ? " (SYNTHETIC)" : "");
-        hn_appendf(cor, sizeof cor, &c, "%s%s: %s%s", sep, set->name,
-                   set->corridors ? set->corridors->path : "—",
-                   set->corridors && set->corridors->synthetic
-                       ? " (SYNTHETIC: a virtual population of the model, not volunteers)"
-                       : "");
+        hn_appendf(cor, sizeof cor, &c, "%s%s: %s", sep, set->name,
+                   set->corridors ? set->corridors->path : "—");
+        if (set->corridors && set->corridors->synthetic) /* whose population: the file says */
+            hn_appendf(cor, sizeof cor, &c,
+                       " (SYNTHETIC: a virtual population of %s, not volunteers)",
+                       set->corridors->population[0] ? set->corridors->population : "a model");
         if (set->corridor_scaling_full)
             hn_appendf(cor, sizeof cor, &c, " — %s", set->corridor_scaling_full);
         if (set->run)
@@ -195,7 +196,8 @@ static void intercepts_text(const hn_report *r, char *out, size_t len)
 }
 
 /* One summary row: case k of set, best the set's best case. */
-static void summary_row(const hn_report_set *set, int k, int best, char (*rc)[160])
+static void summary_row(const hn_report *r, const hn_report_set *set, int k, int best,
+                        char (*rc)[160])
 {
     const hn_case_result *cr = &set->cases[k].result;
     hn_fig_escape(set->name, rc[0], sizeof rc[0], 34);
@@ -209,17 +211,21 @@ static void summary_row(const hn_report_set *set, int k, int best, char (*rc)[16
     for (int c = 0; c < cr->nchan; c++)
         if (!strcmp(cr->channel[c], hn_channel_name(HN_CH_HEAD_REL_T1)))
             snprintf(rc[7], sizeof rc[7], "%.3f %s", cr->iso[c].R, cr->iso[c].grade);
-    fmt_value(rc[8], sizeof rc[8], cr->nic_max_m2ps2, "%.4g");
+    /* a maximum at its window's (record's) end is a bound, marked ≥ as the
+     * injury pages and the comparison mark it (it read as a peak here) */
+    fmt_value(rc[8], sizeof rc[8], cr->nic_max_m2ps2,
+              cr->injury.nic_at_window_end ? "≥ %.4g" : "%.4g");
     if (isfinite(cr->nkm_max))
-        snprintf(rc[9], sizeof rc[9], "%.3g (%s)", cr->nkm_max,
+        snprintf(rc[9], sizeof rc[9], "%s%.3g (%s)", cr->injury.nkm_at_end ? "≥ " : "", cr->nkm_max,
                  hn_nkm_quadrant_name(cr->nkm_quadrant));
     else
         snprintf(rc[9], sizeof rc[9], "n/a");
-    snprintf(rc[10], sizeof rc[10], "%s",
-             k != best        ? ""
-             : set->synthetic ? "◀ best: pipeline check against the model's own "
-                                "virtual population"
-                              : "◀ best");
+    char reading[300] = "";
+    if (set->corridors && set->corridors->synthetic)
+        hn_corridor_synthetic_best(set->corridors, hn_model_name(r->model), reading,
+                                   sizeof reading);
+    snprintf(rc[10], sizeof rc[10], "%s%s%s", k != best ? "" : "◀ best",
+             k == best && reading[0] ? ": " : "", k == best ? reading : "");
 }
 
 static hn_status page_summary(pager *p)
@@ -257,7 +263,7 @@ static hn_status page_summary(pager *p)
         int best = hn_best_case(S, set->ncase);
         for (int k = 0; k < set->ncase; k++, row++) {
             char(*rc)[160] = buf + (size_t)row * SUMMARY_COLS;
-            summary_row(set, k, best, rc);
+            summary_row(r, set, k, best, rc);
             for (int c = 0; c < SUMMARY_COLS; c++)
                 cell[row * SUMMARY_COLS + c] = rc[c];
         }
@@ -272,11 +278,12 @@ static hn_status page_summary(pager *p)
         "NIC<sub>max</sub> as UNECE GTR 7 defines it (T1 and head CG x accelerations in their "
         "own axes, CFC 60) over each case's window (its injury page; threshold 15 m²/s², "
         "proposed female 12 m²/s²); Nkm from the CFC 1000 / 600 loads with %s and its "
-        "quadrant. %s",
+        "quadrant; ≥: a maximum at its window's or the run's end, not a peak. %s",
         ic,
         synthetic ? "<b>Rows against SYNTHETIC corridors compare the model with a virtual "
-                    "population of itself: their best case is a pipeline check against the "
-                    "model's own virtual population, not a validation.</b>"
+                    "population (of the model the corridor file names), not with volunteers: "
+                    "their best case is a pipeline check when that is this model, else neither "
+                    "that nor a validation.</b>"
                   : "");
     size_t o = strlen(note);
     for (int s = 0; s < r->nset; s++) /* each set's corridors and their size scaling */

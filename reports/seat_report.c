@@ -272,7 +272,7 @@ typedef struct crit_row {
         k, l, offsetof(hn_seat_criteria, f), c                                                     \
     }
 static const crit_row ROWS[] = {
-    CR("nic_max_m2ps2", "NIC<sub>max</sub> (m²/s², to T-HRC end)", nic, 1),
+    CR("nic_max_m2ps2", "NIC<sub>max</sub> (m²/s², to T-HRC end, else 150 ms)", nic, 1),
     CR("nkm_protocol", "N<sub>km</sub> (protocol intercepts)", nkm_protocol, 1),
     CR("nkm_model", "N<sub>km</sub> (the model's intercepts)", nkm_model, 0),
     CR("upper_neck_shear_fwd_peak_N", "upper neck F<sub>x</sub> forward peak (N)", fx_pos, 1),
@@ -484,7 +484,8 @@ static hn_status study_fn(cairo_t *cr, double width, double height, void *user)
         size_t off;
         const char *title, *ylab;
     } P[6] = {
-        {offsetof(hn_seat_criteria, nic), "NIC<sub>max</sub> (to T-HRC end)", "NIC (m²/s²)"},
+        {offsetof(hn_seat_criteria, nic), "NIC<sub>max</sub> (to T-HRC end, else 150 ms)",
+         "NIC (m²/s²)"},
         {offsetof(hn_seat_criteria, nkm_protocol), "N<sub>km</sub> (protocol intercepts)", "1"},
         {offsetof(hn_seat_criteria, ext), "Head extension rel. T1, peak", "angle (°)"},
         {offsetof(hn_seat_criteria, fx_pos), "Upper neck F<sub>x</sub> forward peak", "force (N)"},

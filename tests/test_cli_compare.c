@@ -471,6 +471,18 @@ static void test_reading_says_what_values_are(void **state)
      * against the reference's value at 250 ms) */
     contains(out, "Its head's turn and female35's are not compared", "reading");
     assert_null(strstr(out, "30.3° less"));
+    /* a negative value still falling at the run's end is a bound from above
+     * (it read "≥ -4.237 at 250") */
+    char table[1 << 16];
+    int at = 0;
+    for (int p = 1; p <= 12 && !at; p++) {
+        hn_test_run(table, sizeof table, "pdftotext -f %d -l %d '%s' -", p, p, pdf);
+        if (strstr(table, "Injury criteria against their thresholds"))
+            at = p;
+    }
+    assert_true(at > 0);
+    contains(table, "≤ -4.237 at 250", "injury table");
+    assert_null(strstr(table, "≥ -"));
     rc = hn_test_run(out, sizeof out,
                      "%s compare models/female35.yaml models/female35_active.yaml --case 3 "
                      "--duration-ms 80 --out %s --quiet",

@@ -157,7 +157,7 @@ static void test_report_in_process(void **state)
     assert_non_null(strstr(t, "2026-01-01"));
     assert_non_null(strstr(t, "head.mass_kg"));
     assert_non_null(strstr(t, "stemper2004_passive (models/loadcases/stemper2004_passive.yaml)"));
-    assert_non_null(strstr(t, "SYNTHETIC: a virtual population of the model"));
+    assert_non_null(strstr(t, "SYNTHETIC: a virtual population of female35, not volunteers"));
     /* how the cases ran, for each set (it was said nowhere in the report) */
     assert_non_null(strstr(t, "Run"));
     assert_non_null(strstr(t, "control none · cvode rtol 1e-05 atol 1e-06 · dynamics chain"));
@@ -165,8 +165,12 @@ static void test_report_in_process(void **state)
      * and the intercepts Nkm used */
     t = text[1];
     assert_non_null(strstr(t, "stemper2004_passive"));
-    assert_non_null(strstr(t, "◀ best: pipeline check against the model's own virtual population"));
+    assert_non_null(
+        strstr(t, "◀ best: a pipeline check against the model's own virtual population"));
     assert_non_null(strstr(t, "562 N, 47.8 N·m flexion, 25.8 N·m extension (D"));
+    /* case 3's Nkm lies at the run's end: a bound, marked (it read as a peak) */
+    if (!strstr(t, "≥ 0.274 (NEA)") || !strstr(t, "≥: a maximum at its window's or the run's end"))
+        fail_msg("%s", t);
     /* the injury page: the window, the filter classes, the intercepts */
     t = text[hn_test_page_of(index, "case3_injury") - 1];
     assert_non_null(strstr(t, "CFC 60"));

@@ -220,6 +220,16 @@ static void test_synthetic_word(void **state)
                          HN_SOURCE_DIR "/models/corridors/jari_synthetic_corridors.csv", NULL, &s),
                      HN_OK);
     assert_int_equal(s.synthetic, 1);
+    /* whose virtual population: the file's "Model:" line; a best case is a
+     * pipeline check for that model alone (the report called female35's
+     * population female35_active's own) */
+    assert_string_equal(s.population, "female35");
+    char text[300];
+    assert_string_equal(hn_corridor_synthetic_best(&s, "female35", text, sizeof text),
+                        HN_BEST_SYNTHETIC);
+    hn_corridor_synthetic_best(&s, "female35_active", text, sizeof text);
+    assert_string_equal(text, "against a virtual population of female35, not of "
+                              "female35_active: neither a pipeline check nor a validation");
     hn_corridor_set_free(&s);
 }
 

@@ -98,6 +98,7 @@ static void test_pages_from_a_hosts_folder(void **state)
     assert_int_equal(sb->nrow, 3);
     assert_string_equal(sb->cell[6 + 1], "0.0100 °");
     assert_non_null(strstr(sb->note, "order 1.00"));
+    assert_null(strstr(sb->note, "no longer fall")); /* they fall at every step here */
     if (!strstr(sb->note, "largest head angle rel. T1 ≥ 4.0° (still rising at 2 ms)"))
         fail_msg("%s", sb->note);
 
@@ -110,6 +111,38 @@ static void test_pages_from_a_hosts_folder(void **state)
     cairo_destroy(cr);
     cairo_surface_destroy(surf);
     hn_report_hosts_free(h);
+}
+
+/* Differences that stop falling below some step are said so: the order of
+ * the two largest steps was said of them all (0.1 ms gave twice 0.2 ms's). */
+static void test_simbody_floor_is_said(void **state)
+{
+    (void)state;
+    write_hosts();
+    write_file("simbody_steps.csv",
+               "step_ms,max_diff_head_rel_t1_deg,max_diff_t1_theta_deg,max_diff_t1_load_N,"
+               "max_diff_t1_load_my_Nm,peak_load_N,wall_s\n"
+               "0.2,0.015,0.005,0.3,0.02,100,1\n"
+               "0.5,0.01,0.005,0.3,0.02,100,1\n"
+               "1,0.02,0.01,0.6,0.04,100,0.5\n");
+    write_file("simbody_cosim_0.2ms.csv", CHANNELS "0,0,0,0,0,0,-40,0\n"
+                                                   "1,-1,0,1,2.015,-30,-50,-1\n"
+                                                   "2,-2,0,2,4.01,-20,-60.3,-2\n");
+    hn_report_hosts *h;
+    if (hn_report_hosts_load(dir, &h) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    hn_report_extra_page pages[4];
+    assert_int_equal(hn_report_hosts_pages(h, pages, 4), 2);
+    const hn_fig_host_steps_data *sb = pages[1].data;
+    if (!strstr(sb->note, "order 1.00 between the two largest steps") ||
+        !strstr(sb->note, "down to 0.5 ms; below it they no longer fall (0.015° at 0.2 ms "
+                          "against 0.01° at 0.5 ms)"))
+        fail_msg("%s", sb->note);
+    hn_report_hosts_free(h);
+    char path[400];
+    snprintf(path, sizeof path, "%s/simbody_cosim_0.2ms.csv", dir);
+    remove(path);
+    write_hosts();
 }
 
 static void test_errors_name_the_files(void **state)
@@ -139,6 +172,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pages_from_a_hosts_folder),
+        cmocka_unit_test(test_simbody_floor_is_said),
         cmocka_unit_test(test_errors_name_the_files),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);

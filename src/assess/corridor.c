@@ -77,6 +77,36 @@ static int ends_with(const char *s, const char *suffix)
     return a > b && !strcmp(s + a - b, suffix);
 }
 
+/* set's population from comments' "Model: NAME" (population.c's header). */
+static void population_of(const char *comments, hn_corridor_set *set)
+{
+    set->population[0] = '\0';
+    const char *m = comments && set->synthetic ? strstr(comments, "Model: ") : NULL;
+    if (!m)
+        return;
+    m += strlen("Model: ");
+    size_t n = strcspn(m, " (\n\t,;");
+    if (n > 0 && n < sizeof set->population)
+        snprintf(set->population, sizeof set->population, "%.*s", (int)n, m);
+}
+
+const char *hn_corridor_synthetic_best(const hn_corridor_set *set, const char *model, char *out,
+                                       size_t len)
+{
+    if (!set->population[0])
+        snprintf(out, len,
+                 "against a virtual population of a model (the corridor file's header says "
+                 "which), not a validation");
+    else if (model && !strcmp(model, set->population))
+        snprintf(out, len, "%s", HN_BEST_SYNTHETIC);
+    else
+        snprintf(out, len,
+                 "against a virtual population of %s, not of %s: neither a pipeline check nor "
+                 "a validation",
+                 set->population, model ? model : "this model");
+    return out;
+}
+
 static hn_status load_series(const char *path, hn_corridor_set *set)
 {
     hn_table t;
@@ -84,6 +114,7 @@ static hn_status load_series(const char *path, hn_corridor_set *set)
     if (st)
         return st;
     set->synthetic = hn_text_says_synthetic(t.comments);
+    population_of(t.comments, set);
     const double *time = hn_table_require(&t, HN_TIME_COLUMN);
     if (!time) {
         hn_table_free(&t);
@@ -621,6 +652,7 @@ static hn_status load_polygons(const char *path, const char *source, hn_corridor
     if (!st)
         st = read_outline_rows(fp, path, h.last_line + 1, h.ncol, pairs);
     set->synthetic = h.comments && hn_text_says_synthetic(h.comments);
+    population_of(h.comments, set);
     if (!st)
         st = build_outlines(path, src, &h, pairs, set);
     if (!st)

@@ -58,6 +58,9 @@ typedef struct hn_corridor_set {
     char path[PATH_MAX];
     char source[HN_NAME_LEN]; /* polygon files: the source column read ("Stemper"); else "" */
     int synthetic;            /* the file's comments say "synthetic" (any case) */
+    /* a SYNTHETIC set's virtual population's model, from its comments'
+     * "Model: NAME" (synth-corridors writes it), else "" */
+    char population[HN_NAME_LEN];
     int n;
     hn_corridor c[HN_CORRIDOR_MAX];
 } hn_corridor_set;
@@ -81,6 +84,15 @@ void hn_corridor_set_free(hn_corridor_set *set);
 const hn_corridor *hn_corridor_find(const hn_corridor_set *set, const char *channel);
 /* The latest time every corridor in the set covers (min of t1_ms), ms. */
 double hn_corridor_set_common_end_ms(const hn_corridor_set *set);
+/* The label of a best case against synthetic corridors of the model's own
+ * virtual population (docs/model.md §12.1). */
+#define HN_BEST_SYNTHETIC "a pipeline check against the model's own virtual population"
+/* What a SYNTHETIC set's best case is for the model named model: against
+ * the model's own virtual population, a pipeline check; against another
+ * model's (set->population), neither a pipeline check nor a validation;
+ * against an unnamed one, no validation. Into out; returns out. */
+const char *hn_corridor_synthetic_best(const hn_corridor_set *set, const char *model, char *out,
+                                       size_t len);
 
 /* The reference curve of c (linear between its points) at t_i = i·dt_ms,
  * i = 0 .. n-1, held at its first and last values outside them. Returns 0

@@ -174,8 +174,6 @@ hn_status hn_json_write_validation(const char *path, const hn_case_result *cases
                                    const int *case_number, int ncase, int best_case,
                                    const char *best_note, const hn_json_run *run,
                                    const hn_corridor_set *corridors, const hn_loadcase *lc);
-/* The label of a best case against synthetic corridors (docs/model.md §12.1). */
-#define HN_BEST_SYNTHETIC "a pipeline check against the model's own virtual population"
 
 /* The case's error signals (`headneck validate`'s case<N>_errors.csv):
  * time_ms over the window of r, and per scored channel the model (get,

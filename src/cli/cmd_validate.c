@@ -259,13 +259,14 @@ static int write_scores(validate_plan *p, const validate_args *a, int *best)
     *best = hn_best_case(S, p->ncase);
     char path[PATH_MAX * 2];
     hn_status st = hn_outset_file(p->set, "scores.json", path, sizeof path);
+    char reading[300], note[360];
+    hn_corridor_synthetic_best(&p->cs, hn_model_name(p->ctx.model), reading, sizeof reading);
+    snprintf(note, sizeof note, "lowest S against SYNTHETIC corridors: %s%s", reading,
+             strstr(reading, "validation") ? "" : ", not a validation");
     if (st == HN_OK)
-        st = hn_json_write_validation(
-            path, p->res, p->cases, p->ncase, *best >= 0 ? p->cases[*best] : -1,
-            p->cs.synthetic ? "lowest S against SYNTHETIC corridors: " HN_BEST_SYNTHETIC
-                              ", not a validation"
-                            : NULL,
-            &run, &p->cs, p->stated);
+        st = hn_json_write_validation(path, p->res, p->cases, p->ncase,
+                                      *best >= 0 ? p->cases[*best] : -1,
+                                      p->cs.synthetic ? note : NULL, &run, &p->cs, p->stated);
     if (st == HN_OK) { /* every file moves in, then the manifest */
         st = hn_outset_commit(p->set);
         p->set = NULL;
@@ -292,6 +293,8 @@ static void print_tables(const validate_plan *p, int best)
     printf("%-5s %10s %10s %8s %8s %8s %10s %8s %10s\n", "", "mm/ms", "deg/ms", "-", "-", "-",
            "m2/s2", "-", "ISO18571");
     int marked = 0;
+    char reading[300];
+    hn_corridor_synthetic_best(&p->cs, hn_model_name(p->ctx.model), reading, sizeof reading);
     for (int k = 0; k < p->ncase; k++) {
         const hn_case_result *r = &p->res[k];
         double R = NAN;
@@ -303,11 +306,11 @@ static void print_tables(const validate_plan *p, int best)
         int nic_end = isfinite(r->nic_max_m2ps2) && r->injury.nic_at_window_end;
         int nkm_end = isfinite(r->nkm_max) && r->injury.nkm_at_end;
         marked |= nic_end || nkm_end;
-        printf("%-5d %10.4g %10.4g %8.4g %8.4g %8.4g %9.4g%s %7.4g%s %10.3f%s%s\n", p->cases[k],
+        printf("%-5d %10.4g %10.4g %8.4g %8.4g %8.4g %9.4g%s %7.4g%s %10.3f%s%s%s\n", p->cases[k],
                r->scores.eps_T, r->scores.eps_R, r->scores.S_T, r->scores.S_R, r->scores.S,
                r->nic_max_m2ps2, nic_end ? "*" : " ", r->nkm_max, nkm_end ? "*" : " ", R,
-               k == best ? "  <- best (lowest S)" : "",
-               k == best && p->cs.synthetic ? ": " HN_BEST_SYNTHETIC : "");
+               k == best ? "  <- best (lowest S)" : "", k == best && p->cs.synthetic ? ": " : "",
+               k == best && p->cs.synthetic ? reading : "");
     }
     if (p->ncase)
         printf("(NIC_max: UNECE GTR 7 over each case's window; Nkm_max with the intercepts of "

@@ -342,8 +342,8 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
     hn_seatrun_steps_text(p->dt_ms, p->settle_dt_ms, steps, sizeof steps);
     char ctl[400] = "";
     for (int k = 0; k < p->nmodel && !p->control; k++) /* each model's own: say which */
-        snprintf(ctl + strlen(ctl), sizeof ctl - strlen(ctl), "%s%s %s", k ? ", " : "", t[k].name,
-                 t[k].r.control);
+        snprintf(ctl + strlen(ctl), sizeof ctl - strlen(ctl), "%s%s: %s",
+                 k ? "; " : "per model: ", t[k].name, t[k].r.control);
     snprintf(run, sizeof run, "%s; case %d, control %s%s; %s",
              hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number,
              p->control ? p->control : ctl,

@@ -496,12 +496,13 @@ static void reading_corridors(text *t, const hn_compare *c, const hn_compare_set
             ", over the run alone (0-%.0f ms), shorter than the corridors' window (0-%.0f "
             "ms): not the full-window scores",
             run, floor(end + 1e-9));
+    char reading[300] = "";
+    if (best >= 0 && s->corridors->synthetic)
+        hn_corridor_synthetic_best(s->corridors, hn_model_name(c->model[best]), reading,
+                                   sizeof reading);
     if (best >= 0)
-        put(t, " (highest: %s%s)", hn_model_name(c->model[best]),
-            s->corridors->synthetic
-                ? "; a pipeline check against the model's own virtual population, not a "
-                  "validation"
-                : "");
+        put(t, " (highest: %s%s%s)", hn_model_name(c->model[best]), reading[0] ? "; " : "",
+            reading);
     put(t, ". ");
 }
 
