@@ -333,6 +333,11 @@ static void test_failed_run_leaves_folder(void **state)
                                  pulse, dir),
                      1);
     assert_non_null(strstr(out, "T1's motion across the step"));
+    /* the seat test's own cause and what to try (a 3x medium pulse failed at
+     * 0.1 ms and ran at 0.02; the message spoke of the step's ends alone) */
+    assert_non_null(strstr(out, "here T1 moves with the seated body, which a severe pulse or a "
+                                "stiff seat or restraint can move faster than the coupling step "
+                                "of 0.1 ms resolves: a smaller --dt-ms (e.g. 0.02) may run it"));
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-test models/male50.yaml" SEAT
                                         " --pulse high --no-restraint --backset-mm 20" SHORT
@@ -1017,6 +1022,13 @@ static void test_long_run_past_the_fold(void **state)
     double t = strtod(f + strlen("\"t1_folded_forward_ms\": "), NULL);
     print_message("  T1 90° forward at %.1f ms\n", t);
     assert_true(t > 300.0 && t < 700.0);
+    /* every criterion up to the fold (a tension peak was read at 753 ms of a
+     * 2 s run, after it) */
+    for (const char *q = strstr(cj, "\"t_ms\": "); q; q = strstr(q + 1, "\"t_ms\": ")) {
+        double at = strtod(q + strlen("\"t_ms\": "), NULL); /* null reads 0 */
+        if (!(at <= t + 1e-9))
+            fail_msg("a criterion at %.1f ms, after the fold at %.1f ms", at, t);
+    }
     free(cj);
 }
 

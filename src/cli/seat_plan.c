@@ -230,7 +230,8 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
         if (isfinite(q->peaks.fold_t)) /* a body turning over: no seat test's values */
             printf("  note: %s's T1 pitched %.0f° forward of its seated pitch at %.0f ms: the "
                    "torso folds over the lap belt (no shoulder belt), and values after it are "
-                   "not a seat test's (a shorter " HN_OPT_NAME_DURATION_MS ")\n",
+                   "not a seat test's: its criteria are taken up to it, and a value there is "
+                   "marked as at the record's end (a shorter " HN_OPT_NAME_DURATION_MS ")\n",
                    t[k].name, HN_SEATRUN_FOLD_DEG, q->peaks.fold_t * 1e3);
         char why[400];
         if (!hn_seatrun_at_rest(q, why, sizeof why)) /* it passed in silence */

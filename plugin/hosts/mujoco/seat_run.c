@@ -74,6 +74,7 @@ typedef struct neck_ctx {
     double onset_threshold_mps2;
     const hn_pulse *pulse;
     double t1_accel_origin_m[2]; /* the model's T1 accelerometer origin, T1's frame */
+    double dt_ms;                /* the coupling step (the pulse's), for its messages */
 } neck_ctx;
 
 /* NIC's accelerations as simulate takes them (docs/model.md §10.1, §19.5):
@@ -261,9 +262,19 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
     }
     if (st != HNP_OK) {
         c->failed = 1;
+        /* in the pulse T1 is the seated body's: the step may be what fails
+         * (a 3x medium pulse failed at 0.1 ms and ran at 0.02; the message
+         * spoke of T1's step ends alone) */
+        char hint[240] = "";
+        if (t >= -1e-12)
+            snprintf(hint, sizeof hint,
+                     "; here T1 moves with the seated body, which a severe pulse or a stiff "
+                     "seat or restraint can move faster than the coupling step of %g ms "
+                     "resolves: a smaller --dt-ms (e.g. 0.02) may run it",
+                     c->dt_ms);
         if (!c->error[0])
-            snprintf(c->error, sizeof c->error, "the %sneck at t = %.4f s: %s",
-                     which == c->settle_neck ? "settling " : "", t, hnp_neck_error(which));
+            snprintf(c->error, sizeof c->error, "the %sneck at t = %.4f s: %s%s",
+                     which == c->settle_neck ? "settling " : "", t, hnp_neck_error(which), hint);
     }
 }
 
@@ -696,7 +707,15 @@ const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, c
 static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, double contact_threshold_N,
                     hn_seatrun_result *r, char *err, size_t len)
 {
-    hn_seat_record rec = {.n = r->n,
+    /* up to the fold: after it the torso turns over the lap belt and no
+     * value is a seat test's (they were read past it: a tension peak at 753
+     * ms of a 2 s run) */
+    size_t n = r->n;
+    if (isfinite(r->peaks.fold_t) && r->peaks.fold_t >= 0.0) {
+        size_t fold = (size_t)lround(r->peaks.fold_t / r->dt_s) + 1;
+        n = fold < n ? fold : n;
+    }
+    hn_seat_record rec = {.n = n,
                           .dt_s = r->dt_s,
                           .t1_ax = r->x[HN_SR_T1AX],
                           .head_ax = r->x[HN_SR_HEADAX],
@@ -1025,7 +1044,7 @@ static int run_from(const hn_seatrun_opts *o, const hn_seatrun_settled *st, hn_s
     const char *model = st->model;
     snprintf(r->model, sizeof r->model, "%s", model);
     r->body_mass_kg = hn_seathost_body_mass(h);
-    neck_ctx nc = {.live_settle = st->live, .settle_out = st->settle_out};
+    neck_ctx nc = {.live_settle = st->live, .settle_out = st->settle_out, .dt_ms = o->dt_ms};
     hn_outfile out;
     FILE *fp = NULL;
     int rc = 1;
