@@ -19,6 +19,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static hn_model *model;
 #define DURATION 0.060 /* short runs: the checks need no more */
@@ -101,6 +103,40 @@ static void test_sample_file(void **state)
     print_message("  %s\n", hn_last_error());
     assert_non_null(strstr(hn_last_error(), "samples.csv:3: 1 values, expected 2"));
     hn_sweep_free(sw);
+
+    /* a relative load case is read from the folder the sweep runs in; one
+     * that names a file beside the samples file instead, or another there
+     * too, is refused saying which (it ran the other folder's in silence,
+     * or failed "cannot open") */
+    char beside[600], dir2[600];
+    snprintf(beside, sizeof beside, "%s/lc_beside.yaml", hn_test_dir);
+    hn_test_write(beside, "# not read\n");
+    hn_test_write(path, "loadcase\nlc_beside.yaml\n");
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_true(hn_sweep_read_samples(sw, path) != HN_OK);
+    if (!strstr(hn_last_error(), "samples.csv:2: loadcase 'lc_beside.yaml': no such file in the "
+                                 "folder the sweep runs in") ||
+        !strstr(hn_last_error(), "lc_beside.yaml beside the samples file exists: write that path"))
+        fail_msg("%s", hn_last_error());
+    hn_sweep_free(sw);
+    snprintf(dir2, sizeof dir2, "%s/models", hn_test_dir);
+    mkdir(dir2, 0777);
+    snprintf(dir2, sizeof dir2, "%s/models/loadcases", hn_test_dir);
+    mkdir(dir2, 0777);
+    snprintf(beside, sizeof beside, "%s/models/loadcases/jari_synthetic.yaml", hn_test_dir);
+    hn_test_write(beside, "# another file of the same name\n");
+    hn_test_write(path, "loadcase\nmodels/loadcases/jari_synthetic.yaml\n");
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    assert_true(hn_sweep_read_samples(sw, path) != HN_OK);
+    assert_non_null(strstr(hn_last_error(), "names a file in the folder the sweep runs in (which "
+                                            "it reads) and another beside the samples file"));
+    hn_sweep_free(sw);
+    remove(beside);
+    rmdir(dir2);
+    snprintf(dir2, sizeof dir2, "%s/models", hn_test_dir);
+    rmdir(dir2);
+    snprintf(beside, sizeof beside, "%s/lc_beside.yaml", hn_test_dir);
+    remove(beside);
 
     /* a quoted field: refused at its line (a quoted load case ran as a file
      * named with its quotes, and its row's error cell read as a quoted one) */
@@ -493,6 +529,11 @@ static void test_command(void **state)
     char *short_run = hn_test_slurp(path);
     assert_non_null(strstr(short_run, "# scores: over the run alone (0-80 ms), shorter than the "
                                       "corridors' window (0-126 ms)"));
+    /* the load case and the input the runs took (two sweeps on different
+     * load cases had the same header) */
+    assert_non_null(strstr(short_run, "# load case: models/loadcases/stemper2004_passive.yaml\n"
+                                      "# input: models/inputs/stemper2004_t1.csv (the load "
+                                      "case's)\n"));
     free(short_run);
     /* more shards than runs: the empty one says so (it read "runs 0..-1") */
     snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);

@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define NAME_MAX_LEN 128 /* a parameter's name: a model path can be long */
 #define POSTURE_CACHE 1024
@@ -160,9 +161,37 @@ static hn_status check_value(const hn_sweep *sw, int k, double d, const char *wh
     return HN_OK;
 }
 
+/* A samples file's relative load case path is read from the folder the
+ * sweep runs in, as the command line's are; one that names a file beside
+ * the samples file instead, or a different one there too, is refused,
+ * saying which (it ran another folder's file of that name in silence). */
+static hn_status check_beside(const char *samples, const char *text, const char *where)
+{
+    char near[PATH_MAX];
+    struct stat a, b;
+    if (!samples || text[0] == '/' || hn_path_resolve(near, sizeof near, samples, text) != 0 ||
+        stat(near, &b) != 0)
+        return HN_OK;
+    if (stat(text, &a) != 0)
+        return hn_error(HN_ERR_ARG,
+                        "%s: loadcase '%s': no such file in the folder the sweep runs in (a "
+                        "samples file's paths are read from there, as the command line's); %s "
+                        "beside the samples file exists: write that path",
+                        where, text, near);
+    if (a.st_dev != b.st_dev || a.st_ino != b.st_ino)
+        return hn_error(HN_ERR_ARG,
+                        "%s: loadcase '%s' names a file in the folder the sweep runs in (which "
+                        "it reads) and another beside the samples file, %s: write an absolute "
+                        "path to say which",
+                        where, text, near);
+    return HN_OK;
+}
+
 /* One value of parameter k from text (trimmed): a number, a whole case
- * number, or a load case path (its index). where names it in messages. */
-static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *where, double *v)
+ * number, or a load case path (its index). where names it in messages;
+ * samples is the samples file (NULL: the command line). */
+static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *where,
+                             const char *samples, double *v)
 {
     if (!text[0])
         return hn_error(HN_ERR_ARG, "%s: %s: an empty value", where, sw->name[k]);
@@ -170,6 +199,7 @@ static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *
         if (strlen(text) >= PATH_MAX) /* never a cut path: it could name another file */
             return hn_error(HN_ERR_ARG, "%s: %s: a path of %zu bytes; at most %d", where,
                             sw->name[k], strlen(text), PATH_MAX - 1);
+        HN_TRY(check_beside(samples, text, where));
         int i = loadcase_index(sw, text);
         if (i < 0)
             return hn_error(HN_ERR_ARG, "%s: more than %d load case files", where,
@@ -253,7 +283,7 @@ static hn_status add_axis(hn_sweep *sw, char *text)
         if (next)
             *next++ = '\0';
         trim(tok);
-        if ((st = parse_value(sw, k, tok, "--grid", &a->value[a->nvalue])) != HN_OK)
+        if ((st = parse_value(sw, k, tok, "--grid", NULL, &a->value[a->nvalue])) != HN_OK)
             return st;
         a->nvalue++;
     }
@@ -429,7 +459,8 @@ hn_status hn_sweep_read_samples(hn_sweep *sw, const char *path)
         char where[PATH_MAX + 32];
         snprintf(where, sizeof where, "%s:%d", path, lineno);
         for (int k = 0; k < nf && st == HN_OK; k++)
-            st = parse_value(sw, k, field[k], where, &sw->table[sw->nsample * sw->nparam + k]);
+            st =
+                parse_value(sw, k, field[k], where, path, &sw->table[sw->nsample * sw->nparam + k]);
         sw->nsample++;
     }
     free(line);
@@ -1267,6 +1298,20 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
     char control[160];
     int idle = hn_sweep_control_text(sw, model, o, control, sizeof control);
     fprintf(out, "; %s%s\n", control, synthetic_note);
+    /* which load case and input the runs took (two sweeps on different load
+     * cases had the same header) */
+    const char *lc = o->loadcase      ? hn_loadcase_path(o->loadcase)
+                   : o->loadcase_path ? o->loadcase_path
+                                      : hn_model_default_loadcase(model);
+    fprintf(out, "# load case: %s%s\n", lc ? lc : "none",
+            sw->nloadcase ? ", where a sample's loadcase names none" : "");
+    if (o->input)
+        fprintf(out, "# input: %s%s, replacing every load case's\n", hn_input_path(o->input),
+                hn_input_is_synthetic(o->input) ? " (SYNTHETIC)" : "");
+    else if (o->loadcase && !sw->nloadcase)
+        fprintf(out, "# input: %s (the load case's)\n", hn_loadcase_input_path(o->loadcase));
+    else
+        fprintf(out, "# input: each load case's own (its input field)\n");
     if (idle)
         fprintf(out, "# note: the runs' control is none: the control block's numbers swept here "
                      "(control.*) never act, so the results do not move with them; give "
