@@ -1032,6 +1032,35 @@ static void test_long_run_past_the_fold(void **state)
     free(cj);
 }
 
+/* --quiet, as formats.md says of every command: no progress or summary on
+ * stderr, notes kept (seat-test and seat-study refused it as unknown) */
+static void test_quiet(void **state)
+{
+    (void)state;
+    char dir[400], csv[420];
+    snprintf(dir, sizeof dir, "%s/quiet", hn_test_dir);
+    snprintf(csv, sizeof csv, "%s/quiet_study.csv", hn_test_dir);
+    int rc = hn_test_run(out, sizeof out,
+                         HN_CLI " seat-test models/female35.yaml" SEAT " --pulse medium" SHORT
+                                " --no-report --quiet --out %s 2>&1 >/dev/null",
+                         dir);
+    if (rc || out[0])
+        fail_msg("exit %d, stderr '%s'", rc, out);
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-study models/female35.yaml" SEAT " --pulse medium" SHORT
+                            " --grid backset_mm=40,60 --quiet --out %s 2>&1 >/dev/null",
+                     csv);
+    /* a note stays (1.5 s of settling leaves the body moving); progress goes */
+    if (rc || strstr(out, " runs, ") || strstr(out, "of them settled"))
+        fail_msg("exit %d, stderr '%s'", rc, out);
+    assert_non_null(strstr(out, "note: 2 of 2 runs' bodies were not at rest"));
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-study models/female35.yaml" SEAT " --pulse medium" SHORT
+                            " --grid backset_mm=40,60 --out %s 2>&1 >/dev/null",
+                     csv);
+    assert_non_null(strstr(out, "2/2 runs, ")); /* without it: said */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1052,6 +1081,7 @@ int main(void)
         cmocka_unit_test(test_study_names_each_model_s_control),
         cmocka_unit_test(test_synthetic_pulse_is_marked),
         cmocka_unit_test(test_long_run_past_the_fold),
+        cmocka_unit_test(test_quiet),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -97,7 +97,7 @@ static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     o.csv_title = "headneck seat-test";
     snprintf(pl.what, sizeof pl.what, "headneck %s: [%d/%d] %s on %s:", cmd, k + 1, p->nmodel,
              t->name, t->body);
-    o.progress = progress;
+    o.progress = p->quiet ? NULL : progress;
     o.progress_user = &pl;
     int rc = hn_seatrun(&o, &t->r, err, sizeof err);
     if (rc)

@@ -22,6 +22,7 @@ typedef struct hn_seat_plan {
     const char *seat, *pulse, *pulses_dir, *control, *out;
     double backset_mm, hr_height_mm, settle_ms, duration_ms, dt_ms, settle_dt_ms;
     int case_number, no_restraint, no_report;
+    int quiet;             /* --quiet: no progress or summary lines on stderr */
     int threads;           /* seat-test: the models' runs on this many threads at most */
     const char *published; /* seat-test --published FILE.csv, or NULL */
 } hn_seat_plan;
@@ -43,9 +44,9 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
     HN_OPT_STRING("--seat", &(p)->seat, "SEAT.yaml", "the seat file (models/seats/)",              \
                   .flags = HN_OPT_REQUIRED),                                                       \
         HN_OPT_STRING("--pulse", &(p)->pulse, "NAME|FILE|DIR",                                     \
-                      "low, medium, high, volunteer2021 (models/pulses/), a sled "                 \
-                      "acceleration CSV or an ISO-MME test (its folder or .mme file: the "         \
-                      "channel ??SLED??????ACX?)",                                                 \
+                      "low, medium, high, volunteer2021 (models/pulses/), a pulse file (.yaml, "   \
+                      "as models/pulses/ holds), a sled acceleration CSV or an ISO-MME test "      \
+                      "(its folder or .mme file: the channel ??SLED??????ACX?)",                   \
                       .flags = HN_OPT_REQUIRED),                                                   \
         HN_OPT_STRING("--pulses", &(p)->pulses_dir, "DIR",                                         \
                       "the folder whose pulses/ holds the named pulses",                           \
@@ -67,7 +68,8 @@ void hn_seat_plan_defaults(hn_seat_plan *p);
                          "MuJoCo's timestep and the coupling step of the pulse"),                  \
         HN_OPT_DOUBLE_IN("--settle-dt-ms", &(p)->settle_dt_ms, "MS", 0.01, 1,                      \
                          "the settling's timestep and coupling step, whatever --dt-ms: runs at "   \
-                         "different steps then start from one seated body (docs/model.md §19.4)")
+                         "different steps then start from one seated body (docs/model.md §19.4)"), \
+        HN_OPT_QUIET(&(p)->quiet)
 
 /* After parsing, before anything is loaded: options that contradict each
  * other (--no-restraint with --backset-mm or --hr-height-mm), and more

@@ -288,7 +288,7 @@ static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
     o.shard = st->shard;
     o.nshard = st->nshard;
     o.run_model = run_sample;
-    o.progress = progress;
+    o.progress = s->p->quiet ? NULL : progress;
     o.progress_user = s;
     header(st->shard <= 1 ? f.fp : NULL, s, line);
     long end;
@@ -307,7 +307,7 @@ static int execute(study *s, const hn_seat_study *st, hn_sweep *sw, char *line)
                      ? hn_error(HN_ERR_NOMEM, "out of memory")
                      : hn_sweep_execute(sw, base, &o, NULL, s, f.fp, &failed);
     hn_model_free(base);
-    if (rc == HN_OK)
+    if (rc == HN_OK && !s->p->quiet)
         fprintf(stderr,
                 "headneck %s: %ld run%s, %ld of them settled (the others from their worker's "
                 "settled state: runs that differ only in backset or head-restraint height "
