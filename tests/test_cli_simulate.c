@@ -598,6 +598,18 @@ static void test_restraint_past_the_contour_is_noted(void **state)
             assert_null(strstr(out, "foam deflected"));
     }
     assert_non_null(strstr(out, "wrote"));
+    assert_null(strstr(out, "on the restraint at t = 0")); /* a backset of 0 only touches */
+    /* a backset below 0 presses the pad on the head at t = 0: a preload,
+     * said as seat-test says it (1197 N and a NIC of -64 at t = 0, silent) */
+    int rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35.yaml --case 3 --seat "
+                         "models/seats/generic.yaml --backset-mm -50 --duration-ms 20 --out "
+                         "%s/pressed.csv",
+                         HN_CLI, dir);
+    assert_int_equal(rc, 0);
+    if (!strstr(out, "note: case 3: the head is on the restraint at t = 0 (its force 1197.4 N): "
+                     "the values at t = 0 are the placement's preload"))
+        fail_msg("%s", out);
 }
 
 int main(void)

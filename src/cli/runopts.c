@@ -361,6 +361,17 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
                     isfinite(st.reflex_start_s)
                         ? "starts after the run's end"
                         : "never starts: T1's acceleration never reached its onset threshold");
+    /* a restraint pressed on the head at t = 0 (a negative backset): the run
+     * starts from a preload, as seat-test says (simulate said nothing of a
+     * 1197 N push and a -64 NIC at t = 0) */
+    const double *on = hn_sim_channel(sim, hn_channel_name(HN_CH_HR_CONTACT)),
+                 *fn = hn_sim_channel(sim, hn_channel_name(HN_CH_HR_NORMAL));
+    if (!o->quiet && on && fn && n && on[0] > 0.5)
+        fprintf(stderr,
+                "headneck %s: note: case %d: the head is on the restraint at t = 0 (its force "
+                "%.1f N): the values at t = 0 are the placement's preload, not the input's "
+                "(a backset below 0 presses the pad in)\n",
+                cmd, case_number, fn[0]);
     if (!o->quiet && st.hr_deflection_max_m > st.hr_contour_radius_m)
         fprintf(
             stderr,
