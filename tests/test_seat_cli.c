@@ -55,6 +55,16 @@ static void test_bad_options_are_named(void **state)
                                  hn_test_dir),
                      2);
     assert_non_null(strstr(out, "--duration-ms 100 is not a whole number of --dt-ms 0.07 steps"));
+    /* a stiffness scale that takes the recliner outside what a seat file may
+     * give: refused (1e-9 ran, its seatback at 186° at t = 0) */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT
+                                        " --pulse medium --grid seatback_stiffness_scale=1e-9,1"
+                                        " --out %s/x.csv",
+                                 hn_test_dir),
+                     2);
+    assert_non_null(strstr(out, "seatback_stiffness_scale = 1e-09 makes the recliner 1.5e-07 "
+                                "N·m/deg: expected within the 1 .. 100000"));
     /* seat-study ran a control no model has as none, in silence: refused too */
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-study models/female35.yaml" SEAT
@@ -489,6 +499,22 @@ static void test_study_failed_runs(void **state)
     assert_non_null(strstr(w, "\n1,female35,40,"));
     assert_non_null(strstr(w, "T1's motion across the step"));
     free(w);
+    /* the plot says which runs failed and are not drawn (it looked like a
+     * sparser grid) */
+    char pdf[420];
+    snprintf(pdf, sizeof pdf, "%s/failed.pdf", hn_test_dir);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT " --pulse %s" SHORT
+                                        " --grid backset_mm=20,40 --threads 1 --plot %s --out %s",
+                                 pulse, pdf, csv),
+                     3);
+    int npage;
+    char **page = hn_test_pdf_page_texts(pdf, &npage);
+    assert_int_equal(npage, 1);
+    if (!strstr(page[0], "2 of 2 runs FAILED, not drawn (the CSV's error column): female35 at "
+                         "20, female35 at 40"))
+        fail_msg("%s", page[0]);
+    hn_test_free_texts(page, npage);
     snprintf(csv, sizeof csv, "%s/nocase.csv", hn_test_dir);
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-study models/female35.yaml" SEAT
@@ -520,7 +546,8 @@ static void test_study_failed_runs(void **state)
                                  "mkdir -p %s && cd %s && " HN_CLI " seat-study " HN_SOURCE_DIR
                                  "/models/female35.yaml --seat " HN_SOURCE_DIR
                                  "/models/seats/generic.yaml --pulse medium" SHORT
-                                 " --grid seatback_stiffness_scale=1e9 --out s.csv",
+                                 " --grid seatback_stiffness_scale=666 --dt-ms 1 --settle-dt-ms 1"
+                                 " --out s.csv", /* 99,900 N·m/deg, MuJoCo's step of 1 ms */
                                  cwd, cwd),
                      3);
     assert_non_null(strstr(out, "headneck: MuJoCo: Nan, Inf or huge value in QACC"));

@@ -131,6 +131,20 @@ static int grid_values_refused(const study *s, const hn_sweep *sw)
             why = hn_last_error();
         else if (!(stiffness > 0.0 && isfinite(stiffness)))
             why = "seatback_stiffness_scale: expected a finite value > 0";
+        double k = stiffness * s->seat->recliner_k_Nm_rad * HN_DEG; /* N·m/deg */
+        char text[300];
+        if (!why &&
+            !(k >= HN_SEAT_RECLINER_MIN_NM_PER_DEG && k <= HN_SEAT_RECLINER_MAX_NM_PER_DEG)) {
+            /* a recliner the seat file could not give (1e-9 ran, its seatback
+             * at 186° at t = 0) */
+            snprintf(text, sizeof text,
+                     "seatback_stiffness_scale = %g makes the recliner %g N·m/deg: expected "
+                     "within the %g .. %g a seat file may give (its recliner.stiffness_Nm_per_deg "
+                     "%g)",
+                     stiffness, k, HN_SEAT_RECLINER_MIN_NM_PER_DEG, HN_SEAT_RECLINER_MAX_NM_PER_DEG,
+                     s->seat->recliner_k_Nm_rad * HN_DEG);
+            why = text;
+        }
         if (why) {
             fprintf(stderr, "headneck %s: --grid: sample %ld: %s\n", s->cmd, i, why);
             return 1;
@@ -221,6 +235,24 @@ static int plot(const study *s, const hn_seat_study *st, long n)
     snprintf(run, sizeof run, "case %d; control %s; %s; %s", s->p->case_number,
              s->p->control ? s->p->control : "each model file's own", steps,
              hn_sweep_describe(s->sw));
+    /* runs that failed are not drawn: said on the page (it looked like a
+     * sparser grid), with the first of them */
+    long failed = 0;
+    for (long i = 0; i < n; i++)
+        failed += !s->ok[i];
+    if (failed) {
+        size_t u = strlen(run);
+        snprintf(run + u, sizeof run - u,
+                 "; %ld of %ld runs FAILED, not drawn (the CSV's error "
+                 "column):",
+                 failed, n);
+        for (long i = 0, said = 0; i < n && said < 3; i++)
+            if (!s->ok[i] && (u = strlen(run)) < sizeof run)
+                snprintf(run + u, sizeof run - u, "%s %s at %g", said++ ? "," : "",
+                         s->name[s->model[i]], s->backset[i]);
+        if (failed > 3 && (u = strlen(run)) < sizeof run)
+            snprintf(run + u, sizeof run - u, ", ...");
+    }
     p.title = title;
     p.run_text = run;
     for (int k = 0; k < p.nmodel && k < HN_SEAT_REPORT_MAX_MODELS; k++)

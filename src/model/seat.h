@@ -27,6 +27,11 @@
 #ifndef HN_SEAT_H
 #define HN_SEAT_H
 
+/* The recliner's stiffness a seat file may give, N·m/deg (seat-study's
+ * seatback_stiffness_scale keeps its product within them too). */
+#define HN_SEAT_RECLINER_MIN_NM_PER_DEG 1.0
+#define HN_SEAT_RECLINER_MAX_NM_PER_DEG 1e5
+
 #include "base/base.h"
 
 #ifdef __cplusplus
@@ -54,7 +59,7 @@ typedef struct hn_seat {
     double recline_rad;                /* the seatback's surface from the vertical, rearward */
     double recliner_x_m, recliner_z_m; /* the recliner axis relative to B (sled axes) */
     hn_seat_foam cushion, back;
-    double recliner_k_Nm_rad, recliner_c_Nms_rad;
+    double recliner_k_Nm_rad, recliner_c_Nms_rad;   /* k within the bounds below */
     double seatback_mass_kg, seatback_inertia_kgm2; /* about its centre of mass */
     double seatback_cg_m; /* the CG's distance from B up the seatback's surface line */
     hn_belt_kind belt;
