@@ -704,6 +704,11 @@ static void test_report_pages(void **state)
     assert_non_null(strstr(page, "live, control posture"));
     assert_non_null(strstr(page, "(live 333 ms)"));
     assert_non_null(strstr(pages[4], "3.9"));
+    /* the model's head never reached the restraint, beside groups that all
+     * touched it: said on the page (it was not) */
+    if (!strstr(pages[4], "female35_active's head never touched the head restraint in its run "
+                          "(no T-HRC): its NIC is over [0, 150 ms]"))
+        fail_msg("%s", pages[4]);
     /* the side view says its restraint is placed by neither the backset nor
      * the height, and that the run, not the drawing, says contact */
     char side[4096];
@@ -1060,7 +1065,8 @@ static void test_long_run_past_the_fold(void **state)
 }
 
 /* --quiet, as formats.md says of every command: no progress or summary on
- * stderr, notes kept (seat-test and seat-study refused it as unknown) */
+ * stderr, the report's pages' lines included, notes kept (seat-test and
+ * seat-study refused it as unknown) */
 static void test_quiet(void **state)
 {
     (void)state;
@@ -1069,7 +1075,7 @@ static void test_quiet(void **state)
     snprintf(csv, sizeof csv, "%s/quiet_study.csv", hn_test_dir);
     int rc = hn_test_run(out, sizeof out,
                          HN_CLI " seat-test models/female35.yaml" SEAT " --pulse medium" SHORT
-                                " --no-report --quiet --out %s 2>&1 >/dev/null",
+                                " --quiet --out %s 2>&1 >/dev/null",
                          dir);
     if (rc || out[0])
         fail_msg("exit %d, stderr '%s'", rc, out);

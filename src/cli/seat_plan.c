@@ -378,6 +378,7 @@ static int write_report(const char *cmd, const hn_seat_plan *p, const hn_seat *s
                         .png_dir = p->out,
                         .what = "seat report",
                         .progress = cmd,
+                        .quiet = p->quiet,
                         .npages = hn_seat_report_npages(&rep),
                         .set = set};
     hn_document *doc = NULL;

@@ -153,6 +153,18 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
     }
     free(line);
     fclose(fp);
+    /* a model whose head never reached the restraint stands beside groups
+     * that touched it: said on the page (its NIC is over [0, 150 ms], and
+     * two backsets gave one value without a word) */
+    for (int k = 0; k < n && names; k++)
+        if (r[k]->restraint && !r[k]->criteria.thrc_start.available) {
+            size_t l = strlen(t->note);
+            snprintf(t->note + l, sizeof t->note - l,
+                     "%s%s's head never touched the head restraint in its run (no T-HRC): its "
+                     "NIC is over [0, 150 ms], not up to a contact's end, and the restraint "
+                     "played no part in its values.",
+                     l ? " " : "", names[k]);
+        }
     t->nrow = t->ncell / t->ncol;
     if (rc == 0 && t->nrow < 2) {
         fprintf(stderr, "headneck %s: %s: no values\n", cmd, path);

@@ -261,6 +261,7 @@ static int plot(const study *s, const hn_seat_study *st, long n)
                         .png_dir = st->png_dir,
                         .what = "seat study",
                         .progress = s->cmd,
+                        .quiet = s->p->quiet,
                         .npages = 1};
     hn_document *doc = NULL;
     hn_status rc = hn_doc_begin(&d, &doc);
