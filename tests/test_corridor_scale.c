@@ -309,6 +309,27 @@ static void test_table_form_and_refusals(void **state)
  * were written over earlier files, then removed), and no output may be an
  * input or another output by any spelling (the command replaced its own
  * input and exited 0). */
+/* A first run into a folder names its own outputs relative to the new load
+ * case (it wrote their absolute paths while they did not exist yet, and
+ * relative ones on a second run). */
+static void test_first_run_paths_relative(void **state)
+{
+    (void)state;
+    write_case("rel.yaml", OUTLINE, "rel_c_in.csv");
+    char p[3][600];
+    hn_corridor_scale_request r = request("rel.yaml", "fresh", S0, M0, S1, M1, p);
+    remove(p[0]), remove(p[1]), remove(p[2]);
+    if (hn_corridor_scale(&r, NULL) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    char *lc = hn_test_slurp(p[2]);
+    if (!strstr(lc, "\ninput: fresh_t1.csv") || !strstr(lc, "\ncorridors: fresh_c.csv"))
+        fail_msg("%s", lc);
+    free(lc);
+    hn_loadcase *back;
+    assert_int_equal(hn_loadcase_load(p[2], &back), HN_OK); /* and it loads */
+    hn_loadcase_free(back);
+}
+
 static void test_outputs_never_destroy_a_file(void **state)
 {
     (void)state;
@@ -589,6 +610,7 @@ int main(void)
         cmocka_unit_test(test_there_and_back_is_the_identity),
         cmocka_unit_test(test_one_source_kept),
         cmocka_unit_test(test_table_form_and_refusals),
+        cmocka_unit_test(test_first_run_paths_relative),
         cmocka_unit_test(test_outputs_never_destroy_a_file),
         cmocka_unit_test(test_loadcase_field),
         cmocka_unit_test(test_label_in_scores_json),

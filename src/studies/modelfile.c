@@ -390,6 +390,29 @@ static int relative_path(char *out, size_t len, const char *from_dir_abs, const 
     return n >= 0 && (size_t)n < len - used ? 0 : -1;
 }
 
+/* path made absolute: realpath, or for a file not yet written (an output
+ * the same command writes next) its folder's realpath and its name; 0 or -1. */
+static int absolute_of(const char *path, char *abs)
+{
+    if (realpath(path, abs))
+        return 0;
+    char dir[PATH_MAX], dir_abs[PATH_MAX];
+    if (snprintf(dir, sizeof dir, "%s", path) >= (int)sizeof dir)
+        return -1;
+    char *slash = strrchr(dir, '/');
+    const char *name = slash ? slash + 1 : path;
+    if (slash)
+        *(slash == dir ? slash + 1 : slash) = '\0';
+    else
+        snprintf(dir, sizeof dir, ".");
+    if (!name[0] || !realpath(dir, dir_abs))
+        return -1;
+    return snprintf(abs, PATH_MAX, "%s%s%s", dir_abs, strcmp(dir_abs, "/") ? "/" : "", name) <
+                   PATH_MAX
+             ? 0
+             : -1;
+}
+
 int hn_mfile_relative_to(char *out, size_t len, const char *resolved, const char *out_path)
 {
     char dir[PATH_MAX], dir_abs[PATH_MAX], lc_abs[PATH_MAX];
@@ -406,7 +429,9 @@ int hn_mfile_relative_to(char *out, size_t len, const char *resolved, const char
         *(slash == dir ? slash + 1 : slash) = '\0';
     else
         snprintf(dir, sizeof dir, ".");
-    if (realpath(dir, dir_abs) && realpath(resolved, lc_abs))
+    /* the file named may not be written yet (scale-corridors' outputs, on a
+     * first run: it wrote their absolute paths, and relative ones the next) */
+    if (realpath(dir, dir_abs) && absolute_of(resolved, lc_abs) == 0)
         return relative_path(out, len, dir_abs, lc_abs);
     int n = -1;
     if (resolved[0] != '/' && getcwd(dir_abs, sizeof dir_abs))
