@@ -70,11 +70,13 @@ void hn_fig_vline(const hn_axes *ax, cairo_t *cr, double x, const hn_line_style 
         double tw, th;
         hn_text_size(cr, label, f, &tw, &th);
         /* just right of the line (left of it near the right edge), rows
-         * stacked down from the top */
-        int left = dx + 2.0 + tw > ax->px + ax->pw;
-        hn_text_draw(cr, label, f, style->color, left ? dx - 2.0 : dx + 2.0,
-                     ax->py + 2.0 + row * (th + 1.0),
-                     left ? HN_ANCHOR_TOP_RIGHT : HN_ANCHOR_TOP_LEFT, 0.0);
+         * stacked down from the top, or (row < 0) up from the bottom */
+        int left = dx + 2.0 + tw > ax->px + ax->pw, bottom = row < 0;
+        double y = bottom ? ax->py + ax->ph - 2.0 - (-row - 1) * (th + 1.0)
+                          : ax->py + 2.0 + row * (th + 1.0);
+        hn_anchor a = bottom ? (left ? HN_ANCHOR_BOTTOM_RIGHT : HN_ANCHOR_BOTTOM_LEFT)
+                             : (left ? HN_ANCHOR_TOP_RIGHT : HN_ANCHOR_TOP_LEFT);
+        hn_text_draw(cr, label, f, style->color, left ? dx - 2.0 : dx + 2.0, y, a, 0.0);
     }
 }
 

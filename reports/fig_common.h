@@ -39,7 +39,9 @@ void hn_fig_frame(cairo_t *cr, double w, double h, const char *title, const char
 
 /* A vertical line at data x across the plot, with an optional label
  * (markup) right of its top, inside the plot area; row > 0 moves the label
- * down by that many text lines (to keep neighbours' labels apart). */
+ * down by that many text lines (to keep neighbours' labels apart), row < 0
+ * puts it at the bottom (-1), or that many lines up from it (clear of a
+ * legend at the top). */
 void hn_fig_vline(const hn_axes *ax, cairo_t *cr, double x, const hn_line_style *style,
                   const char *label, int row);
 

@@ -113,7 +113,8 @@ hn_status hn_fig_corridor(cairo_t *cr, double width, double height, const hn_fig
         char lab[96];
         snprintf(lab, sizeof lab, "corridor window ends (T = %.0f ms)", d->window_end_ms);
         for (int k = 0; k < 2; k++)
-            hn_fig_vline(&ax[k], cr, d->window_end_ms, &win, k == 0 ? lab : "T", 0);
+            hn_fig_vline(&ax[k], cr, d->window_end_ms, &win, k == 0 ? lab : "T",
+                         -1); /* at the bottom: the legend, top right, hid it */
     }
     error_panel(&ax[1], cr, d);
     if (d->axes_out) {

@@ -90,8 +90,10 @@ static void draw_body(cairo_t *cr, const view *v, const hn_seat_report_snap *p, 
     to_dev(v, p->head[0], p->head[1], &hx, &hy);
     cairo_new_path(cr);
     cairo_arc(cr, hx, hy, 0.09 * v->scale, 0, 2 * M_PI);
-    if (p->in_contact) {
+    if (p->in_contact) { /* translucent: two heads on the restraint both show */
+        cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.4);
         cairo_fill_preserve(cr);
+        cairo_set_source_rgb(cr, c.r, c.g, c.b);
     }
     cairo_stroke(cr);
     double fx, fz; /* the face: the head's x axis */
@@ -115,8 +117,23 @@ static hn_status side_fn(cairo_t *cr, double width, double height, void *user)
         ns = r->model[k].nsnap < ns ? r->model[k].nsnap : ns;
     if (ns < 1)
         return hn_error(HN_ERR_ARG, "seat report: no snapshots");
+    /* the caption's height first, so that it, the legend and the panels
+     * fit above the footer (its last line ran into the footer's rule) */
+    static const char *const caption =
+        "Side view in the sled's frame (x forward, z up): pelvis to T1, T1 to the head's "
+        "CG, the head (a circle of 90 mm radius, filled while the run has it touching "
+        "the restraint, its x axis drawn); the seat's cushion and seatback lines as "
+        "turned on the recliner; the head restraint drawn schematically above the "
+        "seatback's top, placed by neither the backset nor the height (the run's are in "
+        "the summary and criteria.json): where the drawing shows the head on or in it, "
+        "the filled circle, not the drawing, says whether they touch.";
+    cairo_push_group(cr);
+    double caption_h = hn_text_block(cr, caption, (hn_font){HN_FONT_FOOTER, 0}, HN_COLOR_TEXT,
+                                     SIDE_MARGIN, 0.0, width - 2 * SIDE_MARGIN);
+    cairo_pattern_destroy(cairo_pop_group(cr));
+    double caption_y = y1 - caption_h - 4.0, ly = caption_y - 16.0;
     int ncol = ns > 3 ? 3 : ns, nrow = (ns + ncol - 1) / ncol;
-    double cw = (width - 2 * SIDE_MARGIN) / ncol, ch = (y1 - y0 - 60.0) / nrow - 18.0;
+    double cw = (width - 2 * SIDE_MARGIN) / ncol, ch = (ly - y0 - 4.0) / nrow - 18.0;
     double scale = fmin(cw / 1.25, ch / 1.3);
     for (int s = 0; s < ns; s++) {
         double top = y0 + (s / ncol) * (ch + 18.0);
@@ -130,7 +147,7 @@ static hn_status side_fn(cairo_t *cr, double width, double height, void *user)
         for (int k = 0; k < r->nmodel; k++)
             draw_body(cr, &v, &r->model[k].snap[s], model_color(k));
     }
-    double ly = y1 - 30.0, lx = SIDE_MARGIN;
+    double lx = SIDE_MARGIN;
     for (int k = 0; k < r->nmodel; k++) {
         char t[300];
         const char *slash =
@@ -142,15 +159,7 @@ static hn_status side_fn(cairo_t *cr, double width, double height, void *user)
         hn_text_draw(cr, t, (hn_font){HN_FONT_LEGEND, 0}, c, lx, ly, HN_ANCHOR_TOP_LEFT, 0.0);
         lx += w + 14.0;
     }
-    hn_text_block(cr,
-                  "Side view in the sled's frame (x forward, z up): pelvis to T1, T1 to the head's "
-                  "CG, the head (a circle of 90 mm radius, filled while the run has it touching "
-                  "the restraint, its x axis drawn); the seat's cushion and seatback lines as "
-                  "turned on the recliner; the head restraint drawn schematically above the "
-                  "seatback's top, placed by neither the backset nor the height (the run's are in "
-                  "the summary and criteria.json): where the drawing shows the head on or in it, "
-                  "the filled circle, not the drawing, says whether they touch.",
-                  (hn_font){HN_FONT_FOOTER, 0}, HN_COLOR_TEXT, SIDE_MARGIN, ly + 14.0,
+    hn_text_block(cr, caption, (hn_font){HN_FONT_FOOTER, 0}, HN_COLOR_TEXT, SIDE_MARGIN, caption_y,
                   width - 2 * SIDE_MARGIN);
     return HN_OK;
 }
