@@ -358,12 +358,19 @@ hn_status hn_fig_input(cairo_t *cr, double width, double height, const hn_fig_in
         hn_line_style zl = {HN_COLOR_TEXT, 0.5, NULL, 0};
         hn_axes_hline(&ax[0], cr, 0.0, &zl, NULL);
         hn_axes_hline(&ax[1], cr, 0.0, &zl, NULL);
-        hn_axes_line(&ax[0], cr, t, sled, n, &sled_s);
+        /* the sled dashed over T1's: a T1 on the sled's carriage (the
+         * Stemper input) hid it under T1 a_x while the legend listed it */
+        int same = 1;
+        for (size_t i = 0; i < n && same; i++)
+            same = fabs(sled[i] - ax_[i]) <= 1e-9 * (1.0 + fabs(ax_[i]));
         hn_axes_line(&ax[0], cr, t, ax_, n, &ax_s);
         hn_axes_line(&ax[0], cr, t, az, n, &az_s);
+        hn_axes_line(&ax[0], cr, t, sled, n, &sled_s);
         hn_axes_line(&ax[1], cr, t, al, n, &al_s);
         hn_legend_entry le[3] = {
-            {"sled, along the rails (+ forward)", HN_LEGEND_LINE, sled_s},
+            {same ? "sled, along the rails (+ forward): the same as T1 a<sub>x</sub>"
+                  : "sled, along the rails (+ forward)",
+             HN_LEGEND_LINE, sled_s},
             {"T1 a<sub>x</sub>", HN_LEGEND_LINE, ax_s},
             {"T1 a<sub>z</sub> (+ down)", HN_LEGEND_LINE, az_s},
         };

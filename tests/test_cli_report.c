@@ -149,6 +149,11 @@ static void test_report_in_process(void **state)
      * name no input but mark the estimates */
     assert_null(strstr(text[hn_test_page_of(index, "passive_input") - 1], "SYNTHETIC DATA"));
     assert_non_null(strstr(text[hn_test_page_of(index, "input") - 1], "SYNTHETIC DATA"));
+    /* a sled curve the same as T1's is said so (hidden under it, the legend
+     * listed a curve the page did not show); the JARI sled differs */
+    assert_non_null(strstr(text[hn_test_page_of(index, "passive_input") - 1],
+                           "sled, along the rails (+ forward): the same as T1 a"));
+    assert_null(strstr(text[hn_test_page_of(index, "input") - 1], "the same as T1"));
     t = text[hn_test_page_of(index, "torque_angle") - 1];
     assert_non_null(strstr(t, "input: none (model functions only)"));
     assert_non_null(strstr(t, "ESTIMATED (E)"));
