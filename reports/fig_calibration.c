@@ -261,8 +261,17 @@ hn_status hn_fig_calib_overlay(cairo_t *cr, double width, double height,
             const double *xs[3] = {tc, p->time_ms, p->time_ms},
                          *ys[3] = {p->hi, p->before, p->after};
             size_t lens[3] = {p->nc, p->n, p->after ? p->n : 0};
-            hn_legend_draw(&ax, cr, le, nle,
-                           hn_legend_best_corner(&ax, cr, le, nle, xs, ys, lens, 3));
+            if (rows * cols > d->npanel) { /* in the grid's first empty cell: over a panel it
+                                              hid a corridor's edge and a curve's minimum */
+                int e = d->npanel;
+                hn_axes cell = ax;
+                cell.px = SIDE_MARGIN + (e % cols) * (pw + GAP) + ax.px - ax.box_x;
+                cell.py = y0 + (e / cols) * (ph + GAP) + ax.py - ax.box_y;
+                hn_legend_draw(&cell, cr, le, nle, HN_CORNER_TOP_LEFT);
+            } else {
+                hn_legend_draw(&ax, cr, le, nle,
+                               hn_legend_best_corner(&ax, cr, le, nle, xs, ys, lens, 3));
+            }
         }
         free(tc);
     }
