@@ -437,6 +437,17 @@ static void test_failed_run_leaves_nothing(void **state)
     assert_int_equal(hn_test_run(o, sizeof o, "ls -a '%s' | grep 'new$\\|tmp$'", png), 1);
 }
 
+/* The text of pdf's injury-table page (one of its first 12) into text. */
+static void injury_page(const char *pdf, char *text, size_t len)
+{
+    for (int p = 1; p <= 12; p++) {
+        hn_test_run(text, len, "pdftotext -f %d -l %d '%s' -", p, p, pdf);
+        if (strstr(text, "Injury criteria against their thresholds"))
+            return;
+    }
+    fail_msg("%s: no injury table in its first 12 pages", pdf);
+}
+
 /* The reading and the tables say what each model's numbers are:
  * - a per-level model's joints have curves of their own (it said
  *   female35_active's curve was female35's times 1.000, the reference law
@@ -474,13 +485,7 @@ static void test_reading_says_what_values_are(void **state)
     /* a negative value still falling at the run's end is a bound from above
      * (it read "≥ -4.237 at 250") */
     char table[1 << 16];
-    int at = 0;
-    for (int p = 1; p <= 12 && !at; p++) {
-        hn_test_run(table, sizeof table, "pdftotext -f %d -l %d '%s' -", p, p, pdf);
-        if (strstr(table, "Injury criteria against their thresholds"))
-            at = p;
-    }
-    assert_true(at > 0);
+    injury_page(pdf, table, sizeof table);
     contains(table, "≤ -4.237 at 250", "injury table");
     assert_null(strstr(table, "≥ -"));
     rc = hn_test_run(out, sizeof out,
@@ -493,13 +498,7 @@ static void test_reading_says_what_values_are(void **state)
     contains(out, "≥ 6.097 @80", "table");
     contains(out, "NIC not compared: at its window's end", "reading");
     char text[1 << 16];
-    int page = 0;
-    for (int p = 1; p <= 12 && !page; p++) {
-        hn_test_run(text, sizeof text, "pdftotext -f %d -l %d '%s' -", p, p, pdf);
-        if (strstr(text, "Injury criteria against their thresholds"))
-            page = p;
-    }
-    assert_true(page > 0);
+    injury_page(pdf, text, sizeof text);
     contains(text, "≥ 6.1", "injury table");
     /* scored over a run shorter than the corridors: said in the reading */
     rc = hn_test_run(out, sizeof out,
