@@ -74,6 +74,8 @@ static void draw_seat(cairo_t *cr, const view *v, const hn_seat_report_seat *s, 
         q[k][0] += sb[0], q[k][1] += sb[1];
     }
     seg(cr, v, q[0][0], q[0][1], q[1][0], q[1][1]);
+    if (!s->head_restraint) /* none in the run: none drawn (the head passed through one) */
+        return;
     cairo_set_line_width(cr, 5.0);
     cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
     seg(cr, v, q[1][0] + 0.03, q[1][1] + 0.04, q[2][0] + 0.03, q[2][1]);
@@ -119,14 +121,18 @@ static hn_status side_fn(cairo_t *cr, double width, double height, void *user)
         return hn_error(HN_ERR_ARG, "seat report: no snapshots");
     /* the caption's height first, so that it, the legend and the panels
      * fit above the footer (its last line ran into the footer's rule) */
-    static const char *const caption =
-        "Side view in the sled's frame (x forward, z up): pelvis to T1, T1 to the head's "
-        "CG, the head (a circle of 90 mm radius, filled while the run has it touching "
-        "the restraint, its x axis drawn); the seat's cushion and seatback lines as "
-        "turned on the recliner; the head restraint drawn schematically above the "
-        "seatback's top, placed by neither the backset nor the height (the run's are in "
-        "the summary and criteria.json): where the drawing shows the head on or in it, "
-        "the filled circle, not the drawing, says whether they touch.";
+    const char *caption =
+        r->seat.head_restraint
+            ? "Side view in the sled's frame (x forward, z up): pelvis to T1, T1 to the head's "
+              "CG, the head (a circle of 90 mm radius, filled while the run has it touching "
+              "the restraint, its x axis drawn); the seat's cushion and seatback lines as "
+              "turned on the recliner; the head restraint drawn schematically above the "
+              "seatback's top, placed by neither the backset nor the height (the run's are in "
+              "the summary and criteria.json): where the drawing shows the head on or in it, "
+              "the filled circle, not the drawing, says whether they touch."
+            : "Side view in the sled's frame (x forward, z up): pelvis to T1, T1 to the head's "
+              "CG, the head (a circle of 90 mm radius, its x axis drawn); the seat's cushion "
+              "and seatback lines as turned on the recliner; no head restraint in these runs.";
     cairo_push_group(cr);
     double caption_h = hn_text_block(cr, caption, (hn_font){HN_FONT_FOOTER, 0}, HN_COLOR_TEXT,
                                      SIDE_MARGIN, 0.0, width - 2 * SIDE_MARGIN);

@@ -49,6 +49,7 @@ typedef struct hn_seat_report_seat {
     double bight_height_m, cushion_angle_rad, cushion_length_m;
     double recline_rad, back_length_m;
     double recliner_x_m, recliner_z_m; /* the recliner axis relative to the bight (sled axes) */
+    int head_restraint;                /* 1: the runs had one (drawn above the seatback) */
 } hn_seat_report_seat;
 
 /* A page of a table (published values, the at-rest check): rows of cells

@@ -472,7 +472,8 @@ static void test_table_marks_the_record_end(void **state)
     assert_true(marks >= 2); /* NIC over its 150 ms window, stopped at 50: at the end */
     assert_non_null(strstr(out, "\nnic_max_m2ps2"));
     assert_non_null(strstr(out, "@ 50.0*"));
-    assert_non_null(strstr(out, "\n* at the record's end: a largest value, not a peak"));
+    assert_non_null(strstr(out, "\n* at the record's end (or the 150 ms window's, or T1's fold, "
+                                "where the criteria stop): a largest value, not a peak"));
 }
 
 /* seat-study's failed runs: every row written, the failed ones with their
@@ -1054,6 +1055,9 @@ static void test_long_run_past_the_fold(void **state)
     double t = strtod(f + strlen("\"t1_folded_forward_ms\": "), NULL);
     print_message("  T1 90° forward at %.1f ms\n", t);
     assert_true(t > 300.0 && t < 700.0);
+    /* the run text says so too (the host's criteria.json said nothing) */
+    assert_non_null(strstr(cj, "forward of its seated pitch at 380.7 ms (the torso folding over "
+                               "the lap belt): the criteria are taken up to it"));
     /* every criterion up to the fold (a tension peak was read at 753 ms of a
      * 2 s run, after it) */
     for (const char *q = strstr(cj, "\"t_ms\": "); q; q = strstr(q + 1, "\"t_ms\": ")) {
@@ -1062,6 +1066,72 @@ static void test_long_run_past_the_fold(void **state)
             fail_msg("a criterion at %.1f ms, after the fold at %.1f ms", at, t);
     }
     free(cj);
+}
+
+/* Without a head restraint: the published page says the model ran without
+ * one beside groups that touched theirs, the side view draws none (the head
+ * passed through one) and says so; seat-study refuses a grid of a
+ * placement a seat file without one cannot have (every run failed, after
+ * the settling); a seat file's own largest recliner is no refusal of a
+ * scale of 1 (its bound read back through radians); no smaller-step hint at
+ * the step it names. */
+static void test_without_restraint_and_bounds(void **state)
+{
+    (void)state;
+    char dir[400], pdf[420], bare[420], stiff[420], csv[420], pulse[400];
+    snprintf(dir, sizeof dir, "%s/norest", hn_test_dir);
+    int rc =
+        hn_test_run(out, sizeof out,
+                    HN_CLI " seat-test models/female35_active.yaml --seat "
+                           "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
+                           " --no-restraint --published models/volunteer2021/published_hr10.csv"
+                           " --quiet --out %s",
+                    dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    snprintf(pdf, sizeof pdf, "%s/report.pdf", dir);
+    int n;
+    char **page = hn_test_pdf_page_texts(pdf, &n);
+    assert_int_equal(n, 5);
+    assert_non_null(strstr(page[0], "no head restraint in these runs"));
+    if (!strstr(page[4], "female35_active ran without a head restraint (--no-restraint, or none "
+                         "in the seat file)"))
+        fail_msg("%s", page[4]);
+    hn_test_free_texts(page, n);
+    /* a seat file without a head_restraint block: its text up to the block */
+    snprintf(bare, sizeof bare, "%s/bare_seat.yaml", hn_test_dir);
+    char *g = hn_test_slurp("models/seats/generic.yaml");
+    char *b = strstr(g, "\nhead_restraint:");
+    assert_non_null(b);
+    b[1] = '\0';
+    hn_test_write(bare, g);
+    free(g);
+    snprintf(csv, sizeof csv, "%s/bare.csv", hn_test_dir);
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-study models/female35.yaml --seat %s --pulse medium" SHORT
+                            " --grid hr_height_mm=10,20 --out %s",
+                     bare, csv);
+    if (rc != 2 || !strstr(out, "--grid hr_height_mm: ") || !strstr(out, "has no head restraint"))
+        fail_msg("exit %d: %s", rc, out);
+    assert_false(hn_test_exists(csv));
+    snprintf(stiff, sizeof stiff, "%s/stiff_seat.yaml", hn_test_dir);
+    hn_test_write_edited("models/seats/generic.yaml", stiff, "stiffness_Nm_per_deg: 150 ",
+                         "stiffness_Nm_per_deg: 100000 ");
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-study models/female35.yaml --seat %s --pulse medium" SHORT
+                            " --grid seatback_stiffness_scale=1 --quiet --out %s",
+                     stiff, csv);
+    if (rc == 2)
+        fail_msg("a seat file's own recliner refused: %s", out);
+    violent_pulse(pulse, sizeof pulse);
+    snprintf(dir, sizeof dir, "%s/fine", hn_test_dir);
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-test models/female35.yaml" SEAT " --pulse %s --settle-ms 1500"
+                            " --duration-ms 100 --dt-ms 0.02 --no-report --quiet --out %s",
+                     pulse, dir);
+    assert_int_equal(rc, 1);
+    assert_non_null(strstr(out, "T1's motion across the step"));
+    assert_null(strstr(out, "a smaller --dt-ms"));
 }
 
 /* --quiet, as formats.md says of every command: no progress or summary on
@@ -1115,6 +1185,7 @@ int main(void)
         cmocka_unit_test(test_synthetic_pulse_is_marked),
         cmocka_unit_test(test_long_run_past_the_fold),
         cmocka_unit_test(test_quiet),
+        cmocka_unit_test(test_without_restraint_and_bounds),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -61,7 +61,8 @@ static void test_criteria_by_hand(void **state)
     assert_true(fabs(c.nkm_protocol.value - (299.70 / 845.0 + 0.5)) < 1e-5);
     assert_true(fabs(c.nkm_protocol.t_ms - 50.0) < 0.05);
     assert_string_equal(c.nkm_protocol_quadrant, "NEA");
-    assert_non_null(strstr(c.nkm_protocol.why, "over [0, T-HRC(end)] as NIC, Fx CFC 1000"));
+    assert_non_null(
+        strstr(c.nkm_protocol.why, "over [0, T-HRC(end)] as NIC, Fx and Fz CFC 1000, My CFC 600"));
     /* the -50 N step at 200 ms overshoots to -52.67 N (the filter alone) */
     assert_true(fabs(c.fx_pos.value - 299.70) < 5e-3 && fabs(c.fx_neg.value + 52.67) < 5e-3);
     assert_non_null(strstr(c.fx_pos.why, "CFC 1000"));
@@ -240,6 +241,44 @@ static void test_loads_filtered(void **state)
     make_record(1);
 }
 
+/* A record too coarse for CFC 1000 (0.25 ms: 4000 Hz) keeps its loads
+ * unfiltered and says so (every criterion was lost to the filter's
+ * refusal); a record cut at T1's fold names it where a value lies there; a
+ * maximum at the 150 ms window's end without contact is marked. */
+static void test_coarse_record_fold_and_window_end(void **state)
+{
+    (void)state;
+    hn_nkm_intercepts male;
+    hn_nkm_intercepts_male(&male);
+    hn_seat_record r = make_record(1);
+    r.dt_s = 2.5e-4;
+    r.n = 1201; /* 300 ms */
+    hn_seat_criteria c;
+    if (hn_seat_criteria_compute(&r, &male, &c) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_non_null(
+        strstr(c.fz.why, "unfiltered: the record's 4000 Hz is too coarse for CFC 1000"));
+    assert_non_null(strstr(c.nkm_protocol.why, "unfiltered"));
+    r = make_record(1);
+    r.n = 1801; /* cut at 180 ms, T1's fold */
+    r.fold_cut_ms = 180.0;
+    for (int i = 0; i < N; i++)
+        sb[i] = i * DT * 1e3 / 10.0; /* rising to the cut */
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    if (!c.seatback.at_end ||
+        !strstr(c.seatback.why, "AT T1'S FOLD (180.0 ms), WHERE THE CRITERIA STOP: not a peak"))
+        fail_msg("%s", c.seatback.why);
+    assert_non_null(strstr(c.fz.why, "over the record up to T1's fold"));
+    r = make_record(0);
+    for (int i = 0; i < N; i++)
+        fx[i] = i * DT * 1e3 <= 150 ? 2.0 * i * DT * 1e3 : 300.0; /* rising at 150 ms */
+    assert_int_equal(hn_seat_criteria_compute(&r, &male, &c), HN_OK);
+    if (!c.nkm_protocol.at_end || !strstr(c.nkm_protocol.why, "AT THE WINDOW'S END (150 ms)"))
+        fail_msg("Nkm %g at %g ms: %s", c.nkm_protocol.value, c.nkm_protocol.t_ms,
+                 c.nkm_protocol.why);
+    make_record(1);
+}
+
 static void test_criteria_json_has_the_limits(void **state)
 {
     (void)state;
@@ -276,6 +315,7 @@ int main(void)
         cmocka_unit_test(test_one_sided_peaks),
         cmocka_unit_test(test_nkm_window_without_contact),
         cmocka_unit_test(test_loads_filtered),
+        cmocka_unit_test(test_coarse_record_fold_and_window_end),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

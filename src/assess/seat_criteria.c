@@ -110,6 +110,20 @@ static void contact(const hn_seat_record *r, hn_seat_criteria *c, size_t *end)
     /* extreme() saw the record from T-HRC(end) on: its end is the record's */
 }
 
+/* A window cut at 150 ms (no contact) whose largest value lies at its end
+ * is no peak either: marked as the record's end is (it read as a peak at
+ * 150.0 ms while Nkm was still rising). */
+static void mark_window_end(hn_seat_value *v, const hn_seat_criteria *c, double last_ms)
+{
+    if (c->thrc_end.available || v->at_end || last_ms < HN_NIC_CAP_MS ||
+        !hn_peak_at_end(v->t_ms, HN_NIC_CAP_MS))
+        return;
+    v->at_end = 1;
+    size_t len = strlen(v->why);
+    snprintf(v->why + len, sizeof v->why - len,
+             "; AT THE WINDOW'S END (150 ms): not a peak, the curve may still be rising");
+}
+
 static hn_status nkm(const hn_seat_record *r, size_t end, const char *window,
                      const hn_nkm_intercepts *ic, hn_seat_value *v, char quadrant[8],
                      const char *whose)
@@ -121,8 +135,8 @@ static hn_status nkm(const hn_seat_record *r, size_t end, const char *window,
     char how[sizeof v->why], ictext[96];
     hn_nkm_intercepts_text(ic, ictext, sizeof ictext);
     snprintf(how, sizeof how,
-             "%s, Fx CFC 1000, My CFC 600; %s intercepts %s; loads at the occipital condyles, "
-             "not moved to a BioRID load cell",
+             "%s; %s intercepts %s; loads at the occipital condyles, not moved to a BioRID load "
+             "cell",
              window, whose, ictext);
     set(v, max, i * r->dt_s * 1e3, how);
     mark_end(v, r->n, r->dt_s, "not a peak, the curve may still be rising");
@@ -132,10 +146,22 @@ static hn_status nkm(const hn_seat_record *r, size_t end, const char *window,
 
 /* The upper-neck loads as the criteria read them: Fx and Fz at CFC 1000, My
  * at CFC 600 (SAE J211-1's classes for a dummy's upper-neck load cell, as
- * simulate's do, docs/model.md §10.4), into buf (3 n); f gets them. */
-static hn_status filtered_loads(const hn_seat_record *r, double *buf, hn_seat_record *f)
+ * simulate's do, docs/model.md §10.4), into buf (3 n); f gets them. A
+ * record too coarse for the filters (a --dt-ms above 0.2 ms: CFC 1000 needs
+ * 4617 Hz) keeps them as they are, and *how says so (every criterion was
+ * lost to the filter's refusal). */
+static hn_status filtered_loads(const hn_seat_record *r, double *buf, hn_seat_record *f, char *how,
+                                size_t len)
 {
     *f = *r;
+    hn_cfc_coeffs k;
+    if (hn_cfc_design(HN_NKM_FORCE_CFC, r->dt_s, &k) != HN_OK) {
+        snprintf(how, len, "unfiltered: the record's %.0f Hz is too coarse for CFC 1000 and 600",
+                 1.0 / r->dt_s);
+        hn_error_clear();
+        return HN_OK;
+    }
+    snprintf(how, len, "Fx and Fz CFC 1000, My CFC 600");
     HN_TRY(hn_cfc_filter(HN_NKM_FORCE_CFC, r->dt_s, r->fx, buf, r->n));
     HN_TRY(hn_cfc_filter(HN_NKM_FORCE_CFC, r->dt_s, r->fz, buf + r->n, r->n));
     HN_TRY(hn_cfc_filter(HN_NKM_MOMENT_CFC, r->dt_s, r->my, buf + 2 * r->n, r->n));
@@ -147,7 +173,8 @@ static hn_status filtered_loads(const hn_seat_record *r, double *buf, hn_seat_re
  * T-HRC(end)], or without contact [0, 150 ms] (the record's end if
  * shorter). f holds the filtered loads. */
 static hn_status nic_and_nkm(const hn_seat_record *r, const hn_seat_record *f, size_t end,
-                             const hn_nkm_intercepts *model_ic, hn_seat_criteria *c)
+                             const char *filter, const hn_nkm_intercepts *model_ic,
+                             hn_seat_criteria *c)
 {
     double window = c->thrc_end.available ? c->thrc_end.value : HN_NIC_CAP_MS, nic, t;
     double last_ms = 1e3 * r->dt_s * (double)(r->n ? r->n - 1 : 0);
@@ -164,18 +191,41 @@ static hn_status nic_and_nkm(const hn_seat_record *r, const hn_seat_record *f, s
                    "its end at peak retraction, which simulate uses)");
     set(&c->nic, nic, t, how);
     mark_end(&c->nic, r->n, r->dt_s, "not a peak, the curve may still be rising");
+    mark_window_end(&c->nic, c, last_ms);
     if (!c->thrc_end.available) { /* the samples up to 150 ms, as NIC's window */
         size_t cap = (size_t)lround(HN_NIC_CAP_MS * 1e-3 / r->dt_s) + 1;
         end = cap < r->n ? cap : r->n;
     }
-    char nkm_over[80];
-    snprintf(nkm_over, sizeof nkm_over, "%s as NIC", over);
+    char nkm_over[200];
+    snprintf(nkm_over, sizeof nkm_over, "%s as NIC, %s", over, filter);
     hn_nkm_intercepts_male(&c->protocol_ic);
     c->model_ic = *model_ic;
     HN_TRY(nkm(f, end, nkm_over, &c->protocol_ic, &c->nkm_protocol, c->nkm_protocol_quadrant,
                "Euro NCAP's (Schmitt et al. 2002, BioRID II)"));
-    return nkm(f, end, nkm_over, model_ic, &c->nkm_model, c->nkm_model_quadrant,
-               "the neck model's");
+    HN_TRY(
+        nkm(f, end, nkm_over, model_ic, &c->nkm_model, c->nkm_model_quadrant, "the neck model's"));
+    mark_window_end(&c->nkm_protocol, c, last_ms);
+    mark_window_end(&c->nkm_model, c, last_ms);
+    return HN_OK;
+}
+
+/* A record cut at T1's fold says so where a value lies at its end (it said
+ * the record's end, and "a longer --duration-ms shows more"). */
+static void say_fold(const hn_seat_record *r, hn_seat_criteria *c)
+{
+    hn_seat_value *v[] = {&c->nic,      &c->nkm_protocol, &c->nkm_model, &c->fx_pos,
+                          &c->fx_neg,   &c->fz,           &c->t1_ax,     &c->ext,
+                          &c->seatback, &c->thrc_end,     &c->hr_force,  &c->rebound};
+    static const char at[] = "AT THE RECORD'S END";
+    for (size_t k = 0; k < sizeof v / sizeof *v && r->fold_cut_ms > 0; k++) {
+        char *p = v[k]->at_end ? strstr(v[k]->why, at) : NULL;
+        if (!p)
+            continue;
+        char rest[sizeof v[k]->why];
+        snprintf(rest, sizeof rest, "%s", p + strlen(at));
+        snprintf(p, sizeof v[k]->why - (size_t)(p - v[k]->why),
+                 "AT T1'S FOLD (%.1f ms), WHERE THE CRITERIA STOP%s", r->fold_cut_ms, rest);
+    }
 }
 
 hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_intercepts *model_ic,
@@ -188,22 +238,28 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     if (!buf)
         return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
     hn_seat_record f;
-    hn_status st = filtered_loads(r, buf, &f);
+    char filter[120], how[3][240];
+    hn_status st = filtered_loads(r, buf, &f, filter, sizeof filter);
     if (st == HN_OK)
-        st = nic_and_nkm(r, &f, end, model_ic, c);
+        st = nic_and_nkm(r, &f, end, filter, model_ic, c);
     if (st != HN_OK) {
         free(buf);
         return st;
     }
-    /* over the whole record, not cut at T-HRC(end) as NIC and Nkm are: a
-     * longer --duration-ms may find a later one (the rebound's), and says so */
-    one_sided(f.fx, r->n, r->dt_s, 1, &c->fx_pos,
-              "upper neck shear, head forward on the neck, CFC 1000, over the whole record",
-              "forward");
-    one_sided(f.fx, r->n, r->dt_s, -1, &c->fx_neg,
-              "upper neck shear, head rearward, CFC 1000, over the whole record", "rearward");
-    one_sided(f.fz, r->n, r->dt_s, 1, &c->fz, "upper neck tension, CFC 1000, over the whole record",
-              "in tension");
+    /* over the whole record (up to T1's fold), not cut at T-HRC(end) as NIC
+     * and Nkm are: a longer --duration-ms may find a later one (the
+     * rebound's), and says so */
+    const char *whole = r->fold_cut_ms > 0 ? "over the record up to T1's fold"
+                                           : "over the whole "
+                                             "record";
+    const char *fxz = strncmp(filter, "unfiltered", 10) ? "CFC 1000" : filter;
+    snprintf(how[0], sizeof how[0], "upper neck shear, head forward on the neck, %s, %s", fxz,
+             whole);
+    snprintf(how[1], sizeof how[1], "upper neck shear, head rearward, %s, %s", fxz, whole);
+    snprintf(how[2], sizeof how[2], "upper neck tension, %s, %s", fxz, whole);
+    one_sided(f.fx, r->n, r->dt_s, 1, &c->fx_pos, how[0], "forward");
+    one_sided(f.fx, r->n, r->dt_s, -1, &c->fx_neg, how[1], "rearward");
+    one_sided(f.fz, r->n, r->dt_s, 1, &c->fz, how[2], "in tension");
     st = hn_cfc_filter(HN_NIC_CFC, r->dt_s, r->t1_ax, a, r->n);
     if (st == HN_OK)
         extreme(
@@ -213,6 +269,7 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     free(buf);
     extreme(r->ext_deg, r->n, r->dt_s, 1, &c->ext, "head extension relative to T1 from t = 0");
     extreme(r->seatback_deg, r->n, r->dt_s, 1, &c->seatback, "seatback rotation, rearward");
+    say_fold(r, c);
     return st;
 }
 

@@ -33,6 +33,9 @@ typedef struct hn_seat_record {
     const double *contact_N;
     double contact_threshold_N; /* T-HRC's: the restraint's (seat file), 0: HN_SEAT_CONTACT_N */
     const double *head_vx_rel;  /* head CG x velocity relative to the sled (m/s); may be NULL */
+    /* > 0: the record was cut here, at T1's fold (ms; the seat run's: after
+     * it no value is a seat test's), not at the run's end; 0: not cut */
+    double fold_cut_ms;
 } hn_seat_record;
 
 /* A criterion's value and time, or why there is none. */
@@ -54,8 +57,9 @@ typedef struct hn_seat_criteria {
 
 /* The footnote of a table whose cells mark at_end values with '*'. */
 #define HN_SEAT_AT_END_NOTE                                                                        \
-    "* at the record's end: a largest value, not a peak (the curve may still be rising), or "      \
-    "T-HRC(end) with the head still on the restraint; a longer --duration-ms shows more"
+    "* at the record's end (or the 150 ms window's, or T1's fold, where the criteria stop): a "    \
+    "largest value, not a peak (the curve may still be rising), or T-HRC(end) with the head "      \
+    "still on the restraint; a longer --duration-ms shows more, but not past the fold"
 
 /* Contact: force above this (N) (docs/model.md §18's threshold). */
 #define HN_SEAT_CONTACT_N 1.0

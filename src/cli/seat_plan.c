@@ -249,7 +249,8 @@ static void report_of(const hn_seat_plan *p, const hn_seat *seat, const test_run
 {
     rep->seat = (hn_seat_report_seat){
         seat->name,        seat->bight_height_m, seat->cushion_angle_rad, seat->cushion.length_m,
-        seat->recline_rad, seat->back.length_m,  seat->recliner_x_m,      seat->recliner_z_m};
+        seat->recline_rad, seat->back.length_m,  seat->recliner_x_m,      seat->recliner_z_m,
+        t[0].r.restraint};
     rep->pulse_name = t[0].r.pulse_name;
     rep->synthetic = t[0].r.pulse_synthetic;
     rep->nmodel = p->nmodel < HN_SEAT_REPORT_MAX_MODELS ? p->nmodel : HN_SEAT_REPORT_MAX_MODELS;

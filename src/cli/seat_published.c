@@ -79,6 +79,29 @@ static int is_header(char **f, int nf)
     return 1;
 }
 
+/* Beside groups that touched their restraint, a model that had none, or
+ * whose head never reached it, is said so on the page (its NIC is over [0,
+ * 150 ms]; two backsets gave one value without a word). */
+static void note_runs(const hn_seatrun_result *const *r, const char *const *names, int n,
+                      hn_seat_published *t)
+{
+    for (int k = 0; k < n && names; k++) {
+        size_t l = strlen(t->note);
+        if (!r[k]->restraint)
+            snprintf(t->note + l, sizeof t->note - l,
+                     "%s%s ran without a head restraint (--no-restraint, or none in the seat "
+                     "file): its NIC is over [0, 150 ms], and no restraint played a part in its "
+                     "values.",
+                     l ? " " : "", names[k]);
+        else if (!r[k]->criteria.thrc_start.available)
+            snprintf(t->note + l, sizeof t->note - l,
+                     "%s%s's head never touched the head restraint in its run (no T-HRC): its "
+                     "NIC is over [0, 150 ms], not up to a contact's end, and the restraint "
+                     "played no part in its values.",
+                     l ? " " : "", names[k]);
+    }
+}
+
 int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_result *const *r,
                            const char *const *names, int n, hn_seat_published *t)
 {
@@ -153,18 +176,7 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
     }
     free(line);
     fclose(fp);
-    /* a model whose head never reached the restraint stands beside groups
-     * that touched it: said on the page (its NIC is over [0, 150 ms], and
-     * two backsets gave one value without a word) */
-    for (int k = 0; k < n && names; k++)
-        if (r[k]->restraint && !r[k]->criteria.thrc_start.available) {
-            size_t l = strlen(t->note);
-            snprintf(t->note + l, sizeof t->note - l,
-                     "%s%s's head never touched the head restraint in its run (no T-HRC): its "
-                     "NIC is over [0, 150 ms], not up to a contact's end, and the restraint "
-                     "played no part in its values.",
-                     l ? " " : "", names[k]);
-        }
+    note_runs(r, names, n, t);
     t->nrow = t->ncell / t->ncol;
     if (rc == 0 && t->nrow < 2) {
         fprintf(stderr, "headneck %s: %s: no values\n", cmd, path);

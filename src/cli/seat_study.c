@@ -133,8 +133,9 @@ static int grid_values_refused(const study *s, const hn_sweep *sw)
             why = "seatback_stiffness_scale: expected a finite value > 0";
         double k = stiffness * s->seat->recliner_k_Nm_rad * HN_DEG; /* N·m/deg */
         char text[300];
-        if (!why &&
-            !(k >= HN_SEAT_RECLINER_MIN_NM_PER_DEG && k <= HN_SEAT_RECLINER_MAX_NM_PER_DEG)) {
+        const double tol = 1e-12; /* the file's own bound read back through radians */
+        if (!why && !(k >= HN_SEAT_RECLINER_MIN_NM_PER_DEG * (1.0 - tol) &&
+                      k <= HN_SEAT_RECLINER_MAX_NM_PER_DEG * (1.0 + tol))) {
             /* a recliner the seat file could not give (1e-9 ran, its seatback
              * at 186° at t = 0) */
             snprintf(text, sizeof text,
@@ -200,6 +201,12 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
                 s->cmd, s->col[1] >= 0 ? EXTERNAL[1] : EXTERNAL[2]);
         return 2;
     }
+    if (!s->seat->has_head_restraint && (s->col[1] >= 0 || s->col[2] >= 0)) {
+        /* every run failed on it, after the settling */
+        fprintf(stderr, "headneck %s: --grid %s: %s has no head restraint to place\n", s->cmd,
+                s->col[1] >= 0 ? EXTERNAL[1] : EXTERNAL[2], s->p->seat);
+        return 2;
+    }
     if (grid_values_refused(s, sw))
         return 2;
     if (st->plot && st->nshard > 1) {
@@ -232,9 +239,10 @@ static int plot(const study *s, const hn_seat_study *st, long n)
     snprintf(title, sizeof title, "Seat study: %s seat, %s pulse: criteria against %s",
              s->seat->name, s->p->pulse, WORD[s->axis]);
     hn_seatrun_steps_text(s->p->dt_ms, s->p->settle_dt_ms, steps, sizeof steps);
-    snprintf(run, sizeof run, "case %d; control %s; %s; %s", s->p->case_number,
+    snprintf(run, sizeof run, "case %d; control %s; %s; %s%s", s->p->case_number,
              s->p->control ? s->p->control : "each model file's own", steps,
-             hn_sweep_describe(s->sw));
+             hn_sweep_describe(s->sw),
+             s->p->no_restraint || !s->seat->has_head_restraint ? "; no head restraint" : "");
     /* runs that failed are not drawn: said on the page (it looked like a
      * sparser grid), with the first of them */
     long failed = 0;

@@ -4,6 +4,7 @@
 #ifdef HN_HAVE_SEAT_TEST
 #include "seat_study_cache.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -51,6 +52,12 @@ int hn_seat_study_test(hn_seat_study_cache *c, long sample, const hn_seatrun_opt
 {
     int rc = run(c, o, r, err, len);
     char why[sizeof c->why];
+    if (rc == 0 && isfinite(r->peaks.fold_t)) { /* said at the end, as the rest is */
+        pthread_mutex_lock(&c->lock);
+        if (c->folded++ == 0 || r->peaks.fold_t * 1e3 < c->first_fold_ms)
+            c->first_fold_ms = r->peaks.fold_t * 1e3;
+        pthread_mutex_unlock(&c->lock);
+    }
     if (rc != 0 || hn_seatrun_at_rest(r, why, sizeof why))
         return rc;
     pthread_mutex_lock(&c->lock);
@@ -68,7 +75,8 @@ void hn_seat_study_cache_clear(hn_seat_study_cache *c)
         hn_seatrun_settled_free(c->slot[k].st);
         c->slot[k] = (hn_seat_study_slot){0};
     }
-    c->settlings = c->runs = c->not_at_rest = 0;
+    c->settlings = c->runs = c->not_at_rest = c->folded = 0;
+    c->first_fold_ms = NAN;
     c->first_not_at_rest = -1;
     c->failed = (hn_sweep_failures){0};
     c->why[0] = '\0';
@@ -82,5 +90,11 @@ void hn_seat_study_note_rest(const hn_seat_study_cache *c, const char *cmd, long
                 "at_rest column 0; the first, sample %ld: %s): their criteria depend on when "
                 "the pulse met them; settle longer (--settle-ms, 3000 ms by default)\n",
                 cmd, c->not_at_rest, n, c->first_not_at_rest, c->why);
+    if (c->folded > 0)
+        fprintf(stderr,
+                "headneck %s: note: %ld of %ld runs' T1 pitched %.0f° forward of its seated "
+                "pitch (the earliest at %.1f ms): the torso folds over the lap belt, and their "
+                "criteria are taken up to it (a shorter " HN_OPT_NAME_DURATION_MS ")\n",
+                cmd, c->folded, n, HN_SEATRUN_FOLD_DEG, c->first_fold_ms);
 }
 #endif

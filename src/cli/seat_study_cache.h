@@ -27,6 +27,8 @@ typedef struct hn_seat_study_cache {
     hn_sweep_failures failed; /* the runs that failed, the first in sample order */
     long not_at_rest;         /* finished runs whose body was not at rest at t = 0 */
     long first_not_at_rest;   /* the first of them in sample order (-1: none) */
+    long folded;              /* finished runs whose T1 folded forward (criteria cut there) */
+    double first_fold_ms;     /* the earliest fold's time */
     char why[400];            /* what was not at rest in it (hn_seatrun_at_rest) */
 } hn_seat_study_cache;
 

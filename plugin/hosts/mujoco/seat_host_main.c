@@ -218,6 +218,11 @@ static void print_summary(const options *o, const hn_seatrun_opts *ro, const hn_
         printf("  head restraint: T-HRC %.1f .. %.1f ms (the neck's, NaN: no contact or not "
                "ended)\n",
                r->contact.t_hrc_start_s * 1e3, r->contact.t_hrc_end_s * 1e3);
+    if (isfinite(pk->fold_t)) /* the values above run past it; criteria.json's stop there */
+        printf("  note: T1 pitched %.0f deg forward of its seated pitch at %.1f ms: the torso "
+               "folds over the lap belt, and values after it (the peaks above may be) are not a "
+               "seat test's; criteria.json takes its criteria up to it\n",
+               HN_SEATRUN_FOLD_DEG, pk->fold_t * 1e3);
     if (o->settle_dt_ms == o->dt_ms)
         printf("%ld steps of %g ms in %.2f s CPU\n",
                lround((o->settle_ms + o->duration_ms) / o->dt_ms), o->dt_ms,

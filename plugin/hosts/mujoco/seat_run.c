@@ -266,7 +266,7 @@ static void neck_fn(double t, const double pose[3], const double vel[3], const d
          * (a 3x medium pulse failed at 0.1 ms and ran at 0.02; the message
          * spoke of T1's step ends alone) */
         char hint[240] = "";
-        if (t >= -1e-12)
+        if (t >= -1e-12 && c->dt_ms > 0.02 + 1e-12) /* no hint at the step it names */
             snprintf(hint, sizeof hint,
                      "; here T1 moves with the seated body, which a severe pulse or a stiff "
                      "seat or restraint can move faster than the coupling step of %g ms "
@@ -723,7 +723,8 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, double contact
                           .fz = r->x[HN_SR_FZ],
                           .my = r->x[HN_SR_MY],
                           .ext_deg = r->x[HN_SR_EXT],
-                          .seatback_deg = r->x[HN_SR_SB]};
+                          .seatback_deg = r->x[HN_SR_SB],
+                          .fold_cut_ms = n < r->n ? r->peaks.fold_t * 1e3 : 0.0};
     double *vx = NULL;
     if (nc->restraint) { /* the head's x velocity relative to the sled, by central differences */
         if (!(vx = malloc(r->n * sizeof *vx))) {
@@ -757,6 +758,13 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, double contact
              o->case_number, nc->control_text,
              nc->live_settle ? "live, control posture" : "neck held rigid",
              hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), steps);
+    if (n < r->n) { /* the host's criteria.json said nothing of the fold */
+        size_t u = strlen(r->run_text);
+        snprintf(r->run_text + u, sizeof r->run_text - u,
+                 "; T1 pitched %.0f° forward of its seated pitch at %.1f ms (the torso folding "
+                 "over the lap belt): the criteria are taken up to it",
+                 HN_SEATRUN_FOLD_DEG, r->peaks.fold_t * 1e3);
+    }
     return 0;
 }
 
