@@ -256,6 +256,11 @@ typedef enum hn_control_mode {
  * refuses another word with a message that names it and the three. */
 HN_API const char *hn_control_mode_name(hn_control_mode mode);
 HN_API hn_status hn_control_mode_parse(const char *word, hn_control_mode *out);
+/* A load case's own rules (docs/formats.md "Load case"): its control: field
+ * (HN_CONTROL_DEFAULT if it gives none: the model file's), and 1 if its
+ * damping: is passive (the dampers at c(0), not the case's c(t)). */
+HN_API hn_control_mode hn_loadcase_control(const hn_loadcase *lc);
+HN_API int hn_loadcase_passive_damping(const hn_loadcase *lc);
 
 /* Create a simulation of case_number of the model (the model must outlive
  * the sim). The load case defaults to the model's default load case. */

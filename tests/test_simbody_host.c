@@ -100,6 +100,26 @@ static void test_attached_neck_with_prescribed_t1_follows_simulate(void **state)
         assert_true(dl < 0.05);
         assert_true(fabs(a[0] - b[0]) <= 1e-8 * fmax(1.0, fabs(b[0]))); /* the same numbers */
     }
+    /* under a load case with its own rules (Stemper's: passive damping,
+     * control none) the attachment follows them as simulate does (it ran the
+     * case's c(t): 81.9° at 191 ms against simulate's 94.9° at 175) */
+    const char *lc = HN_SOURCE_DIR "/models/loadcases/stemper2004_passive.yaml";
+    rc = hn_test_run(out, sizeof out, "%s --prescribed --model %s --loadcase %s --out %s",
+                     HN_SIMBODY_HOST, MODEL, lc, pres);
+    assert_int_equal(rc, 0);
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 "%s simulate %s --case 3 --loadcase %s --quiet "
+                                 "--out %s",
+                                 HN_CLI, MODEL, lc, sim),
+                     0);
+    n = column(pres, "head_rel_t1_deg", a, 300);
+    assert_int_equal(column(sim, "head_rel_t1_deg", b, 300), n);
+    d = max_diff(a, b, n);
+    print_message("  Stemper's load case: attached vs simulate %.2e deg\n", d);
+    assert_true(d < 0.005);
+    char *head = hn_test_slurp(pres);
+    assert_non_null(strstr(head, "# damping: the load case's passive rule, c(0) throughout"));
+    free(head);
 }
 
 /* The active neck through the attachment (its states in the Simbody

@@ -287,3 +287,13 @@ double hn_loadcase_corridor_scaling_factor(const hn_loadcase *lc, const char *qu
         return lc->scaling.mass;
     return NAN;
 }
+
+hn_control_mode hn_loadcase_control(const hn_loadcase *lc)
+{
+    return lc ? (hn_control_mode)lc->control : HN_CONTROL_DEFAULT;
+}
+
+int hn_loadcase_passive_damping(const hn_loadcase *lc)
+{
+    return lc && lc->damping == HN_DAMPING_PASSIVE;
+}

@@ -572,6 +572,22 @@ void input_onset(const headneck::SimbodyNeck &neck, const hn_input *in, double t
     }
 }
 
+/* The --prescribed run's '#' lines: the load case, the model, how it ran. */
+std::string prescribed_header(const hn_model *model, const hn_loadcase *lc, const Options &o,
+                              hn_control_mode ran, bool passive, int steps)
+{
+    char tail[128]; /* numbers only; the paths go in whole */
+    std::snprintf(tail, sizeof tail, ", case %d; RungeKuttaMerson accuracy %g, %d steps\n",
+                  o.case_number, o.accuracy, steps);
+    return std::string("# headneck_simbody_host --prescribed: the neck attached to a Simbody "
+                       "system (plugin/headneck_simbody.h), T1 prescribed by ") +
+           hn_loadcase_path(lc) + " (" +
+           (hn_loadcase_is_synthetic(lc) ? "SYNTHETIC" : "measured") + ")\n# model: " +
+           hn_model_path(model) + tail + control_line(model, ran) +
+           (passive ? "# damping: the load case's passive rule, c(0) throughout\n" : "") +
+           FRAME_LINE;
+}
+
 int run_prescribed(const hn_model *model, const Options &o)
 {
     hn_loadcase *lc = nullptr;
@@ -606,9 +622,14 @@ int run_prescribed(const hn_model *model, const Options &o)
                              Transform());
     Motion::Custom(t1, new T1Prescribed(model, lc, in));
     Force::UniformGravity(forces, matter, Vec3(0, -hn_neck_model_gravity(model), 0));
+    /* the load case's rules as simulate takes them: its damping (passive:
+     * c(0)) and its control unless --control gives one (it ran the case's
+     * c(t) and the model file's control: 81.9 against 94.9° on Stemper's) */
     headneck::SimbodyNeck::Options no;
     no.case_number = o.case_number;
-    no.control = o.control;
+    no.passive = hn_loadcase_passive_damping(lc) != 0;
+    no.control = o.control != HN_CONTROL_DEFAULT ? o.control : hn_loadcase_control(lc);
+    const hn_control_mode ran = no.control;
     headneck::SimbodyNeck neck(matter, forces, t1, Transform(), model, no);
     system.realizeTopology();
     State s = system.getDefaultState();
@@ -654,15 +675,9 @@ int run_prescribed(const hn_model *model, const Options &o)
         if (std::fabs(t * 1e3 - std::round(t * 1e3)) < 1e-9)
             record(integ.getState());
     }
-    char tail[128]; /* numbers only; the paths go in whole */
-    std::snprintf(tail, sizeof tail, ", case %d; RungeKuttaMerson accuracy %g, %d steps\n",
-                  o.case_number, o.accuracy, integ.getNumStepsTaken());
-    const std::string header =
-        std::string("# headneck_simbody_host --prescribed: the neck attached to a Simbody system "
-                    "(plugin/headneck_simbody.h), T1 prescribed by ") +
-        hn_loadcase_path(lc) + " (" + (hn_loadcase_is_synthetic(lc) ? "SYNTHETIC" : "measured") +
-        ")\n# model: " + hn_model_path(model) + tail + control_line(model, o.control) + FRAME_LINE;
-    bool ok = write_rows(o.out, rows, header);
+    bool ok = write_rows(o.out, rows,
+                         prescribed_header(model, lc, o, ran, no.passive,
+                                           integ.getNumStepsTaken()));
     if (ok && !o.quiet)
         std::printf("prescribed T1: %.0f ms in %.2f s wall (%d RungeKuttaMerson steps); head rel. "
                     "T1 at the end %.2f deg; wrote %s\n",
