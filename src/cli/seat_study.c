@@ -290,7 +290,9 @@ static void header(FILE *fp, const study *s, char *line)
                 "# %s\n# seat %s, pulse %s (%s; estimated seat and bodies: E); "
                 "the criteria as seat-test's criteria.json gives them (docs/model.md §19.5; its "
                 "Euro NCAP limits, set for BioRID II, beside them there, not here); a time within "
-                "2 ms of the run's end is a largest value, not a peak (seat-test marks it)\n",
+                "2 ms of the run's end (of the 150 ms window without contact; of T1's fold, "
+                "where a run's criteria stop) is a largest value, not a peak (seat-test marks "
+                "it)\n",
                 line ? line : "headneck seat-study", s->p->seat, s->p->pulse,
                 s->pulse->synthetic       ? "SYNTHETIC: its file says so"
                 : s->pulse->reconstructed ? "RECONSTRUCTED, not the protocol's own curve"
