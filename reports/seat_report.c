@@ -394,6 +394,7 @@ static hn_status extra_fn(cairo_t *cr, double width, double height, void *user)
                            .nrow = x->nrow,
                            .ncol = x->ncol,
                            .note = x->note,
+                           .footer = x->footer,
                            .estimate_note = NOTE,
                            .synthetic = x->synthetic};
     return hn_fig_table(cr, width, height, &t);
@@ -434,8 +435,10 @@ hn_status hn_seat_report_pages(struct hn_document *d, const hn_seat_report *r)
         else
             snprintf(name, sizeof name, "%s_published_%d", pre, k + 1);
         snprintf(title, sizeof title, "%s", r->extra[k].title);
-        hn_seat_report_table x = r->extra[k]; /* marked as the report is */
+        hn_seat_report_table x = r->extra[k]; /* marked and footed as the report is (its
+                                                 placement was said on no table page) */
         x.synthetic |= r->synthetic;
+        x.footer = r->run_text;
         st = hn_doc_page(d, name, title, extra_fn, &x);
     }
     return st;

@@ -58,8 +58,9 @@ typedef struct hn_seat_report_table {
     const char *title, *note;
     const char *const *cell;
     int nrow, ncol;
-    const char *page; /* the PNG's name after the prefix; NULL: published_K (K from 1) */
-    int synthetic;    /* 1: marked SYNTHETIC DATA (the report sets it from its own) */
+    const char *page;   /* the PNG's name after the prefix; NULL: published_K (K from 1) */
+    int synthetic;      /* 1: marked SYNTHETIC DATA (the report sets it from its own) */
+    const char *footer; /* the report sets it: its run line (the placement, case, control) */
 } hn_seat_report_table;
 
 typedef struct hn_seat_report {

@@ -705,6 +705,12 @@ static void test_report_pages(void **state)
     assert_non_null(strstr(page, "live, control posture"));
     assert_non_null(strstr(page, "(live 333 ms)"));
     assert_non_null(strstr(pages[4], "3.9"));
+    /* the table pages carry the run's line, its placement with it (they had
+     * no footer: the page compared with HR10 never said the backset) */
+    for (int k = 3; k <= 4; k++)
+        if (!strstr(pages[k], "head restraint of the seat file (docs/model.md §18) on the "
+                              "seatback, backset "))
+            fail_msg("page %d: %s", k + 1, pages[k]);
     /* the model's head never reached the restraint, beside groups that all
      * touched it: said on the page (it was not) */
     if (!strstr(pages[4], "female35_active's head never touched the head restraint in its run "
