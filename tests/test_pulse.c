@@ -197,9 +197,58 @@ static void test_pulse_from_iso_mme(void **state)
     write_mme(test, "S0SLED000000ACX0", 0.005);
     assert_int_equal(hn_pulse_open(test, HN_SOURCE_DIR "/models", &p), HN_ERR_INVALID);
     assert_non_null(strstr(hn_last_error(), "expected samples from the onset"));
+    /* a test whose Title says it is synthetic is so named (it read
+     * "measured", though import-mme's CSV of it said SYNTHETIC) */
+    snprintf(test, sizeof test, "%s/SYN", dir);
+    write_mme(test, "S0SLED000000ACX0", -0.010);
+    char mmef[PATH_MAX + 32];
+    snprintf(mmef, sizeof mmef, "%s/SLED1.mme", test);
+    hn_test_write(mmef, "Title                       :a SYNTHETIC sled pulse\n");
+    if (hn_pulse_open(test, HN_SOURCE_DIR "/models", &p) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_int_equal(p.synthetic, 1);
+    assert_string_equal(p.name, "synthetic");
+    assert_non_null(strstr(p.protocol, "SYNTHETIC: its Title or Comments say so"));
+    hn_pulse_free(&p);
     /* a folder without a test */
     assert_int_not_equal(hn_pulse_open(dir, HN_SOURCE_DIR "/models", &p), HN_OK);
     assert_non_null(strstr(hn_last_error(), "expected one ISO-MME test file"));
+    hn_test_rmdir(dir);
+}
+
+/* A pulse whose velocity change over the run is not forward is refused (a
+ * negated medium pulse ran backwards, a very good seat, in silence); the
+ * summary says what a pulse does; a .yml file is a pulse file. */
+static void test_pulse_sign_and_summary(void **state)
+{
+    (void)state;
+    char dir[PATH_MAX], path[PATH_MAX + 16], yml[PATH_MAX + 16];
+    hn_test_mkdtemp(dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/backwards.csv", dir);
+    hn_test_write(path, "time_ms,sled_ax_mps2\n0,0\n40,-100\n100,0\n");
+    hn_pulse p;
+    assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);
+    assert_int_equal(hn_pulse_check(&p, 0.1), HN_ERR_INVALID);
+    if (!strstr(hn_last_error(), "the sled's velocity change over the run is -18.00 km/h: a rear "
+                                 "impact's pulse accelerates the sled forward"))
+        fail_msg("%s", hn_last_error());
+    hn_pulse_free(&p);
+    snprintf(path, sizeof path, "%s/forward.csv", dir);
+    hn_test_write(path, "time_ms,sled_ax_mps2\n0,0\n40,100\n100,0\n");
+    assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);
+    assert_int_equal(hn_pulse_check(&p, 0.1), HN_OK);
+    char text[96];
+    assert_string_equal(hn_pulse_summary(&p, text, sizeof text),
+                        "Δv 18.00 km/h, peak 10.20 g, 100.0 ms");
+    hn_pulse_free(&p);
+    snprintf(yml, sizeof yml, "%s/medium.yml", dir);
+    char *med = hn_test_slurp(HN_SOURCE_DIR "/models/pulses/euroncap_medium.yaml");
+    hn_test_write(yml, med);
+    free(med);
+    if (hn_pulse_open(yml, HN_SOURCE_DIR "/models", &p) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_string_equal(p.name, "euroncap_medium");
+    hn_pulse_free(&p);
     hn_test_rmdir(dir);
 }
 
@@ -232,10 +281,9 @@ static void test_bad_pulse_files(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_bundled_pulses),
-        cmocka_unit_test(test_pulse_from_csv),
-        cmocka_unit_test(test_pulse_from_iso_mme),
-        cmocka_unit_test(test_bad_pulse_files),
+        cmocka_unit_test(test_bundled_pulses),         cmocka_unit_test(test_pulse_from_csv),
+        cmocka_unit_test(test_pulse_from_iso_mme),     cmocka_unit_test(test_bad_pulse_files),
+        cmocka_unit_test(test_pulse_sign_and_summary),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

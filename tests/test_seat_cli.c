@@ -219,6 +219,9 @@ static void test_compare_writes_one_set(void **state)
      * criteria.json (it passed in silence, the report's page saying "at
      * rest") */
     assert_non_null(strstr(out, "note: female35's body is not at rest at t = 0: "));
+    /* what the pulse does, on the first line (a measured pulse's was said
+     * nowhere) */
+    assert_non_null(strstr(out, "pulse medium (Δv 16.00 km/h, peak 10.00 g, 90.6 ms); "));
     char cj[500];
     snprintf(cj, sizeof cj, "%s/criteria.json", dir);
     char *crit = hn_test_slurp(cj);

@@ -204,8 +204,14 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     o.seat_path = p->seat;
     o.backset_mm = p->backset_mm;
     o.hr_height_mm = p->hr_height_mm;
-    printf("seat test: seat %s, pulse %s; %s; case %d\n", p->seat, p->pulse,
+    char does[96];
+    printf("seat test: seat %s, pulse %s (%s); %s; case %d\n", p->seat, p->pulse,
+           hn_pulse_summary(pulse, does, sizeof does),
            hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number);
+    if (hn_pulse_summary(pulse, does, sizeof does) && pulse->delta_v_mps < 1.0 / 3.6)
+        printf("  note: the pulse's velocity change is below 1 km/h (%s): check its units "
+               "(m/s², time in ms; an ISO-MME sampling interval in s)\n",
+               does);
     for (int k = 0; k < p->nmodel; k++) {
         const hn_seatrun_result *q = &t[k].r;
         printf("  %s: control %s; settling with the neck ", t[k].name, q->control);

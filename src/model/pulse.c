@@ -335,9 +335,17 @@ hn_status hn_pulse_from_mme(const char *path, hn_pulse *p)
         st = check_plausible(c->path, NULL, p->t, p->a, p->n);
     if (st == HN_OK) {
         table_finish(p);
+        /* a test whose Title or Comments say synthetic is (it was "measured",
+         * though import-mme's CSV of it said SYNTHETIC) */
+        const char *title = hn_mme_fields_get(&t->fields, "Title"),
+                   *comments = hn_mme_fields_get(&t->fields, "Comments");
+        p->synthetic = hn_text_says_synthetic(title) || hn_text_says_synthetic(comments);
+        if (p->synthetic)
+            snprintf(p->name, sizeof p->name, "synthetic");
         snprintf(p->protocol, sizeof p->protocol,
-                 "sled acceleration %s (%.80s, %.16s) of ISO-MME test %.300s", c->code,
-                 c->name ? c->name : "", c->unit ? c->unit : "", mme);
+                 "sled acceleration %s (%.80s, %.16s) of ISO-MME test %.300s%s", c->code,
+                 c->name ? c->name : "", c->unit ? c->unit : "", mme,
+                 p->synthetic ? " (SYNTHETIC: its Title or Comments say so; not measured)" : "");
     }
     hn_mme_free(t);
     if (st != HN_OK)
@@ -358,7 +366,8 @@ hn_status hn_pulse_open(const char *spec, const char *models_dir, hn_pulse *p)
             return hn_pulse_load(path, p);
         }
     size_t len = strlen(spec);
-    if (len > 5 && strcmp(spec + len - 5, ".yaml") == 0)
+    if ((len > 5 && strcmp(spec + len - 5, ".yaml") == 0) ||
+        (len > 4 && strcmp(spec + len - 4, ".yml") == 0)) /* .yml was read as a CSV */
         return hn_pulse_load(spec, p);
     if (is_mme(spec))
         return hn_pulse_from_mme(spec, p);
@@ -455,8 +464,17 @@ hn_status hn_pulse_check(const hn_pulse *p, double run_s)
                         "(--duration-ms): shorten the run or extend the pulse (after its last "
                         "sample it would be taken as 0)",
                         p->path, p->duration_s * 1e3, run_s * 1e3);
-    double dv, peak = hn_pulse_peak(p), kmh = 3.6, g = HN_G0;
+    double dv, peak = hn_pulse_peak(p), kmh = 3.6, g = HN_G0, dv_run;
     hn_pulse_eval(p, p->duration_s, NULL, &dv, NULL);
+    hn_pulse_eval(p, fmin(run_s, p->duration_s), NULL, &dv_run, NULL);
+    if (!(dv_run > 0.0)) /* it ran backwards, a very good seat, in silence */
+        return hn_error(HN_ERR_INVALID,
+                        "%s: the sled's velocity change over the run is %.2f km/h: a rear "
+                        "impact's pulse accelerates the sled forward (x forward, SAE J211: "
+                        "positive values), so its velocity change is > 0; a pulse of the other "
+                        "sign (a sled braking, or one recorded in other axes) would run the test "
+                        "backwards: negate it",
+                        p->path, dv_run * kmh);
     const double *gd = p->gate_dv_mps, *gp = p->gate_peak_mps2;
     if (!isnan(gd[0]) && !(dv >= gd[0] - 1e-9 && dv <= gd[1] + 1e-9))
         return hn_error(HN_ERR_INVALID,
@@ -469,6 +487,15 @@ hn_status hn_pulse_check(const hn_pulse *p, double run_s)
                         "the test it names",
                         p->path, peak / g, gp[0] / g, gp[1] / g);
     return HN_OK;
+}
+
+const char *hn_pulse_summary(const hn_pulse *p, char *buf, size_t len)
+{
+    double dv;
+    hn_pulse_eval(p, p->duration_s, NULL, &dv, NULL);
+    snprintf(buf, len, "Δv %.2f km/h, peak %.2f g, %.1f ms", dv * 3.6, hn_pulse_peak(p) / HN_G0,
+             p->duration_s * 1e3);
+    return buf;
 }
 
 double hn_pulse_peak(const hn_pulse *p)

@@ -74,6 +74,10 @@ hn_status hn_pulse_check(const hn_pulse *p, double run_s);
 /* The pulse's end (s) and its peak acceleration (m/s²). */
 double hn_pulse_end(const hn_pulse *p);
 double hn_pulse_peak(const hn_pulse *p);
+/* "Δv 16.00 km/h, peak 10.00 g, 90.6 ms": what the pulse does, for the run's
+ * words (a measured pulse's were given nowhere: a time base in ms read as s
+ * ran a Δv of 0.00035 m/s in silence). Returns buf. */
+const char *hn_pulse_summary(const hn_pulse *p, char *buf, size_t len);
 
 #ifdef __cplusplus
 }
