@@ -374,8 +374,10 @@ static hn_status page_input(pager *p, const hn_report_set *set)
     char foot[FOOTER_LEN], cases[256];
     footer(p, set, cases_text(set, cases, sizeof cases), foot, sizeof foot);
     /* the axis spans what was simulated (1 ms rows), not an input's trailing samples */
-    hn_fig_input_data d = {
-        .input = set->input, .t_max_ms = (double)(set->cases[0].nrow - 1), .footer = foot};
+    hn_fig_input_data d = {.input = set->input,
+                           .t_max_ms = (double)(set->cases[0].nrow - 1),
+                           .footer = foot,
+                           .synthetic = set->input_synthetic};
     return draw(p, hn_fig_input_fn, &d);
 }
 
@@ -670,7 +672,7 @@ static hn_status page_injury(pager *p, const hn_report_set *set, const hn_report
         .nkm_title = nt,
         .case_label = cl,
         .footer = foot,
-        .synthetic = set->input && hn_input_is_synthetic(set->input),
+        .synthetic = set->input_synthetic || (set->input && hn_input_is_synthetic(set->input)),
         .estimated = p->estimated,
     };
     return draw(p, hn_fig_injury_fn, &d);

@@ -57,6 +57,8 @@ typedef struct hn_report_set {
                                           label on every footer, or NULL: not stated */
     const char *corridor_scaling_full; /* the long one (title page), or NULL */
     int synthetic;                     /* the load case, input or corridors are synthetic */
+    int input_synthetic; /* the input, or the load case that runs it, says synthetic: the input
+                            and injury pages' mark (the load case's synthetic: true missed them) */
     const char *run; /* how the cases ran (control, integrator, tolerances, dynamics), or NULL */
     const hn_report_case *cases; /* ncase, in the order shown */
     int ncase;                   /* 1 .. HN_REPORT_MAX_CASES */

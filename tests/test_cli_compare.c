@@ -513,6 +513,27 @@ static void test_reading_says_what_values_are(void **state)
     contains(text, "≥ X: the largest value lies at the", "injury table");
 }
 
+/* The load case's own corridor file is read with its corridor_source: on
+ * Humm's load case compare scored Stemper's source, the file's first, and
+ * said only the file's path. */
+static void test_corridor_source_of_the_loadcase(void **state)
+{
+    (void)state;
+    char pdf[512];
+    snprintf(pdf, sizeof pdf, "%s/humm.pdf", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s compare models/female35.yaml models/female35_perlevel.yaml --case 3 "
+                         "--loadcase models/loadcases/humm2021_female_passive.yaml --corridors "
+                         "models/stemper2004/corridors.csv --out %s --quiet",
+                         HN_CLI, pdf);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    contains(out,
+             "Against the corridors (models/stemper2004/corridors.csv, source Humm): no "
+             "corridor of head angle rel. T1 there",
+             "reading");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -522,6 +543,7 @@ int main(void)
         cmocka_unit_test(test_bad_calls),
         cmocka_unit_test(test_failed_run_leaves_nothing),
         cmocka_unit_test(test_reading_says_what_values_are),
+        cmocka_unit_test(test_corridor_source_of_the_loadcase),
     };
     return cmocka_run_group_tests(tests, group_setup, hn_test_dir_teardown);
 }

@@ -611,10 +611,43 @@ static void test_bad_calls(void **state)
     (void)o;
 }
 
+/* A load case that says synthetic: true marks the input page and the injury
+ * page too (the two read the input alone, which said nothing). */
+static void test_synthetic_loadcase_marks_every_page(void **state)
+{
+    (void)state;
+    char lc[512], pdf[512];
+    snprintf(lc, sizeof lc, "%s/models/loadcases/flagged.yaml", dir);
+    char mk[2048];
+    snprintf(mk, sizeof mk,
+             "mkdir -p %s/models/loadcases %s/models/inputs %s/models/stemper2004 && cp "
+             "models/inputs/stemper2004_t1.csv %s/models/inputs/ && cp "
+             "models/stemper2004/corridors.csv %s/models/stemper2004/",
+             dir, dir, dir, dir, dir);
+    assert_int_equal(hn_test_run(out, sizeof out, "%s", mk), 0);
+    hn_test_write_edited("models/loadcases/stemper2004_passive.yaml", lc, "synthetic: false",
+                         "synthetic: true");
+    snprintf(pdf, sizeof pdf, "%s/flagged.pdf", dir);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s report models/female35.yaml --case 3 --loadcase %s "
+                         "--no-sensitivity --out %s --quiet",
+                         HN_CLI, lc, pdf);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    int n;
+    char **page = hn_test_pdf_page_texts(pdf, &n);
+    for (int k = 0; k < n; k++)
+        if ((strstr(page[k], "T1 input accelerations") || strstr(page[k], "Injury criteria")) &&
+            !strstr(page[k], "SYNTHETIC DATA"))
+            fail_msg("page %d shows the synthetic run unmarked: %.200s", k + 1, page[k]);
+    hn_test_free_texts(page, n);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_report_in_process),
+        cmocka_unit_test(test_synthetic_loadcase_marks_every_page),
         cmocka_unit_test(test_active_pages),
         cmocka_unit_test(test_report_from_validate),
         cmocka_unit_test(test_from_provenance),

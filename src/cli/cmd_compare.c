@@ -208,12 +208,20 @@ static int plan_sets(const compare_opts *o, compare_job *j)
         ro.loadcase_path = o->nloadcase ? o->loadcase[s] : NULL;
         if (!hn_run_context_borrow(&j->ctx[s], CMD, j->model[0], &ro))
             return 0;
-        if (o->ncorridors && hn_corridor_set_load(o->corridors[s], NULL, &j->cs[s]) != HN_OK) {
+        const hn_loadcase *lc = j->ctx[s].loadcase;
+        /* the load case's own corridor file is read with its corridor_source
+         * (Humm's load case scored Stemper's, the file's first source) */
+        const char *own = lc ? hn_loadcase_corridors_path(lc) : NULL,
+                   *src = lc ? hn_loadcase_corridor_source(lc) : NULL;
+        char a[PATH_MAX], b[PATH_MAX];
+        int same = o->ncorridors && own && realpath(own, a) && realpath(o->corridors[s], b) &&
+                   !strcmp(a, b);
+        if (o->ncorridors &&
+            hn_corridor_set_load(o->corridors[s], same ? src : NULL, &j->cs[s]) != HN_OK) {
             fprintf(stderr, "headneck " CMD ": %s\n", hn_last_error());
             return 0;
         }
         hn_compare_set *set = &j->cmp.set[s];
-        const hn_loadcase *lc = j->ctx[s].loadcase;
         set->loadcase_name = lc ? hn_loadcase_name(lc) : NULL;
         set->loadcase_path = lc ? hn_loadcase_path(lc) : NULL;
         set->input_path = j->ctx[s].input ? hn_input_path(j->ctx[s].input) : NULL;
@@ -221,11 +229,7 @@ static int plan_sets(const compare_opts *o, compare_job *j)
                                (j->ctx[s].input && hn_input_is_synthetic(j->ctx[s].input));
         set->corridors = o->ncorridors ? &j->cs[s] : NULL;
         /* the load case's corridor_scaling speaks of its own corridors as it reads them */
-        const char *own = lc ? hn_loadcase_corridors_path(lc) : NULL,
-                   *src = lc ? hn_loadcase_corridor_source(lc) : NULL;
-        char a[PATH_MAX], b[PATH_MAX];
-        if (set->corridors && own && realpath(own, a) && realpath(o->corridors[s], b) &&
-            !strcmp(a, b) && (!src || !strcmp(src, j->cs[s].source)))
+        if (set->corridors && same)
             set->scaling_of = lc;
     }
     j->cmp.nset = nset;

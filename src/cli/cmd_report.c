@@ -315,8 +315,9 @@ static int describe_set(const report_opts *o, set_job *j, int s, const hn_report
     if (!j->corridors_path && !j->source) /* the load case's own corridors: its statement */
         hn_report_corridor_scaling(set, lc, j->scaling, sizeof j->scaling, j->scaling_full,
                                    sizeof j->scaling_full);
-    set->synthetic = (lc && hn_loadcase_is_synthetic(lc)) ||
-                     (j->ctx.input && hn_input_is_synthetic(j->ctx.input)) || j->cs.synthetic;
+    set->input_synthetic = (lc && hn_loadcase_is_synthetic(lc)) ||
+                           (j->ctx.input && hn_input_is_synthetic(j->ctx.input));
+    set->synthetic = set->input_synthetic || j->cs.synthetic;
     set->run = hn_run_how_text(&j->o, &j->ctx, j->run, sizeof j->run);
     set->cases = j->rc;
     set->ncase = j->ncase;

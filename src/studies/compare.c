@@ -479,10 +479,17 @@ static void reading_corridors(text *t, const hn_compare *c, const hn_compare_set
         if (isfinite(R[k]) && (best < 0 || R[k] > R[best]))
             best = k;
     }
+    if (best < 0) { /* no head angle corridor (Humm's segments): said, not "nan" */
+        put(t,
+            "Against the corridors (%s%s%s): no corridor of head angle rel. T1 there; the "
+            "scores page rates the channels they have. ",
+            s->corridors->path, s->corridors->source[0] ? ", source " : "", s->corridors->source);
+        return;
+    }
     put(t,
-        "Against the corridors (%s%s), ISO/TS 18571 R of head angle rel. T1 against the "
+        "Against the corridors (%s%s%s%s), ISO/TS 18571 R of head angle rel. T1 against the "
         "corridor mean:",
-        s->corridors->path,
+        s->corridors->path, s->corridors->source[0] ? ", source " : "", s->corridors->source,
         s->corridors->synthetic ? ", SYNTHETIC: a virtual population of one model, not "
                                   "volunteers"
                                 : "");
