@@ -165,6 +165,15 @@ static hn_status run_as(const hn_table *t, const hn_report_runs *r)
         HN_TRY(same_numbers(t, "nkm_intercepts_N_Nm", r->nkm, 3, "--nkm-intercepts"));
     if (r->check_load_cell)
         HN_TRY(same_numbers(t, "load_cell_offset_mm", r->load_cell_mm, 2, "--load-cell-offset-mm"));
+    char hr[PATH_MAX]; /* the report runs no restraint: a restrained run's curves read as
+                          the free neck's, and its sensitivity pages ran without one */
+    if (hn_table_comment_value(t, "head_restraint", hr, sizeof hr) > 0)
+        return hn_error(HN_ERR_INVALID,
+                        "%s: run with a head restraint (its '# head_restraint: %.200s' line): "
+                        "the report draws the neck without one, and runs its own pages so; run "
+                        "validate without --seat, --backset-mm and --hr-height-mm, or the cases "
+                        "here (no --from)",
+                        t->path, hr);
     double end = t->nrow ? (double)(t->nrow - 1) : 0.0; /* 1 ms rows from 0 */
     if (fabs(end - r->duration_ms) > 1e-6)
         return hn_error(HN_ERR_INVALID,

@@ -456,6 +456,13 @@ static void test_refused_before_any_run(void **state)
                                 "longer than the 50 ms simulated"))
         fail_msg("--duration-ms 50: exit %d: %s", rc, out);
     assert_false(hn_test_exists(cal));
+    /* the two set one number: the last one won, in silence, either way */
+    rc = hn_test_run(out, sizeof out,
+                     "%s calibrate %s --loadcase %s %s --no-peak-limit --peak-margin 0.2 --out %s",
+                     HN_CLI, FEMALE35, STEMPER_LC, param, cal);
+    if (rc != 2 || !strstr(out, "--peak-margin and --no-peak-limit: give one"))
+        fail_msg("--no-peak-limit --peak-margin: exit %d: %s", rc, out);
+    assert_false(hn_test_exists(cal));
 }
 
 /* Scaled copies share what their origins share: the Humm set scaled to

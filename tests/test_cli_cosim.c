@@ -254,6 +254,34 @@ static void test_cosim_says_its_control(void **state)
     assert_non_null(strstr(out, "--passive and control posture+reflex"));
 }
 
+/* The documented default tolerances, given, are the defaults: the same rows
+ * (given, they also set the settling's, and moved head angle rel. T1 by
+ * 8.5e-4°); other tolerances do move them. */
+static void test_cosim_default_tolerances_given(void **state)
+{
+    (void)state;
+    static char out[16384];
+    const char *opt[] = {"", "--rtol 1e-06 --atol 1e-08", "--rtol 1e-07"};
+    char *rows[3];
+    for (int k = 0; k < 3; k++) {
+        char csv[600];
+        snprintf(csv, sizeof csv, "%s/tol%d.csv", dir, k);
+        assert_int_equal(hn_test_run(out, sizeof out,
+                                     "%s cosim %s --case 3 --duration-ms 100 %s --out %s --quiet",
+                                     HN_CLI, MODEL, opt[k], csv),
+                         0);
+        char *t = hn_test_slurp(csv);
+        char *r = strstr(t, "\ntime_ms,");
+        assert_non_null(r);
+        rows[k] = strdup(r);
+        free(t);
+    }
+    assert_string_equal(rows[0], rows[1]);
+    assert_true(strcmp(rows[0], rows[2]) != 0);
+    for (int k = 0; k < 3; k++)
+        free(rows[k]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -261,6 +289,7 @@ int main(void)
         cmocka_unit_test(test_cosim_loads_at_rest_are_the_static_ones),
         cmocka_unit_test(test_cosim_usage),
         cmocka_unit_test(test_cosim_says_its_control),
+        cmocka_unit_test(test_cosim_default_tolerances_given),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -358,6 +358,11 @@ static void test_from_provenance(void **state)
          "run with nkm_intercepts_N_Nm '562,47.8,25.8', not the options' '845,88.1,47.5'"},
         {"cp '%s/case3.csv' '%s/case3.csv'", "--case 3 --load-cell-offset-mm 17.78,0",
          "run with load_cell_offset_mm 'none', not the options' '17.78,0'"},
+        /* a run with a head restraint: its curves read as the free neck's, its
+         * sensitivity pages ran without one (it drew them, in silence) */
+        {"sed '/^# dynamics/a # head_restraint: the test; backset 5 mm, height 30 mm' '%s/case3.csv'"
+         " > '%s/case3.csv'",
+         "--case 3", "case3.csv: run with a head restraint (its '# head_restraint: the test"},
     };
     for (size_t k = 0; k < sizeof cases / sizeof *cases; k++) {
         hn_test_run(o, sizeof o, "rm -f '%s'/*.csv", bad);
@@ -571,7 +576,16 @@ static void test_bad_calls(void **state)
         {"models/female35.yaml --out X.pdf --passive a --passive b --passive c --passive d", 2,
          "--passive at most 3 times"},
         {"models/female35.yaml --out X.pdf --passive a --passive b --from-passive d", 2,
-         "--from-passive needs --passive LOADCASE, once (given 2 times)"},
+         "--from-passive needs --passive LOADCASE, once"},
+        /* they were taken in order (--all --case 3: case 3; --case 3 --all: every case)
+         * or ignored (--passive-case alone) */
+        {"models/female35.yaml --out X.pdf --all --case 3", 2,
+         "--case and --all: give one (--all is every case)"},
+        {"models/female35.yaml --out X.pdf --passive-case 3", 2,
+         "--passive-case needs --passive LOADCASE"},
+        /* a table corridor file has no sources: a --source was ignored, a bogus one ran */
+        {"models/female35.yaml --out X.pdf --case 3 --source Bogus --no-sensitivity", 1,
+         "a table of corridors (lo/hi or mean/SD), which has no sources: the source 'Bogus'"},
         {"models/female35.yaml --out X.pdf --case 3 --no-sensitivity --at-rest "
          "models/loadcases/at_rest.yaml",
          1, "has no control block"},

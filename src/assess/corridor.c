@@ -718,6 +718,12 @@ hn_status hn_corridor_set_load(const char *path, const char *source, hn_corridor
     int table = hn_corridor_file_is_table(path);
     if (table < 0)
         return (hn_status)table;
+    if (table && source) /* it was ignored (validate, report, calibrate: a bogus one ran) */
+        return hn_error(HN_ERR_ARG,
+                        "%s: a table of corridors (lo/hi or mean/SD), which has no sources: the "
+                        "source '%s' (--source, or a load case's corridor_source) names one of "
+                        "an outline file's",
+                        path, source);
     hn_status st = table ? load_series(path, set) : load_polygons(path, source, set);
     if (st)
         hn_corridor_set_free(set);

@@ -118,6 +118,7 @@ static int parse_args(int argc, char **argv, calib_args *a)
     a->threads = 1;
     a->duration_ms = HN_CLI_DURATION_MS;
     hn_calib_options *o = &a->o;
+    int margin_given = 0, no_limit_given = 0;
     const hn_option opts[] = {
         HN_OPT_MODEL(&a->model),
         HN_OPT_GROUP("parameters (bounds required)"),
@@ -143,12 +144,14 @@ static int parse_args(int argc, char **argv, calib_args *a)
                                "ISO term weight of a channel (1 unless given; 0 leaves it out)"),
         HN_OPT_NONNEGATIVE("--s-weight", &o->s_weight, "W", "S's weight in 'weighted'"),
         HN_OPT_NONNEGATIVE("--peak-margin", &o->peak_margin, "F",
-                           "the peak limit's margin over the corridor's largest |bound|"),
+                           "the peak limit's margin over the corridor's largest |bound|",
+                           .given = &margin_given),
         HN_OPT_NONNEGATIVE("--peak-weight", &o->peak_weight, "W", "the peak penalty's weight"),
         HN_OPT_CALLBACK_REPEAT(
             "--peak-limit", o, peak_option, "CHANNEL", "a channel name, once per corridor channel",
             "a channel the peak limit applies to", .default_text = "every weighted channel"),
-        HN_OPT_SET_DOUBLE("--no-peak-limit", &o->peak_margin, -1, "no peak limit"),
+        HN_OPT_SET_DOUBLE("--no-peak-limit", &o->peak_margin, -1, "no peak limit",
+                          .given = &no_limit_given),
         HN_OPT_NONNEGATIVE("--no-worse", &o->no_worse_weight, "W",
                            "penalty W x (R at the start - R) for every weighted channel that ends "
                            "worse than it began (0: off)"),
@@ -186,6 +189,10 @@ static int parse_args(int argc, char **argv, calib_args *a)
         HN_OPT_END(),
     };
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
+    if (rc < 0 && margin_given && no_limit_given) { /* the last one won, in silence */
+        fprintf(stderr, "headneck " CMD ": --peak-margin and --no-peak-limit: give one\n");
+        return 2;
+    }
     return rc < 0 && hn_run_check_study_duration(CMD, a->duration_ms) ? 2 : rc;
 }
 

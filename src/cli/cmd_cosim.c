@@ -40,7 +40,8 @@ static const hn_opt_command USAGE = {
              "The output interval --dt-ms must be a whole number of steps. The plugin integrates\n"
              "the planar chain with CVODE only (simulate's default integrator and dynamics), kept\n"
              "across the communication steps, its model loaded with the quick Simbody check; its\n"
-             "tolerances are the plugin's; the posture is simulate's.\n",
+             "tolerances are the plugin's; the posture is simulate's (at its own default\n"
+             "tolerances, or at --rtol and --atol when they differ from the plugin's).\n",
     .example = "example: headneck cosim models/female35.yaml " HN_OPT_NAME_CASE " 3 --out c.csv\n",
 };
 
@@ -302,9 +303,12 @@ static hnp_neck *make_neck(const cosim_opts *o, const hn_run_context *ctx)
         fprintf(stderr, "headneck %s: %s\n", CMD, hnp_last_error());
         return NULL;
     }
+    /* the defaults given are the defaults (given, they also set the settling's
+     * tolerances, and moved the run by 8.5e-4°) */
+    int custom = o->run.tolerances_given &&
+                 (o->run.rtol != HN_NECK_DEFAULT_RTOL || o->run.atol != HN_NECK_DEFAULT_ATOL);
     if (hnp_neck_set_loadcase(neck, hn_loadcase_path(ctx->loadcase)) != HNP_OK ||
-        (o->run.tolerances_given &&
-         hnp_neck_set_tolerances(neck, o->run.rtol, o->run.atol) != HNP_OK) ||
+        (custom && hnp_neck_set_tolerances(neck, o->run.rtol, o->run.atol) != HNP_OK) ||
         (o->passive && hnp_neck_set_passive(neck, 1) != HNP_OK) ||
         (o->run.control != HN_CONTROL_DEFAULT &&
          hnp_neck_set_control(neck, hn_control_mode_name(o->run.control)) != HNP_OK)) {

@@ -144,7 +144,7 @@ typedef struct report_opts {
     const char *passive_lc[MAX_PASSIVE];
     int npassive;
     hn_calib_pages_options cal; /* --calibrated and its options (cal.calibrated NULL: none) */
-    int passive_case, sens_case, nscale, motion_n, no_sens;
+    int passive_case, sens_case, nscale, motion_n, no_sens, case_given, all_given, pcase_given;
     int motion[2];
     double scales[HN_REPORT_MAX_SCALES], dpi;
 } report_opts;
@@ -164,8 +164,9 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
                          .default_text = "the load case's corridors"),
         HN_OPT_SOURCE(&J->source,
                       .default_text = "the load case's corridor_source, else the file's first"),
-        HN_OPT_CASES(J->cases, &J->ncase, HN_REPORT_MAX_CASES),
-        HN_OPT_SET_INT("--all", &J->ncase, 0, "every case of the model (the default)"),
+        HN_OPT_CASES(J->cases, &J->ncase, HN_REPORT_MAX_CASES, .given = &o->case_given),
+        HN_OPT_SET_INT("--all", &J->ncase, 0, "every case of the model (the default)",
+                       .given = &o->all_given),
         HN_OPT_T_MS(&J->T_ms),
         HN_OPT_STRING("--from", &J->from, "DIR",
                       "read DIR/case<N>.csv written by `headneck validate` instead of running the "
@@ -188,7 +189,7 @@ static int parse_args(int argc, char **argv, report_opts *o, set_job *J, set_job
         HN_OPT_STRINGS("--passive", o->passive_lc, &o->npassive, MAX_PASSIVE, "LOADCASE",
                        "add a set: --passive-case run under this load case"),
         HN_OPT_INT("--passive-case", &o->passive_case, "N", -INFINITY, INFINITY,
-                   "the passive set's case"),
+                   "the passive set's case", .given = &o->pcase_given),
         HN_OPT_STRING("--passive-corridors", &P->corridors_path, "F",
                       "corridors (with one --passive)", .default_text = "its load case's"),
         HN_OPT_STRING("--from-passive", &P->from, "DIR",
@@ -222,21 +223,21 @@ static int check_args(const report_opts *o, const set_job *J, const set_job *P)
     if (hn_run_options_check_scored(CMD, &J->o) ||
         hn_run_check_cases_distinct(CMD, J->cases, J->ncase))
         return 0;
-    if ((o->cal.log || o->cal.published || o->cal.nloadcase) && !o->cal.calibrated) {
-        fprintf(stderr, "headneck " CMD ": --calibration-log, --published and --compare-loadcase "
-                        "need --calibrated FILE\n");
-        return 0;
-    }
-    if (o->cal.calibrated && !o->cal.nloadcase && !o->npassive) {
-        fprintf(stderr, "headneck " CMD ": --calibrated needs --compare-loadcase (or --passive)\n");
-        return 0;
-    }
-    if ((P->from || P->corridors_path) && o->npassive != 1) {
-        fprintf(stderr, "headneck " CMD ": %s needs --passive LOADCASE, once (given %d times)\n",
-                P->from ? "--from-passive" : "--passive-corridors", o->npassive);
-        return 0;
-    }
-    return hn_arg_suffix(CMD, "--out", o->out, ".pdf", 0);
+    const char *why = /* --all beside --case, --passive-case alone: the order decided */
+        (o->cal.log || o->cal.published || o->cal.nloadcase) && !o->cal.calibrated
+            ? "--calibration-log, --published and --compare-loadcase need --calibrated FILE"
+        : o->cal.calibrated && !o->cal.nloadcase && !o->npassive
+            ? "--calibrated needs --compare-loadcase (or --passive)"
+        : P->from && o->npassive != 1 ? "--from-passive needs --passive LOADCASE, once"
+        : P->corridors_path && o->npassive != 1
+            ? "--passive-corridors needs --passive LOADCASE, once"
+        : o->case_given && o->all_given ? HN_OPT_NAME_CASE
+            " and --all: give one (--all is every case)"
+        : o->pcase_given && !o->npassive ? "--passive-case needs --passive LOADCASE"
+                                         : NULL;
+    if (why)
+        fprintf(stderr, "headneck " CMD ": %s\n", why);
+    return why ? 0 : hn_arg_suffix(CMD, "--out", o->out, ".pdf", 0);
 }
 
 /* ---- planning ----------------------------------------------------------------- */
