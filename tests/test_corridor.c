@@ -233,6 +233,33 @@ static void test_synthetic_word(void **state)
     hn_corridor_set_free(&s);
 }
 
+/* An outline closed explicitly (its last point its first) is closed, however
+ * wide its start: it was refused "does not close", the dropped repeat's new
+ * last point set against the first; an open one with that gap still is. */
+static void test_explicitly_closed_outline(void **state)
+{
+    (void)state;
+    char path[512];
+    snprintf(path, sizeof path, "%s/closed.csv", hn_test_dir);
+    static const char *const head = "Lab;Lab\nC45;C45\ncorr;corr\nX;Y\n";
+    char text[512];
+    snprintf(text, sizeof text, "%s0;-2\n50;1\n100;5\n100;9\n50;5\n0;2\n0;-2\n", head);
+    hn_test_write(path, text);
+    hn_corridor_set s;
+    if (hn_corridor_set_load(path, NULL, &s) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_int_equal(s.n, 1);
+    hn_corridor_set_free(&s);
+    snprintf(text, sizeof text, "%s0;-2\n50;1\n100;5\n100;9\n50;5\n0;0\n", head);
+    hn_test_write(path, text);
+    assert_int_equal(hn_corridor_set_load(path, NULL, &s), HN_OK); /* within 25 %: closes */
+    hn_corridor_set_free(&s);
+    snprintf(text, sizeof text, "%s0;-2\n50;1\n100;5\n100;9\n50;5\n0;7\n", head);
+    hn_test_write(path, text);
+    assert_int_equal(hn_corridor_set_load(path, NULL, &s), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "does not close"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -242,6 +269,7 @@ int main(void)
         cmocka_unit_test(test_synthetic_word),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_missing_channel_and_late_start),
+        cmocka_unit_test(test_explicitly_closed_outline),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -65,6 +65,14 @@ static void test_bad_options_are_named(void **state)
                      2);
     assert_non_null(strstr(out, "seatback_stiffness_scale = 1e-09 makes the recliner 1.5e-07 "
                                 "N·m/deg: expected within the 1 .. 100000"));
+    /* an option and the grid of the same number: the grid won, in silence */
+    assert_int_equal(hn_test_run(out, sizeof out,
+                                 HN_CLI " seat-study models/female35.yaml" SEAT
+                                        " --pulse medium --backset-mm 10 --grid backset_mm=20,40"
+                                        " --out %s/x.csv",
+                                 hn_test_dir),
+                     2);
+    assert_non_null(strstr(out, "--grid backset_mm and --backset-mm: give one"));
     /* seat-study ran a control no model has as none, in silence: refused too */
     assert_int_equal(hn_test_run(out, sizeof out,
                                  HN_CLI " seat-study models/female35.yaml" SEAT

@@ -245,6 +245,15 @@ static void test_model_study_is_thread_independent(void **state)
     assert_int_equal(rc, 2);
     assert_non_null(strstr(out, "--samples '1': expected a whole number from 2"));
     assert_false(hn_test_exists(one));
+    /* --levels is Morris's: with Sobol it was ignored */
+    rc = hn_test_run(out, sizeof out,
+                     "%s sensitivity %s/models/female35.yaml --loadcase %s/models/loadcases/"
+                     "stemper2004_passive.yaml --param 'stiffness.stop_torque_Nm=3:8' "
+                     "--method sobol --levels 6 --out %s",
+                     HN_CLI, HN_SOURCE_DIR, HN_SOURCE_DIR, one);
+    assert_int_equal(rc, 2);
+    assert_non_null(strstr(out, "--levels is Morris's grid"));
+    assert_false(hn_test_exists(one));
     hn_test_rmdir(dir);
 }
 

@@ -289,6 +289,11 @@ static void test_out_dir_is_one_output_set(void **state)
                                  HN_SIMBODY_HOST, MODEL, sub),
                      2);
     assert_non_null(strstr(out, "--loadcase is for --prescribed"));
+    /* and --steps-ms to --out-dir: --prescribed has no communication step */
+    assert_int_equal(hn_test_run(out, sizeof out, "%s --prescribed --steps-ms 0.5 --out %s/p.csv",
+                                 HN_SIMBODY_HOST, sub),
+                     2);
+    assert_non_null(strstr(out, "--steps-ms is for --out-dir"));
     /* the command as given (it was "--out-dir DIR" alone, whatever ran) */
     char want[600];
     snprintf(want, sizeof want,

@@ -284,7 +284,7 @@ static int segments_cross(const double *a, const double *b, const double *c, con
 /* Check closure and simplicity of a polygon (vertices x, y; the closing
  * edge n-1 -> 0 is implied). */
 static hn_status check_polygon(const char *path, const char *label, const double *x,
-                               const double *y, int n)
+                               const double *y, int n, int closed)
 {
     if (n < 3)
         return hn_error(HN_ERR_INVALID,
@@ -296,7 +296,7 @@ static hn_status check_polygon(const char *path, const char *label, const double
         y0 = fmin(y0, y[i]), y1 = fmax(y1, y[i]);
     }
     double dx = fabs(x[n - 1] - x[0]), dy = fabs(y[n - 1] - y[0]);
-    if (dx > HN_POLYGON_CLOSE_X * (x1 - x0) || dy > HN_POLYGON_CLOSE_Y * (y1 - y0))
+    if (!closed && (dx > HN_POLYGON_CLOSE_X * (x1 - x0) || dy > HN_POLYGON_CLOSE_Y * (y1 - y0)))
         return hn_error(HN_ERR_INVALID,
                         "%s: corridor %s: the outline does not close: first point (%g, %g), last "
                         "point (%g, %g); they must lie within %g%% of the time span and %g%% of "
@@ -557,10 +557,13 @@ static hn_status build_outlines(const char *path, const char *src, const outline
         const char *ch = h->f[1][2 * k], *kind = h->f[2][2 * k];
         char label[128];
         snprintf(label, sizeof label, "%s %s %s (-> %s)", src, ch, kind, p->ours);
-        /* an outline closed explicitly (last point = first) loses its repeat */
+        /* an outline closed explicitly (last point = first) loses its repeat,
+         * and is closed whatever its last two points' gap (it was refused as
+         * not closing, its new last point set against the first) */
+        int closed = 0;
         while (p->count > 1 && p->x[p->count - 1] == p->x[0] && p->y[p->count - 1] == p->y[0])
-            p->count--;
-        hn_status st = check_polygon(path, label, p->x, p->y, p->count);
+            p->count--, closed = 1;
+        hn_status st = check_polygon(path, label, p->x, p->y, p->count, closed);
         if (st)
             return st;
         hn_corridor *c = add_corridor(set, p->ours, p->count);

@@ -66,6 +66,7 @@ static int parse_args(int argc, char **argv, sens_args *a)
     a->levels = 4;
     a->seed = 1;
     a->duration_ms = HN_CLI_DURATION_MS;
+    int levels_given = 0;
     const hn_option opts[] = {
         HN_OPT_MODEL(&a->model),
         HN_OPT_PARAMS(a->param, &a->nparam, MAX_LIST),
@@ -81,7 +82,8 @@ static int parse_args(int argc, char **argv, sens_args *a)
                    "Morris trajectories or Sobol base samples (at least 2: an effect's spread "
                    "sigma, a Sobol index's estimate, needs two)",
                    .default_text = "10 for morris, 64 for sobol"),
-        HN_OPT_INT("--levels", &a->levels, "P", 2, 1e7, "Morris grid levels (even)"),
+        HN_OPT_INT("--levels", &a->levels, "P", 2, 1e7, "Morris grid levels (even)",
+                   .given = &levels_given),
         HN_OPT_SEED(&a->seed, 1e7),
         HN_OPT_THREADS(&a->threads, HN_STUDY_MAX_THREADS),
         HN_OPT_OUT(&a->out, "FILE.csv",
@@ -95,6 +97,11 @@ static int parse_args(int argc, char **argv, sens_args *a)
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
     if (rc >= 0)
         return rc;
+    if (a->sobol && levels_given) { /* Morris's grid: Sobol ignored it */
+        fprintf(stderr, "headneck " CMD ": --levels is Morris's grid; --method sobol samples "
+                        "without one\n");
+        return 2;
+    }
     if (a->levels % 2) {
         char v[16];
         snprintf(v, sizeof v, "%d", a->levels);

@@ -201,6 +201,13 @@ static int plan(study *s, const hn_seat_study *st, hn_sweep *sw)
                 s->cmd, s->col[1] >= 0 ? EXTERNAL[1] : EXTERNAL[2]);
         return 2;
     }
+    if ((s->col[1] >= 0 && !isnan(s->p->backset_mm)) ||
+        (s->col[2] >= 0 && !isnan(s->p->hr_height_mm))) { /* the grid won, in silence */
+        int b = s->col[1] >= 0 && !isnan(s->p->backset_mm);
+        fprintf(stderr, "headneck %s: --grid %s and %s: give one\n", s->cmd,
+                b ? EXTERNAL[1] : EXTERNAL[2], b ? "--backset-mm" : "--hr-height-mm");
+        return 2;
+    }
     if (!s->seat->has_head_restraint && (s->col[1] >= 0 || s->col[2] >= 0)) {
         /* every run failed on it, after the settling */
         fprintf(stderr, "headneck %s: --grid %s: %s has no head restraint to place\n", s->cmd,

@@ -748,14 +748,14 @@ static int criteria(const hn_seatrun_opts *o, const neck_ctx *nc, double contact
         snprintf(err, len, "%s", hn_last_error());
         return 1;
     }
-    char rt[512], steps[96];
+    char rt[512], steps[96], does[96];
     const hn_pulse *p = o->pulse;
     hn_seatrun_steps_text(o->dt_ms, o->settle_dt_ms, steps, sizeof steps);
     snprintf(r->run_text, sizeof r->run_text,
-             "%s in %s, pulse %s (%s%s), neck %s case %d, control %s (settling: %s); %s; %s",
+             "%s in %s, pulse %s (%s%s; %s), neck %s case %d, control %s (settling: %s); %s; %s",
              o->body, o->seat_path, p->name, p->protocol,
-             p->reconstructed ? "; RECONSTRUCTED, not the protocol's own curve" : "", r->model,
-             o->case_number, nc->control_text,
+             p->reconstructed ? "; RECONSTRUCTED, not the protocol's own curve" : "",
+             hn_pulse_summary(p, does, sizeof does), r->model, o->case_number, nc->control_text,
              nc->live_settle ? "live, control posture" : "neck held rigid",
              hn_seatrun_restraint_text(o, nc->restraint, rt, sizeof rt), steps);
     if (n < r->n) { /* the host's criteria.json said nothing of the fold */

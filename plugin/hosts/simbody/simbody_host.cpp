@@ -163,7 +163,7 @@ struct Options {
     const char *model = "models/female35_active.yaml", *out_dir = nullptr, *out = nullptr;
     const char *loadcase = nullptr;
     int case_number = HN_DEFAULT_CASE;
-    bool prescribed = false, quiet = false;
+    bool prescribed = false, quiet = false, steps_given = false;
     hn_control_mode control = HN_CONTROL_DEFAULT; /* --control; the model file's */
     double duration_ms = 250, accuracy = 1e-7;
     std::vector<double> steps_ms{0.05, 0.1, 0.2, 0.5, 1.0, 2.0};
@@ -245,6 +245,7 @@ int parse(int argc, char **argv, Options &o)
             if (!num(1e-12, 1e-2, o.accuracy))
                 return 2;
         } else if (a == "--steps-ms" && v) {
+            o.steps_given = true;
             o.steps_ms.clear();
             for (const char *p = argv[++i]; *p;) {
                 char *end;
@@ -275,6 +276,11 @@ int parse(int argc, char **argv, Options &o)
     if (o.prescribed ? !o.out : !o.out_dir) {
         std::fprintf(stderr, "headneck_simbody_host: %s\n",
                      o.prescribed ? "--prescribed needs --out" : "no --out-dir given");
+        return 2;
+    }
+    if (o.prescribed && o.steps_given) { /* no communication steps there: it was ignored */
+        std::fprintf(stderr, "headneck_simbody_host: --steps-ms is for --out-dir; --prescribed "
+                             "runs the attachment alone, with no communication step\n");
         return 2;
     }
     if (!o.prescribed && o.loadcase) { /* the hosts run their own sled pulse: it was ignored */
