@@ -306,6 +306,13 @@ static void table_finish(hn_pulse *p)
     snprintf(p->name, sizeof p->name, "measured");
 }
 
+/* 1: s ends in suffix (and has more before it). */
+static int ends_with(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a > b && memcmp(s + (a - b), suffix, b) == 0;
+}
+
 /* 1: spec names an ISO-MME test (a folder, or a file ending in .mme). */
 static int is_mme(const char *spec)
 {
@@ -365,9 +372,7 @@ hn_status hn_pulse_open(const char *spec, const char *models_dir, hn_pulse *p)
             snprintf(path, sizeof path, "%s/pulses/%s.yaml", models_dir, named[i][1]);
             return hn_pulse_load(path, p);
         }
-    size_t len = strlen(spec);
-    if ((len > 5 && strcmp(spec + len - 5, ".yaml") == 0) ||
-        (len > 4 && strcmp(spec + len - 4, ".yml") == 0)) /* .yml was read as a CSV */
+    if (ends_with(spec, ".yaml") || ends_with(spec, ".yml")) /* .yml was read as a CSV */
         return hn_pulse_load(spec, p);
     if (is_mme(spec))
         return hn_pulse_from_mme(spec, p);
