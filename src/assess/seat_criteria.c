@@ -151,11 +151,12 @@ static hn_status nkm(const hn_seat_record *r, size_t end, const char *window,
  * 4617 Hz) keeps them as they are, and *how says so (every criterion was
  * lost to the filter's refusal). */
 static hn_status filtered_loads(const hn_seat_record *r, double *buf, hn_seat_record *f, char *how,
-                                size_t len)
+                                size_t len, int *filtered)
 {
     *f = *r;
     hn_cfc_coeffs k;
-    if (hn_cfc_design(HN_NKM_FORCE_CFC, r->dt_s, &k) != HN_OK) {
+    *filtered = hn_cfc_design(HN_NKM_FORCE_CFC, r->dt_s, &k) == HN_OK;
+    if (!*filtered) {
         snprintf(how, len, "unfiltered: the record's %.0f Hz is too coarse for CFC 1000 and 600",
                  1.0 / r->dt_s);
         hn_error_clear();
@@ -239,7 +240,8 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
         return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
     hn_seat_record f;
     char filter[120], how[3][240];
-    hn_status st = filtered_loads(r, buf, &f, filter, sizeof filter);
+    int filtered;
+    hn_status st = filtered_loads(r, buf, &f, filter, sizeof filter, &filtered);
     if (st == HN_OK)
         st = nic_and_nkm(r, &f, end, filter, model_ic, c);
     if (st != HN_OK) {
@@ -252,7 +254,7 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     const char *whole = r->fold_cut_ms > 0 ? "over the record up to T1's fold"
                                            : "over the whole "
                                              "record";
-    const char *fxz = strncmp(filter, "unfiltered", 10) ? "CFC 1000" : filter;
+    const char *fxz = filtered ? "CFC 1000" : filter;
     snprintf(how[0], sizeof how[0], "upper neck shear, head forward on the neck, %s, %s", fxz,
              whole);
     snprintf(how[1], sizeof how[1], "upper neck shear, head rearward, %s, %s", fxz, whole);

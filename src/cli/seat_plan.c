@@ -208,7 +208,7 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
     printf("seat test: seat %s, pulse %s (%s); %s; case %d\n", p->seat, p->pulse,
            hn_pulse_summary(pulse, does, sizeof does),
            hn_seatrun_restraint_text(&o, t[0].r.restraint, rt, sizeof rt), p->case_number);
-    if (hn_pulse_summary(pulse, does, sizeof does) && pulse->delta_v_mps < 1.0 / 3.6)
+    if (pulse->delta_v_mps < 1.0 / 3.6) /* does: the line above's */
         printf("  note: the pulse's velocity change is below 1 km/h (%s): check its units "
                "(m/s², time in ms; an ISO-MME sampling interval in s)\n",
                does);

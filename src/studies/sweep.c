@@ -136,31 +136,6 @@ static hn_status add_param(hn_sweep *sw, const char *name, int *index)
     return HN_OK;
 }
 
-static int loadcase_index(hn_sweep *sw, const char *path)
-{
-    for (int i = 0; i < sw->nloadcase; i++)
-        if (!strcmp(sw->loadcase[i], path))
-            return i;
-    if (sw->nloadcase >= HN_SWEEP_MAX_LOADCASES)
-        return -1;
-    snprintf(sw->loadcase[sw->nloadcase], PATH_MAX, "%s", path);
-    return sw->nloadcase++;
-}
-
-/* A number parameter k may take: a whole case number; a stiffness scale in
- * (0, HN_NECK_MAX_STIFFNESS_SCALE] (0 is a neck without springs: a slip,
- * refused as the model file's cases[].stiffness_scale refuses it; the top is
- * the run's own limit). */
-static hn_status check_value(const hn_sweep *sw, int k, double d, const char *where)
-{
-    if (sw->kind[k] == HN_SWEEP_KIND_CASE && d != floor(d))
-        return hn_error(HN_ERR_ARG, "%s: %g is not a case number", where, d);
-    if (sw->kind[k] == HN_SWEEP_KIND_STIFFNESS && !(d > 0.0 && d <= HN_NECK_MAX_STIFFNESS_SCALE))
-        return hn_error(HN_ERR_ARG, "%s: %g: expected a scale in (0, %g]", where, d,
-                        HN_NECK_MAX_STIFFNESS_SCALE);
-    return HN_OK;
-}
-
 /* A samples file's relative load case path is read from the folder the
  * sweep runs in, as the command line's are; one that names a file beside
  * the samples file instead, or a different one there too, is refused,
@@ -187,6 +162,38 @@ static hn_status check_beside(const char *samples, const char *text, const char 
     return HN_OK;
 }
 
+/* Load case path's index in the plan, added if new (*i -1: the plan is
+ * full); a new one from a samples file checked beside it once, not on every
+ * row that names it. */
+static hn_status loadcase_index(hn_sweep *sw, const char *path, const char *samples,
+                                const char *where, int *i)
+{
+    for (*i = 0; *i < sw->nloadcase; ++*i)
+        if (!strcmp(sw->loadcase[*i], path))
+            return HN_OK;
+    *i = -1;
+    if (sw->nloadcase >= HN_SWEEP_MAX_LOADCASES)
+        return HN_OK;
+    HN_TRY(check_beside(samples, path, where));
+    snprintf(sw->loadcase[sw->nloadcase], PATH_MAX, "%s", path);
+    *i = sw->nloadcase++;
+    return HN_OK;
+}
+
+/* A number parameter k may take: a whole case number; a stiffness scale in
+ * (0, HN_NECK_MAX_STIFFNESS_SCALE] (0 is a neck without springs: a slip,
+ * refused as the model file's cases[].stiffness_scale refuses it; the top is
+ * the run's own limit). */
+static hn_status check_value(const hn_sweep *sw, int k, double d, const char *where)
+{
+    if (sw->kind[k] == HN_SWEEP_KIND_CASE && d != floor(d))
+        return hn_error(HN_ERR_ARG, "%s: %g is not a case number", where, d);
+    if (sw->kind[k] == HN_SWEEP_KIND_STIFFNESS && !(d > 0.0 && d <= HN_NECK_MAX_STIFFNESS_SCALE))
+        return hn_error(HN_ERR_ARG, "%s: %g: expected a scale in (0, %g]", where, d,
+                        HN_NECK_MAX_STIFFNESS_SCALE);
+    return HN_OK;
+}
+
 /* One value of parameter k from text (trimmed): a number, a whole case
  * number, or a load case path (its index). where names it in messages;
  * samples is the samples file (NULL: the command line). */
@@ -199,8 +206,8 @@ static hn_status parse_value(hn_sweep *sw, int k, const char *text, const char *
         if (strlen(text) >= PATH_MAX) /* never a cut path: it could name another file */
             return hn_error(HN_ERR_ARG, "%s: %s: a path of %zu bytes; at most %d", where,
                             sw->name[k], strlen(text), PATH_MAX - 1);
-        HN_TRY(check_beside(samples, text, where));
-        int i = loadcase_index(sw, text);
+        int i;
+        HN_TRY(loadcase_index(sw, text, samples, where, &i));
         if (i < 0)
             return hn_error(HN_ERR_ARG, "%s: more than %d load case files", where,
                             HN_SWEEP_MAX_LOADCASES);
