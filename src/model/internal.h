@@ -17,6 +17,7 @@
 #include "numerics/curve.h"
 
 #define HN_MAX_CASES 16
+#define HN_MAX_CASE_NUMBER 999 /* a case's number: 1 .. this */
 #define HN_MAX_PARAMS 128
 #define HN_SOURCE_LEN 1024 /* a provenance comment's source, bytes with the end */
 

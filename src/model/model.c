@@ -668,6 +668,14 @@ static hn_status load_cases(loader *L, const yaml_node_t *root)
         HN_TRY(hn_yaml_require(&L->y, c, field, "number", &v, NULL));
         snprintf(sub, sizeof sub, "%s.number", field);
         HN_TRY(hn_yaml_int(&L->y, v, sub, &cs->number));
+        /* A case is chosen by --case N and its outputs are named caseN.csv:
+         * case -3 wrote case-3.csv and could not be chosen (-3 reads as an
+         * option). */
+        if (cs->number < 1 || cs->number > HN_MAX_CASE_NUMBER)
+            return hn_error(HN_ERR_INVALID,
+                            "%s:%d: %s: case %d: expected a whole number from 1 to %d (a case is "
+                            "run by --case N and its outputs are named caseN)",
+                            L->y.path, hn_yaml_line(v), sub, cs->number, HN_MAX_CASE_NUMBER);
         for (int j = 0; j < i; j++)
             if (m->cases[j].number == cs->number)
                 return hn_error(HN_ERR_INVALID, "%s:%d: %s: case %d is defined twice", L->y.path,
