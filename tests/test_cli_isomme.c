@@ -812,6 +812,13 @@ static void test_export_text_is_ascii(void **state)
     assert_non_null(strstr(chn, "Time of maximum value       :0.104\r\n"));
     assert_non_null(strstr(chn, "Time of minimum value       :0.007\r\n"));
     free(chn);
+    /* the summary line goes to stderr; --quiet silences it, as every
+     * writing command's (docs/formats.md): it was refused as unknown */
+    assert_non_null(strstr(out, "wrote "));
+    rc = hn_test_run(out, sizeof out, "%s export-mme %s --out %s --test-number U --quiet", HN_CLI,
+                     sim, odir);
+    if (rc != 0 || out[0])
+        fail_msg("exit %d, expected 0 and no output: %s", rc, out);
 }
 
 /* Long values from the CSV stay whole: a 600-character model name in the

@@ -479,6 +479,16 @@ static void test_injury_options(void **state)
                                  HN_CLI, dir),
                      2);
     assert_non_null(strstr(out, "within 200"));
+    /* joint-bounds reports joint angles, neither Nkm nor a load cell: both
+     * options were taken and changed nothing */
+    static const char *const unused[] = {"--nkm-intercepts male", "--load-cell-offset-mm 17.78"};
+    for (int k = 0; k < 2; k++) {
+        int rc = hn_test_run(out, sizeof out,
+                             "%s joint-bounds models/female35.yaml --case 3 %s --out %s/jb.txt",
+                             HN_CLI, unused[k], dir);
+        if (rc != 2 || !strstr(out, "unknown option"))
+            fail_msg("joint-bounds %s: exit %d: %s", unused[k], rc, out);
+    }
 }
 
 /* --control posture or posture+reflex on a model without a control block

@@ -506,11 +506,19 @@ static void test_command(void **state)
      * other --dt-ms is refused (at 0.5 ms they read NIC 9.14 at 115 ms for
      * 6.09 at 39, an Nkm time of 339 ms in a 250 ms run); a grid value in
      * hexadecimal is no number (0x1 ran as 1) */
-    static const char *const refused[2][2] = {
+    /* options that would change nothing are refused: sweep records no
+     * load-cell channel, and an option's Nkm intercepts override a swept
+     * one (both were taken in silence) */
+    static const char *const refused[4][2] = {
         {"--dt-ms 0.5 --grid 'stiffness_scale=0.6'",
          "sweep: the metrics are defined on a 1 ms grid"},
-        {"--grid 'stiffness_scale=0x1'", "'0x1' is not a finite decimal number"}};
-    for (int k = 0; k < 2; k++) {
+        {"--grid 'stiffness_scale=0x1'", "'0x1' is not a finite decimal number"},
+        {"--grid 'stiffness_scale=0.6' --load-cell-offset-mm 17.78",
+         "--load-cell-offset-mm: unknown option"},
+        {"--grid 'injury.nkm_shear_intercept_N=500,600' --nkm-intercepts male",
+         "--nkm-intercepts sets every run's Nkm intercepts, and the plan sweeps "
+         "injury.nkm_shear_intercept_N"}};
+    for (int k = 0; k < 4; k++) {
         int rc = hn_test_run(out, sizeof out, "%s sweep models/female35.yaml --case 3 %s --out %s",
                              HN_CLI, refused[k][0], path);
         if (rc != 2 || !strstr(out, refused[k][1]))
@@ -534,6 +542,9 @@ static void test_command(void **state)
     assert_non_null(strstr(short_run, "# load case: models/loadcases/stemper2004_passive.yaml\n"
                                       "# input: models/inputs/stemper2004_t1.csv (the load "
                                       "case's)\n"));
+    /* and the intercepts of its Nkm (it said "each run's", no number) */
+    assert_non_null(strstr(short_run, "# nkm intercepts: 562 N, 47.8 N·m flexion, 25.8 N·m "
+                                      "extension (the model file's: Schmitt et al. 2002"));
     free(short_run);
     /* more shards than runs: the empty one says so (it read "runs 0..-1") */
     snprintf(path, sizeof path, "%s/empty_shard.csv", hn_test_dir);

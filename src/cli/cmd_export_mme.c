@@ -102,12 +102,14 @@ int hn_cli_mme_export_set(const char *cmd, const char *csv, hn_outset *set, cons
 int hn_cli_export_mme(int argc, char **argv)
 {
     const char *csv = NULL, *out = NULL, *number = NULL;
+    int quiet = 0;
     const hn_option opts[] = {
         HN_OPT_OPERAND(&csv, "SIM.csv", "the simulation CSV", .flags = HN_OPT_REQUIRED),
         HN_OPT_OUT(&out, "DIR", "the test's folder (new, empty or an earlier export of the test)",
                    .flags = HN_OPT_REQUIRED),
         HN_OPT_STRING("--test-number", &number, "N", "the test number",
                       .default_text = "the CSV's name without .csv"),
+        HN_OPT_QUIET(&quiet),
         HN_OPT_END(),
     };
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);
@@ -119,7 +121,7 @@ int hn_cli_export_mme(int argc, char **argv)
         return 2;
     }
     char *made_by = hn_arg_command_line(argc, argv);
-    rc = hn_cli_mme_export(CMD, csv, out, number, made_by, 0);
+    rc = hn_cli_mme_export(CMD, csv, out, number, made_by, quiet);
     free(made_by);
     return rc;
 }

@@ -55,7 +55,7 @@ int hn_cli_joint_bounds(int argc, char **argv)
                         "the segment peaks' window from t = 0 (the corridors' end)",
                         .default_text = "126, the Stemper head-T1 corridor's end"),
         HN_OPT_OUT(&out, "FILE", "also write the table to FILE"),
-        HN_OPT_RUN(&o),
+        HN_OPT_RUN_UNRECORDED(&o),
         HN_OPT_END(),
     };
     int parsed = hn_opt_parse(&USAGE, opts, argc, argv);

@@ -95,7 +95,8 @@ static int parse_args(int argc, char **argv, sweep_args *a)
         HN_OPT_CORRIDORS(&a->corridors, "score every run against these corridors (S, ISO R)"),
         HN_OPT_OUT(&a->out, "RESULTS.csv", HN_OPT_OUT_FILE_HELP("the output file"),
                    .flags = HN_OPT_REQUIRED),
-        HN_OPT_RUN(&a->run),
+        HN_OPT_RUN_UNRECORDED(&a->run),
+        HN_OPT_NKM_INTERCEPTS(&a->run.nkm),
         HN_OPT_END(),
     };
     int rc = hn_opt_parse(&USAGE, opts, argc, argv);

@@ -70,9 +70,20 @@ int hn_run_parse_load_cell(const char *value, void *dst, char *why, size_t len);
     HN_OPT_RUN_DURATION_MS(&(o)->duration_ms, "simulated time, a whole number of --dt-ms"),        \
         HN_OPT_DT_MS(&(o)->dt_ms, "output interval")
 #define HN_OPT_RUN_MODEL(o)                                                                        \
+    HN_OPT_RUN_SOLVE(o), HN_OPT_NKM_INTERCEPTS(&(o)->nkm), HN_OPT_LOAD_CELL(&(o)->load_cell)
+#define HN_OPT_RUN_SOLVE(o)                                                                        \
     HN_OPT_CONTROL(&(o)->control), HN_OPT_RTOL(&(o)->rtol, &(o)->tolerances_given),                \
-        HN_OPT_ATOL(&(o)->atol, &(o)->tolerances_given), HN_OPT_NKM_INTERCEPTS(&(o)->nkm),         \
-        HN_OPT_LOAD_CELL(&(o)->load_cell)
+        HN_OPT_ATOL(&(o)->atol, &(o)->tolerances_given)
+/* The run options of a command that records no channels (sweep: its
+ * results are peaks, Nkm's among them; joint-bounds: joint angles): no
+ * --load-cell-offset-mm, whose channels it would not record, and the
+ * command adds --nkm-intercepts where it reports Nkm. Both were taken and
+ * changed nothing. */
+#define HN_OPT_RUN_UNRECORDED(o)                                                                   \
+    HN_OPT_GROUP("run options"), HN_OPT_LOADCASE(&(o)->loadcase_path),                             \
+        HN_OPT_INPUT(&(o)->input_path), HN_OPT_RUN_TIMES(o), HN_OPT_INTEGRATOR(&(o)->integrator),  \
+        HN_OPT_DYNAMICS(&(o)->dynamics, &(o)->dynamics_given), HN_OPT_RUN_SOLVE(o),                \
+        HN_OPT_CHECK_SIMBODY(&(o)->check_simbody), HN_OPT_QUIET(&(o)->quiet)
 
 /* The head restraint's options (simulate, validate). */
 #define HN_OPT_RESTRAINT(o)                                                                        \

@@ -968,8 +968,16 @@ hn_status hn_sweep_check_plan(const hn_sweep *sw, const hn_model *model, const h
         return hn_error(HN_ERR_ARG, "sweep: shard %d/%d, expected K/N with 1 <= K <= N", o->shard,
                         o->nshard);
     int has_case = 0;
-    for (int k = 0; k < sw->nparam; k++)
+    for (int k = 0; k < sw->nparam; k++) {
         has_case |= sw->kind[k] == HN_SWEEP_KIND_CASE;
+        /* the option's intercepts are set on every run after its model's
+         * numbers: a swept intercept never acted */
+        if (o->nkm_intercepts && !strncmp(sw->name[k], "injury.nkm_", 11))
+            return hn_error(HN_ERR_ARG,
+                            "sweep: --nkm-intercepts sets every run's Nkm intercepts, and the plan "
+                            "sweeps %s, which would then never act: give one or the other",
+                            sw->name[k]);
+    }
     if (!has_case && !o->run_model && !hn_model_has_case(model, o->case_number))
         return hn_error(HN_ERR_ARG,
                         "sweep: no case: give one (--case N) or a '%s' parameter (%s has %d "
@@ -1284,6 +1292,24 @@ int hn_sweep_control_text(const hn_sweep *sw, const hn_model *model, const hn_sw
     return swept && mode == HN_CONTROL_NONE;
 }
 
+/* Which intercepts the runs' Nkm takes: the option's, or the model file's
+ * unless a column sets them (the header said "each run's" and no number). */
+static void nkm_header(const hn_sweep *sw, const hn_model *model, const hn_sweep_options *o,
+                       FILE *out)
+{
+    hn_injury_config cfg;
+    hn_model_injury_config(model, &cfg);
+    const hn_nkm_intercepts *ic = o->nkm_intercepts ? o->nkm_intercepts : &cfg.nkm;
+    char text[160];
+    hn_nkm_intercepts_text(ic, text, sizeof text);
+    int swept = 0;
+    for (int k = 0; k < sw->nparam; k++)
+        swept |= !strncmp(sw->name[k], "injury.nkm_", 11);
+    fprintf(out, "# nkm intercepts: %s (%s: %s)%s\n", text,
+            o->nkm_intercepts ? "--nkm-intercepts" : "the model file's", ic->source,
+            swept ? "; where a column sets injury.nkm_*, that run's" : "");
+}
+
 static void write_header(const table *tb, const hn_model *model, const char *synthetic_note,
                          FILE *out)
 {
@@ -1319,6 +1345,7 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
         fprintf(out, "# input: %s (the load case's)\n", hn_loadcase_input_path(o->loadcase));
     else
         fprintf(out, "# input: each load case's own (its input field)\n");
+    nkm_header(sw, model, o, out);
     if (idle)
         fprintf(out, "# note: the runs' control is none: the control block's numbers swept here "
                      "(control.*) never act, so the results do not move with them; give "
@@ -1336,8 +1363,8 @@ static void write_header(const table *tb, const hn_model *model, const char *syn
                     run, floor(end + 1e-9));
     }
     fprintf(out, "# peaks: the value of largest magnitude over the run and its time; NIC as "
-                 "UNECE GTR 7 defines it over its window (docs/model.md §10.1); Nkm with each "
-                 "run's intercepts; S: the paper's score; R: ISO/TS 18571\n");
+                 "UNECE GTR 7 defines it over its window (docs/model.md §10.1); Nkm with the "
+                 "intercepts above; S: the paper's score; R: ISO/TS 18571\n");
     fprintf(out, "# at_end: the results of the row that lie at the end of the run (NIC: of "
                  "its window), space-separated: there the curve had not turned, so the value "
                  "is where the run stopped (>= it), not a peak; empty if none\n");
