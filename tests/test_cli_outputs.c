@@ -219,12 +219,17 @@ static void test_refused_targets_and_links(void **state)
     assert_int_equal(bind(s, (struct sockaddr *)&sa, sizeof sa), 0);
     path_of(dangling, sizeof dangling, "dangling.csv");
     assert_int_equal(symlink("not_there/x.csv", dangling), 0);
+    char kept[512]; /* a file made read-only to keep it: it was renamed over */
+    path_of(kept, sizeof kept, "kept.csv");
+    hn_test_write(kept, "keep me\n");
+    assert_int_equal(chmod(kept, 0444), 0);
     const struct {
         const char *path, *msg;
     } cases[] = {
         {folder, "a folder"},
         {sock, "a socket"},
         {dangling, "which does not exist"},
+        {kept, "a read-only file (mode 0444): not replaced"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
         struct stat before, after;
@@ -241,9 +246,13 @@ static void test_refused_targets_and_links(void **state)
     char never[512];
     path_of(never, sizeof never, "not_there");
     assert_false(hn_test_exists(never));
+    char *k = hn_test_slurp(kept);
+    assert_string_equal(k, "keep me\n");
+    free(k);
     close(s);
     unlink(sock);
     unlink(dangling);
+    unlink(kept);
     /* a link to a file: written through, the link kept */
     path_of(real, sizeof real, "a_folder/real.csv");
     hn_test_write(real, "old\n");

@@ -84,6 +84,25 @@ static void test_new_and_replaced_files(void **state)
     assert_string_equal(text, "a\n2\n");
     free(text);
     assert_int_equal(leftovers(dir), 0);
+    /* a read-only file is refused and kept (it was renamed over: the
+     * rename asks only the folder), for root too, whose access(2) ignores
+     * the file's bits; through a link to it as well */
+    assert_int_equal(chmod(p, 0444), 0);
+    char ln[512];
+    path_of(ln, sizeof ln, "to_plain.csv");
+    assert_int_equal(symlink(p, ln), 0);
+    for (int k = 0; k < 2; k++) {
+        const char *at = k ? ln : p;
+        assert_int_equal(hn_out_open(&f, at), HN_ERR_ARG);
+        assert_non_null(strstr(hn_last_error(), "a read-only file (mode 0444): not replaced"));
+        assert_int_equal(write_through(at, "a\n3\n"), HN_ERR_ARG);
+    }
+    text = hn_test_slurp(p);
+    assert_string_equal(text, "a\n2\n");
+    free(text);
+    assert_int_equal(leftovers(dir), 0);
+    assert_int_equal(unlink(ln), 0);
+    assert_int_equal(chmod(p, 0640), 0);
 }
 
 /* The temporaries are new files created exclusively under random names:

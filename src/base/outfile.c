@@ -128,6 +128,14 @@ hn_status hn_out_resolve(const char *path, hn_out_target *t)
         t->kind = HN_OUT_REPLACE;
         if (link && !realpath(path, t->file))
             return hn_error(HN_ERR_IO, "%s: cannot resolve the link: %s", path, strerror(errno));
+        /* A file nobody may write, or this user may not, was made so to
+         * keep it: the rename over it needs only the folder's permission
+         * (and root's access(2) ignores the file's), so both are asked. */
+        if (!(sb.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) || access(t->file, W_OK) != 0)
+            return hn_error(HN_ERR_ARG,
+                            "%s: a read-only file (mode %04o): not replaced; make it writable "
+                            "(chmod u+w) or write elsewhere",
+                            path, (unsigned)(sb.st_mode & 07777));
         return HN_OK;
     }
     if (S_ISCHR(sb.st_mode) || S_ISFIFO(sb.st_mode)) {
