@@ -163,6 +163,9 @@ static void test_out_dash_is_standard_output(void **state)
                      0);
     char *j = hn_test_slurp(json);
     assert_int_equal(j[0], '{'); /* the JSON alone: the score table went to stderr */
+    /* the run it scored, from the simulation's header */
+    assert_non_null(strstr(j, "\"model\": \"female35\", \"model_file\": \"models/female35.yaml\", "
+                              "\"case\": \"3\", \"loadcase\": "));
     free(j);
     /* a folder of files cannot go to stdout; nor can two outputs */
     const struct {

@@ -65,7 +65,28 @@ static void test_validate_two_cases(void **state)
      * did not say the control, the integrator or its tolerances) */
     assert_non_null(strstr(j, "\"run\": {\"model_file\": \"models/female35.yaml\", \"control\": "
                               "\"none\", \"integrator\": \"cvode\", \"rtol\": 1e-05, \"atol\": "
-                              "1e-06, \"dynamics\": \"chain\"}"));
+                              "1e-06, \"dynamics\": \"chain\", "));
+    /* and on what: the load case, input, length and restraint (it named
+     * none of them, as the case CSVs do) */
+    assert_non_null(strstr(j, "\"loadcase\": \"models/loadcases/jari_synthetic.yaml\", "
+                              "\"input\": \"models/inputs/jari_synthetic_t1.csv\", "
+                              "\"input_from\": \"the load case's\", \"duration_ms\": 250, "
+                              "\"dt_ms\": 1, \"head_restraint\": null}"));
+    free(j);
+    /* with a head restraint: its file and placement, whose each number is */
+    snprintf(od, sizeof od, "%s/val_hr", dir);
+    rc = hn_test_run(out, sizeof out,
+                     "%s validate models/female35.yaml --corridors %s --case 3 --seat "
+                     "models/seats/generic.yaml --backset-mm 60 --out %s --quiet",
+                     HN_CLI, corr, od);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    snprintf(p, sizeof p, "%s/scores.json", od);
+    j = hn_test_slurp(p);
+    assert_non_null(strstr(j, "\"head_restraint\": {\"file\": \"models/seats/generic.yaml\", "
+                              "\"backset_mm\": 60, \"backset_from\": \"--backset-mm\", "
+                              "\"height_mm\": "));
+    assert_non_null(strstr(j, "\"height_from\": \"the seat file's\"}"));
     free(j);
     snprintf(od, sizeof od, "%s/val_active", dir);
     rc = hn_test_run(out, sizeof out,

@@ -120,6 +120,13 @@ static void test_score(void **state)
     assert_non_null(strstr(text, "\"Nkm_quadrant\": \"NFA\""));
     assert_non_null(strstr(text, "the CSV names no intercepts"));
     assert_non_null(strstr(text, "\"grade\""));
+    /* what was scored: the CSV (its header names no run here) and the
+     * corridors (score --json named neither) */
+    char want[1400];
+    snprintf(want, sizeof want,
+             "\"scored\": {\"sim\": \"%s\"},\n  \"corridors\": {\n    \"path\": \"%s\",", sim, cor);
+    if (!strstr(text, want))
+        fail_msg("expected %s in:\n%s", want, text);
     free(text);
     /* a corridor channel in other units: refused, named (it said only that
      * no corridor channel is a column) */

@@ -580,7 +580,28 @@ const char *hn_peak_when_text(const char *value, int largest, double t_ms, doubl
     return out;
 }
 
-void hn_json_write_case(FILE *fp, const hn_case_result *c, int ind, int with_units)
+/* score --json's "scored" and "corridors" members (hn_json_scored). */
+static void write_scored(FILE *fp, const hn_json_scored *w, int i2)
+{
+    static const char *const keys[] = {"model",   "model_file",    "case",       "loadcase",
+                                       "input",   "synthetic",     "integrator", "dynamics",
+                                       "control", "head_restraint"};
+    fprintf(fp, "%*s\"scored\": {\"sim\": ", i2, "");
+    hn_json_str(fp, w->sim);
+    char value[4096];
+    for (size_t k = 0; k < sizeof keys / sizeof *keys; k++)
+        if (w->tab && hn_table_comment_value(w->tab, keys[k], value, sizeof value) == 1) {
+            fprintf(fp, ", \"%s\": ", keys[k]);
+            hn_json_str(fp, value);
+        }
+    hn_error_clear(); /* a value too long for the buffer is left out */
+    fprintf(fp, "},\n%*s\"corridors\": ", i2, "");
+    hn_json_write_corridors(fp, i2, w->corridors, w->source, NULL);
+    fputs(",\n", fp);
+}
+
+static void write_case(FILE *fp, const hn_case_result *c, int ind, int with_units,
+                       const hn_json_scored *what)
 {
     int i2 = ind + 2, i4 = ind + 4;
     fprintf(fp, "{\n");
@@ -589,6 +610,8 @@ void hn_json_write_case(FILE *fp, const hn_case_result *c, int ind, int with_uni
         hn_json_write_units(fp, i2);
         fprintf(fp, ",\n");
     }
+    if (what)
+        write_scored(fp, what, i2);
     fprintf(fp, "%*s\"T_ms\": ", i2, "");
     hn_json_num(fp, c->T_ms);
     fprintf(fp, ",\n%*s\"max_abs_error\": {", i2, "");
@@ -656,6 +679,11 @@ void hn_json_write_case(FILE *fp, const hn_case_result *c, int ind, int with_uni
     fprintf(fp, "\n%*s}", ind, "");
 }
 
+void hn_json_write_case(FILE *fp, const hn_case_result *c, int ind, int with_units)
+{
+    write_case(fp, c, ind, with_units, NULL);
+}
+
 hn_status hn_case_write_errors(const char *path, hn_channel_fn get, void *ud,
                                const hn_corridor_set *cs, const hn_case_result *r)
 {
@@ -691,13 +719,14 @@ hn_status hn_case_write_errors(const char *path, hn_channel_fn get, void *ud,
     return st;
 }
 
-hn_status hn_json_write_case_file(const char *path, const hn_case_result *c)
+hn_status hn_json_write_case_file(const char *path, const hn_case_result *c,
+                                  const hn_json_scored *what)
 {
     hn_csv_writer w;
     hn_status st = hn_csv_open(&w, path);
     if (st)
         return st;
-    hn_json_write_case((FILE *)w.fp, c, 0, 1);
+    write_case((FILE *)w.fp, c, 0, 1, what);
     fputc('\n', (FILE *)w.fp);
     return hn_csv_commit(&w);
 }
@@ -716,6 +745,28 @@ void hn_json_write_run(FILE *fp, const hn_json_run *run)
     hn_json_str(fp, run->integrator);
     fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", run->rtol, run->atol);
     hn_json_str(fp, run->dynamics);
+    if (run->loadcase) { /* the run's files, length and restraint (the case CSVs had them) */
+        fputs(", \"loadcase\": ", fp);
+        hn_json_str(fp, run->loadcase);
+        fputs(", \"input\": ", fp);
+        hn_json_str(fp, run->input);
+        fputs(", \"input_from\": ", fp);
+        hn_json_str(fp, run->input_from);
+        fprintf(fp,
+                ", \"duration_ms\": %.9g, \"dt_ms\": %.9g, \"head_restraint\": ", run->duration_ms,
+                run->dt_ms);
+        if (!run->restraint) {
+            fputs("null", fp);
+        } else {
+            fputs("{\"file\": ", fp);
+            hn_json_str(fp, run->restraint);
+            fprintf(fp, ", \"backset_mm\": %.9g, \"backset_from\": ", run->backset_mm);
+            hn_json_str(fp, run->backset_from);
+            fprintf(fp, ", \"height_mm\": %.9g, \"height_from\": ", run->height_mm);
+            hn_json_str(fp, run->height_from);
+            fputc('}', fp);
+        }
+    }
     fputc('}', fp);
 }
 

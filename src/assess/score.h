@@ -147,8 +147,21 @@ void hn_json_write_case(FILE *fp, const hn_case_result *c, int indent, int with_
 void hn_json_write_iso18571(FILE *fp, const hn_iso18571 *r, int mean_reference);
 /* The "units" object. */
 void hn_json_write_units(FILE *fp, int indent);
-/* A file holding one CASE object with units (`headneck score --json`). */
-hn_status hn_json_write_case_file(const char *path, const hn_case_result *c);
+/* What `headneck score` scored: the simulation CSV, the run its header
+ * names, and the corridors. */
+typedef struct hn_json_scored {
+    const char *sim;            /* the simulation CSV */
+    const struct hn_table *tab; /* it as read (its '# key: value' header) */
+    const char *corridors;      /* the corridor file */
+    const char *source;         /* the source scored ("" or NULL: none) */
+} hn_json_scored;
+/* A file holding one CASE object with units (`headneck score --json`);
+ * with what (may be NULL) "scored": {"sim", and the header's "model",
+ * "model_file", "case", "loadcase", "input", "synthetic", "integrator",
+ * "dynamics", "control", "head_restraint" it has, each a string} and
+ * "corridors": {"path", "source", "scaling": null} after the units. */
+hn_status hn_json_write_case_file(const char *path, const hn_case_result *c,
+                                  const hn_json_scored *what);
 /* How the cases were run, for scores.json's "run" member. */
 typedef struct hn_json_run {
     const char *model_file; /* NULL: left out (compare's runs have several) */
@@ -156,10 +169,25 @@ typedef struct hn_json_run {
     const char *integrator; /* "cvode" or "rkm" */
     const char *dynamics;   /* "chain" or "simbody" */
     double rtol, atol;
+    /* What the cases ran on (validate; compare's sets name their own):
+     * written when loadcase is set. */
+    const char *loadcase;   /* the load case file ("" none), NULL: the four below left out */
+    const char *input;      /* the input file the runs took */
+    const char *input_from; /* "--input" or "the load case's" */
+    double duration_ms, dt_ms;
+    /* The head restraint: NULL none (written as null); else its file (or
+     * "the head_restraint block's defaults") and the placement with
+     * whose each number is ("--backset-mm", "the seat file's", ...). */
+    const char *restraint;
+    double backset_mm, height_mm;
+    const char *backset_from, *height_from;
 } hn_json_run;
 
 /* run as {"model_file" (left out if NULL), "control", "integrator", "rtol",
- * "atol", "dynamics"}: scores.json's and compare.json's "run". */
+ * "atol", "dynamics", and with loadcase set "loadcase", "input",
+ * "input_from", "duration_ms", "dt_ms", "head_restraint" (null, or {"file",
+ * "backset_mm", "backset_from", "height_mm", "height_from"})}: scores.json's
+ * and compare.json's "run". */
 void hn_json_write_run(FILE *fp, const hn_json_run *run);
 
 /* {"units":…, "best_case":N, "best_case_note":…, "run":…, "corridors":…, "cases":{"1":CASE,…}}

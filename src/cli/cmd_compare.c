@@ -235,9 +235,11 @@ static int plan_sets(const compare_opts *o, compare_job *j)
     j->cmp.nset = nset;
     hn_run_how how; /* the models' controls are theirs: each set names them */
     hn_run_how_of(&o->run, &j->ctx[0], &how);
-    j->cmp.how = (hn_json_run){NULL,           "each model's: sets[].control",
-                               how.integrator, how.dynamics,
-                               o->run.rtol,    o->run.atol};
+    j->cmp.how = (hn_json_run){.control = "each model's: sets[].control",
+                               .integrator = how.integrator,
+                               .dynamics = how.dynamics,
+                               .rtol = o->run.rtol,
+                               .atol = o->run.atol};
     return 1;
 }
 

@@ -92,7 +92,8 @@ int hn_cli_score(int argc, char **argv)
     printf("score of %s against %s%s%s, 0 .. %g ms\n\n", sim, corr, cs.source[0] ? " source " : "",
            cs.source, r->T_ms);
     hn_case_result_print(stdout, r);
-    if (json && hn_json_write_case_file(json, r)) {
+    hn_json_scored what = {sim, &t, corr, cs.source};
+    if (json && hn_json_write_case_file(json, r, &what)) {
         fprintf(stderr, "headneck score: %s\n", hn_last_error());
         goto done;
     }

@@ -247,12 +247,13 @@ static int write_scores(validate_plan *p, const validate_args *a, int *best)
 {
     hn_run_how how;
     hn_run_how_of(&a->run, &p->ctx, &how);
-    hn_json_run run = {hn_model_path(p->ctx.model),
-                       how.control,
-                       how.integrator,
-                       how.dynamics,
-                       a->run.rtol,
-                       a->run.atol};
+    hn_json_run run = {.model_file = hn_model_path(p->ctx.model),
+                       .control = how.control,
+                       .integrator = how.integrator,
+                       .dynamics = how.dynamics,
+                       .rtol = a->run.rtol,
+                       .atol = a->run.atol};
+    hn_run_json_files(&a->run, &p->ctx, &run); /* scores.json named none of them */
     double S[64];
     for (int k = 0; k < p->ncase; k++)
         S[k] = p->res[k].scores.S;

@@ -159,6 +159,12 @@ typedef struct hn_run_how {
     const char *dynamics;   /* "chain" or "simbody" (rkm runs Simbody's system always) */
 } hn_run_how;
 void hn_run_how_of(const hn_run_options *o, const hn_run_context *ctx, hn_run_how *h);
+/* What validate's scores.json says the cases ran on (hn_json_run's
+ * loadcase .. height_from): the load case and input files, the duration
+ * and output interval, the head restraint and its placement with whose
+ * each number is. The strings point into ctx and static text. */
+struct hn_json_run;
+void hn_run_json_files(const hn_run_options *o, const hn_run_context *ctx, struct hn_json_run *run);
 /* The same as one line: "control none · cvode rtol 1e-05 atol 1e-06 ·
  * dynamics chain"; buf. */
 const char *hn_run_how_text(const hn_run_options *o, const hn_run_context *ctx, char *buf,
