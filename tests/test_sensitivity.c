@@ -352,10 +352,17 @@ static void test_outputs_at_the_end_and_synthetic_targets(void **state)
     assert_true(k > 0 && k < n && n == 6); /* s = 3 peaks before 300 ms */
     assert_non_null(strstr(t, "# target jari_synthetic: load case "));
     assert_non_null(strstr(t, "jari_synthetic_corridors.csv, control none;")); /* female35's */
-    assert_non_null(strstr(t, "control none; SYNTHETIC input or corridors"));
+    /* the case, the runs' length and the scores' window (none was said),
+     * the levels and tolerances */
+    assert_non_null(strstr(t, "control none; case 1, 300 ms runs, scores over 0-250 ms; "
+                              "SYNTHETIC input or corridors"));
+    assert_non_null(strstr(t, "3 trajectories on a 4-level grid, seed 1;"));
+    assert_non_null(strstr(t, "; every run cvode rtol 1e-06 atol 1e-08\n"));
+    assert_non_null(strstr(t, "(input " HN_SOURCE_DIR "/models/inputs/jari_synthetic_t1.csv), "));
     const char *humm = strstr(t, "# target humm2021_female_passive: ");
     assert_non_null(humm);
     assert_null(strstr(humm, "SYNTHETIC"));
+    assert_non_null(strstr(humm, "stemper2004/corridors.csv source Humm, control none"));
     free(t);
     assert_non_null(strstr(out, "\njari_synthetic (SYNTHETIC), peak_head_rel_t1_deg (ranked"));
     assert_non_null(strstr(out, "\nhumm2021_female_passive, peak_head_rel_t1_deg (ranked"));

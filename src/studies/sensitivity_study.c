@@ -162,24 +162,38 @@ hn_status hn_sensitivity_write_csv(const hn_sensitivity *a, const hn_study *s, c
     hn_csv_writer w;
     HN_TRY(hn_csv_open(&w, path));
     FILE *fp = w.fp;
+    char levels[40] = ""; /* the Morris grid (the header named no levels) */
+    if (!a->o.sobol)
+        snprintf(levels, sizeof levels, " on a %d-level grid", a->o.levels);
     fprintf(fp,
-            "# sensitivity of %s (headneck sensitivity): %s, %d %s, seed %lu; %d runs (%d "
-            "failed) in %.1f s on %d thread(s)\n",
+            "# sensitivity of %s (headneck sensitivity): %s, %d %s%s, seed %lu; %d runs (%d "
+            "failed) in %.1f s on %d thread(s); every run cvode rtol %g atol %g\n",
             s->model_path,
             a->o.sobol ? "Sobol indices, Saltelli sampling" : "Morris elementary effects",
-            a->o.samples, a->o.sobol ? "base samples" : "trajectories", a->o.seed, a->npoint,
-            a->nfail, wall_s, threads);
+            a->o.samples, a->o.sobol ? "base samples" : "trajectories", levels, a->o.seed,
+            a->npoint, a->nfail, wall_s, threads, s->rtol, s->atol);
     for (int k = 0; k < s->nparam; k++)
         fprintf(fp, "# parameter %s%s: %g..%g (file value %g, tag %c)\n", s->param[k].path,
                 s->param[k].column_factor ? " (factor)" : "", s->param[k].lo, s->param[k].hi,
                 s->param[k].start, s->param[k].tag);
     for (int t = 0; t < s->ntarget; t++) {
         const char *mode = hn_control_mode_name(hn_study_target_control(s, t));
-        fprintf(fp, "# target %s: load case %s, corridors %s, control %s%s\n", s->target[t].name,
-                hn_loadcase_path(s->target[t].lc), s->target[t].cs.path, mode ? mode : "?",
-                hn_study_target_synthetic(&s->target[t])
-                    ? "; SYNTHETIC input or corridors (not measured data)"
-                    : "");
+        const hn_study_target *tg = &s->target[t];
+        /* which case ran, how long and over which window it was scored
+         * (the header named none of them) */
+        double run_ms = tg->duration_ms > 0 ? tg->duration_ms : 1e3 * HN_SIM_DEFAULT_DURATION_S;
+        double T = tg->T_ms > 0 ? tg->T_ms : floor(hn_corridor_set_common_end_ms(&tg->cs) + 1e-9);
+        char window[64];
+        snprintf(window, sizeof window, "0-%g ms%s", fmin(T, run_ms),
+                 T > run_ms ? " (the run, shorter than the corridors)" : "");
+        fprintf(fp,
+                "# target %s: load case %s (input %s), corridors %s%s%s, control %s; case %d, "
+                "%g ms runs, scores over %s%s\n",
+                tg->name, hn_loadcase_path(tg->lc), hn_input_path(tg->input), tg->cs.path,
+                tg->cs.source[0] ? " source " : "", tg->cs.source, mode ? mode : "?",
+                tg->case_number, run_ms, window,
+                hn_study_target_synthetic(tg) ? "; SYNTHETIC input or corridors (not measured data)"
+                                              : "");
     }
     if (hn_study_control_idle(s))
         fputs("# note: a target runs under control none, where the control block's numbers "
