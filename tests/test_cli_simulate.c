@@ -489,6 +489,15 @@ static void test_injury_options(void **state)
         if (rc != 2 || !strstr(out, "unknown option"))
             fail_msg("joint-bounds %s: exit %d: %s", unused[k], rc, out);
     }
+    /* and its table names the input and how the run integrated (neither
+     * --input nor the integrator's options were named) */
+    int rc = hn_test_run(out, sizeof out,
+                         "%s joint-bounds models/female35.yaml --case 3 --input "
+                         "models/inputs/stemper2004_t1.csv --rtol 1e-6 --duration-ms 200 --quiet",
+                         HN_CLI);
+    if (rc != 0 || !strstr(out, ", input models/inputs/stemper2004_t1.csv (--input); 200 ms, "
+                                "control none · cvode rtol 1e-06 atol 1e-06 · dynamics chain\n"))
+        fail_msg("joint-bounds: exit %d: %s", rc, out);
 }
 
 /* --control posture or posture+reflex on a model without a control block

@@ -9,6 +9,7 @@
 #include "base/base.h"
 #include "studies/joint_bounds.h"
 
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -90,12 +91,17 @@ int hn_cli_joint_bounds(int argc, char **argv)
         rc = 1;
     }
     if (!rc) {
-        char title[512];
+        /* the input and how the run integrated too (--input and the
+         * integrator's options were named nowhere) */
+        char title[2 * PATH_MAX], how[200];
         const char *lc = hn_loadcase_name(ctx.loadcase);
-        snprintf(title, sizeof title, "joint bounds of %s, case %d, s = %g, load case %s%s",
+        snprintf(title, sizeof title,
+                 "joint bounds of %s, case %d, s = %g, load case %s%s, input %s (%s); %g ms, %s",
                  hn_model_name(ctx.model), case_number, s, lc ? lc : "(none)",
                  hn_model_per_level(ctx.model) ? " (each joint its own law)"
-                                               : " (every joint the same law)");
+                                               : " (every joint the same law)",
+                 hn_input_path(ctx.input), o.input_path ? "--input" : "the load case's",
+                 o.duration_ms, hn_run_how_text(&o, &ctx, how, sizeof how));
         hn_joint_bounds_print(stdout, &b, title);
         if (out)
             rc = write_file(out, &b, title);
