@@ -280,6 +280,37 @@ static int setup(void **state)
  * run's end (it said "150 ms cap"), Boström's form over 0-80 ms (it said
  * 0-150, in the table and scores.json) with its maximum at the run's end
  * marked. */
+/* case<N>_errors.csv names the source it was scored against (Humm's set
+ * shares Stemper's file) and says when the bands are synthetic; it named
+ * the file alone. */
+static void test_errors_csv_names_source_and_synthetic(void **state)
+{
+    (void)state;
+    const struct {
+        const char *args, *first, *second;
+    } runs[] = {
+        {"--loadcase models/loadcases/humm2021_female_passive.yaml",
+         "against models/stemper2004/corridors.csv, source Humm (docs/model.md §9)\n", "time_ms,"},
+        {"", "against models/corridors/jari_synthetic_corridors.csv (docs/model.md §9)\n",
+         "# SYNTHETIC corridors: the lo and hi columns are no measured data\ntime_ms,"},
+    };
+    for (int k = 0; k < 2; k++) {
+        char od[512], p[700];
+        snprintf(od, sizeof od, "%s/errors%d", dir, k);
+        int rc = hn_test_run(out, sizeof out,
+                             "%s validate models/female35.yaml %s --case 3 --out %s --quiet",
+                             HN_CLI, runs[k].args, od);
+        if (rc != 0)
+            fail_msg("exit %d: %s", rc, out);
+        snprintf(p, sizeof p, "%s/case3_errors.csv", od);
+        char *e = hn_test_slurp(p), *first = strstr(e, runs[k].first);
+        if (!first ||
+            strncmp(first + strlen(runs[k].first), runs[k].second, strlen(runs[k].second)))
+            fail_msg("expected '%s' then '%s' in:\n%.600s", runs[k].first, runs[k].second, e);
+        free(e);
+    }
+}
+
 static void test_short_run_windows_named(void **state)
 {
     (void)state;
@@ -305,6 +336,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_validate_two_cases),
+        cmocka_unit_test(test_errors_csv_names_source_and_synthetic),
         cmocka_unit_test(test_short_run_windows_named),
         cmocka_unit_test(test_peaks_cover_the_whole_simulation),
         cmocka_unit_test(test_validate_bad_calls),

@@ -697,8 +697,13 @@ hn_status hn_case_write_errors(const char *path, hn_channel_fn get, void *ud,
     hn_csv_writer w;
     if (st == HN_OK && (st = hn_csv_open(&w, path)) == HN_OK) {
         FILE *fp = w.fp;
-        fprintf(fp, "# error signals e = m - clamp(m, lo, hi) against %s (docs/model.md §9)\n%s",
-                cs->path, HN_TIME_COLUMN);
+        /* the source scored and whether the bands are measured (the line
+         * named the file alone: a shared file's source, SYNTHETIC bands) */
+        fprintf(fp, "# error signals e = m - clamp(m, lo, hi) against %s%s%s (docs/model.md §9)\n",
+                cs->path, cs->source[0] ? ", source " : "", cs->source);
+        if (cs->synthetic)
+            fputs("# SYNTHETIC corridors: the lo and hi columns are no measured data\n", fp);
+        fputs(HN_TIME_COLUMN, fp);
         for (int k = 0; k < r->nchan; k++)
             fprintf(fp, ",%s,%s_lo,%s_hi,%s_error", r->channel[k], r->channel[k], r->channel[k],
                     r->channel[k]);
