@@ -128,6 +128,19 @@ static void test_pulse_from_csv(void **state)
     hn_test_write(path, "time_ms,sled_ax_mps2\n0,0\n40,2000\n100,0\n"); /* the limit itself */
     assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_OK);
     hn_pulse_free(&p);
+    /* a column in other units is named with the expected one (it read
+     * "missing column 'time_ms'") */
+    const char *units[][2] = {
+        {"time_s,sled_ax_mps2\n0,0\n0.04,100\n0.1,0\n",
+         "column 1: 'time_s' has units 's'; expected time_ms (a pulse file's columns"},
+        {"time_ms,sled_ax_g\n0,0\n40,10\n100,0\n",
+         "column 2: 'sled_ax_g' has units 'g'; expected sled_ax_mps2"}};
+    for (int k = 0; k < 2; k++) {
+        hn_test_write(path, units[k][0]);
+        assert_int_equal(hn_pulse_open(path, HN_SOURCE_DIR "/models", &p), HN_ERR_INVALID);
+        if (!strstr(hn_last_error(), units[k][1]))
+            fail_msg("expected '%s' in: %s", units[k][1], hn_last_error());
+    }
     hn_test_rmdir(dir);
 }
 

@@ -186,26 +186,27 @@ static hn_status take_memory(const hn_table *tab, hn_input **out)
  * or another known channel's: refused with the expected name (formats.md,
  * "Rules every file follows"); it was ignored, the input's own column then
  * missing or another one used. Other columns pass (ignored, as before). */
-static hn_status check_units(const hn_table *tab)
+hn_status hn_input_check_units(const hn_table *tab, const char *const *cols, int ncols,
+                               const char *what)
 {
     for (int c = 0; c < tab->ncol; c++) {
         const char *name = tab->names[c], *us = strrchr(name, '_');
-        int input = 0;
-        for (int k = 0; k < HN_INPUT_NCOL; k++)
-            input |= !strcmp(name, hn_input_columns[k]);
-        if (input || !us)
+        int known = 0;
+        for (int k = 0; k < ncols; k++)
+            known |= !strcmp(name, cols[k]);
+        if (known || !us)
             continue;
-        for (int k = 0; k < HN_INPUT_NCOL; k++) {
-            const char *want = hn_input_columns[k], *wus = strrchr(want, '_');
+        for (int k = 0; k < ncols; k++) {
+            const char *want = cols[k], *wus = strrchr(want, '_');
             if (wus - want == us - name && !strncmp(want, name, (size_t)(us - name)))
                 return hn_error(HN_ERR_INVALID,
-                                "%s: column %d: '%s' has units '%s'; expected %s (an input's "
-                                "columns are in the units their names end in)",
-                                tab->path, c + 1, name, us + 1, want);
+                                "%s: column %d: '%s' has units '%s'; expected %s (%s columns are "
+                                "in the units their names end in)",
+                                tab->path, c + 1, name, us + 1, want, what);
         }
-        char what[PATH_MAX + 32];
-        snprintf(what, sizeof what, "%s: column %d", tab->path, c + 1);
-        HN_TRY(hn_channel_check_unit(name, what));
+        char where[PATH_MAX + 32];
+        snprintf(where, sizeof where, "%s: column %d", tab->path, c + 1);
+        HN_TRY(hn_channel_check_unit(name, where));
     }
     return HN_OK;
 }
@@ -221,7 +222,7 @@ hn_status hn_input_load(const char *path, hn_input **out)
     hn_status st = hn_table_read(path, &tab);
     if (st != HN_OK)
         return st;
-    if ((st = check_units(&tab)) != HN_OK) {
+    if ((st = hn_input_check_units(&tab, hn_input_columns, HN_INPUT_NCOL, "an input's")) != HN_OK) {
         hn_table_free(&tab);
         return st;
     }

@@ -67,6 +67,13 @@ typedef struct hn_t1_state {
  * plausibility limits (headneck.h HN_INPUT_MAX_*): HN_OK, else an error
  * "WHERE: sample N (time_ms T): WHAT V unit is beyond the plausible ±L
  * unit (why)" (the input reader's, and a measured seat pulse's). */
+/* A column of tab that is one of cols[0 .. ncols) in other units
+ * ('t1_ax_g', 'time_s'), or a known channel in other units: HN_ERR_INVALID
+ * naming the file, the column and the expected name ("what columns are in
+ * the units their names end in", what e.g. "an input's"). Other columns pass. */
+struct hn_table;
+hn_status hn_input_check_units(const struct hn_table *tab, const char *const *cols, int ncols,
+                               const char *what);
 hn_status hn_input_check_plausible(int k, double value, const char *where, size_t sample,
                                    double t_ms, const char *what);
 void hn_input_t1_state(const hn_input *in, double t, double v0_mps, double rail_angle_rad,

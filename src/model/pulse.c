@@ -193,9 +193,13 @@ hn_status hn_pulse_from_csv(const char *path, hn_pulse *p)
     snprintf(p->path, sizeof p->path, "%s", path);
     hn_table tab;
     HN_TRY(hn_table_read(path, &tab));
-    const double *t = hn_table_require(&tab, HN_TIME_COLUMN);
+    /* time_s or sled_ax_g is named as such (it read "missing column") */
+    static const char *const cols[] = {HN_TIME_COLUMN, HN_INPUT_SLED_AX_COLUMN};
+    hn_status st = hn_input_check_units(&tab, cols, 2, "a pulse file's");
+    const double *t = st ? NULL : hn_table_require(&tab, HN_TIME_COLUMN);
     const double *a = t ? hn_table_require(&tab, HN_INPUT_SLED_AX_COLUMN) : NULL;
-    hn_status st = !a ? HN_ERR_INVALID : hn_table_check_increasing(&tab, HN_TIME_COLUMN);
+    if (st == HN_OK)
+        st = !a ? HN_ERR_INVALID : hn_table_check_increasing(&tab, HN_TIME_COLUMN);
     if (st == HN_OK && (tab.nrow < 2 || t[0] != 0.0))
         st = hn_error(HN_ERR_INVALID,
                       "%s: %s: expected at least two rows starting at the pulse's onset, 0 ms",
