@@ -148,15 +148,22 @@ static void test_pulse_from_csv(void **state)
  * with 10 ms of pre-trigger noise, a triangle 0 -> 10 g at 40 ms -> 0 at
  * 100 ms sampled every 1 ms (exact at its knots), and a T1 channel the
  * pulse must not take; dv = 10 g x 0.1 s / 2 = 4.903325 m/s. */
+static void write_mme_scaled(const char *dir, const char *sled_code, double t0_s, double scale);
 static void write_mme(const char *dir, const char *sled_code, double t0_s)
+{
+    write_mme_scaled(dir, sled_code, t0_s, 1.0);
+}
+
+/* The same with the triangle times scale. */
+static void write_mme_scaled(const char *dir, const char *sled_code, double t0_s, double scale)
 {
     enum { N = 131 };
     double sled[N], t1[N];
     for (int i = 0; i < N; i++) {
         double t = t0_s + i * 1e-3;
         sled[i] = t < -1e-12 ? 0.3 * ((i % 2) ? 1 : -1) /* pre-trigger noise, dropped */
-                : t <= 0.04  ? 10.0 * t / 0.04
-                : t <= 0.1   ? 10.0 * (0.1 - t) / 0.06
+                : t <= 0.04  ? scale * 10.0 * t / 0.04
+                : t <= 0.1   ? scale * 10.0 * (0.1 - t) / 0.06
                              : 0.0;
         t1[i] = 50.0;
     }
@@ -223,6 +230,26 @@ static void test_pulse_from_iso_mme(void **state)
     assert_string_equal(p.name, "synthetic");
     assert_non_null(strstr(p.protocol, "SYNTHETIC: its Title or Comments say so"));
     hn_pulse_free(&p);
+    /* a sample beyond the plausible: named by its line, its number and
+     * time in the channel file (it counted from t = 0 and named no line).
+     * 300 g at 40 ms (10 pre-trigger samples, t = 0 the 11th); the
+     * first above 2000 m/s² (20.4 g) is at 28 ms, sample 39 */
+    snprintf(test, sizeof test, "%s/HARD", dir);
+    write_mme_scaled(test, "S0SLED000000ACX0", -0.010, 30.0);
+    assert_int_equal(hn_pulse_open(test, HN_SOURCE_DIR "/models", &p), HN_ERR_INVALID);
+    print_message("  %s\n", hn_last_error());
+    char chn[PATH_MAX + 64];
+    snprintf(chn, sizeof chn, "%s/Channel/SLED1.002", test);
+    char *ch = hn_test_slurp(chn); /* the first sample's line: the first without ':' */
+    int first_sample_line = 1;
+    for (const char *q = ch; *q && memchr(q, ':', strcspn(q, "\n")); q = strchr(q, '\n') + 1)
+        first_sample_line++;
+    free(ch);
+    char want[PATH_MAX + 160];
+    snprintf(want, sizeof want, "%s:%d: sample 39 (time_ms 28): the sled acceleration", chn,
+             first_sample_line + 38);
+    if (!strstr(hn_last_error(), want))
+        fail_msg("expected '%s' in: %s", want, hn_last_error());
     /* a folder without a test */
     assert_int_not_equal(hn_pulse_open(dir, HN_SOURCE_DIR "/models", &p), HN_OK);
     assert_non_null(strstr(hn_last_error(), "expected one ISO-MME test file"));

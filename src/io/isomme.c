@@ -576,6 +576,26 @@ static hn_status read_channel(hn_mme_channel *c, const char *path, const char *l
     return st;
 }
 
+int hn_mme_sample_line(const hn_mme_channel *c, size_t k)
+{
+    text t;
+    if (!c->path[0] || text_read(c->path, &t) != HN_OK) {
+        hn_error_clear();
+        return 0;
+    }
+    hn_mme_channel scratch;
+    memset(&scratch, 0, sizeof scratch);
+    int i = 0, line = 0;
+    if (read_header(&scratch, &t, &i) == HN_OK)
+        for (size_t n = 0; i < t.n && !line; i++)
+            if (*hn_trim(t.line[i]) && n++ == k)
+                line = i + 1;
+    hn_error_clear();
+    hn_mme_fields_free(&scratch.fields);
+    text_free(&t);
+    return line;
+}
+
 static void channel_free(hn_mme_channel *c)
 {
     free(c->name);

@@ -199,6 +199,10 @@ typedef struct hn_mme_channel {
     hn_mme_fields fields;     /* every header field */
 } hn_mme_channel;
 
+/* The line of c's file holding its sample k (0-based), read again from
+ * the file (for a message); 0 if it cannot be found. */
+int hn_mme_sample_line(const hn_mme_channel *c, size_t k);
+
 /* A whole test. */
 typedef struct hn_mme_test {
     char path[4096];          /* the .mme file (when read) */

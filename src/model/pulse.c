@@ -270,6 +270,26 @@ static hn_status sled_channel(const hn_mme_test *t, const hn_mme_channel **out)
     return HN_OK;
 }
 
+/* The channel's samples a pulse takes (those from the one before t = 0 on)
+ * within the plausibility limits, a sample beyond them named by its line,
+ * number and time in the channel file (the message counted from t = 0 and
+ * named no line). */
+static hn_status channel_plausible(const hn_mme_channel *c)
+{
+    long first = lround(floor(-c->t0_s / c->dt_s + 1e-6));
+    for (size_t i = first > 0 ? (size_t)first : 0; i < c->n; i++) {
+        double a = c->v[i] * c->si_factor, t_ms = (c->t0_s + (double)i * c->dt_s) * 1e3;
+        if (fabs(a) <= HN_INPUT_MAX_ACCEL_MPS2 && t_ms <= HN_INPUT_MAX_TIME_MS)
+            continue;
+        char where[PATH_MAX + 16];
+        snprintf(where, sizeof where, "%s:%d", c->path, hn_mme_sample_line(c, i));
+        HN_TRY(hn_input_check_plausible(HN_INPUT_TIME, t_ms, where, i + 1, t_ms, "the time"));
+        HN_TRY(hn_input_check_plausible(HN_INPUT_SLED_AX, a, where, i + 1, t_ms,
+                                        "the sled acceleration"));
+    }
+    return HN_OK;
+}
+
 /* The sled channel from t = 0 (pre-trigger samples dropped; a first sample
  * after 0 refused), SI, on its own sampling. */
 static hn_status pulse_of_channel(const hn_mme_channel *c, hn_pulse *p)
@@ -343,7 +363,7 @@ hn_status hn_pulse_from_mme(const char *path, hn_pulse *p)
     if (st == HN_OK)
         st = pulse_of_channel(c, p);
     if (st == HN_OK)
-        st = check_plausible(c->path, NULL, p->t, p->a, p->n);
+        st = channel_plausible(c);
     if (st == HN_OK) {
         table_finish(p);
         /* a test whose Title or Comments say synthetic is (it was "measured",
