@@ -187,7 +187,12 @@ static void test_recovers_two_moved_parameters(void **state)
     assert_int_equal(p.tag, 'E');
     assert_int_equal(hn_model_param_tag_count(m, 'C'), 2); /* c0 and the table */
 
-    /* the log's best evaluation holds the file's values */
+    /* the log's best evaluation holds the file's values; its header says
+     * what a 0 in a rating column can stand for */
+    char *logtext = hn_test_slurp(log);
+    assert_non_null(strstr(logtext, "# iso, S, R*, peak*: 0 also where a run that ran (ok = 1) "
+                                    "gave no finite value"));
+    free(logtext);
     hn_table t;
     assert_int_equal(hn_table_read(log, &t), HN_OK);
     const double *J = hn_table_require(&t, "J"), *x0 = hn_table_require(&t, "x0"),

@@ -540,6 +540,12 @@ hn_status hn_calib_write_log(const hn_study *s, const hn_calib_options *o, const
                    "# ok = 0: the candidate did not load or run (J = %g; its R and peaks are "
                    "written as 0)\n",
                    HN_CALIB_FAILED);
+    /* a run that ran can still leave a value undefined (a rating of a
+     * channel it could not rate): the 0 written there is no rating of 0 */
+    hn_sbuf_printf(&b, "# iso, S, R*, peak*: 0 also where a run that ran (ok = 1) gave no finite "
+                       "value (a channel it could not rate, a score with a zero normaliser), "
+                       "which is no value of 0: the calibrated file's header and the report "
+                       "give the best candidate's\n");
     hn_sbuf_printf(&b, "eval,stage,ok,J,best,iso,penalty,wall_s");
     if (o->objective != HN_CALIB_ISO)
         hn_sbuf_printf(&b, ",S");
