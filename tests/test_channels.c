@@ -131,8 +131,10 @@ static void test_check(void **state)
     check_name("c2c3_rad", 0, "expected c2c3_deg");
     check_name("c2c3_spring_Ncm", 0, "expected c2c3_spring_Nm");
     check_name("neck_x_mm", 0, "unknown channel 'neck_x_mm'");
-    check_name("nic_m2ps2", 0, "unknown channel"); /* a criterion, no corridor */
-    check_name(HN_TIME_COLUMN, 0, "unknown channel");
+    /* a criterion is a known channel without corridors: said so (it read
+     * "unknown channel", though `headneck channels` lists it) */
+    check_name("nic_m2ps2", 0, "channel 'nic_m2ps2' takes no corridor (`headneck channels` marks");
+    check_name(HN_TIME_COLUMN, 0, "channel 'time_ms' takes no corridor");
 }
 
 static void test_joint_names(void **state)

@@ -173,8 +173,13 @@ hn_status hn_channel_check(const char *name, const char *what)
     const hn_channel_info *c = hn_channel_lookup(name, NULL, 0);
     if (c && (c->flags & HN_CH_CORRIDOR))
         return HN_OK;
-    if (!c)
-        HN_TRY(unit_mistake(name, what, 1));
+    if (c) /* a known channel without corridors (nic_m2ps2): it read "unknown" */
+        return hn_error(HN_ERR_INVALID,
+                        "%s: channel '%s' takes no corridor (`headneck channels` marks with C "
+                        "those that do, such as %s, %s, %s)",
+                        what, name, TABLE[HN_CH_HEAD_X].name, TABLE[HN_CH_HEAD_REL_T1].name,
+                        hn_channel_name_of(HN_CH_JOINT_ANGLE, "c2c3", example, sizeof example));
+    HN_TRY(unit_mistake(name, what, 1));
     return hn_error(HN_ERR_INVALID,
                     "%s: unknown channel '%s' (expected a simulator output such as %s, %s, %s)",
                     what, name, TABLE[HN_CH_HEAD_X].name, TABLE[HN_CH_HEAD_REL_T1].name,
