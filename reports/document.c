@@ -83,6 +83,33 @@ hn_status hn_doc_begin(const hn_doc_options *o, hn_document **out)
     return HN_OK;
 }
 
+void hn_doc_plain_text(const char *in, char *out, size_t len)
+{
+    static const struct {
+        const char *entity, *text;
+    } ent[] = {{"&amp;", "&"}, {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}};
+    size_t n = 0;
+    int tag = 0;
+    while (*in && n + 1 < len) {
+        if (tag || *in == '<') {
+            tag = *in != '>';
+            in++;
+            continue;
+        }
+        size_t e = 0, ne = sizeof ent / sizeof *ent;
+        while (e < ne && (*in != '&' || strncmp(in, ent[e].entity, strlen(ent[e].entity))))
+            e++;
+        if (e < ne) {
+            out[n++] = ent[e].text[0];
+            in += strlen(ent[e].entity);
+        } else {
+            out[n++] = *in++;
+        }
+    }
+    if (len)
+        out[n < len ? n : len - 1] = '\0';
+}
+
 hn_status hn_doc_page(hn_document *d, const char *name, const char *title, hn_figure_fn fn,
                       void *data)
 {
@@ -94,7 +121,11 @@ hn_status hn_doc_page(hn_document *d, const char *name, const char *title, hn_fi
     int k = d->npage++;
     doc_page *pg = &d->page[k];
     snprintf(pg->name, sizeof pg->name, "%s", name);
-    const char *t = title ? title : name;
+    /* index.txt is plain text: the title without its markup ("Upper-neck
+     * moment M<sub>y</sub>" read so there) */
+    char plain[sizeof pg->title * 2];
+    hn_doc_plain_text(title ? title : name, plain, sizeof plain);
+    const char *t = plain;
     size_t n = strlen(t);
     if (n < sizeof pg->title) {
         memcpy(pg->title, t, n + 1);

@@ -46,6 +46,10 @@ typedef struct hn_doc_options {
 hn_status hn_doc_begin(const hn_doc_options *o, hn_document **out);
 /* Draw the next page: fn(data) onto the PDF and into its staged PNG `name`;
  * title goes to index.txt. A progress line per page unless quiet. */
+/* A page title's plain text: Pango's markup tags dropped and its five
+ * entities (&amp; ...) turned into their characters ("NIC<sub>max</sub>":
+ * "NICmax"). */
+void hn_doc_plain_text(const char *in, char *out, size_t len);
 hn_status hn_doc_page(hn_document *d, const char *name, const char *title, hn_figure_fn fn,
                       void *data);
 /* Commit (see above) and free; on failure nothing is left and the message

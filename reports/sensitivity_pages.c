@@ -4,6 +4,7 @@
 #include "base/base.h"
 #include "io/csv.h"
 #include "reports/fig_calibration.h"
+#include "reports/document.h"
 #include "reports/fig_common.h"
 #include "reports/surface.h"
 
@@ -85,19 +86,6 @@ static void page(page_data *g, const hn_sensitivity *a, const hn_study *s, int t
                                  .synthetic = hn_study_target_synthetic(tg)};
 }
 
-/* The text of a label without its markup (NIC<sub>max</sub>: NICmax). */
-static void plain(const char *in, char *out, size_t len)
-{
-    size_t n = 0;
-    for (int tag = 0; *in && n + 1 < len; in++) {
-        tag = *in == '<' ? 1 : tag;
-        if (!tag)
-            out[n++] = *in;
-        tag = *in == '>' ? 0 : tag;
-    }
-    out[n] = '\0';
-}
-
 /* Every page into pdf (and PNGs, listed in png_set's index.txt as the
  * other reports list theirs: page, file and title, tab-separated). */
 static hn_status pages(hn_pdf *pdf, page_data *g, const hn_sensitivity *a, const hn_study *s,
@@ -131,7 +119,7 @@ static hn_status pages(hn_pdf *pdf, page_data *g, const hn_sensitivity *a, const
                         hn_png_render(png, HN_A4_LANDSCAPE_W_PT / 72.0, HN_A4_LANDSCAPE_H_PT / 72.0,
                                       150.0, hn_fig_tornado_fn, &g->d);
                 char title[sizeof g->title];
-                plain(g->title, title, sizeof title);
+                hn_doc_plain_text(g->title, title, sizeof title);
                 fprintf(index.fp, "%d\t%s\t%s (%s)\n", pg + 1, name, title, s->target[t].name);
             }
             pg++;

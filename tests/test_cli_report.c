@@ -7,6 +7,7 @@
  * same; bad calls and failed runs exit non-zero and leave no PDF.
  */
 #include "testutil.h"
+#include "reports/document.h"
 
 #include <math.h>
 #include <signal.h>
@@ -627,6 +628,37 @@ static void test_bad_calls(void **state)
 
 /* A load case that says synthetic: true marks the input page and the injury
  * page too (the two read the input alone, which said nothing). */
+/* index.txt is plain text: a page title with markup (a user's corridor of
+ * the upper-neck moment: "Upper-neck moment M<sub>y</sub>") is listed
+ * without it, its entities as characters. */
+static void test_index_titles_are_plain_text(void **state)
+{
+    (void)state;
+    char cor[600], pdf[600], png[600], ip[700];
+    snprintf(cor, sizeof cor, "%s/my_corridor.csv", dir);
+    snprintf(pdf, sizeof pdf, "%s/my.pdf", dir);
+    snprintf(png, sizeof png, "%s/my_png", dir);
+    hn_test_write(cor, "time_ms,upper_neck_my_Nm_lo,upper_neck_my_Nm_hi,head_x_mm_lo,head_x_mm_hi\n"
+                       "0,-5,5,-300,10\n250,-5,5,-300,10\n");
+    int rc = hn_test_run(out, sizeof out,
+                         "%s report models/female35.yaml --case 3 --corridors %s --no-sensitivity "
+                         "--out %s --png-dir %s --dpi 20 --quiet",
+                         HN_CLI, cor, pdf, png);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
+    snprintf(ip, sizeof ip, "%s/index.txt", png);
+    char *index = hn_test_slurp(ip);
+    if (!strstr(index, "\tcase3_upper_neck_my.png\tUpper-neck moment My, case 3") ||
+        strchr(index, '<') || strstr(index, "&amp;"))
+        fail_msg("index.txt:\n%s", index);
+    free(index);
+    char plain[64];
+    hn_doc_plain_text("NIC<sub>max</sub> &amp; N<sub>km</sub> &lt; 1", plain, sizeof plain);
+    assert_string_equal(plain, "NICmax & Nkm < 1");
+    hn_doc_plain_text("M<sub>y</sub>", plain, 3); /* cut to fit */
+    assert_string_equal(plain, "My");
+}
+
 static void test_synthetic_loadcase_marks_every_page(void **state)
 {
     (void)state;
@@ -662,6 +694,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_report_in_process),
         cmocka_unit_test(test_synthetic_loadcase_marks_every_page),
+        cmocka_unit_test(test_index_titles_are_plain_text),
         cmocka_unit_test(test_active_pages),
         cmocka_unit_test(test_report_from_validate),
         cmocka_unit_test(test_from_provenance),
