@@ -120,6 +120,8 @@ static void test_score(void **state)
     assert_non_null(strstr(text, "\"Nkm_quadrant\": \"NFA\""));
     assert_non_null(strstr(text, "the CSV names no intercepts"));
     assert_non_null(strstr(text, "\"grade\""));
+    /* T's default as score takes it: 20 ms here, the run, not the corridors' 30 */
+    assert_non_null(strstr(text, "\"T_ms\": 20,"));
     /* what was scored: the CSV (its header names no run here) and the
      * corridors (score --json named neither) */
     char want[1400];

@@ -30,7 +30,8 @@ int hn_cli_score(int argc, char **argv)
         HN_OPT_CORRIDORS(&corr, "the corridor set", .flags = HN_OPT_REQUIRED),
         HN_OPT_JSON(&json, HN_OPT_OUT_FILE_HELP("the scores as JSON")),
         HN_OPT_SOURCE(&source, .default_text = "the file's first"),
-        HN_OPT_T_MS(&T),
+        HN_OPT_T_MS_DEFAULT(&T, "what the corridors cover, or the simulation where it is "
+                                "shorter"),
         HN_OPT_END(),
     };
     int parsed = hn_opt_parse(&USAGE, opts, argc, argv);

@@ -153,10 +153,11 @@
 #define HN_OPT_SOURCE(p, ...)                                                                      \
     HN_OPT_STRING("--source", p, "NAME", "which source of an outline (polygon) corridor file",     \
                   __VA_ARGS__)
-#define HN_OPT_T_MS(p)                                                                             \
+#define HN_OPT_T_MS(p) HN_OPT_T_MS_DEFAULT(p, "what the corridors cover")
+#define HN_OPT_T_MS_DEFAULT(p, d)                                                                  \
     HN_OPT_CALLBACK("--T-ms", p, hn_opt_whole_ms, "T", "a whole number of ms from 1 to 1e6",       \
                     "the scores' evaluation interval [0, T], whole ms (the 1 ms rows)",            \
-                    .default_text = "what the corridors cover")
+                    .default_text = (d))
 
 /* the studies' parameters, seeds and names */
 #define HN_OPT_PARAMS(list, cnt, max)                                                              \
