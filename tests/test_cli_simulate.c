@@ -631,6 +631,33 @@ static void test_restraint_past_the_contour_is_noted(void **state)
         fail_msg("%s", out);
 }
 
+/* A prescribed T1 that turns over is noted (T1 held at 50 rad/s² for a
+ * second turns 1432°: it ran in silence); the bundled inputs are not. */
+static void test_impossible_t1_turn_is_noted(void **state)
+{
+    (void)state;
+    char in[600];
+    snprintf(in, sizeof in, "%s/turning.csv", dir);
+    FILE *fp = fopen(in, "w");
+    assert_non_null(fp);
+    fprintf(fp, "time_ms,sled_ax_mps2,t1_ax_mps2,t1_az_mps2,t1_alpha_radps2\n");
+    for (int i = 0; i <= 1000; i++)
+        fprintf(fp, "%d,0,0,0,50\n", i);
+    fclose(fp);
+    int rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35.yaml --case 3 --input %s --duration-ms 1000 "
+                         "--out %s/turning_out.csv",
+                         HN_CLI, in, dir);
+    /* θ = α t²/2 = 25 rad = 1432.4° at 1 s */
+    if (rc != 0 || !strstr(out, "note: case 3: T1 turned 1432 deg from its posture at t = 0 (at "
+                                "1000.0 ms), beyond any seated torso's motion"))
+        fail_msg("exit %d: %s", rc, out);
+    rc = hn_test_run(out, sizeof out,
+                     "%s simulate models/female35.yaml --case 3 --out %s/plain.csv", HN_CLI, dir);
+    assert_int_equal(rc, 0);
+    assert_null(strstr(out, "T1 turned"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -643,6 +670,7 @@ int main(void)
         cmocka_unit_test(test_control_needs_the_control_block),
         cmocka_unit_test(test_reflex_that_never_fires_is_said),
         cmocka_unit_test(test_restraint_past_the_contour_is_noted),
+        cmocka_unit_test(test_impossible_t1_turn_is_noted),
         cmocka_unit_test(test_short_run_leaves_nic_out),
         cmocka_unit_test(test_dynamics_option),
         cmocka_unit_test(test_injury_options),

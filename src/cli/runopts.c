@@ -376,38 +376,8 @@ hn_sim *hn_run_case(const hn_run_context *ctx, int case_number, const hn_run_opt
                     ? " on Simbody's system"
                     : "",
                 st.settle_steps, st.settle_time_s * 1e3, peak);
-    /* posture+reflex asked for, no reflex had: said (the run's header only
-     * read "from inf ms") */
-    if (!o->quiet && !(st.reflex_start_s <= o->duration_ms * 1e-3))
-        if (!isnan(st.reflex_start_s))
-            fprintf(stderr,
-                    "headneck %s: note: case %d: the reflex %s: the run is posture control "
-                    "with the dampers at the case's c(0) throughout (posture+reflex's dampers "
-                    "follow the reflex, not c(t); --control posture keeps c(t)); see the control "
-                    "block's onset_threshold_mps2 and reflex_delay_ms\n",
-                    cmd, case_number,
-                    isfinite(st.reflex_start_s)
-                        ? "starts after the run's end"
-                        : "never starts: T1's acceleration never reached its onset threshold");
-    /* a restraint pressed on the head at t = 0 (a negative backset): the run
-     * starts from a preload, as seat-test says (simulate said nothing of a
-     * 1197 N push and a -64 NIC at t = 0) */
-    const double *on = hn_sim_channel(sim, hn_channel_name(HN_CH_HR_CONTACT)),
-                 *fn = hn_sim_channel(sim, hn_channel_name(HN_CH_HR_NORMAL));
-    if (!o->quiet && on && fn && n && on[0] > 0.5)
-        fprintf(stderr,
-                "headneck %s: note: case %d: the head is on the restraint at t = 0 (its force "
-                "%.1f N): the values at t = 0 are the placement's preload, not the input's "
-                "(a backset below 0 presses the pad in)\n",
-                cmd, case_number, fn[0]);
-    if (!o->quiet && st.hr_deflection_max_m > st.hr_contour_radius_m)
-        fprintf(
-            stderr,
-            "headneck %s: note: case %d: the head restraint's foam deflected %.0f mm, more "
-            "than the head contour's %.0f mm radius: the pad has no bottoming (docs/model.md "
-            "§18.3), so the contact past that depth means nothing: give a stiffer foam (the seat "
-            "file's foam_k_N_per_m_n)\n",
-            cmd, case_number, st.hr_deflection_max_m * 1e3, st.hr_contour_radius_m * 1e3);
+    if (!o->quiet)
+        hn_run_case_notes(cmd, case_number, o, sim);
     return sim;
 }
 

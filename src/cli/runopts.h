@@ -159,6 +159,9 @@ typedef struct hn_run_how {
     const char *dynamics;   /* "chain" or "simbody" (rkm runs Simbody's system always) */
 } hn_run_how;
 void hn_run_how_of(const hn_run_options *o, const hn_run_context *ctx, hn_run_how *h);
+/* After a case ran (hn_run_case, unless --quiet): its notes on stderr,
+ * each "headneck CMD: note: case N: ..." (run_notes.c). */
+void hn_run_case_notes(const char *cmd, int case_number, const hn_run_options *o, hn_sim *sim);
 /* What validate's scores.json says the cases ran on (hn_json_run's
  * loadcase .. height_from): the load case and input files, the duration
  * and output interval, the head restraint and its placement with whose
