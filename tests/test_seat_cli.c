@@ -440,6 +440,12 @@ static void test_study_rows_and_shards(void **state)
     double height[8];
     assert_int_equal(study_col(w, "female35_active", 3, height, 8), 3);
     assert_true(height[0] == 30.0 && height[1] == 30.0 && height[2] == 30.0);
+    /* and the header and the plot say where the restraint was (neither did) */
+    assert_non_null(strstr(w, "\n# head restraint placed at backset the grid's, height 30 mm (the "
+                              "seat file's)\n"));
+    char page[8192];
+    assert_int_equal(hn_test_run(page, sizeof page, "pdftotext -raw '%s' -", pdf), 0);
+    assert_non_null(strstr(page, "head restraint placed at backset the grid's, height 30 mm"));
     /* the header names the command line: compare the rows */
     const char *rw = strstr(w, "\n0,"), *ra = strstr(sa, "\n0,");
     assert_non_null(rw);

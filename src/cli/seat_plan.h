@@ -10,6 +10,7 @@
 
 #include "common_options.h"
 #include "options.h"
+#include "model/restraint.h"
 
 #include <math.h>
 
@@ -86,6 +87,13 @@ int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char
 /* The study (seat-study): the grids' runs (backset_mm, hr_height_mm,
  * seatback_stiffness_scale) for every model, on threads threads, the shard
  * shard/nshard (0/0: all), one CSV row per run into p->out. */
+/* "head restraint placed at backset the grid's, height 30 mm (the seat
+ * file's)": where the study's runs put the restraint (each number the
+ * grid's, the option's, the seat file's or the block's default; hr NULL:
+ * "no head restraint"); out. */
+const char *hn_seat_study_placement(const hn_head_restraint *hr, int backset_swept,
+                                    int height_swept, double backset_mm, double height_mm,
+                                    char *out, size_t len);
 typedef struct hn_seat_study {
     const char *grid[8];
     int ngrid, threads, shard, nshard;

@@ -48,6 +48,7 @@ typedef struct study {
     int *model, *ok;
     hn_seat_study_cache *cache;
     double seat_backset_mm, seat_height_mm; /* the seat file's (NaN: no restraint) */
+    char placement[400];                    /* hn_seat_study_placement */
 } study;
 
 static double param(const study *s, const hn_sweep_run *run, int k, double fallback)
@@ -246,10 +247,9 @@ static int plot(const study *s, const hn_seat_study *st, long n)
     snprintf(title, sizeof title, "Seat study: %s seat, %s pulse: criteria against %s",
              s->seat->name, s->p->pulse, WORD[s->axis]);
     hn_seatrun_steps_text(s->p->dt_ms, s->p->settle_dt_ms, steps, sizeof steps);
-    snprintf(run, sizeof run, "case %d; control %s; %s; %s%s", s->p->case_number,
+    snprintf(run, sizeof run, "case %d; control %s; %s; %s; %s", s->p->case_number,
              s->p->control ? s->p->control : "each model file's own", steps,
-             hn_sweep_describe(s->sw),
-             s->p->no_restraint || !s->seat->has_head_restraint ? "; no head restraint" : "");
+             hn_sweep_describe(s->sw), s->placement);
     /* runs that failed are not drawn: said on the page (it looked like a
      * sparser grid), with the first of them */
     long failed = 0;
@@ -258,9 +258,7 @@ static int plot(const study *s, const hn_seat_study *st, long n)
     if (failed) {
         size_t u = strlen(run);
         snprintf(run + u, sizeof run - u,
-                 "; %ld of %ld runs FAILED, not drawn (the CSV's error "
-                 "column):",
-                 failed, n);
+                 "; %ld of %ld runs FAILED, not drawn (the CSV's error column):", failed, n);
         for (long i = 0, said = 0; i < n && said < 3; i++)
             if (!s->ok[i] && (u = strlen(run)) < sizeof run)
                 snprintf(run + u, sizeof run - u, "%s %s at %g", said++ ? "," : "",
@@ -304,6 +302,8 @@ static void header(FILE *fp, const study *s, char *line)
                 s->pulse->synthetic       ? "SYNTHETIC: its file says so"
                 : s->pulse->reconstructed ? "RECONSTRUCTED, not the protocol's own curve"
                                           : "measured"); /* it said RECONSTRUCTED of any */
+    if (fp) /* where the restraint was (the header did not say) */
+        fprintf(fp, "# %s\n", s->placement);
     for (int k = 0; k < s->p->nmodel; k++) {
         char ctl[160], lead[80];
         int passive =
@@ -407,8 +407,9 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     s.pulse = &pulse;
     s.seat_backset_mm = s.seat_height_mm = NAN;
     hn_head_restraint hr;
-    if (seat.has_head_restraint && !p->no_restraint &&
-        hn_head_restraint_load(p->seat, &hr) == HN_OK)
+    int has_hr = seat.has_head_restraint && !p->no_restraint &&
+                 hn_head_restraint_load(p->seat, &hr) == HN_OK;
+    if (has_hr)
         s.seat_backset_mm = 1e3 * hn_head_restraint_backset_m(&hr),
         s.seat_height_mm = 1e3 * hn_head_restraint_height_m(&hr);
     int rc = 0, controlled = 0;
@@ -432,6 +433,8 @@ int hn_seat_plan_run_study(const char *cmd, const hn_seat_plan *p, const hn_seat
     s.sw = sw;
     if (rc == 0)
         rc = plan(&s, st, sw);
+    hn_seat_study_placement(has_hr ? &hr : NULL, s.col[1] >= 0, s.col[2] >= 0, p->backset_mm,
+                            p->hr_height_mm, s.placement, sizeof s.placement);
     if (rc == 0)
         rc = execute(&s, st, sw, line);
     hn_sweep_free(sw);
