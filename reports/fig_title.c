@@ -26,6 +26,24 @@ static void info_line(cairo_t *cr, double x, double *y, double w, const char *ke
     *y += hn_text_block(cr, line, (hn_font){HN_FONT_LABEL, 0}, HN_COLOR_TEXT, x, *y, w) + 1.5;
 }
 
+/* A file's line on the title page at most PATH_CHARS bytes, its middle
+ * cut with "…" (a path of 800 characters took the room of the parameter
+ * tables and the page failed; the CSVs and scores.json give it whole). */
+#define PATH_CHARS 180
+static const char *shortened(const char *v, char *out, size_t len)
+{
+    size_t n = v ? strlen(v) : 0;
+    if (n <= PATH_CHARS || len < PATH_CHARS + 8)
+        return v;
+    size_t head = 60, tail = PATH_CHARS - head - 3;
+    while (head > 0 && ((unsigned char)v[head] & 0xC0) == 0x80) /* whole characters */
+        head--;
+    while (tail > 0 && ((unsigned char)v[n - tail] & 0xC0) == 0x80)
+        tail--;
+    snprintf(out, len, "%.*s\xe2\x80\xa6%s", (int)head, v, v + n - tail);
+    return out;
+}
+
 /* One parameter table: header + rows [r0, r1). Cells live in buf. */
 static double param_table(cairo_t *cr, const hn_model *m, int r0, int r1, double x, double y,
                           double w, double font, int source_chars)
@@ -127,9 +145,10 @@ hn_status hn_fig_title(cairo_t *cr, double width, double height, const hn_fig_ti
     }
     double x = MARGIN, y = y0 + 2.0, w = width - 2 * MARGIN;
     info_line(cr, x, &y, w, "Model", hn_model_description(m));
-    info_line(cr, x, &y, w, "Model file", hn_model_path(m));
-    info_line(cr, x, &y, w, "Load case", d->loadcase);
-    info_line(cr, x, &y, w, "Input", d->input_source);
+    char cut[3][PATH_CHARS + 8];
+    info_line(cr, x, &y, w, "Model file", shortened(hn_model_path(m), cut[0], sizeof cut[0]));
+    info_line(cr, x, &y, w, "Load case", shortened(d->loadcase, cut[1], sizeof cut[1]));
+    info_line(cr, x, &y, w, "Input", shortened(d->input_source, cut[2], sizeof cut[2]));
     info_line(cr, x, &y, w, "Corridors", d->corridor_source);
     if (d->run && d->run[0])
         info_line(cr, x, &y, w, "Run", d->run);

@@ -306,6 +306,15 @@ static void test_report_from_validate(void **state)
     free(json);
     hn_test_free_texts(a, na);
     hn_test_free_texts(b, nb);
+    /* a case the folder lacks: refused, and the progress line before it
+     * says the cases are to be read, not that they were ("5 case(s) read
+     * from DIR", then the refusal) */
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35.yaml --from %s --case 1 --no-sensitivity --out %s",
+                     HN_CLI, vd, pdf_a);
+    if (rc == 0 || !strstr(out, "report: female35, 1 case(s), to be read from ") ||
+        !strstr(out, "case1.csv"))
+        fail_msg("report --from, case 1: exit %d: %s", rc, out);
 }
 
 /* --from checks the CSVs' provenance against the model and the options,
@@ -659,6 +668,32 @@ static void test_index_titles_are_plain_text(void **state)
     assert_string_equal(plain, "My");
 }
 
+/* A model under a path of about 800 characters: the title page shortens
+ * its file lines (it failed, "75 parameters do not fit on the page"). */
+static void test_long_model_path(void **state)
+{
+    (void)state;
+    char deep[1200], pdf[1300];
+    int n = snprintf(deep, sizeof deep, "%s", dir);
+    for (int k = 0; k < 12; k++)
+        n += snprintf(deep + n, sizeof deep - (size_t)n, "/%060d", k);
+    int rc = hn_test_run(out, sizeof out, "mkdir -p %s && ln -s %s/models %s/models", deep,
+                         HN_SOURCE_DIR, deep);
+    assert_int_equal(rc, 0);
+    snprintf(pdf, sizeof pdf, "%s/long.pdf", dir);
+    rc = hn_test_run(out, sizeof out,
+                     "%s report %s/models/female35.yaml --case 3 --no-sensitivity --out %s --quiet",
+                     HN_CLI, deep, pdf);
+    if (rc != 0)
+        fail_msg("a model path of %zu characters: exit %d: %s", strlen(deep) + 23, rc, out);
+    int np = 0;
+    char **pages = hn_test_pdf_page_texts(pdf, &np);
+    assert_true(np > 1);
+    assert_non_null(strstr(pages[0], "\xe2\x80\xa6")); /* the middle of the path cut */
+    assert_non_null(strstr(pages[0], "female35.yaml"));
+    hn_test_free_texts(pages, np);
+}
+
 static void test_synthetic_loadcase_marks_every_page(void **state)
 {
     (void)state;
@@ -695,6 +730,7 @@ int main(void)
         cmocka_unit_test(test_report_in_process),
         cmocka_unit_test(test_synthetic_loadcase_marks_every_page),
         cmocka_unit_test(test_index_titles_are_plain_text),
+        cmocka_unit_test(test_long_model_path),
         cmocka_unit_test(test_active_pages),
         cmocka_unit_test(test_report_from_validate),
         cmocka_unit_test(test_from_provenance),

@@ -404,7 +404,7 @@ int hn_cli_report(int argc, char **argv)
     rc = 1;
     if (!J->o.quiet)
         fprintf(stderr, "report: %s, %d case(s)%s%s\n", hn_model_name(model), J->ncase,
-                J->from ? " read from " : "", J->from ? J->from : "");
+                J->from ? ", to be read from " : "", J->from ? J->from : "");
     for (int s = 0; s < nset; s++)
         if (!prepare_set(&job[s], model))
             goto done;
