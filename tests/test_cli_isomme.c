@@ -763,7 +763,7 @@ static void test_export_a_simulation_run(void **state)
     hn_mme_test *t;
     if (hn_mme_read(mme, &t) != HN_OK)
         fail_msg("%s", hn_last_error());
-    assert_int_equal(t->nchan, 19); /* 16 raw, the loads at CFC 1000 / 600 */
+    assert_int_equal(t->nchan, 20); /* 16 raw, the loads at CFC 1000 / 600, the sled */
     hn_table tab;
     assert_int_equal(hn_table_read(sim, &tab), HN_OK);
     for (int i = 0; i < t->nchan; i++) {

@@ -191,6 +191,7 @@ static const struct {
     {"upper_neck_fx_cfc1000_N", "10NECKUP0000FOXA", "N"},
     {"upper_neck_fz_cfc1000_N", "10NECKUP0000FOZA", "N"},
     {"upper_neck_my_cfc600_Nm", "10NECKUP0000MOYB", "Nm"},
+    {"sled_ax_mps2", "S0SLED000000ACX0", "m/(s*s)"},
 };
 #define NTABLE (sizeof TABLE / sizeof *TABLE)
 

@@ -7,8 +7,10 @@
  * (isomme.h, CHANNEL CODES, gives the tables):
  *  [0] test object 1: RED B "1..9: vehicle n, also used to code several
  *      individual test objects in special setups" - the test's one test
- *      object, named in the test file ("Name of test object 1"). Not S
- *      (sled: transducers on the sled itself) nor D (dummy as an impactor).
+ *      object, named in the test file ("Name of test object 1"). Not D
+ *      (dummy as an impactor); S (sled: transducers on the sled itself)
+ *      for the sled's acceleration alone, where import-mme and the seat
+ *      test's pulse reader look for it (??SLED??????ACX?).
  *  [1] position 0: RED B "undefined" - a simulated sled seat is none of the
  *      vehicle seat positions 1..9, A..Z.
  *  [2..5] main location: HEAD, NECK, THSP (thoracic spine), NICR ("NIC, rear
@@ -89,6 +91,9 @@ static const mme_channel CHANNELS[] = {
     {HN_CH_NKM, "10NKMC0000000000", "1", "Nkm", "NOVALUE",
      "Nkm(t) in the quadrant the upper-neck load lies in, from the CFC 1000 shear force and "
      "CFC 600 moment, with the run's intercepts (the simulation CSV's header names them)"},
+    {HN_CH_SLED_AX, "S0SLED000000ACX0", "m/(s*s)", "Sled acceleration X", "NOVALUE",
+     "the sled's acceleration along its rails, forward positive: the run's input, from which "
+     "NIC's T0 is taken; test object S (RED B: transducers on the sled itself)"},
 };
 #define NCHANNELS ((int)(sizeof CHANNELS / sizeof *CHANNELS))
 
