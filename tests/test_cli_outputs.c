@@ -249,6 +249,10 @@ static void test_refused_targets_and_links(void **state)
     char never[512];
     path_of(never, sizeof never, "not_there");
     assert_false(hn_test_exists(never));
+    /* simulate --format iso-mme says why (it said "--out must be a file") */
+    int rk = hn_test_run(out, sizeof out, "%s " SIM " --format iso-mme --out %s", HN_CLI, kept);
+    if (rk != 2 || !strstr(out, "a read-only file (mode 0444): not replaced"))
+        fail_msg("--format iso-mme --out a read-only file: exit %d: %s", rk, out);
     char *k = hn_test_slurp(kept);
     assert_string_equal(k, "keep me\n");
     free(k);

@@ -452,6 +452,59 @@ static void test_set_refuses_bad_members(void **state)
     assert_int_equal(leftovers(d), 0);
 }
 
+/* An output set replaces no read-only file (a member, a file in a member
+ * folder it replaces whole, one it would remove): each was replaced in
+ * silence, exit 0, and came back 0644. A replaced member keeps its mode, as
+ * a single output does (a 0600 file came back 0644, world-readable). */
+static void test_set_keeps_read_only_files_and_modes(void **state)
+{
+    (void)state;
+    char d[512], p[PATH_MAX * 2], q[PATH_MAX * 2];
+    path_of(d, sizeof d, "set6");
+    assert_int_equal(mkdir(d, 0777), 0);
+    snprintf(p, sizeof p, "%s/kept.csv", d);
+    hn_test_write(p, "keep\n");
+    assert_int_equal(chmod(p, 0444), 0);
+    snprintf(q, sizeof q, "%s/tree", d);
+    assert_int_equal(mkdir(q, 0777), 0);
+    snprintf(q, sizeof q, "%s/tree/kept.001", d);
+    hn_test_write(q, "keep\n");
+    assert_int_equal(chmod(q, 0444), 0);
+    hn_outset *s;
+    char staged[PATH_MAX * 2];
+    assert_int_equal(hn_outset_begin(d, "t", &s), HN_OK);
+    const char *names[] = {"kept.csv", "tree"};
+    for (int k = 0; k < 2; k++) {
+        hn_status st = k ? hn_outset_folder(s, names[k], staged, sizeof staged)
+                         : hn_outset_file(s, names[k], staged, sizeof staged);
+        assert_int_equal(st, HN_ERR_ARG);
+        assert_non_null(strstr(hn_last_error(), "a read-only file (mode 0444): not replaced"));
+    }
+    assert_int_equal(hn_outset_remove(s, "kept.csv"), HN_ERR_ARG);
+    hn_outset_abort(s);
+    char *t = hn_test_slurp(p);
+    assert_string_equal(t, "keep\n");
+    free(t);
+    /* made writable but private: replaced, and still private */
+    assert_int_equal(chmod(p, 0600), 0);
+    assert_int_equal(chmod(q, 0640), 0);
+    assert_int_equal(hn_outset_begin(d, "t", &s), HN_OK);
+    assert_int_equal(hn_outset_file(s, "kept.csv", staged, sizeof staged), HN_OK);
+    hn_test_write(staged, "new\n");
+    assert_int_equal(hn_outset_folder(s, "tree", staged, sizeof staged), HN_OK);
+    assert_int_equal(hn_outset_file(s, "tree/kept.001", staged, sizeof staged), HN_OK);
+    hn_test_write(staged, "new\n");
+    assert_int_equal(hn_outset_commit(s), HN_OK);
+    struct stat sb;
+    assert_int_equal(stat(p, &sb), 0);
+    assert_int_equal(sb.st_mode & 07777, 0600);
+    assert_int_equal(stat(q, &sb), 0);
+    assert_int_equal(sb.st_mode & 07777, 0640);
+    t = hn_test_slurp(q);
+    assert_string_equal(t, "new\n");
+    free(t);
+}
+
 /* hn_outset_remove: a file of the folder an earlier write left (an ISO-MME
  * test's surplus channel) goes at commit, under the set's lock and before
  * its manifest (export-mme removed them after the lock was released, where
@@ -529,6 +582,7 @@ int main(void)
         cmocka_unit_test(test_set_refuses_bad_members),
         cmocka_unit_test(test_command_line_is_quoted_and_fits),
         cmocka_unit_test(test_set_removes_at_commit_only),
+        cmocka_unit_test(test_set_keeps_read_only_files_and_modes),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -18,6 +18,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -465,6 +466,23 @@ static void test_reflex_onset_from_the_pulse(void **state)
     assert_true(first_up > t_on + 50.0 - 1e-6 && first_up < t_on + 50.0 + 0.2 + 1e-6);
     assert_true(last_zero < first_up && a[tab.nrow - 1] > 0.05);
     hn_table_free(&tab);
+    /* a read-only criteria.json is refused before the run, exit 2, and the
+     * time histories stay the earlier run's (they were replaced, then the
+     * criteria refused: one run's histories beside another's criteria) */
+    char crit[PATH_MAX + 32];
+    snprintf(crit, sizeof crit, "%s/criteria.json", dir);
+    assert_int_equal(chmod(crit, 0444), 0);
+    char *before = hn_test_slurp(path);
+    rc = hn_test_run(out, sizeof out,
+                     "%s --model models/female35_active.yaml --seat models/seats/generic.yaml "
+                     "--pulse medium --settle-ms 1500 --duration-ms 120 --backset-mm 10 --out %s",
+                     HN_SEAT_HOST_CLI, dir);
+    if (rc != 2 || !strstr(out, "criteria.json: a read-only file (mode 0444): not replaced"))
+        fail_msg("exit %d: %s", rc, out);
+    char *after = hn_test_slurp(path);
+    assert_string_equal(before, after);
+    free(before);
+    free(after);
     hn_test_rmdir(dir);
 }
 

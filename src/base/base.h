@@ -155,6 +155,13 @@ typedef struct hn_out_target {
  * what it is when it cannot be an output, HN_ERR_IO if it cannot be
  * examined. */
 hn_status hn_out_resolve(const char *path, hn_out_target *t);
+/* An existing regular file (sb its stat) that headneck may replace: one
+ * with a write permission bit that this user may write. HN_ERR_ARG naming
+ * name otherwise ("a read-only file (mode 0444): not replaced", "not
+ * writable by this user"): every writer, an output set's members too,
+ * asks before it replaces a file. */
+struct stat;
+hn_status hn_out_check_writable(const char *name, const char *file, const struct stat *sb);
 /* For messages: "standard output" for "-", a staged member of an output
  * set by its place in the set's folder, else path. */
 const char *hn_out_name(const char *path);

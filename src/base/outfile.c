@@ -86,6 +86,25 @@ static void link_text(const char *path, char *out, size_t len)
     out[n > 0 ? n : 0] = '\0';
 }
 
+hn_status hn_out_check_writable(const char *name, const char *file, const struct stat *sb)
+{
+    /* A file nobody may write, or this user may not, was made so to keep
+     * it: the rename over it needs only the folder's permission (and root's
+     * access(2) ignores the file's bits), so both are asked. */
+    unsigned mode = (unsigned)(sb->st_mode & 07777);
+    if (!(sb->st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)))
+        return hn_error(HN_ERR_ARG,
+                        "%s: a read-only file (mode %04o): not replaced; make it writable "
+                        "(chmod u+w) or write elsewhere",
+                        name, mode);
+    if (access(file, W_OK) != 0)
+        return hn_error(HN_ERR_ARG,
+                        "%s: not writable by this user (its owner uid %ld, mode %04o): not "
+                        "replaced; write elsewhere",
+                        name, (long)sb->st_uid, mode);
+    return HN_OK;
+}
+
 hn_status hn_out_resolve(const char *path, hn_out_target *t)
 {
     memset(t, 0, sizeof *t);
@@ -128,15 +147,7 @@ hn_status hn_out_resolve(const char *path, hn_out_target *t)
         t->kind = HN_OUT_REPLACE;
         if (link && !realpath(path, t->file))
             return hn_error(HN_ERR_IO, "%s: cannot resolve the link: %s", path, strerror(errno));
-        /* A file nobody may write, or this user may not, was made so to
-         * keep it: the rename over it needs only the folder's permission
-         * (and root's access(2) ignores the file's), so both are asked. */
-        if (!(sb.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) || access(t->file, W_OK) != 0)
-            return hn_error(HN_ERR_ARG,
-                            "%s: a read-only file (mode %04o): not replaced; make it writable "
-                            "(chmod u+w) or write elsewhere",
-                            path, (unsigned)(sb.st_mode & 07777));
-        return HN_OK;
+        return hn_out_check_writable(path, t->file, &sb);
     }
     if (S_ISCHR(sb.st_mode) || S_ISFIFO(sb.st_mode)) {
         t->kind = HN_OUT_DEVICE;

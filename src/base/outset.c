@@ -253,8 +253,59 @@ static int folder_of(const hn_outset *s, const char *name)
     return -1;
 }
 
+/* Every regular file under folder d may be replaced (hn_out_check_writable):
+ * a folder member replaces its predecessor whole. */
+static hn_status check_tree(const char *d, int depth)
+{
+    DIR *dp = depth < 16 ? opendir(d) : NULL;
+    if (!dp)
+        return HN_OK;
+    hn_status st = HN_OK;
+    struct dirent *e;
+    while (st == HN_OK && (e = readdir(dp))) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+            continue;
+        char p[PATH_MAX * 2];
+        struct stat sb;
+        snprintf(p, sizeof p, "%s/%s", d, e->d_name);
+        if (lstat(p, &sb) != 0)
+            continue;
+        st = S_ISDIR(sb.st_mode) ? check_tree(p, depth + 1)
+           : S_ISREG(sb.st_mode) ? hn_out_check_writable(p, p, &sb)
+                                 : HN_OK;
+    }
+    closedir(dp);
+    return st;
+}
+
+/* The new tree's files take the permissions of their namesakes in the old
+ * (a replaced file keeps its mode, as a single output does). */
+static void copy_modes(const char *old, const char *fresh, int depth)
+{
+    DIR *dp = depth < 16 ? opendir(fresh) : NULL;
+    if (!dp)
+        return;
+    struct dirent *e;
+    while ((e = readdir(dp))) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
+            continue;
+        char o[PATH_MAX * 2], f[PATH_MAX * 2];
+        struct stat so, sf;
+        snprintf(o, sizeof o, "%s/%s", old, e->d_name);
+        snprintf(f, sizeof f, "%s/%s", fresh, e->d_name);
+        if (lstat(f, &sf) != 0 || lstat(o, &so) != 0)
+            continue;
+        if (S_ISDIR(sf.st_mode) && S_ISDIR(so.st_mode))
+            copy_modes(o, f, depth + 1);
+        else if (S_ISREG(sf.st_mode) && S_ISREG(so.st_mode))
+            (void)chmod(f, so.st_mode & 07777);
+    }
+    closedir(dp);
+}
+
 /* DIR/NAME may take the member: nothing there, or a regular file (a folder
- * for a folder member), every folder on the way a folder. */
+ * for a folder member) that may be replaced (not read-only; nor any file
+ * in a folder), every folder on the way a folder. */
 static hn_status check_target(const hn_outset *s, const char *name, int folder)
 {
     char p[PATH_MAX * 2];
@@ -272,8 +323,10 @@ static hn_status check_target(const hn_outset *s, const char *name, int folder)
     struct stat sb;
     if (lstat(p, &sb) != 0)
         return HN_OK;
-    if (folder ? S_ISDIR(sb.st_mode) : S_ISREG(sb.st_mode))
-        return HN_OK;
+    if (folder && S_ISDIR(sb.st_mode))
+        return check_tree(p, 0);
+    if (!folder && S_ISREG(sb.st_mode))
+        return hn_out_check_writable(p, p, &sb);
     return hn_error(HN_ERR_ARG, "%s: %s; an output set replaces only %s", p,
                     S_ISLNK(sb.st_mode)   ? "a symbolic link"
                     : S_ISDIR(sb.st_mode) ? "a folder"
@@ -350,6 +403,11 @@ hn_status hn_outset_remove(hn_outset *s, const char *name)
     if (!plain_name(name))
         return hn_error(HN_ERR_ARG, "%s/%s: not a name an output set can remove", s->dir,
                         name ? name : "");
+    char p[PATH_MAX * 2]; /* a file made read-only is kept, as one it would replace */
+    struct stat sb;
+    snprintf(p, sizeof p, "%s/%s", s->dir, name);
+    if (lstat(p, &sb) == 0 && S_ISREG(sb.st_mode))
+        HN_TRY(hn_out_check_writable(p, p, &sb));
     if (s->nrm == s->caprm) {
         int cap = s->caprm ? 2 * s->caprm : 8;
         char **rm = realloc(s->rm, (size_t)cap * sizeof *rm);
@@ -428,7 +486,10 @@ static hn_status move_member(const hn_outset *s, int i)
         *q = '/';
     }
     struct stat sb;
+    if (!m->folder && lstat(to, &sb) == 0 && S_ISREG(sb.st_mode))
+        (void)chmod(from, sb.st_mode & 07777); /* the replaced file's mode, as a single output */
     if (m->folder && lstat(to, &sb) == 0) {
+        copy_modes(to, from, 0);
         char old[PATH_MAX * 2];
         snprintf(old, sizeof old, "%s/.old-%d", s->staging, i);
         if (rename(to, old) != 0)

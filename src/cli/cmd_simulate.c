@@ -30,7 +30,11 @@ static int check_outputs(const hn_run_context *ctx, const char *out, int iso_mme
     char dir[4200];
     hn_out_target t;
     if (iso_mme &&
-        (hn_out_resolve(out, &t) != HN_OK || (t.kind != HN_OUT_NEW && t.kind != HN_OUT_REPLACE))) {
+        hn_out_resolve(out, &t) != HN_OK) { /* a read-only file: why (it said "not a file") */
+        fprintf(stderr, "headneck simulate: --out %s\n", hn_last_error());
+        return 2;
+    }
+    if (iso_mme && t.kind != HN_OUT_NEW && t.kind != HN_OUT_REPLACE) {
         fprintf(stderr, "headneck simulate: --format iso-mme writes the test beside FILE.csv: "
                         "--out must be a file, not standard output or a device\n");
         return 2;

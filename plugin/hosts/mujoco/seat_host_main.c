@@ -242,6 +242,14 @@ static int make_out(const options *o, char *csv, char *json, size_t len)
     }
     snprintf(csv, len, "%s/time_histories.csv", o->out);
     snprintf(json, len, "%s/criteria.json", o->out);
+    /* both may be written, before the run: a read-only criteria.json was
+     * refused after the new time histories had replaced the old */
+    hn_out_target t;
+    for (int k = 0; k < 2; k++)
+        if (hn_out_resolve(k ? json : csv, &t) != HN_OK) {
+            fprintf(stderr, ME ": %s\n", hn_last_error());
+            return 2;
+        }
     return 0;
 }
 
@@ -302,9 +310,9 @@ int main(int argc, char **argv)
     ro.hr_height_mm = o.hr_height_mm;
     ro.csv_title = ME;
     char csv[PATH_MAX + 32], json[PATH_MAX + 32], err[1500];
-    if (o.out && make_out(&o, csv, json, sizeof csv) != 0) {
+    if (o.out && (rc = make_out(&o, csv, json, sizeof csv)) != 0) {
         hn_pulse_free(&pulse);
-        return 1;
+        return rc;
     }
     ro.csv_path = o.out ? csv : NULL;
     hn_seatrun_result r;
