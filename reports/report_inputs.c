@@ -299,6 +299,9 @@ hn_status hn_report_score_case(hn_report_case *c, const hn_corridor_set *cs, dou
 hn_status hn_report_check_channels(const char *channels, const hn_report_case *c,
                                    const hn_corridor_set *cs)
 {
+    if (channels && !*channels) /* it drew no corridor page, in silence */
+        return hn_error(HN_ERR_ARG, "--channels '': expected channel names (comma-separated) or "
+                                    "'all'");
     for (const char *q = channels && strcmp(channels, "all") ? channels : ""; *q;) {
         const char *end = strchr(q, ',');
         int k = end ? (int)(end - q) : (int)strlen(q), found = 0;

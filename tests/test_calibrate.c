@@ -468,6 +468,21 @@ static void test_refused_before_any_run(void **state)
     if (rc != 2 || !strstr(out, "--peak-margin and --no-peak-limit: give one"))
         fail_msg("--no-peak-limit --peak-margin: exit %d: %s", rc, out);
     assert_false(hn_test_exists(cal));
+    /* a channel weighted twice (the first won in silence), and a fit set
+     * given as a validation set (its scores were called "never seen by the
+     * objective") */
+    const char *twice[][2] = {{"--weight head_rel_t1_deg=3 --weight head_rel_t1_deg=0",
+                               "one weight per channel: head_rel_t1_deg has 3 already"},
+                              {"--validate-on " STEMPER_LC,
+                               "is the fit set " STEMPER_LC " (--loadcase): a set the "
+                               "objective fits is no validation"}};
+    for (int k = 0; k < 2; k++) {
+        rc = hn_test_run(out, sizeof out, "%s calibrate %s --loadcase %s %s %s --out %s", HN_CLI,
+                         FEMALE35, STEMPER_LC, param, twice[k][0], cal);
+        if (rc != 2 || !strstr(out, twice[k][1]))
+            fail_msg("%s: exit %d: %s", twice[k][0], rc, out);
+        assert_false(hn_test_exists(cal));
+    }
 }
 
 /* Scaled copies share what their origins share: the Humm set scaled to

@@ -920,6 +920,21 @@ static void test_export_bad_calls_leave_no_output(void **state)
     char listing[4096];
     hn_test_run(listing, sizeof listing, "ls %s | grep -c '\\.tmp'", dir);
     assert_string_equal(listing, "0\n");
+    /* simulate --format iso-mme names its test after --out: a name that is
+     * no test number is refused before the run and the file kept (the run
+     * replaced it, then failed advising an option simulate lacks) */
+    char spaced[600];
+    snprintf(spaced, sizeof spaced, "%s/a b.csv", dir);
+    hn_test_write(spaced, "old\n");
+    int rc = hn_test_run(out, sizeof out,
+                         "%s simulate models/female35.yaml --case 3 --format iso-mme --out '%s'",
+                         HN_CLI, spaced);
+    if (rc != 2 || !strstr(out, "--format iso-mme names its test after the file, 'a b'") ||
+        strstr(out, "simulated"))
+        fail_msg("exit %d: %s", rc, out);
+    char *kept = hn_test_slurp(spaced);
+    assert_string_equal(kept, "old\n");
+    free(kept);
 }
 
 int main(void)

@@ -579,6 +579,9 @@ static void test_bad_calls(void **state)
          "--motion: case 4 is not among the report's cases"},
         {"models/female35.yaml --out X.pdf --case 3 --channels head_x_mm,nope --no-sensitivity", 1,
          "'nope' is not a scored channel"},
+        /* an empty list drew no corridor page, exit 0 */
+        {"models/female35.yaml --out X.pdf --case 3 --channels '' --no-sensitivity", 1,
+         "--channels '': expected channel names (comma-separated) or 'all'"},
         {"models/nope.yaml --out X.pdf", 1, "models/nope.yaml"},
         {"models/female35.yaml --out X.pdf --passive models/loadcases/nope.yaml", 1,
          "models/loadcases/nope.yaml"},

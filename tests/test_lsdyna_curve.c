@@ -269,6 +269,13 @@ static void test_cli_errors(void **state)
     assert_near(hn_table_require(&t, "t1_alpha_radps2")[1], 4.0, 1e-12);
     assert_near(hn_table_require(&t, "sled_ax_mps2")[1], 0.0, 0);
     hn_table_free(&t);
+    /* --scale 0 makes every value 0: refused (it wrote an input of zeros) */
+    char zero[600];
+    snprintf(zero, sizeof zero, "%s/zero.csv", dir);
+    rc = hn_test_run(out, sizeof out, "%s import-curve %s --out %s --scale 0", HN_CLI, p, zero);
+    if (rc != 2 || !strstr(out, "--scale 0: every value would be 0"))
+        fail_msg("exit %d: %s", rc, out);
+    assert_int_equal(hn_test_exists(zero), 0);
     /* without --scale, a curve in LS-DYNA's mm-ms units: an angular
      * acceleration in rad/ms^2 is 1e6 rad/s^2 (t1_alpha took the linear
      * channels' 1000, a thousandth of the curve's value); t1_az keeps 1000 */

@@ -70,6 +70,13 @@ static int weight_option(const char *v, void *dst, char *why, size_t len)
     }
     if (!eq || eq == v || !hn_opt_number(eq + 1, &w) || o->nweight == HN_CORRIDOR_MAX)
         return 0;
+    for (int j = 0; j < o->nweight; j++) /* the first won in silence */
+        if (strlen(o->weight[j].channel) == (size_t)(eq - v) &&
+            !strncmp(o->weight[j].channel, v, (size_t)(eq - v))) {
+            snprintf(why, len, "one weight per channel: %s has %g already", o->weight[j].channel,
+                     o->weight[j].w);
+            return 0;
+        }
     hn_calib_weight *k = &o->weight[o->nweight++];
     snprintf(k->channel, sizeof k->channel, "%.*s", (int)(eq - v), v);
     k->w = w;
@@ -316,6 +323,15 @@ int hn_cli_calibrate(int argc, char **argv)
     int rc = parse_args(argc, argv, &a);
     if (rc >= 0)
         return rc;
+    for (int v = 0; v < a.nvalidate; v++) /* a fit set is no validation (it was called unseen) */
+        for (int f = 0; f < a.nloadcase; f++)
+            if (hn_arg_same_file(a.validate[v], a.loadcase[f])) {
+                fprintf(stderr,
+                        "headneck " CMD ": --validate-on %s is the fit set %s (%s): a set the "
+                        "objective fits is no validation; give another load case\n",
+                        a.validate[v], a.loadcase[f], HN_OPT_NAME_LOADCASE);
+                return 2;
+            }
     static hn_study fit, val; /* large */
     memset(&fit, 0, sizeof fit);
     memset(&val, 0, sizeof val);

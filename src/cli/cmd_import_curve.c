@@ -145,6 +145,11 @@ int hn_cli_import_curve(int argc, char **argv)
 {
     import_args args;
     int rc = parse_args(argc, argv, &args);
+    if (rc < 0 && args.scale == 0.0) { /* every value 0: an input of nothing (it was written) */
+        fprintf(stderr, "headneck import-curve: --scale 0: every value would be 0; expected the "
+                        "curve's unit factor (1000 for mm/ms^2, or negative to turn its sign)\n");
+        rc = 2;
+    }
     if (rc < 0)
         rc = import_curve(&args, argc, argv);
     free(args.comments);

@@ -39,6 +39,16 @@ static int check_outputs(const hn_run_context *ctx, const char *out, int iso_mme
                         "--out must be a file, not standard output or a device\n");
         return 2;
     }
+    char num[256]; /* the test is named after the file: checked before the run (it was after) */
+    if (iso_mme && hn_mme_export_number(out, NULL, num, sizeof num) != HN_OK) {
+        hn_error_clear();
+        fprintf(stderr,
+                "headneck simulate: --out %s: --format iso-mme names its test after the file, "
+                "'%s', and a test number takes letters, digits, '_', '-' and '.' (not first): "
+                "give --out such a name, or export-mme the CSV with --test-number\n",
+                out, num);
+        return 2;
+    }
     if (iso_mme && hn_mme_replace_beside(out, dir, sizeof dir) != HN_OK) {
         fprintf(stderr, "headneck simulate: %s\n", hn_last_error());
         return 1;
