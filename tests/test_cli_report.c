@@ -315,6 +315,20 @@ static void test_report_from_validate(void **state)
     if (rc == 0 || !strstr(out, "report: female35, 1 case(s), to be read from ") ||
         !strstr(out, "case1.csv"))
         fail_msg("report --from, case 1: exit %d: %s", rc, out);
+    /* its PNGs into validate's folder: refused, validate's manifest kept
+     * (the PNG set's manifest replaced it) */
+    snprintf(sj, sizeof sj, "%s/manifest.json", vd);
+    char *manifest = hn_test_slurp(sj);
+    rc = hn_test_run(out, sizeof out,
+                     "%s report models/female35.yaml --from %s --case 3 --no-sensitivity --out %s "
+                     "--png-dir %s --quiet",
+                     HN_CLI, vd, pdf_a, vd);
+    if (rc != 2 || !strstr(out, "holds the output set of another command, validate"))
+        fail_msg("report --png-dir into validate's folder: exit %d: %s", rc, out);
+    char *kept = hn_test_slurp(sj);
+    assert_string_equal(manifest, kept);
+    free(manifest);
+    free(kept);
 }
 
 /* --from checks the CSVs' provenance against the model and the options,

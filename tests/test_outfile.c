@@ -369,12 +369,12 @@ static void test_set_abort_leaves_the_folder_as_it_was(void **state)
     path_of(d, sizeof d, "set2");
     assert_int_equal(mkdir(d, 0777), 0);
     hn_outset *s;
-    assert_int_equal(hn_outset_begin(d, "first", &s), HN_OK);
+    assert_int_equal(hn_outset_begin(d, "headneck t (first)", &s), HN_OK);
     assert_int_equal(hn_outset_file(s, "a.csv", p, sizeof p), HN_OK);
     assert_int_equal(write_through(p, "first\n"), HN_OK);
     assert_int_equal(hn_outset_commit(s), HN_OK);
     char *before = hn_test_tree(d);
-    assert_int_equal(hn_outset_begin(d, "second", &s), HN_OK);
+    assert_int_equal(hn_outset_begin(d, "headneck t (second)", &s), HN_OK);
     assert_int_equal(hn_outset_file(s, "a.csv", p, sizeof p), HN_OK);
     assert_int_equal(write_through(p, "second\n"), HN_OK);
     assert_int_equal(hn_outset_file(s, "b.csv", p, sizeof p), HN_OK);
@@ -385,7 +385,7 @@ static void test_set_abort_leaves_the_folder_as_it_was(void **state)
     free(after);
     /* a member that was asked for but never written fails the commit, and
      * nothing moves */
-    assert_int_equal(hn_outset_begin(d, "third", &s), HN_OK);
+    assert_int_equal(hn_outset_begin(d, "headneck t (third)", &s), HN_OK);
     assert_int_equal(hn_outset_file(s, "a.csv", p, sizeof p), HN_OK);
     assert_int_equal(write_through(p, "third\n"), HN_OK);
     assert_int_equal(hn_outset_file(s, "never.csv", p, sizeof p), HN_OK);
@@ -505,6 +505,34 @@ static void test_set_keeps_read_only_files_and_modes(void **state)
     free(t);
 }
 
+/* A folder that holds another command's set is refused: the new manifest
+ * would replace the old one (report --png-dir into validate's folder
+ * replaced validate's manifest, the one record of its files); the same
+ * command's set is replaced as before. */
+static void test_set_refuses_another_command_s_folder(void **state)
+{
+    (void)state;
+    char d[512], p[PATH_MAX * 2];
+    path_of(d, sizeof d, "set7");
+    assert_int_equal(mkdir(d, 0777), 0);
+    hn_outset *s;
+    assert_int_equal(hn_outset_begin(d, "/usr/bin/headneck validate m.yaml --out set7", &s), HN_OK);
+    assert_int_equal(hn_outset_file(s, "case3.csv", p, sizeof p), HN_OK);
+    assert_int_equal(write_through(p, "t\n"), HN_OK);
+    assert_int_equal(hn_outset_commit(s), HN_OK);
+    char *before = hn_test_tree(d);
+    assert_int_equal(hn_outset_begin(d, "headneck report m.yaml --png-dir set7", &s), HN_ERR_ARG);
+    assert_non_null(strstr(hn_last_error(), "holds the output set of another command, validate "
+                                            "(its manifest.json), which this report would "
+                                            "replace"));
+    char *after = hn_test_tree(d);
+    assert_string_equal(before, after);
+    free(after);
+    assert_int_equal(hn_outset_begin(d, "headneck validate m.yaml --case 5 --out set7", &s), HN_OK);
+    hn_outset_abort(s);
+    free(before);
+}
+
 /* hn_outset_remove: a file of the folder an earlier write left (an ISO-MME
  * test's surplus channel) goes at commit, under the set's lock and before
  * its manifest (export-mme removed them after the lock was released, where
@@ -583,6 +611,7 @@ int main(void)
         cmocka_unit_test(test_command_line_is_quoted_and_fits),
         cmocka_unit_test(test_set_removes_at_commit_only),
         cmocka_unit_test(test_set_keeps_read_only_files_and_modes),
+        cmocka_unit_test(test_set_refuses_another_command_s_folder),
     };
     return cmocka_run_group_tests(tests, hn_test_dir_setup, hn_test_dir_teardown);
 }

@@ -163,6 +163,51 @@ static void free_set(hn_outset *s)
     free(s);
 }
 
+/* The command a command line runs: "validate" of "headneck validate ...",
+ * "headneck_simbody_host" of its line (the program's name without its
+ * folder, and a headneck's subcommand). */
+static void command_word(const char *line, char *out, size_t len)
+{
+    size_t n = strcspn(line, " \"");
+    const char *base = line;
+    for (const char *c = line; c < line + n; c++)
+        if (*c == '/')
+            base = c + 1;
+    size_t b = (size_t)(line + n - base);
+    if (b == 8 && !strncmp(base, "headneck", 8) && line[n] == ' ') {
+        base = line + n + 1;
+        b = strcspn(base, " \"");
+    }
+    snprintf(out, len, "%.*s", (int)b, base);
+}
+
+/* The folder may hold an earlier set of this command, not another's: the
+ * new manifest replaces the old (a report's PNG set in validate's folder
+ * replaced validate's manifest, the one record of its files). */
+static hn_status check_other_set(const hn_outset *s)
+{
+    char p[PATH_MAX + 32], buf[8192];
+    snprintf(p, sizeof p, "%s/" HN_OUTSET_MANIFEST, s->dir);
+    FILE *fp = fopen(p, "r");
+    if (!fp)
+        return HN_OK;
+    size_t n = fread(buf, 1, sizeof buf - 1, fp);
+    fclose(fp);
+    buf[n] = '\0';
+    const char *c = strstr(buf, "\"command\": \"");
+    if (!c)
+        return HN_OK;
+    char theirs[256], ours[256];
+    command_word(c + strlen("\"command\": \""), theirs, sizeof theirs);
+    command_word(s->command, ours, sizeof ours);
+    if (!theirs[0] || !strcmp(theirs, ours))
+        return HN_OK;
+    return hn_error(HN_ERR_ARG,
+                    "%s holds the output set of another command, %s (its %s), which this %s "
+                    "would replace: give each its own folder",
+                    s->dir, theirs, HN_OUTSET_MANIFEST, ours);
+}
+
 hn_status hn_outset_begin(const char *dir, const char *command, hn_outset **out)
 {
     *out = NULL;
@@ -196,6 +241,8 @@ hn_status hn_outset_begin(const char *dir, const char *command, hn_outset **out)
         st = take_lock(s);
         hn_tmp_signals_release(&m);
     }
+    if (st == HN_OK)
+        st = check_other_set(s);
     if (st == HN_OK)
         remove_leftovers(s);
     int n = snprintf(s->staging, sizeof s->staging, "%s/" STAGING_PREFIX "XXXXXX", s->dir);

@@ -419,12 +419,13 @@ int hn_arg_document_set(const char *cmd, int argc, char **argv, const char *pdf,
         fprintf(stderr, "headneck %s: out of memory\n", cmd);
     if (rc == 0)
         rc = hn_arg_check_files(cmd, out, 3, in, argv_inputs(argc, argv, out, 3, in, 2 * argc));
-    if (rc == 0 && (hn_outset_begin(png_dir, command, set) != HN_OK ||
-                    (json && hn_outset_extra(*set, json, json_staged, len) != HN_OK))) {
+    hn_status st = HN_OK;
+    if (rc == 0 && ((st = hn_outset_begin(png_dir, command, set)) != HN_OK ||
+                    (json && (st = hn_outset_extra(*set, json, json_staged, len)) != HN_OK))) {
         fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
         hn_outset_abort(*set);
         *set = NULL;
-        rc = 1;
+        rc = st == HN_ERR_ARG ? 2 : 1; /* another command's folder: bad usage */
     }
     free(in);
     free(command);
