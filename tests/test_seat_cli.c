@@ -766,6 +766,20 @@ static void test_report_pages(void **state)
     assert_non_null(strstr(out, "bad.csv:2: expected a published value that is a number (or - "
                                 "for none given) and a tag P, D or E (got 'abc', 'Q')"));
     assert_null(strstr(out, "%")); /* refused before any run (it was after all of them) */
+    /* trailing blank and blank-looking lines are skipped, as every reader
+     * skips them (they were refused, "expected 5 fields (got 1)") */
+    char *hr10 = hn_test_slurp("models/volunteer2021/published_hr10.csv");
+    char padded[8192];
+    snprintf(padded, sizeof padded, "%s\n   \n\t\n\n", hr10);
+    free(hr10);
+    hn_test_write(pub, padded);
+    int prc = hn_test_run(out, sizeof out,
+                          HN_CLI " seat-test models/female35_active.yaml --seat "
+                                 "models/seats/volunteer2021.yaml --pulse volunteer2021" SHORT
+                                 " --published %s --out %s/padded",
+                          pub, hn_test_dir);
+    if (prc != 0)
+        fail_msg("a published file with blank lines at its end: exit %d: %s", prc, out);
     /* a header that is not the five names (only the first was checked), a
      * hexadecimal value, a FIFO (it was opened and waited on for ever) and a
      * folder: refused before any run, named */

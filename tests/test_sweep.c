@@ -96,6 +96,16 @@ static void test_sample_file(void **state)
                         "models/loadcases/jari_synthetic.yaml");
     assert_int_equal(hn_sweep_add_grid(sw, "case=1"), HN_ERR_ARG); /* not both */
     hn_sweep_free(sw);
+    /* ';' separated, as every CSV may be (formats.md): it was refused,
+     * "'0.5;1' is not a finite decimal number" */
+    hn_test_write(path, "case;stiffness_scale\n3;0.5\n1;1.25\n");
+    assert_int_equal(hn_sweep_create(&sw), HN_OK);
+    if (hn_sweep_read_samples(sw, path) != HN_OK)
+        fail_msg("%s", hn_last_error());
+    assert_int_equal(hn_sweep_count(sw), 2);
+    assert_int_equal(hn_sweep_sample(sw, 1, v), HN_OK);
+    assert_true(v[0] == 1 && v[1] == 1.25);
+    hn_sweep_free(sw);
 
     hn_test_write(path, "case,stiffness_scale\n3,0.5\n3\n");
     assert_int_equal(hn_sweep_create(&sw), HN_OK);

@@ -131,6 +131,8 @@ int hn_seat_published_read(const char *cmd, const char *path, const hn_seatrun_r
            (len = hn_getline_bounded(&line, &cap, fp, HN_TEXT_MAX_LINE, path, lineno + 1)) >= 0) {
         lineno++;
         line[strcspn(line, "\r\n")] = '\0';
+        if (!line[strspn(line, " \t")]) /* a blank line, as every reader skips (it was a row) */
+            continue;
         if (line[0] == '#') {
             size_t l = strlen(t->note);
             snprintf(t->note + l, sizeof t->note - l, "%s%s", l ? " " : "", line + 1);

@@ -378,12 +378,12 @@ hn_status hn_sweep_add_grid(hn_sweep *sw, const char *spec)
 }
 
 /* Split a CSV line in place at commas (no quoting); returns the fields. */
-static int split(char *line, char **field, int max)
+static int split(char *line, char sep, char **field, int max)
 {
     int n = 0;
     for (char *p = line; n < max;) {
         field[n++] = p;
-        char *c = strchr(p, ',');
+        char *c = strchr(p, sep);
         if (!c)
             break;
         *c = '\0';
@@ -407,6 +407,7 @@ hn_status hn_sweep_read_samples(hn_sweep *sw, const char *path)
     size_t linecap = 0;
     ssize_t len;
     int lineno = 0, header = 0;
+    char sep = ','; /* or ';', from the header, as every CSV reader takes it (formats.md) */
     long cap = 0;
     while (st == HN_OK && (len = hn_getline_bounded(&line, &linecap, fp, HN_TEXT_MAX_LINE, path,
                                                     lineno + 1)) != -1) {
@@ -419,7 +420,9 @@ hn_status hn_sweep_read_samples(hn_sweep *sw, const char *path)
         if (!line[0] || line[0] == '#')
             continue;
         char *field[HN_SWEEP_MAX_PARAMS + 1];
-        int nf = split(line, field, HN_SWEEP_MAX_PARAMS + 1);
+        if (!header && strchr(line, ';') && !strchr(line, ','))
+            sep = ';';
+        int nf = split(line, sep, field, HN_SWEEP_MAX_PARAMS + 1);
         for (int k = 0; k < nf && st == HN_OK; k++)
             if (strchr(field[k], '"')) /* a quote was read as part of the name or value */
                 st = hn_error(HN_ERR_PARSE,
