@@ -580,6 +580,13 @@ const char *hn_peak_when_text(const char *value, int largest, double t_ms, doubl
     return out;
 }
 
+/* lead, then "key": value as a JSON string. */
+static void member_str(FILE *fp, const char *lead, const char *key, const char *value)
+{
+    fprintf(fp, "%s\"%s\": ", lead, key);
+    hn_json_str(fp, value);
+}
+
 /* score --json's "scored" and "corridors" members (hn_json_scored). */
 static void write_scored(FILE *fp, const hn_json_scored *w, int i2)
 {
@@ -590,10 +597,8 @@ static void write_scored(FILE *fp, const hn_json_scored *w, int i2)
     hn_json_str(fp, w->sim);
     char value[4096];
     for (size_t k = 0; k < sizeof keys / sizeof *keys; k++)
-        if (w->tab && hn_table_comment_value(w->tab, keys[k], value, sizeof value) == 1) {
-            fprintf(fp, ", \"%s\": ", keys[k]);
-            hn_json_str(fp, value);
-        }
+        if (w->tab && hn_table_comment_value(w->tab, keys[k], value, sizeof value) == 1)
+            member_str(fp, ", ", keys[k], value);
     hn_error_clear(); /* a value too long for the buffer is left out */
     fprintf(fp, "},\n%*s\"corridors\": ", i2, "");
     hn_json_write_corridors(fp, i2, w->corridors, w->source, NULL);
@@ -751,24 +756,20 @@ void hn_json_write_run(FILE *fp, const hn_json_run *run)
     fprintf(fp, ", \"rtol\": %.6g, \"atol\": %.6g, \"dynamics\": ", run->rtol, run->atol);
     hn_json_str(fp, run->dynamics);
     if (run->loadcase) { /* the run's files, length and restraint (the case CSVs had them) */
-        fputs(", \"loadcase\": ", fp);
-        hn_json_str(fp, run->loadcase);
-        fputs(", \"input\": ", fp);
-        hn_json_str(fp, run->input);
-        fputs(", \"input_from\": ", fp);
-        hn_json_str(fp, run->input_from);
+        member_str(fp, ", ", "loadcase", run->loadcase);
+        member_str(fp, ", ", "input", run->input);
+        member_str(fp, ", ", "input_from", run->input_from);
         fprintf(fp,
                 ", \"duration_ms\": %.9g, \"dt_ms\": %.9g, \"head_restraint\": ", run->duration_ms,
                 run->dt_ms);
         if (!run->restraint) {
             fputs("null", fp);
         } else {
-            fputs("{\"file\": ", fp);
-            hn_json_str(fp, run->restraint);
-            fprintf(fp, ", \"backset_mm\": %.9g, \"backset_from\": ", run->backset_mm);
-            hn_json_str(fp, run->backset_from);
-            fprintf(fp, ", \"height_mm\": %.9g, \"height_from\": ", run->height_mm);
-            hn_json_str(fp, run->height_from);
+            member_str(fp, "{", "file", run->restraint);
+            fprintf(fp, ", \"backset_mm\": %.9g", run->backset_mm);
+            member_str(fp, ", ", "backset_from", run->backset_from);
+            fprintf(fp, ", \"height_mm\": %.9g", run->height_mm);
+            member_str(fp, ", ", "height_from", run->height_from);
             fputc('}', fp);
         }
     }
