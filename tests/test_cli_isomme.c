@@ -776,6 +776,15 @@ static void test_export_a_simulation_run(void **state)
     }
     hn_table_free(&tab);
     hn_mme_free(t);
+    /* simulate --format iso-mme over export-mme's test of its CSV, and
+     * export-mme over simulate's: one kind of set, each replaces the other
+     * (export-mme refused simulate's folder as another command's) */
+    rc = hn_test_run(out, sizeof out,
+                     "%s simulate models/female35.yaml --case 2 --quiet --duration-ms 100 --format "
+                     "iso-mme --out %s && %s export-mme %s --out %s --quiet",
+                     HN_CLI, sim, HN_CLI, sim, odir);
+    if (rc != 0)
+        fail_msg("exit %d: %s", rc, out);
 }
 
 /* The written form is plain ASCII that says what the UTF-8 text said: N·m

@@ -488,6 +488,13 @@ static void test_set_keeps_read_only_files_and_modes(void **state)
     /* made writable but private: replaced, and still private */
     assert_int_equal(chmod(p, 0600), 0);
     assert_int_equal(chmod(q, 0640), 0);
+    char tree[PATH_MAX * 2], man[PATH_MAX * 2];
+    snprintf(tree, sizeof tree, "%s/tree", d);
+    assert_int_equal(chmod(tree, 0700), 0);
+    assert_int_equal(hn_outset_begin(d, "t", &s), HN_OK); /* a manifest to replace */
+    assert_int_equal(hn_outset_commit(s), HN_OK);
+    snprintf(man, sizeof man, "%s/" HN_OUTSET_MANIFEST, d);
+    assert_int_equal(chmod(man, 0600), 0);
     assert_int_equal(hn_outset_begin(d, "t", &s), HN_OK);
     assert_int_equal(hn_outset_file(s, "kept.csv", staged, sizeof staged), HN_OK);
     hn_test_write(staged, "new\n");
@@ -500,6 +507,10 @@ static void test_set_keeps_read_only_files_and_modes(void **state)
     assert_int_equal(sb.st_mode & 07777, 0600);
     assert_int_equal(stat(q, &sb), 0);
     assert_int_equal(sb.st_mode & 07777, 0640);
+    assert_int_equal(stat(tree, &sb), 0); /* the member folder's own mode, the manifest's */
+    assert_int_equal(sb.st_mode & 07777, 0700);
+    assert_int_equal(stat(man, &sb), 0);
+    assert_int_equal(sb.st_mode & 07777, 0600);
     t = hn_test_slurp(q);
     assert_string_equal(t, "new\n");
     free(t);
@@ -531,6 +542,25 @@ static void test_set_refuses_another_command_s_folder(void **state)
     assert_int_equal(hn_outset_begin(d, "headneck validate m.yaml --case 5 --out set7", &s), HN_OK);
     hn_outset_abort(s);
     free(before);
+    /* simulate --format iso-mme and export-mme write one kind of set, an
+     * ISO-MME test: either replaces the other's (export-mme refused a test
+     * simulate wrote) */
+    char t[600];
+    path_of(t, sizeof t, "set7_mme");
+    assert_int_equal(mkdir(t, 0777), 0);
+    assert_int_equal(hn_outset_begin(t, "headneck simulate m.yaml --format iso-mme", &s), HN_OK);
+    assert_int_equal(hn_outset_commit(s), HN_OK);
+    assert_int_equal(hn_outset_begin(t, "headneck export-mme a.csv --out set7_mme", &s), HN_OK);
+    assert_int_equal(hn_outset_commit(s), HN_OK);
+    assert_int_equal(hn_outset_check_folder(t, "headneck simulate"), HN_OK);
+    assert_int_equal(hn_outset_check_folder(t, "headneck report"), HN_ERR_ARG);
+    /* a read-only manifest is kept as any file */
+    snprintf(p, sizeof p, "%s/" HN_OUTSET_MANIFEST, t);
+    assert_int_equal(chmod(p, 0444), 0);
+    assert_int_equal(hn_outset_begin(t, "headneck export-mme a.csv --out set7_mme", &s),
+                     HN_ERR_ARG);
+    assert_non_null(strstr(hn_last_error(), "manifest.json: a read-only file (mode 0444)"));
+    assert_int_equal(chmod(p, 0644), 0);
 }
 
 /* hn_outset_remove: a file of the folder an earlier write left (an ISO-MME

@@ -222,6 +222,10 @@ void hn_out_claim_stdout(void);
 typedef struct hn_outset hn_outset;
 
 #define HN_OUTSET_MANIFEST "manifest.json"
+/* Whether command may write its set into folder dir (hn_outset_begin asks
+ * too): HN_ERR_ARG if dir's manifest.json is another command's set's, or
+ * read-only. For a command that checks before its runs. */
+hn_status hn_outset_check_folder(const char *dir, const char *command);
 #define HN_OUTSET_LOCK ".headneck.lock"
 #define HN_OUTSET_STAGING ".headneck-new." /* + 6 random characters: the staging folder */
 

@@ -181,13 +181,24 @@ static void command_word(const char *line, char *out, size_t len)
     snprintf(out, len, "%.*s", (int)b, base);
 }
 
-/* The folder may hold an earlier set of this command, not another's: the
- * new manifest replaces the old (a report's PNG set in validate's folder
- * replaced validate's manifest, the one record of its files). */
-static hn_status check_other_set(const hn_outset *s)
+/* Commands whose sets are of one kind: simulate --format iso-mme writes its
+ * test through export-mme's code, so either may replace the other's. */
+static const char *same_kind(const char *word)
 {
+    return !strcmp(word, "simulate") ? "export-mme" : word;
+}
+
+hn_status hn_outset_check_folder(const char *dir, const char *command)
+{
+    /* The folder may hold an earlier set of this command, not another's:
+     * the new manifest replaces the old (a report's PNG set in validate's
+     * folder replaced validate's manifest, the one record of its files); a
+     * read-only manifest is kept, as any file. */
     char p[PATH_MAX + 32], buf[8192];
-    snprintf(p, sizeof p, "%s/" HN_OUTSET_MANIFEST, s->dir);
+    snprintf(p, sizeof p, "%s/" HN_OUTSET_MANIFEST, dir);
+    struct stat sb;
+    if (lstat(p, &sb) == 0 && S_ISREG(sb.st_mode))
+        HN_TRY(hn_out_check_writable(p, p, &sb));
     FILE *fp = fopen(p, "r");
     if (!fp)
         return HN_OK;
@@ -199,13 +210,13 @@ static hn_status check_other_set(const hn_outset *s)
         return HN_OK;
     char theirs[256], ours[256];
     command_word(c + strlen("\"command\": \""), theirs, sizeof theirs);
-    command_word(s->command, ours, sizeof ours);
-    if (!theirs[0] || !strcmp(theirs, ours))
+    command_word(command, ours, sizeof ours);
+    if (!theirs[0] || !strcmp(same_kind(theirs), same_kind(ours)))
         return HN_OK;
     return hn_error(HN_ERR_ARG,
                     "%s holds the output set of another command, %s (its %s), which this %s "
                     "would replace: give each its own folder",
-                    s->dir, theirs, HN_OUTSET_MANIFEST, ours);
+                    dir, theirs, HN_OUTSET_MANIFEST, ours);
 }
 
 hn_status hn_outset_begin(const char *dir, const char *command, hn_outset **out)
@@ -242,7 +253,7 @@ hn_status hn_outset_begin(const char *dir, const char *command, hn_outset **out)
         hn_tmp_signals_release(&m);
     }
     if (st == HN_OK)
-        st = check_other_set(s);
+        st = hn_outset_check_folder(s->dir, s->command);
     if (st == HN_OK)
         remove_leftovers(s);
     int n = snprintf(s->staging, sizeof s->staging, "%s/" STAGING_PREFIX "XXXXXX", s->dir);
@@ -537,6 +548,7 @@ static hn_status move_member(const hn_outset *s, int i)
         (void)chmod(from, sb.st_mode & 07777); /* the replaced file's mode, as a single output */
     if (m->folder && lstat(to, &sb) == 0) {
         copy_modes(to, from, 0);
+        (void)chmod(from, sb.st_mode & 07777); /* the folder's own mode too */
         char old[PATH_MAX * 2];
         snprintf(old, sizeof old, "%s/.old-%d", s->staging, i);
         if (rename(to, old) != 0)
@@ -707,7 +719,8 @@ static hn_status commit_folder(hn_outset *s)
     snprintf(manifest, sizeof manifest, "%s/%s", s->dir, HN_OUTSET_MANIFEST);
     snprintf(aside, sizeof aside, "%s/.old-manifest", s->staging);
     struct stat sb;
-    if (lstat(manifest, &sb) == 0 && !S_ISREG(sb.st_mode))
+    int had = lstat(manifest, &sb) == 0;
+    if (had && !S_ISREG(sb.st_mode))
         return hn_error(HN_ERR_ARG, "%s: not a regular file; the output set is not moved in",
                         manifest);
     if (rename(manifest, aside) != 0 && errno != ENOENT)
@@ -731,6 +744,8 @@ static hn_status commit_folder(hn_outset *s)
                             strerror(errno), HN_OUTSET_MANIFEST);
     }
     HN_TRY(write_manifest(s));
+    if (had) /* the earlier manifest's mode, as every replaced file keeps its own */
+        (void)chmod(manifest, sb.st_mode & 07777);
     sync_dir_of(s->dir);
     return HN_OK;
 }

@@ -53,6 +53,11 @@ static int check_outputs(const hn_run_context *ctx, const char *out, int iso_mme
         fprintf(stderr, "headneck simulate: %s\n", hn_last_error());
         return 1;
     }
+    /* the test's folder may be written (it was found after the run, the CSV replaced) */
+    if (iso_mme && hn_outset_check_folder(dir, "headneck simulate") != HN_OK) {
+        fprintf(stderr, "headneck simulate: %s\n", hn_last_error());
+        return 2;
+    }
     hn_arg_file outs[] = {{"--out", out, 0}};
     return hn_arg_check_files("simulate", outs, 1, in, nin);
 }

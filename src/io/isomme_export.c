@@ -152,7 +152,8 @@ static hn_status comment_fields(hn_mme_test *t, const hn_table *tab, const char 
                                                made_by ? made_by : "headneck export-mme"));
     if (st == HN_OK)
         st = hn_mme_fields_add(&t->fields, "Comments",
-                               "codes: test object 1, position 0, SAE J211 "
+                               "codes: test object 1 (S, the sled, for its acceleration), "
+                               "position 0, SAE J211 "
                                "axes (x forward, y right, z down; +Y rotation rearward = "
                                "extension), filter class 0 (unfiltered) unless noted; 2HRT is a "
                                "laboratory-specific main location");
