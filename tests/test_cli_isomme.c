@@ -890,6 +890,12 @@ static void test_export_bad_calls_leave_no_output(void **state)
     char cm[600];
     snprintf(cm, sizeof cm, "%s/cm.csv", dir);
     hn_test_write(cm, "time_ms,head_x_cm,head_ax_mps2\n0,1,1\n1,2,2\n2,3,3\n");
+    /* a seat test's or a host's history, world frame, z up, absolute: its
+     * head_z_mm was exported as the sled frame's, z down, from t = 0 */
+    char world[600];
+    snprintf(world, sizeof world, "%s/world.csv", dir);
+    hn_test_write(world, "# frame: world (docs/model.md §1 M), x forward, z up\n"
+                         "time_ms,head_z_mm\n0,967.77\n1,967.7\n2,967.6\n");
     snprintf(odir, sizeof odir, "%s/never", dir);
     snprintf(full, sizeof full, "%s/full", dir);
     assert_int_equal(mkdir(full, 0777), 0);
@@ -905,6 +911,7 @@ static void test_export_bad_calls_leave_no_output(void **state)
         {"%s --out %s", 1, "not empty", sim},
         {"%s --out %s", 1,
          "cm.csv: column 2: channel 'head_x_cm' has units 'cm'; expected head_x_mm", cm},
+        {"%s --out %s", 1, "world.csv: its columns are in the world frame", world},
         {"%s", 2, "no --out DIR given", sim},
         {"%s --out %s --test-number 'a/b'", 2, "test number 'a/b'", sim},
         {"%s --out %s --test-number .", 2, "test number '.': use letters", sim},

@@ -68,6 +68,20 @@ int hn_cli_mme_export(const char *cmd, const char *csv, const char *out, const c
         return 1;
     }
     int bad = hn_run_check_columns(cmd, &tab);
+    /* a host's or the seat test's history is in the world frame, z up and
+     * absolute: its head_z_mm and t1_z_mm read as the sled-frame, z down,
+     * from-t = 0 channels the codes say (a seat test's head at 968 mm) */
+    char frame[4096];
+    if (!bad && hn_table_comment_value(&tab, "frame", frame, sizeof frame) != 0 &&
+        !strncmp(frame, "world", 5)) {
+        fprintf(stderr,
+                "headneck %s: %s: its columns are in the world frame (its '# frame:' line), not "
+                "the sled frame S, relative to t = 0, that export-mme's channels are; export a "
+                "simulate or validate CSV\n",
+                cmd, csv);
+        bad = 1;
+    }
+    hn_error_clear(); /* a frame line too long for the buffer: not a world one */
     hn_table_free(&tab);
     if (bad)
         return 1;
