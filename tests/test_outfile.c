@@ -554,6 +554,15 @@ static void test_set_refuses_another_command_s_folder(void **state)
     assert_int_equal(hn_outset_commit(s), HN_OK);
     assert_int_equal(hn_outset_check_folder(t, "headneck simulate"), HN_OK);
     assert_int_equal(hn_outset_check_folder(t, "headneck report"), HN_ERR_ARG);
+    /* a manifest.json that is no set's (a file of the user's of that name)
+     * is not replaced */
+    char own[600], ownm[700];
+    path_of(own, sizeof own, "set7_own");
+    assert_int_equal(mkdir(own, 0777), 0);
+    snprintf(ownm, sizeof ownm, "%s/" HN_OUTSET_MANIFEST, own);
+    hn_test_write(ownm, "{\"my\": \"notes\"}\n");
+    assert_int_equal(hn_outset_begin(own, "headneck validate", &s), HN_ERR_ARG);
+    assert_non_null(strstr(hn_last_error(), "not an output set's manifest"));
     /* a read-only manifest is kept as any file */
     snprintf(p, sizeof p, "%s/" HN_OUTSET_MANIFEST, t);
     assert_int_equal(chmod(p, 0444), 0);

@@ -205,6 +205,11 @@ hn_status hn_outset_check_folder(const char *dir, const char *command)
     size_t n = fread(buf, 1, sizeof buf - 1, fp);
     fclose(fp);
     buf[n] = '\0';
+    if (!strstr(buf, "\"headneck_output_set\"")) /* a file of the user's, of that name */
+        return hn_error(HN_ERR_ARG,
+                        "%s: not an output set's manifest (no \"headneck_output_set\"): not "
+                        "replaced; give the output another folder",
+                        p);
     const char *c = strstr(buf, "\"command\": \"");
     if (!c)
         return HN_OK;
