@@ -590,6 +590,61 @@ static hn_status load_simbody(hn_report_hosts *h, const char *dir)
     return HN_OK;
 }
 
+/* The model file a host file's header names: its key's value up to ", case"
+ * (after "model " within the value when inner). "" if none. */
+static void recorded_model(const hn_table *t, const char *key, const char *inner, char *out,
+                           size_t len)
+{
+    char v[PATH_MAX + 512] = "";
+    out[0] = '\0';
+    if (hn_table_comment_value(t, key, v, sizeof v) != 1) {
+        hn_error_clear();
+        return;
+    }
+    const char *p = v;
+    if (inner && !(p = strstr(v, inner)))
+        return;
+    p += inner ? strlen(inner) : 0;
+    size_t n = strcspn(p, ",;");
+    snprintf(out, len, "%.*s", (int)n, p);
+}
+
+static const char *base_of(const char *p)
+{
+    const char *s = strrchr(p, '/');
+    return s ? s + 1 : p;
+}
+
+/* A host file of another model is refused: its page would read as the
+ * report's model's (the active neck's host runs in a female35 report). */
+static hn_status check_model(const char *dir, const char *file, const char *recorded,
+                             const char *model_path)
+{
+    if (!model_path || !recorded[0] || !strcmp(base_of(recorded), base_of(model_path)))
+        return HN_OK;
+    return hn_error(HN_ERR_INVALID,
+                    "%s/%s: a run of %s, not of the report's model %s: its page would read as "
+                    "this model's; give the folder the hosts' runs of this model (their --model)",
+                    dir, file, recorded, model_path);
+}
+
+hn_status hn_report_hosts_check_model(const hn_report_hosts *h, const char *dir,
+                                      const char *model_path)
+{
+    char m[PATH_MAX];
+    if (h->have_mujoco) {
+        recorded_model(&h->mj, "neck", "model ", m, sizeof m);
+        HN_TRY(check_model(dir, "mujoco_host.csv", m, model_path));
+        recorded_model(&h->ref, "model_file", NULL, m, sizeof m);
+        HN_TRY(check_model(dir, "mujoco_prescribed.csv", m, model_path));
+    }
+    if (h->have_simbody) {
+        recorded_model(&h->mono, "model", NULL, m, sizeof m);
+        HN_TRY(check_model(dir, "simbody_monolithic.csv", m, model_path));
+    }
+    return HN_OK;
+}
+
 hn_status hn_report_hosts_load(const char *dir, hn_report_hosts **out)
 {
     *out = NULL;

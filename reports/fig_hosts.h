@@ -75,6 +75,11 @@ typedef struct hn_report_hosts hn_report_hosts;
 /* Read DIR's host files (above). HN_ERR_IO/INVALID naming the file if one
  * is unreadable or lacks a column, or if DIR holds none of them. */
 hn_status hn_report_hosts_load(const char *dir, hn_report_hosts **out);
+/* The host files of h (read from dir) are runs of the model file
+ * model_path (by its file name, as their headers record it): HN_ERR_INVALID
+ * naming the file and both models otherwise. */
+hn_status hn_report_hosts_check_model(const hn_report_hosts *h, const char *dir,
+                                      const char *model_path);
 /* The extra pages (at most 2; their data live in hosts): returns the count. */
 int hn_report_hosts_pages(hn_report_hosts *hosts, hn_report_extra_page *pages, int max);
 void hn_report_hosts_free(hn_report_hosts *hosts);

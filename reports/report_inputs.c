@@ -369,6 +369,8 @@ hn_status hn_report_extra_pages(const hn_model *model, const hn_report_extra_opt
     }
     if (o->hosts_dir) {
         hn_status st = hn_report_hosts_load(o->hosts_dir, &ex->hosts);
+        if (st == HN_OK)
+            st = hn_report_hosts_check_model(ex->hosts, o->hosts_dir, hn_model_path(model));
         if (st != HN_OK) {
             char why[1024];
             snprintf(why, sizeof why, "%s", hn_last_error());

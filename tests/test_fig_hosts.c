@@ -63,6 +63,13 @@ static void test_pages_from_a_hosts_folder(void **state)
     hn_report_hosts *h;
     if (hn_report_hosts_load(dir, &h) != HN_OK)
         fail_msg("%s", hn_last_error());
+    /* the runs are of m.yaml (simbody_monolithic.csv's header): another
+     * model's report refuses them, naming the file (the active neck's host
+     * runs read as female35's) */
+    assert_int_equal(hn_report_hosts_check_model(h, dir, "models/m.yaml"), HN_OK);
+    assert_int_equal(hn_report_hosts_check_model(h, dir, "models/female35.yaml"), HN_ERR_INVALID);
+    assert_non_null(strstr(hn_last_error(), "simbody_monolithic.csv: a run of m.yaml, not of the "
+                                            "report's model models/female35.yaml"));
     hn_report_extra_page pages[4];
     assert_int_equal(hn_report_hosts_pages(h, pages, 4), 2);
     assert_string_equal(pages[0].name, "mujoco_host");
