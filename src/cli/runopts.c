@@ -284,15 +284,6 @@ void hn_run_how_of(const hn_run_options *o, const hn_run_context *ctx, hn_run_ho
     h->dynamics = rkm || o->dynamics == HN_DYNAMICS_SIMBODY ? "simbody" : "chain";
 }
 
-/* Whose a placement number is: the option's, the seat file's, or the
- * block's default. */
-static const char *placement_from(double given_mm, const hn_hr_field *f, const char *opt)
-{
-    return !isnan(given_mm) ? opt
-         : f->given         ? "the seat file's"
-                            : "the head_restraint block's default";
-}
-
 void hn_run_json_files(const hn_run_options *o, const hn_run_context *ctx, hn_json_run *run)
 {
     run->loadcase = ctx->loadcase ? hn_loadcase_path(ctx->loadcase) : "";
@@ -304,12 +295,14 @@ void hn_run_json_files(const hn_run_options *o, const hn_run_context *ctx, hn_js
     if (!ctx->has_restraint)
         return;
     const hn_head_restraint *hr = &ctx->restraint;
-    run->restraint = hr->path[0] ? hr->path : "the head_restraint block's defaults";
+    run->restraint = hn_head_restraint_source(hr);
     run->backset_mm = isnan(o->backset_mm) ? 1e3 * hn_head_restraint_backset_m(hr) : o->backset_mm;
     run->height_mm =
         isnan(o->hr_height_mm) ? 1e3 * hn_head_restraint_height_m(hr) : o->hr_height_mm;
-    run->backset_from = placement_from(o->backset_mm, &hr->field[HN_HR_BACKSET], "--backset-mm");
-    run->height_from = placement_from(o->hr_height_mm, &hr->field[HN_HR_HEIGHT], "--hr-height-mm");
+    run->backset_from =
+        !isnan(o->backset_mm) ? "--backset-mm" : hn_head_restraint_whose(hr, HN_HR_BACKSET);
+    run->height_from =
+        !isnan(o->hr_height_mm) ? "--hr-height-mm" : hn_head_restraint_whose(hr, HN_HR_HEIGHT);
 }
 
 const char *hn_run_how_text(const hn_run_options *o, const hn_run_context *ctx, char *buf,

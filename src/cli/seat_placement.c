@@ -8,18 +8,13 @@
 #include <stdio.h>
 #include <string.h>
 
-/* One number: the grid's, the option's, the seat file's or the block's
- * default, with its value where it is one. */
+/* One number: the grid's, else as a run uses it (hn_head_restraint_placement_text). */
 static void one(const char *what, int swept, double option_mm, const char *option,
                 const hn_head_restraint *hr, int field, char *out, size_t len)
 {
-    if (swept)
-        snprintf(out, len, "%s the grid's", what);
-    else if (!isnan(option_mm))
-        snprintf(out, len, "%s %g mm (%s)", what, option_mm, option);
-    else
-        snprintf(out, len, "%s %g mm (%s)", what, hr->field[field].value,
-                 hr->field[field].given ? "the seat file's" : "the head_restraint block's default");
+    char v[96];
+    hn_head_restraint_placement_text(option_mm, option, hr, field, v, sizeof v);
+    snprintf(out, len, "%s %s", what, swept ? "the grid's" : v);
 }
 
 const char *hn_seat_study_placement(const hn_head_restraint *hr, int backset_swept,
@@ -30,7 +25,7 @@ const char *hn_seat_study_placement(const hn_head_restraint *hr, int backset_swe
         snprintf(out, len, "no head restraint");
         return out;
     }
-    char b[96], h[96];
+    char b[128], h[128];
     one("backset", backset_swept, backset_mm, "--backset-mm", hr, HN_HR_BACKSET, b, sizeof b);
     one("height", height_swept, height_mm, "--hr-height-mm", hr, HN_HR_HEIGHT, h, sizeof h);
     snprintf(out, len, "head restraint placed at %s, %s", b, h);

@@ -192,3 +192,26 @@ hn_status hn_head_restraint_check_placement(double backset_mm, double height_mm)
                         height_mm, HN_HR_MAX_HEIGHT_MM);
     return HN_OK;
 }
+
+const char *hn_head_restraint_whose(const hn_head_restraint *hr, int field)
+{
+    return hr->field[field].given ? "the seat file's" : "the head_restraint block's default";
+}
+
+const char *hn_head_restraint_source(const hn_head_restraint *hr)
+{
+    return hr->path[0] ? hr->path : "the head_restraint block's defaults";
+}
+
+void hn_head_restraint_placement_text(double option_mm, const char *option,
+                                      const hn_head_restraint *hr, int field, char *text,
+                                      size_t len)
+{
+    if (isfinite(option_mm))
+        snprintf(text, len, "%g mm (%s)", option_mm, option);
+    else if (!hr)
+        snprintf(text, len, "the seat file's");
+    else
+        snprintf(text, len, "%g mm (%s)", hr->field[field].value,
+                 hn_head_restraint_whose(hr, field));
+}

@@ -64,6 +64,17 @@ void hn_head_restraint_defaults(hn_head_restraint *hr);
 hn_status hn_head_restraint_load(const char *path, hn_head_restraint *hr);
 /* SI values. */
 double hn_head_restraint_backset_m(const hn_head_restraint *hr);
+/* Whose a field's number is: "the seat file's" (the file gives it) or "the
+ * head_restraint block's default". */
+const char *hn_head_restraint_whose(const hn_head_restraint *hr, int field);
+/* The block's source: its seat file, or "the head_restraint block's defaults". */
+const char *hn_head_restraint_source(const hn_head_restraint *hr);
+/* One placement number as a run uses it, "60 mm (--backset-mm)": the
+ * option's (option_mm finite, named option), else the field's with whose
+ * it is; hr NULL (the block could not be read again): "the seat file's". */
+void hn_head_restraint_placement_text(double option_mm, const char *option,
+                                      const hn_head_restraint *hr, int field, char *text,
+                                      size_t len);
 double hn_head_restraint_height_m(const hn_head_restraint *hr);
 
 /* The contact's parameters for this restraint and a model's head (its

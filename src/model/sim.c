@@ -661,8 +661,7 @@ hn_status hn_sim_set_head_restraint(hn_sim *s, const hn_head_restraint *hr, doub
     s->hr_moves = hr->moves_with;
     s->hr_backset_m = isnan(backset_m) ? hn_head_restraint_backset_m(hr) : backset_m;
     s->hr_height_m = isnan(height_m) ? hn_head_restraint_height_m(hr) : height_m;
-    snprintf(s->hr_source, sizeof s->hr_source, "%s",
-             hr->path[0] ? hr->path : "the head_restraint block's defaults");
+    snprintf(s->hr_source, sizeof s->hr_source, "%s", hn_head_restraint_source(hr));
     s->has_hr = 1;
     return HN_OK;
 }

@@ -668,21 +668,6 @@ static const char *pulse_key(const hn_pulse *p)
                                                : p->name;
 }
 
-/* One of the placement's numbers as the run uses it: the option's, else
- * the seat file's head_restraint block's, else the block's default (hr
- * NULL: the block could not be read again). */
-static void placement_text(double option_mm, const char *option, const hn_head_restraint *hr,
-                           int field, char *text, size_t len)
-{
-    if (isfinite(option_mm))
-        snprintf(text, len, "%g mm (%s)", option_mm, option);
-    else if (!hr)
-        snprintf(text, len, "the seat file's");
-    else
-        snprintf(text, len, "%g mm (%s)", hr->field[field].value,
-                 hr->field[field].given ? "the seat file's" : "the head_restraint block's default");
-}
-
 const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, char *text,
                                       size_t len)
 {
@@ -693,9 +678,10 @@ const char *hn_seatrun_restraint_text(const hn_seatrun_opts *o, int restraint, c
     hn_head_restraint hr; /* the block the neck read, read again for its numbers */
     int read = o->seat_path && hn_head_restraint_load(o->seat_path, &hr) == HN_OK;
     char b[80], hh[80];
-    placement_text(o->backset_mm, "--backset-mm", read ? &hr : NULL, HN_HR_BACKSET, b, sizeof b);
-    placement_text(o->hr_height_mm, "--hr-height-mm", read ? &hr : NULL, HN_HR_HEIGHT, hh,
-                   sizeof hh);
+    hn_head_restraint_placement_text(o->backset_mm, "--backset-mm", read ? &hr : NULL,
+                                     HN_HR_BACKSET, b, sizeof b);
+    hn_head_restraint_placement_text(o->hr_height_mm, "--hr-height-mm", read ? &hr : NULL,
+                                     HN_HR_HEIGHT, hh, sizeof hh);
     snprintf(text, len,
              "head restraint of the seat file (docs/model.md §18) on the seatback, backset %s, "
              "height %s",
