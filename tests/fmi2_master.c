@@ -204,6 +204,14 @@ hn_fmi2_instance *hn_fmi2_instantiate(hn_fmi2_fmu *fmu, const char *name, int lo
 hn_fmi2_instance *hn_fmi2_instantiate_at(hn_fmi2_fmu *fmu, const char *name, int logging_on,
                                          const char *resources, char *err, size_t errlen)
 {
+    char uri[4000];
+    file_uri(resources, uri, sizeof uri);
+    return hn_fmi2_instantiate_uri(fmu, name, logging_on, uri, err, errlen);
+}
+
+hn_fmi2_instance *hn_fmi2_instantiate_uri(hn_fmi2_fmu *fmu, const char *name, int logging_on,
+                                          const char *uri, char *err, size_t errlen)
+{
     hn_fmi2_instance *in = calloc(1, sizeof *in);
     if (!in) {
         snprintf(err, errlen, "out of memory");
@@ -217,8 +225,6 @@ hn_fmi2_instance *hn_fmi2_instantiate_at(hn_fmi2_fmu *fmu, const char *name, int
                                       .stepFinished = NULL,
                                       .componentEnvironment = in};
     memcpy(&in->callbacks, &cb, sizeof cb);
-    char uri[4000];
-    file_uri(resources, uri, sizeof uri);
     in->c = fmu->Instantiate(name, fmi2CoSimulation, fmu->guid, uri, &in->callbacks, fmi2False,
                              logging_on ? fmi2True : fmi2False);
     if (!in->c) {

@@ -97,6 +97,9 @@ hn_fmi2_instance *hn_fmi2_instantiate(hn_fmi2_fmu *fmu, const char *name, int lo
 /* The same with resourceLocation file://<resources> (a folder). */
 hn_fmi2_instance *hn_fmi2_instantiate_at(hn_fmi2_fmu *fmu, const char *name, int logging_on,
                                          const char *resources, char *err, size_t errlen);
+/* The same with the resource location uri as it is (not made from a path). */
+hn_fmi2_instance *hn_fmi2_instantiate_uri(hn_fmi2_fmu *fmu, const char *name, int logging_on,
+                                          const char *uri, char *err, size_t errlen);
 void hn_fmi2_free_instance(hn_fmi2_instance *in);
 
 /* SetupExperiment(t0, no stop time), Enter/ExitInitializationMode, with the

@@ -772,6 +772,28 @@ static void test_instantiate_without_model_file(void **state)
     char nouri[1200];
     snprintf(nouri, sizeof nouri, "%s", "relative/resources");
     assert_null(hn_fmi2_instantiate_at(&fmu, "relative", 0, nouri, err, sizeof err));
+    /* a '%' without two hexadecimal digits: refused (a "%2" at the URI's
+     * end was decoded and the copy ran on past the string's NUL; the URI
+     * is allocated to its length, so AddressSanitizer sees any read past
+     * it); the same URI decoded right instantiates */
+    static const char *const bad[] = {"%2", "%7", "%2g", "% 4", "%+4", "%00"};
+    char good[1200];
+    snprintf(good, sizeof good, "file://%s/resources", fmu_dir);
+    for (size_t k = 0; k < sizeof bad / sizeof *bad; k++) {
+        size_t n = strlen(good) + strlen(bad[k]) + 1;
+        char *uri = malloc(n);
+        assert_non_null(uri);
+        snprintf(uri, n, "%s%s", good, bad[k]);
+        hn_fmi2_instance *in = hn_fmi2_instantiate_uri(&fmu, "badescape", 0, uri, err, sizeof err);
+        if (in || !strstr(err, "not followed by two hexadecimal digits"))
+            fail_msg("%s: %s", uri, in ? "instantiated" : err);
+        free(uri);
+    }
+    snprintf(good, sizeof good, "file://%s/resource%%73", fmu_dir); /* %73: 's' */
+    hn_fmi2_instance *in = hn_fmi2_instantiate_uri(&fmu, "escaped", 0, good, err, sizeof err);
+    if (!in)
+        fail_msg("%s: %s", good, err);
+    hn_fmi2_free_instance(in);
 }
 
 /* The conventions the names say (issue 20, row 10): at t = 0 of case 3 the

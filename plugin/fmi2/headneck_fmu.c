@@ -250,6 +250,19 @@ const char *fmi2GetVersion(void) { return "2.0"; }
 
 /* ---- §2.1.5 --------------------------------------------------------- */
 
+static int hex_digit(char c)
+{
+    return c >= '0' && c <= '9' ? c - '0'
+         : c >= 'a' && c <= 'f' ? c - 'a' + 10
+         : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                : -1;
+}
+
+/* The path of a file:// URI, percent-decoded (RFC 3986 §2.1: '%' and two
+ * hexadecimal digits). 0, -1 not a file:// URI, -2 longer than len - 1
+ * bytes (never cut), -3 a '%' without two hexadecimal digits or one that
+ * decodes to NUL (it read past a "%2" at the URI's end, and took "%2g",
+ * "% 4" and "%00"). */
 static int uri_to_path(const char *uri, char *path, size_t len)
 {
     if (!uri || strncmp(uri, "file://", 7) != 0)
@@ -261,12 +274,15 @@ static int uri_to_path(const char *uri, char *path, size_t len)
         return -1;
     size_t j = 0;
     for (; *p && j + 1 < len; p++) {
-        unsigned hex;
-        if (*p == '%' && sscanf(p + 1, "%2x", &hex) == 1) {
-            path[j++] = (char)hex;
-            p += 2;
-        } else
+        if (*p != '%') {
             path[j++] = *p;
+            continue;
+        }
+        int hi = hex_digit(p[1]), lo = hi < 0 ? -1 : hex_digit(p[2]);
+        if (lo < 0 || (hi == 0 && lo == 0))
+            return -3;
+        path[j++] = (char)(16 * hi + lo);
+        p += 2;
     }
     path[j] = '\0';
     while (j > 1 && path[j - 1] == '/')
@@ -336,6 +352,10 @@ fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType, fmi2Str
         INST_FAIL(
             "fmi2Instantiate: resource location '%.200s...': its path is longer than %zu bytes",
             fmuResourceLocation, sizeof dir - 1);
+    if (uri == -3)
+        INST_FAIL("fmi2Instantiate: resource location '%.1000s': a '%%' not followed by two "
+                  "hexadecimal digits (RFC 3986 percent-encoding), or %%00",
+                  fmuResourceLocation);
     if (uri != 0)
         INST_FAIL("fmi2Instantiate: resource location '%s' is not a file:// URI",
                   fmuResourceLocation ? fmuResourceLocation : "(null)");
