@@ -303,17 +303,17 @@ static const crit_row ROWS[] = {
 };
 #define NROW ((int)(sizeof ROWS / sizeof ROWS[0]))
 
-/* Green within the higher performance limit, amber to the lower, red beyond
- * it or the capping limit (a negative limit: below it); "" without a band. */
-static const char *band_colour(double v, double hpl, double lpl, double cap)
+/* The cell's background of a criterion's band (hn_seat_criterion_band);
+ * "" without one. */
+static const char *band_colour(const char *pulse, const char *key, double v)
 {
-    int neg = (isfinite(cap) && cap < 0) || (isfinite(lpl) && lpl < 0);
-    double s = neg ? -1.0 : 1.0;
-    if ((isfinite(cap) && s * v >= s * cap) || (isfinite(lpl) && s * v > s * lpl))
-        return "#ffb3b3";
-    if (isfinite(hpl) && isfinite(lpl))
-        return s * v <= s * hpl ? "#c6efc6" : "#ffe4a3";
-    return isfinite(cap) ? "#c6efc6" : "";
+    static const char *const COLOUR[] = {
+        [HN_SEAT_BAND_NONE] = "",
+        [HN_SEAT_BAND_GREEN] = "#c6efc6",
+        [HN_SEAT_BAND_AMBER] = "#ffe4a3",
+        [HN_SEAT_BAND_RED] = "#ffb3b3",
+    };
+    return COLOUR[hn_seat_criterion_band(pulse, key, v)];
 }
 
 static void limit_text(double x, char *out, size_t len)
@@ -331,6 +331,22 @@ typedef struct crit_data {
     char title[512], note[1200];
 } crit_data;
 
+/* "†" where model k's criterion key is not converged at the step (its
+ * step check, hn_seat_step_sensitive), else "". */
+static const char *step_mark(const hn_seat_report *r, int k, const char *key)
+{
+    const hn_seat_criteria *a = r->model[k].criteria, *b = r->model[k].criteria_half;
+    for (int i = 0; b && i < HN_SEAT_NCRITERIA; i++) {
+        double change;
+        if (!strcmp(hn_seat_criterion_key(i), key))
+            return hn_seat_step_sensitive(r->pulse_name ? r->pulse_name : "", i,
+                                          hn_seat_criterion(a, i), hn_seat_criterion(b, i), &change)
+                     ? "†"
+                     : "";
+    }
+    return "";
+}
+
 static void crit_fill(crit_data *c, const hn_seat_report *r)
 {
     int ncol = r->nmodel + 4;
@@ -340,7 +356,9 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
     snprintf(c->cells[ncol - 3], sizeof c->cells[0], "<b>HPL</b>");
     snprintf(c->cells[ncol - 2], sizeof c->cells[0], "<b>LPL</b>");
     snprintf(c->cells[ncol - 1], sizeof c->cells[0], "<b>cap</b>");
-    int marked = 0;
+    int marked = 0, unsettled = 0, checked = 0;
+    for (int k = 0; k < r->nmodel; k++)
+        checked |= r->model[k].criteria_half != NULL;
     for (int i = 0; i < NROW; i++) {
         char(*row)[200] = &c->cells[(i + 1) * ncol];
         double hpl, lpl, cap;
@@ -350,17 +368,22 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
             const hn_seat_value *v =
                 (const hn_seat_value *)((const char *)r->model[k].criteria + ROWS[i].off);
             const char *bg =
-                v->available && ROWS[i].colour ? band_colour(v->value, hpl, lpl, cap) : "";
+                v->available && ROWS[i].colour
+                    ? band_colour(r->pulse_name ? r->pulse_name : "", ROWS[i].key, v->value)
+                    : "";
             const char *mark = v->available && v->at_end ? "*" : "";
             marked |= mark[0];
+            const char *step = step_mark(r, k, ROWS[i].key);
+            unsettled |= step[0];
             if (!v->available)
-                snprintf(row[1 + k], sizeof row[0], "none");
+                snprintf(row[1 + k], sizeof row[0], "none%s", step);
             else if (bg[0])
                 snprintf(row[1 + k], sizeof row[0],
-                         "<span background=\"%s\">%.3g</span> @ %.0f ms%s", bg, v->value, v->t_ms,
-                         mark);
+                         "<span background=\"%s\">%.3g</span> @ %.0f ms%s%s", bg, v->value, v->t_ms,
+                         mark, step);
             else
-                snprintf(row[1 + k], sizeof row[0], "%.3g @ %.0f ms%s", v->value, v->t_ms, mark);
+                snprintf(row[1 + k], sizeof row[0], "%.3g @ %.0f ms%s%s", v->value, v->t_ms, mark,
+                         step);
         }
         limit_text(hpl, row[ncol - 3], sizeof row[0]);
         limit_text(lpl, row[ncol - 2], sizeof row[0]);
@@ -368,14 +391,27 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
     }
     for (int i = 0; i < (NROW + 1) * ncol; i++)
         c->cell[i] = c->cells[i];
+    char step_note[400];
+    if (!checked)
+        snprintf(step_note, sizeof step_note, "No step check (--no-step-check).");
+    else
+        snprintf(step_note, sizeof step_note,
+                 "%s the pulse again at half the step (%g ms) from the same settled body: %s "
+                 "%.0f %%%s",
+                 unsettled ? "† NOT CONVERGED:" : "Step check:", r->half_dt_ms,
+                 unsettled ? "the value moves by more than" : "every criterion within",
+                 100.0 * HN_SEAT_STEP_CHANGE,
+                 unsettled ? " or across a band; read it at a smaller --dt-ms (criteria.json's "
+                             "step_check)."
+                           : " and in the same band.");
     snprintf(c->note, sizeof c->note,
              "Colours: green within the higher performance limit (HPL), amber up to the lower "
              "(LPL), red beyond it or the capping limit; no colour where the protocol's limit is "
              "conditional (T1 acceleration and T-HRC cap together) or absent. The limits are "
              "Euro NCAP's for the %s pulse, set for BioRID II, a 50th-percentile male dummy; "
-             "N<sub>km</sub> with the protocol's intercepts is the one they apply to.%s%s",
+             "N<sub>km</sub> with the protocol's intercepts is the one they apply to.%s%s %s",
              r->pulse_name ? r->pulse_name : "(none)", marked ? " " : "",
-             marked ? HN_SEAT_AT_END_NOTE "." : "");
+             marked ? HN_SEAT_AT_END_NOTE "." : "", step_note);
     c->t = (hn_fig_table_data){.title = c->title,
                                .cell = c->cell,
                                .nrow = NROW + 1,

@@ -493,6 +493,55 @@ static void test_table_marks_the_record_end(void **state)
                                 "where the criteria stop): a largest value, not a peak"));
 }
 
+/* The step check (docs/model.md §19.4): the high pulse's NIC_max of male50
+ * at 0.1 ms is a late peak that half the step takes 19 % lower (15.6
+ * against 12.6 here; 14.5 against 10.5 converged over the default run), so
+ * it is named as not converged on stdout and in criteria.json; with
+ * --no-step-check there is no second run, and both say so. */
+static void test_step_check_names_unconverged(void **state)
+{
+    (void)state;
+    char dir[400], p[512];
+    snprintf(dir, sizeof dir, "%s/stepcheck", hn_test_dir);
+    static const char ARGS[] = " seat-test models/male50.yaml" SEAT
+                               " --pulse high --control posture --settle-ms 1500 --duration-ms "
+                               "120 --no-report --threads 1";
+    int rc = hn_test_run(out, sizeof out, HN_CLI "%s --out %s", ARGS, dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "\nstep check: the pulse again at --dt-ms 0.05 from the same "
+                                "settled body"));
+    const char *line = strstr(out, "\n  male50: NOT CONVERGED at --dt-ms 0.1: nic_max_m2ps2 ");
+    if (!line)
+        fail_msg("no NIC named as not converged: %s", out);
+    double a, b;
+    assert_int_equal(sscanf(line,
+                            "\n  male50: NOT CONVERGED at --dt-ms 0.1: nic_max_m2ps2 %lf -> "
+                            "%lf",
+                            &a, &b),
+                     2);
+    assert_true(a > 13.0 && b < 0.9 * a); /* above the HPL at 0.1 ms, 10 % lower at 0.05 */
+    snprintf(p, sizeof p, "%s/criteria.json", dir);
+    char *j = hn_test_slurp(p);
+    assert_non_null(j);
+    assert_non_null(
+        strstr(j, "\"step_check\": {\"done\": true, \"dt_ms\": 0.1, \"half_dt_ms\": 0.05, "));
+    assert_non_null(strstr(j, "\"not_converged\": [\"nic_max_m2ps2\""));
+    assert_non_null(strstr(j, "\"half_step\": {\"nic_max_m2ps2\": {\"value\": "));
+    free(j);
+    rc = hn_test_run(out, sizeof out, HN_CLI "%s --no-step-check --out %s/off", ARGS, dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "\nstep check: none (--no-step-check)"));
+    assert_null(strstr(out, "NOT CONVERGED"));
+    snprintf(p, sizeof p, "%s/off/criteria.json", dir);
+    j = hn_test_slurp(p);
+    assert_non_null(j);
+    assert_non_null(strstr(j, "\"step_check\": {\"done\": false, \"why_none\": "
+                              "\"--no-step-check\"}"));
+    free(j);
+}
+
 /* seat-study's failed runs: every row written, the failed ones with their
  * error, and exit 3 with how many failed and why (as sweep). Here a pulse
  * of 100 g, beyond the plugin's T1 accelerations, fails each run. A case the
@@ -1265,6 +1314,7 @@ int main(void)
         cmocka_unit_test(test_study_rows_and_shards),
         cmocka_unit_test(test_study_failed_runs),
         cmocka_unit_test(test_table_marks_the_record_end),
+        cmocka_unit_test(test_step_check_names_unconverged),
         cmocka_unit_test(test_control_is_named),
         cmocka_unit_test(test_study_plot_other_axes),
         cmocka_unit_test(test_report_pages),

@@ -309,6 +309,56 @@ static void test_criteria_json_has_the_limits(void **state)
 /* The limits' note follows the neck tested: BioRID II's size (a 50th male,
  * 175 cm, 78 kg) for male50, another size for female35 and for a 95th male;
  * a male neck was called "a 35th-percentile female's" on every seat test. */
+/* The bands of the medium pulse's limits (HPL, LPL, cap), and the step
+ * check's rule (hn_seat_step_sensitive), by hand. */
+static hn_seat_value val(double v) { return (hn_seat_value){.available = 1, .value = v}; }
+
+static void test_bands_and_step_rule(void **state)
+{
+    (void)state;
+    hn_seat_criteria c;
+    assert_string_equal(hn_seat_criterion_key(0), "nic_max_m2ps2");
+    assert_string_equal(hn_seat_criterion_key(5), "upper_neck_tension_peak_N");
+    assert_null(hn_seat_criterion_key(HN_SEAT_NCRITERIA));
+    assert_ptr_equal(hn_seat_criterion(&c, 5), &c.fz);
+    assert_ptr_equal(hn_seat_criterion(&c, HN_SEAT_NCRITERIA - 1), &c.rebound);
+    /* NIC, medium: HPL 11, LPL 24, cap 27 */
+    assert_int_equal(hn_seat_criterion_band("medium", "nic_max_m2ps2", 10.0), HN_SEAT_BAND_GREEN);
+    assert_int_equal(hn_seat_criterion_band("medium", "nic_max_m2ps2", 11.0), HN_SEAT_BAND_GREEN);
+    assert_int_equal(hn_seat_criterion_band("medium", "nic_max_m2ps2", 15.0), HN_SEAT_BAND_AMBER);
+    assert_int_equal(hn_seat_criterion_band("medium", "nic_max_m2ps2", 24.5), HN_SEAT_BAND_RED);
+    /* rearward shear: a negative cap alone (-360 N) */
+    assert_int_equal(hn_seat_criterion_band("medium", "upper_neck_shear_rwd_peak_N", -100.0),
+                     HN_SEAT_BAND_GREEN);
+    assert_int_equal(hn_seat_criterion_band("medium", "upper_neck_shear_rwd_peak_N", -360.0),
+                     HN_SEAT_BAND_RED);
+    /* T1's cap is conditional (with T-HRC(start)): no band; no limits: none */
+    assert_int_equal(hn_seat_criterion_band("medium", "t1_ax_peak_g", 30.0), HN_SEAT_BAND_NONE);
+    assert_int_equal(hn_seat_criterion_band("medium", "nkm_model", 3.0), HN_SEAT_BAND_NONE);
+    assert_int_equal(hn_seat_criterion_band("volunteer2021", "nic_max_m2ps2", 30.0),
+                     HN_SEAT_BAND_NONE);
+    double ch;
+    hn_seat_value a = val(14.46), b = val(11.87);
+    /* -17.9 %: not converged, whatever the bands (both amber) */
+    assert_int_equal(hn_seat_step_sensitive("medium", 0, &a, &b, &ch), 1);
+    assert_true(fabs(ch - (11.87 - 14.46) / 14.46) < 1e-12);
+    a = val(14.0), b = val(14.5); /* 3.4 %, one band */
+    assert_int_equal(hn_seat_step_sensitive("medium", 0, &a, &b, &ch), 0);
+    a = val(10.9), b = val(11.1); /* 1.8 %, but across the HPL */
+    assert_int_equal(hn_seat_step_sensitive("medium", 0, &a, &b, &ch), 1);
+    a = val(10.9), b = val(11.1); /* the same without limits */
+    assert_int_equal(hn_seat_step_sensitive("volunteer2021", 0, &a, &b, &ch), 0);
+    a = val(3.0), b = val(5.0); /* tension: 40 %, but 2 N, below the 5 N floor */
+    assert_int_equal(hn_seat_step_sensitive("volunteer2021", 5, &a, &b, &ch), 0);
+    a = val(30.0), b = val(40.0); /* 25 %, 10 N */
+    assert_int_equal(hn_seat_step_sensitive("volunteer2021", 5, &a, &b, &ch), 1);
+    b.available = 0; /* a value at one step only */
+    assert_int_equal(hn_seat_step_sensitive("medium", 5, &a, &b, &ch), 1);
+    assert_true(isnan(ch));
+    a.available = 0;
+    assert_int_equal(hn_seat_step_sensitive("medium", 5, &a, &b, &ch), 0);
+}
+
 static void test_limits_note_names_the_neck(void **state)
 {
     (void)state;
@@ -359,6 +409,7 @@ int main(void)
         cmocka_unit_test(test_criteria_by_hand),
         cmocka_unit_test(test_criteria_json_has_the_limits),
         cmocka_unit_test(test_limits_note_names_the_neck),
+        cmocka_unit_test(test_bands_and_step_rule),
         cmocka_unit_test(test_extreme_at_the_record_end),
         cmocka_unit_test(test_record_cut_short),
         cmocka_unit_test(test_one_sided_peaks),

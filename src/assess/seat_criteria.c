@@ -9,6 +9,7 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -291,14 +292,15 @@ typedef struct seat_limit {
     const char *source;
 } seat_limit;
 
+#define IF_THRC "; caps only with T-HRC(start) >= 92 ms"
+
 static const seat_limit limits[] = {
     {"medium", "nic_max_m2ps2", 11, 24, 27, 'P', SRC26},
     {"medium", "upper_neck_shear_fwd_peak_N", 30, 190, 290, 'P', SRC26},
     {"medium", "upper_neck_shear_rwd_peak_N", NAN, NAN, -360, 'P', SRC26},
     {"medium", "upper_neck_tension_peak_N", 360, 750, 900, 'P', SRC26},
     {"medium", "rebound_velocity_mps", NAN, NAN, 5.2, 'P', SRC26},
-    {"medium", "t1_ax_peak_g", NAN, NAN, 15.55, 'P',
-     SRC26 "; caps only with T-HRC(start) >= 92 ms"},
+    {"medium", "t1_ax_peak_g", NAN, NAN, 15.55, 'P', SRC26 IF_THRC},
     {"medium", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 "; caps only with T1 >= 15.55 g"},
     {"high", "nic_max_m2ps2", 13, 23, 25.5, 'P', SRC26},
     {"high", "nkm_protocol", NAN, NAN, 0.78, 'P', SRC26},
@@ -306,7 +308,7 @@ static const seat_limit limits[] = {
     {"high", "upper_neck_shear_rwd_peak_N", NAN, NAN, -360, 'P', SRC26},
     {"high", "upper_neck_tension_peak_N", 470, 770, 1024, 'P', SRC26},
     {"high", "rebound_velocity_mps", NAN, NAN, 6.0, 'P', SRC26},
-    {"high", "t1_ax_peak_g", NAN, NAN, 17.80, 'P', SRC26 "; caps only with T-HRC(start) >= 92 ms"},
+    {"high", "t1_ax_peak_g", NAN, NAN, 17.80, 'P', SRC26 IF_THRC},
     {"high", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 "; caps only with T1 >= 17.80 g"},
     {"high", "seatback_deflection_deg", NAN, NAN, 32, 'P', SRC26},
     {"low", "nic_max_m2ps2", 9, 15, NAN, 'E', SRCV3},
@@ -328,6 +330,77 @@ int hn_seat_criteria_limits(const char *pulse, const char *name, double *hpl, do
             return 1;
         }
     return 0;
+}
+
+/* The criteria in criteria.json's order, with the smallest change of each
+ * that the step check counts (hn_seat_step_sensitive): below it a change
+ * is the run's rounding, not the step's. */
+static const struct {
+    const char *key;
+    size_t off;
+    double floor;
+} CRITERIA[HN_SEAT_NCRITERIA] = {
+    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.2},
+    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.01},
+    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.01},
+    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 5.0},
+    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 5.0},
+    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 5.0},
+    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.1},
+    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.2},
+    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.2},
+    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 1.0},
+    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 1.0},
+    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 5.0},
+    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.05},
+};
+
+const char *hn_seat_criterion_key(int i)
+{
+    return i >= 0 && i < HN_SEAT_NCRITERIA ? CRITERIA[i].key : NULL;
+}
+
+const hn_seat_value *hn_seat_criterion(const hn_seat_criteria *c, int i)
+{
+    if (!c || i < 0 || i >= HN_SEAT_NCRITERIA)
+        return NULL;
+    return (const hn_seat_value *)((const char *)c + CRITERIA[i].off);
+}
+
+hn_seat_band hn_seat_criterion_band(const char *pulse, const char *key, double v)
+{
+    double hpl, lpl, cap;
+    if (!isfinite(v) || !hn_seat_criteria_limits(pulse ? pulse : "", key, &hpl, &lpl, &cap))
+        return HN_SEAT_BAND_NONE;
+    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++)
+        if (!strcmp(limits[i].pulse, pulse) && !strcmp(limits[i].criterion, key) &&
+            strstr(limits[i].source, "; caps only with")) /* with another criterion only */
+            return HN_SEAT_BAND_NONE;
+    int neg = (isfinite(cap) && cap < 0) || (isfinite(lpl) && lpl < 0);
+    double s = neg ? -1.0 : 1.0;
+    if ((isfinite(cap) && s * v >= s * cap) || (isfinite(lpl) && s * v > s * lpl))
+        return HN_SEAT_BAND_RED;
+    if (isfinite(hpl) && isfinite(lpl))
+        return s * v <= s * hpl ? HN_SEAT_BAND_GREEN : HN_SEAT_BAND_AMBER;
+    return isfinite(cap) ? HN_SEAT_BAND_GREEN : HN_SEAT_BAND_NONE;
+}
+
+int hn_seat_step_sensitive(const char *pulse, int i, const hn_seat_value *a,
+                           const hn_seat_value *half, double *change)
+{
+    *change = NAN;
+    if (i < 0 || i >= HN_SEAT_NCRITERIA || !a || !half)
+        return 0;
+    if (a->available != half->available)
+        return 1; /* a value at one step, none at the other */
+    if (!a->available)
+        return 0;
+    double d = half->value - a->value, big = fmax(fabs(a->value), fabs(half->value));
+    *change = big > 0 ? d / big : 0.0;
+    const char *key = CRITERIA[i].key;
+    return (fabs(d) > CRITERIA[i].floor && fabs(*change) > HN_SEAT_STEP_CHANGE) ||
+           hn_seat_criterion_band(pulse, key, a->value) !=
+               hn_seat_criterion_band(pulse, key, half->value);
 }
 
 static void num_or_null(FILE *fp, const char *key, double v)

@@ -88,6 +88,38 @@ void hn_seat_limits_note(const hn_model *m, char *buf, size_t len);
 int hn_seat_criteria_limits(const char *pulse_name, const char *criterion, double *hpl, double *lpl,
                             double *cap);
 
+/* The criteria in criteria.json's order: criterion i's key (NULL past
+ * the last) and its value in c (NULL past the last). */
+#define HN_SEAT_NCRITERIA 13
+const char *hn_seat_criterion_key(int i);
+const hn_seat_value *hn_seat_criterion(const hn_seat_criteria *c, int i);
+
+/* Where value v of criterion key lies against the pulse's Euro NCAP limits:
+ * green within the higher performance limit, amber up to the lower, red
+ * beyond it or at the capping limit (a negative limit: below it); none
+ * where the pulse has no limit for it or its cap is conditional (T1's
+ * acceleration and T-HRC(start) cap only together). */
+typedef enum hn_seat_band {
+    HN_SEAT_BAND_NONE,
+    HN_SEAT_BAND_GREEN,
+    HN_SEAT_BAND_AMBER,
+    HN_SEAT_BAND_RED
+} hn_seat_band;
+hn_seat_band hn_seat_criterion_band(const char *pulse_name, const char *key, double v);
+
+/* The step check (docs/model.md §19.4): criterion i of a run at the
+ * coupling step (a) against the same run at half of it (half, from the
+ * same settled body). 1 (not converged at the step) when the two differ
+ * by more than HN_SEAT_STEP_CHANGE of the larger magnitude (and by more
+ * than the criterion's rounding floor: 0.2 m²/s² of NIC, 0.01 of Nkm, 5 N,
+ * 0.1 g, 0.2°, 1 ms, 0.05 m/s), lie in different Euro NCAP bands, or one
+ * has a value and the other none; *change: (half - a) / the larger
+ * magnitude, NaN without both values. At first order the error at the step
+ * is about twice the change. */
+#define HN_SEAT_STEP_CHANGE 0.05
+int hn_seat_step_sensitive(const char *pulse_name, int i, const hn_seat_value *a,
+                           const hn_seat_value *half, double *change);
+
 #ifdef __cplusplus
 }
 #endif

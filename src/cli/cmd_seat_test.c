@@ -47,6 +47,12 @@ static const hn_opt_command USAGE = {
              "dummy). The seat's, the pulses' and the bodies' numbers are estimates or\n"
              "reconstructions (tagged E in their files). Progress on stderr.\n"
              "\n"
+             "The step check runs each pulse again at half --dt-ms from the same settled body\n"
+             "and names every criterion that moves by more than 5 % or across a Euro NCAP band:\n"
+             "not converged at --dt-ms (the table's lines under it, criteria.json's step_check,\n"
+             "a † on the report's criteria page). It costs about twice the pulse's time;\n"
+             "--no-step-check skips it.\n"
+             "\n"
              "Needs MuJoCo (Debian: libmujoco-dev) at build time; without it the command says so\n"
              "and exits 1. Exit status: 0 done, 1 a run failed (DIR as it was), 2 bad usage.\n",
     .example = "example: headneck seat-test models/female35_active.yaml --seat "
@@ -73,6 +79,9 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p)
         HN_OPT_STRING("--published", &p->published, "FILE.csv",
                       "published values set beside the models' on a page of the report "
                       "(models/volunteer2021/published_hr10.csv)"),
+        HN_OPT_FLAG("--no-step-check", &p->no_step_check,
+                    "no step check (the pulse again at half --dt-ms from the same settled body, "
+                    "naming the criteria it moves by more than 5 % or across a band)"),
         HN_OPT_FLAG("--no-report", &p->no_report,
                     "no report (DIR/report.pdf, one DIR/seat_test_*.png a page, DIR/index.txt)"),
         HN_OPT_THREADS(&p->threads, HN_PARALLEL_MAX_THREADS, .default_text = "the cores"),

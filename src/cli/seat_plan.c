@@ -22,6 +22,7 @@
 #ifdef HN_HAVE_SEAT_TEST
 #include "plugin/hosts/mujoco/seat_run.h"
 #include "reports/document.h"
+#include "seat_test_check.h"
 #endif
 
 void hn_seat_plan_defaults(hn_seat_plan *p)
@@ -80,11 +81,6 @@ static void progress(double f, void *user)
     }
 }
 
-typedef struct test_run {
-    char name[HN_NAME_LEN + 8], body[PATH_MAX], csv[PATH_MAX + 64];
-    hn_seatrun_result r;
-} test_run;
-
 /* Run model k into its staged CSV (t->csv). */
 static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    const hn_pulse *pulse, test_run *t, int k)
@@ -99,54 +95,10 @@ static int run_one(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
              t->name, t->body);
     o.progress = p->quiet ? NULL : progress;
     o.progress_user = &pl;
-    int rc = hn_seatrun(&o, &t->r, err, sizeof err);
+    int rc = hn_seat_test_run(&o, p->no_step_check, t, err, sizeof err);
     if (rc)
         fprintf(stderr, "headneck %s: %s: %s\n", cmd, p->models[k], err);
     return rc;
-}
-
-/* DIR/criteria.json: one object per model. */
-static int write_criteria(const char *cmd, const hn_seat_plan *p, hn_outset *set, const test_run *t,
-                          int n)
-{
-    char path[PATH_MAX + 64];
-    hn_outfile f;
-    if (hn_outset_file(set, "criteria.json", path, sizeof path) != HN_OK ||
-        hn_out_open(&f, path) != HN_OK) {
-        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
-        return 1;
-    }
-    fputs("{\n\"seat\": ", f.fp);
-    hn_json_str(f.fp, p->seat);
-    fputs(",\n\"pulse\": ", f.fp);
-    hn_json_str(f.fp, p->pulse);
-    fputs(",\n\"estimates\": \"The seat's, the pulses' and the seated bodies' numbers are "
-          "estimates or reconstructions (E); the Euro NCAP limits were set for BioRID II, a "
-          "male dummy.\",\n\"models\": [\n",
-          f.fp);
-    for (int k = 0; k < n; k++) {
-        fputs("{\"name\": ", f.fp);
-        hn_json_str(f.fp, t[k].name);
-        fputs(", \"model\": ", f.fp);
-        hn_json_str(f.fp, p->models[k]);
-        fputs(", \"body\": ", f.fp);
-        hn_json_str(f.fp, t[k].body);
-        fputs(", \"control\": ", f.fp);
-        hn_json_str(f.fp, t[k].r.control);
-        fputs(",\n\"settled\": ", f.fp);
-        hn_seatrun_settled_json(f.fp, &t[k].r);
-        fputs(", \"t1_folded_forward_ms\": ", f.fp); /* HN_SEATRUN_FOLD_DEG, null: never */
-        hn_json_num(f.fp, t[k].r.peaks.fold_t * 1e3);
-        fputs(", \"result\":\n", f.fp);
-        hn_seatrun_criteria_json(f.fp, &t[k].r);
-        fprintf(f.fp, "}%s\n", k + 1 < n ? "," : "");
-    }
-    fputs("]\n}\n", f.fp);
-    if (hn_out_commit(&f) != HN_OK) {
-        fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
-        return 1;
-    }
-    return 0;
 }
 
 /* Every model's body and a file name of its own. */
@@ -248,7 +200,8 @@ static int run_all(const char *cmd, const hn_seat_plan *p, const hn_seat *seat,
                    t[k].name, why);
     }
     hn_seatrun_print_table(stdout, r, names, p->nmodel);
-    return write_criteria(cmd, p, set, t, p->nmodel);
+    hn_seat_test_step_print(stdout, t, p->nmodel, p->dt_ms);
+    return hn_seat_test_write_criteria(cmd, p, set, t, p->nmodel);
 }
 
 /* The report's view of the runs. */
@@ -260,6 +213,7 @@ static void report_of(const hn_seat_plan *p, const hn_seat *seat, const test_run
         seat->recline_rad, seat->back.length_m,  seat->recliner_x_m,      seat->recliner_z_m,
         t[0].r.restraint};
     rep->pulse_name = t[0].r.pulse_name;
+    rep->half_dt_ms = p->dt_ms / 2.0;
     rep->synthetic = t[0].r.pulse_synthetic;
     rep->nmodel = p->nmodel < HN_SEAT_REPORT_MAX_MODELS ? p->nmodel : HN_SEAT_REPORT_MAX_MODELS;
     for (int k = 0; k < rep->nmodel; k++) {
@@ -286,6 +240,7 @@ static void report_of(const hn_seat_plan *p, const hn_seat *seat, const test_run
             .fz = r->x[HN_SR_FZ],
             .hr_N = r->restraint ? r->x[HN_SR_HR] : NULL,
             .criteria = &r->criteria,
+            .criteria_half = t[k].checked ? &t[k].half.criteria : NULL,
             .snap = snaps[k],
             .nsnap = r->nsnap < HN_SEAT_REPORT_MAX_SNAPS ? r->nsnap : HN_SEAT_REPORT_MAX_SNAPS};
     }
@@ -437,8 +392,10 @@ int hn_seat_plan_run_test(const char *cmd, const hn_seat_plan *p, int argc, char
         else if (rc == 0 && (rc = hn_outset_commit(set) != HN_OK) != 0)
             fprintf(stderr, "headneck %s: %s\n", cmd, hn_last_error());
     }
-    for (int k = 0; t && k < p->nmodel; k++)
+    for (int k = 0; t && k < p->nmodel; k++) {
         hn_seatrun_free(&t[k].r);
+        hn_seatrun_free(&t[k].half);
+    }
     free(t);
     free(line);
     hn_pulse_free(&pulse);

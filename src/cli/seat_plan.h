@@ -23,6 +23,7 @@ typedef struct hn_seat_plan {
     const char *seat, *pulse, *pulses_dir, *control, *out;
     double backset_mm, hr_height_mm, settle_ms, duration_ms, dt_ms, settle_dt_ms;
     int case_number, no_restraint, no_report;
+    int no_step_check;     /* seat-test --no-step-check: no second run at half the step */
     int quiet;             /* --quiet: no progress or summary lines on stderr */
     int threads;           /* seat-test: the models' runs on this many threads at most */
     const char *published; /* seat-test --published FILE.csv, or NULL */

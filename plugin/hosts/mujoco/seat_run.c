@@ -1118,37 +1118,18 @@ int hn_seatrun(const hn_seatrun_opts *o, hn_seatrun_result *r, char *err, size_t
     return rc;
 }
 
-/* The criteria in criteria.json's order, for the CSV columns. */
-static const struct {
-    const char *name;
-    size_t off;
-} CSV[] = {
-    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic)},
-    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol)},
-    {"nkm_model", offsetof(hn_seat_criteria, nkm_model)},
-    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos)},
-    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg)},
-    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz)},
-    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax)},
-    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext)},
-    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback)},
-    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start)},
-    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end)},
-    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force)},
-    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound)},
-};
-
 void hn_seatrun_csv_names(FILE *fp)
 {
-    for (size_t k = 0; k < sizeof CSV / sizeof CSV[0]; k++)
-        fprintf(fp, "%s%s,%s_t_ms", k ? "," : "", CSV[k].name, CSV[k].name);
+    for (int k = 0; k < HN_SEAT_NCRITERIA; k++)
+        fprintf(fp, "%s%s,%s_t_ms", k ? "," : "", hn_seat_criterion_key(k),
+                hn_seat_criterion_key(k));
     fputs(",at_rest", fp);
 }
 
 void hn_seatrun_csv_values(FILE *fp, const hn_seatrun_result *r)
 {
-    for (size_t k = 0; k < sizeof CSV / sizeof CSV[0]; k++) {
-        const hn_seat_value *v = (const hn_seat_value *)((const char *)&r->criteria + CSV[k].off);
+    for (int k = 0; k < HN_SEAT_NCRITERIA; k++) {
+        const hn_seat_value *v = hn_seat_criterion(&r->criteria, k);
         if (v->available)
             fprintf(fp, "%s%.6g,%.6g", k ? "," : "", v->value, v->t_ms);
         else
@@ -1174,11 +1155,10 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
         fprintf(fp, " %20.20s", names[k]);
     fprintf(fp, " %7s %7s %7s\n", "HPL", "LPL", "cap");
     int marked = 0;
-    for (size_t c = 0; c < sizeof CSV / sizeof CSV[0]; c++) {
-        fprintf(fp, "%-30s", CSV[c].name);
+    for (int c = 0; c < HN_SEAT_NCRITERIA; c++) {
+        fprintf(fp, "%-30s", hn_seat_criterion_key(c));
         for (int k = 0; k < n; k++) {
-            const hn_seat_value *v =
-                (const hn_seat_value *)((const char *)&r[k]->criteria + CSV[c].off);
+            const hn_seat_value *v = hn_seat_criterion(&r[k]->criteria, c);
             char cell[48] = "none";
             if (v->available)
                 snprintf(cell, sizeof cell, "%.4g @ %.1f%s", v->value, v->t_ms,
@@ -1187,7 +1167,8 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
             fprintf(fp, " %20s", cell);
         }
         double hpl, lpl, cap;
-        hn_seat_criteria_limits(n ? r[0]->pulse_name : "", CSV[c].name, &hpl, &lpl, &cap);
+        hn_seat_criteria_limits(n ? r[0]->pulse_name : "", hn_seat_criterion_key(c), &hpl, &lpl,
+                                &cap);
         limit_cell(fp, hpl);
         limit_cell(fp, lpl);
         limit_cell(fp, cap);
@@ -1204,8 +1185,8 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
 
 const hn_seat_value *hn_seatrun_value(const hn_seatrun_result *r, const char *key)
 {
-    for (size_t c = 0; c < sizeof CSV / sizeof CSV[0]; c++)
-        if (!strcmp(CSV[c].name, key))
-            return (const hn_seat_value *)((const char *)&r->criteria + CSV[c].off);
+    for (int c = 0; c < HN_SEAT_NCRITERIA; c++)
+        if (!strcmp(hn_seat_criterion_key(c), key))
+            return hn_seat_criterion(&r->criteria, c);
     return NULL;
 }
