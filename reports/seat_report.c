@@ -293,6 +293,10 @@ static const crit_row ROWS[] = {
     CR("upper_neck_shear_fwd_peak_N", "upper neck F<sub>x</sub> forward peak (N)", fx_pos, 1),
     CR("upper_neck_shear_rwd_peak_N", "upper neck F<sub>x</sub> rearward peak (N)", fx_neg, 1),
     CR("upper_neck_tension_peak_N", "upper neck tension F<sub>z</sub> peak (N)", fz, 1),
+    CR("upper_neck_flexion_moment_peak_Nm", "upper neck M<sub>y</sub> flexion peak (N·m)", my_flex,
+       1),
+    CR("upper_neck_extension_moment_peak_Nm", "upper neck M<sub>y</sub> extension peak (N·m)",
+       my_ext, 1),
     CR("t1_ax_peak_g", "T1 x acceleration peak (g)", t1_ax, 0),
     CR("head_extension_rel_t1_deg", "head extension rel. T1 peak (°)", ext, 0),
     CR("seatback_deflection_deg", "seatback deflection peak (°)", seatback, 1),
@@ -328,7 +332,7 @@ typedef struct crit_data {
     char cells[(NROW + 1) * (HN_SEAT_REPORT_MAX_MODELS + 4)][200];
     const char *cell[(NROW + 1) * (HN_SEAT_REPORT_MAX_MODELS + 4)];
     hn_fig_table_data t;
-    char title[512], note[1200];
+    char title[512], note[1600];
 } crit_data;
 
 /* "†" where model k's criterion key is not converged at the step (its
@@ -409,7 +413,8 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
              "(LPL), red beyond it or the capping limit; no colour where the protocol's limit is "
              "conditional (T1 acceleration and T-HRC cap together) or absent. The limits are "
              "Euro NCAP's for the %s pulse, set for BioRID II, a 50th-percentile male dummy; "
-             "N<sub>km</sub> with the protocol's intercepts is the one they apply to.%s%s %s",
+             "N<sub>km</sub> with the protocol's intercepts is the one they apply to; "
+             "" HN_SEAT_NOT_ASSESSED ".%s%s %s",
              r->pulse_name ? r->pulse_name : "(none)", marked ? " " : "",
              marked ? HN_SEAT_AT_END_NOTE "." : "", step_note);
     c->t = (hn_fig_table_data){.title = c->title,

@@ -287,6 +287,8 @@ static void test_compare_writes_one_set(void **state)
                                          "upper_neck_shear_fwd_peak_N",
                                          "upper_neck_shear_rwd_peak_N",
                                          "upper_neck_tension_peak_N",
+                                         "upper_neck_flexion_moment_peak_Nm",
+                                         "upper_neck_extension_moment_peak_Nm",
                                          "t1_ax_peak_g",
                                          "head_extension_rel_t1_deg",
                                          "t_hrc_start_ms",
@@ -378,14 +380,30 @@ static void test_failed_run_leaves_folder(void **state)
  * column 6, two per criterion, extension the eighth) for rows of model. */
 static int study_col(const char *csv, const char *model, int col, double *v, int max);
 
+/* The index of column name in a seat-study CSV's header (-1: none). */
+static int study_index(const char *csv, const char *name)
+{
+    const char *h = strstr(csv, "sample,");
+    int k = 0;
+    size_t n = strlen(name);
+    for (const char *c = h; c && *c && *c != '\n'; k++) {
+        if (!strncmp(c, name, n) && (c[n] == ',' || c[n] == '\n'))
+            return k;
+        c = strpbrk(c, ",\n");
+        c = c && *c == ',' ? c + 1 : NULL;
+    }
+    return -1;
+}
+
 static int study_ext(const char *csv, const char *model, double *ext, int max)
 {
-    return study_col(csv, model, 19, ext, max);
+    return study_col(csv, model, study_index(csv, "head_extension_rel_t1_deg"), ext, max);
 }
 
 /* Column col (0: sample) of model's rows of a seat-study CSV. */
 static int study_col(const char *csv, const char *model, int col, double *v, int max)
 {
+    assert_true(col >= 0); /* study_index found it */
     int n = 0;
     const char *line = csv;
     while (line && *line && n < max) {
@@ -699,10 +717,12 @@ static void test_study_plot_other_axes(void **state)
         assert_int_equal(n, 1);
         assert_non_null(strstr(pages[0], G[g].word));
         hn_test_free_texts(pages, n);
-        if (g == 0) { /* seatback_deflection_deg, column 21 */
+        if (g == 0) { /* seatback_deflection_deg */
             char *w = hn_test_slurp(csv);
             double d[4];
-            assert_int_equal(study_col(w, "female35", 21, d, 4), 2);
+            int col = study_index(w, "seatback_deflection_deg");
+            assert_true(col > 3);
+            assert_int_equal(study_col(w, "female35", col, d, 4), 2);
             print_message("seatback deflection peak %.2f deg at 0.5 x the recliner's stiffness, "
                           "%.2f deg at 2 x\n",
                           d[0], d[1]);

@@ -67,6 +67,10 @@ static void test_criteria_by_hand(void **state)
     assert_true(fabs(c.fx_pos.value - 299.70) < 5e-3 && fabs(c.fx_neg.value + 52.67) < 5e-3);
     assert_non_null(strstr(c.fx_pos.why, "CFC 1000"));
     assert_true(fabs(c.fz.value - 100.0) < 1e-6 && fabs(c.fz.t_ms - 150.0) < 0.05);
+    /* My -23.75 N·m throughout (a constant passes CFC 600): the extension
+     * peak, and no flexion */
+    assert_true(fabs(c.my_ext.value + 23.75) < 1e-9 && c.my_flex.value == 0.0);
+    assert_non_null(strstr(c.my_ext.why, "upper neck moment, extension (My < 0), CFC 600"));
     assert_true(fabs(c.t1_ax.value - 10.0 / 9.80665) < 1e-6); /* a constant passes CFC 60 */
     assert_true(fabs(c.ext.value - 60.0) < 1e-9 && fabs(c.ext.t_ms - 120.0) < 0.05);
     assert_true(fabs(c.seatback.value - 8.0) < 1e-9);
@@ -302,6 +306,18 @@ static void test_criteria_json_has_the_limits(void **state)
     assert_non_null(strstr(text, "\"set_for\": \"BioRID II, a 50th-percentile male dummy\""));
     assert_non_null(strstr(text, "\"nkm_quadrants\": {\"protocol\": \"NEA\""));
     assert_non_null(strstr(text, "\"limits_note\": \"the note\""));
+    /* the upper-neck moment caps (30 N·m either way) beside the moment
+     * peaks: My -23.75 N·m throughout, never in flexion; the lower-neck
+     * caps said to be not assessed */
+    assert_non_null(strstr(text, "\"upper_neck_extension_moment_peak_Nm\": {\"value\": -23.75, "));
+    assert_non_null(strstr(text, "\"upper_neck_flexion_moment_peak_Nm\": {\"value\": 0, "));
+    assert_non_null(strstr(text, "never in flexion (closest -23.75"));
+    const char *ext = strstr(text, "\"upper_neck_extension_moment_peak_Nm\"");
+    assert_non_null(ext);
+    assert_non_null(strstr(ext, "\"capping_limit\": -30, \"tag\": \"P\", \"tag_means\": "
+                                "\"stated in the source named (the protocol, through a "
+                                "secondary source), not in the neck model's paper\""));
+    assert_non_null(strstr(text, "\"not_assessed\": \"the protocol's lower-neck caps (Fx 360 N"));
     free(text);
     hn_test_rmdir(dir);
 }
@@ -322,6 +338,14 @@ static void test_bands_and_step_rule(void **state)
     assert_null(hn_seat_criterion_key(HN_SEAT_NCRITERIA));
     assert_ptr_equal(hn_seat_criterion(&c, 5), &c.fz);
     assert_ptr_equal(hn_seat_criterion(&c, HN_SEAT_NCRITERIA - 1), &c.rebound);
+    assert_ptr_equal(hn_seat_criterion(&c, 7), &c.my_ext);
+    /* the extension moment's cap: -30 N·m on the medium and high pulses */
+    assert_int_equal(hn_seat_criterion_band("high", "upper_neck_extension_moment_peak_Nm", -29.0),
+                     HN_SEAT_BAND_GREEN);
+    assert_int_equal(hn_seat_criterion_band("high", "upper_neck_extension_moment_peak_Nm", -31.0),
+                     HN_SEAT_BAND_RED);
+    assert_int_equal(hn_seat_criterion_band("medium", "upper_neck_flexion_moment_peak_Nm", 30.0),
+                     HN_SEAT_BAND_RED);
     /* NIC, medium: HPL 11, LPL 24, cap 27 */
     assert_int_equal(hn_seat_criterion_band("medium", "nic_max_m2ps2", 10.0), HN_SEAT_BAND_GREEN);
     assert_int_equal(hn_seat_criterion_band("medium", "nic_max_m2ps2", 11.0), HN_SEAT_BAND_GREEN);

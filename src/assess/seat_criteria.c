@@ -215,8 +215,8 @@ static hn_status nic_and_nkm(const hn_seat_record *r, const hn_seat_record *f, s
  * the record's end, and "a longer --duration-ms shows more"). */
 static void say_fold(const hn_seat_record *r, hn_seat_criteria *c)
 {
-    hn_seat_value *v[] = {&c->nic,      &c->nkm_protocol, &c->nkm_model, &c->fx_pos,
-                          &c->fx_neg,   &c->fz,           &c->t1_ax,     &c->ext,
+    hn_seat_value *v[] = {&c->nic,      &c->nkm_protocol, &c->nkm_model, &c->fx_pos, &c->fx_neg,
+                          &c->fz,       &c->my_flex,      &c->my_ext,    &c->t1_ax,  &c->ext,
                           &c->seatback, &c->thrc_end,     &c->hr_force,  &c->rebound};
     static const char at[] = "AT THE RECORD'S END";
     for (size_t k = 0; k < sizeof v / sizeof *v && r->fold_cut_ms > 0; k++) {
@@ -240,7 +240,7 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     if (!buf)
         return hn_error(HN_ERR_NOMEM, "seat criteria: out of memory");
     hn_seat_record f;
-    char filter[120], how[3][240];
+    char filter[120], how[5][240];
     int filtered;
     hn_status st = filtered_loads(r, buf, &f, filter, sizeof filter, &filtered);
     if (st == HN_OK)
@@ -263,6 +263,11 @@ hn_status hn_seat_criteria_compute(const hn_seat_record *r, const hn_nkm_interce
     one_sided(f.fx, r->n, r->dt_s, 1, &c->fx_pos, how[0], "forward");
     one_sided(f.fx, r->n, r->dt_s, -1, &c->fx_neg, how[1], "rearward");
     one_sided(f.fz, r->n, r->dt_s, 1, &c->fz, how[2], "in tension");
+    const char *my = filtered ? "CFC 600" : filter;
+    snprintf(how[3], sizeof how[3], "upper neck moment, flexion (My > 0), %s, %s", my, whole);
+    snprintf(how[4], sizeof how[4], "upper neck moment, extension (My < 0), %s, %s", my, whole);
+    one_sided(f.my, r->n, r->dt_s, 1, &c->my_flex, how[3], "in flexion");
+    one_sided(f.my, r->n, r->dt_s, -1, &c->my_ext, how[4], "in extension");
     st = hn_cfc_filter(HN_NIC_CFC, r->dt_s, r->t1_ax, a, r->n);
     if (st == HN_OK)
         extreme(
@@ -299,6 +304,8 @@ static const seat_limit limits[] = {
     {"medium", "upper_neck_shear_fwd_peak_N", 30, 190, 290, 'P', SRC26},
     {"medium", "upper_neck_shear_rwd_peak_N", NAN, NAN, -360, 'P', SRC26},
     {"medium", "upper_neck_tension_peak_N", 360, 750, 900, 'P', SRC26},
+    {"medium", "upper_neck_flexion_moment_peak_Nm", NAN, NAN, 30, 'P', SRC26},
+    {"medium", "upper_neck_extension_moment_peak_Nm", NAN, NAN, -30, 'P', SRC26},
     {"medium", "rebound_velocity_mps", NAN, NAN, 5.2, 'P', SRC26},
     {"medium", "t1_ax_peak_g", NAN, NAN, 15.55, 'P', SRC26 IF_THRC},
     {"medium", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 "; caps only with T1 >= 15.55 g"},
@@ -307,6 +314,8 @@ static const seat_limit limits[] = {
     {"high", "upper_neck_shear_fwd_peak_N", 30, 210, 364, 'P', SRC26},
     {"high", "upper_neck_shear_rwd_peak_N", NAN, NAN, -360, 'P', SRC26},
     {"high", "upper_neck_tension_peak_N", 470, 770, 1024, 'P', SRC26},
+    {"high", "upper_neck_flexion_moment_peak_Nm", NAN, NAN, 30, 'P', SRC26},
+    {"high", "upper_neck_extension_moment_peak_Nm", NAN, NAN, -30, 'P', SRC26},
     {"high", "rebound_velocity_mps", NAN, NAN, 6.0, 'P', SRC26},
     {"high", "t1_ax_peak_g", NAN, NAN, 17.80, 'P', SRC26 IF_THRC},
     {"high", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 "; caps only with T1 >= 17.80 g"},
@@ -339,20 +348,23 @@ static const struct {
     const char *key;
     size_t off;
     double floor;
+    const char *unit; /* criteria.json's */
 } CRITERIA[HN_SEAT_NCRITERIA] = {
-    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.2},
-    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.01},
-    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.01},
-    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 5.0},
-    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 5.0},
-    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 5.0},
-    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.1},
-    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.2},
-    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.2},
-    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 1.0},
-    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 1.0},
-    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 5.0},
-    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.05},
+    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.2, "m^2/s^2"},
+    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.01, "1"},
+    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.01, "1"},
+    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 5.0, "N"},
+    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 5.0, "N"},
+    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 5.0, "N"},
+    {"upper_neck_flexion_moment_peak_Nm", offsetof(hn_seat_criteria, my_flex), 0.5, "N m"},
+    {"upper_neck_extension_moment_peak_Nm", offsetof(hn_seat_criteria, my_ext), 0.5, "N m"},
+    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.1, "g"},
+    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.2, "deg"},
+    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.2, "deg"},
+    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 1.0, "ms"},
+    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 1.0, "ms"},
+    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 5.0, "N"},
+    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.05, "m/s"},
 };
 
 const char *hn_seat_criterion_key(int i)
@@ -424,7 +436,10 @@ static void limits_json(FILE *fp, const char *pulse, const char *name)
         num_or_null(fp, "lower_performance_limit", l->lpl);
         fputs(", ", fp);
         num_or_null(fp, "capping_limit", l->cap);
-        fprintf(fp, ", \"tag\": \"%c\", \"source\": ", l->tag);
+        fprintf(fp, ", \"tag\": \"%c\", \"tag_means\": \"%s\", \"source\": ", l->tag,
+                l->tag == 'P' ? "stated in the source named (the protocol, through a secondary "
+                                "source), not in the neck model's paper"
+                              : "an estimate: recalled, not verified against the protocol");
         hn_json_str(fp, l->source);
         fputs(", \"set_for\": \"BioRID II, a 50th-percentile male dummy\"}", fp);
         return;
@@ -471,20 +486,11 @@ void hn_seat_criteria_json(FILE *fp, const hn_seat_criteria *c, const char *puls
     hn_json_str(fp, run);
     fputs(",\n  \"limits_note\": ", fp);
     hn_json_str(fp, limits_note);
+    fputs(",\n  \"not_assessed\": \"" HN_SEAT_NOT_ASSESSED "\"", fp);
     fputs(",\n  \"criteria\": {\n", fp);
-    value_json(fp, "nic_max_m2ps2", &c->nic, "m^2/s^2", pulse, 0);
-    value_json(fp, "nkm_protocol", &c->nkm_protocol, "1", pulse, 0);
-    value_json(fp, "nkm_model", &c->nkm_model, "1", pulse, 0);
-    value_json(fp, "upper_neck_shear_fwd_peak_N", &c->fx_pos, "N", pulse, 0);
-    value_json(fp, "upper_neck_shear_rwd_peak_N", &c->fx_neg, "N", pulse, 0);
-    value_json(fp, "upper_neck_tension_peak_N", &c->fz, "N", pulse, 0);
-    value_json(fp, "t1_ax_peak_g", &c->t1_ax, "g", pulse, 0);
-    value_json(fp, "head_extension_rel_t1_deg", &c->ext, "deg", pulse, 0);
-    value_json(fp, "seatback_deflection_deg", &c->seatback, "deg", pulse, 0);
-    value_json(fp, "t_hrc_start_ms", &c->thrc_start, "ms", pulse, 0);
-    value_json(fp, "t_hrc_end_ms", &c->thrc_end, "ms", pulse, 0);
-    value_json(fp, "head_restraint_force_peak_N", &c->hr_force, "N", pulse, 0);
-    value_json(fp, "rebound_velocity_mps", &c->rebound, "m/s", pulse, 1);
+    for (int i = 0; i < HN_SEAT_NCRITERIA; i++)
+        value_json(fp, CRITERIA[i].key, hn_seat_criterion(c, i), CRITERIA[i].unit, pulse,
+                   i + 1 == HN_SEAT_NCRITERIA);
     fprintf(fp, "  },\n  \"nkm_quadrants\": {\"protocol\": \"%s\", \"model\": \"%s\"}\n}\n",
             c->nkm_protocol_quadrant, c->nkm_model_quadrant);
 }

@@ -1,8 +1,8 @@
 /*
  * seat_criteria.h - the seat test's criteria (docs/model.md §19.5) from the
  * time histories of one run, and the Euro NCAP performance limits beside
- * them: NIC_max, Nkm_max (with named intercepts), the upper-neck shear and
- * tension peaks, the T1 x acceleration peak, the peak head extension
+ * them: NIC_max, Nkm_max (with named intercepts), the upper-neck shear,
+ * tension and flexion and extension moment peaks, the T1 x acceleration peak, the peak head extension
  * relative to T1, the seatback's deflection, and, when the run had a head
  * restraint, T-HRC, the restraint's force and the head's rebound velocity.
  * The limits were set for BioRID II, a male dummy; criteria.json says so.
@@ -49,7 +49,8 @@ typedef struct hn_seat_value {
 } hn_seat_value;
 
 typedef struct hn_seat_criteria {
-    hn_seat_value nic, nkm_protocol, nkm_model, fx_pos, fx_neg, fz, t1_ax, ext, seatback;
+    hn_seat_value nic, nkm_protocol, nkm_model, fx_pos, fx_neg, fz, my_flex, my_ext, t1_ax, ext,
+        seatback;
     hn_seat_value thrc_start, thrc_end, hr_force, rebound;
     char nkm_protocol_quadrant[8], nkm_model_quadrant[8];
     hn_nkm_intercepts protocol_ic, model_ic;
@@ -60,6 +61,12 @@ typedef struct hn_seat_criteria {
     "* at the record's end (or the 150 ms window's, or T1's fold, where the criteria stop): a "    \
     "largest value, not a peak (the curve may still be rising), or T-HRC(end) with the head "      \
     "still on the restraint; a longer --duration-ms shows more, but not past the fold"
+
+/* The protocol's caps the seat test does not assess (criteria.json's
+ * not_assessed, the table's and the report's notes). */
+#define HN_SEAT_NOT_ASSESSED                                                                       \
+    "the protocol's lower-neck caps (Fx 360 N, My 30 N·m at BioRID II's lower-neck load cell) "   \
+    "are not assessed: the neck's load on T1 is not moved to that load cell"
 
 /* Contact: force above this (N) (docs/model.md §18's threshold). */
 #define HN_SEAT_CONTACT_N 1.0
@@ -90,7 +97,7 @@ int hn_seat_criteria_limits(const char *pulse_name, const char *criterion, doubl
 
 /* The criteria in criteria.json's order: criterion i's key (NULL past
  * the last) and its value in c (NULL past the last). */
-#define HN_SEAT_NCRITERIA 13
+#define HN_SEAT_NCRITERIA 15
 const char *hn_seat_criterion_key(int i);
 const hn_seat_value *hn_seat_criterion(const hn_seat_criteria *c, int i);
 
@@ -111,7 +118,7 @@ hn_seat_band hn_seat_criterion_band(const char *pulse_name, const char *key, dou
  * coupling step (a) against the same run at half of it (half, from the
  * same settled body). 1 (not converged at the step) when the two differ
  * by more than HN_SEAT_STEP_CHANGE of the larger magnitude (and by more
- * than the criterion's rounding floor: 0.2 m²/s² of NIC, 0.01 of Nkm, 5 N,
+ * than the criterion's rounding floor: 0.2 m²/s² of NIC, 0.01 of Nkm, 5 N, 0.5 N·m,
  * 0.1 g, 0.2°, 1 ms, 0.05 m/s), lie in different Euro NCAP bands, or one
  * has a value and the other none; *change: (half - a) / the larger
  * magnitude, NaN without both values. At first order the error at the step

@@ -1177,7 +1177,7 @@ void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const c
     fprintf(
         fp,
         "(limits: Euro NCAP's for the %s pulse, if it has any, set for BioRID II, a male dummy; the "
-        "seat, pulse and bodies are estimates or reconstructions, E)\n",
+        "seat, pulse and bodies are estimates or reconstructions, E; " HN_SEAT_NOT_ASSESSED ")\n",
         n ? r[0]->pulse_name : "");
     if (marked)
         fprintf(fp, "%s\n", HN_SEAT_AT_END_NOTE);
