@@ -397,7 +397,9 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
         c->cell[i] = c->cells[i];
     char step_note[400];
     if (!checked)
-        snprintf(step_note, sizeof step_note, "No step check (--no-step-check).");
+        snprintf(step_note, sizeof step_note,
+                 "No step check (criteria.json's step_check says "
+                 "why).");
     else
         snprintf(step_note, sizeof step_note,
                  "%s the pulse again at half the step (%g ms) from the same settled body: %s "
@@ -405,8 +407,8 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
                  unsettled ? "† NOT CONVERGED:" : "Step check:", r->half_dt_ms,
                  unsettled ? "the value moves by more than" : "every criterion within",
                  100.0 * HN_SEAT_STEP_CHANGE,
-                 unsettled ? " or across a band; read it at a smaller --dt-ms (criteria.json's "
-                             "step_check)."
+                 unsettled ? ", or it or its first-order estimate lies in another band; read it "
+                             "at a smaller --dt-ms (criteria.json's step_check)."
                            : " and in the same band.");
     snprintf(c->note, sizeof c->note,
              "Colours: green within the higher performance limit (HPL), amber up to the lower "

@@ -558,6 +558,17 @@ static void test_step_check_names_unconverged(void **state)
     assert_non_null(strstr(j, "\"step_check\": {\"done\": false, \"why_none\": "
                               "\"--no-step-check\"}"));
     free(j);
+    /* a step whose half the neck does not take (below 0.01 ms): the run
+     * stands, unchecked, and says why (it failed, exit 1, after the run) */
+    rc = hn_test_run(out, sizeof out,
+                     HN_CLI " seat-test models/female35_active.yaml" SEAT
+                            " --pulse medium --settle-ms 1500 --duration-ms 30 --dt-ms 0.015 "
+                            "--no-report --threads 1 --out %s/fine",
+                     dir);
+    if (rc)
+        fail_msg("exit %d: %s", rc, out);
+    assert_non_null(strstr(out, "\nstep check: none (half of --dt-ms 0.015 is below the neck's "
+                                "smallest step, 0.01 ms"));
 }
 
 /* seat-study's failed runs: every row written, the failed ones with their

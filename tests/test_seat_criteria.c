@@ -372,10 +372,18 @@ static void test_bands_and_step_rule(void **state)
     assert_int_equal(hn_seat_step_sensitive("medium", 0, &a, &b, &ch), 1);
     a = val(10.9), b = val(11.1); /* the same without limits */
     assert_int_equal(hn_seat_step_sensitive("volunteer2021", 0, &a, &b, &ch), 0);
-    a = val(3.0), b = val(5.0); /* tension: 40 %, but 2 N, below the 5 N floor */
+    a = val(3.0), b = val(3.5); /* tension: 14 %, but 0.5 N, below the 1 N floor */
     assert_int_equal(hn_seat_step_sensitive("volunteer2021", 5, &a, &b, &ch), 0);
-    a = val(30.0), b = val(40.0); /* 25 %, 10 N */
+    a = val(20.0), b = val(22.0); /* 9 %, 2 N */
     assert_int_equal(hn_seat_step_sensitive("volunteer2021", 5, &a, &b, &ch), 1);
+    a = val(2.468), b = val(2.915); /* a flexion moment: 15 %, 0.45 N·m (a helper's run) */
+    assert_int_equal(hn_seat_step_sensitive("medium", 6, &a, &b, &ch), 1);
+    /* rearward shear -380.6 and -362.2 N: both past the -360 N cap, 4.8 %,
+     * but the first-order estimate, -343.8, is not (the converged -346.6) */
+    a = val(-380.6), b = val(-362.2);
+    assert_int_equal(hn_seat_step_sensitive("high", 4, &a, &b, &ch), 1);
+    a = val(-420.0), b = val(-405.0); /* 3.6 %, the estimate -390 still past it */
+    assert_int_equal(hn_seat_step_sensitive("high", 4, &a, &b, &ch), 0);
     b.available = 0; /* a value at one step only */
     assert_int_equal(hn_seat_step_sensitive("medium", 5, &a, &b, &ch), 1);
     assert_true(isnan(ch));

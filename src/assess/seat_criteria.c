@@ -350,21 +350,21 @@ static const struct {
     double floor;
     const char *unit; /* criteria.json's */
 } CRITERIA[HN_SEAT_NCRITERIA] = {
-    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.2, "m^2/s^2"},
-    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.01, "1"},
-    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.01, "1"},
-    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 5.0, "N"},
-    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 5.0, "N"},
-    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 5.0, "N"},
-    {"upper_neck_flexion_moment_peak_Nm", offsetof(hn_seat_criteria, my_flex), 0.5, "N m"},
-    {"upper_neck_extension_moment_peak_Nm", offsetof(hn_seat_criteria, my_ext), 0.5, "N m"},
-    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.1, "g"},
-    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.2, "deg"},
-    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.2, "deg"},
-    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 1.0, "ms"},
-    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 1.0, "ms"},
-    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 5.0, "N"},
-    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.05, "m/s"},
+    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.1, "m^2/s^2"},
+    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.005, "1"},
+    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.005, "1"},
+    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 1.0, "N"},
+    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 1.0, "N"},
+    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 1.0, "N"},
+    {"upper_neck_flexion_moment_peak_Nm", offsetof(hn_seat_criteria, my_flex), 0.1, "N m"},
+    {"upper_neck_extension_moment_peak_Nm", offsetof(hn_seat_criteria, my_ext), 0.1, "N m"},
+    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.05, "g"},
+    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.1, "deg"},
+    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.1, "deg"},
+    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 0.5, "ms"},
+    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 0.5, "ms"},
+    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 1.0, "N"},
+    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.02, "m/s"},
 };
 
 const char *hn_seat_criterion_key(int i)
@@ -410,9 +410,13 @@ int hn_seat_step_sensitive(const char *pulse, int i, const hn_seat_value *a,
     double d = half->value - a->value, big = fmax(fabs(a->value), fabs(half->value));
     *change = big > 0 ? d / big : 0.0;
     const char *key = CRITERIA[i].key;
+    hn_seat_band band = hn_seat_criterion_band(pulse, key, a->value);
+    /* the band of the first-order estimate of the converged value too:
+     * -380.6 N at 0.1 ms and -362.2 at 0.05 are both past the -360 N cap,
+     * the converged -346 is not */
     return (fabs(d) > CRITERIA[i].floor && fabs(*change) > HN_SEAT_STEP_CHANGE) ||
-           hn_seat_criterion_band(pulse, key, a->value) !=
-               hn_seat_criterion_band(pulse, key, half->value);
+           band != hn_seat_criterion_band(pulse, key, half->value) ||
+           band != hn_seat_criterion_band(pulse, key, 2.0 * half->value - a->value);
 }
 
 static void num_or_null(FILE *fp, const char *key, double v)

@@ -118,11 +118,13 @@ hn_seat_band hn_seat_criterion_band(const char *pulse_name, const char *key, dou
  * coupling step (a) against the same run at half of it (half, from the
  * same settled body). 1 (not converged at the step) when the two differ
  * by more than HN_SEAT_STEP_CHANGE of the larger magnitude (and by more
- * than the criterion's rounding floor: 0.2 m²/s² of NIC, 0.01 of Nkm, 5 N, 0.5 N·m,
- * 0.1 g, 0.2°, 1 ms, 0.05 m/s), lie in different Euro NCAP bands, or one
- * has a value and the other none; *change: (half - a) / the larger
- * magnitude, NaN without both values. At first order the error at the step
- * is about twice the change. */
+ * than the criterion's floor, which keeps a value near zero from being
+ * named for a change of nothing: 0.1 m²/s² of NIC, 0.005 of Nkm, 1 N,
+ * 0.1 N·m, 0.05 g, 0.1°, 0.5 ms, 0.02 m/s), when the half step's value or
+ * the first-order estimate of the converged one (2 half - a) lies in
+ * another Euro NCAP band than a's, or when one has a value and the other
+ * none; *change: (half - a) / the larger magnitude, NaN without both
+ * values. At first order the error at the step is about twice the change. */
 #define HN_SEAT_STEP_CHANGE 0.05
 int hn_seat_step_sensitive(const char *pulse_name, int i, const hn_seat_value *a,
                            const hn_seat_value *half, double *change);

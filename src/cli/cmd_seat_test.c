@@ -49,10 +49,11 @@ static const hn_opt_command USAGE = {
              "(tagged E in their files). Progress on stderr.\n"
              "\n"
              "The step check runs each pulse again at half --dt-ms from the same settled body\n"
-             "and names every criterion that moves by more than 5 % or across a Euro NCAP band:\n"
-             "not converged at --dt-ms (the table's lines under it, criteria.json's step_check,\n"
-             "a † on the report's criteria page). It costs about twice the pulse's time;\n"
-             "--no-step-check skips it.\n"
+             "and names every criterion that moves by more than 5 % (and a small floor), or\n"
+             "whose value there or first-order estimate lies in another Euro NCAP band: not\n"
+             "converged at --dt-ms (the table's lines under it, criteria.json's step_check, a\n"
+             "† on the report's criteria page; docs/model.md §19.4). It costs about twice the\n"
+             "pulse's time; --no-step-check skips it.\n"
              "\n"
              "Needs MuJoCo (Debian: libmujoco-dev) at build time; without it the command says so\n"
              "and exits 1. Exit status: 0 done, 1 a run failed (DIR as it was), 2 bad usage.\n",
@@ -82,7 +83,7 @@ static int parse_args(int argc, char **argv, hn_seat_plan *p)
                       "(models/volunteer2021/published_hr10.csv)"),
         HN_OPT_FLAG("--no-step-check", &p->no_step_check,
                     "no step check (the pulse again at half --dt-ms from the same settled body, "
-                    "naming the criteria it moves by more than 5 % or across a band)"),
+                    "naming the criteria not converged at the step)"),
         HN_OPT_FLAG("--no-report", &p->no_report,
                     "no report (DIR/report.pdf, one DIR/seat_test_*.png a page, DIR/index.txt)"),
         HN_OPT_THREADS(&p->threads, HN_PARALLEL_MAX_THREADS, .default_text = "the cores"),

@@ -25,20 +25,29 @@ int hn_seat_test_run(const hn_seatrun_opts *o, int no_step_check, test_run *t, c
 {
     hn_seatrun_settled *st = NULL;
     t->checked = 0;
+    snprintf(t->unchecked, sizeof t->unchecked, "--no-step-check");
     if (hn_seatrun_settle(o, &st, err, len) != 0)
         return 1;
     int rc = hn_seatrun_from(o, st, &t->r, err, len);
-    if (rc == 0 && !no_step_check) {
-        hn_seatrun_opts h = *o;
-        h.dt_ms = o->dt_ms / 2.0;
-        h.csv_path = NULL;
-        h.progress = NULL;
-        rc = hn_seatrun_from(&h, st, &t->half, err, len);
-        if (rc != 0) {
-            size_t used = strlen(err);
-            snprintf(err + used, len - used, " (the step check, at --dt-ms %g)", h.dt_ms);
+    hn_seatrun_opts h = *o;
+    h.dt_ms = o->dt_ms / 2.0;
+    h.csv_path = NULL;
+    h.progress = NULL;
+    if (rc == 0 && !no_step_check && h.dt_ms < HNP_MIN_STEP_S * 1e3 * (1.0 - 1e-9))
+        snprintf(t->unchecked, sizeof t->unchecked,
+                 "half of --dt-ms %g is below the neck's smallest step, %g ms: check it against "
+                 "a run at twice the step",
+                 o->dt_ms, HNP_MIN_STEP_S * 1e3);
+    else if (rc == 0 && !no_step_check) {
+        char why[1600];
+        if (hn_seatrun_from(&h, st, &t->half, why, sizeof why) == 0) {
+            t->checked = 1;
+            t->unchecked[0] = '\0';
+        } else {
+            snprintf(t->unchecked, sizeof t->unchecked, "its run at --dt-ms %g failed: %s", h.dt_ms,
+                     why);
+            hn_seatrun_free(&t->half);
         }
-        t->checked = rc == 0;
     }
     hn_seatrun_settled_free(st);
     return rc;
@@ -61,16 +70,27 @@ static void change_text(const test_run *t, int i, double change, char *buf, size
 
 void hn_seat_test_step_print(FILE *fp, const test_run *t, int n, double dt_ms)
 {
-    if (n < 1 || !t[0].checked) {
-        fprintf(fp, "step check: none (--no-step-check)\n");
+    int any = 0;
+    for (int k = 0; k < n; k++)
+        any |= t[k].checked;
+    if (!any) {
+        fprintf(fp, "step check: none (%s)\n", n ? t[0].unchecked : "no runs");
         return;
     }
     fprintf(fp,
             "step check: the pulse again at --dt-ms %g from the same settled body; a "
-            "criterion moving more than %.0f %% or across a band is not converged at --dt-ms %g "
-            "(at first order its error there is about twice the move):\n",
+            "criterion moving more than %.0f %% (and more than its floor), or whose value there "
+            "or first-order estimate lies in another band, is not converged at --dt-ms %g (at "
+            "first order its error there is about twice the move):\n",
             dt_ms / 2.0, 100.0 * HN_SEAT_STEP_CHANGE, dt_ms);
     for (int k = 0; k < n; k++) {
+        if (!t[k].checked) {
+            fprintf(fp,
+                    "  %s: no step check: %s; its criteria are the --dt-ms %g run's, "
+                    "unchecked\n",
+                    t[k].name, t[k].unchecked, dt_ms);
+            continue;
+        }
         char list[HN_SEAT_NCRITERIA * 96] = "";
         size_t used = 0;
         for (int i = 0; i < HN_SEAT_NCRITERIA; i++) {
@@ -87,8 +107,10 @@ void hn_seat_test_step_print(FILE *fp, const test_run *t, int n, double dt_ms)
             fprintf(fp, "  %s: NOT CONVERGED at --dt-ms %g: %s; read these at a smaller --dt-ms\n",
                     t[k].name, dt_ms, list);
         else
-            fprintf(fp, "  %s: every criterion within %.0f %% and in the same band\n", t[k].name,
-                    100.0 * HN_SEAT_STEP_CHANGE);
+            fprintf(fp,
+                    "  %s: every criterion within %.0f %% (or its floor) and in the same band "
+                    "(up to about %.0f %% from converged)\n",
+                    t[k].name, 100.0 * HN_SEAT_STEP_CHANGE, 200.0 * HN_SEAT_STEP_CHANGE);
     }
 }
 
@@ -96,7 +118,9 @@ void hn_seat_test_step_print(FILE *fp, const test_run *t, int n, double dt_ms)
 static void step_json(FILE *fp, const test_run *t, double dt_ms)
 {
     if (!t->checked) {
-        fputs("{\"done\": false, \"why_none\": \"--no-step-check\"}", fp);
+        fputs("{\"done\": false, \"why_none\": ", fp);
+        hn_json_str(fp, t->unchecked);
+        fputs("}", fp);
         return;
     }
     fputs("{\"done\": true, \"dt_ms\": ", fp);
@@ -105,9 +129,10 @@ static void step_json(FILE *fp, const test_run *t, double dt_ms)
     hn_json_num(fp, dt_ms / 2.0);
     fprintf(fp,
             ", \"rule\": \"not converged: the value at half the step differs by more than %.0f "
-            "%% of the larger (and more than the criterion's rounding floor), lies in another "
-            "Euro NCAP band, or only one has a value; at first order the error at dt_ms is about "
-            "twice the change\", \"not_converged\": [",
+            "%% of the larger (and more than the criterion's floor), it or the first-order "
+            "estimate of the converged value (2 half - value) lies in another Euro NCAP band, "
+            "or only one has a value; at first order the error at dt_ms is about twice the "
+            "change\", \"not_converged\": [",
             100.0 * HN_SEAT_STEP_CHANGE);
     int bad = 0;
     for (int i = 0; i < HN_SEAT_NCRITERIA; i++) {

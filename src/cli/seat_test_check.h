@@ -18,11 +18,15 @@ typedef struct test_run {
     char name[HN_NAME_LEN + 8], body[PATH_MAX], csv[PATH_MAX + 64];
     hn_seatrun_result r, half;
     int checked;
+    char unchecked[1700]; /* why there is no step check ("" with one) */
 } test_run;
 
 /* Settle once, run the pulse at o's step into t->r and, unless
  * no_step_check, at half the step into t->half (no time histories, no
- * progress); 0 or 1 with err set. */
+ * progress); 0, or 1 with err set when the run at o's step failed. A step
+ * check that cannot run (half the step below the neck's smallest, 0.01 ms)
+ * or whose run fails leaves t->checked 0 and says why in t->unchecked: the
+ * run asked for stands, unchecked. */
 int hn_seat_test_run(const hn_seatrun_opts *o, int no_step_check, test_run *t, char *err,
                      size_t len);
 

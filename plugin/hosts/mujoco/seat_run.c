@@ -1150,13 +1150,13 @@ static void limit_cell(FILE *fp, double x)
 void hn_seatrun_print_table(FILE *fp, const hn_seatrun_result *const *r, const char *const *names,
                             int n)
 {
-    fprintf(fp, "%-30s", "criterion (value @ ms)");
+    fprintf(fp, "%-36s", "criterion (value @ ms)");
     for (int k = 0; k < n; k++)
         fprintf(fp, " %20.20s", names[k]);
     fprintf(fp, " %7s %7s %7s\n", "HPL", "LPL", "cap");
     int marked = 0;
     for (int c = 0; c < HN_SEAT_NCRITERIA; c++) {
-        fprintf(fp, "%-30s", hn_seat_criterion_key(c));
+        fprintf(fp, "%-36s", hn_seat_criterion_key(c));
         for (int k = 0; k < n; k++) {
             const hn_seat_value *v = hn_seat_criterion(&r[k]->criteria, c);
             char cell[48] = "none";
