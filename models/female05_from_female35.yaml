@@ -135,7 +135,7 @@ damping_functions:
     hold_end_ms: 150         # P
     late_ms: 180             # P
   - id: 3
-    description: "case 3: the placeholder levels of docs/model.md §4 (prototype ~65 deg head extension rel. T1 at 250 ms on the synthetic input)"
+    description: "case 3: the placeholder levels of docs/model.md §4 (an early prototype turned the head ~65 deg rel. T1 at 250 ms on the synthetic input; this model about 80 deg, still rising: docs/model.md §4.5)"
     c0_Nms_per_rad: 0.2531547418  # D scaled from female35.yaml (0.3 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 0.8438491394; source: E placeholder baseline (docs/model.md §4)
     c_max_Nms_per_rad: 1.687698279  # D scaled from female35.yaml (2.0 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 0.8438491394; source: E placeholder (docs/model.md §4)
     c_late_Nms_per_rad: 0.8438491394  # D scaled from female35.yaml (1.0 N m s/rad) by lambda_D = lambda_E lambda_L^3 lambda_T = 0.8438491394; source: E placeholder (docs/model.md §4)

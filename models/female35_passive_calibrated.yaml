@@ -162,7 +162,7 @@ damping_functions:
     hold_end_ms: 150         # P
     late_ms: 180             # P
   - id: 3
-    description: "case 3: the placeholder levels of docs/model.md §4 (prototype ~65 deg head extension rel. T1 at 250 ms on the synthetic input)"
+    description: "case 3: the placeholder levels of docs/model.md §4 (an early prototype turned the head ~65 deg rel. T1 at 250 ms on the synthetic input; this model about 80 deg, still rising: docs/model.md §4.5)"
     c0_Nms_per_rad: 0.7426077812  # C calibrated: 0.3 -> 0.742608 in [0.05, 3]; iso J 0.2441 (start 0.7164); crs2+bobyqa, budget 2000, 1515 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E placeholder baseline (docs/model.md §4)
     c_max_Nms_per_rad: 2.0   # E placeholder (docs/model.md §4)
     c_late_Nms_per_rad: 1.0  # E placeholder (docs/model.md §4)

@@ -351,7 +351,7 @@ damping_functions:
     hold_end_ms: 150         # P
     late_ms: 180             # P
   - id: 3
-    description: "case 3: the placeholder levels of docs/model.md §4 (prototype ~65 deg head extension rel. T1 at 250 ms on the synthetic input)"
+    description: "case 3: the placeholder levels of docs/model.md §4 (an early prototype turned the head ~65 deg rel. T1 at 250 ms on the synthetic input; this model about 80 deg, still rising: docs/model.md §4.5)"
     c0_Nms_per_rad: 0.5607474768  # C calibrated: 0.3 -> 0.560747 in [0.05, 3]; iso J 0.1479 (start 3.2607); crs2+bobyqa, budget 3000, 2225 evaluations; fit to stemper2004_passive (stemper2004/corridors.csv, Stemper); was E placeholder baseline (docs/model.md §4)
     c_max_Nms_per_rad: 2.0   # E placeholder (docs/model.md §4)
     c_late_Nms_per_rad: 1.0  # E placeholder (docs/model.md §4)

@@ -43,7 +43,7 @@ seatback:
   inertia_kgm2: 0.32               # D slender plate about its CG: 10 kg x 0.62^2 m^2 / 12
   cg_mm: 310                       # D half the seatback's length
 recliner:
-  stiffness_Nm_per_deg: 150        # D the middle of [Seats4]'s 122-157 N·m/deg; gives ~10-14 deg under a medium pulse (research consistency check; [White2021]: ~4 deg plastic after 16 km/h)
+  stiffness_Nm_per_deg: 150        # D between the two middle seats of [Seats4]'s four (65, 122, 157, 220 N·m/deg), nearer the stiffer; gives ~10-14 deg under a medium pulse (research consistency check; [White2021]: ~4 deg plastic after 16 km/h)
   damping_Nms_per_rad: 44          # D 2 zeta sqrt(K I) with zeta = 0.15 (E) and I = 2.5 kg·m² (E, torso and seatback about the recliner): 2 x 0.15 x sqrt(8594 x 2.5)
 belt:
   type: lap
