@@ -181,15 +181,15 @@ default_loadcase: loadcases/jari_synthetic.yaml
 # x lambda^3 with one length ratio lambda, here the neck-circumference ratio
 # lambda = 30.91 / 37.9 = 0.81557 (30.91 cm: the paper, quoting Gordon et al.
 # for the 35th-percentile female, P; 37.9 cm: male50.yaml's circumference,
-# recalled as the ANSUR 1988 male mean and not verified, E). Tagged D with
-# that E input named. The ADSEAT project's suggestion of 40 % lower Nkm
+# recalled as the ANSUR 1988 male mean and not verified, E). Tagged E, as a
+# value derived from an E one is. The ADSEAT project's suggestion of 40 % lower Nkm
 # reference values for female occupants (adseat.eu, "Thresholds") gives
 # 507 N, 52.9 and 28.5 N m: within 11 % of these.
 injury:
   nkm_intercepts_source: "Schmitt et al. 2002, 50th-percentile male, scaled by the neck-circumference ratio 30.91/37.9 = 0.8156 (shear x lambda^2, moments x lambda^3; the male 37.9 cm unverified, E); then to female05_from_female35 by lambda_r = 0.9381 (shear x lambda_r^2, moments x lambda_r^3; = lambda_L, no neck size given)"
-  nkm_shear_intercept_N: 494.6041258  # D scaled from female35.yaml (562 N) by lambda_r^2 = lambda_L^2 (no neck size given) = 0.8800785156; source: D 845 N (Schmitt et al. 2002, 50th male) x 0.81557^2 = 562.05; lambda = neck circumference 30.91 cm (paper, P) / 37.9 cm (male50.yaml, E: unverified ANSUR 1988 mean)
-  nkm_flexion_intercept_Nm: 39.46481083  # D scaled from female35.yaml (47.8 N m) by lambda_r^3 = lambda_L^3 (no neck size given) = 0.8256236575; source: D 88.1 N m (Schmitt et al. 2002) x 0.81557^3 = 47.79; lambda as above (37.9 cm E)
-  nkm_extension_intercept_Nm: 21.30109036  # D scaled from female35.yaml (25.8 N m) by lambda_r^3 = lambda_L^3 (no neck size given) = 0.8256236575; source: D 47.5 N m (Schmitt et al. 2002) x 0.81557^3 = 25.77; lambda as above (37.9 cm E)
+  nkm_shear_intercept_N: 494.6041258  # D scaled from female35.yaml (562 N) by lambda_r^2 = lambda_L^2 (no neck size given) = 0.8800785156; source: E 845 N (Schmitt et al. 2002, 50th male) x 0.81557^2 = 562.05, E as derived from lambda's E 37.9 cm; lambda = neck circumference 30.91 cm (paper, P) / 37.9 cm (male50.yaml, E: unverified ANSUR 1988 mean)
+  nkm_flexion_intercept_Nm: 39.46481083  # D scaled from female35.yaml (47.8 N m) by lambda_r^3 = lambda_L^3 (no neck size given) = 0.8256236575; source: E 88.1 N m (Schmitt et al. 2002) x 0.81557^3 = 47.79; lambda as above (37.9 cm E)
+  nkm_extension_intercept_Nm: 21.30109036  # D scaled from female35.yaml (25.8 N m) by lambda_r^3 = lambda_L^3 (no neck size given) = 0.8256236575; source: E 47.5 N m (Schmitt et al. 2002) x 0.81557^3 = 25.77; lambda as above (37.9 cm E)
 
 # The back of the head for head-restraint contact (docs/model.md §18.1): a
 # circle in the head frame (origin the head CG, x forward, z up). The

@@ -207,7 +207,7 @@ static void test_female_against_scaled_male(void **state)
     contains(inj, "below", "injury table");
     /* each model's own Nkm intercepts: female35's from the neck-circumference
      * ratio, the scaled male's from λ_L = 160/175 (no neck size given) */
-    contains(inj, "562 / 47.8 / 25.8 (D)", "injury table");
+    contains(inj, "562 / 47.8 / 25.8 (E)", "injury table");
     contains(inj, "706.4 / 67.3 / 36.3 (D)", "injury table");
     contains(inj, "CFC 60", "injury table");
     contains(inj, "CFC 1000", "injury table");

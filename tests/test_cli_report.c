@@ -173,7 +173,7 @@ static void test_report_in_process(void **state)
     assert_non_null(strstr(t, "stemper2004_passive"));
     assert_non_null(
         strstr(t, "◀ best: a pipeline check against the model's own virtual population"));
-    assert_non_null(strstr(t, "562 N, 47.8 N·m flexion, 25.8 N·m extension (D"));
+    assert_non_null(strstr(t, "562 N, 47.8 N·m flexion, 25.8 N·m extension (E"));
     /* case 3's Nkm lies at the run's end: a bound, marked (it read as a peak) */
     if (!strstr(t, "≥ 0.274 (NEA)") || !strstr(t, "≥: a maximum at its window's or the run's end"))
         fail_msg("%s", t);
@@ -182,7 +182,7 @@ static void test_report_in_process(void **state)
     assert_non_null(strstr(t, "CFC 60"));
     assert_non_null(strstr(t, "CFC 1000"));
     assert_non_null(strstr(t, "CFC 600"));
-    assert_non_null(strstr(t, "intercepts 562 N, 47.8 / 25.8 N·m (D)"));
+    assert_non_null(strstr(t, "intercepts 562 N, 47.8 / 25.8 N·m (E)"));
     assert_non_null(strstr(t, "window end"));
     hn_test_free_texts(text, n);
     free(index);

@@ -210,7 +210,7 @@ static void test_nkm_intercepts_from_the_file(void **state)
     assert_near(cf.nkm.shear_N, 562, 0);
     assert_near(cf.nkm.flexion_Nm, 47.8, 0);
     assert_near(cf.nkm.extension_Nm, 25.8, 0);
-    assert_int_equal(cf.nkm.tag, 'D');
+    assert_int_equal(cf.nkm.tag, 'E'); /* derived from the E male circumference */
     assert_non_null(strstr(cf.nkm.source, "30.91/37.9"));
     /* 845 x (30.91/37.9)^2, 88.1 and 47.5 x (30.91/37.9)^3, to the file's 3 digits */
     double l = 30.91 / 37.9;
@@ -300,7 +300,7 @@ static void test_rejects_bad_models(void **state)
          "damping_functions[0].c_max_Nms_per_rad", 1},
         /* the injury section (docs/model.md §10.3): tagged, positive, no typos */
         {"nkm_untagged.yaml",
-         "  nkm_flexion_intercept_Nm: 47.8    # D 88.1 N m (Schmitt et al. 2002) x 0.81557^3 = "
+         "  nkm_flexion_intercept_Nm: 47.8    # E 88.1 N m (Schmitt et al. 2002) x 0.81557^3 = "
          "47.79; lambda as above (37.9 cm E)",
          "  nkm_flexion_intercept_Nm: 47.8",
          "injury.nkm_flexion_intercept_Nm: expected a '# P', '# D' or '# E'", 1},
