@@ -360,7 +360,7 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
     snprintf(c->cells[ncol - 3], sizeof c->cells[0], "<b>HPL</b>");
     snprintf(c->cells[ncol - 2], sizeof c->cells[0], "<b>LPL</b>");
     snprintf(c->cells[ncol - 1], sizeof c->cells[0], "<b>cap</b>");
-    int marked = 0, unsettled = 0, checked = 0;
+    int marked = 0, unconverged = 0, checked = 0;
     for (int k = 0; k < r->nmodel; k++)
         checked |= r->model[k].criteria_half != NULL;
     for (int i = 0; i < NROW; i++) {
@@ -378,7 +378,7 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
             const char *mark = v->available && v->at_end ? "*" : "";
             marked |= mark[0];
             const char *step = step_mark(r, k, ROWS[i].key);
-            unsettled |= step[0];
+            unconverged |= step[0];
             if (!v->available)
                 snprintf(row[1 + k], sizeof row[0], "none%s", step);
             else if (bg[0])
@@ -404,12 +404,12 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
         snprintf(step_note, sizeof step_note,
                  "%s the pulse again at half the step (%g ms) from the same settled body: %s "
                  "%.0f %%%s",
-                 unsettled ? "† NOT CONVERGED:" : "Step check:", r->half_dt_ms,
-                 unsettled ? "the value moves by more than" : "every criterion within",
+                 unconverged ? "† NOT CONVERGED:" : "Step check:", r->half_dt_ms,
+                 unconverged ? "the value moves by more than" : "every criterion within",
                  100.0 * HN_SEAT_STEP_CHANGE,
-                 unsettled ? ", or it or its first-order estimate lies in another band; read it "
-                             "at a smaller --dt-ms (criteria.json's step_check)."
-                           : " and in the same band.");
+                 unconverged ? ", or it or its first-order estimate lies in another band; read it "
+                               "at a smaller --dt-ms (criteria.json's step_check)."
+                             : " (or its floor) and in the same band.");
     snprintf(c->note, sizeof c->note,
              "Colours: green within the higher performance limit (HPL), amber up to the lower "
              "(LPL), red beyond it or the capping limit; no colour where the protocol's limit is "
