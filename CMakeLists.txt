@@ -219,7 +219,7 @@ target_include_directories(hn_fuzz_harnesses PUBLIC ${CMAKE_SOURCE_DIR}/tests ${
 target_link_libraries(hn_fuzz_harnesses PUBLIC headneck_internal)
 target_compile_options(hn_fuzz_harnesses PRIVATE ${HN_WARNINGS})
 if(HN_FUZZ)
-  foreach(reader model loadcase input corridor table lsdyna digitised isomme)
+  foreach(reader model loadcase input corridor table lsdyna digitised isomme seat pulse)
     add_executable(fuzz_${reader} tests/fuzz/fuzz_main.c)
     target_compile_definitions(fuzz_${reader} PRIVATE HN_FUZZ_TARGET=hn_fuzz_${reader})
     target_link_libraries(fuzz_${reader} PRIVATE hn_fuzz_harnesses)

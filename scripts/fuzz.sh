@@ -23,7 +23,7 @@ mkdir -p "$b"
 cmake -S "$here" -B "$b" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
       -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHN_FUZZ=ON >"$b/configure.log" 2>&1 ||
   { tail -30 "$b/configure.log" >&2; echo "fuzz: configuring build-fuzz failed" >&2; exit 1; }
-readers=(model loadcase input corridor table lsdyna digitised isomme)
+readers=(model loadcase input corridor table lsdyna digitised isomme seat pulse)
 cmake --build "$b" -j "$(nproc)" --target "${readers[@]/#/fuzz_}" >"$b/build.log" 2>&1 ||
   { grep -B2 -A6 -E 'error|undefined reference' "$b/build.log" | head -60 >&2
     echo "fuzz: building the harnesses failed (build-fuzz/build.log)" >&2; exit 1; }

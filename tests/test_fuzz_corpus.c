@@ -19,7 +19,8 @@ static const struct {
 } HARNESSES[] = {
     {"model", hn_fuzz_model},         {"loadcase", hn_fuzz_loadcase}, {"input", hn_fuzz_input},
     {"corridor", hn_fuzz_corridor},   {"table", hn_fuzz_table},       {"lsdyna", hn_fuzz_lsdyna},
-    {"digitised", hn_fuzz_digitised}, {"isomme", hn_fuzz_isomme},
+    {"digitised", hn_fuzz_digitised}, {"isomme", hn_fuzz_isomme},     {"seat", hn_fuzz_seat},
+    {"pulse", hn_fuzz_pulse},
 };
 
 static size_t slurp(const char *path, uint8_t **out)

@@ -21,6 +21,8 @@ int hn_fuzz_lsdyna(const uint8_t *data, size_t size);
 int hn_fuzz_table(const uint8_t *data, size_t size);
 int hn_fuzz_digitised(const uint8_t *data, size_t size);
 int hn_fuzz_isomme(const uint8_t *data, size_t size);
+int hn_fuzz_seat(const uint8_t *data, size_t size);
+int hn_fuzz_pulse(const uint8_t *data, size_t size);
 
 /* Write data to this process's scratch file named `name` (under $TMPDIR or
  * /tmp) and return its path (static storage), or NULL. */

@@ -1,7 +1,8 @@
 /*
  * fuzz_readers.c - one harness per reader (fuzz.h): model and load-case
  * files (YAML), inputs, corridors in all three forms, CSV tables, LS-DYNA
- * curves, digitised curves and ISO-MME tests.
+ * curves, digitised curves, ISO-MME tests, seat files with their head
+ * restraint block, and pulses (YAML or a sled acceleration CSV).
  */
 #include "fuzz.h"
 #include "assess/corridor.h"
@@ -10,6 +11,9 @@
 #include "io/isomme.h"
 #include "io/lsdyna_curve.h"
 #include "io/digitised.h"
+#include "model/pulse.h"
+#include "model/restraint.h"
+#include "model/seat.h"
 #include "numerics/spline.h"
 
 #include <limits.h>
@@ -163,6 +167,39 @@ int hn_fuzz_isomme(const uint8_t *data, size_t size)
     if (hn_mme_read(mme, &t) == HN_OK) {
         fuzz_import(t);
         hn_mme_free(t);
+    }
+    return 0;
+}
+
+int hn_fuzz_seat(const uint8_t *data, size_t size)
+{
+    const char *p = hn_fuzz_file("seat.yaml", data, size);
+    hn_seat seat;
+    if (p && hn_seat_load(p, &seat) == HN_OK) {
+        /* a seat that loads must answer its force laws */
+        hn_seat_foam_force(&seat.cushion, 1.0, 0.01, 0.1);
+        hn_seat_foam_penetration(&seat.back, 0.5, 100.0);
+        hn_head_restraint hr;
+        if (seat.has_head_restraint && hn_head_restraint_load(p, &hr) == HN_OK)
+            hn_head_restraint_backset_m(&hr);
+    }
+    return 0;
+}
+
+int hn_fuzz_pulse(const uint8_t *data, size_t size)
+{
+    /* the first byte picks the reader: even a pulse file (YAML), odd a
+     * sled acceleration CSV */
+    int csv = size && data[0] % 2;
+    const char *p =
+        hn_fuzz_file(csv ? "pulse.csv" : "pulse.yaml", data + (size > 0), size - (size > 0));
+    hn_pulse pu;
+    if (p && (csv ? hn_pulse_from_csv(p, &pu) : hn_pulse_load(p, &pu)) == HN_OK) {
+        double end = hn_pulse_end(&pu), a, v, x;
+        for (int k = 0; k <= 16; k++)
+            hn_pulse_eval(&pu, end * k / 16.0, &a, &v, &x);
+        hn_pulse_check(&pu, 0.3);
+        hn_pulse_free(&pu);
     }
     return 0;
 }
