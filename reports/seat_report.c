@@ -336,18 +336,13 @@ typedef struct crit_data {
 } crit_data;
 
 /* "†" where model k's criterion key is not converged at the step (its
- * step check, hn_seat_step_sensitive), else "". */
+ * step check), else "". */
 static const char *step_mark(const hn_seat_report *r, int k, const char *key)
 {
-    const hn_seat_criteria *a = r->model[k].criteria, *b = r->model[k].criteria_half;
-    for (int i = 0; b && i < HN_SEAT_NCRITERIA; i++) {
-        double change;
+    const int *bad = r->model[k].unconverged;
+    for (int i = 0; bad && i < HN_SEAT_NCRITERIA; i++)
         if (!strcmp(hn_seat_criterion_key(i), key))
-            return hn_seat_step_sensitive(r->pulse_name ? r->pulse_name : "", i,
-                                          hn_seat_criterion(a, i), hn_seat_criterion(b, i), &change)
-                     ? "†"
-                     : "";
-    }
+            return bad[i] ? "†" : "";
     return "";
 }
 
@@ -362,7 +357,7 @@ static void crit_fill(crit_data *c, const hn_seat_report *r)
     snprintf(c->cells[ncol - 1], sizeof c->cells[0], "<b>cap</b>");
     int marked = 0, unconverged = 0, checked = 0;
     for (int k = 0; k < r->nmodel; k++)
-        checked |= r->model[k].criteria_half != NULL;
+        checked |= r->model[k].unconverged != NULL;
     for (int i = 0; i < NROW; i++) {
         char(*row)[200] = &c->cells[(i + 1) * ncol];
         double hpl, lpl, cap;

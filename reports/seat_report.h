@@ -39,9 +39,10 @@ typedef struct hn_seat_report_model {
     /* n samples each from t = 0 (NULL: absent) */
     const double *ext_deg, *t1_ax, *head_ax, *fx, *fz, *hr_N;
     const hn_seat_criteria *criteria;
-    /* the same run at half the step (the step check, docs/model.md §19.4);
-     * NULL: none */
-    const hn_seat_criteria *criteria_half;
+    /* the step check (docs/model.md §19.4): per criterion, in
+     * hn_seat_criterion's order, 1 where it is not converged at the step
+     * (hn_seat_step_sensitive); NULL: no check */
+    const int *unconverged;
     const hn_seat_report_snap *snap;
     int nsnap;
 } hn_seat_report_model;
@@ -69,7 +70,7 @@ typedef struct hn_seat_report_table {
 typedef struct hn_seat_report {
     const char *title;      /* "Seat test: generic seat, medium pulse, backset 60 mm" */
     const char *pulse_name; /* the limits' key: low, medium, high (others: no limits) */
-    double half_dt_ms;      /* the step check's step (the models' criteria_half) */
+    double half_dt_ms;      /* the step check's step (the models' unconverged) */
     const char *run_text;   /* one line under the title: pulse, restraint, case */
     int synthetic;          /* 1: a synthetic pulse: every page marked SYNTHETIC DATA */
     hn_seat_report_seat seat;

@@ -13,6 +13,38 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The criteria in criteria.json's order, with the smallest change of each
+ * that the step check counts (hn_seat_step_sensitive): below it a change
+ * is the run's rounding, not the step's. */
+static const struct {
+    const char *key;
+    size_t off;
+    double floor;
+    const char *unit; /* criteria.json's */
+} CRITERIA[HN_SEAT_NCRITERIA] = {
+    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.1, "m^2/s^2"},
+    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.005, "1"},
+    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.005, "1"},
+    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 1.0, "N"},
+    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 1.0, "N"},
+    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 1.0, "N"},
+    {"upper_neck_flexion_moment_peak_Nm", offsetof(hn_seat_criteria, my_flex), 0.1, "N m"},
+    {"upper_neck_extension_moment_peak_Nm", offsetof(hn_seat_criteria, my_ext), 0.1, "N m"},
+    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.05, "g"},
+    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.1, "deg"},
+    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.1, "deg"},
+    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 0.5, "ms"},
+    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 0.5, "ms"},
+    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 1.0, "N"},
+    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.02, "m/s"},
+};
+
+/* Criterion i of c, to be set. */
+static hn_seat_value *value_at(hn_seat_criteria *c, int i)
+{
+    return (hn_seat_value *)((char *)c + CRITERIA[i].off);
+}
+
 static void set(hn_seat_value *v, double value, double t_ms, const char *how)
 {
     v->available = 1;
@@ -215,17 +247,15 @@ static hn_status nic_and_nkm(const hn_seat_record *r, const hn_seat_record *f, s
  * the record's end, and "a longer --duration-ms shows more"). */
 static void say_fold(const hn_seat_record *r, hn_seat_criteria *c)
 {
-    hn_seat_value *v[] = {&c->nic,      &c->nkm_protocol, &c->nkm_model, &c->fx_pos, &c->fx_neg,
-                          &c->fz,       &c->my_flex,      &c->my_ext,    &c->t1_ax,  &c->ext,
-                          &c->seatback, &c->thrc_end,     &c->hr_force,  &c->rebound};
     static const char at[] = "AT THE RECORD'S END";
-    for (size_t k = 0; k < sizeof v / sizeof *v && r->fold_cut_ms > 0; k++) {
-        char *p = v[k]->at_end ? strstr(v[k]->why, at) : NULL;
+    for (int k = 0; k < HN_SEAT_NCRITERIA && r->fold_cut_ms > 0; k++) {
+        hn_seat_value *v = value_at(c, k);
+        char *p = v->at_end ? strstr(v->why, at) : NULL;
         if (!p)
             continue;
-        char rest[sizeof v[k]->why];
+        char rest[sizeof v->why];
         snprintf(rest, sizeof rest, "%s", p + strlen(at));
-        snprintf(p, sizeof v[k]->why - (size_t)(p - v[k]->why),
+        snprintf(p, sizeof v->why - (size_t)(p - v->why),
                  "AT T1'S FOLD (%.1f ms), WHERE THE CRITERIA STOP%s", r->fold_cut_ms, rest);
     }
 }
@@ -297,7 +327,10 @@ typedef struct seat_limit {
     const char *source;
 } seat_limit;
 
-#define IF_THRC "; caps only with T-HRC(start) >= 92 ms"
+/* A cap that applies only with another criterion's (T1's acceleration and
+ * T-HRC(start) together): its source says so, and it has no band. */
+#define CAPS_ONLY "; caps only with "
+#define IF_THRC CAPS_ONLY "T-HRC(start) >= 92 ms"
 
 static const seat_limit limits[] = {
     {"medium", "nic_max_m2ps2", 11, 24, 27, 'P', SRC26},
@@ -308,7 +341,7 @@ static const seat_limit limits[] = {
     {"medium", "upper_neck_extension_moment_peak_Nm", NAN, NAN, -30, 'P', SRC26},
     {"medium", "rebound_velocity_mps", NAN, NAN, 5.2, 'P', SRC26},
     {"medium", "t1_ax_peak_g", NAN, NAN, 15.55, 'P', SRC26 IF_THRC},
-    {"medium", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 "; caps only with T1 >= 15.55 g"},
+    {"medium", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 CAPS_ONLY "T1 >= 15.55 g"},
     {"high", "nic_max_m2ps2", 13, 23, 25.5, 'P', SRC26},
     {"high", "nkm_protocol", NAN, NAN, 0.78, 'P', SRC26},
     {"high", "upper_neck_shear_fwd_peak_N", 30, 210, 364, 'P', SRC26},
@@ -318,7 +351,7 @@ static const seat_limit limits[] = {
     {"high", "upper_neck_extension_moment_peak_Nm", NAN, NAN, -30, 'P', SRC26},
     {"high", "rebound_velocity_mps", NAN, NAN, 6.0, 'P', SRC26},
     {"high", "t1_ax_peak_g", NAN, NAN, 17.80, 'P', SRC26 IF_THRC},
-    {"high", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 "; caps only with T1 >= 17.80 g"},
+    {"high", "t_hrc_start_ms", NAN, NAN, 92, 'P', SRC26 CAPS_ONLY "T1 >= 17.80 g"},
     {"high", "seatback_deflection_deg", NAN, NAN, 32, 'P', SRC26},
     {"low", "nic_max_m2ps2", 9, 15, NAN, 'E', SRCV3},
     {"low", "nkm_protocol", 0.12, 0.35, NAN, 'E', SRCV3},
@@ -329,43 +362,24 @@ static const seat_limit limits[] = {
     {"low", "t_hrc_start_ms", 61, 83, NAN, 'E', SRCV3},
 };
 
+/* The limits of criterion name for the pulse named, or NULL. */
+static const seat_limit *find_limit(const char *pulse, const char *name)
+{
+    for (size_t i = 0; pulse && name && i < sizeof limits / sizeof limits[0]; i++)
+        if (!strcmp(limits[i].pulse, pulse) && !strcmp(limits[i].criterion, name))
+            return &limits[i];
+    return NULL;
+}
+
 int hn_seat_criteria_limits(const char *pulse, const char *name, double *hpl, double *lpl,
                             double *cap)
 {
-    *hpl = *lpl = *cap = NAN;
-    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++)
-        if (!strcmp(limits[i].pulse, pulse) && !strcmp(limits[i].criterion, name)) {
-            *hpl = limits[i].hpl, *lpl = limits[i].lpl, *cap = limits[i].cap;
-            return 1;
-        }
-    return 0;
+    const seat_limit *l = find_limit(pulse, name);
+    *hpl = l ? l->hpl : NAN;
+    *lpl = l ? l->lpl : NAN;
+    *cap = l ? l->cap : NAN;
+    return l != NULL;
 }
-
-/* The criteria in criteria.json's order, with the smallest change of each
- * that the step check counts (hn_seat_step_sensitive): below it a change
- * is the run's rounding, not the step's. */
-static const struct {
-    const char *key;
-    size_t off;
-    double floor;
-    const char *unit; /* criteria.json's */
-} CRITERIA[HN_SEAT_NCRITERIA] = {
-    {"nic_max_m2ps2", offsetof(hn_seat_criteria, nic), 0.1, "m^2/s^2"},
-    {"nkm_protocol", offsetof(hn_seat_criteria, nkm_protocol), 0.005, "1"},
-    {"nkm_model", offsetof(hn_seat_criteria, nkm_model), 0.005, "1"},
-    {"upper_neck_shear_fwd_peak_N", offsetof(hn_seat_criteria, fx_pos), 1.0, "N"},
-    {"upper_neck_shear_rwd_peak_N", offsetof(hn_seat_criteria, fx_neg), 1.0, "N"},
-    {"upper_neck_tension_peak_N", offsetof(hn_seat_criteria, fz), 1.0, "N"},
-    {"upper_neck_flexion_moment_peak_Nm", offsetof(hn_seat_criteria, my_flex), 0.1, "N m"},
-    {"upper_neck_extension_moment_peak_Nm", offsetof(hn_seat_criteria, my_ext), 0.1, "N m"},
-    {"t1_ax_peak_g", offsetof(hn_seat_criteria, t1_ax), 0.05, "g"},
-    {"head_extension_rel_t1_deg", offsetof(hn_seat_criteria, ext), 0.1, "deg"},
-    {"seatback_deflection_deg", offsetof(hn_seat_criteria, seatback), 0.1, "deg"},
-    {"t_hrc_start_ms", offsetof(hn_seat_criteria, thrc_start), 0.5, "ms"},
-    {"t_hrc_end_ms", offsetof(hn_seat_criteria, thrc_end), 0.5, "ms"},
-    {"head_restraint_force_peak_N", offsetof(hn_seat_criteria, hr_force), 1.0, "N"},
-    {"rebound_velocity_mps", offsetof(hn_seat_criteria, rebound), 0.02, "m/s"},
-};
 
 const char *hn_seat_criterion_key(int i)
 {
@@ -376,18 +390,15 @@ const hn_seat_value *hn_seat_criterion(const hn_seat_criteria *c, int i)
 {
     if (!c || i < 0 || i >= HN_SEAT_NCRITERIA)
         return NULL;
-    return (const hn_seat_value *)((const char *)c + CRITERIA[i].off);
+    return value_at((hn_seat_criteria *)c, i);
 }
 
 hn_seat_band hn_seat_criterion_band(const char *pulse, const char *key, double v)
 {
-    double hpl, lpl, cap;
-    if (!isfinite(v) || !hn_seat_criteria_limits(pulse ? pulse : "", key, &hpl, &lpl, &cap))
+    const seat_limit *l = find_limit(pulse, key);
+    if (!isfinite(v) || !l || strstr(l->source, CAPS_ONLY))
         return HN_SEAT_BAND_NONE;
-    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++)
-        if (!strcmp(limits[i].pulse, pulse) && !strcmp(limits[i].criterion, key) &&
-            strstr(limits[i].source, "; caps only with")) /* with another criterion only */
-            return HN_SEAT_BAND_NONE;
+    double hpl = l->hpl, lpl = l->lpl, cap = l->cap;
     int neg = (isfinite(cap) && cap < 0) || (isfinite(lpl) && lpl < 0);
     double s = neg ? -1.0 : 1.0;
     if ((isfinite(cap) && s * v >= s * cap) || (isfinite(lpl) && s * v > s * lpl))
@@ -430,10 +441,8 @@ static void num_or_null(FILE *fp, const char *key, double v)
 
 static void limits_json(FILE *fp, const char *pulse, const char *name)
 {
-    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++) {
-        const seat_limit *l = &limits[i];
-        if (strcmp(l->pulse, pulse) || strcmp(l->criterion, name))
-            continue;
+    const seat_limit *l = find_limit(pulse, name);
+    if (l) {
         fputs(", \"euro_ncap\": {", fp);
         num_or_null(fp, "higher_performance_limit", l->hpl);
         fputs(", ", fp);
@@ -446,7 +455,6 @@ static void limits_json(FILE *fp, const char *pulse, const char *name)
                               : "an estimate: recalled, not verified against the protocol");
         hn_json_str(fp, l->source);
         fputs(", \"set_for\": \"BioRID II, a 50th-percentile male dummy\"}", fp);
-        return;
     }
 }
 

@@ -240,7 +240,7 @@ static void report_of(const hn_seat_plan *p, const hn_seat *seat, const test_run
             .fz = r->x[HN_SR_FZ],
             .hr_N = r->restraint ? r->x[HN_SR_HR] : NULL,
             .criteria = &r->criteria,
-            .criteria_half = t[k].checked ? &t[k].half.criteria : NULL,
+            .unconverged = t[k].checked ? t[k].unconverged : NULL,
             .snap = snaps[k],
             .nsnap = r->nsnap < HN_SEAT_REPORT_MAX_SNAPS ? r->nsnap : HN_SEAT_REPORT_MAX_SNAPS};
     }

@@ -43,6 +43,10 @@ int hn_seat_test_run(const hn_seatrun_opts *o, int no_step_check, test_run *t, c
         if (hn_seatrun_from(&h, st, &t->half, why, sizeof why) == 0) {
             t->checked = 1;
             t->unchecked[0] = '\0';
+            for (int i = 0; i < HN_SEAT_NCRITERIA; i++)
+                t->unconverged[i] =
+                    hn_seat_step_sensitive(t->r.pulse_name, i, hn_seat_criterion(&t->r.criteria, i),
+                                           hn_seat_criterion(&t->half.criteria, i), &t->change[i]);
         } else {
             snprintf(t->unchecked, sizeof t->unchecked, "its run at --dt-ms %g failed: %s", h.dt_ms,
                      why);
@@ -54,7 +58,7 @@ int hn_seat_test_run(const hn_seatrun_opts *o, int no_step_check, test_run *t, c
 }
 
 /* "NAME 14.46 -> 11.87 (-17.9 %)" of criterion i into buf. */
-static void change_text(const test_run *t, int i, double change, char *buf, size_t len)
+static void change_text(const test_run *t, int i, char *buf, size_t len)
 {
     const hn_seat_value *a = hn_seat_criterion(&t->r.criteria, i),
                         *b = hn_seat_criterion(&t->half.criteria, i);
@@ -63,8 +67,8 @@ static void change_text(const test_run *t, int i, double change, char *buf, size
         snprintf(va, sizeof va, "%.4g", a->value);
     if (b->available)
         snprintf(vb, sizeof vb, "%.4g", b->value);
-    if (isfinite(change))
-        snprintf(pct, sizeof pct, " (%+.1f %%)", 100.0 * change);
+    if (isfinite(t->change[i]))
+        snprintf(pct, sizeof pct, " (%+.1f %%)", 100.0 * t->change[i]);
     snprintf(buf, len, "%s %s -> %s%s", hn_seat_criterion_key(i), va, vb, pct);
 }
 
@@ -94,13 +98,10 @@ void hn_seat_test_step_print(FILE *fp, const test_run *t, int n, double dt_ms)
         char list[HN_SEAT_NCRITERIA * 96] = "";
         size_t used = 0;
         for (int i = 0; i < HN_SEAT_NCRITERIA; i++) {
-            double change;
-            if (!hn_seat_step_sensitive(t[k].r.pulse_name, i,
-                                        hn_seat_criterion(&t[k].r.criteria, i),
-                                        hn_seat_criterion(&t[k].half.criteria, i), &change))
+            if (!t[k].unconverged[i])
                 continue;
             char text[160];
-            change_text(&t[k], i, change, text, sizeof text);
+            change_text(&t[k], i, text, sizeof text);
             hn_appendf(list, sizeof list, &used, "%s%s", used ? ", " : "", text);
         }
         if (used)
@@ -135,24 +136,18 @@ static void step_json(FILE *fp, const test_run *t, double dt_ms)
             "change\", \"not_converged\": [",
             100.0 * HN_SEAT_STEP_CHANGE);
     int bad = 0;
-    for (int i = 0; i < HN_SEAT_NCRITERIA; i++) {
-        double change;
-        if (hn_seat_step_sensitive(t->r.pulse_name, i, hn_seat_criterion(&t->r.criteria, i),
-                                   hn_seat_criterion(&t->half.criteria, i), &change))
+    for (int i = 0; i < HN_SEAT_NCRITERIA; i++)
+        if (t->unconverged[i])
             fprintf(fp, "%s\"%s\"", bad++ ? ", " : "", hn_seat_criterion_key(i));
-    }
     fputs("],\n  \"half_step\": {", fp);
     for (int i = 0; i < HN_SEAT_NCRITERIA; i++) {
-        const hn_seat_value *a = hn_seat_criterion(&t->r.criteria, i),
-                            *b = hn_seat_criterion(&t->half.criteria, i);
-        double change;
-        hn_seat_step_sensitive(t->r.pulse_name, i, a, b, &change);
+        const hn_seat_value *b = hn_seat_criterion(&t->half.criteria, i);
         fprintf(fp, "%s\"%s\": {\"value\": ", i ? ", " : "", hn_seat_criterion_key(i));
         hn_json_num(fp, b->available ? b->value : NAN);
         fputs(", \"t_ms\": ", fp);
         hn_json_num(fp, b->available ? b->t_ms : NAN);
         fputs(", \"change\": ", fp);
-        hn_json_num(fp, change);
+        hn_json_num(fp, t->change[i]);
         fputs("}", fp);
     }
     fputs("}}", fp);

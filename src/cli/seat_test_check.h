@@ -19,11 +19,16 @@ typedef struct test_run {
     hn_seatrun_result r, half;
     int checked;
     char unchecked[1700]; /* why there is no step check ("" with one) */
+    /* with the check, per criterion (hn_seat_criterion's order): not
+     * converged at the step, and its change (hn_seat_step_sensitive) */
+    int unconverged[HN_SEAT_NCRITERIA];
+    double change[HN_SEAT_NCRITERIA];
 } test_run;
 
 /* Settle once, run the pulse at o's step into t->r and, unless
  * no_step_check, at half the step into t->half (no time histories, no
- * progress); 0, or 1 with err set when the run at o's step failed. A step
+ * progress) and judge each criterion (t->unconverged, t->change); 0, or 1
+ * with err set when the run at o's step failed. A step
  * check that cannot run (half the step below the neck's smallest, 0.01 ms)
  * or whose run fails leaves t->checked 0 and says why in t->unchecked: the
  * run asked for stands, unchecked. */
